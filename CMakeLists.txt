@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.22)
+project(localcube VERSION 0.1.0 LANGUAGES C CXX)
+
+# The module is C++17 behind a C99 header; everything here builds with the
+# compilers of Debian 12 and of the Android NDK.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(LC_BUILD_PLATFORM "Build the offscreen platform library (EGL/OSMesa)" ON)
+option(LC_BUILD_TESTS "Build the tests" ON)
+option(LC_BUILD_EXAMPLES "Build the examples" ON)
+option(LC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(module)
+if(LC_BUILD_PLATFORM)
+  add_subdirectory(platform)
+endif()
+if(LC_BUILD_EXAMPLES AND LC_BUILD_PLATFORM)
+  add_subdirectory(examples)
+endif()
+if(LC_BUILD_TESTS AND LC_BUILD_PLATFORM)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

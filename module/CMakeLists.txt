@@ -1,0 +1,50 @@
+# The module: C++17 behind the C99 header, GLES3 entry points through the
+# host's loader, so it links no GL, EGL or platform library.
+file(GLOB LC_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders_gles/*.glsl
+     ${PROJECT_SOURCE_DIR}/shaders_gles/*.vert ${PROJECT_SOURCE_DIR}/shaders_gles/*.frag)
+set(LC_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${LC_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${LC_EMBEDDED_SHADERS} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders_gles
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${LC_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders_gles/ into the module"
+  VERBATIM)
+
+find_path(LC_GLES3_INCLUDE_DIR GLES3/gl3.h REQUIRED)
+find_path(LC_GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+
+# One set of objects, packaged twice: a static library for tests and hosts
+# that embed it, a shared one that exports only the lc_* API.
+add_library(localcube_objects OBJECT
+  src/context.cpp
+  src/gl/gl_api.cpp
+  src/gl/gl_state.cpp
+  src/log.cpp
+  src/mesh.cpp
+  src/cubemap.cpp
+  src/draw.cpp
+  src/shaders/shader_library.cpp
+  src/shaders/program_cache.cpp
+  ${LC_EMBEDDED_SHADERS})
+target_include_directories(localcube_objects
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR})
+target_compile_definitions(localcube_objects PRIVATE LC_BUILDING_MODULE GL_GLES_PROTOTYPES=0)
+target_compile_options(localcube_objects PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Wshadow)
+set_target_properties(localcube_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(localcube_static STATIC $<TARGET_OBJECTS:localcube_objects>)
+add_library(localcube SHARED $<TARGET_OBJECTS:localcube_objects>)
+foreach(lib localcube_static localcube)
+  target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endforeach()
+set_target_properties(localcube PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# Private headers for the module's own tests (pools, variants, the mirror).
+add_library(localcube_internal INTERFACE)
+target_include_directories(localcube_internal INTERFACE
+  ${CMAKE_CURRENT_SOURCE_DIR}/src ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR})
+target_compile_definitions(localcube_internal INTERFACE GL_GLES_PROTOTYPES=0)
+target_link_libraries(localcube_internal INTERFACE localcube_static)

@@ -1,0 +1,305 @@
+/*
+ * localcube.h — locally corrected cubemap effects for OpenGL ES 3.0 hosts.
+ *
+ * The one public header of the localcube module. C99; callers need no GL
+ * header (GL object names are plain uint32_t).
+ *
+ * ---------------------------------------------------------------------------
+ * Conventions
+ * ---------------------------------------------------------------------------
+ * - Prefix: functions and types `lc_`, enums and macros `LC_`.
+ * - Context: an opaque lc_context* made by lc_context_create(). It draws on
+ *   the host's current GL ES 3.0 context (or a desktop core profile >= 3.3
+ *   with GL_ARB_ES3_compatibility). No global state: contexts are
+ *   independent. A context is used from one thread at a time, the thread on
+ *   which its GL context is current.
+ * - Handles: resources are small structs holding a 32-bit id (slot index and
+ *   generation counter); id 0 is never valid. A destroyed (stale) handle, or
+ *   one from another context or of another type, is detected and answered
+ *   with LC_ERROR_INVALID_HANDLE; it is never dereferenced. (Generations start
+ *   at a per-context, per-type offset, so a foreign handle is detected unless
+ *   its 16-bit generation happens to match: 1 in 65536.)
+ * - Desc structs: every lc_*_desc may be zero-initialized; the comment on each
+ *   field says what zero means. New fields are only ever added where zero
+ *   keeps the earlier behaviour.
+ * - Errors: every call that can fail returns an lc_result. Bad input gets a
+ *   specific code, one log line through the host's logger (none: silent), and
+ *   leaves every existing object untouched. Nothing aborts or throws across
+ *   this boundary.
+ * - Memory: the module keeps a CPU copy of every mesh and cubemap it was
+ *   given, so lc_context_restored() can rebuild them after a context loss.
+ *
+ * ---------------------------------------------------------------------------
+ * The host's GL state
+ * ---------------------------------------------------------------------------
+ * Every call that touches GL saves the state it changes and restores it
+ * before returning, unless the context was created with
+ * LC_CONTEXT_SKIP_STATE_RESTORE (for hosts that set their own state before
+ * each draw anyway; glGet* can be slow on some drivers). The state a call may
+ * change, and hence restores, is drawn from this list:
+ *   - current program (GL_CURRENT_PROGRAM)
+ *   - vertex array binding (GL_VERTEX_ARRAY_BINDING)
+ *   - GL_ARRAY_BUFFER binding (element-array bindings belong to the VAO)
+ *   - active texture unit (GL_ACTIVE_TEXTURE)
+ *   - on the texture units the module uses (units 0..LC_MAX_TEXTURE_UNITS-1):
+ *     the GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP bindings and the sampler binding
+ *   - draw and read framebuffer bindings
+ *   - viewport
+ *   - depth: GL_DEPTH_TEST enable, depth func, depth write mask
+ *   - blend: GL_BLEND enable
+ *   - culling: GL_CULL_FACE enable, cull face mode, front face
+ *   - GL_STENCIL_TEST and GL_SCISSOR_TEST enables
+ *   - colour write mask
+ *   - GL_PACK_ALIGNMENT and GL_UNPACK_ALIGNMENT
+ *   - GL_TEXTURE_CUBE_MAP_SEAMLESS enable (desktop GL only; always on in ES)
+ * Each function's comment says which of these groups it touches.
+ *
+ * ---------------------------------------------------------------------------
+ * Context loss (Android)
+ * ---------------------------------------------------------------------------
+ * When the EGL context is lost, call lc_context_lost(): the module forgets
+ * its GL names without deleting them. Once a new context is current, call
+ * lc_context_restored(): GL objects are recreated from the CPU copies.
+ * Handles stay valid throughout; nothing the host registered is lost. Drawing
+ * while lost returns LC_ERROR_CONTEXT_LOST.
+ */
+#ifndef LOCALCUBE_H
+#define LOCALCUBE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(LC_BUILDING_MODULE) && defined(__GNUC__)
+#define LC_API __attribute__((visibility("default")))
+#else
+#define LC_API
+#endif
+
+/* ------------------------------------------------------------------------ */
+/* Version                                                                  */
+/* ------------------------------------------------------------------------ */
+
+#define LC_MAKE_VERSION(major, minor, patch) (((major) << 22) | ((minor) << 12) | (patch))
+/* The API this header describes. Compare with lc_api_version() at run time
+ * to detect a header/library mismatch. */
+#define LC_API_VERSION LC_MAKE_VERSION(0, 1, 0)
+
+/* The LC_API_VERSION the library was built with. */
+LC_API uint32_t lc_api_version(void);
+
+/* ------------------------------------------------------------------------ */
+/* Results and logging                                                      */
+/* ------------------------------------------------------------------------ */
+
+typedef enum lc_result {
+    LC_OK = 0,
+    LC_ERROR_INVALID_ARGUMENT,  /* null pointer, NaN or inf, zero or absurd size, bad enum */
+    LC_ERROR_INVALID_HANDLE,    /* id 0, destroyed, or from another context */
+    LC_ERROR_OUT_OF_MEMORY,     /* CPU allocation or GL_OUT_OF_MEMORY */
+    LC_ERROR_LIMIT_REACHED,     /* a resource pool is full (65535 objects of one type) */
+    LC_ERROR_UNSUPPORTED,       /* the GL context lacks a required version, entry point or format */
+    LC_ERROR_SHADER,            /* a shader variant failed to compile or link (info log is logged) */
+    LC_ERROR_GL,                /* an unexpected GL error */
+    LC_ERROR_CONTEXT_LOST,      /* called between lc_context_lost() and lc_context_restored() */
+    LC_RESULT_COUNT
+} lc_result;
+
+/* A static, human-readable name for a result, e.g. "LC_ERROR_INVALID_HANDLE". */
+LC_API const char* lc_result_string(lc_result result);
+
+typedef enum lc_log_level {
+    LC_LOG_ERROR = 0,   /* a call failed; the line says which call and why */
+    LC_LOG_WARNING,     /* a call succeeded but something was adjusted or ignored */
+    LC_LOG_INFO         /* one-off facts: GL version, programs built */
+} lc_log_level;
+
+/* The host's logger. `message` is one line without a trailing newline, valid
+ * only during the call. */
+typedef void (*lc_log_fn)(lc_log_level level, const char* message, void* user);
+
+/* ------------------------------------------------------------------------ */
+/* Context                                                                  */
+/* ------------------------------------------------------------------------ */
+
+/* A GL entry point as the loader returns it; cast by the module. */
+typedef void (*lc_gl_proc)(void);
+
+/* Looks up a GL entry point by name ("glDrawElements"); returns NULL if
+ * missing. eglGetProcAddress, OSMesaGetProcAddress or SDL_GL_GetProcAddress
+ * wrapped to take `user` are all fine. */
+typedef lc_gl_proc (*lc_get_proc_address_fn)(void* user, const char* name);
+
+typedef enum lc_context_flags {
+    /* Do not save and restore GL state around calls (see "The host's GL
+     * state" above). The host promises to set all the state it relies on
+     * after every localcube call. */
+    LC_CONTEXT_SKIP_STATE_RESTORE = 1u << 0,
+    /* Call glGetError after each GL-touching call and log any error even in
+     * release builds (debug builds always check). */
+    LC_CONTEXT_CHECK_GL_ERRORS = 1u << 1
+} lc_context_flags;
+
+typedef struct lc_context_desc {
+    lc_get_proc_address_fn get_proc_address; /* required */
+    void* loader_user;                       /* passed to get_proc_address; 0 = NULL */
+    lc_log_fn log;                           /* 0 = no logging */
+    void* log_user;                          /* passed to log */
+    uint32_t flags;                          /* lc_context_flags; 0 = save/restore state */
+} lc_context_desc;
+
+typedef struct lc_context lc_context;
+
+/* Creates a context on the GL context current on this thread: loads the GL
+ * entry points and checks the GL version. On failure `*out` is NULL.
+ * Errors: LC_ERROR_INVALID_ARGUMENT (desc or out NULL, no loader),
+ * LC_ERROR_UNSUPPORTED (GL too old or an entry point missing; logged by name),
+ * LC_ERROR_OUT_OF_MEMORY. GL state touched: none. */
+LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out);
+
+/* Deletes every GL object the context made and frees it. Its GL context must
+ * be current (or lost: then no GL call is made). NULL is ignored. */
+LC_API void lc_context_destroy(lc_context* ctx);
+
+/* The GL context was lost: forget every GL name without deleting it. No GL
+ * call is made. Handles stay valid. Calling it twice is harmless. */
+LC_API lc_result lc_context_lost(lc_context* ctx);
+
+/* A new GL context is current: reload entry points and recreate every mesh
+ * and cubemap from its CPU copy. Programs are rebuilt on the next draw.
+ * Errors: as lc_context_create; on failure the context stays lost and may be
+ * restored again. GL state touched: texture and buffer groups. */
+LC_API lc_result lc_context_restored(lc_context* ctx);
+
+/* ------------------------------------------------------------------------ */
+/* Meshes                                                                   */
+/* ------------------------------------------------------------------------ */
+
+typedef struct lc_mesh { uint32_t id; } lc_mesh;
+
+/* Triangle list geometry. Arrays are copied; the caller may free them after
+ * the call. Attributes are tightly packed floats. */
+typedef struct lc_mesh_desc {
+    const float* positions;   /* required: 3 floats per vertex, object space */
+    const float* normals;     /* required: 3 floats per vertex, need not be unit length */
+    const float* texcoords;   /* 2 floats per vertex; 0 = none */
+    uint32_t vertex_count;    /* required, > 0 */
+    const uint32_t* indices;  /* 0 = non-indexed, vertices taken three at a time */
+    uint32_t index_count;     /* with indices: > 0 and a multiple of 3; each index < vertex_count */
+    const char* label;        /* name used in log lines; 0 = "mesh" */
+} lc_mesh_desc;
+
+/* Uploads a mesh. Validation: positions and normals finite, counts as above.
+ * Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_OUT_OF_MEMORY, LC_ERROR_LIMIT_REACHED,
+ * LC_ERROR_CONTEXT_LOST. On failure `*out` is {0}. GL state touched: vertex
+ * array binding, GL_ARRAY_BUFFER binding. */
+LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* desc, lc_mesh* out);
+
+/* Destroys a mesh; its handle becomes stale. Errors: LC_ERROR_INVALID_HANDLE.
+ * GL state touched: none that is restorable (buffers are deleted). */
+LC_API lc_result lc_mesh_destroy(lc_context* ctx, lc_mesh mesh);
+
+/* ------------------------------------------------------------------------ */
+/* Cubemaps                                                                 */
+/* ------------------------------------------------------------------------ */
+
+typedef struct lc_cubemap { uint32_t id; } lc_cubemap;
+
+typedef enum lc_pixel_format {
+    LC_FORMAT_RGBA8 = 0,   /* zero: 4 x uint8, normalized */
+    LC_FORMAT_RGBA16F,     /* 4 x IEEE half float (uint16_t bit patterns) */
+    LC_FORMAT_COUNT
+} lc_pixel_format;
+
+/* Face order, as GL numbers them: +X, -X, +Y, -Y, +Z, -Z. Face images follow
+ * the GL cubemap conventions (OpenGL ES 3.0 §3.8.10): rows top to bottom as
+ * glTexImage2D takes them. */
+typedef enum lc_cube_face {
+    LC_FACE_POSITIVE_X = 0, LC_FACE_NEGATIVE_X, LC_FACE_POSITIVE_Y,
+    LC_FACE_NEGATIVE_Y, LC_FACE_POSITIVE_Z, LC_FACE_NEGATIVE_Z,
+    LC_FACE_COUNT
+} lc_cube_face;
+
+/* One face image: tightly packed rows of `width` pixels in the cubemap's format. */
+typedef struct lc_image {
+    uint32_t width;
+    uint32_t height;
+    const void* pixels;
+} lc_image;
+
+typedef enum lc_mip_mode {
+    LC_MIPS_NONE = 0,     /* zero: one level, no mip chain */
+    LC_MIPS_GENERATE      /* full chain built by glGenerateMipmap */
+} lc_mip_mode;
+
+typedef struct lc_cubemap_desc {
+    lc_image faces[LC_FACE_COUNT]; /* required: six square faces of equal size, 1..16384 */
+    lc_pixel_format format;        /* 0 = LC_FORMAT_RGBA8 */
+    lc_mip_mode mips;              /* 0 = LC_MIPS_NONE */
+    const char* label;             /* name used in log lines; 0 = "cubemap" */
+} lc_cubemap_desc;
+
+/* Uploads a cubemap from memory. Errors: LC_ERROR_INVALID_ARGUMENT (a missing
+ * face, faces not square or of unequal size, zero or > 16384 size, unknown
+ * format; the log line names the face), LC_ERROR_UNSUPPORTED,
+ * LC_ERROR_OUT_OF_MEMORY, LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST.
+ * On failure `*out` is {0}. GL state touched: active texture, unit 0
+ * cube-map binding, GL_UNPACK_ALIGNMENT. */
+LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_desc* desc, lc_cubemap* out);
+
+/* Destroys a cubemap; its handle becomes stale. Errors: LC_ERROR_INVALID_HANDLE. */
+LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap);
+
+/* The GL texture name of a cubemap (0 while the context is lost), for hosts
+ * that sample it in their own shaders. The module still owns it.
+ * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (out NULL). */
+LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint32_t* out);
+
+/* ------------------------------------------------------------------------ */
+/* Drawing                                                                  */
+/* ------------------------------------------------------------------------ */
+
+/* Most texture units one draw binds (units 0 .. LC_MAX_TEXTURE_UNITS-1). */
+#define LC_MAX_TEXTURE_UNITS 4
+
+/* What a surface looks like. The features used choose the shader variant:
+ * a material with no environment compiles no cubemap code. */
+typedef struct lc_material {
+    float base_color[3];     /* linear RGB in [0, 1]; zero = black */
+    lc_cubemap environment;  /* {0} = no reflection */
+    float reflectivity;      /* 0..1 mix of reflection over base colour; only with
+                                an environment; zero = no reflection (still a
+                                valid draw: the reflection variant is not used) */
+    int double_sided;        /* 0 = back faces culled (counter-clockwise front) */
+} lc_material;
+
+/* One mesh drawn with one material. Matrices are column-major 4x4, as
+ * glUniformMatrix4fv takes them with transpose = GL_FALSE. */
+typedef struct lc_draw_desc {
+    lc_mesh mesh;              /* required */
+    lc_material material;
+    float model[16];           /* object to world; all zero = identity */
+    float view_projection[16]; /* world to clip; required (all zero is an error) */
+    float camera_position[3];  /* world space; the eye the reflections are seen from */
+} lc_draw_desc;
+
+/* Draws into the currently bound draw framebuffer, with the host's viewport,
+ * depth test on (GL_LEQUAL, writes on), no blending, culling per material.
+ * The environment is used as an infinite cubemap: the reflected direction is
+ * looked up as is, right only at the capture point.
+ * Errors: LC_ERROR_INVALID_ARGUMENT (desc NULL, NaN in a matrix or colour,
+ * reflectivity outside [0, 1], zero view_projection), LC_ERROR_INVALID_HANDLE
+ * (mesh or environment), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST.
+ * GL state touched: program, vertex array, active texture and unit 0..1
+ * bindings and samplers, depth, blend, culling, stencil/scissor enables,
+ * colour mask, cube-map seamless. */
+LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LOCALCUBE_H */

@@ -1,0 +1,58 @@
+// The state behind an lc_context*: the GL function table, the logger, the
+// resource pools and the program cache. Private to the module.
+#pragma once
+
+#include <memory>
+
+#include "gl/gl_api.h"
+#include "gl/gl_state.h"
+#include "handle_pool.h"
+#include "log.h"
+#include "resources.h"
+#include "shaders/program_cache.h"
+
+struct lc_context {
+    lc_context_desc desc{};
+    lc::detail::GlApi gl;
+    lc::detail::Logger log;
+    bool lost = false;
+
+    lc::detail::HandlePool<lc::detail::Mesh> meshes;
+    lc::detail::HandlePool<lc::detail::Cubemap> cubemaps;
+    lc::detail::ProgramCache programs;
+
+    lc_context(uint16_t mesh_seed, uint16_t cubemap_seed) : meshes(mesh_seed), cubemaps(cubemap_seed) {}
+
+    bool restores_state() const { return !(desc.flags & LC_CONTEXT_SKIP_STATE_RESTORE); }
+
+    // A guard for the state groups a call is about to change.
+    lc::detail::GlStateGuard guard(uint32_t groups, int texture_units = 0) const {
+        return lc::detail::GlStateGuard(gl, groups, texture_units, restores_state());
+    }
+
+    // Logs any pending GL errors as "<call>: GL error 0x...". Active in debug
+    // builds and with LC_CONTEXT_CHECK_GL_ERRORS. Returns false if there was one.
+    bool check_gl_errors(const char* call) const;
+};
+
+namespace lc::detail {
+
+// Shared guards of the public entry points: log and return the error.
+// `call` is the public function's name, used as the log line's prefix.
+lc_result require_context(const lc_context* ctx, const char* call);
+lc_result require_current(const lc_context* ctx, const char* call);  // not lost, too
+
+}  // namespace lc::detail
+
+namespace lc::detail {
+
+// The live object behind a handle, or nullptr after logging
+// "<call>: handle 0x... is not a live <kind> of this context".
+template <typename T>
+T* lookup(const lc_context* ctx, const HandlePool<T>& pool, uint32_t id, const char* call, const char* kind) {
+    T* object = pool.get(id);
+    if (!object) ctx->log.error("%s: handle 0x%08x is not a live %s of this context", call, id, kind);
+    return object;
+}
+
+}  // namespace lc::detail

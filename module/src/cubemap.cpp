@@ -1,0 +1,173 @@
+// lc_cubemap_*: validation, CPU copy, GL upload.
+#include <cstring>
+
+#include "context.h"
+
+namespace lc::detail {
+
+namespace {
+
+constexpr uint32_t kMaxCubemapSize = 16384;
+const char* const kFaceNames[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+
+struct FormatInfo {
+    GLenum internal_format, type;
+    uint32_t bytes_per_pixel;
+};
+
+FormatInfo format_info(lc_pixel_format format) {
+    return format == LC_FORMAT_RGBA16F ? FormatInfo{GL_RGBA16F, GL_HALF_FLOAT, 8}
+                                       : FormatInfo{GL_RGBA8, GL_UNSIGNED_BYTE, 4};
+}
+
+// A half float with an all-ones exponent is inf or NaN.
+bool has_non_finite_half(const uint8_t* bytes, size_t count) {
+    for (size_t i = 0; i < count; ++i) {
+        uint16_t h;
+        std::memcpy(&h, bytes + 2 * i, 2);
+        if ((h & 0x7C00) == 0x7C00) return true;
+    }
+    return false;
+}
+
+lc_result validate(const Logger& log, const lc_cubemap_desc& d, const char* label) {
+    if (unsigned(d.format) >= LC_FORMAT_COUNT) {
+        log.error("lc_cubemap_create(%s): unknown format %d", label, int(d.format));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (d.mips != LC_MIPS_NONE && d.mips != LC_MIPS_GENERATE) {
+        log.error("lc_cubemap_create(%s): unknown mip mode %d", label, int(d.mips));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const uint32_t size = d.faces[0].width;
+    for (int f = 0; f < 6; ++f) {
+        const lc_image& face = d.faces[f];
+        if (!face.pixels) {
+            log.error("lc_cubemap_create(%s): face %d (%s) has no pixels; a cubemap needs all six faces", label, f,
+                      kFaceNames[f]);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (face.width == 0 || face.height == 0) {
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u", label, f, kFaceNames[f], face.width, face.height);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (face.width != face.height) {
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u, not square", label, f, kFaceNames[f], face.width,
+                      face.height);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (face.width != size) {
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u but face 0 (+X) is %ux%u", label, f,
+                      kFaceNames[f], face.width, face.height, size, size);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+    }
+    if (size > kMaxCubemapSize) {
+        log.error("lc_cubemap_create(%s): faces are %ux%u, over the %u limit", label, size, size, kMaxCubemapSize);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (d.format == LC_FORMAT_RGBA16F) {
+        for (int f = 0; f < 6; ++f) {
+            if (has_non_finite_half(static_cast<const uint8_t*>(d.faces[f].pixels), size_t(size) * size * 4)) {
+                log.error("lc_cubemap_create(%s): face %d (%s) holds a NaN or infinite half float", label, f,
+                          kFaceNames[f]);
+                return LC_ERROR_INVALID_ARGUMENT;
+            }
+        }
+    }
+    return LC_OK;
+}
+
+}  // namespace
+
+bool Cubemap::upload(const GlApi& gl) {
+    drain_out_of_memory(gl);
+    gl.GenTextures(1, &texture);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+    set_module_pixel_store(gl);
+    for (int f = 0; f < 6; ++f)
+        gl.TexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GLint(internal_format), GLsizei(size),
+                      GLsizei(size), 0, GL_RGBA, type, faces[f].data());
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    if (mipmapped) gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
+    if (drain_out_of_memory(gl)) {
+        destroy_gl(gl);
+        return false;
+    }
+    return true;
+}
+
+void Cubemap::destroy_gl(const GlApi& gl) {
+    if (texture) gl.DeleteTextures(1, &texture);
+    forget_gl();
+}
+
+}  // namespace lc::detail
+
+using namespace lc::detail;
+
+extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_desc* desc, lc_cubemap* out) {
+    if (out) *out = lc_cubemap{0};
+    if (lc_result r = require_current(ctx, "lc_cubemap_create")) return r;
+    if (!desc || !out) {
+        ctx->log.error("lc_cubemap_create: %s is NULL", desc ? "out" : "desc");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const char* label = desc->label ? desc->label : "cubemap";
+    if (lc_result r = validate(ctx->log, *desc, label)) return r;
+    if (ctx->cubemaps.full()) {
+        ctx->log.error("lc_cubemap_create(%s): too many cubemaps (limit %u)", label, HandlePool<Cubemap>::kMaxSlots);
+        return LC_ERROR_LIMIT_REACHED;
+    }
+
+    const FormatInfo info = format_info(desc->format);
+    auto cubemap = std::make_unique<Cubemap>();
+    cubemap->label = label;
+    cubemap->size = desc->faces[0].width;
+    cubemap->internal_format = info.internal_format;
+    cubemap->type = info.type;
+    cubemap->bytes_per_pixel = info.bytes_per_pixel;
+    cubemap->mipmapped = desc->mips == LC_MIPS_GENERATE;
+    const size_t face_bytes = size_t(cubemap->size) * cubemap->size * info.bytes_per_pixel;
+    for (int f = 0; f < 6; ++f) {
+        const uint8_t* pixels = static_cast<const uint8_t*>(desc->faces[f].pixels);
+        cubemap->faces[f].assign(pixels, pixels + face_bytes);
+    }
+
+    {
+        auto saved = ctx->guard(kStateTextures | kStatePixelStore, 1);
+        if (!cubemap->upload(ctx->gl)) {
+            ctx->log.error("lc_cubemap_create(%s): GL out of memory for %u^2 faces", label, cubemap->size);
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
+    }
+    ctx->check_gl_errors("lc_cubemap_create");
+    out->id = ctx->cubemaps.insert(std::move(cubemap));
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap) {
+    if (lc_result r = require_context(ctx, "lc_cubemap_destroy")) return r;
+    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_destroy", "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    if (!ctx->lost) c->destroy_gl(ctx->gl);
+    ctx->cubemaps.erase(cubemap.id);
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint32_t* out) {
+    if (lc_result r = require_context(ctx, "lc_cubemap_gl_texture")) return r;
+    if (!out) {
+        ctx->log.error("lc_cubemap_gl_texture: out is NULL");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_gl_texture", "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    *out = c->texture;
+    return LC_OK;
+}

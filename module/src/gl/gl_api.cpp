@@ -1,0 +1,46 @@
+#include "gl/gl_api.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace lc::detail {
+
+namespace {
+
+// "OpenGL ES 3.2 Mesa 22.3.6" or "4.5 (Core Profile) Mesa 22.3.6".
+void parse_version(const char* text, GlApi* api) {
+    const char* es_prefix = "OpenGL ES ";
+    api->is_gles = std::strncmp(text, es_prefix, std::strlen(es_prefix)) == 0;
+    if (api->is_gles) text += std::strlen(es_prefix);
+    if (std::sscanf(text, "%d.%d", &api->major, &api->minor) != 2) api->major = api->minor = 0;
+}
+
+}  // namespace
+
+bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const char** missing) {
+    GlApi loaded;
+#define LC_GL_FUNCTION(type, name)                                            \
+    loaded.name = reinterpret_cast<type>(loader(user, "gl" #name));           \
+    if (!loaded.name) {                                                       \
+        *missing = "gl" #name;                                                \
+        return false;                                                         \
+    }
+#include "gl/gl_functions.h"
+#undef LC_GL_FUNCTION
+
+    const char* version = reinterpret_cast<const char*>(loaded.GetString(GL_VERSION));
+    if (!version) {
+        *missing = "GL version (glGetString(GL_VERSION) returned NULL: no current context?)";
+        return false;
+    }
+    parse_version(version, &loaded);
+    const int needed_major = 3, needed_minor = loaded.is_gles ? 0 : 3;
+    if (loaded.major * 10 + loaded.minor < needed_major * 10 + needed_minor) {
+        *missing = loaded.is_gles ? "GL version (need OpenGL ES 3.0)" : "GL version (need desktop core 3.3)";
+        return false;
+    }
+    *api = loaded;
+    return true;
+}
+
+}  // namespace lc::detail

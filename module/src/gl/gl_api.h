@@ -1,0 +1,28 @@
+// The GL function table of one context, loaded through the host's loader.
+#pragma once
+
+#include <GLES3/gl3.h>
+
+#include "localcube/localcube.h"
+
+namespace lc::detail {
+
+// Desktop-only enums the module needs when it runs on a core profile.
+constexpr GLenum kGlTextureCubeMapSeamless = 0x884F;
+
+struct GlApi {
+#define LC_GL_FUNCTION(type, name) type name = nullptr;
+#include "gl/gl_functions.h"
+#undef LC_GL_FUNCTION
+
+    bool is_gles = true;  // false on a desktop core profile (OSMesa, desktop hosts)
+    int major = 0;
+    int minor = 0;
+};
+
+// Loads every entry point. On failure returns false and sets *missing to the
+// first name the loader could not find (or "GL version" when the context is
+// older than ES 3.0 / desktop 3.3).
+bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const char** missing);
+
+}  // namespace lc::detail

@@ -1,0 +1,111 @@
+#include "gl/gl_state.h"
+
+namespace lc::detail {
+
+const PixelStoreParameter kPixelStoreParameters[10] = {
+    {GL_PACK_ALIGNMENT, 4},     {GL_PACK_ROW_LENGTH, 0},      {GL_PACK_SKIP_ROWS, 0},
+    {GL_PACK_SKIP_PIXELS, 0},   {GL_UNPACK_ALIGNMENT, 4},     {GL_UNPACK_ROW_LENGTH, 0},
+    {GL_UNPACK_SKIP_ROWS, 0},   {GL_UNPACK_SKIP_PIXELS, 0},   {GL_UNPACK_IMAGE_HEIGHT, 0},
+    {GL_UNPACK_SKIP_IMAGES, 0},
+};
+
+void set_module_pixel_store(const GlApi& gl) {
+    for (const PixelStoreParameter& p : kPixelStoreParameters) gl.PixelStorei(p.name, p.module_value);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+}
+
+namespace {
+
+void set_enabled(const GlApi& gl, GLenum cap, GLboolean on) {
+    if (on)
+        gl.Enable(cap);
+    else
+        gl.Disable(cap);
+}
+
+}  // namespace
+
+GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, bool enabled)
+    : gl_(gl), groups_(enabled ? groups : 0), units_(texture_units < kMaxUnits ? texture_units : kMaxUnits) {
+    if (groups_ & kStateProgram) gl.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
+    if (groups_ & kStateVertexArray) {
+        gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array_);
+        gl.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buffer_);
+    }
+    if (groups_ & kStateTextures) {
+        gl.GetIntegerv(GL_ACTIVE_TEXTURE, &active_texture_);
+        for (int unit = 0; unit < units_; ++unit) {
+            gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+            gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &texture_2d_[unit]);
+            gl.GetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &texture_cube_[unit]);
+            gl.GetIntegerv(GL_SAMPLER_BINDING, &sampler_[unit]);
+        }
+    }
+    if (groups_ & kStateFramebuffer) {
+        gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_framebuffer_);
+        gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_framebuffer_);
+    }
+    if (groups_ & kStateViewport) gl.GetIntegerv(GL_VIEWPORT, viewport_);
+    if (groups_ & kStateRaster) {
+        depth_test_ = gl.IsEnabled(GL_DEPTH_TEST);
+        gl.GetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask_);
+        gl.GetIntegerv(GL_DEPTH_FUNC, &depth_func_);
+        blend_ = gl.IsEnabled(GL_BLEND);
+        cull_face_ = gl.IsEnabled(GL_CULL_FACE);
+        gl.GetIntegerv(GL_CULL_FACE_MODE, &cull_mode_);
+        gl.GetIntegerv(GL_FRONT_FACE, &front_face_);
+        stencil_test_ = gl.IsEnabled(GL_STENCIL_TEST);
+        scissor_test_ = gl.IsEnabled(GL_SCISSOR_TEST);
+        gl.GetBooleanv(GL_COLOR_WRITEMASK, color_mask_);
+        if (!gl.is_gles) seamless_ = gl.IsEnabled(kGlTextureCubeMapSeamless);
+    }
+    if (groups_ & kStatePixelStore) {
+        for (int i = 0; i < 10; ++i) gl.GetIntegerv(kPixelStoreParameters[i].name, &pixel_store_[i]);
+        gl.GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pack_buffer_);
+        gl.GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack_buffer_);
+    }
+}
+
+GlStateGuard::~GlStateGuard() {
+    const GlApi& gl = gl_;
+    if (groups_ & kStateProgram) gl.UseProgram(GLuint(program_));
+    if (groups_ & kStateVertexArray) {
+        gl.BindVertexArray(GLuint(vertex_array_));
+        gl.BindBuffer(GL_ARRAY_BUFFER, GLuint(array_buffer_));
+    }
+    if (groups_ & kStateTextures) {
+        for (int unit = 0; unit < units_; ++unit) {
+            gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+            gl.BindTexture(GL_TEXTURE_2D, GLuint(texture_2d_[unit]));
+            gl.BindTexture(GL_TEXTURE_CUBE_MAP, GLuint(texture_cube_[unit]));
+            gl.BindSampler(GLuint(unit), GLuint(sampler_[unit]));
+        }
+        gl.ActiveTexture(GLenum(active_texture_));
+    }
+    if (groups_ & kStateFramebuffer) {
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw_framebuffer_));
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_framebuffer_));
+    }
+    if (groups_ & kStateViewport) gl.Viewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+    if (groups_ & kStateRaster) {
+        set_enabled(gl, GL_DEPTH_TEST, depth_test_);
+        gl.DepthMask(depth_mask_);
+        gl.DepthFunc(GLenum(depth_func_));
+        set_enabled(gl, GL_BLEND, blend_);
+        set_enabled(gl, GL_CULL_FACE, cull_face_);
+        gl.CullFace(GLenum(cull_mode_));
+        gl.FrontFace(GLenum(front_face_));
+        set_enabled(gl, GL_STENCIL_TEST, stencil_test_);
+        set_enabled(gl, GL_SCISSOR_TEST, scissor_test_);
+        gl.ColorMask(color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]);
+        if (!gl.is_gles) set_enabled(gl, kGlTextureCubeMapSeamless, seamless_);
+    }
+    if (groups_ & kStatePixelStore) {
+        for (int i = 0; i < 10; ++i) gl.PixelStorei(kPixelStoreParameters[i].name, pixel_store_[i]);
+        gl.BindBuffer(GL_PIXEL_PACK_BUFFER, GLuint(pack_buffer_));
+        gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, GLuint(unpack_buffer_));
+    }
+}
+
+}  // namespace lc::detail

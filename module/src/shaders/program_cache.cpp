@@ -1,0 +1,98 @@
+#include "shaders/program_cache.h"
+
+#include <string>
+
+namespace lc::detail {
+
+namespace {
+
+std::string shader_info_log(const GlApi& gl, GLuint shader) {
+    GLint length = 0;
+    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string text(size_t(length > 1 ? length : 1), '\0');
+    gl.GetShaderInfoLog(shader, GLsizei(text.size()), nullptr, &text[0]);
+    return text.c_str();
+}
+
+std::string program_info_log(const GlApi& gl, GLuint program) {
+    GLint length = 0;
+    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string text(size_t(length > 1 ? length : 1), '\0');
+    gl.GetProgramInfoLog(program, GLsizei(text.size()), nullptr, &text[0]);
+    return text.c_str();
+}
+
+GLuint compile(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage stage) {
+    const std::string source = variant_source(key, stage);
+    const char* text = source.c_str();
+    const GLuint shader = gl.CreateShader(stage == ShaderStage::kVertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER);
+    gl.ShaderSource(shader, 1, &text, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = GL_FALSE;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        log.error("shader variant '%s': %s stage failed to compile: %s", variant_name(key).c_str(),
+                  stage == ShaderStage::kVertex ? "vertex" : "fragment", shader_info_log(gl, shader).c_str());
+        gl.DeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+}  // namespace
+
+GLuint build_program(const GlApi& gl, const Logger& log, VariantKey key) {
+    const GLuint vertex = compile(gl, log, key, ShaderStage::kVertex);
+    const GLuint fragment = vertex ? compile(gl, log, key, ShaderStage::kFragment) : 0;
+    if (!fragment) {
+        if (vertex) gl.DeleteShader(vertex);
+        return 0;
+    }
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, vertex);
+    gl.AttachShader(program, fragment);
+    gl.LinkProgram(program);
+    // The program keeps the compiled stages alive as long as it needs them.
+    gl.DeleteShader(vertex);
+    gl.DeleteShader(fragment);
+    GLint ok = GL_FALSE;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        log.error("shader variant '%s' failed to link: %s", variant_name(key).c_str(),
+                  program_info_log(gl, program).c_str());
+        gl.DeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
+const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, VariantKey key) {
+    auto found = programs_.find(key);
+    if (found != programs_.end()) return found->second.failed ? nullptr : &found->second.surface;
+
+    Entry& entry = programs_[key];
+    const GLuint program = build_program(gl, log, key);
+    if (!program) {
+        entry.failed = true;
+        return nullptr;
+    }
+    SurfaceProgram& p = entry.surface;
+    p.program = program;
+    p.model = gl.GetUniformLocation(program, "u_model");
+    p.view_projection = gl.GetUniformLocation(program, "u_view_projection");
+    p.normal_matrix = gl.GetUniformLocation(program, "u_normal_matrix");
+    p.camera_position = gl.GetUniformLocation(program, "u_camera_position");
+    p.base_color = gl.GetUniformLocation(program, "u_base_color");
+    p.environment = gl.GetUniformLocation(program, "u_environment");
+    p.reflectivity = gl.GetUniformLocation(program, "u_reflectivity");
+    log.info("built shader variant '%s'", variant_name(key).c_str());
+    return &p;
+}
+
+void ProgramCache::destroy(const GlApi& gl) {
+    for (auto& [key, entry] : programs_)
+        if (entry.surface.program) gl.DeleteProgram(entry.surface.program);
+    programs_.clear();
+}
+
+}  // namespace lc::detail

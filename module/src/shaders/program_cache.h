@@ -1,0 +1,46 @@
+// Linked programs, one per variant key, built the first time a draw needs
+// them. A variant that failed is remembered, so a broken shader is reported
+// once instead of being recompiled every frame.
+#pragma once
+
+#include <unordered_map>
+
+#include "gl/gl_api.h"
+#include "log.h"
+#include "shaders/shader_library.h"
+
+namespace lc::detail {
+
+// Uniform locations every surface program may have (-1 when a variant lacks one).
+struct SurfaceProgram {
+    GLuint program = 0;
+    GLint model = -1, view_projection = -1, normal_matrix = -1, camera_position = -1;
+    GLint base_color = -1, environment = -1, reflectivity = -1;
+};
+
+class ProgramCache {
+public:
+    // The program of `key`, building it if needed; nullptr (and an error
+    // logged on first failure) if it does not compile or link.
+    const SurfaceProgram* get(const GlApi& gl, const Logger& log, VariantKey key);
+
+    // Deletes every program (the context must be current).
+    void destroy(const GlApi& gl);
+    // Forgets every program without GL calls (context lost).
+    void forget() { programs_.clear(); }
+
+    size_t built_count() const { return programs_.size(); }
+
+private:
+    struct Entry {
+        SurfaceProgram surface;
+        bool failed = false;
+    };
+    std::unordered_map<VariantKey, Entry> programs_;
+};
+
+// Compiles and links one variant. Returns 0 and logs the variant's name and
+// the driver's info log on failure. Exposed for tests.
+GLuint build_program(const GlApi& gl, const Logger& log, VariantKey key);
+
+}  // namespace lc::detail

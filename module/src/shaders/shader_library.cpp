@@ -1,0 +1,82 @@
+#include "shaders/shader_library.h"
+
+#include <cstring>
+
+namespace lc::detail {
+
+const VariantFeature kVariantFeatures[] = {
+    {kVariantReflection, "LC_REFLECTION", "reflect", true, true},
+};
+const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));
+
+namespace {
+
+VariantKey known_bits() {
+    VariantKey bits = 0;
+    for (const VariantFeature& f : kVariantFeatures) bits |= f.bit;
+    return bits;
+}
+
+// The files each stage is made of, in order: shared functions, then the stage.
+const char* const kVertexFiles[] = {"surface.vert"};
+const char* const kFragmentFiles[] = {"lc_environment.glsl", "surface.frag"};
+
+}  // namespace
+
+const char* embedded_shader(const char* name) {
+    for (int i = 0; i < kEmbeddedShaderCount; ++i)
+        if (std::strcmp(kEmbeddedShaders[i].name, name) == 0) return kEmbeddedShaders[i].text;
+    return nullptr;
+}
+
+bool is_valid_variant(VariantKey key) { return (key & ~known_bits()) == 0; }
+
+std::string variant_name(VariantKey key) {
+    std::string name;
+    for (const VariantFeature& f : kVariantFeatures) {
+        if (!(key & f.bit)) continue;
+        if (!name.empty()) name += '+';
+        name += f.short_name;
+    }
+    return name.empty() ? "base" : name;
+}
+
+std::vector<VariantKey> all_variants() {
+    std::vector<VariantKey> keys;
+    const VariantKey bits = known_bits();
+    // Enumerate every subset of the known bits (Gosper-free: submask walk).
+    for (VariantKey key = bits;; key = (key - 1) & bits) {
+        if (is_valid_variant(key)) keys.push_back(key);
+        if (key == 0) break;
+    }
+    return keys;
+}
+
+std::string variant_source(VariantKey key, ShaderStage stage) {
+    const bool vertex = stage == ShaderStage::kVertex;
+    std::string source = "#version 300 es\n";
+    // highp everywhere for now; the precision modes come with the stability work.
+    source += "precision highp float;\nprecision highp int;\n";
+    for (const VariantFeature& f : kVariantFeatures) {
+        const bool stage_reads = vertex ? f.vertex_stage : f.fragment_stage;
+        if ((key & f.bit) && stage_reads) source += std::string("#define ") + f.define + " 1\n";
+    }
+    // Each file starts with "#line 1 N", so a driver's "N:line" in an info
+    // log names file N of this list (1-based).
+    int index = 0;
+    auto append_files = [&](const char* const* files, int count) {
+        for (int i = 0; i < count; ++i) source += "// source string " + std::to_string(++index) + ": " + files[i] + "\n";
+        index = 0;
+        for (int i = 0; i < count; ++i) {
+            source += "#line 1 " + std::to_string(++index) + "\n";
+            source += embedded_shader(files[i]);
+        }
+    };
+    if (vertex)
+        append_files(kVertexFiles, int(sizeof kVertexFiles / sizeof kVertexFiles[0]));
+    else
+        append_files(kFragmentFiles, int(sizeof kFragmentFiles / sizeof kFragmentFiles[0]));
+    return source;
+}
+
+}  // namespace lc::detail

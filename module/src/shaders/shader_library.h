@@ -1,0 +1,53 @@
+// Shader variants: which features a draw uses, and the GLSL ES 3.00 source
+// for exactly those features, assembled from the files in shaders_gles/.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lc::detail {
+
+// One file of shaders_gles/, embedded at build time (embedded_shaders.cpp).
+struct EmbeddedShader {
+    const char* name;
+    const char* text;
+};
+extern const EmbeddedShader kEmbeddedShaders[];
+extern const int kEmbeddedShaderCount;
+
+// The text of an embedded file, or nullptr if there is none of that name.
+const char* embedded_shader(const char* name);
+
+// A draw's features as a bit set. Each bit becomes one #define (the name in
+// kVariantFeatures) in the stages that read it; a key is valid when it only
+// holds known bits and the bits' requirements are met.
+using VariantKey = uint32_t;
+enum VariantBit : VariantKey {
+    kVariantReflection = 1u << 0,  // sample an environment cubemap along reflect(D, N)
+};
+
+struct VariantFeature {
+    VariantKey bit;
+    const char* define;      // "LC_REFLECTION"
+    const char* short_name;  // "reflect", used in variant names
+    bool vertex_stage;       // whether the vertex shader reads it
+    bool fragment_stage;
+};
+extern const VariantFeature kVariantFeatures[];
+extern const int kVariantFeatureCount;
+
+bool is_valid_variant(VariantKey key);
+
+// "base" for the empty key, otherwise the short names of its bits joined by '+'.
+std::string variant_name(VariantKey key);
+
+// Every valid key: the set the library can ever build (and the test suite validates).
+std::vector<VariantKey> all_variants();
+
+enum class ShaderStage { kVertex, kFragment };
+
+// Full GLSL ES 3.00 source of one stage of a variant, #version line first.
+std::string variant_source(VariantKey key, ShaderStage stage);
+
+}  // namespace lc::detail
