@@ -40,7 +40,9 @@ add_library(localcube SHARED $<TARGET_OBJECTS:localcube_objects>)
 foreach(lib localcube_static localcube)
   target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endforeach()
-set_target_properties(localcube PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(localcube PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)
+target_link_options(localcube PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)
 
 # Private headers for the module's own tests (pools, variants, the mirror).
 add_library(localcube_internal INTERFACE)

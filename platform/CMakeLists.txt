@@ -4,7 +4,7 @@
 find_path(LC_EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
 find_path(LC_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 
 add_library(localcube_platform STATIC
   src/platform.cpp

@@ -133,6 +133,17 @@ LC_API lc_result lc_context_lost(lc_context* ctx) {
     return LC_OK;
 }
 
+LC_API lc_result lc_context_set_loader(lc_context* ctx, lc_get_proc_address_fn get_proc_address, void* loader_user) {
+    if (lc_result r = require_context(ctx, "lc_context_set_loader")) return r;
+    if (!get_proc_address) {
+        ctx->log.error("lc_context_set_loader: get_proc_address is NULL; keeping the old loader");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    ctx->desc.get_proc_address = get_proc_address;
+    ctx->desc.loader_user = loader_user;
+    return LC_OK;
+}
+
 LC_API lc_result lc_context_restored(lc_context* ctx) {
     if (lc_result r = require_context(ctx, "lc_context_restored")) return r;
     if (!ctx->lost) {

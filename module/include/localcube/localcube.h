@@ -174,6 +174,12 @@ LC_API lc_result lc_context_lost(lc_context* ctx);
  * restored again. GL state touched: texture and buffer groups. */
 LC_API lc_result lc_context_restored(lc_context* ctx);
 
+/* Replaces the loader used from now on, e.g. before lc_context_restored()
+ * when the new GL context has its own (a new OSMesa or platform instance).
+ * Loads nothing itself. Errors: LC_ERROR_INVALID_ARGUMENT (get_proc_address
+ * NULL; the old loader stays). */
+LC_API lc_result lc_context_set_loader(lc_context* ctx, lc_get_proc_address_fn get_proc_address, void* loader_user);
+
 /* ------------------------------------------------------------------------ */
 /* Meshes                                                                   */
 /* ------------------------------------------------------------------------ */

@@ -22,8 +22,7 @@ std::string program_info_log(const GlApi& gl, GLuint program) {
     return text.c_str();
 }
 
-GLuint compile(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage stage) {
-    const std::string source = variant_source(key, stage);
+GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage stage, const std::string& source) {
     const char* text = source.c_str();
     const GLuint shader = gl.CreateShader(stage == ShaderStage::kVertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER);
     gl.ShaderSource(shader, 1, &text, nullptr);
@@ -31,7 +30,7 @@ GLuint compile(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage s
     GLint ok = GL_FALSE;
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        log.error("shader variant '%s': %s stage failed to compile: %s", variant_name(key).c_str(),
+        log.error("shader variant '%s': %s stage failed to compile: %s", name,
                   stage == ShaderStage::kVertex ? "vertex" : "fragment", shader_info_log(gl, shader).c_str());
         gl.DeleteShader(shader);
         return 0;
@@ -42,8 +41,14 @@ GLuint compile(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage s
 }  // namespace
 
 GLuint build_program(const GlApi& gl, const Logger& log, VariantKey key) {
-    const GLuint vertex = compile(gl, log, key, ShaderStage::kVertex);
-    const GLuint fragment = vertex ? compile(gl, log, key, ShaderStage::kFragment) : 0;
+    return link_program(gl, log, variant_name(key).c_str(), variant_source(key, ShaderStage::kVertex),
+                        variant_source(key, ShaderStage::kFragment));
+}
+
+GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const std::string& vertex_source,
+                    const std::string& fragment_source) {
+    const GLuint vertex = compile(gl, log, name, ShaderStage::kVertex, vertex_source);
+    const GLuint fragment = vertex ? compile(gl, log, name, ShaderStage::kFragment, fragment_source) : 0;
     if (!fragment) {
         if (vertex) gl.DeleteShader(vertex);
         return 0;
@@ -58,7 +63,7 @@ GLuint build_program(const GlApi& gl, const Logger& log, VariantKey key) {
     GLint ok = GL_FALSE;
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
-        log.error("shader variant '%s' failed to link: %s", variant_name(key).c_str(),
+        log.error("shader variant '%s' failed to link: %s", name,
                   program_info_log(gl, program).c_str());
         gl.DeleteProgram(program);
         return 0;

@@ -3,6 +3,7 @@
 // once instead of being recompiled every frame.
 #pragma once
 
+#include <string>
 #include <unordered_map>
 
 #include "gl/gl_api.h"
@@ -40,7 +41,11 @@ private:
 };
 
 // Compiles and links one variant. Returns 0 and logs the variant's name and
-// the driver's info log on failure. Exposed for tests.
+// the driver's info log on failure.
 GLuint build_program(const GlApi& gl, const Logger& log, VariantKey key);
+
+// The same for given sources; `name` is what the log calls the variant.
+GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const std::string& vertex_source,
+                    const std::string& fragment_source);
 
 }  // namespace lc::detail

@@ -1,0 +1,37 @@
+# GoogleTest suites run through ctest. Each test carries a label naming its
+# capability (core, platform, shaders, ...): `ctest -L core`.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_program(LC_GLSLANG_VALIDATOR glslangValidator)
+
+add_library(lc_test_support STATIC support/gl_fixture.cpp support/images.cpp support/mirror_sphere.cpp)
+target_include_directories(lc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lc_test_support PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
+                           LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+target_link_libraries(lc_test_support PUBLIC localcube_internal localcube_platform PkgConfig::STB GTest::gtest)
+
+# lc_add_test_suite(NAME LABEL sources...): one executable, its tests labelled LABEL.
+function(lc_add_test_suite name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE lc_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+endfunction()
+
+lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp)
+lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
+                  shaders/program_build_test.cpp)
+lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
+lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
+                  gl/context_loss_test.cpp)
+
+# The header is C99: a C program built with every warning as an error, then run.
+add_executable(c99_consumer c99/c99_consumer.c)
+target_compile_options(c99_consumer PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+target_link_libraries(c99_consumer PRIVATE localcube)
+add_test(NAME c99_header_compiles_and_links COMMAND c99_consumer)
+set_tests_properties(c99_header_compiles_and_links PROPERTIES LABELS core)
+
+# The shared library exports the lc_* API and nothing else.
+add_test(NAME shared_library_exports_only_api
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:localcube> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+set_tests_properties(shared_library_exports_only_api PROPERTIES LABELS core)

@@ -1,0 +1,169 @@
+// Bad calls: each returns its documented result, logs exactly one line that
+// says what was wrong, and leaves everything registered before untouched.
+#include <cmath>
+#include <limits>
+
+#include "support/gl_fixture.h"
+#include "support/mirror_sphere.h"
+
+namespace lc_test {
+namespace {
+
+class ApiErrors : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped() || HasFailure()) return;
+        ASSERT_TRUE(make_context());
+        ASSERT_EQ(create_mirror_sphere(ctx_, &scene_, 16), LC_OK) << log_.errors();
+        before_ = render();
+        log_.clear();
+    }
+
+    std::vector<uint8_t> render() {
+        lc_platform_clear(platform_, 0, 0, 0, 1);
+        EXPECT_EQ(lc_draw(ctx_, &scene_.draw), LC_OK) << log_.errors();
+        return read_rgba8();
+    }
+
+    // `result` must be `expected` with one error line containing `words`.
+    void expect_rejected(lc_result result, lc_result expected, const std::string& words) {
+        EXPECT_EQ(result, expected) << lc_result_string(result);
+        EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
+        EXPECT_NE(log_.errors().find(words), std::string::npos) << "wanted '" << words << "' in: " << log_.errors();
+        log_.clear();
+    }
+
+    void TearDown() override {
+        if (ctx_ && !HasFailure()) EXPECT_EQ(render(), before_) << "the scene registered before the errors changed";
+        GlTest::TearDown();
+    }
+
+    MirrorSphere scene_;
+    std::vector<uint8_t> before_;
+};
+
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+TEST_P(ApiErrors, MeshDescriptionsAreValidated) {
+    float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    float normals[9] = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+    uint32_t indices[3] = {0, 1, 3};
+    lc_mesh mesh{12345};
+    expect_rejected(lc_mesh_create(ctx_, nullptr, &mesh), LC_ERROR_INVALID_ARGUMENT, "desc is NULL");
+    EXPECT_EQ(mesh.id, 0u) << "out is cleared on failure";
+
+    lc_mesh_desc d{};
+    d.normals = normals;
+    d.vertex_count = 3;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "positions is NULL");
+    d.positions = positions;
+    d.vertex_count = 0;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "vertex_count is 0");
+    d.vertex_count = 3;
+    positions[4] = kNaN;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "position is NaN");
+    positions[4] = 0;
+    d.indices = indices;
+    d.index_count = 3;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "index 3 at position 2 is out of range");
+    indices[2] = 2;
+    d.index_count = 2;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "multiple of 3");
+    d.index_count = 3;
+    d.label = "triangle";
+    EXPECT_EQ(lc_mesh_create(ctx_, &d, &mesh), LC_OK) << "the corrected desc is accepted: " << log_.errors();
+    EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+}
+
+TEST_P(ApiErrors, MalformedCubemapFacesAreRejectedNamingTheFace) {
+    std::vector<uint8_t> texels(8 * 8 * 4, 255);
+    lc_cubemap_desc d{};
+    for (int f = 0; f < 6; ++f) d.faces[f] = lc_image{8, 8, texels.data()};
+    d.label = "room";
+    lc_cubemap cube{777};
+
+    d.faces[3].pixels = nullptr;
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "lc_cubemap_create(room): face 3 (-Y) has no pixels");
+    EXPECT_EQ(cube.id, 0u);
+    d.faces[3].pixels = texels.data();
+    d.faces[2].height = 4;
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "face 2 (+Y) is 8x4, not square");
+    d.faces[2] = lc_image{4, 4, texels.data()};
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "face 2 (+Y) is 4x4 but face 0 (+X) is 8x8");
+    for (int f = 0; f < 6; ++f) d.faces[f] = lc_image{0, 0, texels.data()};
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "face 0 (+X) is 0x0");
+    for (int f = 0; f < 6; ++f) d.faces[f] = lc_image{8, 8, texels.data()};
+    d.format = lc_pixel_format(42);
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "unknown format 42");
+    // RGBA16F: 0xFFFF is a NaN half; 8x8 RGBA8 bytes are half the 16F size, so use a bigger buffer.
+    std::vector<uint16_t> halves(8 * 8 * 4, 0x3C00);  // 1.0
+    halves[17] = 0x7E00;
+    d.format = LC_FORMAT_RGBA16F;
+    for (int f = 0; f < 6; ++f) d.faces[f] = lc_image{8, 8, halves.data()};
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "face 0 (+X) holds a NaN");
+    halves[17] = 0x3C00;
+    EXPECT_EQ(lc_cubemap_create(ctx_, &d, &cube), LC_OK) << log_.errors();
+    EXPECT_EQ(lc_cubemap_destroy(ctx_, cube), LC_OK);
+}
+
+TEST_P(ApiErrors, StaleAndForeignHandlesAreDetected) {
+    float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    lc_mesh_desc d{};
+    d.positions = d.normals = positions;
+    d.vertex_count = 3;
+    lc_mesh doomed;
+    ASSERT_EQ(lc_mesh_create(ctx_, &d, &doomed), LC_OK);
+    ASSERT_EQ(lc_mesh_destroy(ctx_, doomed), LC_OK);
+    expect_rejected(lc_mesh_destroy(ctx_, doomed), LC_ERROR_INVALID_HANDLE, "is not a live mesh");
+
+    lc_draw_desc draw = scene_.draw;
+    draw.mesh = doomed;
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "lc_draw (mesh)");
+    draw.mesh = lc_mesh{0};
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "handle 0x00000000");
+
+    // A second context on the same GL context: its handles mean nothing here.
+    LogCapture other_log;
+    lc_context_desc other_desc{};
+    other_desc.get_proc_address = lc_platform_get_proc_address;
+    other_desc.loader_user = platform_;
+    other_desc.log = LogCapture::callback;
+    other_desc.log_user = &other_log;
+    lc_context* other = nullptr;
+    ASSERT_EQ(lc_context_create(&other_desc, &other), LC_OK);
+    MirrorSphere foreign;
+    ASSERT_EQ(create_mirror_sphere(other, &foreign, 8), LC_OK);
+    draw = scene_.draw;
+    draw.mesh = foreign.mesh;
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "is not a live mesh of this context");
+    draw = scene_.draw;
+    draw.material.environment = foreign.cubemap;
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "material.environment");
+    expect_rejected(lc_cubemap_destroy(ctx_, foreign.cubemap), LC_ERROR_INVALID_HANDLE, "is not a live cubemap");
+    lc_context_destroy(other);
+    lc_platform_make_current(platform_);
+}
+
+TEST_P(ApiErrors, DrawDescriptionsAreValidated) {
+    expect_rejected(lc_draw(ctx_, nullptr), LC_ERROR_INVALID_ARGUMENT, "desc is NULL");
+    lc_draw_desc d = scene_.draw;
+    d.model[5] = kNaN;
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "model matrix holds NaN");
+    d = scene_.draw;
+    std::fill_n(d.view_projection, 16, 0.0f);
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "view_projection is all zero");
+    d = scene_.draw;
+    d.material.reflectivity = 2.0f;
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "reflectivity is outside [0, 1]");
+    d.material.reflectivity = kNaN;
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "reflectivity is outside [0, 1]");
+    d = scene_.draw;
+    d.camera_position[1] = std::numeric_limits<float>::infinity();
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "camera_position holds NaN or inf");
+}
+
+LC_INSTANTIATE_GL_TEST(ApiErrors);
+
+}  // namespace
+}  // namespace lc_test

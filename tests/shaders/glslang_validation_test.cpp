@@ -1,0 +1,61 @@
+// Every variant the library can build, both stages, validated offline by
+// glslangValidator as GLSL ES 3.00: Mesa accepts things that stricter mobile
+// compilers reject, so passing on llvmpipe is not enough.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "shaders/shader_library.h"
+
+namespace lc::detail {
+namespace {
+
+struct StageOf {
+    VariantKey key;
+    ShaderStage stage;
+};
+
+std::vector<StageOf> every_stage_of_every_variant() {
+    std::vector<StageOf> all;
+    for (VariantKey key : all_variants())
+        for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment}) all.push_back({key, stage});
+    return all;
+}
+
+std::string stage_extension(ShaderStage stage) { return stage == ShaderStage::kVertex ? "vert" : "frag"; }
+
+std::string test_name(const testing::TestParamInfo<StageOf>& info) {
+    std::string name = variant_name(info.param.key) + "_" + stage_extension(info.param.stage);
+    for (char& c : name)
+        if (c == '+') c = '_';
+    return name;
+}
+
+class GlslangValidator : public testing::TestWithParam<StageOf> {};
+
+TEST_P(GlslangValidator, AcceptsAsGlslEs300) {
+    const char* validator = LC_GLSLANG_VALIDATOR;
+    if (!*validator || std::strstr(validator, "NOTFOUND")) {
+        const char* ci = std::getenv("CI");
+        if (ci && std::strcmp(ci, "true") == 0) FAIL() << "glslangValidator not found (package glslang-tools)";
+        GTEST_SKIP() << "glslangValidator not found (package glslang-tools)";
+    }
+    const std::filesystem::path folder = std::filesystem::path(LC_TEST_OUTPUT_DIR) / "shaders";
+    std::filesystem::create_directories(folder);
+    const std::filesystem::path file = folder / (test_name({GetParam(), 0}) + "." + stage_extension(GetParam().stage));
+    std::ofstream(file) << variant_source(GetParam().key, GetParam().stage);
+    const std::string log = file.string() + ".log";
+    const std::string command = std::string(validator) + " " + file.string() + " > " + log + " 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream in(log);
+    const std::string output((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(status, 0) << command << "\n" << output;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryVariant, GlslangValidator, testing::ValuesIn(every_stage_of_every_variant()), test_name);
+
+}  // namespace
+}  // namespace lc::detail

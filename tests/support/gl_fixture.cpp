@@ -1,0 +1,74 @@
+#include "support/gl_fixture.h"
+
+#include <cstdlib>
+#include <cstring>
+
+namespace lc_test {
+
+std::string backend_test_name(const testing::TestParamInfo<lc_platform_backend>& info) {
+    std::string name = lc_platform_backend_name(info.param);
+    for (char& c : name)
+        if (c == '-') c = '_';
+    return name;
+}
+
+bool running_in_ci() {
+    const char* ci = std::getenv("CI");
+    return ci && std::strcmp(ci, "true") == 0;
+}
+
+int LogCapture::count(lc_log_level level) const {
+    int n = 0;
+    for (const auto& line : lines) n += line.first == level;
+    return n;
+}
+
+std::string LogCapture::errors() const {
+    std::string text;
+    for (const auto& line : lines)
+        if (line.first == LC_LOG_ERROR) text += line.second + "\n";
+    return text;
+}
+
+void LogCapture::callback(lc_log_level level, const char* message, void* user) {
+    static_cast<LogCapture*>(user)->lines.emplace_back(level, message);
+}
+
+void GlTest::SetUp() {
+    lc_platform_desc desc{};
+    desc.backend = GetParam();
+    desc.width = desc.height = kSize;
+    char error[512] = "";
+    platform_ = lc_platform_create(&desc, error, sizeof error);
+    if (!platform_) {
+        if (running_in_ci()) FAIL() << "backend cannot start under CI=true: " << error;
+        GTEST_SKIP() << "backend unavailable here: " << error;
+    }
+}
+
+void GlTest::TearDown() {
+    if (ctx_) lc_context_destroy(ctx_);
+    ctx_ = nullptr;
+    lc_platform_destroy(platform_);
+    platform_ = nullptr;
+}
+
+lc_context* GlTest::make_context(uint32_t flags) {
+    lc_context_desc desc{};
+    desc.get_proc_address = lc_platform_get_proc_address;
+    desc.loader_user = platform_;
+    desc.log = LogCapture::callback;
+    desc.log_user = &log_;
+    desc.flags = flags | LC_CONTEXT_CHECK_GL_ERRORS;
+    const lc_result r = lc_context_create(&desc, &ctx_);
+    EXPECT_EQ(r, LC_OK) << log_.errors();
+    return ctx_;
+}
+
+std::vector<uint8_t> GlTest::read_rgba8() {
+    std::vector<uint8_t> pixels(size_t(kSize) * kSize * 4);
+    EXPECT_TRUE(lc_platform_read_rgba8(platform_, pixels.data()));
+    return pixels;
+}
+
+}  // namespace lc_test

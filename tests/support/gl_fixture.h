@@ -1,0 +1,59 @@
+// Test harness for GL tests: every test runs once per offscreen backend,
+// with the backend in its name (".../egl_surfaceless", ".../osmesa").
+// Under CI=true a backend that cannot start fails the test; elsewhere the
+// test is skipped with the backend's reason.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "localcube/localcube.h"
+#include "localcube/platform.h"
+
+namespace lc_test {
+
+// Backends every GL test runs on.
+inline const std::vector<lc_platform_backend>& gl_test_backends() {
+    static const std::vector<lc_platform_backend> backends = {LC_PLATFORM_EGL_SURFACELESS, LC_PLATFORM_OSMESA};
+    return backends;
+}
+
+// "egl_surfaceless" for LC_PLATFORM_EGL_SURFACELESS: a valid gtest name.
+std::string backend_test_name(const testing::TestParamInfo<lc_platform_backend>& info);
+
+bool running_in_ci();
+
+// Log lines the module sent to the test's logger.
+struct LogCapture {
+    std::vector<std::pair<lc_log_level, std::string>> lines;
+    int count(lc_log_level level) const;
+    std::string errors() const;  // every error line, newline-separated
+    void clear() { lines.clear(); }
+    static void callback(lc_log_level level, const char* message, void* user);
+};
+
+class GlTest : public testing::TestWithParam<lc_platform_backend> {
+protected:
+    static constexpr uint32_t kSize = 96;
+
+    void SetUp() override;
+    void TearDown() override;
+
+    // Starts the platform (already done by SetUp) and a module context with
+    // `flags`. Returns false (test failed or skipped) when it cannot.
+    lc_context* make_context(uint32_t flags = 0);
+
+    // The offscreen image, top row first.
+    std::vector<uint8_t> read_rgba8();
+
+    lc_platform* platform_ = nullptr;
+    lc_context* ctx_ = nullptr;
+    LogCapture log_;
+};
+
+#define LC_INSTANTIATE_GL_TEST(suite) \
+    INSTANTIATE_TEST_SUITE_P(Backends, suite, testing::ValuesIn(lc_test::gl_test_backends()), lc_test::backend_test_name)
+
+}  // namespace lc_test

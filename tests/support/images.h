@@ -1,0 +1,54 @@
+// Image comparison for GL tests, in 0-255 units, plus the small scenes the
+// tests draw (a sphere, a cubemap whose texels encode their own direction).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace lc_test {
+
+struct RgbaImage {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> pixels;  // RGBA8, top row first
+};
+
+// Error statistics over the pixels where mask != 0, per channel (RGB) in
+// 0-255 units: mean, 99th percentile, and the fraction of pixels whose
+// largest channel error is over `threshold`.
+struct ImageError {
+    double mean = 0, p99 = 0, max = 0, fraction_over = 0;
+    size_t pixels = 0;
+};
+ImageError compare_rgb(const RgbaImage& actual, const RgbaImage& expected, const std::vector<uint8_t>& mask,
+                       double threshold);
+
+std::string describe(const ImageError& e);
+
+// Writes <test-output>/<name>.actual.png, .expected.png and .diff.png (x4 gain),
+// returns the folder, for a failing image test.
+std::string write_failure_images(const std::string& name, const RgbaImage& actual, const RgbaImage& expected);
+
+// The world-space direction of the centre of texel (x, y) of a GL cubemap
+// face (x along s, y along t; row 0 is the first row glTexImage2D takes).
+glm::vec3 cube_texel_direction(int face, int x, int y, int size);
+
+// The colour a direction is encoded as: 0.5 + 0.5 * normalize(d).
+glm::vec3 direction_color(glm::vec3 d);
+
+// Six RGBA8 faces where every texel holds direction_color of its own direction.
+std::vector<std::vector<uint8_t>> direction_cubemap_faces(int size);
+
+// A unit UV sphere around the origin (normals = positions), counter-clockwise outside.
+struct SphereMesh {
+    std::vector<float> positions;
+    std::vector<uint32_t> indices;
+};
+SphereMesh make_sphere(int rings, int segments);
+
+// The name of the running test with '/' replaced, for output files.
+std::string current_test_file_name();
+
+}  // namespace lc_test
