@@ -20,7 +20,6 @@ struct EglLibrary {
     PFNEGLQUERYSTRINGPROC QueryString = nullptr;
     PFNEGLGETERRORPROC GetError = nullptr;
     PFNEGLINITIALIZEPROC Initialize = nullptr;
-    PFNEGLTERMINATEPROC Terminate = nullptr;
     PFNEGLBINDAPIPROC BindAPI = nullptr;
     PFNEGLCHOOSECONFIGPROC ChooseConfig = nullptr;
     PFNEGLCREATECONTEXTPROC CreateContext = nullptr;
@@ -30,10 +29,8 @@ struct EglLibrary {
     PFNEGLQUERYDEVICESEXTPROC QueryDevicesEXT = nullptr;
     PFNEGLQUERYDEVICESTRINGEXTPROC QueryDeviceStringEXT = nullptr;
 
-    ~EglLibrary() {
-        if (handle) dlclose(handle);
-    }
-
+    // No dlclose: the driver stays loaded for the life of the process. Mesa
+    // is not made to be unloaded, and leak reports need its symbols.
     bool open(const char* backend, std::string* error) {
         handle = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
@@ -49,7 +46,6 @@ struct EglLibrary {
         LC_EGL_LOAD(QueryString);
         LC_EGL_LOAD(GetError);
         LC_EGL_LOAD(Initialize);
-        LC_EGL_LOAD(Terminate);
         LC_EGL_LOAD(BindAPI);
         LC_EGL_LOAD(ChooseConfig);
         LC_EGL_LOAD(CreateContext);
@@ -59,7 +55,7 @@ struct EglLibrary {
         LC_EGL_LOAD(QueryDevicesEXT);
         LC_EGL_LOAD(QueryDeviceStringEXT);
 #undef LC_EGL_LOAD
-        if (!QueryString || !GetError || !Initialize || !Terminate || !BindAPI || !ChooseConfig || !CreateContext ||
+        if (!QueryString || !GetError || !Initialize || !BindAPI || !ChooseConfig || !CreateContext ||
             !DestroyContext || !MakeCurrent) {
             *error = std::string(backend) + ": libEGL.so.1 lacks an EGL 1.4 core function";
             return false;
@@ -90,11 +86,14 @@ public:
 
     ~EglBackend() override { release(); }
 
+    // The display is left initialized: an EGLDisplay is one per process and
+    // platform, shared with anyone else in the process who opened it, so
+    // eglTerminate here could pull it from under them (and Mesa would unload
+    // its driver, hiding its symbols from leak reports).
     void release() {
         if (display != EGL_NO_DISPLAY) {
             egl->MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
             if (context != EGL_NO_CONTEXT) egl->DestroyContext(display, context);
-            egl->Terminate(display);
         }
         display = EGL_NO_DISPLAY;
         context = EGL_NO_CONTEXT;

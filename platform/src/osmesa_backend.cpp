@@ -29,9 +29,9 @@ public:
     std::vector<unsigned char> buffer;  // the default framebuffer OSMesa insists on
     GLsizei width = 0, height = 0;
 
+    // No dlclose of `library`: see EglLibrary.
     ~OsmesaBackend() override {
         if (context) destroy_context(context);
-        if (library) dlclose(library);
     }
     bool make_current() override {
         return make_current_fn(context, buffer.data(), GL_UNSIGNED_BYTE, width, height);

@@ -195,6 +195,10 @@ lc_platform* lc_platform_create(const lc_platform_desc* desc, char* error, size_
         set_error(error, error_size, "lc_platform_create: size over 16384");
         return nullptr;
     }
+    if (unsigned(d.color_format) > LC_PLATFORM_COLOR_RGBA32F || unsigned(d.backend) >= LC_PLATFORM_BACKEND_COUNT) {
+        set_error(error, error_size, "lc_platform_create: unknown backend or colour format");
+        return nullptr;
+    }
     lc_platform_backend backend = d.backend;
     if (backend == LC_PLATFORM_AUTO) {
         const char* env = std::getenv("LC_PLATFORM");

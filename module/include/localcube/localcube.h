@@ -22,6 +22,9 @@
  * - Desc structs: every lc_*_desc may be zero-initialized; the comment on each
  *   field says what zero means. New fields are only ever added where zero
  *   keeps the earlier behaviour.
+ * - Enums: each has a *_FORCE_32BIT member so that any 32-bit value a host
+ *   passes is a valid value of the type; unknown values are rejected with
+ *   LC_ERROR_INVALID_ARGUMENT, never undefined behaviour.
  * - Errors: every call that can fail returns an lc_result. Bad input gets a
  *   specific code, one log line through the host's logger (none: silent), and
  *   leaves every existing object untouched. Nothing aborts or throws across
@@ -105,7 +108,8 @@ typedef enum lc_result {
     LC_ERROR_SHADER,            /* a shader variant failed to compile or link (info log is logged) */
     LC_ERROR_GL,                /* an unexpected GL error */
     LC_ERROR_CONTEXT_LOST,      /* called between lc_context_lost() and lc_context_restored() */
-    LC_RESULT_COUNT
+    LC_RESULT_COUNT,
+    LC_RESULT_FORCE_32BIT = 0x7FFFFFFF
 } lc_result;
 
 /* A static, human-readable name for a result, e.g. "LC_ERROR_INVALID_HANDLE". */
@@ -114,7 +118,8 @@ LC_API const char* lc_result_string(lc_result result);
 typedef enum lc_log_level {
     LC_LOG_ERROR = 0,   /* a call failed; the line says which call and why */
     LC_LOG_WARNING,     /* a call succeeded but something was adjusted or ignored */
-    LC_LOG_INFO         /* one-off facts: GL version, programs built */
+    LC_LOG_INFO,        /* one-off facts: GL version, programs built */
+    LC_LOG_FORCE_32BIT = 0x7FFFFFFF
 } lc_log_level;
 
 /* The host's logger. `message` is one line without a trailing newline, valid
@@ -140,7 +145,8 @@ typedef enum lc_context_flags {
     LC_CONTEXT_SKIP_STATE_RESTORE = 1u << 0,
     /* Call glGetError after each GL-touching call and log any error even in
      * release builds (debug builds always check). */
-    LC_CONTEXT_CHECK_GL_ERRORS = 1u << 1
+    LC_CONTEXT_CHECK_GL_ERRORS = 1u << 1,
+    LC_CONTEXT_FLAGS_FORCE_32BIT = 0x7FFFFFFF
 } lc_context_flags;
 
 typedef struct lc_context_desc {
@@ -217,7 +223,8 @@ typedef struct lc_cubemap { uint32_t id; } lc_cubemap;
 typedef enum lc_pixel_format {
     LC_FORMAT_RGBA8 = 0,   /* zero: 4 x uint8, normalized */
     LC_FORMAT_RGBA16F,     /* 4 x IEEE half float (uint16_t bit patterns) */
-    LC_FORMAT_COUNT
+    LC_FORMAT_COUNT,
+    LC_FORMAT_FORCE_32BIT = 0x7FFFFFFF
 } lc_pixel_format;
 
 /* Face order, as GL numbers them: +X, -X, +Y, -Y, +Z, -Z. Face images follow
@@ -226,7 +233,8 @@ typedef enum lc_pixel_format {
 typedef enum lc_cube_face {
     LC_FACE_POSITIVE_X = 0, LC_FACE_NEGATIVE_X, LC_FACE_POSITIVE_Y,
     LC_FACE_NEGATIVE_Y, LC_FACE_POSITIVE_Z, LC_FACE_NEGATIVE_Z,
-    LC_FACE_COUNT
+    LC_FACE_COUNT,
+    LC_FACE_FORCE_32BIT = 0x7FFFFFFF
 } lc_cube_face;
 
 /* One face image: tightly packed rows of `width` pixels in the cubemap's format. */
@@ -238,7 +246,8 @@ typedef struct lc_image {
 
 typedef enum lc_mip_mode {
     LC_MIPS_NONE = 0,     /* zero: one level, no mip chain */
-    LC_MIPS_GENERATE      /* full chain built by glGenerateMipmap */
+    LC_MIPS_GENERATE,     /* full chain built by glGenerateMipmap */
+    LC_MIPS_FORCE_32BIT = 0x7FFFFFFF
 } lc_mip_mode;
 
 typedef struct lc_cubemap_desc {

@@ -35,13 +35,15 @@ typedef enum lc_platform_backend {
     LC_PLATFORM_EGL_SURFACELESS, /* EGL_MESA_platform_surfaceless */
     LC_PLATFORM_EGL_DEVICE,      /* EGL_EXT_platform_device; any device, software included */
     LC_PLATFORM_OSMESA,          /* OSMesa core profile >= 3.3, GL_ARB_ES3_compatibility */
-    LC_PLATFORM_BACKEND_COUNT
+    LC_PLATFORM_BACKEND_COUNT,
+    LC_PLATFORM_BACKEND_FORCE_32BIT = 0x7FFFFFFF
 } lc_platform_backend;
 
 /* Pixel format of the offscreen colour buffer. */
 typedef enum lc_platform_color_format {
     LC_PLATFORM_COLOR_RGBA8 = 0,   /* zero: 8-bit normalized */
-    LC_PLATFORM_COLOR_RGBA32F      /* needs EXT_color_buffer_float on ES */
+    LC_PLATFORM_COLOR_RGBA32F,     /* needs EXT_color_buffer_float on ES */
+    LC_PLATFORM_COLOR_FORCE_32BIT = 0x7FFFFFFF
 } lc_platform_color_format;
 
 typedef struct lc_platform_desc {

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The README's Quick start, for a fresh Debian 12 machine:
+#   scripts/quickstart.sh demo   install what is missing, build, run the main job
+#   scripts/quickstart.sh test   install what is missing, build, run every test
+#                                (a normal build, then one under ASan + UBSan)
+# Packages already installed are left alone, so running it again costs only
+# the incremental build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=${1:-}
+if [[ $mode != demo && $mode != test ]]; then
+  echo "usage: $0 demo|test" >&2
+  exit 2
+fi
+
+packages=(cmake g++ make pkg-config binutils
+          libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
+          libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "== installing: ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -ne 0 ]] && sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc)
+build() {  # build DIR [cmake options...]
+  local dir=$1
+  shift
+  echo "== building $dir"
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+}
+
+if [[ $mode == demo ]]; then
+  build build
+  ./build/examples/first_frame --out out/first_frame.png
+else
+  build build
+  ctest --test-dir build --output-on-failure -j "$jobs"
+  # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer. Leaks
+  # inside Mesa's own libraries are not ours to fix; see tests/lsan.supp.
+  build build-asan -DLC_SANITIZE=ON -DLC_BUILD_EXAMPLES=OFF
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs"
+fi
