@@ -6,19 +6,13 @@ namespace lc::detail {
 
 namespace {
 
-std::string shader_info_log(const GlApi& gl, GLuint shader) {
+// The info log of a shader or a program, through the matching pair of getters.
+template <typename GetIv, typename GetLog>
+std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
     GLint length = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    get_iv(object, GL_INFO_LOG_LENGTH, &length);
     std::string text(size_t(length > 1 ? length : 1), '\0');
-    gl.GetShaderInfoLog(shader, GLsizei(text.size()), nullptr, &text[0]);
-    return text.c_str();
-}
-
-std::string program_info_log(const GlApi& gl, GLuint program) {
-    GLint length = 0;
-    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string text(size_t(length > 1 ? length : 1), '\0');
-    gl.GetProgramInfoLog(program, GLsizei(text.size()), nullptr, &text[0]);
+    get_log(object, GLsizei(text.size()), nullptr, &text[0]);
     return text.c_str();
 }
 
@@ -31,7 +25,7 @@ GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
         log.error("shader variant '%s': %s stage failed to compile: %s", name,
-                  stage == ShaderStage::kVertex ? "vertex" : "fragment", shader_info_log(gl, shader).c_str());
+                  stage == ShaderStage::kVertex ? "vertex" : "fragment", info_log(shader, gl.GetShaderiv, gl.GetShaderInfoLog).c_str());
         gl.DeleteShader(shader);
         return 0;
     }
@@ -64,7 +58,7 @@ GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const 
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
         log.error("shader variant '%s' failed to link: %s", name,
-                  program_info_log(gl, program).c_str());
+                  info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog).c_str());
         gl.DeleteProgram(program);
         return 0;
     }
