@@ -30,23 +30,23 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc)
-build() {  # build DIR [cmake options...]
-  local dir=$1
-  shift
-  echo "== building $dir"
+build() {  # build DIR TARGET [cmake options...]
+  local dir=$1 target=$2
+  shift 2
+  echo "== building $target in $dir"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-  cmake --build "$dir" -j "$jobs"
+  cmake --build "$dir" -j "$jobs" --target "$target"
 }
 
 if [[ $mode == demo ]]; then
-  build build
+  build build first_frame
   ./build/examples/first_frame --out out/first_frame.png
 else
-  build build
+  build build all
   ctest --test-dir build --output-on-failure -j "$jobs"
   # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer. Leaks
   # inside Mesa's own libraries are not ours to fix; see tests/lsan.supp.
-  build build-asan -DLC_SANITIZE=ON -DLC_BUILD_EXAMPLES=OFF
+  build build-asan all -DLC_SANITIZE=ON -DLC_BUILD_EXAMPLES=OFF
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
