@@ -4,6 +4,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 find_program(LC_GLSLANG_VALIDATOR glslangValidator)
 
+add_subdirectory(reference)
+
 add_library(lc_test_support STATIC support/gl_fixture.cpp support/images.cpp support/mirror_sphere.cpp)
 target_include_directories(lc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lc_test_support PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"

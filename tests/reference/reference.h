@@ -1,0 +1,135 @@
+// The ground truth: an Embree ray tracer over the same triangle scenes the GL
+// tests draw. It shares no intersection code with the module, so a bug in the
+// module's ray/box math cannot hide on both sides of a comparison.
+//
+// Conventions, matching what GL does with the same data:
+// - Textures are RGBA8, row 0 first as glTexImage2D takes it (t = 0), sampled
+//   like GL_LINEAR on level 0: texel centres at (i + 0.5) / width.
+// - Normals are interpolated across a triangle with its barycentrics and then
+//   normalized, as a fragment shader's normalize(v_normal) does; a triangle
+//   seen from its back (clockwise on screen, i.e. dot(geometric normal,
+//   ray) > 0 with the geometric normal from counter-clockwise winding) has its
+//   shading normal flipped, as gl_FrontFacing does for double-sided materials.
+// - Cubemap faces follow the OpenGL ES 3.0 face orientation (table 3.21).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace lc_ref {
+
+struct Texture {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba8;  // width * height * 4, row 0 at t = 0
+};
+
+enum class Wrap { kClampToEdge, kRepeat };
+
+// GL_LINEAR sampling of level 0 at texture coordinate st; RGB in [0, 1].
+glm::vec3 sample_linear(const Texture& texture, glm::vec2 st, Wrap wrap);
+
+struct Mesh {
+    std::vector<glm::vec3> positions;  // world space
+    std::vector<glm::vec3> normals;    // per vertex; empty = the flat geometric normal
+    std::vector<glm::vec2> texcoords;  // per vertex; empty = none (then `color` is used)
+    std::vector<uint32_t> indices;     // triangle list, counter-clockwise front faces
+    glm::vec3 color{1.0f};             // the surface colour without a texture
+    int texture = -1;                  // index returned by Scene::add_texture, or -1
+    Wrap wrap = Wrap::kRepeat;
+};
+
+struct Hit {
+    bool hit = false;
+    float t = 0.0f;
+    glm::vec3 position{0.0f};
+    glm::vec3 geometric_normal{0.0f};  // unit, from counter-clockwise winding
+    glm::vec3 shading_normal{0.0f};    // unit, interpolated; flipped toward the ray's origin on back faces
+    bool front_face = true;
+    glm::vec2 texcoord{0.0f};
+    int mesh = -1;
+};
+
+// An Embree scene. Build it with add_texture/add_mesh, then commit() once;
+// after that every const member is safe to call from many threads.
+class Scene {
+public:
+    Scene();
+    ~Scene();
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    int add_texture(Texture texture);
+    int add_mesh(Mesh mesh);
+    void commit();
+
+    // The nearest hit with t in (t_near, inf).
+    Hit intersect(glm::vec3 origin, glm::vec3 direction, float t_near = 0.0f) const;
+
+    // The colour of the nearest surface along the ray: its texture sampled at
+    // the hit's texcoord, or its colour. Black when nothing is hit.
+    glm::vec3 color_along(glm::vec3 origin, glm::vec3 direction, float t_near = 0.0f) const;
+
+    const Mesh& mesh(int index) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+struct View {
+    glm::mat4 view_projection{1.0f};  // world to clip, as the GL test draws with
+    glm::vec3 eye{0.0f};              // world-space camera position
+    uint32_t width = 0, height = 0;
+};
+
+// A traced image: linear RGB in [0, 1] per pixel, top row first (image
+// order, like lc_platform_read_rgba8), and a mask of the pixels whose primary
+// ray hit a surface.
+struct Image {
+    uint32_t width = 0, height = 0;
+    std::vector<glm::vec3> rgb;
+    std::vector<uint8_t> mask;
+    // RGBA8 (rounded, alpha 255), top row first.
+    std::vector<uint8_t> rgba8() const;
+};
+
+// What to follow after the primary ray hits a surface of `surfaces`.
+struct SecondaryRay {
+    enum class Kind {
+        kReflection,       // reflect(D, N), traced in the environment
+        kRefraction,       // one interface: refract(D, N, eta) from the hit, traced in the
+                           // environment; total internal reflection gives the reflection
+        kTwoInterfaces     // a solid: refract in, find the exit through `surfaces`, refract
+                           // out (internal reflections followed up to max_bounces), then trace
+    };
+    Kind kind = Kind::kReflection;
+    // Index of refraction of the surface's inside relative to the side the
+    // camera is on: entering through a front face uses eta = 1 / ior, leaving
+    // through a back face eta = ior. 1.33 water, 1.5 glass.
+    float ior = 1.0f;
+    int max_bounces = 8;
+};
+
+// For every pixel centre: the primary ray from `view.eye` through it (the
+// pixel's far-plane point un-projected), its nearest hit in `surfaces`, then
+// the colour the secondary ray sees in `environment`. Pixels that miss
+// `surfaces` are black with mask 0. Runs on all hardware threads.
+Image trace(const Scene& surfaces, const Scene& environment, const View& view, const SecondaryRay& ray);
+
+// The colour the primary rays see directly (no secondary ray); for checks.
+Image trace_primary(const Scene& scene, const View& view);
+
+// Six RGBA8 cubemap faces of size x size (GL face order +X -X +Y -Y +Z -Z
+// and orientation, row 0 first) of `environment` seen from `capture`. Each
+// texel averages samples_per_axis^2 rays spread over its footprint (1 = the
+// texel centre only). Runs on all hardware threads.
+std::vector<std::vector<uint8_t>> render_cubemap(const Scene& environment, glm::vec3 capture, int size,
+                                                 int samples_per_axis = 1);
+
+// The world direction of point (s, t) in [0, 1]^2 of a cubemap face.
+glm::vec3 cube_face_direction(int face, float s, float t);
+
+}  // namespace lc_ref
