@@ -153,13 +153,17 @@ int main(int argc, char** argv) {
     cubemap_desc.label = "procedural room";
     lc_cubemap room;
     if (result == LC_OK) result = lc_cubemap_create(ctx, &cubemap_desc, &room);
+    lc_probe_desc probe_desc = {0}; /* no proxy: an infinite cubemap */
+    probe_desc.cubemap = room;
+    lc_probe probe;
+    if (result == LC_OK) result = lc_probe_create(ctx, &probe_desc, &probe);
 
     if (result == LC_OK) {
         lc_draw_desc draw = {0};
         const float eye[3] = {0.0f, 0.8f, 3.0f};
         draw.mesh = sphere;
         draw.material.base_color[0] = draw.material.base_color[1] = draw.material.base_color[2] = 0.1f;
-        draw.material.environment = room;
+        draw.material.environment = probe;
         draw.material.reflectivity = 0.9f;
         view_projection(eye, 1.0f, draw.view_projection);
         memcpy(draw.camera_position, eye, sizeof eye);

@@ -13,6 +13,7 @@ add_custom_command(
 
 find_path(LC_GLES3_INCLUDE_DIR GLES3/gl3.h REQUIRED)
 find_path(LC_GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+find_path(LC_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
 # One set of objects, packaged twice: a static library for tests and hosts
 # that embed it, a shared one that exports only the lc_* API.
@@ -23,13 +24,16 @@ add_library(localcube_objects OBJECT
   src/log.cpp
   src/mesh.cpp
   src/cubemap.cpp
+  src/cubemap_files.cpp
+  src/texture.cpp
+  src/probe.cpp
   src/draw.cpp
   src/shaders/shader_library.cpp
   src/shaders/program_cache.cpp
   ${LC_EMBEDDED_SHADERS})
 target_include_directories(localcube_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR} ${LC_STB_INCLUDE_DIR})
 target_compile_definitions(localcube_objects PRIVATE LC_BUILDING_MODULE GL_GLES_PROTOTYPES=0)
 target_compile_options(localcube_objects PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Wshadow)
 set_target_properties(localcube_objects PROPERTIES

@@ -79,7 +79,9 @@ LC_API const char* lc_result_string(lc_result result) {
         case LC_ERROR_SHADER: return "LC_ERROR_SHADER";
         case LC_ERROR_GL: return "LC_ERROR_GL";
         case LC_ERROR_CONTEXT_LOST: return "LC_ERROR_CONTEXT_LOST";
-        case LC_RESULT_COUNT: break;
+        case LC_ERROR_IO: return "LC_ERROR_IO";
+        case LC_RESULT_COUNT:
+        case LC_RESULT_FORCE_32BIT: break;
     }
     return "unknown lc_result";
 }
@@ -101,7 +103,7 @@ LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out
         log.error("lc_context_create: out of memory");
         return LC_ERROR_OUT_OF_MEMORY;
     }
-    lc_context* ctx = new (memory) lc_context(generation_seed(memory, 1), generation_seed(memory, 2));
+    lc_context* ctx = new (memory) lc_context(generation_seed);
     ctx->desc = *desc;
     ctx->log = log;
     if (lc_result r = load_gl(ctx, "lc_context_create")) {
@@ -118,6 +120,7 @@ LC_API void lc_context_destroy(lc_context* ctx) {
     if (!ctx->lost) {
         ctx->meshes.for_each([&](Mesh& m) { m.destroy_gl(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { c.destroy_gl(ctx->gl); });
+        ctx->textures.for_each([&](Texture& t) { t.destroy_gl(ctx->gl); });
         ctx->programs.destroy(ctx->gl);
     }
     ctx->~lc_context();
@@ -128,6 +131,7 @@ LC_API lc_result lc_context_lost(lc_context* ctx) {
     if (lc_result r = require_context(ctx, "lc_context_lost")) return r;
     ctx->meshes.for_each([](Mesh& m) { m.forget_gl(); });
     ctx->cubemaps.for_each([](Cubemap& c) { c.forget_gl(); });
+    ctx->textures.for_each([](Texture& t) { t.forget_gl(); });
     ctx->programs.forget();
     ctx->lost = true;
     return LC_OK;
@@ -155,12 +159,14 @@ LC_API lc_result lc_context_restored(lc_context* ctx) {
     {
         auto saved = ctx->guard(kStateVertexArray | kStateTextures | kStatePixelStore, 1);
         ctx->meshes.for_each([&](Mesh& m) { uploaded = uploaded && m.upload(ctx->gl); });
-        ctx->cubemaps.for_each([&](Cubemap& c) { uploaded = uploaded && c.upload(ctx->gl); });
+        ctx->cubemaps.for_each([&](Cubemap& c) { uploaded = uploaded && (c.imported || c.upload(ctx->gl)); });
+        ctx->textures.for_each([&](Texture& t) { uploaded = uploaded && t.upload(ctx->gl); });
     }
     if (!uploaded) {
         // Leave it lost, with nothing half made, so the host may try again.
         ctx->meshes.for_each([&](Mesh& m) { m.destroy_gl(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { c.destroy_gl(ctx->gl); });
+        ctx->textures.for_each([&](Texture& t) { t.destroy_gl(ctx->gl); });
         ctx->log.error("lc_context_restored: GL out of memory while recreating objects; still lost");
         return LC_ERROR_OUT_OF_MEMORY;
     }

@@ -19,9 +19,13 @@ struct lc_context {
 
     lc::detail::HandlePool<lc::detail::Mesh> meshes;
     lc::detail::HandlePool<lc::detail::Cubemap> cubemaps;
+    lc::detail::HandlePool<lc::detail::Texture> textures;
+    lc::detail::HandlePool<lc::detail::Probe> probes;
     lc::detail::ProgramCache programs;
 
-    lc_context(uint16_t mesh_seed, uint16_t cubemap_seed) : meshes(mesh_seed), cubemaps(cubemap_seed) {}
+    // Each pool's generations start at their own seed (see handle_pool.h).
+    explicit lc_context(uint16_t (*seed)(const void* context, uint32_t type_tag))
+        : meshes(seed(this, 1)), cubemaps(seed(this, 2)), textures(seed(this, 3)), probes(seed(this, 4)) {}
 
     bool restores_state() const { return !(desc.flags & LC_CONTEXT_SKIP_STATE_RESTORE); }
 

@@ -80,30 +80,26 @@ lc_result validate(const Logger& log, const lc_cubemap_desc& d, const char* labe
 
 }  // namespace
 
-bool Cubemap::upload(const GlApi& gl) {
-    drain_out_of_memory(gl);
-    gl.GenTextures(1, &texture);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
-    set_module_pixel_store(gl);
-    for (int f = 0; f < 6; ++f)
-        gl.TexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GLint(internal_format), GLsizei(size),
-                      GLsizei(size), 0, GL_RGBA, type, faces[f].data());
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-    if (mipmapped) gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
-    if (drain_out_of_memory(gl)) {
-        destroy_gl(gl);
-        return false;
+uint32_t full_mip_levels(uint32_t size) {
+    uint32_t levels = 1;
+    while (size > 1) {
+        size >>= 1;
+        ++levels;
     }
-    return true;
+    return levels;
+}
+
+bool Cubemap::upload(const GlApi& gl) {
+    texture = create_gl_texture(gl, GL_TEXTURE_CUBE_MAP, mip_levels > 1, GL_CLAMP_TO_EDGE, [&] {
+        for (int f = 0; f < 6; ++f)
+            gl.TexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GLint(internal_format), GLsizei(size),
+                          GLsizei(size), 0, GL_RGBA, type, faces[f].data());
+    });
+    return texture != 0;
 }
 
 void Cubemap::destroy_gl(const GlApi& gl) {
-    if (texture) gl.DeleteTextures(1, &texture);
+    if (texture && !imported) gl.DeleteTextures(1, &texture);
     forget_gl();
 }
 
@@ -132,7 +128,7 @@ extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_
     cubemap->internal_format = info.internal_format;
     cubemap->type = info.type;
     cubemap->bytes_per_pixel = info.bytes_per_pixel;
-    cubemap->mipmapped = desc->mips == LC_MIPS_GENERATE;
+    cubemap->mip_levels = desc->mips == LC_MIPS_GENERATE ? full_mip_levels(cubemap->size) : 1;
     const size_t face_bytes = size_t(cubemap->size) * cubemap->size * info.bytes_per_pixel;
     for (int f = 0; f < 6; ++f) {
         const uint8_t* pixels = static_cast<const uint8_t*>(desc->faces[f].pixels);
@@ -169,5 +165,47 @@ extern "C" LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cu
     const Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_gl_texture", "cubemap");
     if (!c) return LC_ERROR_INVALID_HANDLE;
     *out = c->texture;
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_import_desc* desc, lc_cubemap* out) {
+    if (out) *out = lc_cubemap{0};
+    if (lc_result r = require_context(ctx, "lc_cubemap_import")) return r;
+    if (!desc || !out) {
+        ctx->log.error("lc_cubemap_import: %s is NULL", desc ? "out" : "desc");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const char* label = desc->label ? desc->label : "imported cubemap";
+    const uint32_t levels = desc->mip_levels ? desc->mip_levels : 1;
+    if (desc->gl_texture == 0 || desc->size == 0 || desc->size > kMaxCubemapSize ||
+        levels > full_mip_levels(desc->size)) {
+        ctx->log.error("lc_cubemap_import(%s): texture %u of size %u with %u levels is not a valid cubemap", label,
+                       desc->gl_texture, desc->size, levels);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (ctx->cubemaps.full()) {
+        ctx->log.error("lc_cubemap_import(%s): too many cubemaps (limit %u)", label, HandlePool<Cubemap>::kMaxSlots);
+        return LC_ERROR_LIMIT_REACHED;
+    }
+    auto cubemap = std::make_unique<Cubemap>();
+    cubemap->label = label;
+    cubemap->size = desc->size;
+    cubemap->mip_levels = levels;
+    cubemap->imported = true;
+    cubemap->texture = desc->gl_texture;
+    out->id = ctx->cubemaps.insert(std::move(cubemap));
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_set_import(lc_context* ctx, lc_cubemap cubemap, uint32_t gl_texture) {
+    if (lc_result r = require_context(ctx, "lc_cubemap_set_import")) return r;
+    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_set_import", "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    if (!c->imported || gl_texture == 0) {
+        ctx->log.error("lc_cubemap_set_import(%s): %s", c->label.c_str(),
+                       c->imported ? "gl_texture is 0" : "the cubemap was not imported; its texture is the module's");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    c->texture = gl_texture;
     return LC_OK;
 }

@@ -121,7 +121,7 @@ TEST_P(ApiErrors, StaleAndForeignHandlesAreDetected) {
     draw.mesh = doomed;
     expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "lc_draw (mesh)");
     draw.mesh = lc_mesh{0};
-    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "handle 0x00000000");
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_ARGUMENT, "give exactly one of mesh and host_geometry");
 
     // A second context on the same GL context: its handles mean nothing here.
     LogCapture other_log;
@@ -138,7 +138,7 @@ TEST_P(ApiErrors, StaleAndForeignHandlesAreDetected) {
     draw.mesh = foreign.mesh;
     expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "is not a live mesh of this context");
     draw = scene_.draw;
-    draw.material.environment = foreign.cubemap;
+    draw.material.environment = foreign.probe;
     expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "material.environment");
     expect_rejected(lc_cubemap_destroy(ctx_, foreign.cubemap), LC_ERROR_INVALID_HANDLE, "is not a live cubemap");
     lc_context_destroy(other);

@@ -56,7 +56,7 @@ TEST_P(InfiniteReflection, ZeroReflectivityDrawsBaseColourWithTheBaseVariant) {
     EXPECT_EQ(centre[2], 0);
     // Only the variant without cubemap code was built.
     bool built_reflection = false;
-    for (const auto& line : log_.lines) built_reflection |= line.second.find("'reflect'") != std::string::npos;
+    for (const auto& line : log_.lines) built_reflection |= line.second.find("'env") != std::string::npos;
     EXPECT_FALSE(built_reflection);
 }
 

@@ -65,14 +65,22 @@ public:
     int add_mesh(Mesh mesh);
     void commit();
 
-    // The nearest hit with t in (t_near, inf).
+    // The nearest hit with t in (t_near, inf); t is in units of |direction|
+    // (hit.position = origin + t * direction). A zero direction hits nothing.
     Hit intersect(glm::vec3 origin, glm::vec3 direction, float t_near = 0.0f) const;
 
     // The colour of the nearest surface along the ray: its texture sampled at
     // the hit's texcoord, or its colour. Black when nothing is hit.
     glm::vec3 color_along(glm::vec3 origin, glm::vec3 direction, float t_near = 0.0f) const;
 
+    // The same colour for a hit this scene's intersect() returned.
+    glm::vec3 color_at(const Hit& hit) const;
+
     const Mesh& mesh(int index) const;
+
+    // The diagonal of the committed scene's bounding box (0 when empty): the
+    // scale that rays leaving a surface of this scene offset their start by.
+    float extent() const;
 
 private:
     struct Impl;

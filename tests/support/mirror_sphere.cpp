@@ -24,13 +24,17 @@ lc_result create_mirror_sphere(lc_context* ctx, MirrorSphere* scene, int face_si
     for (int f = 0; f < 6; ++f) cube.faces[f] = lc_image{uint32_t(face_size), uint32_t(face_size), faces[f].data()};
     cube.label = "direction cubemap";
     if (lc_result r = lc_cubemap_create(ctx, &cube, &scene->cubemap)) return r;
+    lc_probe_desc probe{};
+    probe.cubemap = scene->cubemap;
+    probe.label = "infinite probe";
+    if (lc_result r = lc_probe_create(ctx, &probe, &scene->probe)) return r;
 
     const glm::mat4 view = glm::lookAt(scene->eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
     scene->view_projection = glm::perspective(glm::radians(45.0f), 1.0f, 0.1f, 20.0f) * view;
     lc_draw_desc& d = scene->draw;
     d = lc_draw_desc{};
     d.mesh = scene->mesh;
-    d.material.environment = scene->cubemap;
+    d.material.environment = scene->probe;
     d.material.reflectivity = 1.0f;
     std::copy_n(glm::value_ptr(scene->view_projection), 16, d.view_projection);
     std::copy_n(glm::value_ptr(scene->eye), 3, d.camera_position);

@@ -13,6 +13,7 @@ namespace lc_test {
 struct MirrorSphere {
     lc_mesh mesh{0};
     lc_cubemap cubemap{0};
+    lc_probe probe{0};    // infinite: no proxy volume
     lc_draw_desc draw{};  // reflectivity 1, base colour black
     glm::vec3 eye{0.4f, 0.7f, 3.0f};
     glm::mat4 view_projection{1.0f};

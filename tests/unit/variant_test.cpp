@@ -14,7 +14,7 @@ TEST(Variants, EnumerationHoldsEveryValidKeyOnce) {
     const std::set<VariantKey> unique(keys.begin(), keys.end());
     EXPECT_EQ(unique.size(), keys.size());
     EXPECT_TRUE(unique.count(0)) << "the plain base-colour variant";
-    EXPECT_TRUE(unique.count(kVariantReflection));
+    EXPECT_TRUE(unique.count(kVariantEnvironment));
     for (VariantKey key : keys) EXPECT_TRUE(is_valid_variant(key)) << key;
 }
 
@@ -25,21 +25,21 @@ TEST(Variants, UnknownBitsAreInvalid) {
 
 TEST(Variants, NamesSayWhatIsIn) {
     EXPECT_EQ(variant_name(0), "base");
-    EXPECT_EQ(variant_name(kVariantReflection), "reflect");
+    EXPECT_EQ(variant_name(kVariantEnvironment), "env");
 }
 
 TEST(Variants, SourcesDefineOnlyTheFeaturesUsed) {
     for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment}) {
         const std::string base = variant_source(0, stage);
-        const std::string reflect = variant_source(kVariantReflection, stage);
+        const std::string reflect = variant_source(kVariantEnvironment, stage);
         EXPECT_EQ(base.rfind("#version 300 es\n", 0), 0u) << "the #version line comes first";
-        EXPECT_EQ(base.find("#define LC_REFLECTION"), std::string::npos);
-        EXPECT_NE(reflect.find("#define LC_REFLECTION 1"), std::string::npos);
+        EXPECT_EQ(base.find("#define LC_ENVIRONMENT"), std::string::npos);
+        EXPECT_NE(reflect.find("#define LC_ENVIRONMENT 1"), std::string::npos);
     }
 }
 
 TEST(Variants, EveryStageFileIsEmbedded) {
-    for (const char* name : {"surface.vert", "surface.frag", "lc_environment.glsl"})
+    for (const char* name : {"surface.vert", "surface.frag", "lc_local_correction.glsl"})
         EXPECT_NE(embedded_shader(name), nullptr) << name;
     EXPECT_EQ(embedded_shader("no_such_file.glsl"), nullptr);
 }

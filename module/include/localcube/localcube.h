@@ -108,6 +108,7 @@ typedef enum lc_result {
     LC_ERROR_SHADER,            /* a shader variant failed to compile or link (info log is logged) */
     LC_ERROR_GL,                /* an unexpected GL error */
     LC_ERROR_CONTEXT_LOST,      /* called between lc_context_lost() and lc_context_restored() */
+    LC_ERROR_IO,                /* a file could not be opened, read or decoded (the log names it) */
     LC_RESULT_COUNT,
     LC_RESULT_FORCE_32BIT = 0x7FFFFFFF
 } lc_result;
@@ -273,6 +274,134 @@ LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap);
  * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (out NULL). */
 LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint32_t* out);
 
+/* How the faces of a cubemap are laid out in files. */
+typedef enum lc_cubemap_layout {
+    /* Zero: six files, one face each, in lc_cube_face order. */
+    LC_LAYOUT_SIX_FILES = 0,
+    /* One image 4 faces wide and 3 high, each cell a face exactly as the
+     * six-file layout takes it (GL orientation):
+     *          [+Y]
+     *     [-X] [+Z] [+X] [-Z]
+     *          [-Y]                                                          */
+    LC_LAYOUT_HORIZONTAL_CROSS,
+    /* One image 3 faces wide and 4 high, as the horizontal cross with -Z moved
+     * below -Y and turned 180 degrees (so its edges meet -Y's):
+     *          [+Y]
+     *     [-X] [+Z] [+X]
+     *          [-Y]
+     *          [-Z rotated 180]                                              */
+    LC_LAYOUT_VERTICAL_CROSS,
+    LC_LAYOUT_COUNT,
+    LC_LAYOUT_FORCE_32BIT = 0x7FFFFFFF
+} lc_cubemap_layout;
+
+typedef struct lc_cubemap_file_desc {
+    lc_cubemap_layout layout;               /* 0 = LC_LAYOUT_SIX_FILES */
+    const char* face_paths[LC_FACE_COUNT];  /* six files, with LC_LAYOUT_SIX_FILES */
+    const char* cross_path;                 /* one file, with a cross layout */
+    lc_mip_mode mips;                       /* 0 = LC_MIPS_NONE */
+    const char* label;                      /* 0 = the first path */
+} lc_cubemap_file_desc;
+
+/* Loads a cubemap from PNG, JPEG (any stb_image format) or Radiance HDR
+ * files. 8-bit files give LC_FORMAT_RGBA8; HDR files LC_FORMAT_RGBA16F
+ * (values beyond the half-float range are clamped to 65504). All six faces
+ * must come from files of one kind. Errors: LC_ERROR_IO (a file missing or not
+ * an image: the log names the file and stb_image's reason),
+ * LC_ERROR_INVALID_ARGUMENT (a path missing for the layout, faces not square
+ * or of unequal size, a cross whose size is not 4:3 or 3:4 of square cells,
+ * mixed 8-bit and HDR files), then as lc_cubemap_create. Nothing is created
+ * on failure. GL state touched: as lc_cubemap_create. */
+LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_file_desc* desc, lc_cubemap* out);
+
+typedef struct lc_cubemap_import_desc {
+    uint32_t gl_texture;     /* required: a complete GL_TEXTURE_CUBE_MAP texture of the host's */
+    uint32_t size;           /* required: its level-0 face size in pixels */
+    uint32_t mip_levels;     /* levels the host filled; 0 = 1 */
+    const char* label;       /* 0 = "imported cubemap" */
+} lc_cubemap_import_desc;
+
+/* Wraps a host's own cubemap texture. The module samples it but never
+ * deletes it, changes its parameters or keeps a CPU copy: after a context
+ * loss, lc_context_restored() leaves an imported cubemap without a texture
+ * (draws that use it fail with LC_ERROR_CONTEXT_LOST) until the host calls
+ * lc_cubemap_set_import() with the recreated texture. Errors:
+ * LC_ERROR_INVALID_ARGUMENT (name 0, size 0 or > 16384, mip_levels beyond
+ * log2(size) + 1). GL state touched: none. */
+LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_import_desc* desc, lc_cubemap* out);
+
+/* Points an imported cubemap at a (recreated) host texture of the same
+ * size. Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (the
+ * cubemap is not imported, or gl_texture is 0). */
+LC_API lc_result lc_cubemap_set_import(lc_context* ctx, lc_cubemap cubemap, uint32_t gl_texture);
+
+/* ------------------------------------------------------------------------ */
+/* Probes                                                                   */
+/* ------------------------------------------------------------------------ */
+
+typedef struct lc_probe { uint32_t id; } lc_probe;
+
+/* The proxy volume a probe's lookups are corrected against. */
+typedef enum lc_proxy {
+    /* Zero: none. The cubemap is taken as infinitely far: directions are
+     * looked up as they are, which is right only at the capture point. */
+    LC_PROXY_INFINITE = 0,
+    /* An axis-aligned box: the ray from the shaded point is intersected with
+     * the box and the direction from the capture point to the hit is looked
+     * up ("local correction"). */
+    LC_PROXY_BOX,
+    LC_PROXY_COUNT,
+    LC_PROXY_FORCE_32BIT = 0x7FFFFFFF
+} lc_proxy;
+
+/* A probe: a cubemap, where it was captured, and what it shows. */
+typedef struct lc_probe_desc {
+    lc_cubemap cubemap;   /* required */
+    lc_proxy proxy;       /* 0 = LC_PROXY_INFINITE */
+    float position[3];    /* capture point C, world space; with a box it must lie inside or on it */
+    float box_min[3];     /* with LC_PROXY_BOX: the box, world space; min < max on every */
+    float box_max[3];     /*   axis, extents at least 1e-6 of the largest one */
+    const char* label;    /* 0 = "probe" */
+} lc_probe_desc;
+
+/* Registers a probe. Validation: every value finite; with a box, min < max
+ * on each axis, no extent below 1e-6 times the largest (fp32 could not tell
+ * its faces apart), and the capture point inside the box or on its faces:
+ * a capture point outside is rejected, since the lookup direction from C to
+ * the hit would then leave through the wrong face. Errors:
+ * LC_ERROR_INVALID_ARGUMENT, LC_ERROR_INVALID_HANDLE (cubemap),
+ * LC_ERROR_LIMIT_REACHED. GL state touched: none. */
+LC_API lc_result lc_probe_create(lc_context* ctx, const lc_probe_desc* desc, lc_probe* out);
+
+/* Changes a probe (e.g. a moved box or a re-baked cubemap), validated as
+ * lc_probe_create; on failure the probe keeps its old values. */
+LC_API lc_result lc_probe_update(lc_context* ctx, lc_probe probe, const lc_probe_desc* desc);
+
+/* Destroys a probe (not its cubemap). Errors: LC_ERROR_INVALID_HANDLE. */
+LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
+
+/* ------------------------------------------------------------------------ */
+/* Textures                                                                 */
+/* ------------------------------------------------------------------------ */
+
+typedef struct lc_texture { uint32_t id; } lc_texture;
+
+typedef struct lc_texture_desc {
+    lc_image image;     /* required: RGBA8, 1..16384 on each side */
+    lc_mip_mode mips;   /* 0 = LC_MIPS_NONE */
+    int clamp;          /* 0 = GL_REPEAT wrapping; non-zero = GL_CLAMP_TO_EDGE */
+    const char* label;  /* 0 = "texture" */
+} lc_texture_desc;
+
+/* Uploads a 2D RGBA8 texture (a material's base texture), keeping a CPU
+ * copy for context loss. Errors: LC_ERROR_INVALID_ARGUMENT,
+ * LC_ERROR_OUT_OF_MEMORY, LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST.
+ * GL state touched: active texture, unit 0 2D binding, pixel store. */
+LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_desc* desc, lc_texture* out);
+
+/* Destroys a texture. Errors: LC_ERROR_INVALID_HANDLE. */
+LC_API lc_result lc_texture_destroy(lc_context* ctx, lc_texture texture);
+
 /* ------------------------------------------------------------------------ */
 /* Drawing                                                                  */
 /* ------------------------------------------------------------------------ */
@@ -280,21 +409,66 @@ LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint
 /* Most texture units one draw binds (units 0 .. LC_MAX_TEXTURE_UNITS-1). */
 #define LC_MAX_TEXTURE_UNITS 4
 
+/* Whether reflection is mixed into refraction by the Fresnel term. */
+typedef enum lc_fresnel {
+    /* Zero: Schlick's approximation, F = F0 + (1 - F0)(1 - cos)^5 with
+     * F0 = ((ior - 1) / (ior + 1))^2, F weighting reflection over refraction. */
+    LC_FRESNEL_SCHLICK = 0,
+    /* Refraction alone (total internal reflection still gives the reflection). */
+    LC_FRESNEL_NONE,
+    LC_FRESNEL_COUNT,
+    LC_FRESNEL_FORCE_32BIT = 0x7FFFFFFF
+} lc_fresnel;
+
 /* What a surface looks like. The features used choose the shader variant:
- * a material with no environment compiles no cubemap code. */
+ * a material with no environment compiles no cubemap code, one without ior
+ * no refraction code, a probe without a box no correction code.
+ *
+ * colour = mix(base, environment_term, reflectivity), where
+ * environment_term is the reflection when ior is 0, else
+ * mix(refraction, reflection, F) with F per `fresnel`. */
 typedef struct lc_material {
-    float base_color[3];     /* linear RGB in [0, 1]; zero = black */
-    lc_cubemap environment;  /* {0} = no reflection */
-    float reflectivity;      /* 0..1 mix of reflection over base colour; only with
-                                an environment; zero = no reflection (still a
-                                valid draw: the reflection variant is not used) */
+    float base_color[3];     /* RGB in [0, 1]; multiplied by base_texture if set; zero = black */
+    lc_texture base_texture; /* {0} = none; sampled at the mesh's texcoords */
+    lc_probe environment;    /* {0} = no environment term */
+    float reflectivity;      /* 0..1 weight of the environment term over the base; with
+                                an environment only; zero = base only (no cubemap code) */
+    float roughness;         /* 0..1; the cubemap is read at LOD roughness * (levels - 1),
+                                so it needs a mip chain to blur; zero = mirror (LOD 0) */
+    float ior;               /* index of refraction of the surface's inside relative to the
+                                camera's side (1.33 water, 1.5 glass); 0 = opaque, no
+                                refraction; otherwise 1/4..4. Front faces refract with
+                                eta = 1/ior, back faces (seen from inside) with eta = ior */
+    lc_fresnel fresnel;      /* with ior: 0 = Schlick mixing */
     int double_sided;        /* 0 = back faces culled (counter-clockwise front) */
 } lc_material;
+
+/* Vertex attribute locations of a host's own vertex array (see lc_draw_desc). */
+#define LC_ATTRIB_POSITION 0  /* vec3, object space */
+#define LC_ATTRIB_NORMAL 1    /* vec3 */
+#define LC_ATTRIB_TEXCOORD 2  /* vec2, only read with a base texture */
+
+typedef enum lc_index_type {
+    LC_INDEX_NONE = 0,   /* zero: glDrawArrays */
+    LC_INDEX_UINT16,     /* glDrawElements with GL_UNSIGNED_SHORT */
+    LC_INDEX_UINT32,     /* glDrawElements with GL_UNSIGNED_INT */
+    LC_INDEX_FORCE_32BIT = 0x7FFFFFFF
+} lc_index_type;
+
+/* The host's own geometry instead of a registered mesh: a vertex array
+ * object whose attributes follow LC_ATTRIB_* (and, indexed, whose element
+ * buffer is bound in it). Drawn as GL_TRIANGLES. */
+typedef struct lc_host_geometry {
+    uint32_t vertex_array;     /* 0 = not used: draw lc_draw_desc.mesh */
+    uint32_t count;            /* vertices (or indices) to draw, a multiple of 3 */
+    lc_index_type index_type;  /* 0 = non-indexed */
+} lc_host_geometry;
 
 /* One mesh drawn with one material. Matrices are column-major 4x4, as
  * glUniformMatrix4fv takes them with transpose = GL_FALSE. */
 typedef struct lc_draw_desc {
-    lc_mesh mesh;              /* required */
+    lc_mesh mesh;              /* a registered mesh, or {0} with host_geometry */
+    lc_host_geometry host_geometry; /* zero = draw `mesh` */
     lc_material material;
     float model[16];           /* object to world; all zero = identity */
     float view_projection[16]; /* world to clip; required (all zero is an error) */
@@ -303,11 +477,19 @@ typedef struct lc_draw_desc {
 
 /* Draws into the currently bound draw framebuffer, with the host's viewport,
  * depth test on (GL_LEQUAL, writes on), no blending, culling per material.
- * The environment is used as an infinite cubemap: the reflected direction is
- * looked up as is, right only at the capture point.
+ * With a box probe every lookup is locally corrected: the shaded point,
+ * taken relative to the capture point and scaled by the box's largest
+ * half-extent (so the fragment stage sees values of order 1 whatever the
+ * world coordinates), is clamped a hair inside the box; the ray's direction
+ * components are kept at least 1e-6 from zero (sign kept, +0 positive), so
+ * no infinity ever arises; and the direction from the capture point to the
+ * ray's exit from the box is looked up. The same math, in C++, is what the
+ * tests hold the shaders to.
  * Errors: LC_ERROR_INVALID_ARGUMENT (desc NULL, NaN in a matrix or colour,
- * reflectivity outside [0, 1], zero view_projection), LC_ERROR_INVALID_HANDLE
- * (mesh or environment), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST.
+ * a material value out of its range, zero view_projection, both or neither
+ * of mesh and host geometry), LC_ERROR_INVALID_HANDLE (mesh, probe or its
+ * cubemap, texture), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST (also for an
+ * imported cubemap not yet set again after a loss).
  * GL state touched: program, vertex array, active texture and unit 0..1
  * bindings and samplers, depth, blend, culling, stencil/scissor enables,
  * colour mask, cube-map seamless. */

@@ -77,13 +77,22 @@ const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, Vari
     }
     SurfaceProgram& p = entry.surface;
     p.program = program;
-    p.model = gl.GetUniformLocation(program, "u_model");
-    p.view_projection = gl.GetUniformLocation(program, "u_view_projection");
-    p.normal_matrix = gl.GetUniformLocation(program, "u_normal_matrix");
-    p.camera_position = gl.GetUniformLocation(program, "u_camera_position");
-    p.base_color = gl.GetUniformLocation(program, "u_base_color");
-    p.environment = gl.GetUniformLocation(program, "u_environment");
-    p.reflectivity = gl.GetUniformLocation(program, "u_reflectivity");
+    auto location = [&](const char* name) { return gl.GetUniformLocation(program, name); };
+    p.model_view_projection = location("u_model_view_projection");
+    p.model_to_shading = location("u_model_to_shading");
+    p.normal_matrix = location("u_normal_matrix");
+    p.camera_shading = location("u_camera_shading");
+    p.base_color = location("u_base_color");
+    p.base_texture = location("u_base_texture");
+    p.environment = location("u_environment");
+    p.reflectivity = location("u_reflectivity");
+    p.environment_lod = location("u_environment_lod");
+    p.ior = location("u_ior");
+    p.box_min = location("u_box_min");
+    p.box_max = location("u_box_max");
+    p.box_clamp_min = location("u_box_clamp_min");
+    p.box_clamp_max = location("u_box_clamp_max");
+    p.debug_output = location("u_debug_output");
     log.info("built shader variant '%s'", variant_name(key).c_str());
     return &p;
 }

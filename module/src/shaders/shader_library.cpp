@@ -5,7 +5,14 @@
 namespace lc::detail {
 
 const VariantFeature kVariantFeatures[] = {
-    {kVariantReflection, "LC_REFLECTION", "reflect", true, true},
+    // bit                 define              name       requires                                  vertex fragment
+    {kVariantEnvironment, "LC_ENVIRONMENT",  "env",     0,                                         true,  true},
+    {kVariantRefraction,  "LC_REFRACTION",   "refract", kVariantEnvironment,                       false, true},
+    {kVariantFresnel,     "LC_FRESNEL",      "fresnel", kVariantRefraction,                        false, true},
+    {kVariantLocalBox,    "LC_LOCAL_BOX",    "box",     kVariantEnvironment,                       true,  true},
+    {kVariantRoughness,   "LC_ROUGHNESS",    "rough",   kVariantEnvironment,                       false, true},
+    {kVariantBaseTexture, "LC_BASE_TEXTURE", "tex",     0,                                         true,  true},
+    {kVariantDebugOutput, "LC_DEBUG_OUTPUT", "debug",   kVariantEnvironment | kVariantLocalBox,   false, true},
 };
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));
 
@@ -19,7 +26,7 @@ VariantKey known_bits() {
 
 // The files each stage is made of, in order: shared functions, then the stage.
 const char* const kVertexFiles[] = {"surface.vert"};
-const char* const kFragmentFiles[] = {"lc_environment.glsl", "surface.frag"};
+const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "surface.frag"};
 
 }  // namespace
 
@@ -29,7 +36,12 @@ const char* embedded_shader(const char* name) {
     return nullptr;
 }
 
-bool is_valid_variant(VariantKey key) { return (key & ~known_bits()) == 0; }
+bool is_valid_variant(VariantKey key) {
+    if (key & ~known_bits()) return false;
+    for (const VariantFeature& f : kVariantFeatures)
+        if ((key & f.bit) && (key & f.requires) != f.requires) return false;
+    return true;
+}
 
 std::string variant_name(VariantKey key) {
     std::string name;
@@ -44,7 +56,7 @@ std::string variant_name(VariantKey key) {
 std::vector<VariantKey> all_variants() {
     std::vector<VariantKey> keys;
     const VariantKey bits = known_bits();
-    // Enumerate every subset of the known bits (Gosper-free: submask walk).
+    // Every subset of the known bits, walked as submasks from all bits down to none.
     for (VariantKey key = bits;; key = (key - 1) & bits) {
         if (is_valid_variant(key)) keys.push_back(key);
         if (key == 0) break;

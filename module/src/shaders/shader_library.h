@@ -21,16 +21,23 @@ const char* embedded_shader(const char* name);
 
 // A draw's features as a bit set. Each bit becomes one #define (the name in
 // kVariantFeatures) in the stages that read it; a key is valid when it only
-// holds known bits and the bits' requirements are met.
+// holds known bits and every bit's requirements are set too.
 using VariantKey = uint32_t;
 enum VariantBit : VariantKey {
-    kVariantReflection = 1u << 0,  // sample an environment cubemap along reflect(D, N)
+    kVariantEnvironment = 1u << 0,  // sample a probe's cubemap (the reflection)
+    kVariantRefraction = 1u << 1,   // refract instead; reflection on total internal reflection
+    kVariantFresnel = 1u << 2,      // mix reflection into refraction by Schlick's term
+    kVariantLocalBox = 1u << 3,     // correct every lookup against the probe's box
+    kVariantRoughness = 1u << 4,    // read the cubemap at an explicit LOD
+    kVariantBaseTexture = 1u << 5,  // multiply the base colour by a 2D texture
+    kVariantDebugOutput = 1u << 6,  // tests only: write intermediate values as colour
 };
 
 struct VariantFeature {
     VariantKey bit;
-    const char* define;      // "LC_REFLECTION"
-    const char* short_name;  // "reflect", used in variant names
+    const char* define;      // "LC_REFRACTION"
+    const char* short_name;  // "refract", used in variant names
+    VariantKey requires;     // bits that must be set with this one
     bool vertex_stage;       // whether the vertex shader reads it
     bool fragment_stage;
 };

@@ -1,0 +1,195 @@
+// lc_cubemap_load: six face files or one cross image, decoded by stb_image
+// (compiled here, static, so the module needs no image library of its own).
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+#include "context.h"
+
+namespace lc::detail {
+namespace {
+
+const char* const kFaceNames[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+
+// IEEE half from float, rounding to nearest even; out-of-range values
+// become the largest finite half (65504) of their sign.
+uint16_t float_to_half(float value) {
+    uint32_t bits;
+    std::memcpy(&bits, &value, 4);
+    const uint16_t sign = uint16_t((bits >> 16) & 0x8000u);
+    const float magnitude = std::fabs(value);
+    if (!(magnitude < 65520.0f)) return uint16_t(sign | 0x7BFFu);  // too big, inf or NaN: clamp
+    if (magnitude < 6.103515625e-05f) {                            // subnormal half: a multiple of 2^-24
+        return uint16_t(sign | uint16_t(std::nearbyint(magnitude * 16777216.0f)));
+    }
+    const uint32_t exponent = ((bits >> 23) & 0xFFu) - 127u + 15u;
+    uint32_t mantissa = bits & 0x7FFFFFu;
+    uint32_t half = (exponent << 10) | (mantissa >> 13);
+    const uint32_t rest = mantissa & 0x1FFFu;
+    if (rest > 0x1000u || (rest == 0x1000u && (half & 1u))) ++half;  // may carry into the exponent: still right
+    return uint16_t(sign | half);
+}
+
+// One decoded file: RGBA, 8-bit or (HDR) half float.
+struct Decoded {
+    int width = 0, height = 0;
+    bool hdr = false;
+    std::vector<uint8_t> bytes;  // rgba8, or rgba16f as little-endian uint16
+};
+
+bool decode(const char* path, Decoded* out, std::string* why) {
+    FILE* file = std::fopen(path, "rb");
+    if (!file) {
+        *why = std::string("cannot open: ") + std::strerror(errno);
+        return false;
+    }
+    out->hdr = stbi_is_hdr_from_file(file) != 0;
+    int channels = 0;
+    if (out->hdr) {
+        float* pixels = stbi_loadf_from_file(file, &out->width, &out->height, &channels, 4);
+        if (pixels) {
+            const size_t count = size_t(out->width) * size_t(out->height) * 4;
+            out->bytes.resize(count * 2);
+            for (size_t i = 0; i < count; ++i) {
+                const uint16_t h = float_to_half(pixels[i]);
+                std::memcpy(&out->bytes[2 * i], &h, 2);
+            }
+            stbi_image_free(pixels);
+        }
+    } else {
+        stbi_uc* pixels = stbi_load_from_file(file, &out->width, &out->height, &channels, 4);
+        if (pixels) {
+            out->bytes.assign(pixels, pixels + size_t(out->width) * size_t(out->height) * 4);
+            stbi_image_free(pixels);
+        }
+    }
+    std::fclose(file);
+    if (out->bytes.empty()) {
+        const char* reason = stbi_failure_reason();
+        *why = std::string("not a readable image (") + (reason ? reason : "unknown reason") + ")";
+        return false;
+    }
+    return true;
+}
+
+// Copies the square cell (col, row) of size `cell` out of a cross image,
+// turned 180 degrees when `rotated`.
+std::vector<uint8_t> cut_cell(const Decoded& image, int cell, int col, int row, bool rotated) {
+    const size_t pixel = image.hdr ? 8 : 4;
+    std::vector<uint8_t> face(size_t(cell) * cell * pixel);
+    for (int y = 0; y < cell; ++y) {
+        for (int x = 0; x < cell; ++x) {
+            const int sx = col * cell + (rotated ? cell - 1 - x : x);
+            const int sy = row * cell + (rotated ? cell - 1 - y : y);
+            std::memcpy(&face[(size_t(y) * cell + x) * pixel], &image.bytes[(size_t(sy) * image.width + sx) * pixel],
+                        pixel);
+        }
+    }
+    return face;
+}
+
+struct CrossCell {
+    int col, row;
+    bool rotated;
+};
+// Cells of each face (+X -X +Y -Y +Z -Z), as localcube.h draws them.
+const CrossCell kHorizontalCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false},
+                                       {1, 2, false}, {1, 1, false}, {3, 1, false}};
+const CrossCell kVerticalCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false},
+                                     {1, 2, false}, {1, 1, false}, {1, 3, true}};
+
+}  // namespace
+}  // namespace lc::detail
+
+using namespace lc::detail;
+
+extern "C" LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_file_desc* desc, lc_cubemap* out) {
+    if (out) *out = lc_cubemap{0};
+    if (lc_result r = require_current(ctx, "lc_cubemap_load")) return r;
+    if (!desc || !out) {
+        ctx->log.error("lc_cubemap_load: %s is NULL", desc ? "out" : "desc");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (unsigned(desc->layout) >= LC_LAYOUT_COUNT) {
+        ctx->log.error("lc_cubemap_load: unknown layout %d", int(desc->layout));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const bool six = desc->layout == LC_LAYOUT_SIX_FILES;
+    const char* first = six ? desc->face_paths[0] : desc->cross_path;
+    const std::string label = desc->label ? desc->label : (first ? first : "cubemap");
+    const char* name = label.c_str();
+
+    std::vector<uint8_t> faces[6];
+    bool hdr = false;
+    uint32_t size = 0;
+    if (six) {
+        for (int f = 0; f < 6; ++f) {
+            const char* path = desc->face_paths[f];
+            if (!path) {
+                ctx->log.error("lc_cubemap_load(%s): face_paths[%d] (%s) is NULL; six files are needed", name, f,
+                               kFaceNames[f]);
+                return LC_ERROR_INVALID_ARGUMENT;
+            }
+            Decoded image;
+            std::string why;
+            if (!decode(path, &image, &why)) {
+                ctx->log.error("lc_cubemap_load(%s): face %s file '%s': %s", name, kFaceNames[f], path, why.c_str());
+                return LC_ERROR_IO;
+            }
+            if (image.width != image.height || (f > 0 && (uint32_t(image.width) != size || image.hdr != hdr))) {
+                ctx->log.error("lc_cubemap_load(%s): face %s file '%s' is %dx%d%s, but %s", name, kFaceNames[f], path,
+                               image.width, image.height, image.hdr ? " HDR" : "",
+                               image.width != image.height ? "faces must be square"
+                                                           : "every face must match the first in size and kind");
+                return LC_ERROR_INVALID_ARGUMENT;
+            }
+            size = uint32_t(image.width);
+            hdr = image.hdr;
+            faces[f] = std::move(image.bytes);
+        }
+    } else {
+        if (!desc->cross_path) {
+            ctx->log.error("lc_cubemap_load(%s): cross_path is NULL for a cross layout", name);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        Decoded image;
+        std::string why;
+        if (!decode(desc->cross_path, &image, &why)) {
+            ctx->log.error("lc_cubemap_load(%s): file '%s': %s", name, desc->cross_path, why.c_str());
+            return LC_ERROR_IO;
+        }
+        const bool horizontal = desc->layout == LC_LAYOUT_HORIZONTAL_CROSS;
+        const int cols = horizontal ? 4 : 3, rows = horizontal ? 3 : 4;
+        const int cell = image.width / cols;
+        if (cell == 0 || image.width != cell * cols || image.height != cell * rows) {
+            ctx->log.error("lc_cubemap_load(%s): file '%s' is %dx%d; a %s cross is %d by %d square cells", name,
+                           desc->cross_path, image.width, image.height, horizontal ? "horizontal" : "vertical", cols,
+                           rows);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        const CrossCell* cells = horizontal ? kHorizontalCross : kVerticalCross;
+        for (int f = 0; f < 6; ++f) faces[f] = cut_cell(image, cell, cells[f].col, cells[f].row, cells[f].rotated);
+        size = uint32_t(cell);
+        hdr = image.hdr;
+    }
+
+    lc_cubemap_desc cubemap{};
+    for (int f = 0; f < 6; ++f) cubemap.faces[f] = lc_image{size, size, faces[f].data()};
+    cubemap.format = hdr ? LC_FORMAT_RGBA16F : LC_FORMAT_RGBA8;
+    cubemap.mips = desc->mips;
+    cubemap.label = name;
+    return lc_cubemap_create(ctx, &cubemap, out);
+}

@@ -1,0 +1,47 @@
+// Local correction against an axis-aligned box, in probe space (capture
+// point at the origin, box scaled to at most [-2, 2]^3). Mirrored line for
+// line by module/src/math/local_correction.h; change both together.
+
+// Smallest magnitude of a direction component before its reciprocal is
+// taken; see kDirectionEpsilon.
+const float LC_DIRECTION_EPSILON = 1e-6;
+
+// Each component at least LC_DIRECTION_EPSILON away from zero, sign kept;
+// +0 and -0 count as positive. No division below can give an infinity.
+vec3 lc_keep_away_from_zero(vec3 d) {
+    return vec3(d.x >= 0.0 ? max(d.x, LC_DIRECTION_EPSILON) : min(d.x, -LC_DIRECTION_EPSILON),
+                d.y >= 0.0 ? max(d.y, LC_DIRECTION_EPSILON) : min(d.y, -LC_DIRECTION_EPSILON),
+                d.z >= 0.0 ? max(d.z, LC_DIRECTION_EPSILON) : min(d.z, -LC_DIRECTION_EPSILON));
+}
+
+// Where the ray p + t d leaves the box, after clamping p a hair inside it.
+// In probe space this is the corrected lookup direction C->P.
+vec3 lc_box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max, vec3 clamp_min, vec3 clamp_max) {
+    p = clamp(p, clamp_min, clamp_max);
+    vec3 safe = lc_keep_away_from_zero(d);
+    vec3 inverse = 1.0 / safe;
+    vec3 to_max = (box_max - p) * inverse;
+    vec3 to_min = (box_min - p) * inverse;
+    vec3 exits = max(to_max, to_min);  // per axis, the plane ahead of the ray
+    float t = min(min(exits.x, exits.y), exits.z);
+    return p + safe * t;
+}
+
+// refract() that says whether it refracted, instead of returning zero on
+// total internal reflection.
+bool lc_refract(vec3 d, vec3 n, float eta, out vec3 refracted) {
+    float cos_i = dot(n, d);
+    float k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+    refracted = vec3(0.0);
+    if (k < 0.0) return false;
+    refracted = eta * d - (eta * cos_i + sqrt(k)) * n;
+    return true;
+}
+
+// Schlick's Fresnel reflectance.
+float lc_schlick_fresnel(float cos_theta, float ior) {
+    float r = (ior - 1.0) / (ior + 1.0);
+    float f0 = r * r;
+    float m = 1.0 - clamp(cos_theta, 0.0, 1.0);
+    return f0 + (1.0 - f0) * m * m * m * m * m;
+}

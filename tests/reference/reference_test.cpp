@@ -1,0 +1,464 @@
+// Tests of the Embree reference renderer against values worked out by hand
+// or analytically (no Embree on the expected side).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "reference/reference.h"
+
+namespace {
+
+using lc_ref::Hit;
+using lc_ref::Image;
+using lc_ref::Mesh;
+using lc_ref::Scene;
+using lc_ref::SecondaryRay;
+using lc_ref::Texture;
+using lc_ref::View;
+using lc_ref::Wrap;
+
+constexpr float kRoomHalf = 2.0f;
+
+// Wall colours in GL face order +X -X +Y -Y +Z -Z; exact in 8 bits.
+const glm::vec3 kWallColors[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}};
+const glm::vec3 kAxes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+
+// A parallelogram centre +- u +- v facing cross(u, v), texcoords (0,0)..(1,1) from corner -u-v.
+Mesh quad(glm::vec3 centre, glm::vec3 u, glm::vec3 v, glm::vec3 color = glm::vec3(1.0f)) {
+    Mesh mesh;
+    mesh.positions = {centre - u - v, centre + u - v, centre + u + v, centre - u + v};
+    mesh.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    mesh.indices = {0, 1, 2, 0, 2, 3};
+    mesh.color = color;
+    return mesh;
+}
+
+// A square of half size `half` at `centre` facing `normal` (a unit axis or any unit vector).
+Mesh square_facing(glm::vec3 centre, glm::vec3 normal, float half, glm::vec3 color) {
+    const glm::vec3 helper = std::abs(normal.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 u = glm::normalize(glm::cross(helper, normal)) * half;
+    return quad(centre, u, glm::cross(normal, u), color);  // |v| = half, cross(u, v) = normal * half^2
+}
+
+// A closed box room of half size `half` around `centre`; wall f (outward axis kAxes[f]) faces inward.
+void add_room(Scene& scene, glm::vec3 centre = glm::vec3(0.0f), float half = kRoomHalf) {
+    for (int f = 0; f < 6; ++f) scene.add_mesh(square_facing(centre + half * kAxes[f], -kAxes[f], half, kWallColors[f]));
+}
+
+// The wall of the room (half size kRoomHalf at the origin) that a ray from `origin` inside it hits, or -1 when
+// the hit point lies within `margin` of an edge of the wall.
+int room_wall_hit(glm::vec3 origin, glm::vec3 direction, float margin = 0.01f) {
+    float nearest = INFINITY;
+    int axis = -1;
+    for (int a = 0; a < 3; ++a) {
+        if (direction[a] == 0.0f) continue;
+        const float t = ((direction[a] > 0 ? kRoomHalf : -kRoomHalf) - origin[a]) / direction[a];
+        if (t < nearest) nearest = t, axis = a;
+    }
+    const glm::vec3 p = origin + nearest * direction;
+    for (int a = 0; a < 3; ++a) {
+        if (a != axis && std::abs(p[a]) > kRoomHalf - margin) return -1;
+    }
+    return 2 * axis + (direction[axis] > 0 ? 0 : 1);
+}
+
+View look_at(glm::vec3 eye, glm::vec3 target, float fov_degrees, uint32_t size) {
+    View view;
+    view.eye = eye;
+    view.width = view.height = size;
+    view.view_projection = glm::perspective(glm::radians(fov_degrees), 1.0f, 0.1f, 20.0f) *
+                           glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+    return view;
+}
+
+// The documented primary ray of pixel (x, y), written out again on the test side.
+glm::vec3 pixel_direction(const View& view, uint32_t x, uint32_t y) {
+    const glm::vec2 ndc(2.0f * (float(x) + 0.5f) / float(view.width) - 1.0f,
+                        1.0f - 2.0f * (float(y) + 0.5f) / float(view.height));
+    const glm::vec4 far_point = glm::inverse(view.view_projection) * glm::vec4(ndc, 1.0f, 1.0f);
+    return glm::normalize(glm::vec3(far_point) / far_point.w - view.eye);
+}
+
+size_t masked_count(const Image& image) {
+    size_t count = 0;
+    for (uint8_t m : image.mask) count += m;
+    return count;
+}
+
+void expect_vec3_near(glm::vec3 actual, glm::vec3 expected, float tolerance, const char* what) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(actual[c], expected[c], tolerance) << what << " channel " << c;
+}
+
+Texture texture_2x2() {
+    // Row 0 (t = 0) first: texel (i, j) at bytes ((j * 2 + i) * 4).
+    return Texture{2, 2, {0, 10, 20, 255, 100, 110, 120, 255, 200, 210, 220, 255, 40, 50, 60, 255}};
+}
+
+glm::vec3 texel_2x2(int i, int j) {
+    const Texture t = texture_2x2();
+    const uint8_t* p = &t.rgba8[size_t(j * 2 + i) * 4];
+    return glm::vec3(p[0], p[1], p[2]) / 255.0f;
+}
+
+TEST(SampleLinear, TexelCentresAverageAndWrapModes) {
+    const Texture texture = texture_2x2();
+    for (int j = 0; j < 2; ++j) {
+        for (int i = 0; i < 2; ++i) {
+            const glm::vec2 centre((float(i) + 0.5f) / 2.0f, (float(j) + 0.5f) / 2.0f);
+            for (Wrap wrap : {Wrap::kClampToEdge, Wrap::kRepeat}) {
+                expect_vec3_near(lc_ref::sample_linear(texture, centre, wrap), texel_2x2(i, j), 1e-6f, "centre");
+            }
+        }
+    }
+    const glm::vec3 average = (texel_2x2(0, 0) + texel_2x2(1, 0) + texel_2x2(0, 1) + texel_2x2(1, 1)) / 4.0f;
+    expect_vec3_near(lc_ref::sample_linear(texture, {0.5f, 0.5f}, Wrap::kRepeat), average, 1e-6f, "middle");
+    // At the corner the footprint spans texels -1 and 0: clamp repeats texel 0, repeat wraps -1 to 1.
+    expect_vec3_near(lc_ref::sample_linear(texture, {0.0f, 0.0f}, Wrap::kClampToEdge), texel_2x2(0, 0), 1e-6f,
+                     "clamp corner");
+    expect_vec3_near(lc_ref::sample_linear(texture, {0.0f, 0.0f}, Wrap::kRepeat), average, 1e-6f, "repeat corner");
+    // Repeat is periodic in both directions, negative coordinates included.
+    expect_vec3_near(lc_ref::sample_linear(texture, {-1.75f, 2.25f}, Wrap::kRepeat), texel_2x2(0, 0), 1e-6f,
+                     "repeat period");
+}
+
+TEST(Intersect, QuadHitsBackFacesMissesAndInterpolation) {
+    Mesh mesh = quad({0, 0, -2}, {1, 0, 0}, {0, 1, 0});  // faces +z
+    const glm::vec3 normals[4] = {{0, 0, 1}, glm::normalize(glm::vec3(1, 0, 1)), glm::normalize(glm::vec3(0, 1, 1)),
+                                  glm::normalize(glm::vec3(-1, 0, 1))};
+    mesh.normals.assign(normals, normals + 4);
+    Scene scene;
+    scene.add_mesh(mesh);
+    scene.commit();
+
+    const Hit front = scene.intersect({0, 0, 0}, {0, 0, -1});
+    ASSERT_TRUE(front.hit);
+    EXPECT_FLOAT_EQ(front.t, 2.0f);
+    expect_vec3_near(front.position, {0, 0, -2}, 1e-6f, "front position");
+    expect_vec3_near(front.geometric_normal, {0, 0, 1}, 1e-6f, "front geometric normal");
+    EXPECT_TRUE(front.front_face);
+    EXPECT_EQ(front.mesh, 0);
+
+    const Hit back = scene.intersect({0.5f, -0.25f, -4}, {0, 0, 1});
+    ASSERT_TRUE(back.hit);
+    EXPECT_FLOAT_EQ(back.t, 2.0f);
+    EXPECT_FALSE(back.front_face);
+    expect_vec3_near(back.geometric_normal, {0, 0, 1}, 1e-6f, "back geometric normal (unflipped)");
+    EXPECT_LT(back.shading_normal.z, 0.0f) << "flipped toward the ray origin";
+
+    EXPECT_FALSE(scene.intersect({0, 0, 0}, {0, 0, 1}).hit);
+    EXPECT_FALSE(scene.intersect({3, 0, 0}, {0, 0, -1}).hit);
+    EXPECT_FALSE(scene.intersect({0, 0, 0}, {0, 0, -1}, 2.5f).hit) << "t_near past the quad";
+
+    // (0.5, -0.25) lies in triangle (0, 1, 2): p = p0 + 0.375 (p1 - p0) + 0.375 (p2 - p0), so weights
+    // 0.25, 0.375, 0.375 for vertices 0, 1, 2.
+    const Hit inner = scene.intersect({0, 0, 0}, glm::vec3(0.5f, -0.25f, -2.0f));
+    ASSERT_TRUE(inner.hit);
+    EXPECT_FLOAT_EQ(inner.t, 1.0f);
+    const glm::vec3 expected_normal = glm::normalize(0.25f * normals[0] + 0.375f * normals[1] + 0.375f * normals[2]);
+    expect_vec3_near(inner.shading_normal, expected_normal, 1e-5f, "interpolated normal");
+    EXPECT_NEAR(inner.texcoord.x, 0.75f, 1e-6f);
+    EXPECT_NEAR(inner.texcoord.y, 0.375f, 1e-6f);
+
+    const Hit inner_back = scene.intersect({0.5f, -0.25f, -3}, {0, 0, 1});
+    ASSERT_TRUE(inner_back.hit);
+    expect_vec3_near(inner_back.shading_normal, -expected_normal, 1e-5f, "flipped interpolated normal");
+}
+
+TEST(ColorAlong, TextureAtTheHitTexcoordOrFlatColour) {
+    Scene scene;
+    Mesh textured = quad({0, 0, -2}, {1, 0, 0}, {0, 1, 0});
+    textured.texture = scene.add_texture(texture_2x2());
+    textured.wrap = Wrap::kClampToEdge;
+    scene.add_mesh(textured);
+    scene.add_mesh(quad({0, 0, 2}, {0, 1, 0}, {1, 0, 0}, {0.25f, 0.5f, 0.75f}));  // faces -z, no texture
+    scene.commit();
+
+    const glm::vec3 direction(0.5f, -0.25f, -2.0f);  // texcoord (0.75, 0.375): u = 1.0, v = 0.25 in texels
+    const Hit hit = scene.intersect({0, 0, 0}, direction);
+    ASSERT_TRUE(hit.hit);
+    const glm::vec3 color = scene.color_along({0, 0, 0}, direction);
+    expect_vec3_near(color, lc_ref::sample_linear(texture_2x2(), hit.texcoord, Wrap::kClampToEdge), 1e-6f,
+                     "sample at texcoord");
+    expect_vec3_near(color, 0.75f * texel_2x2(1, 0) + 0.25f * texel_2x2(1, 1), 1e-5f, "by hand");
+    expect_vec3_near(scene.color_along({0, 0, 0}, {0, 0, 1}), {0.25f, 0.5f, 0.75f}, 0.0f, "flat colour");
+    expect_vec3_near(scene.color_along({0, 0, 0}, {1, 0, 0}), {0, 0, 0}, 0.0f, "miss is black");
+}
+
+// Table 3.21 forwards (direction to face and s, t), to check cube_face_direction is its inverse.
+void face_and_st(glm::vec3 r, int* face, float* s, float* t) {
+    const glm::vec3 m = glm::abs(r);
+    float sc, tc, ma;
+    if (m.x >= m.y && m.x >= m.z) {
+        *face = r.x > 0 ? 0 : 1, sc = r.x > 0 ? -r.z : r.z, tc = -r.y, ma = m.x;
+    } else if (m.y >= m.z) {
+        *face = r.y > 0 ? 2 : 3, sc = r.x, tc = r.y > 0 ? r.z : -r.z, ma = m.y;
+    } else {
+        *face = r.z > 0 ? 4 : 5, sc = r.z > 0 ? r.x : -r.x, tc = -r.y, ma = m.z;
+    }
+    *s = 0.5f * (sc / ma + 1.0f);
+    *t = 0.5f * (tc / ma + 1.0f);
+}
+
+TEST(CubeFaceDirection, InvertsTable321) {
+    const glm::vec3 d = lc_ref::cube_face_direction(0, 0.75f, 0.25f);
+    expect_vec3_near(d, {1.0f, 0.5f, -0.5f}, 0.0f, "+X at (0.75, 0.25)");
+    for (int f = 0; f < 6; ++f) {
+        expect_vec3_near(lc_ref::cube_face_direction(f, 0.5f, 0.5f), kAxes[f], 0.0f, "face centre");
+        for (glm::vec2 st : {glm::vec2(0.75f, 0.25f), glm::vec2(0.1f, 0.8f), glm::vec2(0.9f, 0.6f)}) {
+            int face;
+            float s, t;
+            face_and_st(lc_ref::cube_face_direction(f, st.x, st.y), &face, &s, &t);
+            EXPECT_EQ(face, f);
+            EXPECT_NEAR(s, st.x, 1e-6f) << "face " << f;
+            EXPECT_NEAR(t, st.y, 1e-6f) << "face " << f;
+        }
+    }
+    EXPECT_THROW(lc_ref::cube_face_direction(6, 0.5f, 0.5f), std::out_of_range);
+}
+
+TEST(RenderCubemap, EachFaceIsItsWall) {
+    const glm::vec3 capture(0.5f, -0.25f, 1.0f);  // off the origin: the room is centred on the capture point
+    Scene room;
+    add_room(room, capture, 1.0f);
+    room.commit();
+    const int size = 8;
+    const auto faces = lc_ref::render_cubemap(room, capture, size, 2);
+    ASSERT_EQ(faces.size(), 6u);
+    for (int f = 0; f < 6; ++f) {
+        ASSERT_EQ(faces[f].size(), size_t(size * size * 4));
+        int wrong = 0;
+        for (int i = 0; i < size * size; ++i) {
+            const uint8_t* p = &faces[f][size_t(i) * 4];
+            for (int c = 0; c < 3; ++c) wrong += p[c] != uint8_t(kWallColors[f][c] * 255.0f);
+            wrong += p[3] != 255;
+        }
+        EXPECT_EQ(wrong, 0) << "face " << f;
+    }
+}
+
+TEST(RenderCubemap, RowZeroIsTZero) {
+    // The -Z wall split in two: its upper half (y > 0) blue, its lower half red. On face -Z, t < 0.5 looks up
+    // (direction y = -tc > 0), so rows 0 .. size/2 - 1 are blue.
+    Scene scene;
+    scene.add_mesh(quad({0, 0.5f, -1}, {1, 0, 0}, {0, 0.5f, 0}, {0, 0, 1}));
+    scene.add_mesh(quad({0, -0.5f, -1}, {1, 0, 0}, {0, 0.5f, 0}, {1, 0, 0}));
+    scene.commit();
+    const int size = 4;
+    const auto faces = lc_ref::render_cubemap(scene, glm::vec3(0.0f), size, 3);
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const uint8_t* p = &faces[5][size_t(y * size + x) * 4];
+            EXPECT_EQ(p[0], y < size / 2 ? 0 : 255) << "row " << y;
+            EXPECT_EQ(p[2], y < size / 2 ? 255 : 0) << "row " << y;
+        }
+    }
+}
+
+TEST(ImageRgba8, RoundsAndClamps) {
+    Image image;
+    image.width = 2;
+    image.height = 1;
+    image.rgb = {{0.0f, 0.5f, 1.0f}, {-1.0f, 2.0f, 0.2f}};
+    image.mask = {1, 0};
+    const std::vector<uint8_t> expected = {0, 128, 255, 255, 0, 255, 51, 255};
+    EXPECT_EQ(image.rgba8(), expected);
+}
+
+// The mirror floor scene: a mirror at y = -1 (x, z in [-1, 1]) facing up, in the room, seen from above at 45°.
+struct MirrorFloor {
+    Scene mirror, room;
+    MirrorFloor() {
+        mirror.add_mesh(square_facing({0, -1, 0}, {0, 1, 0}, 1.0f, glm::vec3(0.5f)));
+        mirror.commit();
+        add_room(room);
+        room.commit();
+    }
+    static View view(uint32_t size) { return look_at({0, 1, 2}, {0, -1, 0}, 60.0f, size); }
+};
+
+TEST(Trace, ReflectionOffAMirrorFloor) {
+    const MirrorFloor scene;
+    const View view = MirrorFloor::view(64);
+    const Image image = lc_ref::trace(scene.mirror, scene.room, view, SecondaryRay{});
+    ASSERT_EQ(image.rgb.size(), 64u * 64u);
+
+    int checked = 0, walls_seen = 0, misses = 0;
+    for (uint32_t y = 0; y < view.height; ++y) {
+        for (uint32_t x = 0; x < view.width; ++x) {
+            const size_t pixel = size_t(y) * view.width + x;
+            const glm::vec3 d = pixel_direction(view, x, y);
+            const glm::vec3 p = view.eye + ((-1.0f - view.eye.y) / d.y) * d;  // on the mirror's plane
+            const float inside = 1.0f - std::max(std::abs(p.x), std::abs(p.z));
+            if (d.y >= 0.0f || inside < -0.01f) {
+                EXPECT_EQ(image.mask[pixel], 0) << x << "," << y;
+                EXPECT_EQ(image.rgb[pixel], glm::vec3(0.0f));
+                ++misses;
+                continue;
+            }
+            if (inside < 0.01f) continue;  // too close to the mirror's edge to call
+            EXPECT_EQ(image.mask[pixel], 1) << x << "," << y;
+            const int wall = room_wall_hit(p, glm::vec3(d.x, -d.y, d.z));
+            if (wall < 0) continue;  // near a seam between walls
+            walls_seen |= 1 << wall;
+            ++checked;
+            expect_vec3_near(image.rgb[pixel], kWallColors[wall], 1e-6f, "reflected wall");
+        }
+    }
+    EXPECT_GT(checked, 500);
+    EXPECT_GT(misses, 100);
+    EXPECT_EQ(walls_seen, (1 << 0) | (1 << 1) | (1 << 2) | (1 << 5)) << "side walls, ceiling and the far wall";
+
+    const Image primary = lc_ref::trace_primary(scene.mirror, view);
+    EXPECT_EQ(primary.mask, image.mask);
+    for (size_t i = 0; i < primary.rgb.size(); ++i) {
+        if (primary.mask[i]) {
+            ASSERT_EQ(primary.rgb[i], glm::vec3(0.5f)) << "mirror's own colour, pixel " << i;
+        }
+    }
+}
+
+// A water surface at y = 0 (x, z in [-1.9, 1.9]) facing up, inside the room.
+struct WaterPlane {
+    Scene water, room;
+    WaterPlane() {
+        water.add_mesh(square_facing({0, 0, 0}, {0, 1, 0}, 1.9f, glm::vec3(1.0f)));
+        water.commit();
+        add_room(room);
+        room.commit();
+    }
+};
+
+SecondaryRay refraction(float ior, SecondaryRay::Kind kind = SecondaryRay::Kind::kRefraction) {
+    SecondaryRay ray;
+    ray.kind = kind;
+    ray.ior = ior;
+    return ray;
+}
+
+// Pixels of `image` whose colour differs from what `surfaces` then `environment` show along the primary ray
+// unbent; `masked` gets the number of masked pixels.
+int differs_from_straight_through(const Image& image, const Scene& surfaces, const Scene& environment,
+                                  const View& view, int* masked) {
+    int differ = 0;
+    *masked = 0;
+    for (uint32_t y = 0; y < view.height; ++y) {
+        for (uint32_t x = 0; x < view.width; ++x) {
+            const size_t pixel = size_t(y) * view.width + x;
+            const glm::vec3 d = pixel_direction(view, x, y);
+            const Hit hit = surfaces.intersect(view.eye, d);
+            EXPECT_EQ(image.mask[pixel], hit.hit ? 1 : 0);
+            if (!hit.hit) continue;
+            ++*masked;
+            differ += image.rgb[pixel] != environment.color_along(hit.position, d);
+        }
+    }
+    return differ;
+}
+
+TEST(Trace, RefractionThroughAWaterSurface) {
+    const WaterPlane scene;
+    // From above, at a shallow angle so bending toward the normal moves rays from the far wall to the floor.
+    const View above = look_at({0, 0.5f, 1.8f}, {0, 0, -1}, 60.0f, 48);
+    int masked = 0;
+    const Image straight = lc_ref::trace(scene.water, scene.room, above, refraction(1.0f));
+    EXPECT_EQ(differs_from_straight_through(straight, scene.water, scene.room, above, &masked), 0);
+    EXPECT_GT(masked, 500);
+    const Image water = lc_ref::trace(scene.water, scene.room, above, refraction(1.33f));
+    EXPECT_GT(differs_from_straight_through(water, scene.water, scene.room, above, &masked), masked / 5);
+
+    // From below, every ray that reaches the surface meets it under 30° of elevation, i.e. more than 60° from
+    // the normal, past the critical angle asin(1 / 1.33) = 48.75°: total internal reflection everywhere.
+    const glm::vec3 eye(0, -1, 1.5f);
+    const float elevation = glm::radians(15.0f);
+    const View below = look_at(eye, eye + glm::vec3(0, std::sin(elevation), -std::cos(elevation)), 30.0f, 48);
+    const Image under = lc_ref::trace(scene.water, scene.room, below, refraction(1.33f));
+    const Image mirror = lc_ref::trace(scene.water, scene.room, below, refraction(1.0f, SecondaryRay::Kind::kReflection));
+    const Image through = lc_ref::trace(scene.water, scene.room, below, refraction(1.0f));
+    ASSERT_GT(masked_count(under), 200u);
+    EXPECT_EQ(under.mask, mirror.mask);
+    int differ_from_through = 0;
+    for (size_t i = 0; i < under.rgb.size(); ++i) {
+        if (!under.mask[i]) continue;
+        EXPECT_EQ(under.rgb[i], mirror.rgb[i]) << "pixel " << i;
+        differ_from_through += under.rgb[i] != through.rgb[i];
+    }
+    EXPECT_GT(differ_from_through, int(masked_count(under)) / 2) << "the reflection is not the view through";
+}
+
+// A UV sphere (stacks x slices) with smooth normals, counter-clockwise seen from outside.
+Mesh uv_sphere(glm::vec3 centre, float radius, int stacks, int slices) {
+    Mesh mesh;
+    for (int i = 0; i <= stacks; ++i) {
+        const float theta = glm::pi<float>() * float(i) / float(stacks);
+        for (int j = 0; j <= slices; ++j) {
+            const float phi = 2.0f * glm::pi<float>() * float(j) / float(slices);
+            const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            mesh.positions.push_back(centre + radius * n);
+            mesh.normals.push_back(n);
+        }
+    }
+    auto vertex = [&](int i, int j) { return uint32_t(i * (slices + 1) + j); };
+    for (int i = 0; i < stacks; ++i) {
+        for (int j = 0; j < slices; ++j) {
+            const uint32_t a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1), d = vertex(i, j + 1);
+            if (i != 0) mesh.indices.insert(mesh.indices.end(), {a, d, c});  // the rows at the poles are fans
+            if (i != stacks - 1) mesh.indices.insert(mesh.indices.end(), {a, c, b});
+        }
+    }
+    return mesh;
+}
+
+TEST(Trace, TwoInterfacesThroughAGlassSphere) {
+    const Mesh sphere = uv_sphere({0, 0, 0}, 0.5f, 32, 64);
+    for (size_t i = 0; i < sphere.indices.size(); i += 3) {
+        const glm::vec3 &p0 = sphere.positions[sphere.indices[i]], &p1 = sphere.positions[sphere.indices[i + 1]],
+                        &p2 = sphere.positions[sphere.indices[i + 2]];
+        ASSERT_GT(glm::dot(glm::cross(p1 - p0, p2 - p0), p0 + p1 + p2), 0.0f) << "triangle " << i / 3 << " faces in";
+    }
+    Scene glass, room;
+    glass.add_mesh(sphere);
+    glass.commit();
+    add_room(room);
+    room.commit();
+    const View view = look_at({0, 0.3f, 2.2f}, {0, 0, 0}, 40.0f, 48);
+    const SecondaryRay::Kind kind = SecondaryRay::Kind::kTwoInterfaces;
+
+    int masked = 0;
+    const Image straight = lc_ref::trace(glass, room, view, refraction(1.0f, kind));
+    EXPECT_EQ(differs_from_straight_through(straight, glass, room, view, &masked), 0);
+    EXPECT_GT(masked, 300);
+
+    const Image lens = lc_ref::trace(glass, room, view, refraction(1.5f, kind));
+    EXPECT_EQ(lens.mask, straight.mask);
+    int black = 0, differ = 0;
+    for (size_t i = 0; i < lens.rgb.size(); ++i) {
+        if (!lens.mask[i]) continue;
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_TRUE(std::isfinite(lens.rgb[i][c]) && lens.rgb[i][c] >= 0.0f && lens.rgb[i][c] <= 1.0f) << i;
+        }
+        black += lens.rgb[i] == glm::vec3(0.0f);  // internal reflections ran out, or a wall colour of 0
+        differ += lens.rgb[i] != straight.rgb[i];
+    }
+    EXPECT_LT(black, masked / 50) << "a sphere of ior > 1 has no total internal reflection to speak of";
+    EXPECT_GT(differ, masked / 5) << "the sphere inverts the view behind it";
+}
+
+TEST(Performance, PrintsTimings) {
+    const MirrorFloor scene;
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    const Image image = lc_ref::trace(scene.mirror, scene.room, MirrorFloor::view(128), SecondaryRay{});
+    const auto t1 = clock::now();
+    const auto faces = lc_ref::render_cubemap(scene.room, glm::vec3(0.0f), 64, 2);
+    const auto t2 = clock::now();
+    const auto ms = [](clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    std::printf("trace 128x128 (mirror floor, reflection): %.2f ms\n", ms(t1 - t0));
+    std::printf("render_cubemap 6 x 64x64, 2x2 samples: %.2f ms\n", ms(t2 - t1));
+    EXPECT_GT(masked_count(image), 0u);
+    EXPECT_EQ(faces.size(), 6u);
+}
+
+}  // namespace

@@ -1,0 +1,125 @@
+// trace / trace_primary: primary rays through pixel centres, then the
+// reflected or refracted ray GLSL would compute for the same hit.
+#include <cmath>
+
+#include "parallel_rows.h"
+#include "reference/reference.h"
+
+namespace lc_ref {
+namespace {
+
+struct Ray {
+    glm::vec3 origin, direction;
+};
+
+// The ray from the eye through the centre of pixel (x, y); y = 0 is the top row.
+Ray primary_ray(const View& view, const glm::mat4& clip_to_world, uint32_t x, uint32_t y) {
+    const glm::vec2 ndc(2.0f * (float(x) + 0.5f) / float(view.width) - 1.0f,
+                        1.0f - 2.0f * (float(y) + 0.5f) / float(view.height));
+    const glm::vec4 far_point = clip_to_world * glm::vec4(ndc, 1.0f, 1.0f);
+    return {view.eye, glm::normalize(glm::vec3(far_point) / far_point.w - view.eye)};
+}
+
+// GLSL reflect(I, N).
+glm::vec3 reflect_glsl(glm::vec3 incident, glm::vec3 normal) {
+    return incident - 2.0f * glm::dot(normal, incident) * normal;
+}
+
+// GLSL refract(I, N, eta) for unit I and N; false (and no output) on total internal reflection,
+// where GLSL would return the zero vector.
+bool refract_glsl(glm::vec3 incident, glm::vec3 normal, float eta, glm::vec3* refracted) {
+    const float cos_i = glm::dot(normal, incident);
+    const float k = 1.0f - eta * eta * (1.0f - cos_i * cos_i);
+    if (k < 0.0f) return false;
+    *refracted = eta * incident - (eta * cos_i + std::sqrt(k)) * normal;
+    return true;
+}
+
+// Relative index for crossing `hit`: `ior` is inside over outside, and front faces face outside.
+float crossing_eta(const Hit& hit, float ior) {
+    return hit.front_face ? 1.0f / ior : ior;
+}
+
+// A ray travelling inside the solid `surfaces` from `origin`: find where it
+// leaves, refracting out or reflecting internally (at most max_bounces times;
+// black once they run out). The solid is assumed closed; a ray that finds no
+// further surface has left through a gap and is traced on unchanged.
+glm::vec3 color_through_solid(const Scene& surfaces, const Scene& environment, Ray inside, const SecondaryRay& ray) {
+    // Past the surface the ray starts on, whatever the scene's units.
+    const float offset = 1e-4f * surfaces.extent();
+    for (int reflections = 0;; ++reflections) {
+        const Hit exit = surfaces.intersect(inside.origin, inside.direction, offset);
+        if (!exit.hit) return environment.color_along(inside.origin, inside.direction);
+        glm::vec3 outgoing;
+        if (refract_glsl(inside.direction, exit.shading_normal, crossing_eta(exit, ray.ior), &outgoing)) {
+            return environment.color_along(exit.position, outgoing);
+        }
+        if (reflections == ray.max_bounces) return glm::vec3(0.0f);
+        inside = {exit.position, reflect_glsl(inside.direction, exit.shading_normal)};
+    }
+}
+
+// The colour the secondary ray of `ray.kind` sees from the primary hit.
+glm::vec3 secondary_color(const Scene& surfaces, const Scene& environment, const Hit& hit, glm::vec3 direction,
+                          const SecondaryRay& ray) {
+    const glm::vec3 normal = hit.shading_normal;  // faces the eye, back faces already flipped
+    const glm::vec3 reflected = reflect_glsl(direction, normal);
+    if (ray.kind == SecondaryRay::Kind::kReflection) return environment.color_along(hit.position, reflected);
+
+    glm::vec3 refracted;
+    const bool crossed = refract_glsl(direction, normal, crossing_eta(hit, ray.ior), &refracted);
+    if (ray.kind == SecondaryRay::Kind::kRefraction) {
+        return environment.color_along(hit.position, crossed ? refracted : reflected);
+    }
+    // Two interfaces: the ray is inside the solid if it crossed in through a front face, or if it met a back
+    // face (the eye inside) and reflected totally; otherwise it is outside and goes straight to the environment.
+    const bool inside = crossed == hit.front_face;
+    const Ray next{hit.position, crossed ? refracted : reflected};
+    if (!inside) return environment.color_along(next.origin, next.direction);
+    return color_through_solid(surfaces, environment, next, ray);
+}
+
+// An image of the view where shade(hit, ray) colours every pixel whose primary ray hits `surfaces`.
+template <typename Shade>
+Image render(const Scene& surfaces, const View& view, const Shade& shade) {
+    Image image;
+    image.width = view.width;
+    image.height = view.height;
+    image.rgb.assign(size_t(view.width) * view.height, glm::vec3(0.0f));
+    image.mask.assign(size_t(view.width) * view.height, 0);
+    const glm::mat4 clip_to_world = glm::inverse(view.view_projection);
+    detail::for_each_row(view.height, [&](uint32_t y) {
+        for (uint32_t x = 0; x < view.width; ++x) {
+            const Ray ray = primary_ray(view, clip_to_world, x, y);
+            const Hit hit = surfaces.intersect(ray.origin, ray.direction);
+            if (!hit.hit) continue;
+            const size_t pixel = size_t(y) * view.width + x;
+            image.rgb[pixel] = shade(hit, ray);
+            image.mask[pixel] = 1;
+        }
+    });
+    return image;
+}
+
+}  // namespace
+
+std::vector<uint8_t> Image::rgba8() const {
+    std::vector<uint8_t> bytes(rgb.size() * 4);
+    for (size_t i = 0; i < rgb.size(); ++i) {
+        for (int c = 0; c < 3; ++c) bytes[i * 4 + c] = detail::to_unorm8(rgb[i][c]);
+        bytes[i * 4 + 3] = 255;
+    }
+    return bytes;
+}
+
+Image trace(const Scene& surfaces, const Scene& environment, const View& view, const SecondaryRay& ray) {
+    return render(surfaces, view, [&](const Hit& hit, const Ray& primary) {
+        return secondary_color(surfaces, environment, hit, primary.direction, ray);
+    });
+}
+
+Image trace_primary(const Scene& scene, const View& view) {
+    return render(scene, view, [&](const Hit& hit, const Ray& /*primary*/) { return scene.color_at(hit); });
+}
+
+}  // namespace lc_ref
