@@ -6,11 +6,13 @@ find_program(LC_GLSLANG_VALIDATOR glslangValidator)
 
 add_subdirectory(reference)
 
-add_library(lc_test_support STATIC support/gl_fixture.cpp support/images.cpp support/mirror_sphere.cpp)
+add_library(lc_test_support STATIC support/gl_fixture.cpp support/images.cpp support/mirror_sphere.cpp
+            support/room_scene.cpp support/mirror_check.cpp support/room_test.cpp)
 target_include_directories(lc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lc_test_support PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
                            LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-target_link_libraries(lc_test_support PUBLIC localcube_internal localcube_platform PkgConfig::STB GTest::gtest)
+target_link_libraries(lc_test_support PUBLIC localcube_internal localcube_platform lc_reference PkgConfig::STB
+                      GTest::gtest)
 
 # lc_add_test_suite(NAME LABEL sources...): one executable, its tests labelled LABEL.
 function(lc_add_test_suite name label)
@@ -23,6 +25,8 @@ lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_te
 lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
                   shaders/program_build_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
+lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp unit/local_correction_test.cpp)
+lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
                   gl/context_loss_test.cpp)
 

@@ -48,9 +48,24 @@ void add_room(Scene& scene, glm::vec3 centre = glm::vec3(0.0f), float half = kRo
     for (int f = 0; f < 6; ++f) scene.add_mesh(square_facing(centre + half * kAxes[f], -kAxes[f], half, kWallColors[f]));
 }
 
+// The room with its far (-Z) wall in 4 x 4 tiles of distinct colours, so that rays bent a little
+// further toward or away from the far wall see a different colour.
+void add_tiled_room(Scene& scene) {
+    for (int f = 0; f < 5; ++f) scene.add_mesh(square_facing(kRoomHalf * kAxes[f], -kAxes[f], kRoomHalf, kWallColors[f]));
+    const float tile_half = kRoomHalf / 4.0f;
+    for (int j = 0; j < 4; ++j) {
+        for (int i = 0; i < 4; ++i) {
+            const glm::vec3 centre(-kRoomHalf + (2.0f * float(i) + 1.0f) * tile_half,
+                                   -kRoomHalf + (2.0f * float(j) + 1.0f) * tile_half, -kRoomHalf);
+            const glm::vec3 color(float(i + 1) / 5.0f, float(j + 1) / 5.0f, 0.5f);
+            scene.add_mesh(quad(centre, {tile_half, 0, 0}, {0, tile_half, 0}, color));  // faces +z, into the room
+        }
+    }
+}
+
 // The wall of the room (half size kRoomHalf at the origin) that a ray from `origin` inside it hits, or -1 when
 // the hit point lies within `margin` of an edge of the wall.
-int room_wall_hit(glm::vec3 origin, glm::vec3 direction, float margin = 0.01f) {
+int room_wall_hit(glm::vec3 origin, glm::vec3 direction, float margin = 0.01f, glm::vec3* point = nullptr) {
     float nearest = INFINITY;
     int axis = -1;
     for (int a = 0; a < 3; ++a) {
@@ -62,7 +77,44 @@ int room_wall_hit(glm::vec3 origin, glm::vec3 direction, float margin = 0.01f) {
     for (int a = 0; a < 3; ++a) {
         if (a != axis && std::abs(p[a]) > kRoomHalf - margin) return -1;
     }
+    if (point) *point = p;
     return 2 * axis + (direction[axis] > 0 ? 0 : 1);
+}
+
+// The colour a ray from inside add_tiled_room's room sees, worked out analytically; false when its hit lies
+// within `margin` of a seam between walls or tiles.
+bool tiled_room_color(glm::vec3 origin, glm::vec3 direction, glm::vec3* color, float margin = 0.02f) {
+    glm::vec3 p;
+    const int wall = room_wall_hit(origin, direction, margin, &p);
+    if (wall < 0) return false;
+    if (wall != 5) {
+        *color = kWallColors[wall];
+        return true;
+    }
+    const float tile = kRoomHalf / 2.0f;  // 4 tiles across the wall
+    const glm::vec2 in_tiles = (glm::vec2(p) + kRoomHalf) / tile;
+    const glm::vec2 index = glm::floor(in_tiles), from_seam = glm::min(in_tiles - index, index + 1.0f - in_tiles);
+    if (std::min(from_seam.x, from_seam.y) * tile < margin) return false;
+    *color = glm::vec3((index.x + 1.0f) / 5.0f, (index.y + 1.0f) / 5.0f, 0.5f);
+    return true;
+}
+
+// Among the pixels of `image` whose expected colour `expected(x, y, &colour)` can call, the fraction that
+// match it (to float rounding); `callable` gets their number.
+template <typename Expected>
+double fraction_matching(const Image& image, const Expected& expected, int* callable) {
+    int match = 0;
+    *callable = 0;
+    for (uint32_t y = 0; y < image.height; ++y) {
+        for (uint32_t x = 0; x < image.width; ++x) {
+            glm::vec3 color;
+            if (!expected(x, y, &color)) continue;
+            ++*callable;
+            const glm::vec3 actual = image.rgb[size_t(y) * image.width + x];
+            match += glm::all(glm::lessThan(glm::abs(actual - color), glm::vec3(1e-5f)));
+        }
+    }
+    return *callable ? double(match) / *callable : 0.0;
 }
 
 View look_at(glm::vec3 eye, glm::vec3 target, float fov_degrees, uint32_t size) {
@@ -141,7 +193,7 @@ TEST(Intersect, QuadHitsBackFacesMissesAndInterpolation) {
     EXPECT_TRUE(front.front_face);
     EXPECT_EQ(front.mesh, 0);
 
-    const Hit back = scene.intersect({0.5f, -0.25f, -4}, {0, 0, 1});
+    const Hit back = scene.intersect({0.5f, -0.5f, -4}, {0, 0, 1});
     ASSERT_TRUE(back.hit);
     EXPECT_FLOAT_EQ(back.t, 2.0f);
     EXPECT_FALSE(back.front_face);
@@ -152,17 +204,17 @@ TEST(Intersect, QuadHitsBackFacesMissesAndInterpolation) {
     EXPECT_FALSE(scene.intersect({3, 0, 0}, {0, 0, -1}).hit);
     EXPECT_FALSE(scene.intersect({0, 0, 0}, {0, 0, -1}, 2.5f).hit) << "t_near past the quad";
 
-    // (0.5, -0.25) lies in triangle (0, 1, 2): p = p0 + 0.375 (p1 - p0) + 0.375 (p2 - p0), so weights
-    // 0.25, 0.375, 0.375 for vertices 0, 1, 2.
-    const Hit inner = scene.intersect({0, 0, 0}, glm::vec3(0.5f, -0.25f, -2.0f));
+    // (0.5, -0.5) lies in triangle (0, 1, 2): p = p0 + 0.5 (p1 - p0) + 0.25 (p2 - p0), so weights
+    // 0.25, 0.5, 0.25 for vertices 0, 1, 2.
+    const Hit inner = scene.intersect({0, 0, 0}, glm::vec3(0.5f, -0.5f, -2.0f));
     ASSERT_TRUE(inner.hit);
     EXPECT_FLOAT_EQ(inner.t, 1.0f);
-    const glm::vec3 expected_normal = glm::normalize(0.25f * normals[0] + 0.375f * normals[1] + 0.375f * normals[2]);
+    const glm::vec3 expected_normal = glm::normalize(0.25f * normals[0] + 0.5f * normals[1] + 0.25f * normals[2]);
     expect_vec3_near(inner.shading_normal, expected_normal, 1e-5f, "interpolated normal");
     EXPECT_NEAR(inner.texcoord.x, 0.75f, 1e-6f);
-    EXPECT_NEAR(inner.texcoord.y, 0.375f, 1e-6f);
+    EXPECT_NEAR(inner.texcoord.y, 0.25f, 1e-6f);
 
-    const Hit inner_back = scene.intersect({0.5f, -0.25f, -3}, {0, 0, 1});
+    const Hit inner_back = scene.intersect({0.5f, -0.5f, -3}, {0, 0, 1});
     ASSERT_TRUE(inner_back.hit);
     expect_vec3_near(inner_back.shading_normal, -expected_normal, 1e-5f, "flipped interpolated normal");
 }
@@ -311,6 +363,9 @@ TEST(Trace, ReflectionOffAMirrorFloor) {
     EXPECT_GT(misses, 100);
     EXPECT_EQ(walls_seen, (1 << 0) | (1 << 1) | (1 << 2) | (1 << 5)) << "side walls, ceiling and the far wall";
 
+    const Image again = lc_ref::trace(scene.mirror, scene.room, view, SecondaryRay{});
+    EXPECT_EQ(again.rgb, image.rgb) << "deterministic whatever the thread schedule";
+
     const Image primary = lc_ref::trace_primary(scene.mirror, view);
     EXPECT_EQ(primary.mask, image.mask);
     for (size_t i = 0; i < primary.rgb.size(); ++i) {
@@ -326,7 +381,7 @@ struct WaterPlane {
     WaterPlane() {
         water.add_mesh(square_facing({0, 0, 0}, {0, 1, 0}, 1.9f, glm::vec3(1.0f)));
         water.commit();
-        add_room(room);
+        add_tiled_room(room);
         room.commit();
     }
 };
@@ -368,6 +423,17 @@ TEST(Trace, RefractionThroughAWaterSurface) {
     EXPECT_GT(masked, 500);
     const Image water = lc_ref::trace(scene.water, scene.room, above, refraction(1.33f));
     EXPECT_GT(differs_from_straight_through(water, scene.water, scene.room, above, &masked), masked / 5);
+    // Snell's law at the plane, worked out on the test side.
+    int callable = 0;
+    const double matching = fraction_matching(water, [&](uint32_t x, uint32_t y, glm::vec3* color) {
+        const glm::vec3 d = pixel_direction(above, x, y);
+        if (d.y >= 0.0f) return false;
+        const glm::vec3 p = above.eye + (-above.eye.y / d.y) * d;
+        if (std::max(std::abs(p.x), std::abs(p.z)) > 1.85f) return false;  // near or past the water's edge
+        return tiled_room_color(p, glm::refract(d, glm::vec3(0, 1, 0), 1.0f / 1.33f), color);
+    }, &callable);
+    EXPECT_GT(callable, 500);
+    EXPECT_EQ(matching, 1.0);
 
     // From below, every ray that reaches the surface meets it under 30° of elevation, i.e. more than 60° from
     // the normal, past the critical angle asin(1 / 1.33) = 48.75°: total internal reflection everywhere.
@@ -421,7 +487,7 @@ TEST(Trace, TwoInterfacesThroughAGlassSphere) {
     Scene glass, room;
     glass.add_mesh(sphere);
     glass.commit();
-    add_room(room);
+    add_tiled_room(room);
     room.commit();
     const View view = look_at({0, 0.3f, 2.2f}, {0, 0, 0}, 40.0f, 48);
     const SecondaryRay::Kind kind = SecondaryRay::Kind::kTwoInterfaces;
@@ -439,11 +505,30 @@ TEST(Trace, TwoInterfacesThroughAGlassSphere) {
         for (int c = 0; c < 3; ++c) {
             ASSERT_TRUE(std::isfinite(lens.rgb[i][c]) && lens.rgb[i][c] >= 0.0f && lens.rgb[i][c] <= 1.0f) << i;
         }
-        black += lens.rgb[i] == glm::vec3(0.0f);  // internal reflections ran out, or a wall colour of 0
+        black += lens.rgb[i] == glm::vec3(0.0f);  // internal reflections ran out: no wall is black
         differ += lens.rgb[i] != straight.rgb[i];
     }
     EXPECT_LT(black, masked / 50) << "a sphere of ior > 1 has no total internal reflection to speak of";
     EXPECT_GT(differ, masked / 5) << "the sphere inverts the view behind it";
+
+    // The path through a perfect sphere, worked out on the test side: refract in, cross the chord, refract out.
+    // The tessellated sphere bends rays a little differently, so compare away from the silhouette and allow a few
+    // pixels whose far-wall hit lands on the other side of a seam.
+    int callable = 0;
+    const double matching = fraction_matching(lens, [&](uint32_t x, uint32_t y, glm::vec3* color) {
+        const glm::vec3 d = pixel_direction(view, x, y);
+        const float b = glm::dot(view.eye, d), c = glm::dot(view.eye, view.eye) - 0.25f;
+        if (b * b - c <= 0.0f) return false;
+        const glm::vec3 entry = view.eye + (-b - std::sqrt(b * b - c)) * d;
+        const glm::vec3 entry_normal = entry / 0.5f;
+        if (-glm::dot(entry_normal, d) < 0.3f) return false;  // too near the silhouette
+        const glm::vec3 inside = glm::refract(d, entry_normal, 1.0f / 1.5f);
+        const glm::vec3 exit = entry - 2.0f * glm::dot(entry, inside) * inside;
+        const glm::vec3 out = glm::refract(inside, -exit / 0.5f, 1.5f);
+        return tiled_room_color(exit, out, color, 0.05f);
+    }, &callable);
+    EXPECT_GT(callable, 200);
+    EXPECT_GT(matching, 0.99);
 }
 
 TEST(Performance, PrintsTimings) {

@@ -37,7 +37,8 @@ void LogCapture::callback(lc_log_level level, const char* message, void* user) {
 void GlTest::SetUp() {
     lc_platform_desc desc{};
     desc.backend = GetParam();
-    desc.width = desc.height = kSize;
+    desc.width = desc.height = size_;
+    desc.color_format = color_format_;
     char error[512] = "";
     platform_ = lc_platform_create(&desc, error, sizeof error);
     if (!platform_) {
@@ -66,8 +67,14 @@ lc_context* GlTest::make_context(uint32_t flags) {
 }
 
 std::vector<uint8_t> GlTest::read_rgba8() {
-    std::vector<uint8_t> pixels(size_t(kSize) * kSize * 4);
+    std::vector<uint8_t> pixels(size_t(size_) * size_ * 4);
     EXPECT_TRUE(lc_platform_read_rgba8(platform_, pixels.data()));
+    return pixels;
+}
+
+std::vector<float> GlTest::read_rgba32f() {
+    std::vector<float> pixels(size_t(size_) * size_ * 4);
+    EXPECT_TRUE(lc_platform_read_rgba32f(platform_, pixels.data()));
     return pixels;
 }
 

@@ -47,6 +47,11 @@ protected:
 
     // The offscreen image, top row first.
     std::vector<uint8_t> read_rgba8();
+    std::vector<float> read_rgba32f();  // needs color_format_ = RGBA32F
+
+    // Set in a derived fixture's constructor to change what SetUp makes.
+    uint32_t size_ = kSize;
+    lc_platform_color_format color_format_ = LC_PLATFORM_COLOR_RGBA8;
 
     lc_platform* platform_ = nullptr;
     lc_context* ctx_ = nullptr;

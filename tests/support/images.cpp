@@ -52,7 +52,10 @@ std::string current_test_file_name() {
     return name;
 }
 
-std::string write_failure_images(const std::string& name, const RgbaImage& actual, const RgbaImage& expected) {
+std::string write_failure_images(const std::string& test_name, const RgbaImage& actual, const RgbaImage& expected) {
+    std::string name = test_name;
+    for (char& c : name)
+        if (c == '/') c = '_';
     const std::filesystem::path folder = LC_TEST_OUTPUT_DIR;
     std::filesystem::create_directories(folder);
     RgbaImage diff = actual;

@@ -1,0 +1,122 @@
+// Refraction through one interface (a water plane: the technique is exact
+// there) and through a solid sphere (two interfaces in reality, one in the
+// technique), against the Embree ground truth.
+#include <cmath>
+#include <cstdlib>
+
+#include "support/mirror_check.h"
+#include "support/room_test.h"
+
+namespace lc_test {
+namespace {
+
+lc_material glass(float ior) {
+    lc_material m{};
+    m.reflectivity = 1.0f;
+    m.ior = ior;
+    m.fresnel = LC_FRESNEL_NONE;  // the refracted ray alone, as the reference traces it
+    m.double_sided = 1;           // the water is seen from above and from below
+    return m;
+}
+
+lc_ref::SecondaryRay refraction(float ior) { return {lc_ref::SecondaryRay::Kind::kRefraction, ior}; }
+
+const Camera kAboveWater{{0.2f, 2.0f, 1.5f}, {0.0f, 0.0f, -1.0f}};
+
+class Refraction : public RoomTest {};
+
+TEST_P(Refraction, IndexOneIsAStraightLookThrough) {
+    expect_local_beats_infinite("water/ior1.00", water_plane(room_, 0.8f), glass(1.0f), refraction(1.0f), kAboveWater);
+}
+
+TEST_P(Refraction, WaterAndGlassIndicesMatchGroundTruth) {
+    const lc_ref::Mesh water = water_plane(room_, 0.8f);
+    expect_local_beats_infinite("water/ior1.33", water, glass(1.33f), refraction(1.33f), kAboveWater);
+    expect_local_beats_infinite("water/ior1.50", water, glass(1.5f), refraction(1.5f), kAboveWater);
+    expect_local_beats_infinite("water/ior1.33/corner", water, glass(1.33f), refraction(1.33f),
+                                {{-1.6f, 2.3f, -2.6f}, {1.5f, 0.0f, 1.0f}});
+}
+
+// From under the water, looking up beyond the critical angle (48.8 degrees
+// from the normal for 1.33): total internal reflection everywhere in view.
+// The result must be the reflection, never black.
+TEST_P(Refraction, TotalInternalReflectionReturnsTheReflection) {
+    const lc_ref::Mesh water = water_plane(room_, 0.8f);
+    const glm::vec3 eye(0.5f, 0.3f, 1.5f);
+    const Camera under{eye, eye + glm::vec3(0.0f, std::tan(glm::radians(20.0f)), -1.0f), 36.0f};
+    const lc_ref::SecondaryRay reflection{lc_ref::SecondaryRay::Kind::kReflection};
+    expect_local_beats_infinite("water/from-below-tir", water, glass(1.33f), reflection, under);
+    const RgbaImage local = draw(water, glass(1.33f), true, under);
+    const Expected expected = trace(water, reflection, under);
+    size_t black = 0;
+    for (size_t i = 0; i < expected.mask.size(); ++i)
+        if (expected.mask[i]) black += local.pixels[i * 4] + local.pixels[i * 4 + 1] + local.pixels[i * 4 + 2] == 0;
+    EXPECT_EQ(black, 0u);
+}
+
+// A solid glass sphere: the technique refracts once and looks up the room;
+// the truth refracts in and out. Reported, and held only to finite, bounded.
+TEST_P(Refraction, SolidSphereIsBoundedAgainstTwoInterfaces) {
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    const lc_ref::Mesh ball = sphere(centre, 0.55f);
+    const Camera camera{{-1.5f, 1.5f, 1.6f}, centre, 45.0f};
+    lc_material m = glass(1.5f);
+    m.double_sided = 0;
+    const RgbaImage local = draw(ball, m, true, camera);
+    const Expected truth = trace(ball, {lc_ref::SecondaryRay::Kind::kTwoInterfaces, 1.5f}, camera);
+    const Expected one = trace(ball, refraction(1.5f), camera);
+    const ImageError vs_truth = compare_rgb(local, truth.image, truth.mask, kPixelThreshold);
+    const ImageError vs_one = compare_rgb(local, one.image, one.mask, kPixelThreshold);
+    std::printf("[ measured ] glass sphere, local single interface vs two-interface truth: %s\n"
+                "[ measured ] glass sphere, local single interface vs single-interface trace: %s\n",
+                describe(vs_truth).c_str(), describe(vs_one).c_str());
+    if (std::getenv("LC_TEST_WRITE_IMAGES")) {
+        write_failure_images(current_test_file_name() + ".vs_truth", local, truth.image);
+        write_failure_images(current_test_file_name() + ".vs_one", local, one.image);
+    }
+    EXPECT_GT(vs_truth.pixels, 1000u);
+    EXPECT_LE(vs_truth.mean, 100.0) << "bounded: not garbage";
+    // Against its own single-interface trace the technique is exact up to
+    // filtering, as on the flat water.
+    EXPECT_LE(vs_one.mean, kMaxMean);
+    size_t black = 0;  // what a NaN would have become
+    for (size_t i = 0; i < truth.mask.size(); ++i)
+        if (truth.mask[i]) black += local.pixels[i * 4] + local.pixels[i * 4 + 1] + local.pixels[i * 4 + 2] == 0;
+    EXPECT_EQ(black, 0u);
+}
+
+LC_INSTANTIATE_GL_TEST(Refraction);
+
+class RefractionMirror : public RoomTest {
+protected:
+    RefractionMirror() {
+        size_ = 64;
+        color_format_ = LC_PLATFORM_COLOR_RGBA32F;
+    }
+};
+
+TEST_P(RefractionMirror, ShaderDirectionEqualsCppMirror) {
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    lc_mesh mesh{0};
+    ASSERT_EQ(create_module_mesh(ctx_, sphere(centre, 0.55f), &mesh), LC_OK);
+    const Camera camera{{-1.5f, 1.5f, 1.6f}, centre, 45.0f};
+    lc_draw_desc d{};
+    d.mesh = mesh;
+    d.material = glass(1.33f);
+    d.material.double_sided = 0;
+    d.material.environment = box_probe_;
+    const glm::mat4 vp = camera.view_projection();
+    std::copy_n(&vp[0][0], 16, d.view_projection);
+    std::copy_n(&camera.eye[0], 3, d.camera_position);
+    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_);
+    ASSERT_EQ(check.error, "") << log_.errors();
+    std::printf("[ measured ] %zu fragments, largest relative difference %.3g\n", check.fragments, check.max_relative);
+    EXPECT_GT(check.fragments, 500u);
+    EXPECT_EQ(check.non_finite, 0u);
+    EXPECT_LE(check.max_relative, 1e-5);
+}
+
+LC_INSTANTIATE_GL_TEST(RefractionMirror);
+
+}  // namespace
+}  // namespace lc_test

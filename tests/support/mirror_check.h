@@ -1,0 +1,27 @@
+// Holds the shader's locally corrected lookup direction to the C++ mirror
+// (module/src/math/local_correction.h): the debug variant writes, as floats,
+// the shaded point, view direction and normal it used and the direction it
+// looked up; the mirror recomputes the last from the first three.
+#pragma once
+
+#include <string>
+
+#include "localcube/localcube.h"
+#include "localcube/platform.h"
+#include "support/room_scene.h"
+
+namespace lc_test {
+
+struct MirrorCheck {
+    size_t fragments = 0;      // covered pixels compared
+    double max_relative = 0;   // largest |gpu - mirror| / |mirror|
+    size_t non_finite = 0;     // fragments where the GPU wrote NaN or inf
+    std::string error;         // a failed call, if any
+};
+
+// Draws `draw` (whose material's probe is the room's box probe) four times
+// with the debug output variant into `platform` (an RGBA32F one) and
+// compares every covered pixel.
+MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const lc_draw_desc& draw, const Room& room);
+
+}  // namespace lc_test

@@ -1,0 +1,55 @@
+// The scene of the reflection and refraction tests: a box room whose six
+// walls carry distinct, detailed textures and nothing inside, so the box is
+// an exact proxy and the local correction is exact up to filtering. The same
+// triangles go to the module (lc_mesh) and to the Embree reference.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "localcube/localcube.h"
+#include "reference/reference.h"
+
+namespace lc_test {
+
+struct Room {
+    glm::vec3 box_min{-2.0f, 0.0f, -3.0f};
+    glm::vec3 box_max{3.0f, 2.5f, 2.0f};
+    glm::vec3 capture{0.7f, 1.1f, -0.6f};  // off-centre on every axis
+};
+
+// Fills `environment` with the room's six inward-facing textured walls, and commits it.
+void add_room_walls(const Room& room, lc_ref::Scene* environment);
+
+// Surfaces placed in the room, as triangle meshes with smooth normals.
+lc_ref::Mesh floor_mirror(const Room& room);   // a quad a little above the floor, facing +y
+lc_ref::Mesh wall_mirror(const Room& room);    // a quad a little in front of the +x wall, facing -x
+lc_ref::Mesh sphere(glm::vec3 centre, float radius, int rings = 48, int segments = 96);
+lc_ref::Mesh water_plane(const Room& room, float height);  // spans the room, facing +y
+
+// Registers a reference mesh with the module (positions, normals, texcoords, indices).
+lc_result create_module_mesh(lc_context* ctx, const lc_ref::Mesh& mesh, lc_mesh* out);
+
+// Registers six RGBA8 faces as a cubemap (no mips: lookups at level 0, like the reference's rays).
+lc_result create_module_cubemap(lc_context* ctx, const std::vector<std::vector<uint8_t>>& faces, int size,
+                                lc_cubemap* out);
+
+// A probe of `cubemap` captured at room.capture: boxed (local) or infinite.
+lc_result create_room_probe(lc_context* ctx, const Room& room, lc_cubemap cubemap, bool local, lc_probe* out);
+
+// A camera: world-to-clip for a square image, with its eye.
+struct Camera {
+    glm::vec3 eye, target;
+    float fov_degrees = 60.0f;
+    glm::mat4 view_projection() const;
+};
+
+lc_ref::View reference_view(const Camera& camera, uint32_t size);
+
+// Shrinks a mask by one pixel (a pixel stays only if its 4 neighbours are
+// set), so silhouette pixels, where rasterization and ray casting may
+// disagree about coverage, are not compared.
+std::vector<uint8_t> erode(const std::vector<uint8_t>& mask, uint32_t width, uint32_t height);
+
+}  // namespace lc_test

@@ -1,0 +1,55 @@
+// A GL test fixture in the textured box room: the room traced once into a
+// cubemap by the reference, the same cubemap registered twice in the
+// module (as a box probe and as an infinite one), and helpers to draw a
+// surface and compare it with the reference's trace of the same view.
+#pragma once
+
+#include <string>
+
+#include "support/gl_fixture.h"
+#include "support/images.h"
+#include "support/room_scene.h"
+
+namespace lc_test {
+
+class RoomTest : public GlTest {
+protected:
+    static constexpr int kCubemapSize = 512;  // see the thresholds below
+    static constexpr uint32_t kImageSize = 128;
+
+    RoomTest() { size_ = kImageSize; }
+    void SetUp() override;
+
+    // The room's environment scene and its traced cubemap faces, made once per process.
+    static const lc_ref::Scene& environment();
+    static const std::vector<std::vector<uint8_t>>& cubemap_faces();
+
+    // Draws `surface` with `material` (its environment set to the box or the
+    // infinite probe) from `camera`; the image read back.
+    RgbaImage draw(const lc_ref::Mesh& surface, lc_material material, bool local, const Camera& camera);
+
+    // The reference's trace of the same view, and the pixels to compare.
+    struct Expected {
+        RgbaImage image;
+        std::vector<uint8_t> mask;  // primary ray hit the surface, eroded by a pixel
+    };
+    Expected trace(const lc_ref::Mesh& surface, const lc_ref::SecondaryRay& ray, const Camera& camera);
+
+    // Compares local and infinite drawings of one view with the reference,
+    // prints the figures, and asserts: local mean <= kMaxMean and p99 <=
+    // kMaxP99, infinite mean at least kControlRatio times the local mean.
+    void expect_local_beats_infinite(const std::string& view, const lc_ref::Mesh& surface, lc_material material,
+                                     const lc_ref::SecondaryRay& ray, const Camera& camera);
+
+    // Thresholds in 0-255 units, tighter than the 2 / 24 first asked for.
+    // What is left is the cubemap's resolution: with 512^2 faces the worst
+    // view measures mean 0.61, p99 11; with 256^2 faces the same views
+    // measured mean 1.1-1.8, p99 16-24 (error at the texture's sharp edges).
+    static constexpr double kMaxMean = 1.0, kMaxP99 = 16.0, kPixelThreshold = 24.0, kControlRatio = 5.0;
+
+    Room room_;
+    lc_cubemap cubemap_{0};
+    lc_probe box_probe_{0}, infinite_probe_{0};
+};
+
+}  // namespace lc_test
