@@ -3,10 +3,12 @@
 #include <GLES3/gl3.h>
 
 #include <cstring>
+#include <filesystem>
 
 #include "gl/gl_api.h"
 #include "shaders/program_cache.h"
 #include "support/gl_fixture.h"
+#include "support/images.h"
 #include "support/mirror_sphere.h"
 
 namespace lc_test {
@@ -161,17 +163,61 @@ protected:
         GlTest::TearDown();
     }
 
-    // Every public entry point that touches GL, each once.
+    // Every public entry point that touches GL, each once, and lc_draw with
+    // the variant that binds the most (base texture, box probe, refraction).
     void call_every_gl_entry_point() {
         MirrorSphere scene;
         ASSERT_EQ(create_mirror_sphere(ctx_, &scene, 8), LC_OK) << log_.errors();
         ASSERT_EQ(lc_draw(ctx_, &scene.draw), LC_OK) << log_.errors();
         scene.draw.material.reflectivity = 0.0f;
         ASSERT_EQ(lc_draw(ctx_, &scene.draw), LC_OK) << log_.errors();
+
+        const std::vector<uint8_t> texel(8 * 8 * 4, 200);
+        lc_texture_desc texture_desc{};
+        texture_desc.image = lc_image{8, 8, texel.data()};
+        texture_desc.mips = LC_MIPS_GENERATE;
+        lc_texture texture;
+        ASSERT_EQ(lc_texture_create(ctx_, &texture_desc, &texture), LC_OK) << log_.errors();
+        const std::vector<std::string> paths = write_face_files();
+        lc_cubemap_file_desc file_desc{};
+        for (int f = 0; f < 6; ++f) file_desc.face_paths[f] = paths[size_t(f)].c_str();
+        lc_cubemap loaded;
+        ASSERT_EQ(lc_cubemap_load(ctx_, &file_desc, &loaded), LC_OK) << log_.errors();
+        lc_probe_desc box{};
+        box.cubemap = loaded;
+        box.proxy = LC_PROXY_BOX;
+        for (int i = 0; i < 3; ++i) {
+            box.box_min[i] = -4.0f;
+            box.box_max[i] = 4.0f;
+        }
+        lc_probe probe;
+        ASSERT_EQ(lc_probe_create(ctx_, &box, &probe), LC_OK) << log_.errors();
+        lc_draw_desc rich = scene.draw;
+        rich.material.base_texture = texture;
+        rich.material.environment = probe;
+        rich.material.reflectivity = 0.5f;
+        rich.material.ior = 1.33f;
+        ASSERT_EQ(lc_draw(ctx_, &rich), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
+        ASSERT_EQ(lc_cubemap_destroy(ctx_, loaded), LC_OK);
+        ASSERT_EQ(lc_texture_destroy(ctx_, texture), LC_OK);
         ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
         ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
         ASSERT_EQ(lc_mesh_destroy(ctx_, scene.mesh), LC_OK);
         ASSERT_EQ(lc_cubemap_destroy(ctx_, scene.cubemap), LC_OK);
+    }
+
+    // Six 4x4 PNG faces for lc_cubemap_load.
+    std::vector<std::string> write_face_files() {
+        const std::filesystem::path folder = std::filesystem::path(LC_TEST_OUTPUT_DIR) / current_test_file_name();
+        std::filesystem::create_directories(folder);
+        std::vector<std::string> paths;
+        const std::vector<uint8_t> texels(4 * 4 * 4, 128);
+        for (int f = 0; f < 6; ++f) {
+            paths.push_back((folder / ("face" + std::to_string(f) + ".png")).string());
+            lc_platform_write_png(paths.back().c_str(), 4, 4, texels.data());
+        }
+        return paths;
     }
 
     lc::detail::GlApi gl_;

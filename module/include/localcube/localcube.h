@@ -175,8 +175,9 @@ LC_API void lc_context_destroy(lc_context* ctx);
  * call is made. Handles stay valid. Calling it twice is harmless. */
 LC_API lc_result lc_context_lost(lc_context* ctx);
 
-/* A new GL context is current: reload entry points and recreate every mesh
- * and cubemap from its CPU copy. Programs are rebuilt on the next draw.
+/* A new GL context is current: reload entry points and recreate every mesh,
+ * cubemap and texture from its CPU copy (imported cubemaps wait for
+ * lc_cubemap_set_import). Programs are rebuilt on the next draw.
  * Errors: as lc_context_create; on failure the context stays lost and may be
  * restored again. GL state touched: texture and buffer groups. */
 LC_API lc_result lc_context_restored(lc_context* ctx);
@@ -490,9 +491,10 @@ typedef struct lc_draw_desc {
  * of mesh and host geometry), LC_ERROR_INVALID_HANDLE (mesh, probe or its
  * cubemap, texture), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST (also for an
  * imported cubemap not yet set again after a loss).
- * GL state touched: program, vertex array, active texture and unit 0..1
- * bindings and samplers, depth, blend, culling, stencil/scissor enables,
- * colour mask, cube-map seamless. */
+ * GL state touched: program, vertex array, active texture and the
+ * bindings and samplers of units 0 (environment) and 1 (base texture),
+ * depth, blend, culling, stencil/scissor enables, colour mask, cube-map
+ * seamless. */
 LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
 
 #ifdef __cplusplus
