@@ -163,6 +163,68 @@ TEST_P(ApiErrors, DrawDescriptionsAreValidated) {
     expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "camera_position holds NaN or inf");
 }
 
+TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
+    lc_probe_desc d{};
+    d.cubemap = scene_.cubemap;
+    d.proxy = LC_PROXY_BOX;
+    d.label = "room";
+    const float lo[3] = {-1, 0, -2}, hi[3] = {1, 2, 2};
+    auto reset = [&] {
+        d.proxy = LC_PROXY_BOX;
+        for (int i = 0; i < 3; ++i) {
+            d.box_min[i] = lo[i];
+            d.box_max[i] = hi[i];
+            d.position[i] = 0.5f * (lo[i] + hi[i]);
+        }
+    };
+    lc_probe probe{99};
+    reset();
+    d.box_min[1] = 2.0f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "lc_probe_create(room): box_min.y 2 is not below box_max.y 2");
+    EXPECT_EQ(probe.id, 0u);
+    reset();
+    d.box_max[2] = kNaN;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "box holds NaN or inf");
+    reset();
+    d.position[0] = 1.5f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "outside the box");
+    reset();
+    d.box_max[0] = -1.0f + 1e-7f;
+    d.position[0] = -1.0f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "longer than it is thin");
+    reset();
+    d.proxy = lc_proxy(7);
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "unknown proxy type");
+    reset();
+    d.cubemap = lc_cubemap{0};
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_HANDLE, "is not a live cubemap");
+
+    // A capture point on a face is allowed; an update that fails keeps the old probe.
+    reset();
+    d.cubemap = scene_.cubemap;
+    d.position[0] = hi[0];
+    ASSERT_EQ(lc_probe_create(ctx_, &d, &probe), LC_OK) << log_.errors();
+    d.box_min[0] = 5.0f;
+    expect_rejected(lc_probe_update(ctx_, probe, &d), LC_ERROR_INVALID_ARGUMENT, "lc_probe_update(room)");
+    lc_draw_desc draw = scene_.draw;
+    draw.material.environment = probe;
+    EXPECT_EQ(lc_draw(ctx_, &draw), LC_OK) << "the probe still holds its valid box: " << log_.errors();
+    EXPECT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
+    expect_rejected(lc_probe_destroy(ctx_, probe), LC_ERROR_INVALID_HANDLE, "is not a live probe");
+}
+
+TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
+    lc_draw_desc d = scene_.draw;
+    d.material.ior = 0.1f;
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.ior is neither 0 nor in [0.25, 4]");
+    d.material.ior = 1.33f;
+    d.material.fresnel = lc_fresnel(9);
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.fresnel is unknown");
+    d = scene_.draw;
+    d.material.roughness = -0.5f;
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.roughness is outside [0, 1]");
+}
+
 LC_INSTANTIATE_GL_TEST(ApiErrors);
 
 }  // namespace
