@@ -50,6 +50,28 @@ lc_result require_current(const lc_context* ctx, const char* call);  // not lost
 
 namespace lc::detail {
 
+// The opening checks of every lc_*_create: clears *out, then requires the
+// context (not lost, when the call makes GL objects) and non-NULL desc and out.
+template <typename Desc, typename Handle>
+lc_result begin_create(const lc_context* ctx, const Desc* desc, Handle* out, const char* call, bool makes_gl_objects) {
+    if (out) *out = Handle{0};
+    if (lc_result r = makes_gl_objects ? require_current(ctx, call) : require_context(ctx, call)) return r;
+    if (!desc || !out) {
+        ctx->log.error("%s: %s is NULL", call, desc ? "out" : "desc");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    return LC_OK;
+}
+
+// False, after logging "<call>(<label>): too many <kinds>", when `pool` is full.
+template <typename T>
+bool pool_has_room(const lc_context* ctx, const HandlePool<T>& pool, const char* call, const char* label,
+                   const char* kinds) {
+    if (!pool.full()) return true;
+    ctx->log.error("%s(%s): too many %s (limit %u)", call, label, kinds, HandlePool<T>::kMaxSlots);
+    return false;
+}
+
 // The live object behind a handle, or nullptr after logging
 // "<call>: handle 0x... is not a live <kind> of this context".
 template <typename T>
@@ -57,6 +79,17 @@ T* lookup(const lc_context* ctx, const HandlePool<T>& pool, uint32_t id, const c
     T* object = pool.get(id);
     if (!object) ctx->log.error("%s: handle 0x%08x is not a live %s of this context", call, id, kind);
     return object;
+}
+
+// lc_*_destroy: the object's GL objects (unless the context is lost), then its slot.
+template <typename T>
+lc_result destroy_object(lc_context* ctx, HandlePool<T>& pool, uint32_t id, const char* call, const char* kind) {
+    if (lc_result r = require_context(ctx, call)) return r;
+    T* object = lookup(ctx, pool, id, call, kind);
+    if (!object) return LC_ERROR_INVALID_HANDLE;
+    if (!ctx->lost) object->destroy_gl(ctx->gl);
+    pool.erase(id);
+    return LC_OK;
 }
 
 }  // namespace lc::detail

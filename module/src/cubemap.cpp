@@ -108,18 +108,10 @@ void Cubemap::destroy_gl(const GlApi& gl) {
 using namespace lc::detail;
 
 extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_desc* desc, lc_cubemap* out) {
-    if (out) *out = lc_cubemap{0};
-    if (lc_result r = require_current(ctx, "lc_cubemap_create")) return r;
-    if (!desc || !out) {
-        ctx->log.error("lc_cubemap_create: %s is NULL", desc ? "out" : "desc");
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_create", true)) return r;
     const char* label = desc->label ? desc->label : "cubemap";
     if (lc_result r = validate(ctx->log, *desc, label)) return r;
-    if (ctx->cubemaps.full()) {
-        ctx->log.error("lc_cubemap_create(%s): too many cubemaps (limit %u)", label, HandlePool<Cubemap>::kMaxSlots);
-        return LC_ERROR_LIMIT_REACHED;
-    }
+    if (!pool_has_room(ctx, ctx->cubemaps, "lc_cubemap_create", label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
 
     const FormatInfo info = format_info(desc->format);
     auto cubemap = std::make_unique<Cubemap>();
@@ -148,12 +140,7 @@ extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_
 }
 
 extern "C" LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap) {
-    if (lc_result r = require_context(ctx, "lc_cubemap_destroy")) return r;
-    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_destroy", "cubemap");
-    if (!c) return LC_ERROR_INVALID_HANDLE;
-    if (!ctx->lost) c->destroy_gl(ctx->gl);
-    ctx->cubemaps.erase(cubemap.id);
-    return LC_OK;
+    return destroy_object(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_destroy", "cubemap");
 }
 
 extern "C" LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint32_t* out) {
@@ -169,12 +156,7 @@ extern "C" LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cu
 }
 
 extern "C" LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_import_desc* desc, lc_cubemap* out) {
-    if (out) *out = lc_cubemap{0};
-    if (lc_result r = require_context(ctx, "lc_cubemap_import")) return r;
-    if (!desc || !out) {
-        ctx->log.error("lc_cubemap_import: %s is NULL", desc ? "out" : "desc");
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_import", false)) return r;
     const char* label = desc->label ? desc->label : "imported cubemap";
     const uint32_t levels = desc->mip_levels ? desc->mip_levels : 1;
     if (desc->gl_texture == 0 || desc->size == 0 || desc->size > kMaxCubemapSize ||
@@ -183,10 +165,7 @@ extern "C" LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_
                        desc->gl_texture, desc->size, levels);
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    if (ctx->cubemaps.full()) {
-        ctx->log.error("lc_cubemap_import(%s): too many cubemaps (limit %u)", label, HandlePool<Cubemap>::kMaxSlots);
-        return LC_ERROR_LIMIT_REACHED;
-    }
+    if (!pool_has_room(ctx, ctx->cubemaps, "lc_cubemap_import", label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
     auto cubemap = std::make_unique<Cubemap>();
     cubemap->label = label;
     cubemap->size = desc->size;

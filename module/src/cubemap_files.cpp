@@ -117,12 +117,7 @@ const CrossCell kVerticalCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false}
 using namespace lc::detail;
 
 extern "C" LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_file_desc* desc, lc_cubemap* out) {
-    if (out) *out = lc_cubemap{0};
-    if (lc_result r = require_current(ctx, "lc_cubemap_load")) return r;
-    if (!desc || !out) {
-        ctx->log.error("lc_cubemap_load: %s is NULL", desc ? "out" : "desc");
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_load", true)) return r;
     if (unsigned(desc->layout) >= LC_LAYOUT_COUNT) {
         ctx->log.error("lc_cubemap_load: unknown layout %d", int(desc->layout));
         return LC_ERROR_INVALID_ARGUMENT;

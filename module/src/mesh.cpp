@@ -100,18 +100,10 @@ lc_result validate(const Logger& log, const lc_mesh_desc& d, const char* label) 
 using namespace lc::detail;
 
 extern "C" LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* desc, lc_mesh* out) {
-    if (out) *out = lc_mesh{0};
-    if (lc_result r = require_current(ctx, "lc_mesh_create")) return r;
-    if (!desc || !out) {
-        ctx->log.error("lc_mesh_create: %s is NULL", desc ? "out" : "desc");
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
+    if (lc_result r = begin_create(ctx, desc, out, "lc_mesh_create", true)) return r;
     const char* label = desc->label ? desc->label : "mesh";
     if (lc_result r = validate(ctx->log, *desc, label)) return r;
-    if (ctx->meshes.full()) {
-        ctx->log.error("lc_mesh_create(%s): too many meshes (limit %u)", label, HandlePool<Mesh>::kMaxSlots);
-        return LC_ERROR_LIMIT_REACHED;
-    }
+    if (!pool_has_room(ctx, ctx->meshes, "lc_mesh_create", label, "meshes")) return LC_ERROR_LIMIT_REACHED;
 
     auto mesh = std::make_unique<Mesh>();
     mesh->label = label;
@@ -134,10 +126,5 @@ extern "C" LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* 
 }
 
 extern "C" LC_API lc_result lc_mesh_destroy(lc_context* ctx, lc_mesh mesh) {
-    if (lc_result r = require_context(ctx, "lc_mesh_destroy")) return r;
-    Mesh* m = lookup(ctx, ctx->meshes, mesh.id, "lc_mesh_destroy", "mesh");
-    if (!m) return LC_ERROR_INVALID_HANDLE;
-    if (!ctx->lost) m->destroy_gl(ctx->gl);
-    ctx->meshes.erase(mesh.id);
-    return LC_OK;
+    return destroy_object(ctx, ctx->meshes, mesh.id, "lc_mesh_destroy", "mesh");
 }

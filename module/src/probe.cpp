@@ -53,19 +53,11 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
 using namespace lc::detail;
 
 extern "C" LC_API lc_result lc_probe_create(lc_context* ctx, const lc_probe_desc* desc, lc_probe* out) {
-    if (out) *out = lc_probe{0};
-    if (lc_result r = require_context(ctx, "lc_probe_create")) return r;
-    if (!desc || !out) {
-        ctx->log.error("lc_probe_create: %s is NULL", desc ? "out" : "desc");
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
+    if (lc_result r = begin_create(ctx, desc, out, "lc_probe_create", false)) return r;
     auto probe = std::make_unique<Probe>();
     if (lc_result r = validate(ctx, *desc, "lc_probe_create", probe.get())) return r;
-    if (ctx->probes.full()) {
-        ctx->log.error("lc_probe_create(%s): too many probes (limit %u)", probe->label.c_str(),
-                       HandlePool<Probe>::kMaxSlots);
+    if (!pool_has_room(ctx, ctx->probes, "lc_probe_create", probe->label.c_str(), "probes"))
         return LC_ERROR_LIMIT_REACHED;
-    }
     out->id = ctx->probes.insert(std::move(probe));
     return LC_OK;
 }
@@ -85,8 +77,5 @@ extern "C" LC_API lc_result lc_probe_update(lc_context* ctx, lc_probe probe, con
 }
 
 extern "C" LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe) {
-    if (lc_result r = require_context(ctx, "lc_probe_destroy")) return r;
-    if (!lookup(ctx, ctx->probes, probe.id, "lc_probe_destroy", "probe")) return LC_ERROR_INVALID_HANDLE;
-    ctx->probes.erase(probe.id);
-    return LC_OK;
+    return destroy_object(ctx, ctx->probes, probe.id, "lc_probe_destroy", "probe");
 }

@@ -67,6 +67,8 @@ struct Probe {
     uint32_t cubemap = 0;  // handle id
     lc_proxy proxy = LC_PROXY_INFINITE;
     glm::dvec3 position{0.0}, box_min{0.0}, box_max{0.0};
+
+    void destroy_gl(const GlApi&) {}  // nothing of its own in GL
 };
 
 // The full mip chain length of a square image: floor(log2(size)) + 1.

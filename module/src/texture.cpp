@@ -21,12 +21,7 @@ void Texture::destroy_gl(const GlApi& gl) {
 using namespace lc::detail;
 
 extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_desc* desc, lc_texture* out) {
-    if (out) *out = lc_texture{0};
-    if (lc_result r = require_current(ctx, "lc_texture_create")) return r;
-    if (!desc || !out) {
-        ctx->log.error("lc_texture_create: %s is NULL", desc ? "out" : "desc");
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
+    if (lc_result r = begin_create(ctx, desc, out, "lc_texture_create", true)) return r;
     const char* label = desc->label ? desc->label : "texture";
     const lc_image& image = desc->image;
     if (!image.pixels || image.width == 0 || image.height == 0 || image.width > 16384 || image.height > 16384) {
@@ -38,10 +33,7 @@ extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_
         ctx->log.error("lc_texture_create(%s): unknown mip mode %d", label, int(desc->mips));
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    if (ctx->textures.full()) {
-        ctx->log.error("lc_texture_create(%s): too many textures (limit %u)", label, HandlePool<Texture>::kMaxSlots);
-        return LC_ERROR_LIMIT_REACHED;
-    }
+    if (!pool_has_room(ctx, ctx->textures, "lc_texture_create", label, "textures")) return LC_ERROR_LIMIT_REACHED;
     auto texture = std::make_unique<Texture>();
     texture->label = label;
     texture->width = image.width;
@@ -63,10 +55,5 @@ extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_
 }
 
 extern "C" LC_API lc_result lc_texture_destroy(lc_context* ctx, lc_texture texture) {
-    if (lc_result r = require_context(ctx, "lc_texture_destroy")) return r;
-    Texture* t = lookup(ctx, ctx->textures, texture.id, "lc_texture_destroy", "texture");
-    if (!t) return LC_ERROR_INVALID_HANDLE;
-    if (!ctx->lost) t->destroy_gl(ctx->gl);
-    ctx->textures.erase(texture.id);
-    return LC_OK;
+    return destroy_object(ctx, ctx->textures, texture.id, "lc_texture_destroy", "texture");
 }
