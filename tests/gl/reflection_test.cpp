@@ -1,7 +1,6 @@
 // Locally corrected reflections in the textured box room, against the
 // Embree ground truth, with the infinite cubemap as the control; and the
 // shader's corrected direction against the C++ mirror.
-#include "support/mirror_check.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -51,26 +50,7 @@ protected:
 
 // The corrected lookup direction the shader computes equals the C++
 // mirror's within 1e-5 relative, fragment by fragment.
-TEST_P(ReflectionMirror, ShaderDirectionEqualsCppMirror) {
-    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
-    const lc_ref::Mesh ball = sphere(centre, 0.55f);
-    lc_mesh mesh{0};
-    ASSERT_EQ(create_module_mesh(ctx_, ball, &mesh), LC_OK);
-    const Camera camera{{-1.5f, 1.5f, 1.6f}, centre, 45.0f};
-    lc_draw_desc d{};
-    d.mesh = mesh;
-    d.material = mirror();
-    d.material.environment = box_probe_;
-    const glm::mat4 vp = camera.view_projection();
-    std::copy_n(&vp[0][0], 16, d.view_projection);
-    std::copy_n(&camera.eye[0], 3, d.camera_position);
-    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_);
-    ASSERT_EQ(check.error, "") << log_.errors();
-    std::printf("[ measured ] %zu fragments, largest relative difference %.3g\n", check.fragments, check.max_relative);
-    EXPECT_GT(check.fragments, 500u);
-    EXPECT_EQ(check.non_finite, 0u);
-    EXPECT_LE(check.max_relative, 1e-5);
-}
+TEST_P(ReflectionMirror, ShaderDirectionEqualsCppMirror) { expect_shader_equals_mirror(mirror()); }
 
 LC_INSTANTIATE_GL_TEST(ReflectionMirror);
 

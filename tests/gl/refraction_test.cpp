@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "support/mirror_check.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -96,24 +95,9 @@ protected:
 };
 
 TEST_P(RefractionMirror, ShaderDirectionEqualsCppMirror) {
-    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
-    lc_mesh mesh{0};
-    ASSERT_EQ(create_module_mesh(ctx_, sphere(centre, 0.55f), &mesh), LC_OK);
-    const Camera camera{{-1.5f, 1.5f, 1.6f}, centre, 45.0f};
-    lc_draw_desc d{};
-    d.mesh = mesh;
-    d.material = glass(1.33f);
-    d.material.double_sided = 0;
-    d.material.environment = box_probe_;
-    const glm::mat4 vp = camera.view_projection();
-    std::copy_n(&vp[0][0], 16, d.view_projection);
-    std::copy_n(&camera.eye[0], 3, d.camera_position);
-    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_);
-    ASSERT_EQ(check.error, "") << log_.errors();
-    std::printf("[ measured ] %zu fragments, largest relative difference %.3g\n", check.fragments, check.max_relative);
-    EXPECT_GT(check.fragments, 500u);
-    EXPECT_EQ(check.non_finite, 0u);
-    EXPECT_LE(check.max_relative, 1e-5);
+    lc_material m = glass(1.33f);
+    m.double_sided = 0;  // front faces only: the mirror check refracts with eta = 1 / ior
+    expect_shader_equals_mirror(m);
 }
 
 LC_INSTANTIATE_GL_TEST(RefractionMirror);

@@ -1,5 +1,7 @@
 #include "support/room_test.h"
 
+#include "support/mirror_check.h"
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -76,6 +78,26 @@ void RoomTest::expect_local_beats_infinite(const std::string& view, const lc_ref
     // Control: without the correction the same view must be far worse.
     EXPECT_GE(e_infinite.mean, kControlRatio * e_local.mean)
         << view << ": infinite " << describe(e_infinite) << " vs local " << describe(e_local);
+}
+
+void RoomTest::expect_shader_equals_mirror(lc_material material) {
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    lc_mesh mesh{0};
+    ASSERT_EQ(create_module_mesh(ctx_, sphere(centre, 0.55f), &mesh), LC_OK) << log_.errors();
+    const Camera camera{{-1.5f, 1.5f, 1.6f}, centre, 45.0f};
+    lc_draw_desc d{};
+    d.mesh = mesh;
+    d.material = material;
+    d.material.environment = box_probe_;
+    const glm::mat4 vp = camera.view_projection();
+    std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
+    std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
+    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_);
+    ASSERT_EQ(check.error, "") << log_.errors();
+    std::printf("[ measured ] %zu fragments, largest relative difference %.3g\n", check.fragments, check.max_relative);
+    EXPECT_GT(check.fragments, 500u);
+    EXPECT_EQ(check.non_finite, 0u);
+    EXPECT_LE(check.max_relative, 1e-5);
 }
 
 }  // namespace lc_test

@@ -45,6 +45,12 @@ protected:
     // What is left is the cubemap's resolution: with 512^2 faces the worst
     // view measures mean 0.61, p99 11; with 256^2 faces the same views
     // measured mean 1.1-1.8, p99 16-24 (error at the texture's sharp edges).
+    // Draws the test sphere with `material` (its environment set to the box
+    // probe) through the debug variant and asserts the shader's corrected
+    // direction equals the C++ mirror's within 1e-5 relative on every
+    // fragment. Needs an RGBA32F platform (color_format_).
+    void expect_shader_equals_mirror(lc_material material);
+
     static constexpr double kMaxMean = 1.0, kMaxP99 = 16.0, kPixelThreshold = 24.0, kControlRatio = 5.0;
 
     Room room_;
