@@ -25,7 +25,8 @@ lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_te
 lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
                   shaders/program_build_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
-lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp unit/local_correction_test.cpp)
+lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp unit/local_correction_test.cpp
+                  gl/cubemap_sources_test.cpp gl/material_test.cpp)
 lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
                   gl/context_loss_test.cpp)

@@ -39,7 +39,8 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     if (all_zero(d.view_projection, 16)) return fail("view_projection is all zero");
     if (!finite(d.camera_position, 3)) return fail("camera_position holds NaN or inf");
     const lc_material& m = d.material;
-    if (!finite(m.base_color, 3)) return fail("material.base_color holds NaN or inf");
+    for (float c : m.base_color)
+        if (!(c >= 0.0f && c <= 1.0f)) return fail("material.base_color is outside [0, 1] (or NaN)");
     if (!(m.reflectivity >= 0.0f && m.reflectivity <= 1.0f)) return fail("material.reflectivity is outside [0, 1]");
     if (!(m.roughness >= 0.0f && m.roughness <= 1.0f)) return fail("material.roughness is outside [0, 1]");
     if (!(m.ior == 0.0f || (m.ior >= 0.25f && m.ior <= 4.0f))) return fail("material.ior is neither 0 nor in [0.25, 4]");

@@ -221,6 +221,9 @@ TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
     d.material.fresnel = lc_fresnel(9);
     expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.fresnel is unknown");
     d = scene_.draw;
+    d.material.base_color[2] = 1.5f;
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.base_color is outside [0, 1]");
+    d = scene_.draw;
     d.material.roughness = -0.5f;
     expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.roughness is outside [0, 1]");
 }
