@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "math/local_correction.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -34,6 +35,51 @@ TEST_P(Refraction, WaterAndGlassIndicesMatchGroundTruth) {
     expect_local_beats_infinite("water/ior1.50", water, glass(1.5f), refraction(1.5f), kAboveWater);
     expect_local_beats_infinite("water/ior1.33/corner", water, glass(1.33f), refraction(1.33f),
                                 {{-1.6f, 2.3f, -2.6f}, {1.5f, 0.0f, 1.0f}});
+}
+
+// Schlick mixing: the expected image is the traced refraction and
+// reflection mixed per pixel by F(cos) of that pixel's view ray and the
+// water's normal, as the header defines it.
+TEST_P(Refraction, FresnelMixesTheReflectionIn) {
+    const lc_ref::Mesh water = water_plane(room_, 0.8f);
+    const Camera camera{{0.2f, 1.6f, 1.8f}, {-0.5f, 0.6f, -3.0f}};  // low, so F reaches well above F0
+    lc_ref::Scene surfaces;
+    surfaces.add_mesh(water);
+    surfaces.commit();
+    const lc_ref::View view = reference_view(camera, size_);
+    const lc_ref::Image refracted = lc_ref::trace(surfaces, environment(), view, refraction(1.33f));
+    const lc_ref::Image reflected =
+        lc_ref::trace(surfaces, environment(), view, {lc_ref::SecondaryRay::Kind::kReflection});
+    lc_ref::Image mixed = refracted;
+    const glm::mat4 inverse = glm::inverse(view.view_projection);
+    double f_min = 1, f_max = 0;
+    for (uint32_t y = 0; y < size_; ++y) {
+        for (uint32_t x = 0; x < size_; ++x) {
+            const size_t i = size_t(y) * size_ + x;
+            if (!refracted.mask[i]) continue;
+            const glm::vec2 ndc(2.0f * (float(x) + 0.5f) / float(size_) - 1.0f,
+                                1.0f - 2.0f * (float(y) + 0.5f) / float(size_));
+            const glm::vec4 far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+            const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - camera.eye);
+            const float f = lc::detail::schlick_fresnel(-d.y, 1.33f);  // the normal is +y
+            f_min = std::min(f_min, double(f));
+            f_max = std::max(f_max, double(f));
+            mixed.rgb[i] = glm::mix(refracted.rgb[i], reflected.rgb[i], f);
+        }
+    }
+    const RgbaImage expected{size_, size_, mixed.rgba8()};
+    const std::vector<uint8_t> mask = erode(refracted.mask, size_, size_);
+    lc_material schlick = glass(1.33f);
+    schlick.fresnel = LC_FRESNEL_SCHLICK;
+    const RgbaImage with = draw(water, schlick, true, camera);
+    const RgbaImage without = draw(water, glass(1.33f), true, camera);
+    const ImageError e_with = compare_rgb(with, expected, mask, kPixelThreshold);
+    const ImageError e_without = compare_rgb(without, expected, mask, kPixelThreshold);
+    std::printf("[ measured ] water/fresnel (F %.3f..%.3f)   schlick  %s\n[ measured ] water/fresnel               none     %s\n",
+                f_min, f_max, describe(e_with).c_str(), describe(e_without).c_str());
+    EXPECT_LE(e_with.mean, kMaxMean) << "images in " << write_failure_images(current_test_file_name(), with, expected);
+    EXPECT_LE(e_with.p99, kMaxP99);
+    EXPECT_GE(e_without.mean, kControlRatio * e_with.mean) << "control: refraction without Fresnel";
 }
 
 // From under the water, looking up beyond the critical angle (48.8 degrees
