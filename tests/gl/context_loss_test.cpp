@@ -22,13 +22,7 @@ TEST_P(ContextLoss, HandlesSurviveAndDrawTheSameAfterRestore) {
     ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
     ASSERT_EQ(lc_context_lost(ctx_), LC_OK) << "twice is harmless";
     // The GL context really goes: destroy it and start a new one.
-    lc_platform_destroy(platform_);
-    lc_platform_desc desc{};
-    desc.backend = GetParam();
-    desc.width = desc.height = kSize;
-    char error[512] = "";
-    platform_ = lc_platform_create(&desc, error, sizeof error);
-    ASSERT_TRUE(platform_) << error;
+    ASSERT_TRUE(replace_platform());
     log_.clear();
     EXPECT_EQ(lc_draw(ctx_, &scene.draw), LC_ERROR_CONTEXT_LOST);
     EXPECT_NE(log_.errors().find("lc_context_restored"), std::string::npos) << log_.errors();
@@ -36,8 +30,6 @@ TEST_P(ContextLoss, HandlesSurviveAndDrawTheSameAfterRestore) {
     ASSERT_EQ(lc_cubemap_gl_texture(ctx_, scene.cubemap, &lost_texture), LC_OK);
     EXPECT_EQ(lost_texture, 0u) << "no GL name while lost";
 
-    // The new platform has its own loader.
-    ASSERT_EQ(lc_context_set_loader(ctx_, lc_platform_get_proc_address, platform_), LC_OK);
     ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
     lc_platform_clear(platform_, 0, 0, 0, 1);
     ASSERT_EQ(lc_draw(ctx_, &scene.draw), LC_OK) << log_.errors();

@@ -408,14 +408,7 @@ TEST_P(CubemapImport, AfterContextLossDrawsFailUntilTheHostSetsTheTextureAgain) 
 
     // The GL context really goes, taking the host's texture with it.
     ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
-    lc_platform_destroy(platform_);
-    lc_platform_desc desc{};
-    desc.backend = GetParam();
-    desc.width = desc.height = kSize;
-    char error[512] = "";
-    platform_ = lc_platform_create(&desc, error, sizeof error);
-    ASSERT_TRUE(platform_) << error;
-    ASSERT_EQ(lc_context_set_loader(ctx_, lc_platform_get_proc_address, platform_), LC_OK);
+    ASSERT_TRUE(replace_platform());
     ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
     uint32_t name = 1;
     ASSERT_EQ(lc_cubemap_gl_texture(ctx_, imported, &name), LC_OK);

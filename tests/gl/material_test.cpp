@@ -188,14 +188,7 @@ TEST_P(BaseTexture, BadTexturesAreRejected) {
 TEST_P(BaseTexture, DrawsTheSameAfterContextLoss) {
     const RgbaImage before = render(draw_);
     ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
-    lc_platform_destroy(platform_);
-    lc_platform_desc desc{};
-    desc.backend = GetParam();
-    desc.width = desc.height = kSize;
-    char error[512] = "";
-    platform_ = lc_platform_create(&desc, error, sizeof error);
-    ASSERT_TRUE(platform_) << error;
-    ASSERT_EQ(lc_context_set_loader(ctx_, lc_platform_get_proc_address, platform_), LC_OK);
+    ASSERT_TRUE(replace_platform());
     ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
     const RgbaImage after = render(draw_);
     EXPECT_EQ(differing_pixels(after, before), 0u) << "the texture must be rebuilt from its CPU copy";

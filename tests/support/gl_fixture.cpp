@@ -34,11 +34,16 @@ void LogCapture::callback(lc_log_level level, const char* message, void* user) {
     static_cast<LogCapture*>(user)->lines.emplace_back(level, message);
 }
 
-void GlTest::SetUp() {
+lc_platform_desc GlTest::platform_desc() const {
     lc_platform_desc desc{};
     desc.backend = GetParam();
     desc.width = desc.height = size_;
     desc.color_format = color_format_;
+    return desc;
+}
+
+void GlTest::SetUp() {
+    const lc_platform_desc desc = platform_desc();
     char error[512] = "";
     platform_ = lc_platform_create(&desc, error, sizeof error);
     if (!platform_) {
@@ -64,6 +69,22 @@ lc_context* GlTest::make_context(uint32_t flags) {
     const lc_result r = lc_context_create(&desc, &ctx_);
     EXPECT_EQ(r, LC_OK) << log_.errors();
     return ctx_;
+}
+
+bool GlTest::replace_platform() {
+    lc_platform_destroy(platform_);
+    const lc_platform_desc desc = platform_desc();
+    char error[512] = "";
+    platform_ = lc_platform_create(&desc, error, sizeof error);
+    if (!platform_) {
+        ADD_FAILURE() << "a new platform after the loss: " << error;
+        return false;
+    }
+    if (ctx_ && lc_context_set_loader(ctx_, lc_platform_get_proc_address, platform_) != LC_OK) {
+        ADD_FAILURE() << "lc_context_set_loader: " << log_.errors();
+        return false;
+    }
+    return true;
 }
 
 std::vector<uint8_t> GlTest::read_rgba8() {

@@ -45,6 +45,11 @@ protected:
     // `flags`. Returns false (test failed or skipped) when it cannot.
     lc_context* make_context(uint32_t flags = 0);
 
+    // Destroys the platform's GL context and starts a new one like it, as
+    // Android does on a context loss, and points the module's loader at it.
+    // Call lc_context_lost() first. Returns false (test failed) if it cannot.
+    bool replace_platform();
+
     // The offscreen image, top row first.
     std::vector<uint8_t> read_rgba8();
     std::vector<float> read_rgba32f();  // needs color_format_ = RGBA32F
@@ -52,6 +57,8 @@ protected:
     // Set in a derived fixture's constructor to change what SetUp makes.
     uint32_t size_ = kSize;
     lc_platform_color_format color_format_ = LC_PLATFORM_COLOR_RGBA8;
+
+    lc_platform_desc platform_desc() const;  // what SetUp and replace_platform create
 
     lc_platform* platform_ = nullptr;
     lc_context* ctx_ = nullptr;
