@@ -81,10 +81,13 @@ T* lookup(const lc_context* ctx, const HandlePool<T>& pool, uint32_t id, const c
     return object;
 }
 
-// lc_*_destroy: the object's GL objects (unless the context is lost), then its slot.
+// lc_*_destroy: the object's GL objects (unless the context is lost), then
+// its slot. The pool is named as a member, since ctx may be NULL.
 template <typename T>
-lc_result destroy_object(lc_context* ctx, HandlePool<T>& pool, uint32_t id, const char* call, const char* kind) {
+lc_result destroy_object(lc_context* ctx, HandlePool<T> lc_context::*pool_member, uint32_t id, const char* call,
+                         const char* kind) {
     if (lc_result r = require_context(ctx, call)) return r;
+    HandlePool<T>& pool = ctx->*pool_member;
     T* object = lookup(ctx, pool, id, call, kind);
     if (!object) return LC_ERROR_INVALID_HANDLE;
     if (!ctx->lost) object->destroy_gl(ctx->gl);

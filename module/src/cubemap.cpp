@@ -140,7 +140,7 @@ extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_
 }
 
 extern "C" LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap) {
-    return destroy_object(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_destroy", "cubemap");
+    return destroy_object(ctx, &lc_context::cubemaps, cubemap.id, "lc_cubemap_destroy", "cubemap");
 }
 
 extern "C" LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint32_t* out) {

@@ -126,5 +126,5 @@ extern "C" LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* 
 }
 
 extern "C" LC_API lc_result lc_mesh_destroy(lc_context* ctx, lc_mesh mesh) {
-    return destroy_object(ctx, ctx->meshes, mesh.id, "lc_mesh_destroy", "mesh");
+    return destroy_object(ctx, &lc_context::meshes, mesh.id, "lc_mesh_destroy", "mesh");
 }

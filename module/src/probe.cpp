@@ -77,5 +77,5 @@ extern "C" LC_API lc_result lc_probe_update(lc_context* ctx, lc_probe probe, con
 }
 
 extern "C" LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe) {
-    return destroy_object(ctx, ctx->probes, probe.id, "lc_probe_destroy", "probe");
+    return destroy_object(ctx, &lc_context::probes, probe.id, "lc_probe_destroy", "probe");
 }

@@ -55,5 +55,5 @@ extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_
 }
 
 extern "C" LC_API lc_result lc_texture_destroy(lc_context* ctx, lc_texture texture) {
-    return destroy_object(ctx, ctx->textures, texture.id, "lc_texture_destroy", "texture");
+    return destroy_object(ctx, &lc_context::textures, texture.id, "lc_texture_destroy", "texture");
 }
