@@ -1,10 +1,14 @@
 // Local correction against an axis-aligned box, in probe space (capture
-// point at the origin, box scaled to at most [-2, 2]^3). Mirrored line for
-// line by module/src/math/local_correction.h; change both together.
+// point at the origin, scaled per axis so the box spans 2 on each, within
+// [-2, 2]^3). Mirrored line for line by module/src/math/local_correction.h;
+// change both together.
 
 // Smallest magnitude of a direction component before its reciprocal is
-// taken; see kDirectionEpsilon.
-const float LC_DIRECTION_EPSILON = 1e-6;
+// taken; see kDirectionEpsilon (highp) and kDirectionEpsilonMediump, which
+// a mediump build defines instead, since 1 / 1e-6 overflows fp16.
+#ifndef LC_DIRECTION_EPSILON
+#define LC_DIRECTION_EPSILON 1e-6
+#endif
 
 // Each component at least LC_DIRECTION_EPSILON away from zero, sign kept;
 // +0 and -0 count as positive. No division below can give an infinity.
@@ -25,6 +29,14 @@ vec3 lc_box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max, vec3 clamp_mi
     vec3 exits = max(to_max, to_min);  // per axis, the plane ahead of the ray
     float t = min(min(exits.x, exits.y), exits.z);
     return p + safe * t;
+}
+
+// The corrected lookup direction for a ray (world orientation) leaving the
+// probe-space point p. Probe space is scaled per axis so the box spans 2 on
+// each: the ray is taken there by axis_scale and the exit brought back.
+vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 axis_scale, vec3 box_min, vec3 box_max, vec3 clamp_min,
+                             vec3 clamp_max) {
+    return lc_box_exit_point(p, ray * axis_scale, box_min, box_max, clamp_min, clamp_max) / axis_scale;
 }
 
 // refract() that says whether it refracted, instead of returning zero on

@@ -26,6 +26,7 @@ uniform float u_ior;
 #ifdef LC_LOCAL_BOX
 uniform vec3 u_box_min;             // probe space
 uniform vec3 u_box_max;
+uniform vec3 u_box_axis_scale;      // largest half-extent / half-extent, per axis
 uniform vec3 u_box_clamp_min;       // the box shrunk a hair, for the shaded point
 uniform vec3 u_box_clamp_max;
 in vec3 v_shading_position;
@@ -42,7 +43,8 @@ out vec4 o_color;
 // The direction to look the cubemap up along for a ray leaving the shaded point.
 vec3 lc_lookup_direction(vec3 ray) {
 #ifdef LC_LOCAL_BOX
-    return lc_box_exit_point(v_shading_position, ray, u_box_min, u_box_max, u_box_clamp_min, u_box_clamp_max);
+    return lc_box_lookup_direction(v_shading_position, ray, u_box_axis_scale, u_box_min, u_box_max, u_box_clamp_min,
+                                   u_box_clamp_max);
 #else
     return ray;  // infinite cubemap: right only at the capture point
 #endif

@@ -18,29 +18,19 @@
 #pragma GCC diagnostic pop
 
 #include "context.h"
+#include "math/half.h"
 
 namespace lc::detail {
 namespace {
 
 const char* const kFaceNames[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 
-// IEEE half from float, rounding to nearest even; out-of-range values
-// become the largest finite half (65504) of their sign.
+// IEEE half for an HDR value; beyond the half range (or NaN), the largest
+// finite half of its sign, since an image has no use for infinity.
 uint16_t float_to_half(float value) {
-    uint32_t bits;
-    std::memcpy(&bits, &value, 4);
-    const uint16_t sign = uint16_t((bits >> 16) & 0x8000u);
-    const float magnitude = std::fabs(value);
-    if (!(magnitude < 65520.0f)) return uint16_t(sign | 0x7BFFu);  // too big, inf or NaN: clamp
-    if (magnitude < 6.103515625e-05f) {                            // subnormal half: a multiple of 2^-24
-        return uint16_t(sign | uint16_t(std::nearbyint(magnitude * 16777216.0f)));
-    }
-    const uint32_t exponent = ((bits >> 23) & 0xFFu) - 127u + 15u;
-    uint32_t mantissa = bits & 0x7FFFFFu;
-    uint32_t half = (exponent << 10) | (mantissa >> 13);
-    const uint32_t rest = mantissa & 0x1FFFu;
-    if (rest > 0x1000u || (rest == 0x1000u && (half & 1u))) ++half;  // may carry into the exponent: still right
-    return uint16_t(sign | half);
+    const float largest = 65504.0f;
+    if (!(std::fabs(value) <= largest)) value = std::signbit(value) ? -largest : largest;
+    return half_bits(value);
 }
 
 // One decoded file: RGBA, 8-bit or (HDR) half float.

@@ -54,28 +54,23 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     return LC_OK;
 }
 
-// Everything the shaders need from a probe, in shading space.
-struct ShadingSpace {
-    glm::dmat4 world_to_shading{1.0};
-    glm::vec3 box_min{0.0f}, box_max{0.0f}, clamp_min{0.0f}, clamp_max{0.0f};
+// Everything the shaders need from a box probe, in probe space.
+struct ProbeSpace {
+    glm::dmat4 world_to_probe{1.0};
+    glm::vec3 box_min{0.0f}, box_max{0.0f}, axis_scale{1.0f}, clamp_min{0.0f}, clamp_max{0.0f};
 };
 
-// Probe space for a box probe (capture point at the origin, scaled by the
-// box's largest half-extent); camera-relative world space otherwise. Built
-// in double, so large world coordinates cancel before anything is rounded.
-ShadingSpace shading_space(const Probe* probe, glm::dvec3 camera) {
-    ShadingSpace s;
-    if (!probe || probe->proxy != LC_PROXY_BOX) {
-        s.world_to_shading = glm::translate(glm::dmat4(1.0), -camera);
-        return s;
-    }
-    const glm::dvec3 half = 0.5 * (probe->box_max - probe->box_min);
-    const double scale = 1.0 / glm::max(half.x, glm::max(half.y, half.z));
-    s.world_to_shading = glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
-                         glm::translate(glm::dmat4(1.0), -probe->position);
-    s.box_min = glm::vec3((probe->box_min - probe->position) * scale);
-    s.box_max = glm::vec3((probe->box_max - probe->position) * scale);
-    box_clamp_bounds(s.box_min, s.box_max, &s.clamp_min, &s.clamp_max);
+// Capture point at the origin, each axis scaled by 1 / the box's half-extent
+// on it (see math/local_correction.h). Built in double, so large world
+// coordinates cancel before anything is rounded.
+ProbeSpace probe_space(const Probe& probe) {
+    ProbeSpace s;
+    const glm::dvec3 half = 0.5 * (probe.box_max - probe.box_min);
+    s.world_to_probe = glm::scale(glm::dmat4(1.0), 1.0 / half) * glm::translate(glm::dmat4(1.0), -probe.position);
+    s.box_min = glm::vec3((probe.box_min - probe.position) / half);
+    s.box_max = glm::vec3((probe.box_max - probe.position) / half);
+    s.axis_scale = glm::vec3(glm::max(half.x, glm::max(half.y, half.z)) / half);
+    box_clamp_bounds(s.box_min, s.box_max, kInsideMargin, &s.clamp_min, &s.clamp_max);
     return s;
 }
 
@@ -132,17 +127,17 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     const glm::dvec3 camera(desc.camera_position[0], desc.camera_position[1], desc.camera_position[2]);
     const glm::dmat4 model = all_zero(desc.model, 16) ? glm::dmat4(1.0) : glm::dmat4(glm::make_mat4(desc.model));
     const glm::dmat4 view_projection = glm::dmat4(glm::make_mat4(desc.view_projection));
-    const ShadingSpace space = shading_space(probe, camera);
+    const ProbeSpace space = (key & kVariantLocalBox) ? probe_space(*probe) : ProbeSpace{};
     const glm::mat4 model_view_projection(view_projection * model);
-    const glm::mat4 model_to_shading(space.world_to_shading * model);
-    const glm::vec3 camera_shading(space.world_to_shading * glm::dvec4(camera, 1.0));
+    const glm::mat4 model_to_camera(glm::translate(glm::dmat4(1.0), -camera) * model);
+    const glm::mat4 model_to_probe(space.world_to_probe * model);
     const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(model))));
 
     gl.UseProgram(program->program);
     gl.UniformMatrix4fv(program->model_view_projection, 1, GL_FALSE, glm::value_ptr(model_view_projection));
-    gl.UniformMatrix4fv(program->model_to_shading, 1, GL_FALSE, glm::value_ptr(model_to_shading));
+    gl.UniformMatrix4fv(program->model_to_camera, 1, GL_FALSE, glm::value_ptr(model_to_camera));
+    gl.UniformMatrix4fv(program->model_to_probe, 1, GL_FALSE, glm::value_ptr(model_to_probe));
     gl.UniformMatrix3fv(program->normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-    gl.Uniform3fv(program->camera_shading, 1, glm::value_ptr(camera_shading));
     gl.Uniform3fv(program->base_color, 1, material.base_color);
     if (base_texture) {
         gl.ActiveTexture(GLenum(GL_TEXTURE0 + kBaseTextureUnit));
@@ -160,6 +155,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
         gl.Uniform1f(program->ior, material.ior);
         gl.Uniform3fv(program->box_min, 1, glm::value_ptr(space.box_min));
         gl.Uniform3fv(program->box_max, 1, glm::value_ptr(space.box_max));
+        gl.Uniform3fv(program->box_axis_scale, 1, glm::value_ptr(space.axis_scale));
         gl.Uniform3fv(program->box_clamp_min, 1, glm::value_ptr(space.clamp_min));
         gl.Uniform3fv(program->box_clamp_max, 1, glm::value_ptr(space.clamp_max));
         gl.Uniform1i(program->debug_output, options.debug_output);

@@ -30,10 +30,10 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
     // The probe-space box, worked out here in double from the room itself.
     const glm::dvec3 c(room.capture), lo(room.box_min), hi(room.box_max);
     const glm::dvec3 half = 0.5 * (hi - lo);
-    const double scale = 1.0 / std::max(half.x, std::max(half.y, half.z));
-    const glm::vec3 box_min((lo - c) * scale), box_max((hi - c) * scale);
+    const glm::vec3 box_min((lo - c) / half), box_max((hi - c) / half);
+    const glm::vec3 axis_scale(std::max(half.x, std::max(half.y, half.z)) / half);
     glm::vec3 clamp_min, clamp_max;
-    lc::detail::box_clamp_bounds(box_min, box_max, &clamp_min, &clamp_max);
+    lc::detail::box_clamp_bounds(box_min, box_max, lc::detail::kInsideMargin, &clamp_min, &clamp_max);
     const float ior = draw.material.ior;
 
     for (size_t i = 0; i < size_t(w) * h; ++i) {
@@ -50,8 +50,8 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
             // Every covered fragment of these tests is a front face: eta = 1 / ior.
             if (lc::detail::refract_direction(d, n, 1.0f / ior, &refracted)) ray = refracted;
         }
-        const glm::vec3 mirror =
-            lc::detail::box_exit_point(p, ray, box_min, box_max, clamp_min, clamp_max, lc::detail::kDirectionEpsilon);
+        const glm::vec3 mirror = lc::detail::box_lookup_direction(p, ray, axis_scale, box_min, box_max, clamp_min,
+                                                                  clamp_max, lc::detail::kDirectionEpsilon);
         const double relative = double(glm::length(gpu - mirror)) / std::max(1e-6, double(glm::length(mirror)));
         check.max_relative = std::max(check.max_relative, relative);
         ++check.fragments;

@@ -13,7 +13,7 @@ using dvec3 = glm::dvec3;
 
 dvec3 exit_point(dvec3 p, dvec3 d, dvec3 lo = dvec3(-1), dvec3 hi = dvec3(1)) {
     dvec3 cmin, cmax;
-    box_clamp_bounds(lo, hi, &cmin, &cmax);
+    box_clamp_bounds(lo, hi, double(kInsideMargin), &cmin, &cmax);
     return box_exit_point(p, d, lo, hi, cmin, cmax, double(kDirectionEpsilon));
 }
 
@@ -57,7 +57,7 @@ TEST(LocalCorrection, FloatAgreesWithDoubleOnAGrid) {
         const dvec3 d = glm::normalize(dvec3(std::cos(i * 2.3), std::sin(i * 1.9), std::cos(i * 0.5 + 1)));
         const dvec3 exact = exit_point(p, d);
         glm::vec3 cmin, cmax;
-        box_clamp_bounds(glm::vec3(-1), glm::vec3(1), &cmin, &cmax);
+        box_clamp_bounds(glm::vec3(-1), glm::vec3(1), kInsideMargin, &cmin, &cmax);
         const glm::vec3 single = box_exit_point(glm::vec3(p), glm::vec3(d), glm::vec3(-1), glm::vec3(1), cmin, cmax,
                                                 kDirectionEpsilon);
         worst = std::max(worst, glm::length(dvec3(single) - exact));

@@ -4,9 +4,17 @@
 // this, and the stability tests run it at the extremes.
 //
 // "Probe space" is world space translated so the capture point C is the
-// origin and scaled by 1 / (the box's largest half-extent): the box then
-// lies within [-2, 2]^3 and every value here is of order 1.
+// origin and scaled, per axis, by 1 / (the box's half-extent on that axis):
+// the box then spans exactly 2 on every axis, within [-2, 2]^3, and every
+// value here is of order 1 whatever the box's size, aspect ratio or
+// distance from the world origin. A ray direction r (world orientation)
+// becomes r * axis_scale there, with axis_scale = largest half-extent /
+// half-extent (each >= 1), and a probe-space point turns back into a world
+// direction by / axis_scale; both hold up to a uniform factor, which a
+// cubemap lookup ignores.
 #pragma once
+
+#include <cmath>
 
 #include <glm/glm.hpp>
 
@@ -17,9 +25,17 @@ namespace lc::detail {
 // parameters stay below 4e6: far inside fp32 range, never infinite.
 constexpr float kDirectionEpsilon = 1e-6f;
 
+// The same for mediump (fp16, largest finite 65504): 2^-12 keeps every ray
+// parameter below 4 * 4096 = 16384, and its reciprocal exact.
+constexpr float kDirectionEpsilonMediump = 1.0f / 4096.0f;
+
 // How far inside the box a shaded point is clamped, in probe units, at most;
 // each axis uses no more than a quarter of its extent (see box_clamp_bounds).
+// The margin must survive rounding to the fragment precision, or a point
+// clamped "inside" lands back on the face and a +0 component exits there at
+// once: fp16 spaces values near 2 by 2^-9, so mediump needs 2^-8.
 constexpr float kInsideMargin = 1e-4f;
+constexpr float kInsideMarginMediump = 1.0f / 256.0f;
 
 template <typename T>
 using Vec3 = glm::vec<3, T, glm::defaultp>;
@@ -49,11 +65,19 @@ Vec3<T> box_exit_point(Vec3<T> p, Vec3<T> d, Vec3<T> box_min, Vec3<T> box_max, V
     return p + safe * t;
 }
 
-// The box shrunk by kInsideMargin (or a quarter of each extent, whichever is
-// less), so a clamped point is strictly inside and min <= max always holds.
+// The corrected lookup direction (world orientation, not unit length) for
+// a ray r leaving probe-space point p: the exit point, back in world axes.
 template <typename T>
-void box_clamp_bounds(Vec3<T> box_min, Vec3<T> box_max, Vec3<T>* clamp_min, Vec3<T>* clamp_max) {
-    const Vec3<T> margin = glm::min(Vec3<T>(T(kInsideMargin)), (box_max - box_min) * T(0.25));
+Vec3<T> box_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> axis_scale, Vec3<T> box_min, Vec3<T> box_max,
+                             Vec3<T> clamp_min, Vec3<T> clamp_max, T epsilon) {
+    return box_exit_point(p, ray * axis_scale, box_min, box_max, clamp_min, clamp_max, epsilon) / axis_scale;
+}
+
+// The box shrunk by `inside_margin` (or a quarter of each extent, whichever
+// is less), so a clamped point is strictly inside and min <= max always holds.
+template <typename T>
+void box_clamp_bounds(Vec3<T> box_min, Vec3<T> box_max, T inside_margin, Vec3<T>* clamp_min, Vec3<T>* clamp_max) {
+    const Vec3<T> margin = glm::min(Vec3<T>(inside_margin), (box_max - box_min) * T(0.25));
     *clamp_min = box_min + margin;
     *clamp_max = box_max - margin;
 }
@@ -65,7 +89,8 @@ bool refract_direction(Vec3<T> d, Vec3<T> n, T eta, Vec3<T>* out) {
     const T cos_i = glm::dot(n, d);
     const T k = T(1) - eta * eta * (T(1) - cos_i * cos_i);
     if (k < T(0)) return false;
-    *out = eta * d - (eta * cos_i + glm::sqrt(k)) * n;
+    using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
+    *out = eta * d - (eta * cos_i + sqrt(k)) * n;
     return true;
 }
 

@@ -79,9 +79,9 @@ const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, Vari
     p.program = program;
     auto location = [&](const char* name) { return gl.GetUniformLocation(program, name); };
     p.model_view_projection = location("u_model_view_projection");
-    p.model_to_shading = location("u_model_to_shading");
+    p.model_to_camera = location("u_model_to_camera");
+    p.model_to_probe = location("u_model_to_probe");
     p.normal_matrix = location("u_normal_matrix");
-    p.camera_shading = location("u_camera_shading");
     p.base_color = location("u_base_color");
     p.base_texture = location("u_base_texture");
     p.environment = location("u_environment");
@@ -90,6 +90,7 @@ const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, Vari
     p.ior = location("u_ior");
     p.box_min = location("u_box_min");
     p.box_max = location("u_box_max");
+    p.box_axis_scale = location("u_box_axis_scale");
     p.box_clamp_min = location("u_box_clamp_min");
     p.box_clamp_max = location("u_box_clamp_max");
     p.debug_output = location("u_debug_output");

@@ -15,10 +15,10 @@ namespace lc::detail {
 // Uniform locations every surface program may have (-1 when a variant lacks one).
 struct SurfaceProgram {
     GLuint program = 0;
-    GLint model_view_projection = -1, model_to_shading = -1, normal_matrix = -1, camera_shading = -1;
+    GLint model_view_projection = -1, model_to_camera = -1, model_to_probe = -1, normal_matrix = -1;
     GLint base_color = -1, base_texture = -1;
     GLint environment = -1, reflectivity = -1, environment_lod = -1, ior = -1;
-    GLint box_min = -1, box_max = -1, box_clamp_min = -1, box_clamp_max = -1;
+    GLint box_min = -1, box_max = -1, box_axis_scale = -1, box_clamp_min = -1, box_clamp_max = -1;
     GLint debug_output = -1;
 };
 

@@ -1,0 +1,146 @@
+#include "stability/extreme_matrix.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "math/local_correction.h"
+
+namespace lc_stability {
+
+namespace {
+
+const double kZero = 0.0;
+
+struct Geometry {
+    std::string name;
+    double size, aspect, offset;
+};
+
+// Box sizes from 1 mm to 10 km, aspect ratios to 1:10000, and world offsets
+// to 1e5, crossed where it matters (the thin boxes at every offset).
+std::vector<Geometry> geometries() {
+    std::vector<Geometry> g;
+    for (double offset : {0.0, 1e3, 1e5}) {
+        for (double size : {1e-3, 1.0, 1e4}) g.push_back({"size", size, 1.0, offset});
+        for (double aspect : {10.0, 100.0, 1e3, 1e4}) g.push_back({"aspect", 4.0, aspect, offset});
+    }
+    return g;
+}
+
+// Directions: exactly axial with signed zeros, tiny and subnormal
+// components, grazing, the diagonals and fixed-seed random ones.
+std::vector<std::pair<std::string, glm::dvec3>> directions() {
+    std::vector<std::pair<std::string, glm::dvec3>> d;
+    const double z = kZero, tiny = std::numeric_limits<float>::min(), sub = std::numeric_limits<float>::denorm_min();
+    for (int axis = 0; axis < 3; ++axis) {
+        for (double sign : {1.0, -1.0}) {
+            for (double other : {z, -z}) {
+                glm::dvec3 v(other);
+                v[axis] = sign;
+                d.push_back({"axial, signed zeros", v});
+            }
+            glm::dvec3 small(tiny, -sub, tiny);
+            small[axis] = sign;
+            d.push_back({"tiny and subnormal components", small});
+            glm::dvec3 grazing(1e-7, -1e-7, 1e-7);
+            grazing[(axis + 1) % 3] = sign;
+            grazing[axis] = sign * 1e-7;
+            d.push_back({"grazing", glm::normalize(grazing)});
+        }
+    }
+    for (int i = 0; i < 8; ++i)
+        d.push_back({"diagonal", glm::normalize(glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1))});
+    std::mt19937 random(20261213);
+    std::normal_distribution<double> normal;
+    for (int i = 0; i < 12; ++i) d.push_back({"random", glm::normalize(glm::dvec3(normal(random), normal(random), normal(random)))});
+    // Refracted rays for index ratios 0.5 to 2, reflected on total internal reflection.
+    for (double eta : {0.5, 0.75, 1.0, 1.33, 1.5, 2.0}) {
+        const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 1.0, -0.2));
+        const glm::dvec3 incident = glm::normalize(glm::dvec3(1.0, -0.4, 0.5));
+        const glm::dvec3 t = glm::refract(incident, n, eta);
+        d.push_back({"refraction", glm::length(t) > 0.0 ? glm::normalize(t) : glm::reflect(incident, n)});
+    }
+    return d;
+}
+
+// Shaded points relative to the box [lo, hi] with capture point c.
+std::vector<std::pair<std::string, glm::dvec3>> points(glm::dvec3 lo, glm::dvec3 hi, glm::dvec3 c) {
+    const glm::dvec3 mid = 0.5 * (lo + hi), e = hi - lo;
+    std::vector<std::pair<std::string, glm::dvec3>> p = {{"capture point", c}, {"centre", mid}};
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::dvec3 on_max = mid, on_min = mid;
+        on_max[axis] = hi[axis];
+        on_min[axis] = lo[axis];
+        p.push_back({"on a face", on_max});
+        p.push_back({"on a face", on_min});
+        glm::dvec3 inside = on_max, outside = on_max, far = on_max;
+        inside[axis] -= 1e-7 * e[axis];
+        outside[axis] += 1e-7 * e[axis];
+        far[axis] += 10.0 * e[axis];
+        p.push_back({"a hair inside", inside});
+        p.push_back({"a hair outside", outside});
+        p.push_back({"far outside", far});
+        glm::dvec3 edge = hi;
+        edge[axis] = mid[axis];
+        p.push_back({"on an edge", edge});
+    }
+    p.push_back({"on a corner", hi});
+    p.push_back({"on a corner", lo});
+    return p;
+}
+
+}  // namespace
+
+std::vector<Case> extreme_matrix() {
+    std::vector<Case> cases;
+    for (const Geometry& g : geometries()) {
+        // A box of `size` along x, y and z / aspect, off the origin by `offset`.
+        const glm::dvec3 extent(g.size, g.size / std::sqrt(g.aspect), g.size / g.aspect);
+        const glm::dvec3 lo = glm::dvec3(g.offset) - 0.5 * extent, hi = lo + extent;
+        const glm::dvec3 capture = lo + glm::dvec3(0.3, 0.45, 0.6) * extent;  // off-centre on every axis
+        for (const auto& [point_name, point] : points(lo, hi, capture)) {
+            for (const auto& [direction_name, direction] : directions()) {
+                Case c;
+                c.group = point_name + " / " + direction_name;
+                c.box_min = lo;
+                c.box_max = hi;
+                c.capture = capture;
+                c.point = point;
+                c.direction = direction;
+                c.aspect = g.aspect;
+                c.offset = g.offset;
+                cases.push_back(c);
+            }
+        }
+    }
+    return cases;
+}
+
+glm::dvec3 exact_direction(const Case& c, double inside_margin) {
+    // Probe space, exactly as the module builds it, with the same clamp a
+    // hair inside; then the slab exit with nothing but double rounding.
+    const glm::dvec3 half = 0.5 * (c.box_max - c.box_min);
+    const glm::dvec3 lo = (c.box_min - c.capture) / half, hi = (c.box_max - c.capture) / half;
+    glm::dvec3 clamp_lo, clamp_hi;
+    lc::detail::box_clamp_bounds(lo, hi, inside_margin, &clamp_lo, &clamp_hi);
+    const glm::dvec3 p = glm::clamp((c.point - c.capture) / half, clamp_lo, clamp_hi);
+    const glm::dvec3 d = c.direction / half;  // the ray in probe space
+    double t = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 3; ++axis) {
+        if (d[axis] == 0.0) continue;  // parallel to that pair of faces: never leaves through them
+        const double plane = d[axis] > 0.0 ? hi[axis] : lo[axis];
+        t = std::min(t, (plane - p[axis]) / d[axis]);
+    }
+    return (p + t * d) * half;  // back to world axes
+}
+
+double angle_in_texels(glm::dvec3 a, glm::dvec3 b) {
+    const double la = glm::length(a), lb = glm::length(b);
+    if (!std::isfinite(la) || !std::isfinite(lb) || la == 0.0 || lb == 0.0) return std::numeric_limits<double>::infinity();
+    const double angle = std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+    const double texel = (3.14159265358979323846 / 2.0) / 256.0;
+    return angle / texel;
+}
+
+}  // namespace lc_stability

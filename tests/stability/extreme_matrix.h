@@ -1,0 +1,40 @@
+// The extreme matrix: a deterministic set of lookups at the edges of what
+// the local correction must survive, in the spirit of dEQP's precision
+// tests (fixed cases plus fixed-seed random ones). Every case is given in
+// world space and double precision; the formulations below turn it into
+// what a fragment shader would see and evaluate it at a precision.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace lc_stability {
+
+struct Case {
+    std::string group;               // e.g. "zero components", "1 mm box", "offset 1e5"
+    glm::dvec3 box_min, box_max;     // world space
+    glm::dvec3 capture;              // inside the box
+    glm::dvec3 point;                // the shaded point; may be on or outside the box
+    glm::dvec3 direction;            // the ray leaving it (reflected or refracted), unit or exactly axial
+    double aspect = 1.0;             // largest / smallest box extent
+    double offset = 0.0;             // distance of the box from the world origin
+};
+
+// Every case, in a fixed order.
+std::vector<Case> extreme_matrix();
+
+// The exact answer of the module's policy, in double: the point clamped
+// `inside_margin` inside the box (as the module clamps it at a precision:
+// points on or outside the box are brought in), the ray's exit from the
+// box with axes of zero direction skipped (no epsilon), and the direction
+// from the capture point.
+glm::dvec3 exact_direction(const Case& c, double inside_margin);
+
+// Angle between two directions, in texels of a 256^2 cubemap face (a face
+// spans 90 degrees over 256 texels). Infinite when either is non-finite or zero.
+double angle_in_texels(glm::dvec3 a, glm::dvec3 b);
+
+}  // namespace lc_stability
