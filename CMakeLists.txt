@@ -31,4 +31,5 @@ endif()
 if(LC_BUILD_TESTS AND LC_BUILD_PLATFORM)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(bench)  # its programs share the tests' scenes and matrices
 endif()

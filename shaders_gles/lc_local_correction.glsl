@@ -10,6 +10,21 @@
 #define LC_DIRECTION_EPSILON 1e-6
 #endif
 
+// lc_rounded(x) is x, except in the stability tests' fp16 emulation
+// (LC_EMULATE_FP16), where it rounds to half precision: desktop drivers run
+// mediump as highp, so rounding every intermediate by hand is the only way
+// to see what a mobile GPU's fp16 would compute. Selections (min, max,
+// clamp) need no rounding; every arithmetic result does.
+#ifdef LC_EMULATE_FP16
+vec3 lc_rounded(vec3 v) {
+    return vec3(unpackHalf2x16(packHalf2x16(v.xy)), unpackHalf2x16(packHalf2x16(vec2(v.z, 0.0))).x);
+}
+float lc_rounded(float v) { return unpackHalf2x16(packHalf2x16(vec2(v, 0.0))).x; }
+#else
+vec3 lc_rounded(vec3 v) { return v; }
+float lc_rounded(float v) { return v; }
+#endif
+
 // Each component at least LC_DIRECTION_EPSILON away from zero, sign kept;
 // +0 and -0 count as positive. No division below can give an infinity.
 vec3 lc_keep_away_from_zero(vec3 d) {
@@ -23,12 +38,12 @@ vec3 lc_keep_away_from_zero(vec3 d) {
 vec3 lc_box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max, vec3 clamp_min, vec3 clamp_max) {
     p = clamp(p, clamp_min, clamp_max);
     vec3 safe = lc_keep_away_from_zero(d);
-    vec3 inverse = 1.0 / safe;
-    vec3 to_max = (box_max - p) * inverse;
-    vec3 to_min = (box_min - p) * inverse;
+    vec3 inverse = lc_rounded(1.0 / safe);
+    vec3 to_max = lc_rounded(lc_rounded(box_max - p) * inverse);
+    vec3 to_min = lc_rounded(lc_rounded(box_min - p) * inverse);
     vec3 exits = max(to_max, to_min);  // per axis, the plane ahead of the ray
     float t = min(min(exits.x, exits.y), exits.z);
-    return p + safe * t;
+    return lc_rounded(p + lc_rounded(safe * t));
 }
 
 // The corrected lookup direction for a ray (world orientation) leaving the
@@ -36,7 +51,8 @@ vec3 lc_box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max, vec3 clamp_mi
 // each: the ray is taken there by axis_scale and the exit brought back.
 vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 axis_scale, vec3 box_min, vec3 box_max, vec3 clamp_min,
                              vec3 clamp_max) {
-    return lc_box_exit_point(p, ray * axis_scale, box_min, box_max, clamp_min, clamp_max) / axis_scale;
+    vec3 probe_ray = lc_rounded(ray * axis_scale);
+    return lc_rounded(lc_box_exit_point(p, probe_ray, box_min, box_max, clamp_min, clamp_max) / axis_scale);
 }
 
 // refract() that says whether it refracted, instead of returning zero on

@@ -66,26 +66,44 @@ TEST(Stability, RobustFp32IsFiniteAndWithinHalfATexelEverywhere) {
     EXPECT_LE(t.worst, 0.5) << t.worst_group;
 }
 
-TEST(Stability, RobustFp16IsFiniteEverywhere) {
+TEST(Stability, RobustFp16IsFiniteAndWithinOneTexelEverywhere) {
     const Tally t = tally<Half>(robust_direction<Half>, everywhere);
     print("robust fp16", t);
     EXPECT_EQ(t.non_finite, 0u);
-    for (double aspect : {1.0, 10.0, 100.0, 1e3, 1e4}) {
-        const Tally a = tally<Half>(robust_direction<Half>, [&](const Case& c) { return c.aspect == aspect; });
-        std::printf("  aspect %6g: worst %.3g texels at %s\n", aspect, a.worst, a.worst_group.c_str());
-    }
+    EXPECT_LE(t.worst, 1.0) << t.worst_group;
 }
 
-TEST(Stability, NaiveFp32BreaksOnFacesWithZeroComponents) {
-    const Tally t = tally<float>(naive_direction<float>, everywhere);
-    print("naive fp32", t);
-    EXPECT_GT(t.non_finite, 0u);
+bool in_group(const Case& c, const char* words) { return c.group.find(words) != std::string::npos; }
+
+// The seed's formulation, where the matrix says it breaks; the tests fail
+// if it ever stops breaking there, so the comparison cannot pass silently.
+TEST(Stability, NaiveFp32BreaksOnFacesWithZeroComponentsAndOutside) {
+    print("naive fp32", tally<float>(naive_direction<float>, everywhere));
+    // On a face with a zero component: (face - p) / 0 = 0 / 0 = NaN.
+    const Tally on_face = tally<float>(naive_direction<float>, [](const Case& c) {
+        return in_group(c, "on a face / axial, signed zeros");
+    });
+    EXPECT_GT(on_face.non_finite, on_face.cases / 10) << "of " << on_face.cases;
+    // Outside the box the slabs behind the point win: a mirrored, wrong lookup.
+    const Tally outside = tally<float>(naive_direction<float>, [](const Case& c) { return in_group(c, "far outside"); });
+    EXPECT_GT(outside.worst, 100.0);
+    // The robust formulation on the same cases, for contrast.
+    EXPECT_EQ(tally<float>(robust_direction<float>, [](const Case& c) { return in_group(c, "on a face"); }).non_finite, 0u);
 }
 
 TEST(Stability, NaiveFp16BreaksFarFromTheOrigin) {
-    const Tally t = tally<Half>(naive_direction<Half>, everywhere);
-    print("naive fp16", t);
-    EXPECT_GT(t.non_finite, 0u);
+    print("naive fp16", tally<Half>(naive_direction<Half>, everywhere));
+    // World coordinates of 1e5 are beyond fp16's 65504: every lookup is lost.
+    const Tally far = tally<Half>(naive_direction<Half>, [](const Case& c) { return c.offset == 1e5; });
+    EXPECT_EQ(far.non_finite, far.cases);
+    // At 1e3 fp16 still holds the coordinates, but not their differences.
+    const Tally mid = tally<Half>(naive_direction<Half>, [](const Case& c) {
+        return c.offset == 1e3 && in_group(c, "random");
+    });
+    EXPECT_GT(mid.worst, 10.0);
+    const Tally robust_far = tally<Half>(robust_direction<Half>, [](const Case& c) { return c.offset == 1e5; });
+    EXPECT_EQ(robust_far.non_finite, 0u);
+    EXPECT_LE(robust_far.worst, 1.0);
 }
 
 }  // namespace

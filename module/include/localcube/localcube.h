@@ -366,8 +366,9 @@ typedef struct lc_probe_desc {
 } lc_probe_desc;
 
 /* Registers a probe. Validation: every value finite; with a box, min < max
- * on each axis, no extent below 1e-6 times the largest (fp32 could not tell
- * its faces apart), and the capture point inside the box or on its faces:
+ * on each axis, no extent below 1e-6 times the largest (the per-axis scale
+ * of probe space would leave fp32's comfortable range), and the capture
+ * point inside the box or on its faces:
  * a capture point outside is rejected, since the lookup direction from C to
  * the hit would then leave through the wrong face. Errors:
  * LC_ERROR_INVALID_ARGUMENT, LC_ERROR_INVALID_HANDLE (cubemap),
@@ -479,9 +480,10 @@ typedef struct lc_draw_desc {
 /* Draws into the currently bound draw framebuffer, with the host's viewport,
  * depth test on (GL_LEQUAL, writes on), no blending, culling per material.
  * With a box probe every lookup is locally corrected: the shaded point,
- * taken relative to the capture point and scaled by the box's largest
- * half-extent (so the fragment stage sees values of order 1 whatever the
- * world coordinates), is clamped a hair inside the box; the ray's direction
+ * taken relative to the capture point and scaled on each axis by the box's
+ * half-extent there (so the fragment stage sees values of order 1 whatever
+ * the world coordinates, box size or aspect ratio), is clamped a hair
+ * inside the box; the ray's direction
  * components are kept at least 1e-6 from zero (sign kept, +0 positive), so
  * no infinity ever arises; and the direction from the capture point to the
  * ray's exit from the box is looked up. The same math, in C++, is what the
