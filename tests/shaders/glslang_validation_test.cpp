@@ -34,9 +34,9 @@ std::string test_name(const testing::TestParamInfo<StageOf>& info) {
     return name;
 }
 
-class GlslangValidator : public testing::TestWithParam<StageOf> {};
-
-TEST_P(GlslangValidator, AcceptsAsGlslEs300) {
+// Writes `source` to shaders/<name> in the test output and runs
+// glslangValidator on it (the extension names the stage); fails with its output.
+void expect_valid(const std::string& name, const std::string& source) {
     const char* validator = LC_GLSLANG_VALIDATOR;
     if (!*validator || std::strstr(validator, "NOTFOUND")) {
         const char* ci = std::getenv("CI");
@@ -45,14 +45,30 @@ TEST_P(GlslangValidator, AcceptsAsGlslEs300) {
     }
     const std::filesystem::path folder = std::filesystem::path(LC_TEST_OUTPUT_DIR) / "shaders";
     std::filesystem::create_directories(folder);
-    const std::filesystem::path file = folder / (test_name({GetParam(), 0}) + "." + stage_extension(GetParam().stage));
-    std::ofstream(file) << variant_source(GetParam().key, GetParam().stage);
+    const std::filesystem::path file = folder / name;
+    std::ofstream(file) << source;
     const std::string log = file.string() + ".log";
     const std::string command = std::string(validator) + " " + file.string() + " > " + log + " 2>&1";
     const int status = std::system(command.c_str());
     std::ifstream in(log);
     const std::string output((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(status, 0) << command << "\n" << output;
+}
+
+class GlslangValidator : public testing::TestWithParam<StageOf> {};
+
+TEST_P(GlslangValidator, AcceptsAsGlslEs300) {
+    expect_valid(test_name({GetParam(), 0}) + "." + stage_extension(GetParam().stage),
+                 variant_source(GetParam().key, GetParam().stage));
+}
+
+// The stability tests' fp16 emulation of the correction math, too.
+TEST(GlslangValidatorExtras, Fp16EmulationBuildIsGlslEs300) {
+    expect_valid("fp16_emulation.frag",
+                 std::string("#version 300 es\nprecision highp float;\n#define LC_EMULATE_FP16 1\n") +
+                     embedded_shader("lc_local_correction.glsl") +
+                     "out vec4 o;\nvoid main() { o = vec4(lc_box_lookup_direction(vec3(0.1), vec3(1.0), vec3(1.0),"
+                     " vec3(-1.0), vec3(1.0), vec3(-0.9), vec3(0.9)), 1.0); }\n");
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryVariant, GlslangValidator, testing::ValuesIn(every_stage_of_every_variant()), test_name);
