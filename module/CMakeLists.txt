@@ -24,6 +24,7 @@ add_library(localcube_objects OBJECT
   src/log.cpp
   src/mesh.cpp
   src/cubemap.cpp
+  src/pixel_format.cpp
   src/cubemap_files.cpp
   src/texture.cpp
   src/probe.cpp

@@ -1,7 +1,11 @@
 // lc_cubemap_*: validation, CPU copy, GL upload.
 #include <cstring>
 
+#include <algorithm>
+
 #include "context.h"
+#include "math/half.h"
+#include "pixel_format.h"
 
 namespace lc::detail {
 
@@ -9,16 +13,6 @@ namespace {
 
 constexpr uint32_t kMaxCubemapSize = 16384;
 const char* const kFaceNames[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
-
-struct FormatInfo {
-    GLenum internal_format, type;
-    uint32_t bytes_per_pixel;
-};
-
-FormatInfo format_info(lc_pixel_format format) {
-    return format == LC_FORMAT_RGBA16F ? FormatInfo{GL_RGBA16F, GL_HALF_FLOAT, 8}
-                                       : FormatInfo{GL_RGBA8, GL_UNSIGNED_BYTE, 4};
-}
 
 // A half float with an all-ones exponent is inf or NaN.
 bool has_non_finite_half(const uint8_t* bytes, size_t count) {
@@ -33,6 +27,11 @@ bool has_non_finite_half(const uint8_t* bytes, size_t count) {
 lc_result validate(const Logger& log, const lc_cubemap_desc& d, const char* label) {
     if (unsigned(d.format) >= LC_FORMAT_COUNT) {
         log.error("lc_cubemap_create(%s): unknown format %d", label, int(d.format));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (pixel_format(d.format)->block) {
+        log.error("lc_cubemap_create(%s): %s cubemaps come from files (lc_cubemap_load_ktx), not raw faces", label,
+                  pixel_format(d.format)->name);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     if (d.mips != LC_MIPS_NONE && d.mips != LC_MIPS_GENERATE) {
@@ -90,10 +89,24 @@ uint32_t full_mip_levels(uint32_t size) {
 }
 
 bool Cubemap::upload(const GlApi& gl) {
-    texture = create_gl_texture(gl, GL_TEXTURE_CUBE_MAP, mip_levels > 1, GL_CLAMP_TO_EDGE, [&] {
-        for (int f = 0; f < 6; ++f)
-            gl.TexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GLint(internal_format), GLsizei(size),
-                          GLsizei(size), 0, GL_RGBA, type, faces[f].data());
+    const PixelFormat& f = *pixel_format(format);
+    texture = create_gl_texture(gl, GL_TEXTURE_CUBE_MAP, mip_levels > 1 ? Mips::kUploadedMips : Mips::kNone,
+                                GL_CLAMP_TO_EDGE, [&] {
+        for (uint32_t level = 0; level < mip_levels; ++level) {
+            const GLsizei s = GLsizei(level_size(size, level));
+            for (int face = 0; face < 6; ++face) {
+                const GLenum target = GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face);
+                const std::vector<uint8_t>& data = faces[face][level];
+                if (f.block)
+                    gl.CompressedTexImage2D(target, GLint(level), f.internal_format, s, s, 0, GLsizei(data.size()),
+                                            data.data());
+                else
+                    gl.TexImage2D(target, GLint(level), GLint(f.internal_format), s, s, 0, f.format, f.type,
+                                  data.data());
+            }
+        }
+        // A chain shorter than full is still complete up to its last level.
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(mip_levels - 1));
     });
     return texture != 0;
 }
@@ -101,6 +114,82 @@ bool Cubemap::upload(const GlApi& gl) {
 void Cubemap::destroy_gl(const GlApi& gl) {
     if (texture && !imported) gl.DeleteTextures(1, &texture);
     forget_gl();
+}
+
+namespace {
+
+// One 2x2 box step of one face: `src` is `size` wide, the result
+// level_size(size, 1); odd sizes reuse their last row and column.
+template <typename Texel, typename Average>
+std::vector<uint8_t> halve(const std::vector<uint8_t>& src, uint32_t size, Average average) {
+    const uint32_t half = level_size(size, 1);
+    std::vector<uint8_t> dst(size_t(half) * half * sizeof(Texel));
+    const Texel* in = reinterpret_cast<const Texel*>(src.data());
+    Texel* out = reinterpret_cast<Texel*>(dst.data());
+    for (uint32_t y = 0; y < half; ++y) {
+        for (uint32_t x = 0; x < half; ++x) {
+            const uint32_t x0 = std::min(2 * x, size - 1), x1 = std::min(2 * x + 1, size - 1);
+            const uint32_t y0 = std::min(2 * y, size - 1), y1 = std::min(2 * y + 1, size - 1);
+            out[y * half + x] = average(in[y0 * size + x0], in[y0 * size + x1], in[y1 * size + x0], in[y1 * size + x1]);
+        }
+    }
+    return dst;
+}
+
+struct Rgba8 {
+    uint8_t c[4];
+};
+struct Rgba16f {
+    uint16_t c[4];
+};
+
+Rgba8 average_rgba8(Rgba8 a, Rgba8 b, Rgba8 c, Rgba8 d) {
+    Rgba8 r;
+    for (int i = 0; i < 4; ++i) r.c[i] = uint8_t((a.c[i] + b.c[i] + c.c[i] + d.c[i] + 2) / 4);
+    return r;
+}
+
+Rgba16f average_rgba16f(Rgba16f a, Rgba16f b, Rgba16f c, Rgba16f d) {
+    Rgba16f r;
+    for (int i = 0; i < 4; ++i)
+        r.c[i] = half_bits(0.25f * (half_to_float(a.c[i]) + half_to_float(b.c[i]) + half_to_float(c.c[i]) +
+                                    half_to_float(d.c[i])));
+    return r;
+}
+
+}  // namespace
+
+void generate_box_mips(Cubemap* cubemap) {
+    cubemap->mip_levels = full_mip_levels(cubemap->size);
+    for (auto& face : cubemap->faces) {
+        face.resize(1);
+        for (uint32_t level = 1; level < cubemap->mip_levels; ++level) {
+            const uint32_t size = level_size(cubemap->size, level - 1);
+            face.push_back(cubemap->format == LC_FORMAT_RGBA16F ? halve<Rgba16f>(face.back(), size, average_rgba16f)
+                                                                : halve<Rgba8>(face.back(), size, average_rgba8));
+        }
+    }
+}
+
+lc_result add_cubemap(lc_context* ctx, std::unique_ptr<Cubemap> cubemap, const char* call, lc_cubemap* out) {
+    const char* label = cubemap->label.c_str();
+    if (!pool_has_room(ctx, ctx->cubemaps, call, label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
+    const PixelFormat& format = *pixel_format(cubemap->format);
+    if (format.block && !has_gl_extension(ctx->gl, "GL_KHR_texture_compression_astc_ldr")) {
+        ctx->log.error("%s(%s): this GL context cannot sample %s (GL_KHR_texture_compression_astc_ldr missing)", call,
+                       label, format.name);
+        return LC_ERROR_UNSUPPORTED;
+    }
+    {
+        auto saved = ctx->guard(kStateTextures | kStatePixelStore, 1);
+        if (!cubemap->upload(ctx->gl)) {
+            ctx->log.error("%s(%s): GL out of memory for %u^2 faces", call, label, cubemap->size);
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
+    }
+    ctx->check_gl_errors(call);
+    out->id = ctx->cubemaps.insert(std::move(cubemap));
+    return LC_OK;
 }
 
 }  // namespace lc::detail
@@ -111,32 +200,18 @@ extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_
     if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_create", true)) return r;
     const char* label = desc->label ? desc->label : "cubemap";
     if (lc_result r = validate(ctx->log, *desc, label)) return r;
-    if (!pool_has_room(ctx, ctx->cubemaps, "lc_cubemap_create", label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
 
-    const FormatInfo info = format_info(desc->format);
     auto cubemap = std::make_unique<Cubemap>();
     cubemap->label = label;
     cubemap->size = desc->faces[0].width;
-    cubemap->internal_format = info.internal_format;
-    cubemap->type = info.type;
-    cubemap->bytes_per_pixel = info.bytes_per_pixel;
-    cubemap->mip_levels = desc->mips == LC_MIPS_GENERATE ? full_mip_levels(cubemap->size) : 1;
-    const size_t face_bytes = size_t(cubemap->size) * cubemap->size * info.bytes_per_pixel;
+    cubemap->format = desc->format;
+    const size_t face_bytes = level_bytes(*pixel_format(desc->format), cubemap->size, 0);
     for (int f = 0; f < 6; ++f) {
         const uint8_t* pixels = static_cast<const uint8_t*>(desc->faces[f].pixels);
-        cubemap->faces[f].assign(pixels, pixels + face_bytes);
+        cubemap->faces[f] = {std::vector<uint8_t>(pixels, pixels + face_bytes)};
     }
-
-    {
-        auto saved = ctx->guard(kStateTextures | kStatePixelStore, 1);
-        if (!cubemap->upload(ctx->gl)) {
-            ctx->log.error("lc_cubemap_create(%s): GL out of memory for %u^2 faces", label, cubemap->size);
-            return LC_ERROR_OUT_OF_MEMORY;
-        }
-    }
-    ctx->check_gl_errors("lc_cubemap_create");
-    out->id = ctx->cubemaps.insert(std::move(cubemap));
-    return LC_OK;
+    if (desc->mips == LC_MIPS_GENERATE) generate_box_mips(cubemap.get());
+    return add_cubemap(ctx, std::move(cubemap), "lc_cubemap_create", out);
 }
 
 extern "C" LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap) {

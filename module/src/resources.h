@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,19 +34,33 @@ struct Mesh {
 
 struct Cubemap {
     std::string label;
-    uint32_t size = 0;
+    uint32_t size = 0;  // level 0 face size
     uint32_t mip_levels = 1;
-    GLenum internal_format = 0, type = 0;
-    uint32_t bytes_per_pixel = 0;
-    std::vector<uint8_t> faces[6];  // level 0, tightly packed; empty when imported
-    bool imported = false;          // the host's texture: never uploaded or deleted here
+    lc_pixel_format format = LC_FORMAT_RGBA8;
+    // faces[f][level]: every level, tightly packed texels or ASTC blocks.
+    // Empty when imported.
+    std::vector<std::vector<uint8_t>> faces[6];
+    bool imported = false;  // the host's texture: never uploaded or deleted here
 
     GLuint texture = 0;
 
+    // Uploads every level of every face. Returns false on GL_OUT_OF_MEMORY.
     bool upload(const GlApi& gl);
     void destroy_gl(const GlApi& gl);
     void forget_gl() { texture = 0; }
 };
+
+// Fills levels 1.. of an uncompressed cubemap's CPU copy from level 0 by
+// 2x2 box filtering per face (faces[f] then holds the full chain). Done on
+// the CPU rather than by glGenerateMipmap so the chain is the same on every
+// driver, is kept for context loss and can be saved.
+void generate_box_mips(Cubemap* cubemap);
+
+// Registers a cubemap whose CPU copy is complete (size, format, mip_levels,
+// faces of the right byte sizes): checks that the GL context can sample the
+// format, uploads it and hands out a handle. `call` names the public entry
+// point for log lines.
+lc_result add_cubemap(lc_context* ctx, std::unique_ptr<Cubemap> cubemap, const char* call, lc_cubemap* out);
 
 struct Texture {
     std::string label;
@@ -78,25 +93,27 @@ uint32_t full_mip_levels(uint32_t size);
 bool drain_out_of_memory(const GlApi& gl);
 
 // Makes a texture of `target` on unit 0: tightly packed pixel store,
-// `upload_level0()` to fill level 0, linear filtering, `wrap` on every axis,
-// and a glGenerateMipmap chain when `mipmapped`. Returns 0 (nothing left
+// `upload()` to fill its levels, linear filtering, `wrap` on every axis, and
+// with `mips`: kGenerateMips builds the chain by glGenerateMipmap,
+// kUploadedMips means upload() filled every level. Returns 0 (nothing left
 // behind) on GL_OUT_OF_MEMORY. The caller saves the texture and pixel-store
 // state groups.
-template <typename UploadLevel0>
-GLuint create_gl_texture(const GlApi& gl, GLenum target, bool mipmapped, GLenum wrap, UploadLevel0&& upload_level0) {
+enum class Mips { kNone, kGenerateMips, kUploadedMips };
+template <typename Upload>
+GLuint create_gl_texture(const GlApi& gl, GLenum target, Mips mips, GLenum wrap, Upload&& upload) {
     drain_out_of_memory(gl);  // start from a clean error state
     GLuint texture = 0;
     gl.GenTextures(1, &texture);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(target, texture);
     set_module_pixel_store(gl);
-    upload_level0();
+    upload();
     gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, mips == Mips::kNone ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
     gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GLint(wrap));
     gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GLint(wrap));
     gl.TexParameteri(target, GL_TEXTURE_WRAP_R, GLint(wrap));
-    if (mipmapped) gl.GenerateMipmap(target);
+    if (mips == Mips::kGenerateMips) gl.GenerateMipmap(target);
     if (drain_out_of_memory(gl)) {
         gl.DeleteTextures(1, &texture);
         return 0;

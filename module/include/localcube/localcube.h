@@ -225,6 +225,8 @@ typedef struct lc_cubemap { uint32_t id; } lc_cubemap;
 typedef enum lc_pixel_format {
     LC_FORMAT_RGBA8 = 0,   /* zero: 4 x uint8, normalized */
     LC_FORMAT_RGBA16F,     /* 4 x IEEE half float (uint16_t bit patterns) */
+    LC_FORMAT_ASTC_4x4,    /* ASTC LDR, 4x4 blocks (8 bits a texel); from files only */
+    LC_FORMAT_ASTC_8x8,    /* ASTC LDR, 8x8 blocks (2 bits a texel); from files only */
     LC_FORMAT_COUNT,
     LC_FORMAT_FORCE_32BIT = 0x7FFFFFFF
 } lc_pixel_format;
@@ -248,7 +250,8 @@ typedef struct lc_image {
 
 typedef enum lc_mip_mode {
     LC_MIPS_NONE = 0,     /* zero: one level, no mip chain */
-    LC_MIPS_GENERATE,     /* full chain built by glGenerateMipmap */
+    LC_MIPS_GENERATE,     /* full chain: cubemaps box-filter it on the CPU (kept, saved,
+                             the same on every driver); 2D textures use glGenerateMipmap */
     LC_MIPS_FORCE_32BIT = 0x7FFFFFFF
 } lc_mip_mode;
 

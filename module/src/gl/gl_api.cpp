@@ -43,4 +43,14 @@ bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const ch
     return true;
 }
 
+bool has_gl_extension(const GlApi& gl, const char* name) {
+    GLint count = 0;
+    gl.GetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const char* e = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, GLuint(i)));
+        if (e && std::strcmp(e, name) == 0) return true;
+    }
+    return false;
+}
+
 }  // namespace lc::detail

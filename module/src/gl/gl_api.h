@@ -25,4 +25,7 @@ struct GlApi {
 // older than ES 3.0 / desktop 3.3).
 bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const char** missing);
 
+// Whether the current context lists the extension (glGetStringi).
+bool has_gl_extension(const GlApi& gl, const char* name);
+
 }  // namespace lc::detail
