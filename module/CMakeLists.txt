@@ -15,6 +15,19 @@ find_path(LC_GLES3_INCLUDE_DIR GLES3/gl3.h REQUIRED)
 find_path(LC_GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 find_path(LC_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
+# astcenc compresses cubemaps to ASTC on save. Debian's libastcenc-dev ships
+# one shared library built for baseline x86-64 (SSE2), so it runs anywhere;
+# upstream's static builds are named for their ISA (SSE2 is the portable one).
+# The header needs ASTCENC_DYNAMIC_LIBRARY for a shared build's C linkage.
+find_library(LC_ASTCENC_LIBRARY NAMES astcenc astcenc-sse2-static REQUIRED)
+find_path(LC_ASTCENC_INCLUDE_DIR astcenc.h REQUIRED)
+add_library(lc_astcenc INTERFACE)
+target_include_directories(lc_astcenc INTERFACE ${LC_ASTCENC_INCLUDE_DIR})
+target_link_libraries(lc_astcenc INTERFACE ${LC_ASTCENC_LIBRARY})
+if(NOT LC_ASTCENC_LIBRARY MATCHES "\\.a$")
+  target_compile_definitions(lc_astcenc INTERFACE ASTCENC_DYNAMIC_LIBRARY)
+endif()
+
 # One set of objects, packaged twice: a static library for tests and hosts
 # that embed it, a shared one that exports only the lc_* API.
 add_library(localcube_objects OBJECT
@@ -24,11 +37,17 @@ add_library(localcube_objects OBJECT
   src/log.cpp
   src/mesh.cpp
   src/cubemap.cpp
+  src/cubemap_filter.cpp
   src/pixel_format.cpp
   src/cubemap_files.cpp
+  src/cubemap_images.cpp
+  src/ktx.cpp
+  src/ktx_format.cpp
+  src/astc_encoder.cpp
   src/texture.cpp
   src/probe.cpp
   src/draw.cpp
+  src/bake.cpp
   src/shaders/shader_library.cpp
   src/shaders/program_cache.cpp
   ${LC_EMBEDDED_SHADERS})
@@ -36,6 +55,7 @@ target_include_directories(localcube_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR} ${LC_STB_INCLUDE_DIR})
 target_compile_definitions(localcube_objects PRIVATE LC_BUILDING_MODULE GL_GLES_PROTOTYPES=0)
+target_link_libraries(localcube_objects PRIVATE lc_astcenc)
 target_compile_options(localcube_objects PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Wshadow)
 set_target_properties(localcube_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -45,6 +65,8 @@ add_library(localcube SHARED $<TARGET_OBJECTS:localcube_objects>)
 foreach(lib localcube_static localcube)
   target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endforeach()
+target_link_libraries(localcube_static PUBLIC lc_astcenc)
+target_link_libraries(localcube PRIVATE lc_astcenc)
 set_target_properties(localcube PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)
 target_link_options(localcube PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)

@@ -16,7 +16,7 @@ fi
 
 packages=(cmake g++ make pkg-config binutils
           libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
-          libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools)
+          libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools libastcenc-dev clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -51,4 +51,12 @@ else
   LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs"
+  # libFuzzer (clang, ASan + UBSan) on the KTX parser for 20 s, from seed
+  # files of every format; a crash, leak or failed check fails the script.
+  echo "== fuzzing the KTX parser"
+  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  cmake --build build-fuzz -j "$jobs"
+  rm -rf build-fuzz/corpus && mkdir -p build-fuzz/corpus
+  ./build-fuzz/ktx_seed_corpus build-fuzz/corpus
+  ./build-fuzz/ktx_load_fuzz -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ build-fuzz/corpus
 fi

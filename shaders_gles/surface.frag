@@ -6,6 +6,7 @@
 // lookup direction is locally corrected against the probe's box.
 
 uniform vec3 u_base_color;
+uniform float u_alpha;              // 1 - material.transparency
 #ifdef LC_BASE_TEXTURE
 uniform sampler2D u_base_texture;
 in vec2 v_texcoord;
@@ -91,10 +92,11 @@ void main() {
     color = mix(base, environment, u_reflectivity);
 #ifdef LC_DEBUG_OUTPUT
     if (u_debug_output == 0) color = lc_lookup_direction(first_ray);
+    // (alpha stays u_alpha: the tests clear to alpha 0 and draw opaque, so 1 marks coverage)
     else if (u_debug_output == 1) color = v_shading_position;
     else if (u_debug_output == 2) color = d;
     else color = n;
 #endif
 #endif
-    o_color = vec4(color, 1.0);
+    o_color = vec4(color, u_alpha);
 }

@@ -22,6 +22,7 @@ function(lc_add_test_suite name label)
 endfunction()
 
 lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp)
+lc_add_test_suite(filter_tests bake unit/cubemap_filter_test.cpp)
 lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
                   shaders/program_build_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
@@ -33,8 +34,11 @@ target_include_directories(lc_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lc_stability PUBLIC localcube_internal)
 lc_add_test_suite(stability_tests stability stability/stability_test.cpp stability/gpu_stability_test.cpp)
 target_link_libraries(stability_tests PRIVATE lc_stability)
+lc_add_test_suite(bake_tests bake gl/bake_test.cpp)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
                   gl/context_loss_test.cpp)
+
+lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp)
 
 # The header is C99: a C program built with every warning as an error, then run.
 add_executable(c99_consumer c99/c99_consumer.c)

@@ -34,7 +34,7 @@ lc_result validate(const Logger& log, const lc_cubemap_desc& d, const char* labe
                   pixel_format(d.format)->name);
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    if (d.mips != LC_MIPS_NONE && d.mips != LC_MIPS_GENERATE) {
+    if (d.mips != LC_MIPS_NONE && d.mips != LC_MIPS_GENERATE && d.mips != LC_MIPS_FILTERED) {
         log.error("lc_cubemap_create(%s): unknown mip mode %d", label, int(d.mips));
         return LC_ERROR_INVALID_ARGUMENT;
     }
@@ -211,6 +211,7 @@ extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_
         cubemap->faces[f] = {std::vector<uint8_t>(pixels, pixels + face_bytes)};
     }
     if (desc->mips == LC_MIPS_GENERATE) generate_box_mips(cubemap.get());
+    if (desc->mips == LC_MIPS_FILTERED) generate_filtered_mips(cubemap.get(), nullptr, nullptr);
     return add_cubemap(ctx, std::move(cubemap), "lc_cubemap_create", out);
 }
 

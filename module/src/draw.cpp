@@ -43,6 +43,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
         if (!(c >= 0.0f && c <= 1.0f)) return fail("material.base_color is outside [0, 1] (or NaN)");
     if (!(m.reflectivity >= 0.0f && m.reflectivity <= 1.0f)) return fail("material.reflectivity is outside [0, 1]");
     if (!(m.roughness >= 0.0f && m.roughness <= 1.0f)) return fail("material.roughness is outside [0, 1]");
+    if (!(m.transparency >= 0.0f && m.transparency <= 1.0f)) return fail("material.transparency is outside [0, 1]");
     if (!(m.ior == 0.0f || (m.ior >= 0.25f && m.ior <= 4.0f))) return fail("material.ior is neither 0 nor in [0.25, 4]");
     if (unsigned(m.fresnel) >= LC_FRESNEL_COUNT) return fail("material.fresnel is unknown");
     const lc_host_geometry& g = d.host_geometry;
@@ -139,6 +140,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     gl.UniformMatrix4fv(program->model_to_probe, 1, GL_FALSE, glm::value_ptr(model_to_probe));
     gl.UniformMatrix3fv(program->normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
     gl.Uniform3fv(program->base_color, 1, material.base_color);
+    gl.Uniform1f(program->alpha, 1.0f - material.transparency);
     if (base_texture) {
         gl.ActiveTexture(GLenum(GL_TEXTURE0 + kBaseTextureUnit));
         gl.BindTexture(GL_TEXTURE_2D, base_texture->texture);

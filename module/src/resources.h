@@ -56,6 +56,10 @@ struct Cubemap {
 // driver, is kept for context loss and can be saved.
 void generate_box_mips(Cubemap* cubemap);
 
+// Replaces levels 1.. of an uncompressed cubemap's CPU copy by the
+// LC_MIPS_FILTERED chain (cubemap_filter.cpp), reporting progress.
+void generate_filtered_mips(Cubemap* cubemap, lc_progress_fn progress, void* progress_user);
+
 // Registers a cubemap whose CPU copy is complete (size, format, mip_levels,
 // faces of the right byte sizes): checks that the GL context can sample the
 // format, uploads it and hands out a handle. `call` names the public entry

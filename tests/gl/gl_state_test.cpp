@@ -198,6 +198,23 @@ protected:
         rich.material.reflectivity = 0.5f;
         rich.material.ior = 1.33f;
         ASSERT_EQ(lc_draw(ctx_, &rich), LC_OK) << log_.errors();
+        // A bake whose host callback leaves odd state of its own behind.
+        lc_bake_item item{};
+        item.mesh = scene.mesh;
+        lc_bake_desc bake{};
+        bake.size = 16;
+        bake.items = &item;
+        bake.item_count = 1;
+        bake.draw_user = &gl_;
+        bake.draw_face = [](lc_cube_face, const float*, const float*, void* user) {
+            const lc::detail::GlApi& gl = *static_cast<const lc::detail::GlApi*>(user);
+            gl.Enable(GL_BLEND);
+            gl.Viewport(0, 0, 1, 1);
+            gl.UseProgram(0);
+        };
+        lc_cubemap baked;
+        ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_cubemap_destroy(ctx_, baked), LC_OK);
         ASSERT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
         ASSERT_EQ(lc_cubemap_destroy(ctx_, loaded), LC_OK);
         ASSERT_EQ(lc_texture_destroy(ctx_, texture), LC_OK);

@@ -6,8 +6,6 @@
 
 namespace lc_test {
 
-namespace {
-
 // A 128x128 wall texture: the wall's own hue, a 16-texel checker, a
 // gradient and dark grid lines every 32 texels, so a wrong lookup shows.
 lc_ref::Texture wall_texture(int wall) {
@@ -29,6 +27,8 @@ lc_ref::Texture wall_texture(int wall) {
     return t;
 }
 
+namespace {
+
 // A quad with corners origin, origin + u, origin + u + v, origin + v, front
 // face toward cross(u, v), texcoords over [0, 1]^2.
 lc_ref::Mesh quad(glm::vec3 origin, glm::vec3 u, glm::vec3 v) {
@@ -43,10 +43,10 @@ lc_ref::Mesh quad(glm::vec3 origin, glm::vec3 u, glm::vec3 v) {
 
 }  // namespace
 
-void add_room_walls(const Room& room, lc_ref::Scene* environment) {
+std::vector<lc_ref::Mesh> room_walls(const Room& room) {
     const glm::vec3 lo = room.box_min, hi = room.box_max, e = hi - lo;
     // Inward-facing walls in face order +X, -X, +Y, -Y, +Z, -Z.
-    const lc_ref::Mesh walls[6] = {
+    return {
         quad({hi.x, lo.y, lo.z}, {0, 0, e.z}, {0, e.y, 0}),  // x = max, facing -x
         quad({lo.x, lo.y, lo.z}, {0, e.y, 0}, {0, 0, e.z}),  // x = min, facing +x
         quad({lo.x, hi.y, lo.z}, {e.x, 0, 0}, {0, 0, e.z}),  // ceiling, facing -y
@@ -54,8 +54,12 @@ void add_room_walls(const Room& room, lc_ref::Scene* environment) {
         quad({lo.x, lo.y, hi.z}, {0, e.y, 0}, {e.x, 0, 0}),  // z = max, facing -z
         quad({lo.x, lo.y, lo.z}, {e.x, 0, 0}, {0, e.y, 0}),  // z = min, facing +z
     };
+}
+
+void add_room_walls(const Room& room, lc_ref::Scene* environment) {
+    const std::vector<lc_ref::Mesh> walls = room_walls(room);
     for (int w = 0; w < 6; ++w) {
-        lc_ref::Mesh wall = walls[w];
+        lc_ref::Mesh wall = walls[size_t(w)];
         wall.texture = environment->add_texture(wall_texture(w));
         wall.wrap = lc_ref::Wrap::kClampToEdge;
         environment->add_mesh(wall);

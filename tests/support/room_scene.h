@@ -19,6 +19,13 @@ struct Room {
     glm::vec3 capture{0.7f, 1.1f, -0.6f};  // off-centre on every axis
 };
 
+// The room's six inward-facing walls (face order +X, -X, +Y, -Y, +Z, -Z),
+// each with its texture index w (see wall_texture) not yet set.
+std::vector<lc_ref::Mesh> room_walls(const Room& room);
+
+// The texture of wall w: its own hue, a checker, a gradient and grid lines.
+lc_ref::Texture wall_texture(int wall);
+
 // Fills `environment` with the room's six inward-facing textured walls, and commits it.
 void add_room_walls(const Room& room, lc_ref::Scene* environment);
 

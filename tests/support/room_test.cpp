@@ -33,6 +33,13 @@ void RoomTest::SetUp() {
     ASSERT_EQ(create_room_probe(ctx_, room_, cubemap_, false, &infinite_probe_), LC_OK) << log_.errors();
 }
 
+void RoomTest::use_cubemap(lc_cubemap cubemap) {
+    ASSERT_EQ(lc_probe_destroy(ctx_, box_probe_), LC_OK);
+    ASSERT_EQ(lc_probe_destroy(ctx_, infinite_probe_), LC_OK);
+    ASSERT_EQ(create_room_probe(ctx_, room_, cubemap, true, &box_probe_), LC_OK) << log_.errors();
+    ASSERT_EQ(create_room_probe(ctx_, room_, cubemap, false, &infinite_probe_), LC_OK) << log_.errors();
+}
+
 RgbaImage RoomTest::draw(const lc_ref::Mesh& surface, lc_material material, bool local, const Camera& camera) {
     lc_mesh mesh{0};
     EXPECT_EQ(create_module_mesh(ctx_, surface, &mesh), LC_OK) << log_.errors();

@@ -28,6 +28,9 @@ protected:
     // infinite probe) from `camera`; the image read back.
     RgbaImage draw(const lc_ref::Mesh& surface, lc_material material, bool local, const Camera& camera);
 
+    // Points both probes at another cubemap (e.g. one the module baked).
+    void use_cubemap(lc_cubemap cubemap);
+
     // The reference's trace of the same view, and the pixels to compare.
     struct Expected {
         RgbaImage image;

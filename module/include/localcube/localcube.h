@@ -252,8 +252,21 @@ typedef enum lc_mip_mode {
     LC_MIPS_NONE = 0,     /* zero: one level, no mip chain */
     LC_MIPS_GENERATE,     /* full chain: cubemaps box-filter it on the CPU (kept, saved,
                              the same on every driver); 2D textures use glGenerateMipmap */
+    /* Cubemaps only: a full chain where level L is level 0 blurred by a
+     * Gaussian lobe on the sphere, across face seams, whose width grows
+     * with L (see LC_FILTERED_LOD_ANGLE), so a LOD means an angle:
+     * roughness and shadow softness map to LOD predictably. */
+    LC_MIPS_FILTERED,
     LC_MIPS_FORCE_32BIT = 0x7FFFFFFF
 } lc_mip_mode;
+
+/* With LC_MIPS_FILTERED, the standard deviation in radians of the blur lobe
+ * of level L is LC_FILTERED_LOD_ANGLE * 2^L / size: about half a level-L
+ * texel (a level-L texel spans about 2 / (size >> L) radians near a face
+ * centre), so LOD L blurs by that angle: a softness or roughness that wants
+ * a lobe of s radians reads LOD log2(s * size). Level 0 is not blurred.
+ * (Measured on a 64^2 cubemap: within 11% of this at every level.) */
+#define LC_FILTERED_LOD_ANGLE 1.0f
 
 typedef struct lc_cubemap_desc {
     lc_image faces[LC_FACE_COUNT]; /* required: six square faces of equal size, 1..16384 */
@@ -338,6 +351,57 @@ LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_import_desc
  * size. Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (the
  * cubemap is not imported, or gl_texture is 0). */
 LC_API lc_result lc_cubemap_set_import(lc_context* ctx, lc_cubemap cubemap, uint32_t gl_texture);
+
+/* Progress of long work (bakes, filtering, compression, saving). `stage`
+ * names what is being done ("bake faces", "filter", "ASTC 4x4", ...);
+ * `done` of `total` units of it are finished. Called from the calling
+ * thread, at least once at the end of each stage with done == total. */
+typedef void (*lc_progress_fn)(const char* stage, uint32_t done, uint32_t total, void* user);
+
+typedef enum lc_ktx_encoding {
+    LC_KTX_AS_IS = 0,     /* zero: the cubemap's own format (RGBA8, RGBA16F or ASTC) */
+    LC_KTX_ASTC_4x4,      /* compress an RGBA8 cubemap to ASTC LDR 4x4 blocks (8 bits a texel) */
+    LC_KTX_ASTC_8x8,      /* compress an RGBA8 cubemap to ASTC LDR 8x8 blocks (2 bits a texel) */
+    LC_KTX_ENCODING_COUNT,
+    LC_KTX_ENCODING_FORCE_32BIT = 0x7FFFFFFF
+} lc_ktx_encoding;
+
+typedef struct lc_ktx_save_desc {
+    const char* path;          /* required: the file to write (replaced if it exists) */
+    lc_ktx_encoding encoding;  /* 0 = LC_KTX_AS_IS */
+    lc_progress_fn progress;   /* 0 = no progress reports */
+    void* progress_user;
+} lc_ktx_save_desc;
+
+/* Saves every face and mip level of a cubemap as a KTX 1.1 file (the
+ * GLES-native container). Works from the module's CPU copy, so it needs no
+ * GL call. Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (no
+ * path, unknown encoding, ASTC from a non-RGBA8 cubemap), LC_ERROR_UNSUPPORTED
+ * (an imported cubemap: the module holds no copy of it), LC_ERROR_IO (the
+ * file cannot be written; the log names it). GL state touched: none. */
+LC_API lc_result lc_cubemap_save_ktx(lc_context* ctx, lc_cubemap cubemap, const lc_ktx_save_desc* desc);
+
+typedef struct lc_ktx_load_desc {
+    const char* path;   /* required */
+    const char* label;  /* 0 = the path */
+} lc_ktx_load_desc;
+
+/* Loads a KTX 1.1 cubemap (6 faces, any number of levels) in RGBA8,
+ * RGBA16F or ASTC LDR 4x4/8x8. The header is validated before anything is
+ * trusted or allocated: magic, endianness, format, dimensions (square,
+ * 1..16384), face and level counts, and every size field against the file's
+ * length. Errors: LC_ERROR_IO (missing, unreadable or truncated file),
+ * LC_ERROR_INVALID_ARGUMENT (a malformed or unsupported file: the log says
+ * which field), LC_ERROR_UNSUPPORTED (ASTC without
+ * GL_KHR_texture_compression_astc_ldr), then as lc_cubemap_create.
+ * GL state touched: as lc_cubemap_create. */
+LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_load_desc* desc, lc_cubemap* out);
+
+/* Writes level 0 of an RGBA8 cubemap as six PNG files,
+ * "<path_prefix>_px.png", "_nx", "_py", "_ny", "_pz", "_nz", for people to
+ * look at. Errors: as lc_cubemap_save_ktx (RGBA16F and ASTC cubemaps:
+ * LC_ERROR_INVALID_ARGUMENT). GL state touched: none. */
+LC_API lc_result lc_cubemap_save_png_faces(lc_context* ctx, lc_cubemap cubemap, const char* path_prefix);
 
 /* ------------------------------------------------------------------------ */
 /* Probes                                                                   */
@@ -446,6 +510,8 @@ typedef struct lc_material {
                                 eta = 1/ior, back faces (seen from inside) with eta = ior */
     lc_fresnel fresnel;      /* with ior: 0 = Schlick mixing */
     int double_sided;        /* 0 = back faces culled (counter-clockwise front) */
+    float transparency;      /* 0..1; alpha written = 1 - transparency (what a bake stores
+                                as the scene's transparency); zero = opaque, alpha 1 */
 } lc_material;
 
 /* Vertex attribute locations of a host's own vertex array (see lc_draw_desc). */
@@ -501,6 +567,56 @@ typedef struct lc_draw_desc {
  * depth, blend, culling, stencil/scissor enables, colour mask, cube-map
  * seamless. */
 LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
+
+/* ------------------------------------------------------------------------ */
+/* Baking: the generation stage                                             */
+/* ------------------------------------------------------------------------ */
+
+/* Draws the host's scene into one cubemap face. The module has bound the
+ * face's framebuffer (colour and depth, cleared) and set the viewport; the
+ * host draws with `view` and `projection` (column-major; 90 degree field of
+ * view, the GL cubemap face orientation), and writes its transparency to
+ * alpha (opaque 1, openings 0). It may change any GL state: the module
+ * restores the host's state after the last face, not between faces. */
+typedef void (*lc_bake_face_fn)(lc_cube_face face, const float view[16], const float projection[16], void* user);
+
+/* Static scene geometry the module draws itself: a mesh with an unlit
+ * material (base colour and texture; `transparency` gives its alpha). */
+typedef struct lc_bake_item {
+    lc_mesh mesh;          /* required */
+    lc_material material;  /* base_color, base_texture and transparency are used */
+    float model[16];       /* object to world; all zero = identity */
+} lc_bake_item;
+
+typedef struct lc_bake_desc {
+    float position[3];          /* the capture point, world space */
+    uint32_t size;              /* face size in pixels; 0 = 256 */
+    lc_pixel_format format;     /* 0 = RGBA8; or LC_FORMAT_RGBA16F */
+    lc_mip_mode mips;           /* 0 = LC_MIPS_NONE; GENERATE or FILTERED */
+    const lc_bake_item* items;  /* the module draws these, in order ... */
+    uint32_t item_count;
+    lc_bake_face_fn draw_face;  /* ... and then calls this, if set (both may be used) */
+    void* draw_user;
+    float background[3];        /* colour where nothing is drawn (alpha there is 0) */
+    float near_plane;           /* 0 = 0.01 */
+    float far_plane;            /* 0 = 1000 */
+    lc_progress_fn progress;    /* 0 = none; stages "bake faces", then mips */
+    void* progress_user;
+    const char* label;          /* 0 = "baked cubemap" */
+} lc_bake_desc;
+
+/* Renders the scene into a new cubemap from `position`: colour in rgb,
+ * transparency in alpha (opaque 1, 1 - transparency for see-through
+ * surfaces, background and openings 0), then builds the mip chain. The faces
+ * are read back into the module's CPU copy, so a baked cubemap survives a
+ * context loss like any other (lc_context_restored re-uploads it; nothing
+ * is re-baked) and can be saved. To use it, point a probe at it
+ * (lc_probe_create or lc_probe_update). Errors: LC_ERROR_INVALID_ARGUMENT
+ * (NaN position, size over 16384, nothing to draw, bad item), the item's
+ * LC_ERROR_INVALID_HANDLE, LC_ERROR_UNSUPPORTED (RGBA16F without a
+ * renderable half-float format), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST.
+ * GL state touched: all groups (restored). */
+LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out);
 
 #ifdef __cplusplus
 }

@@ -84,6 +84,7 @@ const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, Vari
     p.normal_matrix = location("u_normal_matrix");
     p.base_color = location("u_base_color");
     p.base_texture = location("u_base_texture");
+    p.alpha = location("u_alpha");
     p.environment = location("u_environment");
     p.reflectivity = location("u_reflectivity");
     p.environment_lod = location("u_environment_lod");

@@ -16,7 +16,7 @@ namespace lc::detail {
 struct SurfaceProgram {
     GLuint program = 0;
     GLint model_view_projection = -1, model_to_camera = -1, model_to_probe = -1, normal_matrix = -1;
-    GLint base_color = -1, base_texture = -1;
+    GLint base_color = -1, base_texture = -1, alpha = -1;
     GLint environment = -1, reflectivity = -1, environment_lod = -1, ior = -1;
     GLint box_min = -1, box_max = -1, box_axis_scale = -1, box_clamp_min = -1, box_clamp_max = -1;
     GLint debug_output = -1;

@@ -1,0 +1,38 @@
+// ASTC LDR compression of RGBA8 images, through astcenc. Kept apart from the
+// KTX code so the codec's API stays in one small file.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+struct astcenc_context;
+
+namespace lc::detail {
+
+// Compresses square RGBA8 images to ASTC blocks of one size, with the
+// linear LDR profile and astcenc's medium preset, on the calling thread.
+// One encoder serves many images: setting up astcenc's context costs about
+// as much as compressing a 64x64 image.
+class AstcEncoder {
+public:
+    AstcEncoder() = default;
+    AstcEncoder(const AstcEncoder&) = delete;
+    AstcEncoder& operator=(const AstcEncoder&) = delete;
+    ~AstcEncoder();
+
+    // Prepares for `block` x `block` texel blocks (4 or 8). False, with
+    // `error` set to astcenc's reason, if astcenc refuses.
+    bool init(uint32_t block, std::string* error);
+
+    // Compresses a tightly packed `size` x `size` RGBA8 image into
+    // ceil(size / block)^2 blocks of 16 bytes, row by row (the layout
+    // glCompressedTexImage2D takes). False, with `error` set, on failure.
+    bool compress(const uint8_t* rgba, uint32_t size, std::vector<uint8_t>* blocks, std::string* error);
+
+private:
+    astcenc_context* context_ = nullptr;
+    uint32_t block_ = 0;
+};
+
+}  // namespace lc::detail

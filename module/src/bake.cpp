@@ -1,0 +1,166 @@
+// lc_cubemap_bake: the generation stage. Each face is rendered into an
+// offscreen framebuffer (the module's items, then the host's callback),
+// read back into the CPU copy, and the cubemap is built from that copy like
+// any other: mips on the CPU, uploaded by add_cubemap.
+#include <cmath>
+#include <cstring>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "context.h"
+#include "draw.h"
+#include "math/half.h"
+#include "pixel_format.h"
+
+namespace lc::detail {
+namespace {
+
+// Where each face looks and which way is up, so that window pixel (x, y)
+// (y from the bottom, as glReadPixels returns it) is texel (s, t) of the
+// face: the rows read back are the face's rows, first to last.
+struct FaceCamera {
+    glm::vec3 forward, up;
+};
+const FaceCamera kFaceCameras[6] = {
+    {{1, 0, 0}, {0, -1, 0}}, {{-1, 0, 0}, {0, -1, 0}}, {{0, 1, 0}, {0, 0, 1}},
+    {{0, -1, 0}, {0, 0, -1}}, {{0, 0, 1}, {0, -1, 0}}, {{0, 0, -1}, {0, -1, 0}},
+};
+
+// The face framebuffer: a colour renderbuffer of the bake's format and depth.
+struct FaceTarget {
+    GLuint framebuffer = 0, color = 0, depth = 0;
+
+    bool create(const GlApi& gl, GLenum internal_format, uint32_t size) {
+        gl.GenRenderbuffers(1, &color);
+        gl.BindRenderbuffer(GL_RENDERBUFFER, color);
+        gl.RenderbufferStorage(GL_RENDERBUFFER, internal_format, GLsizei(size), GLsizei(size));
+        gl.GenRenderbuffers(1, &depth);
+        gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
+        gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, GLsizei(size), GLsizei(size));
+        gl.GenFramebuffers(1, &framebuffer);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+        return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    }
+    void destroy(const GlApi& gl) {
+        if (framebuffer) gl.DeleteFramebuffers(1, &framebuffer);
+        if (color) gl.DeleteRenderbuffers(1, &color);
+        if (depth) gl.DeleteRenderbuffers(1, &depth);
+    }
+};
+
+lc_result validate(const lc_context* ctx, const lc_bake_desc& d, const char* label) {
+    auto fail = [&](const char* why) {
+        ctx->log.error("lc_cubemap_bake(%s): %s", label, why);
+        return LC_ERROR_INVALID_ARGUMENT;
+    };
+    for (float v : d.position)
+        if (!std::isfinite(v)) return fail("position holds NaN or inf");
+    if (d.size > 16384) return fail("size is over 16384");
+    if (d.format != LC_FORMAT_RGBA8 && d.format != LC_FORMAT_RGBA16F) return fail("format must be RGBA8 or RGBA16F");
+    if (unsigned(d.mips) > LC_MIPS_FILTERED) return fail("unknown mip mode");
+    if (!d.draw_face && (!d.items || d.item_count == 0)) return fail("nothing to draw: no items and no draw_face");
+    if (d.item_count && !d.items) return fail("item_count is set but items is NULL");
+    if (d.near_plane < 0.0f || d.far_plane < 0.0f || (d.far_plane && d.far_plane <= d.near_plane))
+        return fail("near_plane and far_plane must satisfy 0 < near < far");
+    for (uint32_t i = 0; i < d.item_count; ++i)
+        if (!lookup(ctx, ctx->meshes, d.items[i].mesh.id, "lc_cubemap_bake (item mesh)", "mesh"))
+            return LC_ERROR_INVALID_HANDLE;
+    return LC_OK;
+}
+
+void report(const lc_bake_desc& d, const char* stage, uint32_t done, uint32_t total) {
+    if (d.progress) d.progress(stage, done, total, d.progress_user);
+}
+
+}  // namespace
+}  // namespace lc::detail
+
+using namespace lc::detail;
+
+extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out) {
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_bake", true)) return r;
+    const lc_bake_desc& d = *desc;
+    const char* label = d.label ? d.label : "baked cubemap";
+    if (lc_result r = validate(ctx, d, label)) return r;
+    const uint32_t size = d.size ? d.size : 256;
+    const float near_plane = d.near_plane ? d.near_plane : 0.01f;
+    const float far_plane = d.far_plane ? d.far_plane : 1000.0f;
+    const bool half_float = d.format == LC_FORMAT_RGBA16F;
+    const GlApi& gl = ctx->gl;
+
+    auto cubemap = std::make_unique<Cubemap>();
+    cubemap->label = label;
+    cubemap->size = size;
+    cubemap->format = d.format;
+    {
+        auto saved = ctx->guard(kStateAll, LC_MAX_TEXTURE_UNITS);
+        FaceTarget target;
+        if (!target.create(gl, half_float ? GL_RGBA16F : GL_RGBA8, size)) {
+            target.destroy(gl);
+            ctx->log.error("lc_cubemap_bake(%s): cannot render to %s here%s", label, half_float ? "RGBA16F" : "RGBA8",
+                           half_float ? " (EXT_color_buffer_half_float or _float missing?)" : "");
+            return LC_ERROR_UNSUPPORTED;
+        }
+        const glm::vec3 eye(d.position[0], d.position[1], d.position[2]);
+        const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, near_plane, far_plane);
+        std::vector<float> floats(half_float ? size_t(size) * size * 4 : 0);
+        for (int face = 0; face < 6; ++face) {
+            const glm::mat4 view = glm::lookAt(eye, eye + kFaceCameras[face].forward, kFaceCameras[face].up);
+            gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+            gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
+            gl.Disable(GL_SCISSOR_TEST);
+            gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+            gl.DepthMask(GL_TRUE);
+            gl.ClearColor(d.background[0], d.background[1], d.background[2], 0.0f);  // nothing there: alpha 0
+            gl.ClearDepthf(1.0f);
+            gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            for (uint32_t i = 0; i < d.item_count; ++i) {
+                const lc_bake_item& item = d.items[i];
+                lc_draw_desc draw{};
+                draw.mesh = item.mesh;
+                draw.material = item.material;
+                draw.material.environment = lc_probe{0};  // a bake draws the scene unlit
+                std::memcpy(draw.model, item.model, sizeof draw.model);
+                const glm::mat4 view_projection = projection * view;
+                std::memcpy(draw.view_projection, glm::value_ptr(view_projection), sizeof draw.view_projection);
+                std::memcpy(draw.camera_position, d.position, sizeof draw.camera_position);
+                if (lc_result r = draw_surface(ctx, draw, DrawOptions{})) {
+                    target.destroy(gl);
+                    ctx->log.error("lc_cubemap_bake(%s): drawing item %u failed: %s", label, i, lc_result_string(r));
+                    return r;
+                }
+            }
+            if (d.draw_face) {
+                d.draw_face(lc_cube_face(face), glm::value_ptr(view), glm::value_ptr(projection), d.draw_user);
+                gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);  // the host may have moved it
+            }
+            // Read the face into the CPU copy; its rows are the face's rows (see kFaceCameras).
+            set_module_pixel_store(gl);
+            std::vector<uint8_t> texels(level_bytes(*pixel_format(d.format), size, 0));
+            if (half_float) {
+                gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_FLOAT, floats.data());
+                for (size_t i = 0; i < floats.size(); ++i) {
+                    const uint16_t h = half_bits(floats[i]);
+                    std::memcpy(&texels[2 * i], &h, 2);
+                }
+            } else {
+                gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+            }
+            cubemap->faces[face] = {std::move(texels)};
+            report(d, "bake faces", uint32_t(face + 1), 6);
+        }
+        target.destroy(gl);
+        if (!ctx->check_gl_errors("lc_cubemap_bake")) return LC_ERROR_GL;
+    }
+    if (d.mips == LC_MIPS_GENERATE) {
+        generate_box_mips(cubemap.get());
+        report(d, "mips", 1, 1);
+    } else if (d.mips == LC_MIPS_FILTERED) {
+        generate_filtered_mips(cubemap.get(), d.progress, d.progress_user);
+    }
+    return add_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);
+}

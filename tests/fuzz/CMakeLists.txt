@@ -1,0 +1,40 @@
+# libFuzzer on the KTX parser (module/src/ktx_format.cpp), which needs no GL
+# context: a project of its own, so it builds with clang alone and none of
+# the GL, platform or test dependencies. scripts/quickstart.sh test runs it:
+#   CXX=clang++ cmake -S tests/fuzz -B build-fuzz && cmake --build build-fuzz
+#   build-fuzz/ktx_seed_corpus build-fuzz/corpus
+#   build-fuzz/ktx_load_fuzz -max_total_time=20 build-fuzz/corpus
+cmake_minimum_required(VERSION 3.22)
+project(localcube_fuzz CXX)
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "libFuzzer needs clang: configure with CXX=clang++")
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+set(LC_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+find_path(LC_GLES3_INCLUDE_DIR GLES3/gl3.h REQUIRED)
+find_path(LC_GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+
+set(LC_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+# The parser, instrumented for coverage so libFuzzer can steer by it.
+add_library(lc_ktx_parser STATIC ${LC_ROOT}/module/src/ktx_format.cpp ${LC_ROOT}/module/src/pixel_format.cpp)
+target_include_directories(lc_ktx_parser PUBLIC ${LC_ROOT}/module/include ${LC_ROOT}/module/src
+                           ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR})
+target_compile_definitions(lc_ktx_parser PUBLIC GL_GLES_PROTOTYPES=0)
+target_compile_options(lc_ktx_parser PUBLIC ${LC_SANITIZERS} -fno-exceptions -fno-rtti -Wall -Wextra -Wshadow
+                       PRIVATE -fsanitize=fuzzer-no-link)
+target_link_options(lc_ktx_parser PUBLIC ${LC_SANITIZERS})
+
+add_executable(ktx_load_fuzz ktx_load_fuzz.cpp)
+target_compile_options(ktx_load_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(ktx_load_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(ktx_load_fuzz PRIVATE lc_ktx_parser)
+
+# Writes small valid files of every format, the fuzzer's starting corpus.
+add_executable(ktx_seed_corpus ktx_seed_corpus.cpp)
+target_link_libraries(ktx_seed_corpus PRIVATE lc_ktx_parser)

@@ -1,0 +1,241 @@
+// The generation stage: the module bakes the textured room into a cubemap,
+// and the faces, the alpha convention and the reflections drawn from it are
+// held to the Embree reference.
+#include <cstdio>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "context.h"
+#include "support/room_test.h"
+
+namespace lc_test {
+namespace {
+
+// The room registered with the module as static scene geometry: six walls,
+// each its own mesh and texture, drawn unlit.
+struct ModuleRoom {
+    std::vector<lc_mesh> meshes;
+    std::vector<lc_texture> textures;
+    std::vector<lc_bake_item> items;
+};
+
+void register_room(lc_context* ctx, const Room& room, ModuleRoom* out, int skip_wall = -1) {
+    const std::vector<lc_ref::Mesh> walls = room_walls(room);
+    for (int w = 0; w < 6; ++w) {
+        if (w == skip_wall) continue;  // an opening
+        lc_mesh mesh;
+        ASSERT_EQ(create_module_mesh(ctx, walls[size_t(w)], &mesh), LC_OK);
+        const lc_ref::Texture t = wall_texture(w);
+        lc_texture_desc texture_desc{};
+        texture_desc.image = lc_image{t.width, t.height, t.rgba8.data()};
+        texture_desc.clamp = 1;  // as the reference samples the walls
+        lc_texture texture;
+        ASSERT_EQ(lc_texture_create(ctx, &texture_desc, &texture), LC_OK);
+        lc_bake_item item{};
+        item.mesh = mesh;
+        item.material.base_color[0] = item.material.base_color[1] = item.material.base_color[2] = 1.0f;
+        item.material.base_texture = texture;
+        out->meshes.push_back(mesh);
+        out->textures.push_back(texture);
+        out->items.push_back(item);
+    }
+}
+
+// Level 0 of a cubemap's faces, from the module's CPU copy (white-box: the
+// public API has no readback, and the copy is what gets uploaded).
+std::vector<std::vector<uint8_t>> faces_of(lc_context* ctx, lc_cubemap cubemap) {
+    std::vector<std::vector<uint8_t>> faces;
+    const lc::detail::Cubemap* c = ctx->cubemaps.get(cubemap.id);
+    if (!c) return faces;
+    for (const auto& face : c->faces) faces.push_back(face[0]);
+    return faces;
+}
+
+// Per-channel RGB error over all six faces, and the alpha values seen.
+ImageError compare_faces(const std::vector<std::vector<uint8_t>>& actual,
+                         const std::vector<std::vector<uint8_t>>& expected, int size) {
+    RgbaImage a{uint32_t(size), uint32_t(size * 6), {}}, e = a;
+    for (int f = 0; f < 6; ++f) {
+        a.pixels.insert(a.pixels.end(), actual[size_t(f)].begin(), actual[size_t(f)].end());
+        e.pixels.insert(e.pixels.end(), expected[size_t(f)].begin(), expected[size_t(f)].end());
+    }
+    return compare_rgb(a, e, std::vector<uint8_t>(size_t(size) * size * 6, 1), 24.0);
+}
+
+class Bake : public RoomTest {
+protected:
+    lc_result bake(const ModuleRoom& room, glm::vec3 position, int size, lc_cubemap* out,
+                   lc_mip_mode mips = LC_MIPS_NONE) {
+        lc_bake_desc d{};
+        std::copy_n(glm::value_ptr(position), 3, d.position);
+        d.size = uint32_t(size);
+        d.items = room.items.data();
+        d.item_count = uint32_t(room.items.size());
+        d.mips = mips;
+        d.label = "room bake";
+        return lc_cubemap_bake(ctx_, &d, out);
+    }
+};
+
+TEST_P(Bake, FacesMatchTheReferenceCubemap) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    constexpr int kSize = 128;
+    lc_cubemap baked;
+    ASSERT_EQ(bake(room, room_.capture, kSize, &baked), LC_OK) << log_.errors();
+    const auto expected = lc_ref::render_cubemap(environment(), room_.capture, kSize, 1);
+    const ImageError e = compare_faces(faces_of(ctx_, baked), expected, kSize);
+    // Control: the same room baked from the wrong place (its centre).
+    lc_cubemap elsewhere;
+    ASSERT_EQ(bake(room, 0.5f * (room_.box_min + room_.box_max), kSize, &elsewhere), LC_OK);
+    const ImageError control = compare_faces(faces_of(ctx_, elsewhere), expected, kSize);
+    std::printf("[ measured ] baked faces vs reference: %s\n[ measured ] baked from the centre instead: %s\n",
+                describe(e).c_str(), describe(control).c_str());
+    // Both sample the wall textures bilinearly at each texel centre's
+    // direction; what differs is rasterization at the walls' seams
+    // (measured: mean 0.02, p99 1, max 56 on a few seam texels).
+    EXPECT_LE(e.mean, 0.25);
+    EXPECT_LE(e.p99, 4.0);
+    EXPECT_GE(control.mean, 10 * e.mean);
+    size_t not_opaque = 0;  // a closed room: opaque everywhere
+    for (const auto& face : faces_of(ctx_, baked))
+        for (size_t i = 3; i < face.size(); i += 4) not_opaque += face[i] != 255;
+    EXPECT_EQ(not_opaque, 0u);
+}
+
+TEST_P(Bake, ReflectionsFromTheBakedProbeMeetTheReflectionThresholds) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    lc_cubemap baked;
+    ASSERT_EQ(bake(room, room_.capture, kCubemapSize, &baked), LC_OK) << log_.errors();
+    use_cubemap(baked);
+    const lc_material mirror = [] {
+        lc_material m{};
+        m.reflectivity = 1.0f;
+        return m;
+    }();
+    const lc_ref::SecondaryRay reflection{lc_ref::SecondaryRay::Kind::kReflection};
+    expect_local_beats_infinite("baked/floor", floor_mirror(room_), mirror, reflection,
+                                {{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}});
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    expect_local_beats_infinite("baked/sphere", sphere(centre, 0.55f), mirror, reflection,
+                                {{-1.5f, 1.5f, 1.6f}, centre, 45.0f});
+}
+
+// The seed's convention: opaque geometry 1, semi-transparent its opacity,
+// openings and background 0.
+TEST_P(Bake, AlphaIsTheScenesTransparency) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room, /*skip_wall=*/0);  // no +X wall: an opening
+    // A pane of 30% transparency in front of the -Z wall.
+    lc_ref::Mesh pane;
+    const float z = room_.box_min.z + 0.3f;
+    pane.positions = {{-1.0f, 0.5f, z}, {1.5f, 0.5f, z}, {1.5f, 2.0f, z}, {-1.0f, 2.0f, z}};
+    pane.normals.assign(4, glm::vec3(0, 0, 1));
+    pane.indices = {0, 1, 2, 0, 2, 3};
+    lc_mesh pane_mesh;
+    ASSERT_EQ(create_module_mesh(ctx_, pane, &pane_mesh), LC_OK);
+    lc_bake_item item{};
+    item.mesh = pane_mesh;
+    item.material.base_color[1] = 1.0f;
+    item.material.transparency = 0.3f;
+    room.items.push_back(item);
+    constexpr int kSize = 32;
+    lc_cubemap baked;
+    ASSERT_EQ(bake(room, room_.capture, kSize, &baked), LC_OK) << log_.errors();
+    const auto faces = faces_of(ctx_, baked);
+    auto alpha_at = [&](int face, int x, int y) { return int(faces[size_t(face)][size_t(y * kSize + x) * 4 + 3]); };
+    EXPECT_EQ(alpha_at(LC_FACE_POSITIVE_X, kSize / 2, kSize / 2), 0) << "the opening";
+    EXPECT_EQ(alpha_at(LC_FACE_POSITIVE_Y, kSize / 2, kSize / 2), 255) << "the opaque ceiling";
+    EXPECT_NEAR(alpha_at(LC_FACE_NEGATIVE_Z, kSize / 2, kSize / 2), 179, 1) << "the pane: 1 - 0.3";
+}
+
+TEST_P(Bake, HostCallbackDrawsTheSameAsRegisteredItems) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    constexpr int kSize = 48;
+    lc_cubemap by_module;
+    ASSERT_EQ(bake(room, room_.capture, kSize, &by_module), LC_OK) << log_.errors();
+
+    struct Host {
+        lc_context* ctx;
+        const ModuleRoom* room;
+        int faces = 0;
+        lc_result result = LC_OK;
+    } host{ctx_, &room};
+    lc_bake_desc d{};
+    std::copy_n(glm::value_ptr(room_.capture), 3, d.position);
+    d.size = kSize;
+    d.draw_user = &host;
+    d.draw_face = [](lc_cube_face, const float view[16], const float projection[16], void* user) {
+        Host* h = static_cast<Host*>(user);
+        ++h->faces;
+        const glm::mat4 vp = glm::make_mat4(projection) * glm::make_mat4(view);
+        for (const lc_bake_item& item : h->room->items) {
+            lc_draw_desc draw{};
+            draw.mesh = item.mesh;
+            draw.material = item.material;
+            std::copy_n(glm::value_ptr(vp), 16, draw.view_projection);
+            if (lc_result r = lc_draw(h->ctx, &draw)) h->result = r;
+        }
+    };
+    lc_cubemap by_host;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &by_host), LC_OK) << log_.errors();
+    EXPECT_EQ(host.faces, 6);
+    EXPECT_EQ(host.result, LC_OK) << log_.errors();
+    EXPECT_EQ(faces_of(ctx_, by_host), faces_of(ctx_, by_module));
+}
+
+TEST_P(Bake, ProgressAndContextLoss) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    std::vector<std::pair<std::string, uint32_t>> calls;
+    lc_bake_desc d{};
+    std::copy_n(glm::value_ptr(room_.capture), 3, d.position);
+    d.size = 32;
+    d.items = room.items.data();
+    d.item_count = uint32_t(room.items.size());
+    d.mips = LC_MIPS_GENERATE;
+    d.progress_user = &calls;
+    d.progress = [](const char* stage, uint32_t done, uint32_t total, void* user) {
+        static_cast<std::vector<std::pair<std::string, uint32_t>>*>(user)->emplace_back(stage, done * 100 / total);
+    };
+    lc_cubemap baked;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &baked), LC_OK) << log_.errors();
+    ASSERT_GE(calls.size(), 7u);
+    EXPECT_EQ(calls[0].first, "bake faces");
+    EXPECT_EQ(calls[5].second, 100u) << "six faces";
+    EXPECT_EQ(calls.back().second, 100u);
+
+    const auto before = faces_of(ctx_, baked);
+    ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
+    ASSERT_TRUE(replace_platform());
+    ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
+    uint32_t texture = 0;
+    ASSERT_EQ(lc_cubemap_gl_texture(ctx_, baked, &texture), LC_OK);
+    EXPECT_NE(texture, 0u) << "re-uploaded from the CPU copy, not re-baked";
+    EXPECT_EQ(faces_of(ctx_, baked), before);
+}
+
+TEST_P(Bake, BadDescriptionsAreRejected) {
+    lc_bake_desc d{};
+    lc_cubemap out{5};
+    EXPECT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(log_.errors().find("nothing to draw"), std::string::npos) << log_.errors();
+    EXPECT_EQ(out.id, 0u);
+    log_.clear();
+    lc_bake_item item{};
+    item.mesh = lc_mesh{12345};
+    d.items = &item;
+    d.item_count = 1;
+    EXPECT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_HANDLE);
+    log_.clear();
+    d.format = LC_FORMAT_ASTC_4x4;
+    EXPECT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(log_.errors().find("RGBA8 or RGBA16F"), std::string::npos) << log_.errors();
+}
+
+LC_INSTANTIATE_GL_TEST(Bake);
+
+}  // namespace
+}  // namespace lc_test
