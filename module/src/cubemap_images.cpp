@@ -8,15 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "third_party.h"
+
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wsign-compare"
+LC_THIRD_PARTY_BEGIN
 #include <stb/stb_image_write.h>
-#pragma GCC diagnostic pop
+LC_THIRD_PARTY_END
 
 #include "context.h"
 #include "pixel_format.h"
