@@ -5,7 +5,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <cstring>
+
 #include "context.h"
+#include "math/half.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -215,6 +218,34 @@ TEST_P(Bake, ProgressAndContextLoss) {
     ASSERT_EQ(lc_cubemap_gl_texture(ctx_, baked, &texture), LC_OK);
     EXPECT_NE(texture, 0u) << "re-uploaded from the CPU copy, not re-baked";
     EXPECT_EQ(faces_of(ctx_, baked), before);
+}
+
+// A half-float bake holds the same scene: within 8-bit rounding of the RGBA8 bake.
+TEST_P(Bake, HalfFloatBakeMatchesTheRgba8Bake) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    constexpr int kSize = 32;
+    lc_cubemap rgba8, half;
+    ASSERT_EQ(bake(room, room_.capture, kSize, &rgba8), LC_OK) << log_.errors();
+    lc_bake_desc d{};
+    std::copy_n(glm::value_ptr(room_.capture), 3, d.position);
+    d.size = kSize;
+    d.format = LC_FORMAT_RGBA16F;
+    d.items = room.items.data();
+    d.item_count = uint32_t(room.items.size());
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &half), LC_OK) << log_.errors();
+    const auto bytes = faces_of(ctx_, rgba8), halves = faces_of(ctx_, half);
+    ASSERT_EQ(halves.size(), 6u);
+    ASSERT_EQ(halves[0].size(), bytes[0].size() * 2) << "8 bytes a texel";
+    double worst = 0;
+    for (int f = 0; f < 6; ++f) {
+        for (size_t i = 0; i < bytes[size_t(f)].size(); ++i) {
+            uint16_t h;
+            std::memcpy(&h, &halves[size_t(f)][2 * i], 2);
+            worst = std::max(worst, std::abs(double(lc::detail::half_to_float(h)) * 255.0 - bytes[size_t(f)][i]));
+        }
+    }
+    EXPECT_LE(worst, 1.0);
 }
 
 TEST_P(Bake, BadDescriptionsAreRejected) {
