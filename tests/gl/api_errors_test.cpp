@@ -26,14 +26,6 @@ protected:
         return read_rgba8();
     }
 
-    // `result` must be `expected` with one error line containing `words`.
-    void expect_rejected(lc_result result, lc_result expected, const std::string& words) {
-        EXPECT_EQ(result, expected) << lc_result_string(result);
-        EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
-        EXPECT_NE(log_.errors().find(words), std::string::npos) << "wanted '" << words << "' in: " << log_.errors();
-        log_.clear();
-    }
-
     void TearDown() override {
         if (ctx_ && !HasFailure()) EXPECT_EQ(render(), before_) << "the scene registered before the errors changed";
         GlTest::TearDown();

@@ -95,16 +95,11 @@ protected:
 
     std::string path(const std::string& name) const { return (folder_ / name).string(); }
 
-    // `result` must be `expected`, with exactly one error line holding every
-    // one of `words`, and nothing created.
+    // As GlTest's, and nothing was created: out stays {0}.
     void expect_rejected(lc_result result, lc_result expected, const lc_cubemap& out,
                          std::initializer_list<std::string> words) {
-        EXPECT_EQ(result, expected) << lc_result_string(result);
         EXPECT_EQ(out.id, 0u) << "out must stay {0} on failure";
-        EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
-        for (const std::string& word : words)
-            EXPECT_NE(log_.errors().find(word), std::string::npos) << "wanted '" << word << "' in: " << log_.errors();
-        log_.clear();
+        GlTest::expect_rejected(result, expected, words);
     }
 
     MirrorSphere scene_;

@@ -219,13 +219,6 @@ protected:
 
     // `result` must be `expected`, with exactly one error line holding every
     // one of `words`.
-    void expect_rejected(lc_result result, lc_result expected, std::initializer_list<std::string> words) {
-        EXPECT_EQ(result, expected) << lc_result_string(result) << " instead of " << lc_result_string(expected);
-        EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
-        for (const std::string& word : words)
-            EXPECT_NE(log_.errors().find(word), std::string::npos) << "wanted '" << word << "' in: " << log_.errors();
-        log_.clear();
-    }
 
     // Loading `bytes` written as `name` fails so, creating no cubemap.
     void expect_file_rejected(const std::string& name, const Bytes& bytes, lc_result expected,

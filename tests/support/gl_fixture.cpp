@@ -87,6 +87,14 @@ bool GlTest::replace_platform() {
     return true;
 }
 
+void GlTest::expect_rejected(lc_result result, lc_result expected, std::initializer_list<std::string> words) {
+    EXPECT_EQ(result, expected) << lc_result_string(result) << " instead of " << lc_result_string(expected);
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
+    for (const std::string& word : words)
+        EXPECT_NE(log_.errors().find(word), std::string::npos) << "wanted '" << word << "' in: " << log_.errors();
+    log_.clear();
+}
+
 std::vector<uint8_t> GlTest::read_rgba8() {
     std::vector<uint8_t> pixels(size_t(size_) * size_ * 4);
     EXPECT_TRUE(lc_platform_read_rgba8(platform_, pixels.data()));

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,13 @@ protected:
     // Android does on a context loss, and points the module's loader at it.
     // Call lc_context_lost() first. Returns false (test failed) if it cannot.
     bool replace_platform();
+
+    // `result` must be `expected`, with exactly one error line that contains
+    // every one of `words`; the log is cleared for the next check.
+    void expect_rejected(lc_result result, lc_result expected, std::initializer_list<std::string> words);
+    void expect_rejected(lc_result result, lc_result expected, const std::string& words) {
+        expect_rejected(result, expected, {words});
+    }
 
     // The offscreen image, top row first.
     std::vector<uint8_t> read_rgba8();
