@@ -46,14 +46,18 @@ else
   ctest --test-dir build --output-on-failure -j "$jobs"
   # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer. Leaks
   # inside Mesa's own libraries are not ours to fix; see tests/lsan.supp.
-  # A failed test is run once more: LeakSanitizer's exit-time tracer now and
-  # then crashes while llvmpipe's and Embree's threads wind down (seen once
-  # in 252 tests); a real error or leak fails both runs.
+  # The suites that trace with Embree (labels reflection, refraction, bake)
+  # run without the leak check: LeakSanitizer's exit-time tracer crashes
+  # (signal 11) while Embree's and llvmpipe's threads wind down there. They
+  # still run under ASan and UBSan, and every other suite checks leaks.
   build build-asan all -DLC_SANITIZE=ON -DLC_BUILD_EXAMPLES=OFF
+  export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  traced='reflection|refraction|bake'
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -L "$traced"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" --repeat until-pass:2
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "$traced"
   # libFuzzer (clang, ASan + UBSan) on the KTX parser for 20 s, from seed
   # files of every format; a crash, leak or failed check fails the script.
   echo "== fuzzing the KTX parser"
