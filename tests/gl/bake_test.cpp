@@ -67,15 +67,19 @@ ImageError compare_faces(const std::vector<std::vector<uint8_t>>& actual,
 
 class Bake : public RoomTest {
 protected:
-    lc_result bake(const ModuleRoom& room, glm::vec3 position, int size, lc_cubemap* out,
-                   lc_mip_mode mips = LC_MIPS_NONE) {
+    // A bake of the registered room's items from `position`, RGBA8, no mips.
+    static lc_bake_desc room_bake(const ModuleRoom& room, glm::vec3 position, int size) {
         lc_bake_desc d{};
         std::copy_n(glm::value_ptr(position), 3, d.position);
         d.size = uint32_t(size);
         d.items = room.items.data();
         d.item_count = uint32_t(room.items.size());
-        d.mips = mips;
         d.label = "room bake";
+        return d;
+    }
+
+    lc_result bake(const ModuleRoom& room, glm::vec3 position, int size, lc_cubemap* out) {
+        const lc_bake_desc d = room_bake(room, position, size);
         return lc_cubemap_bake(ctx_, &d, out);
     }
 };
@@ -193,11 +197,7 @@ TEST_P(Bake, ProgressAndContextLoss) {
     ModuleRoom room;
     register_room(ctx_, room_, &room);
     std::vector<std::pair<std::string, uint32_t>> calls;
-    lc_bake_desc d{};
-    std::copy_n(glm::value_ptr(room_.capture), 3, d.position);
-    d.size = 32;
-    d.items = room.items.data();
-    d.item_count = uint32_t(room.items.size());
+    lc_bake_desc d = room_bake(room, room_.capture, 32);
     d.mips = LC_MIPS_GENERATE;
     d.progress_user = &calls;
     d.progress = [](const char* stage, uint32_t done, uint32_t total, void* user) {
@@ -227,12 +227,8 @@ TEST_P(Bake, HalfFloatBakeMatchesTheRgba8Bake) {
     constexpr int kSize = 32;
     lc_cubemap rgba8, half;
     ASSERT_EQ(bake(room, room_.capture, kSize, &rgba8), LC_OK) << log_.errors();
-    lc_bake_desc d{};
-    std::copy_n(glm::value_ptr(room_.capture), 3, d.position);
-    d.size = kSize;
+    lc_bake_desc d = room_bake(room, room_.capture, kSize);
     d.format = LC_FORMAT_RGBA16F;
-    d.items = room.items.data();
-    d.item_count = uint32_t(room.items.size());
     ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &half), LC_OK) << log_.errors();
     const auto bytes = faces_of(ctx_, rgba8), halves = faces_of(ctx_, half);
     ASSERT_EQ(halves.size(), 6u);
