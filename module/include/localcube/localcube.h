@@ -51,6 +51,7 @@
  *   - depth: GL_DEPTH_TEST enable, depth func, depth write mask
  *   - blend: GL_BLEND enable
  *   - culling: GL_CULL_FACE enable, cull face mode, front face
+ *   - polygon offset: GL_POLYGON_OFFSET_FILL enable, factor and units
  *   - GL_STENCIL_TEST and GL_SCISSOR_TEST enables
  *   - colour write mask
  *   - GL_PACK_ALIGNMENT and GL_UNPACK_ALIGNMENT
@@ -472,6 +473,108 @@ LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_desc* desc,
 LC_API lc_result lc_texture_destroy(lc_context* ctx, lc_texture texture);
 
 /* ------------------------------------------------------------------------ */
+/* Lights and shadows                                                       */
+/* ------------------------------------------------------------------------ */
+
+typedef struct lc_light { uint32_t id; } lc_light;
+
+/* A point light, and the two kinds of shadow it can cast.
+ *
+ * Cubemap shadows (the static scene): `shadow_probe` is a box probe whose
+ * cubemap's alpha holds the static scene's opacity as seen from the capture
+ * point (what lc_cubemap_bake writes: opaque 1, openings 0). For a shaded
+ * point P the ray P -> light is intersected with the box at Q (in probe
+ * space, with the same robust math as the reflections), and the alpha is
+ * read along the corrected direction C -> Q at
+ *     LOD = softness * |P - Q| / (the box's largest half-extent),
+ * visibility = 1 - alpha. Distances are measured in half-extents so one
+ * softness factor means the same for a 1 m and a 1 km room. The light is
+ * meant to be outside the box (sunlight through windows, as in the seed);
+ * where the light lies between P and Q, nothing static is in the way and
+ * the visibility is 1. Moving the light needs no re-bake. Soft shadows need
+ * a mip chain; LC_MIPS_FILTERED makes a LOD mean a blur angle.
+ *
+ * Shadow map (dynamic objects): with shadow_map_size > 0 the light owns a
+ * depth texture. lc_light_render_shadow_map() renders the casters' depth
+ * into it through one perspective frustum from the light fitted to the
+ * casters' bounding sphere: one pass instead of a cube map's six, and every
+ * texel spent on the casters (a cube map would spread them over the whole
+ * sphere of directions around the light). Receivers outside that frustum
+ * cannot be shadowed by a caster and are lit. The map is sampled with
+ * hardware depth comparison (GL_LINEAR, so each tap already weighs 2x2
+ * texels) at 1, 4 or 16 taps; the depth is biased in the depth pass by
+ * glPolygonOffset(shadow_map_slope_bias, shadow_map_bias), i.e. scaled with
+ * the caster's slope as seen from the light.
+ *
+ * Lighting of a lit draw (lc_draw_desc.light):
+ *     lit = base * (ambient + color * intensity * max(N.L, 0) * visibility)
+ * with visibility = min(cubemap visibility, shadow map visibility): the
+ * darker of the two, so a point in either shadow is in shadow. Surfaces
+ * facing away from the light get no diffuse term at all. There is no
+ * distance falloff (a distant light through windows). */
+typedef struct lc_light_desc {
+    float position[3];             /* world space */
+    float color[3];                /* linear RGB in [0, 1]; all zero = white */
+    float intensity;               /* >= 0, multiplies color; 0 = 1 */
+    lc_probe shadow_probe;         /* {0} = no cubemap shadows; else a box probe (see above) */
+    float softness;                /* >= 0; LOD per half-extent of distance to the box (see above);
+                                      0 = hard (LOD 0) */
+    uint32_t shadow_map_size;      /* 0 = no shadow map; else 16..4096 texels a side */
+    uint32_t shadow_map_taps;      /* PCF taps: 1, 4 or 16; 0 = 4 */
+    float shadow_map_bias;         /* polygon-offset units; 0 = 4 */
+    float shadow_map_slope_bias;   /* polygon-offset factor; 0 = 2 */
+    const char* label;             /* 0 = "light" */
+} lc_light_desc;
+
+/* Registers a light (and, with shadow_map_size, allocates its depth texture
+ * and framebuffer; the map starts empty, i.e. nothing shadowed). Validation:
+ * finite values, colour in [0, 1], intensity and softness >= 0, a box
+ * shadow probe, a shadow_map_size of 0 or 16..4096, taps 0, 1, 4 or 16.
+ * Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_INVALID_HANDLE (shadow_probe),
+ * LC_ERROR_UNSUPPORTED (no depth texture format), LC_ERROR_OUT_OF_MEMORY,
+ * LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST. GL state touched: texture
+ * group (unit 0), framebuffer bindings. */
+LC_API lc_result lc_light_create(lc_context* ctx, const lc_light_desc* desc, lc_light* out);
+
+/* Changes every setting of a light, validated as lc_light_create; on failure
+ * the light keeps its old values. A changed shadow_map_size reallocates the
+ * map (then empty); anything else changes uniforms only. */
+LC_API lc_result lc_light_update(lc_context* ctx, lc_light light, const lc_light_desc* desc);
+
+/* Moves a light: the cheap per-frame call. No GL call, no allocation, no
+ * new shader variant; cubemap shadows follow at once, a shadow map on the
+ * next lc_light_render_shadow_map. Errors: LC_ERROR_INVALID_HANDLE,
+ * LC_ERROR_INVALID_ARGUMENT (NULL or non-finite position). */
+LC_API lc_result lc_light_set_position(lc_context* ctx, lc_light light, const float position[3]);
+
+/* Destroys a light and its shadow map. Errors: LC_ERROR_INVALID_HANDLE. */
+LC_API lc_result lc_light_destroy(lc_context* ctx, lc_light light);
+
+/* A dynamic object that casts shadow-map shadows this frame. */
+typedef struct lc_shadow_caster {
+    lc_mesh mesh;      /* required */
+    float model[16];   /* object to world, column-major; all zero = identity */
+} lc_shadow_caster;
+
+/* Renders the casters' depth from the light into its shadow map (call after
+ * moving the light or the casters, before the lit draws). With no casters
+ * the map is marked empty and lit draws skip it. Where the light lies
+ * inside the casters' bounding sphere no frustum fits: the map is marked
+ * empty and a warning is logged once. The frustum, its depth texture and
+ * framebuffer are reused: no allocation.
+ * Errors: LC_ERROR_INVALID_HANDLE (light, a mesh), LC_ERROR_INVALID_ARGUMENT
+ * (casters NULL with a count, NaN in a model matrix, a light without a
+ * shadow map), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL state touched:
+ * program, vertex array, framebuffer, viewport, raster (incl. polygon
+ * offset). */
+LC_API lc_result lc_light_render_shadow_map(lc_context* ctx, lc_light light, const lc_shadow_caster* casters,
+                                            uint32_t caster_count);
+
+/* The shadow map's GL depth texture name (0 without one or while lost), for
+ * debugging views. Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT. */
+LC_API lc_result lc_light_shadow_map_texture(lc_context* ctx, lc_light light, uint32_t* out_gl_texture);
+
+/* ------------------------------------------------------------------------ */
 /* Drawing                                                                  */
 /* ------------------------------------------------------------------------ */
 
@@ -535,6 +638,15 @@ typedef struct lc_host_geometry {
     lc_index_type index_type;  /* 0 = non-indexed */
 } lc_host_geometry;
 
+/* Which of the light's shadows a lit draw leaves out (e.g. a dynamic object
+ * that should not shadow itself through the shadow map). Leaving a shadow
+ * out also leaves its code out of the shader variant. */
+typedef enum lc_shadow_flags {
+    LC_SHADOWS_NO_CUBEMAP = 1u << 0,     /* ignore the light's shadow probe */
+    LC_SHADOWS_NO_SHADOW_MAP = 1u << 1,  /* ignore the light's shadow map */
+    LC_SHADOW_FLAGS_FORCE_32BIT = 0x7FFFFFFF
+} lc_shadow_flags;
+
 /* One mesh drawn with one material. Matrices are column-major 4x4, as
  * glUniformMatrix4fv takes them with transpose = GL_FALSE. */
 typedef struct lc_draw_desc {
@@ -544,6 +656,9 @@ typedef struct lc_draw_desc {
     float model[16];           /* object to world; all zero = identity */
     float view_projection[16]; /* world to clip; required (all zero is an error) */
     float camera_position[3];  /* world space; the eye the reflections are seen from */
+    lc_light light;            /* {0} = unlit: the base colour as it is; else lit (see lc_light_desc) */
+    float ambient[3];          /* with a light: ambient light, linear RGB >= 0 */
+    uint32_t shadows;          /* lc_shadow_flags; 0 = every shadow the light casts */
 } lc_draw_desc;
 
 /* Draws into the currently bound draw framebuffer, with the host's viewport,
@@ -559,12 +674,12 @@ typedef struct lc_draw_desc {
  * tests hold the shaders to.
  * Errors: LC_ERROR_INVALID_ARGUMENT (desc NULL, NaN in a matrix or colour,
  * a material value out of its range, zero view_projection, both or neither
- * of mesh and host geometry), LC_ERROR_INVALID_HANDLE (mesh, probe or its
+ * of mesh and host geometry), LC_ERROR_INVALID_HANDLE (mesh, light, probe or its
  * cubemap, texture), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST (also for an
  * imported cubemap not yet set again after a loss).
  * GL state touched: program, vertex array, active texture and the
- * bindings and samplers of units 0 (environment) and 1 (base texture),
- * depth, blend, culling, stencil/scissor enables, colour mask, cube-map
+ * bindings and samplers of units 0 (environment), 1 (base texture),
+ * 2 (shadow probe's cubemap) and 3 (shadow map), depth, blend, culling, stencil/scissor enables, colour mask, cube-map
  * seamless. */
 LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
 
