@@ -3,22 +3,13 @@
 #include <cmath>
 
 #include "parallel_rows.h"
+#include "primary_rays.h"
 #include "reference/reference.h"
 
 namespace lc_ref {
 namespace {
 
-struct Ray {
-    glm::vec3 origin, direction;
-};
-
-// The ray from the eye through the centre of pixel (x, y); y = 0 is the top row.
-Ray primary_ray(const View& view, const glm::mat4& clip_to_world, uint32_t x, uint32_t y) {
-    const glm::vec2 ndc(2.0f * (float(x) + 0.5f) / float(view.width) - 1.0f,
-                        1.0f - 2.0f * (float(y) + 0.5f) / float(view.height));
-    const glm::vec4 far_point = clip_to_world * glm::vec4(ndc, 1.0f, 1.0f);
-    return {view.eye, glm::normalize(glm::vec3(far_point) / far_point.w - view.eye)};
-}
+using detail::Ray;
 
 // GLSL reflect(I, N).
 glm::vec3 reflect_glsl(glm::vec3 incident, glm::vec3 normal) {
@@ -87,16 +78,9 @@ Image render(const Scene& surfaces, const View& view, const Shade& shade) {
     image.height = view.height;
     image.rgb.assign(size_t(view.width) * view.height, glm::vec3(0.0f));
     image.mask.assign(size_t(view.width) * view.height, 0);
-    const glm::mat4 clip_to_world = glm::inverse(view.view_projection);
-    detail::for_each_row(view.height, [&](uint32_t y) {
-        for (uint32_t x = 0; x < view.width; ++x) {
-            const Ray ray = primary_ray(view, clip_to_world, x, y);
-            const Hit hit = surfaces.intersect(ray.origin, ray.direction);
-            if (!hit.hit) continue;
-            const size_t pixel = size_t(y) * view.width + x;
-            image.rgb[pixel] = shade(hit, ray);
-            image.mask[pixel] = 1;
-        }
+    detail::for_each_primary_hit(surfaces, view, [&](size_t pixel, const Hit& hit, const Ray& ray) {
+        image.rgb[pixel] = shade(hit, ray);
+        image.mask[pixel] = 1;
     });
     return image;
 }
