@@ -69,6 +69,11 @@ public:
     // (hit.position = origin + t * direction). A zero direction hits nothing.
     Hit intersect(glm::vec3 origin, glm::vec3 direction, float t_near = 0.0f) const;
 
+    // Whether any surface, front or back face, lies along the ray with t in
+    // (t_near, t_far); t in units of |direction|, as for intersect(). Embree's
+    // occlusion query decides, so shadows share no math with the module.
+    bool occluded(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const;
+
     // The colour of the nearest surface along the ray: its texture sampled at
     // the hit's texcoord, or its colour. Black when nothing is hit.
     glm::vec3 color_along(glm::vec3 origin, glm::vec3 direction, float t_near = 0.0f) const;
@@ -129,6 +134,40 @@ Image trace(const Scene& surfaces, const Scene& environment, const View& view, c
 
 // The colour the primary rays see directly (no secondary ray); for checks.
 Image trace_primary(const Scene& scene, const View& view);
+
+// A light for visibility queries: a point, or a sphere of `radius` sampled
+// over the disc it presents to the shaded point.
+struct Light {
+    glm::vec3 position{0.0f};
+    float radius = 0.0f;  // 0 = point light (hard shadows)
+    int samples = 256;    // with radius > 0: stratified, deterministic samples of that disc
+};
+
+// The fraction of `light` that `point` sees past `occluders` (0..1). Shadow
+// rays start a little off the surface along `normal` (flipped toward the light
+// if it faces away; scaled by occluders.extent()) and stop just before the
+// light sample. Visibility is geometric only: it does not include N.L.
+// Throws std::invalid_argument for a negative radius, or radius > 0 with
+// samples < 1.
+float light_visibility(const Scene& occluders, glm::vec3 point, glm::vec3 normal, const Light& light);
+
+// Per pixel of a view, what a lit draw of `receivers` needs from the truth:
+// where the primary ray hits, max(N.L, 0) with the shading normal, and the
+// light's visibility there through `occluders`. Top row first, like Image.
+// The primary rays and hits are trace()'s; visibility is light_visibility()
+// at the hit with its geometric normal, which leaves the flat triangle
+// cleanly where an interpolated normal may point into it.
+struct LightImage {
+    uint32_t width = 0, height = 0;
+    std::vector<float> visibility;      // 0..1; 0 where mask is 0
+    std::vector<float> n_dot_l;         // max(dot(N, unit(L - P)), 0); 0 where mask is 0
+    std::vector<glm::vec3> position;    // world-space hit point
+    std::vector<uint8_t> mask;          // 1 where the primary ray hit `receivers`
+    // The diffuse term a white surface, white light of intensity 1 and no ambient give:
+    // n_dot_l * visibility, per pixel.
+    std::vector<float> diffuse() const;
+};
+LightImage trace_light(const Scene& receivers, const Scene& occluders, const View& view, const Light& light);
 
 // Six RGBA8 cubemap faces of size x size (GL face order +X -X +Y -Y +Z -Z
 // and orientation, row 0 first) of `environment` seen from `capture`. Each

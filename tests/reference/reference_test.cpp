@@ -1,5 +1,6 @@
 // Tests of the Embree reference renderer against values worked out by hand
 // or analytically (no Embree on the expected side).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,8 @@ namespace {
 
 using lc_ref::Hit;
 using lc_ref::Image;
+using lc_ref::Light;
+using lc_ref::LightImage;
 using lc_ref::Mesh;
 using lc_ref::Scene;
 using lc_ref::SecondaryRay;
@@ -531,6 +534,221 @@ TEST(Trace, TwoInterfacesThroughAGlassSphere) {
     EXPECT_GT(matching, 0.99);
 }
 
+// A quad with one edge through `edge_point` along the unit `along`, reaching `size` either way along it and
+// 2 * size from the edge in the unit direction `across`: an opaque half-plane for shadows.
+Mesh half_plane(glm::vec3 edge_point, glm::vec3 along, glm::vec3 across, float size) {
+    return quad(edge_point + size * across, size * along, size * across);
+}
+
+const glm::vec3 kUp(0, 1, 0);
+
+TEST(LightVisibility, PointLightBehindAnOpaqueQuadOrBesideIt) {
+    // The quad at y = 1 (x, z in [-1, 1]) either way up: shadow rays must stop at back faces too.
+    for (const glm::vec3 facing : {kUp, -kUp}) {
+        Scene occluders;
+        occluders.add_mesh(square_facing({0, 1, 0}, facing, 1.0f, glm::vec3(1.0f)));
+        occluders.commit();
+        const Light light{{0, 2, 0}};
+        EXPECT_EQ(lc_ref::light_visibility(occluders, {0, 0, 0}, kUp, light), 0.0f) << "behind the quad";
+        // The ray to the light crosses y = 1 halfway, at x = 0.95 (on the quad) and x = 1.05 (past its edge).
+        EXPECT_EQ(lc_ref::light_visibility(occluders, {1.9f, 0, 0}, kUp, light), 0.0f) << "just inside the shadow";
+        EXPECT_EQ(lc_ref::light_visibility(occluders, {2.1f, 0, 0}, kUp, light), 1.0f) << "just beside it";
+        EXPECT_EQ(lc_ref::light_visibility(occluders, {3, 0, 0}, kUp, light), 1.0f) << "beside it";
+        // Shadow rays end at the light: a quad beyond it, or the one it sits on, casts nothing.
+        EXPECT_EQ(lc_ref::light_visibility(occluders, {0, 0, 0}, kUp, Light{{0, 0.9f, 0}}), 1.0f) << "light before";
+        EXPECT_EQ(lc_ref::light_visibility(occluders, {0, 0, 0}, kUp, Light{{0, 1, 0}}), 1.0f) << "light on the quad";
+    }
+}
+
+TEST(LightVisibility, SphereLightHalfBehindAQuadEdgeIsHalfVisible) {
+    // A quad across the middle of the line from the point to the light's centre, its edge crossing that line,
+    // hides half the light's disc; the quad on the other side of the edge hides the other half.
+    struct Case {
+        glm::vec3 point, light, edge;
+    };
+    const Case cases[] = {{{0, 0, 0}, {0, 2, 0}, {0, 0, 1}},
+                          {{0.3f, 0, -0.2f}, {-0.5f, 2.5f, 0.4f}, {1, 0, 1}}};  // oblique, off the axes
+    for (const Case& c : cases) {
+        const glm::vec3 axis = glm::normalize(c.light - c.point);
+        const glm::vec3 along = glm::normalize(c.edge - glm::dot(c.edge, axis) * axis);
+        const glm::vec3 across = glm::cross(axis, along);
+        float halves[2];
+        for (int side = 0; side < 2; ++side) {
+            Scene occluders;
+            occluders.add_mesh(half_plane(0.5f * (c.point + c.light), along, side ? -across : across, 3.0f));
+            occluders.commit();
+            halves[side] = lc_ref::light_visibility(occluders, c.point, kUp, Light{c.light, 1.0f, 256});
+            EXPECT_NEAR(halves[side], 0.5f, 0.05f) << "side " << side;
+        }
+        EXPECT_NEAR(halves[0] + halves[1], 1.0f, 1.5f / 256.0f) << "the two halves make the whole disc";
+    }
+}
+
+TEST(LightVisibility, GrowsMonotonicallyOutOfThePenumbra) {
+    // Light (radius 0.5) at (0, 3, 0), an opaque half-plane x < 0 at y = 1, receivers (x, 0, 0). The ray to
+    // the disc point at offset s along x crosses y = 1 at x + (s - x) / 3, so it gets past iff s >= -2x: the
+    // penumbra spans x in [-0.25, 0.25], and the visible fraction is the part of the disc with s >= -2x.
+    Scene occluders;
+    occluders.add_mesh(half_plane({0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, 4.0f));
+    occluders.commit();
+    const Light light{{0, 3, 0}, 0.5f, 256};
+    const auto disc_fraction_beyond = [](float h) {  // of the unit disc, the part with s >= h
+        h = glm::clamp(h, -1.0f, 1.0f);
+        return (std::acos(h) - h * std::sqrt(1.0f - h * h)) / glm::pi<float>();
+    };
+    float previous = -1.0f;
+    for (int i = 0; i <= 40; ++i) {
+        const float x = -0.4f + 0.02f * float(i);
+        const float visibility = lc_ref::light_visibility(occluders, {x, 0, 0}, kUp, light);
+        EXPECT_GE(visibility, previous) << "x = " << x;
+        EXPECT_NEAR(visibility, disc_fraction_beyond(-2.0f * x / light.radius), 0.03f) << "x = " << x;
+        previous = visibility;
+    }
+    EXPECT_EQ(lc_ref::light_visibility(occluders, {-0.3f, 0, 0}, kUp, light), 0.0f) << "umbra";
+    EXPECT_EQ(lc_ref::light_visibility(occluders, {0.3f, 0, 0}, kUp, light), 1.0f) << "fully lit";
+}
+
+TEST(LightVisibility, WindowLetsLightOntoTheFloorWhereGeometrySays) {
+    // A wall at x = 0 (y in [0, 4.5], z in [-3, 3]) with a window y in [1, 2], |z| < 0.5, built from four quads
+    // around it; a point light outside at (-1, 4, 0); the floor y = 0 inside (x in [0, 3]), which is an occluder
+    // too, so a shadow ray that hit its own start would show.
+    Scene occluders;
+    const auto wall_piece = [&](float y0, float y1, float z0, float z1) {
+        occluders.add_mesh(quad({0, 0.5f * (y0 + y1), 0.5f * (z0 + z1)}, {0, 0.5f * (y1 - y0), 0},
+                                {0, 0, 0.5f * (z1 - z0)}));
+    };
+    wall_piece(0, 1, -3, 3);
+    wall_piece(2, 4.5f, -3, 3);
+    wall_piece(1, 2, -3, -0.5f);
+    wall_piece(1, 2, 0.5f, 3);
+    occluders.add_mesh(quad({1.5f, 0, 0}, {0, 0, 3}, {1.5f, 0, 0}));  // faces +y
+    occluders.commit();
+    const Light light{{-1, 4, 0}};
+
+    int lit = 0, dark = 0;
+    const float margin = 0.01f;
+    for (float x = 0.05f; x < 3.0f; x += 0.05f) {
+        for (float z = -2.0f; z <= 2.0f; z += 0.05f) {
+            // Where the segment from the floor point to the light crosses x = 0.
+            const float s = x / (1.0f + x);
+            const float y_wall = 4.0f * s, z_wall = z * (1.0f - s);
+            const float inside = std::min({y_wall - 1.0f, 2.0f - y_wall, 0.5f - std::abs(z_wall)});
+            if (std::abs(inside) < margin) continue;  // too near the window's edge to call
+            const float visibility = lc_ref::light_visibility(occluders, {x, 0, z}, kUp, light);
+            EXPECT_EQ(visibility, inside > 0.0f ? 1.0f : 0.0f) << "floor point " << x << ", " << z;
+            (inside > 0.0f ? lit : dark)++;
+        }
+    }
+    EXPECT_GT(lit, 100);
+    EXPECT_GT(dark, 1000);
+}
+
+TEST(TraceLight, SurfaceFacingAwayKeepsItsGeometricVisibility) {
+    // A floor facing up, lit from below through a small occluder at y = -0.5: N.L is 0 everywhere, but the
+    // visibility is still the occluder's shadow (|x|, |z| < 0.5 from the point light), not the floor's own.
+    Scene floor, occluders;
+    floor.add_mesh(square_facing({0, 0, 0}, kUp, 1.0f, glm::vec3(1.0f)));
+    floor.commit();
+    occluders.add_mesh(square_facing({0, 0, 0}, kUp, 1.0f, glm::vec3(1.0f)));
+    occluders.add_mesh(square_facing({0, -0.5f, 0}, kUp, 0.25f, glm::vec3(1.0f)));
+    occluders.commit();
+    const Light light{{0, -1, 0}};
+    const View view = look_at({0, 2, 1.5f}, {0, 0, 0}, 60.0f, 32);
+    const LightImage image = lc_ref::trace_light(floor, occluders, view, light);
+
+    int shadowed = 0, lit = 0;
+    for (size_t i = 0; i < image.mask.size(); ++i) {
+        if (!image.mask[i]) continue;
+        EXPECT_EQ(image.n_dot_l[i], 0.0f) << "pixel " << i;
+        const glm::vec3 p = image.position[i];
+        const float outside = std::max(std::abs(p.x), std::abs(p.z)) - 0.5f;
+        if (std::abs(outside) < 0.01f) continue;
+        EXPECT_EQ(image.visibility[i], outside < 0.0f ? 0.0f : 1.0f) << "pixel " << i;
+        (outside < 0.0f ? shadowed : lit)++;
+    }
+    EXPECT_GT(shadowed, 30);
+    EXPECT_GT(lit, 100);
+    // A sphere light the same: the occluder's umbra under it, full light out at the floor's corner.
+    const Light sphere{{0, -1, 0}, 0.1f, 64};
+    EXPECT_EQ(lc_ref::light_visibility(occluders, {0, 0, 0}, kUp, sphere), 0.0f);
+    EXPECT_EQ(lc_ref::light_visibility(occluders, {0.9f, 0, 0.9f}, kUp, sphere), 1.0f);
+}
+
+TEST(TraceLight, MatchesLightVisibilityAtItsPixels) {
+    // The floor y = 0 (|x|, |z| < 2) wound to face down, with normals tilted off the vertical: seen from above
+    // it is a back face, so the shading normal N.L uses is the flipped interpolated one.
+    Mesh floor_mesh = square_facing({0, 0, 0}, -kUp, 2.0f, glm::vec3(1.0f));
+    floor_mesh.normals.assign(4, glm::normalize(glm::vec3(0.3f, -1, 0)));
+    const glm::vec3 shading_normal = glm::normalize(glm::vec3(-0.3f, 1, 0));
+    Scene floor, occluders;
+    floor.add_mesh(floor_mesh);
+    floor.commit();
+    occluders.add_mesh(floor_mesh);
+    occluders.add_mesh(square_facing({0, 1, 0}, kUp, 0.4f, glm::vec3(1.0f)));
+    occluders.commit();
+    const Light light{{0.5f, 3, 0}, 0.4f, 64};
+    const View view = look_at({0, 3, 3}, {0, 0, 0}, 60.0f, 24);
+    const LightImage image = lc_ref::trace_light(floor, occluders, view, light);
+    ASSERT_EQ(image.width, 24u);
+    ASSERT_EQ(image.height, 24u);
+    const std::vector<float> diffuse = image.diffuse();
+    ASSERT_EQ(diffuse.size(), image.mask.size());
+
+    int umbra = 0, penumbra = 0, lit = 0;
+    for (uint32_t y = 0; y < view.height; ++y) {
+        for (uint32_t x = 0; x < view.width; ++x) {
+            const size_t pixel = size_t(y) * view.width + x;
+            const glm::vec3 d = pixel_direction(view, x, y);
+            const glm::vec3 p = view.eye + (-view.eye.y / d.y) * d;  // on the floor's plane
+            const float inside = 2.0f - std::max(std::abs(p.x), std::abs(p.z));
+            if (std::abs(inside) < 0.01f) continue;
+            ASSERT_EQ(image.mask[pixel], inside > 0.0f ? 1 : 0) << x << "," << y;
+            if (!image.mask[pixel]) {
+                EXPECT_EQ(image.visibility[pixel], 0.0f);
+                EXPECT_EQ(image.n_dot_l[pixel], 0.0f);
+                EXPECT_EQ(diffuse[pixel], 0.0f);
+                continue;
+            }
+            expect_vec3_near(image.position[pixel], p, 1e-4f, "hit position");
+            const float n_dot_l = std::max(glm::dot(shading_normal, glm::normalize(light.position - p)), 0.0f);
+            EXPECT_NEAR(image.n_dot_l[pixel], n_dot_l, 1e-5f) << x << "," << y;
+            const float visibility = lc_ref::light_visibility(occluders, image.position[pixel], kUp, light);
+            EXPECT_EQ(image.visibility[pixel], visibility) << x << "," << y;
+            EXPECT_EQ(diffuse[pixel], image.n_dot_l[pixel] * visibility);
+            umbra += visibility == 0.0f;
+            penumbra += visibility > 0.0f && visibility < 1.0f;
+            lit += visibility == 1.0f;
+        }
+    }
+    EXPECT_GT(umbra, 3);
+    EXPECT_GT(penumbra, 10);
+    EXPECT_GT(lit, 100);
+    EXPECT_EQ(lc_ref::trace_light(floor, occluders, view, light).visibility, image.visibility)
+        << "deterministic whatever the thread schedule";
+    EXPECT_THROW(lc_ref::trace_light(floor, occluders, view, Light{{0, 3, 0}, -1.0f}), std::invalid_argument);
+    EXPECT_THROW(lc_ref::light_visibility(occluders, {0, 0, 0}, kUp, Light{{0, 3, 0}, 0.5f, 0}),
+                 std::invalid_argument);
+}
+
+// square_facing cut into n x n quads in one mesh: the same surface in 2 n^2 triangles.
+Mesh tessellated_square(glm::vec3 centre, glm::vec3 normal, float half, int n) {
+    const Mesh unit = square_facing(glm::vec3(0.0f), normal, 1.0f, glm::vec3(1.0f));
+    const glm::vec3 u = 0.5f * (unit.positions[1] - unit.positions[0]);
+    const glm::vec3 v = 0.5f * (unit.positions[3] - unit.positions[0]);
+    const float cell = half / float(n);
+    Mesh mesh;
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const Mesh piece = quad(centre + cell * (float(2 * i + 1 - n) * u + float(2 * j + 1 - n) * v), cell * u,
+                                    cell * v);
+            const uint32_t first = uint32_t(mesh.positions.size());
+            mesh.positions.insert(mesh.positions.end(), piece.positions.begin(), piece.positions.end());
+            for (uint32_t index : piece.indices) mesh.indices.push_back(first + index);
+        }
+    }
+    return mesh;
+}
+
 TEST(Performance, PrintsTimings) {
     const MirrorFloor scene;
     using clock = std::chrono::steady_clock;
@@ -544,6 +762,29 @@ TEST(Performance, PrintsTimings) {
     std::printf("render_cubemap 6 x 64x64, 2x2 samples: %.2f ms\n", ms(t2 - t1));
     EXPECT_GT(masked_count(image), 0u);
     EXPECT_EQ(faces.size(), 6u);
+}
+
+TEST(Performance, TraceLightInARoom) {
+    // The room's walls in 6 x 6 quads each and a sphere on the floor: 656 triangles, receivers and occluders alike.
+    Scene room;
+    for (int f = 0; f < 6; ++f) room.add_mesh(tessellated_square(kRoomHalf * kAxes[f], -kAxes[f], kRoomHalf, 6));
+    room.add_mesh(uv_sphere({0, -kRoomHalf + 0.6f, 0}, 0.6f, 8, 16));
+    room.commit();
+    const View view = look_at({0, 0.5f, 1.9f}, {0, -kRoomHalf, 0}, 70.0f, 128);
+    const Light light{{0.3f, 1.5f, 0.2f}, 0.3f, 256};
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    const LightImage image = lc_ref::trace_light(room, room, view, light);
+    const auto t1 = clock::now();
+    std::printf("trace_light 128x128, 256 samples, 656 triangles: %.2f ms\n",
+                std::chrono::duration<double, std::milli>(t1 - t0).count());
+    int masked = 0, penumbra = 0;
+    for (size_t i = 0; i < image.mask.size(); ++i) {
+        masked += image.mask[i];
+        penumbra += image.visibility[i] > 0.0f && image.visibility[i] < 1.0f;
+    }
+    EXPECT_EQ(masked, 128 * 128) << "a closed room fills the view";
+    EXPECT_GT(penumbra, 200) << "the sphere's soft shadow";
 }
 
 }  // namespace

@@ -205,6 +205,28 @@ Hit Scene::intersect(glm::vec3 origin, glm::vec3 direction, float t_near) const 
     return hit;
 }
 
+bool Scene::occluded(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const {
+    impl_->require_committed();
+    if (direction == glm::vec3(0.0f)) return false;  // no ray to block
+    t_near = std::max(t_near, 0.0f);
+    if (!(t_far > t_near)) return false;  // an empty (or NaN) interval holds no surface
+
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay query{};
+    query.org_x = origin.x;
+    query.org_y = origin.y;
+    query.org_z = origin.z;
+    query.dir_x = direction.x;
+    query.dir_y = direction.y;
+    query.dir_z = direction.z;
+    query.tnear = t_near;
+    query.tfar = t_far;
+    query.mask = ~0u;
+    rtcOccluded1(impl_->scene, &context, &query);
+    return query.tfar == -std::numeric_limits<float>::infinity();  // how Embree marks a blocked ray
+}
+
 glm::vec3 Scene::color_along(glm::vec3 origin, glm::vec3 direction, float t_near) const {
     return color_at(intersect(origin, direction, t_near));
 }
