@@ -47,6 +47,7 @@ add_library(localcube_objects OBJECT
   src/texture.cpp
   src/probe.cpp
   src/draw.cpp
+  src/light.cpp
   src/bake.cpp
   src/shaders/shader_library.cpp
   src/shaders/program_cache.cpp

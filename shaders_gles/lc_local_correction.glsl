@@ -55,6 +55,17 @@ vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 axis_scale, vec3 box_min, ve
     return lc_rounded(lc_box_exit_point(p, probe_ray, box_min, box_max, clamp_min, clamp_max) / axis_scale);
 }
 
+// The cubemap-shadow lookup for probe-space point p and light: the ray
+// p -> light leaves the box at q; returns the direction C->q (world axes,
+// for the cubemap) and, in `distance`, |p - q| in units of the box's largest
+// half-extent (what the softness factor multiplies).
+vec3 lc_shadow_lookup_direction(vec3 p, vec3 light, vec3 axis_scale, vec3 box_min, vec3 box_max, vec3 clamp_min,
+                                vec3 clamp_max, out float distance) {
+    vec3 q = lc_box_exit_point(p, lc_rounded(light - p), box_min, box_max, clamp_min, clamp_max);
+    distance = lc_rounded(length(lc_rounded(lc_rounded(q - p) / axis_scale)));
+    return lc_rounded(q / axis_scale);
+}
+
 // refract() that says whether it refracted, instead of returning zero on
 // total internal reflection.
 bool lc_refract(vec3 d, vec3 n, float eta, out vec3 refracted) {

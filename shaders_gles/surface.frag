@@ -1,37 +1,68 @@
 // Surface fragment stage:
-//   colour = mix(base, environment_term, reflectivity)
+//   lit   = base * (ambient + light * max(N.L, 0) * visibility)   (LC_LIT; else base)
+//   colour = mix(lit, environment_term, reflectivity)
 // where the environment term is the reflection, or with LC_REFRACTION the
 // refraction (mixed with the reflection by Fresnel under LC_FRESNEL; the
 // reflection alone on total internal reflection). Under LC_LOCAL_BOX every
-// lookup direction is locally corrected against the probe's box.
+// environment lookup is locally corrected against the probe's box; the
+// visibility is the darker of the cubemap shadow (LC_CUBEMAP_SHADOW) and the
+// shadow map (LC_SHADOW_MAP), 1 without either.
+
+// A box proxy in its probe's space (see lc_local_correction.glsl).
+struct lc_box {
+    vec3 box_min;
+    vec3 box_max;
+    vec3 axis_scale;   // largest half-extent / half-extent, per axis
+    vec3 clamp_min;    // the box shrunk a hair, for the shaded point
+    vec3 clamp_max;
+};
 
 uniform vec3 u_base_color;
-uniform float u_alpha;              // 1 - material.transparency
+uniform float u_alpha;                 // 1 - material.transparency
 #ifdef LC_BASE_TEXTURE
 uniform sampler2D u_base_texture;
 in vec2 v_texcoord;
 #endif
 
-#ifdef LC_ENVIRONMENT
-uniform samplerCube u_environment;
-uniform float u_reflectivity;
+#if defined(LC_ENVIRONMENT) || defined(LC_LIT)
 in vec3 v_view_direction;
 in vec3 v_normal;
 #endif
+#ifdef LC_ENVIRONMENT
+uniform samplerCube u_environment;
+uniform float u_reflectivity;
+#endif
 #ifdef LC_ROUGHNESS
-uniform float u_environment_lod;    // roughness * (levels - 1)
+uniform float u_environment_lod;       // roughness * (levels - 1)
 #endif
 #ifdef LC_REFRACTION
 uniform float u_ior;
 #endif
 #ifdef LC_LOCAL_BOX
-uniform vec3 u_box_min;             // probe space
-uniform vec3 u_box_max;
-uniform vec3 u_box_axis_scale;      // largest half-extent / half-extent, per axis
-uniform vec3 u_box_clamp_min;       // the box shrunk a hair, for the shaded point
-uniform vec3 u_box_clamp_max;
+uniform lc_box u_environment_box;
 in vec3 v_shading_position;
 #endif
+
+#ifdef LC_LIT
+uniform vec3 u_light_from_camera;      // light - camera, world axes
+uniform vec3 u_light_color;            // colour * intensity
+uniform vec3 u_ambient;
+#endif
+#ifdef LC_CUBEMAP_SHADOW
+uniform samplerCube u_shadow_cubemap;  // alpha: the static scene's opacity
+uniform lc_box u_shadow_box;
+uniform vec3 u_shadow_light;           // the light in shadow probe space
+uniform float u_shadow_softness;       // LOD per half-extent of distance to the box
+uniform float u_shadow_max_lod;
+uniform float u_shadow_weight;         // 1; 0 while the light is inside the box
+in vec3 v_shadow_position;
+#endif
+#ifdef LC_SHADOW_MAP
+uniform highp sampler2DShadow u_shadow_map;
+uniform vec2 u_shadow_map_texel;       // 1 / size
+in vec4 v_light_clip;
+#endif
+
 #ifdef LC_DEBUG_OUTPUT
 // Tests only: 0 writes the corrected lookup direction of the first lookup,
 // 1 the shaded point, 2 the unit view direction, 3 the unit normal, as floats.
@@ -44,8 +75,9 @@ out vec4 o_color;
 // The direction to look the cubemap up along for a ray leaving the shaded point.
 vec3 lc_lookup_direction(vec3 ray) {
 #ifdef LC_LOCAL_BOX
-    return lc_box_lookup_direction(v_shading_position, ray, u_box_axis_scale, u_box_min, u_box_max, u_box_clamp_min,
-                                   u_box_clamp_max);
+    lc_box b = u_environment_box;
+    return lc_box_lookup_direction(v_shading_position, ray, b.axis_scale, b.box_min, b.box_max, b.clamp_min,
+                                   b.clamp_max);
 #else
     return ray;  // infinite cubemap: right only at the capture point
 #endif
@@ -60,17 +92,76 @@ vec3 lc_sample_environment(vec3 ray) {
 }
 #endif
 
+#ifdef LC_CUBEMAP_SHADOW
+// 1 - the static scene's opacity where the ray to the light leaves the box,
+// blurred by a LOD that grows with the distance travelled to get there.
+float lc_cubemap_visibility() {
+    lc_box b = u_shadow_box;
+    float distance;
+    vec3 direction = lc_shadow_lookup_direction(v_shadow_position, u_shadow_light, b.axis_scale, b.box_min,
+                                                b.box_max, b.clamp_min, b.clamp_max, distance);
+    float lod = min(u_shadow_softness * distance, u_shadow_max_lod);
+    return 1.0 - u_shadow_weight * textureLod(u_shadow_cubemap, direction, lod).a;
+}
+#endif
+
+#ifdef LC_SHADOW_MAP
+// The fraction of PCF taps that see no caster nearer the light. Each tap is
+// a hardware comparison with linear filtering (2x2 texels).
+float lc_shadow_map_visibility() {
+    if (v_light_clip.w <= 0.0) return 1.0;  // behind the light: no caster there
+    vec3 p = v_light_clip.xyz / v_light_clip.w * 0.5 + 0.5;
+    if (any(lessThan(p.xy, vec2(0.0))) || any(greaterThan(p.xy, vec2(1.0)))) return 1.0;  // outside every caster
+    p.z = clamp(p.z, 0.0, 1.0);  // past the far plane is behind every caster
+#if defined(LC_PCF16)
+    float sum = 0.0;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            sum += texture(u_shadow_map, vec3(p.xy + (vec2(x, y) - 1.5) * u_shadow_map_texel, p.z));
+    return sum / 16.0;
+#elif defined(LC_PCF4)
+    float sum = 0.0;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x)
+            sum += texture(u_shadow_map, vec3(p.xy + (vec2(x, y) - 0.5) * u_shadow_map_texel, p.z));
+    return sum / 4.0;
+#else
+    return texture(u_shadow_map, p);
+#endif
+}
+#endif
+
+#ifdef LC_LIT
+vec3 lc_lit(vec3 base, vec3 n) {
+    float n_dot_l = dot(n, normalize(u_light_from_camera - v_view_direction));
+    if (n_dot_l <= 0.0) return base * u_ambient;  // facing away: in its own shadow
+    float visibility = 1.0;
+#ifdef LC_CUBEMAP_SHADOW
+    visibility = min(visibility, lc_cubemap_visibility());
+#endif
+#ifdef LC_SHADOW_MAP
+    visibility = min(visibility, lc_shadow_map_visibility());
+#endif
+    return base * (u_ambient + u_light_color * (n_dot_l * visibility));
+}
+#endif
+
 void main() {
     vec3 base = u_base_color;
 #ifdef LC_BASE_TEXTURE
     base *= texture(u_base_texture, v_texcoord).rgb;
 #endif
-    vec3 color = base;
-#ifdef LC_ENVIRONMENT
-    vec3 d = normalize(v_view_direction);
+#if defined(LC_ENVIRONMENT) || defined(LC_LIT)
     vec3 n = normalize(v_normal);
     bool front = gl_FrontFacing;
     if (!front) n = -n;  // seen from behind (double-sided, or from inside a refractor)
+#endif
+#ifdef LC_LIT
+    base = lc_lit(base, n);
+#endif
+    vec3 color = base;
+#ifdef LC_ENVIRONMENT
+    vec3 d = normalize(v_view_direction);
     vec3 reflected = reflect(d, n);
     vec3 first_ray = reflected;
 #ifdef LC_REFRACTION

@@ -1,10 +1,10 @@
 // Surface vertex stage: object -> clip, plus what the fragment stage needs
 // for the features of this variant.
 //
-// The CPU builds both transforms below in double precision, so however far
+// The CPU builds every transform below in double precision, so however far
 // from the origin the world is, the fragment stage only ever sees values of
-// order 1: the view direction comes from camera-relative world space, the
-// shaded point of a box probe from probe space (capture point at the
+// order 1: view and light directions come from camera-relative world space,
+// the shaded point of a box probe from probe space (capture point at the
 // origin, box scaled to span 2 on each axis).
 
 layout(location = 0) in vec3 a_position;
@@ -12,28 +12,42 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_texcoord;
 
 uniform mat4 u_model_view_projection;
-uniform mat4 u_model_to_camera;     // world orientation, camera at the origin
-uniform mat4 u_model_to_probe;      // probe space
-uniform mat3 u_normal_matrix;       // inverse transpose of the model's upper 3x3
+uniform mat4 u_model_to_camera;        // world orientation, camera at the origin
+uniform mat4 u_model_to_probe;         // the environment probe's space
+uniform mat4 u_model_to_shadow_probe;  // the light's shadow probe's space
+uniform mat4 u_model_to_light_clip;    // the shadow map's clip space
+uniform mat3 u_normal_matrix;          // inverse transpose of the model's upper 3x3
 
-#ifdef LC_ENVIRONMENT
-out vec3 v_view_direction;          // camera -> vertex, not normalized
+#if defined(LC_ENVIRONMENT) || defined(LC_LIT)
+out vec3 v_view_direction;             // camera -> vertex, not normalized
 out vec3 v_normal;
 #endif
 #ifdef LC_LOCAL_BOX
-out vec3 v_shading_position;        // probe space
+out vec3 v_shading_position;           // environment probe space
+#endif
+#ifdef LC_CUBEMAP_SHADOW
+out vec3 v_shadow_position;            // shadow probe space
+#endif
+#ifdef LC_SHADOW_MAP
+out vec4 v_light_clip;
 #endif
 #ifdef LC_BASE_TEXTURE
 out vec2 v_texcoord;
 #endif
 
 void main() {
-#ifdef LC_ENVIRONMENT
+#if defined(LC_ENVIRONMENT) || defined(LC_LIT)
     v_view_direction = (u_model_to_camera * vec4(a_position, 1.0)).xyz;
     v_normal = u_normal_matrix * a_normal;
 #endif
 #ifdef LC_LOCAL_BOX
     v_shading_position = (u_model_to_probe * vec4(a_position, 1.0)).xyz;
+#endif
+#ifdef LC_CUBEMAP_SHADOW
+    v_shadow_position = (u_model_to_shadow_probe * vec4(a_position, 1.0)).xyz;
+#endif
+#ifdef LC_SHADOW_MAP
+    v_light_clip = u_model_to_light_clip * vec4(a_position, 1.0);
 #endif
 #ifdef LC_BASE_TEXTURE
     v_texcoord = a_texcoord;

@@ -121,6 +121,7 @@ LC_API void lc_context_destroy(lc_context* ctx) {
         ctx->meshes.for_each([&](Mesh& m) { m.destroy_gl(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { c.destroy_gl(ctx->gl); });
         ctx->textures.for_each([&](Texture& t) { t.destroy_gl(ctx->gl); });
+        ctx->lights.for_each([&](Light& l) { l.destroy_gl(ctx->gl); });
         ctx->programs.destroy(ctx->gl);
     }
     ctx->~lc_context();
@@ -132,6 +133,7 @@ LC_API lc_result lc_context_lost(lc_context* ctx) {
     ctx->meshes.for_each([](Mesh& m) { m.forget_gl(); });
     ctx->cubemaps.for_each([](Cubemap& c) { c.forget_gl(); });
     ctx->textures.for_each([](Texture& t) { t.forget_gl(); });
+    ctx->lights.for_each([](Light& l) { l.forget_gl(); });
     ctx->programs.forget();
     ctx->lost = true;
     return LC_OK;
@@ -157,16 +159,18 @@ LC_API lc_result lc_context_restored(lc_context* ctx) {
     if (lc_result r = load_gl(ctx, "lc_context_restored")) return r;
     bool uploaded = true;
     {
-        auto saved = ctx->guard(kStateVertexArray | kStateTextures | kStatePixelStore, 1);
+        auto saved = ctx->guard(kStateVertexArray | kStateTextures | kStatePixelStore | kStateFramebuffer, 1);
         ctx->meshes.for_each([&](Mesh& m) { uploaded = uploaded && m.upload(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { uploaded = uploaded && (c.imported || c.upload(ctx->gl)); });
         ctx->textures.for_each([&](Texture& t) { uploaded = uploaded && t.upload(ctx->gl); });
+        ctx->lights.for_each([&](Light& l) { uploaded = uploaded && l.upload(ctx->gl); });
     }
     if (!uploaded) {
         // Leave it lost, with nothing half made, so the host may try again.
         ctx->meshes.for_each([&](Mesh& m) { m.destroy_gl(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { c.destroy_gl(ctx->gl); });
         ctx->textures.for_each([&](Texture& t) { t.destroy_gl(ctx->gl); });
+        ctx->lights.for_each([&](Light& l) { l.destroy_gl(ctx->gl); });
         ctx->log.error("lc_context_restored: GL out of memory while recreating objects; still lost");
         return LC_ERROR_OUT_OF_MEMORY;
     }

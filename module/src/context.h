@@ -21,11 +21,13 @@ struct lc_context {
     lc::detail::HandlePool<lc::detail::Cubemap> cubemaps;
     lc::detail::HandlePool<lc::detail::Texture> textures;
     lc::detail::HandlePool<lc::detail::Probe> probes;
+    lc::detail::HandlePool<lc::detail::Light> lights;
     lc::detail::ProgramCache programs;
 
     // Each pool's generations start at their own seed (see handle_pool.h).
     explicit lc_context(uint16_t (*seed)(const void* context, uint32_t type_tag))
-        : meshes(seed(this, 1)), cubemaps(seed(this, 2)), textures(seed(this, 3)), probes(seed(this, 4)) {}
+        : meshes(seed(this, 1)), cubemaps(seed(this, 2)), textures(seed(this, 3)), probes(seed(this, 4)),
+          lights(seed(this, 5)) {}
 
     bool restores_state() const { return !(desc.flags & LC_CONTEXT_SKIP_STATE_RESTORE); }
 

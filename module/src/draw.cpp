@@ -1,5 +1,5 @@
-// lc_draw: validate, pick the variant the material needs, set up shading
-// space, draw.
+// lc_draw: validate, pick the variant the draw needs, set up shading
+// spaces, draw.
 #include "draw.h"
 
 #include <cmath>
@@ -9,25 +9,17 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "context.h"
+#include "math/finite.h"
 #include "math/local_correction.h"
 
 namespace lc::detail {
 namespace {
 
+// Texture units, one per sampler a variant may have (LC_MAX_TEXTURE_UNITS).
 constexpr int kEnvironmentUnit = 0;
 constexpr int kBaseTextureUnit = 1;
-
-bool finite(const float* v, int n) {
-    for (int i = 0; i < n; ++i)
-        if (!std::isfinite(v[i])) return false;
-    return true;
-}
-
-bool all_zero(const float* v, int n) {
-    for (int i = 0; i < n; ++i)
-        if (v[i] != 0.0f) return false;
-    return true;
-}
+constexpr int kShadowCubemapUnit = 2;
+constexpr int kShadowMapUnit = 3;
 
 lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     auto fail = [&](const char* why) {
@@ -52,6 +44,9 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
         if (g.count == 0 || g.count % 3) return fail("host_geometry.count is not a positive multiple of 3");
         if (unsigned(g.index_type) > LC_INDEX_UINT32) return fail("host_geometry.index_type is unknown");
     }
+    for (float a : d.ambient)
+        if (!(a >= 0.0f) || !std::isfinite(a)) return fail("ambient is negative, NaN or inf");
+    if (d.shadows & ~uint32_t(LC_SHADOWS_NO_CUBEMAP | LC_SHADOWS_NO_SHADOW_MAP)) return fail("shadows has unknown flags");
     return LC_OK;
 }
 
@@ -75,11 +70,53 @@ ProbeSpace probe_space(const Probe& probe) {
     return s;
 }
 
+void set_box_uniforms(const GlApi& gl, const BoxUniforms& u, const ProbeSpace& s) {
+    gl.Uniform3fv(u.box_min, 1, glm::value_ptr(s.box_min));
+    gl.Uniform3fv(u.box_max, 1, glm::value_ptr(s.box_max));
+    gl.Uniform3fv(u.axis_scale, 1, glm::value_ptr(s.axis_scale));
+    gl.Uniform3fv(u.clamp_min, 1, glm::value_ptr(s.clamp_min));
+    gl.Uniform3fv(u.clamp_max, 1, glm::value_ptr(s.clamp_max));
+}
+
+void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture, GLint sampler_uniform) {
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    gl.BindTexture(target, texture);
+    gl.BindSampler(GLuint(unit), 0);  // the texture's own filtering, not a host sampler's
+    gl.Uniform1i(sampler_uniform, unit);
+}
+
+// The live cubemap of a probe, or nullptr after logging why not.
+const Cubemap* probe_cubemap(lc_context* ctx, const Probe& probe, const char* what, lc_result* error) {
+    const Cubemap* cubemap = lookup(ctx, ctx->cubemaps, probe.cubemap, what, "cubemap");
+    *error = LC_ERROR_INVALID_HANDLE;
+    if (cubemap && !cubemap->texture) {
+        ctx->log.error("lc_draw: imported cubemap '%s' has no texture since the context loss; "
+                       "call lc_cubemap_set_import()", cubemap->label.c_str());
+        *error = LC_ERROR_CONTEXT_LOST;
+        return nullptr;
+    }
+    return cubemap;
+}
+
+bool inside(const Probe& probe, glm::dvec3 p) {
+    return glm::all(glm::greaterThan(p, probe.box_min)) && glm::all(glm::lessThan(p, probe.box_max));
+}
+
 }  // namespace
 
-VariantKey variant_for(const lc_context* ctx, const lc_material& m) {
+VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc) {
+    const lc_material& m = desc.material;
     VariantKey key = 0;
     if (m.base_texture.id) key |= kVariantBaseTexture;
+    if (const Light* light = desc.light.id ? ctx->lights.get(desc.light.id) : nullptr) {
+        key |= kVariantLit;
+        if (light->shadow_probe && !(desc.shadows & LC_SHADOWS_NO_CUBEMAP)) key |= kVariantCubemapShadow;
+        if (light->shadow_map_filled && !(desc.shadows & LC_SHADOWS_NO_SHADOW_MAP)) {
+            key |= kVariantShadowMap;
+            if (light->shadow_map_taps == 4) key |= kVariantPcf4;
+            if (light->shadow_map_taps == 16) key |= kVariantPcf16;
+        }
+    }
     if (!m.environment.id || m.reflectivity == 0.0f) return key;
     key |= kVariantEnvironment;
     if (m.ior != 0.0f) key |= kVariantRefraction;
@@ -101,19 +138,30 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
         !(base_texture = lookup(ctx, ctx->textures, material.base_texture.id, "lc_draw (material.base_texture)",
                                 "texture")))
         return LC_ERROR_INVALID_HANDLE;
-    const VariantKey key = variant_for(ctx, material) | options.extra_bits;
+    const Light* light = nullptr;
+    if (desc.light.id && !(light = lookup(ctx, ctx->lights, desc.light.id, "lc_draw (light)", "light")))
+        return LC_ERROR_INVALID_HANDLE;
+    const VariantKey key = variant_for(ctx, desc) | options.extra_bits;
+    lc_result error = LC_OK;
     const Probe* probe = nullptr;
     const Cubemap* cubemap = nullptr;
     if (key & kVariantEnvironment) {
         probe = lookup(ctx, ctx->probes, material.environment.id, "lc_draw (material.environment)", "probe");
         if (!probe) return LC_ERROR_INVALID_HANDLE;
-        cubemap = lookup(ctx, ctx->cubemaps, probe->cubemap, "lc_draw (the environment probe's cubemap)", "cubemap");
-        if (!cubemap) return LC_ERROR_INVALID_HANDLE;
-        if (!cubemap->texture) {
-            ctx->log.error("lc_draw: imported cubemap '%s' has no texture since the context loss; "
-                           "call lc_cubemap_set_import()", cubemap->label.c_str());
-            return LC_ERROR_CONTEXT_LOST;
+        if (!(cubemap = probe_cubemap(ctx, *probe, "lc_draw (the environment probe's cubemap)", &error))) return error;
+    }
+    const Probe* shadow_probe = nullptr;
+    const Cubemap* shadow_cubemap = nullptr;
+    if (key & kVariantCubemapShadow) {
+        shadow_probe = lookup(ctx, ctx->probes, light->shadow_probe, "lc_draw (the light's shadow_probe)", "probe");
+        if (!shadow_probe) return LC_ERROR_INVALID_HANDLE;
+        if (shadow_probe->proxy != LC_PROXY_BOX) {
+            ctx->log.error("lc_draw: light '%s': its shadow probe '%s' is no longer an LC_PROXY_BOX probe",
+                           light->label.c_str(), shadow_probe->label.c_str());
+            return LC_ERROR_INVALID_ARGUMENT;
         }
+        if (!(shadow_cubemap = probe_cubemap(ctx, *shadow_probe, "lc_draw (the shadow probe's cubemap)", &error)))
+            return error;
     }
     if (!is_valid_variant(key)) {
         ctx->log.error("lc_draw: no shader variant '%s'", variant_name(key).c_str());
@@ -121,12 +169,15 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     }
 
     const GlApi& gl = ctx->gl;
-    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster, kBaseTextureUnit + 1);
+    const int units = (key & kVariantShadowMap) ? kShadowMapUnit + 1
+                      : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
+                                                      : kBaseTextureUnit + 1;
+    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster, units);
     const SurfaceProgram* program = ctx->programs.get(gl, ctx->log, key);
     if (!program) return LC_ERROR_SHADER;
 
     const glm::dvec3 camera(desc.camera_position[0], desc.camera_position[1], desc.camera_position[2]);
-    const glm::dmat4 model = all_zero(desc.model, 16) ? glm::dmat4(1.0) : glm::dmat4(glm::make_mat4(desc.model));
+    const glm::dmat4 model = model_or_identity(desc.model);
     const glm::dmat4 view_projection = glm::dmat4(glm::make_mat4(desc.view_projection));
     const ProbeSpace space = (key & kVariantLocalBox) ? probe_space(*probe) : ProbeSpace{};
     const glm::mat4 model_view_projection(view_projection * model);
@@ -141,26 +192,41 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     gl.UniformMatrix3fv(program->normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
     gl.Uniform3fv(program->base_color, 1, material.base_color);
     gl.Uniform1f(program->alpha, 1.0f - material.transparency);
-    if (base_texture) {
-        gl.ActiveTexture(GLenum(GL_TEXTURE0 + kBaseTextureUnit));
-        gl.BindTexture(GL_TEXTURE_2D, base_texture->texture);
-        gl.BindSampler(kBaseTextureUnit, 0);
-        gl.Uniform1i(program->base_texture, kBaseTextureUnit);
-    }
+    if (base_texture) bind_texture(gl, kBaseTextureUnit, GL_TEXTURE_2D, base_texture->texture, program->base_texture);
     if (cubemap) {
-        gl.ActiveTexture(GLenum(GL_TEXTURE0 + kEnvironmentUnit));
-        gl.BindTexture(GL_TEXTURE_CUBE_MAP, cubemap->texture);
-        gl.BindSampler(kEnvironmentUnit, 0);  // the texture's own filtering, not a host sampler's
-        gl.Uniform1i(program->environment, kEnvironmentUnit);
+        bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, cubemap->texture, program->environment);
         gl.Uniform1f(program->reflectivity, material.reflectivity);
         gl.Uniform1f(program->environment_lod, material.roughness * float(cubemap->mip_levels - 1));
         gl.Uniform1f(program->ior, material.ior);
-        gl.Uniform3fv(program->box_min, 1, glm::value_ptr(space.box_min));
-        gl.Uniform3fv(program->box_max, 1, glm::value_ptr(space.box_max));
-        gl.Uniform3fv(program->box_axis_scale, 1, glm::value_ptr(space.axis_scale));
-        gl.Uniform3fv(program->box_clamp_min, 1, glm::value_ptr(space.clamp_min));
-        gl.Uniform3fv(program->box_clamp_max, 1, glm::value_ptr(space.clamp_max));
+        set_box_uniforms(gl, program->environment_box, space);
         gl.Uniform1i(program->debug_output, options.debug_output);
+    }
+    if (light) {
+        const glm::vec3 light_from_camera(light->position - camera);
+        gl.Uniform3fv(program->light_from_camera, 1, glm::value_ptr(light_from_camera));
+        gl.Uniform3fv(program->light_color, 1, glm::value_ptr(light->radiance));
+        gl.Uniform3fv(program->ambient, 1, desc.ambient);
+    }
+    if (shadow_cubemap) {
+        const ProbeSpace shadow_space = probe_space(*shadow_probe);
+        const glm::mat4 model_to_shadow_probe(shadow_space.world_to_probe * model);
+        const glm::vec3 light_in_probe(shadow_space.world_to_probe * glm::dvec4(light->position, 1.0));
+        gl.UniformMatrix4fv(program->model_to_shadow_probe, 1, GL_FALSE, glm::value_ptr(model_to_shadow_probe));
+        bind_texture(gl, kShadowCubemapUnit, GL_TEXTURE_CUBE_MAP, shadow_cubemap->texture, program->shadow_cubemap);
+        set_box_uniforms(gl, program->shadow_box, shadow_space);
+        gl.Uniform3fv(program->shadow_light, 1, glm::value_ptr(light_in_probe));
+        gl.Uniform1f(program->shadow_softness, light->softness);
+        gl.Uniform1f(program->shadow_max_lod, float(shadow_cubemap->mip_levels - 1));
+        // A light inside the box has no opening between it and the shaded
+        // point for the cubemap to record: the technique does not apply.
+        gl.Uniform1f(program->shadow_weight, inside(*shadow_probe, light->position) ? 0.0f : 1.0f);
+    }
+    if (key & kVariantShadowMap) {
+        const glm::mat4 model_to_light_clip(light->world_to_light_clip * model);
+        gl.UniformMatrix4fv(program->model_to_light_clip, 1, GL_FALSE, glm::value_ptr(model_to_light_clip));
+        bind_texture(gl, kShadowMapUnit, GL_TEXTURE_2D, light->depth_texture, program->shadow_map);
+        const float texel = 1.0f / float(light->shadow_map_size);
+        gl.Uniform2f(program->shadow_map_texel, texel, texel);
     }
 
     gl.Enable(GL_DEPTH_TEST);
@@ -169,6 +235,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     gl.Disable(GL_BLEND);
     gl.Disable(GL_STENCIL_TEST);
     gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     if (material.double_sided) {
         gl.Disable(GL_CULL_FACE);
@@ -181,11 +248,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     if (!gl.is_gles) gl.Enable(kGlTextureCubeMapSeamless);
 
     if (mesh) {
-        gl.BindVertexArray(mesh->vertex_array);
-        if (mesh->indices.empty())
-            gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(mesh->vertex_count));
-        else
-            gl.DrawElements(GL_TRIANGLES, GLsizei(mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
+        mesh->draw(gl);
     } else {
         const lc_host_geometry& g = desc.host_geometry;
         gl.BindVertexArray(g.vertex_array);

@@ -14,6 +14,6 @@ struct DrawOptions {
 lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options);
 
 // The variant a draw's material needs: nothing it does not use.
-VariantKey variant_for(const lc_context* ctx, const lc_material& material);
+VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc);
 
 }  // namespace lc::detail

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "context.h"
+#include "math/finite.h"
 
 namespace lc::detail {
 
@@ -57,12 +58,6 @@ void Mesh::destroy_gl(const GlApi& gl) {
 
 namespace {
 
-bool all_finite(const float* values, size_t count) {
-    for (size_t i = 0; i < count; ++i)
-        if (!std::isfinite(values[i])) return false;
-    return true;
-}
-
 lc_result validate(const Logger& log, const lc_mesh_desc& d, const char* label) {
     auto fail = [&](const char* why) {
         log.error("lc_mesh_create(%s): %s", label, why);
@@ -73,9 +68,9 @@ lc_result validate(const Logger& log, const lc_mesh_desc& d, const char* label) 
     if (d.vertex_count == 0) return fail("vertex_count is 0");
     // Keep every byte count well inside GLsizeiptr and the pool's memory budget.
     if (d.vertex_count > (1u << 26)) return fail("vertex_count is over 2^26");
-    if (!all_finite(d.positions, size_t(d.vertex_count) * 3)) return fail("a position is NaN or infinite");
-    if (!all_finite(d.normals, size_t(d.vertex_count) * 3)) return fail("a normal is NaN or infinite");
-    if (d.texcoords && !all_finite(d.texcoords, size_t(d.vertex_count) * 2)) return fail("a texcoord is NaN or infinite");
+    if (!finite(d.positions, size_t(d.vertex_count) * 3)) return fail("a position is NaN or infinite");
+    if (!finite(d.normals, size_t(d.vertex_count) * 3)) return fail("a normal is NaN or infinite");
+    if (d.texcoords && !finite(d.texcoords, size_t(d.vertex_count) * 2)) return fail("a texcoord is NaN or infinite");
     if (d.indices) {
         if (d.index_count == 0 || d.index_count % 3) return fail("index_count is not a positive multiple of 3");
         if (d.index_count > (1u << 28)) return fail("index_count is over 2^28");
@@ -95,6 +90,29 @@ lc_result validate(const Logger& log, const lc_mesh_desc& d, const char* label) 
 
 }  // namespace
 
+void Mesh::draw(const GlApi& gl) const {
+    gl.BindVertexArray(vertex_array);
+    if (indices.empty())
+        gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(vertex_count));
+    else
+        gl.DrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_INT, nullptr);
+}
+
+void Mesh::compute_bounds() {
+    glm::vec3 lo(positions[0], positions[1], positions[2]), hi = lo;
+    for (size_t i = 0; i < vertex_count; ++i) {
+        const glm::vec3 p(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2]);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    bound_centre = 0.5f * (lo + hi);
+    bound_radius = 0.0f;
+    for (size_t i = 0; i < vertex_count; ++i) {
+        const glm::vec3 p(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2]);
+        bound_radius = glm::max(bound_radius, glm::length(p - bound_centre));
+    }
+}
+
 }  // namespace lc::detail
 
 using namespace lc::detail;
@@ -112,6 +130,7 @@ extern "C" LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* 
     mesh->normals.assign(desc->normals, desc->normals + size_t(desc->vertex_count) * 3);
     if (desc->texcoords) mesh->texcoords.assign(desc->texcoords, desc->texcoords + size_t(desc->vertex_count) * 2);
     if (desc->indices) mesh->indices.assign(desc->indices, desc->indices + desc->index_count);
+    mesh->compute_bounds();
 
     {
         auto saved = ctx->guard(kStateVertexArray);

@@ -2,11 +2,12 @@
 #include <cmath>
 
 #include "context.h"
+#include "math/finite.h"
 
 namespace lc::detail {
 namespace {
 
-bool finite3(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool finite3(const float* v) { return finite(v, 3); }
 
 // Checks `d` and, if it is sound, writes it into `probe`.
 lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* call, Probe* probe) {

@@ -23,9 +23,15 @@ struct Mesh {
     std::vector<float> positions, normals, texcoords;  // texcoords may be empty
     std::vector<uint32_t> indices;                     // empty: non-indexed
     uint32_t vertex_count = 0;
+    // A sphere around every vertex, object space (shadow-map frustums are fitted to it).
+    glm::vec3 bound_centre{0.0f};
+    float bound_radius = 0.0f;
 
     GLuint vertex_array = 0, vertex_buffer = 0, index_buffer = 0;
 
+    void compute_bounds();  // from positions
+    // Binds the vertex array and draws every triangle (the caller saves the VAO binding).
+    void draw(const GlApi& gl) const;
     // Creates the GL objects from the CPU copy. Returns false on GL_OUT_OF_MEMORY.
     bool upload(const GlApi& gl);
     void destroy_gl(const GlApi& gl);
@@ -124,5 +130,36 @@ GLuint create_gl_texture(const GlApi& gl, GLenum target, Mips mips, GLenum wrap,
     }
     return texture;
 }
+
+}  // namespace lc::detail
+
+namespace lc::detail {
+
+// A point light and, with shadow_map_size, its shadow map: a depth texture
+// with hardware comparison and the framebuffer that renders into it. After
+// a context loss the map is remade empty; the host renders it every frame.
+struct Light {
+    std::string label;
+    glm::dvec3 position{0.0};  // double, like probes, for far-from-origin worlds
+    glm::vec3 radiance{1.0f};  // colour * intensity
+    uint32_t shadow_probe = 0; // handle id; 0 = no cubemap shadows
+    float softness = 0.0f;
+    uint32_t shadow_map_size = 0, shadow_map_taps = 4;
+    float shadow_map_bias = 4.0f, shadow_map_slope_bias = 2.0f;
+
+    GLuint depth_texture = 0, framebuffer = 0;
+    bool shadow_map_filled = false;         // casters were rendered into it since it was made
+    glm::dmat4 world_to_light_clip{1.0};    // the frustum of the last render
+    bool warned_no_frustum = false;         // the light-inside-the-casters warning is logged once
+
+    // Makes the (empty) shadow map, if the light has one. False on GL_OUT_OF_MEMORY
+    // or an incomplete framebuffer (nothing left behind).
+    bool upload(const GlApi& gl);
+    void destroy_gl(const GlApi& gl);
+    void forget_gl() {
+        depth_texture = framebuffer = 0;
+        shadow_map_filled = false;
+    }
+};
 
 }  // namespace lc::detail

@@ -55,6 +55,9 @@ GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, 
         cull_face_ = gl.IsEnabled(GL_CULL_FACE);
         gl.GetIntegerv(GL_CULL_FACE_MODE, &cull_mode_);
         gl.GetIntegerv(GL_FRONT_FACE, &front_face_);
+        polygon_offset_fill_ = gl.IsEnabled(GL_POLYGON_OFFSET_FILL);
+        gl.GetFloatv(GL_POLYGON_OFFSET_FACTOR, &polygon_offset_factor_);
+        gl.GetFloatv(GL_POLYGON_OFFSET_UNITS, &polygon_offset_units_);
         stencil_test_ = gl.IsEnabled(GL_STENCIL_TEST);
         scissor_test_ = gl.IsEnabled(GL_SCISSOR_TEST);
         gl.GetBooleanv(GL_COLOR_WRITEMASK, color_mask_);
@@ -96,6 +99,8 @@ GlStateGuard::~GlStateGuard() {
         set_enabled(gl, GL_CULL_FACE, cull_face_);
         gl.CullFace(GLenum(cull_mode_));
         gl.FrontFace(GLenum(front_face_));
+        set_enabled(gl, GL_POLYGON_OFFSET_FILL, polygon_offset_fill_);
+        gl.PolygonOffset(polygon_offset_factor_, polygon_offset_units_);
         set_enabled(gl, GL_STENCIL_TEST, stencil_test_);
         set_enabled(gl, GL_SCISSOR_TEST, scissor_test_);
         gl.ColorMask(color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]);

@@ -73,6 +73,20 @@ Vec3<T> box_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> axis_scale, Vec3<T>
     return box_exit_point(p, ray * axis_scale, box_min, box_max, clamp_min, clamp_max, epsilon) / axis_scale;
 }
 
+// The cubemap-shadow lookup for probe-space point p and a light (probe
+// space): the ray p -> light leaves the box at q; returns the direction
+// C->q in world axes and, in *distance, |p - q| in units of the box's
+// largest half-extent.
+template <typename T>
+Vec3<T> shadow_lookup_direction(Vec3<T> p, Vec3<T> light, Vec3<T> axis_scale, Vec3<T> box_min, Vec3<T> box_max,
+                                Vec3<T> clamp_min, Vec3<T> clamp_max, T epsilon, T* distance) {
+    const Vec3<T> q = box_exit_point(p, light - p, box_min, box_max, clamp_min, clamp_max, epsilon);
+    const Vec3<T> travelled = (q - p) / axis_scale;
+    using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
+    *distance = sqrt(glm::dot(travelled, travelled));
+    return q / axis_scale;
+}
+
 // The box shrunk by `inside_margin` (or a quarter of each extent, whichever
 // is less), so a clamped point is strictly inside and min <= max always holds.
 template <typename T>

@@ -89,20 +89,53 @@ const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, Vari
     p.reflectivity = location("u_reflectivity");
     p.environment_lod = location("u_environment_lod");
     p.ior = location("u_ior");
-    p.box_min = location("u_box_min");
-    p.box_max = location("u_box_max");
-    p.box_axis_scale = location("u_box_axis_scale");
-    p.box_clamp_min = location("u_box_clamp_min");
-    p.box_clamp_max = location("u_box_clamp_max");
+    auto box = [&](const std::string& name) {
+        BoxUniforms b;
+        b.box_min = location((name + ".box_min").c_str());
+        b.box_max = location((name + ".box_max").c_str());
+        b.axis_scale = location((name + ".axis_scale").c_str());
+        b.clamp_min = location((name + ".clamp_min").c_str());
+        b.clamp_max = location((name + ".clamp_max").c_str());
+        return b;
+    };
+    p.environment_box = box("u_environment_box");
+    p.model_to_shadow_probe = location("u_model_to_shadow_probe");
+    p.model_to_light_clip = location("u_model_to_light_clip");
+    p.light_from_camera = location("u_light_from_camera");
+    p.light_color = location("u_light_color");
+    p.ambient = location("u_ambient");
+    p.shadow_cubemap = location("u_shadow_cubemap");
+    p.shadow_light = location("u_shadow_light");
+    p.shadow_softness = location("u_shadow_softness");
+    p.shadow_max_lod = location("u_shadow_max_lod");
+    p.shadow_weight = location("u_shadow_weight");
+    p.shadow_box = box("u_shadow_box");
+    p.shadow_map = location("u_shadow_map");
+    p.shadow_map_texel = location("u_shadow_map_texel");
     p.debug_output = location("u_debug_output");
     log.info("built shader variant '%s'", variant_name(key).c_str());
     return &p;
 }
 
+const DepthProgram* ProgramCache::depth(const GlApi& gl, const Logger& log) {
+    if (!depth_.tried) {
+        depth_.tried = true;
+        const std::string header = "#version 300 es\nprecision highp float;\n";
+        depth_.program.program = link_program(gl, log, "shadow depth", header + embedded_shader("shadow_depth.vert"),
+                                              header + embedded_shader("shadow_depth.frag"));
+        if (depth_.program.program) {
+            depth_.program.model_to_light_clip = gl.GetUniformLocation(depth_.program.program, "u_model_to_light_clip");
+            log.info("built the shadow depth program");
+        }
+    }
+    return depth_.program.program ? &depth_.program : nullptr;
+}
+
 void ProgramCache::destroy(const GlApi& gl) {
     for (auto& [key, entry] : programs_)
         if (entry.surface.program) gl.DeleteProgram(entry.surface.program);
-    programs_.clear();
+    if (depth_.program.program) gl.DeleteProgram(depth_.program.program);
+    forget();
 }
 
 }  // namespace lc::detail

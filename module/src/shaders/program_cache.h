@@ -12,14 +12,30 @@
 
 namespace lc::detail {
 
+// The locations of one lc_box uniform (surface.frag).
+struct BoxUniforms {
+    GLint box_min = -1, box_max = -1, axis_scale = -1, clamp_min = -1, clamp_max = -1;
+};
+
 // Uniform locations every surface program may have (-1 when a variant lacks one).
 struct SurfaceProgram {
     GLuint program = 0;
-    GLint model_view_projection = -1, model_to_camera = -1, model_to_probe = -1, normal_matrix = -1;
+    GLint model_view_projection = -1, model_to_camera = -1, model_to_probe = -1, model_to_shadow_probe = -1,
+          model_to_light_clip = -1, normal_matrix = -1;
     GLint base_color = -1, base_texture = -1, alpha = -1;
     GLint environment = -1, reflectivity = -1, environment_lod = -1, ior = -1;
-    GLint box_min = -1, box_max = -1, box_axis_scale = -1, box_clamp_min = -1, box_clamp_max = -1;
+    BoxUniforms environment_box;
+    GLint light_from_camera = -1, light_color = -1, ambient = -1;
+    GLint shadow_cubemap = -1, shadow_light = -1, shadow_softness = -1, shadow_max_lod = -1, shadow_weight = -1;
+    BoxUniforms shadow_box;
+    GLint shadow_map = -1, shadow_map_texel = -1;
     GLint debug_output = -1;
+};
+
+// The shadow-map depth pass (shadow_depth.vert/.frag).
+struct DepthProgram {
+    GLuint program = 0;
+    GLint model_to_light_clip = -1;
 };
 
 class ProgramCache {
@@ -28,12 +44,19 @@ public:
     // logged on first failure) if it does not compile or link.
     const SurfaceProgram* get(const GlApi& gl, const Logger& log, VariantKey key);
 
+    // The depth pass program, built on first use; nullptr if it fails.
+    const DepthProgram* depth(const GlApi& gl, const Logger& log);
+
     // Deletes every program (the context must be current).
     void destroy(const GlApi& gl);
     // Forgets every program without GL calls (context lost).
-    void forget() { programs_.clear(); }
+    void forget() {
+        programs_.clear();
+        depth_ = {};
+    }
 
-    size_t built_count() const { return programs_.size(); }
+    // Surface variants built (or failed) so far, plus the depth pass once built.
+    size_t built_count() const { return programs_.size() + (depth_.tried ? 1 : 0); }
 
 private:
     struct Entry {
@@ -41,6 +64,10 @@ private:
         bool failed = false;
     };
     std::unordered_map<VariantKey, Entry> programs_;
+    struct {
+        DepthProgram program;
+        bool tried = false;
+    } depth_;
 };
 
 // Compiles and links one variant. Returns 0 and logs the variant's name and

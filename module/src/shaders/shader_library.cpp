@@ -5,14 +5,21 @@
 namespace lc::detail {
 
 const VariantFeature kVariantFeatures[] = {
-    // bit                 define              name       requires                                  vertex fragment
-    {kVariantEnvironment, "LC_ENVIRONMENT",  "env",     0,                                         true,  true},
-    {kVariantRefraction,  "LC_REFRACTION",   "refract", kVariantEnvironment,                       false, true},
-    {kVariantFresnel,     "LC_FRESNEL",      "fresnel", kVariantRefraction,                        false, true},
-    {kVariantLocalBox,    "LC_LOCAL_BOX",    "box",     kVariantEnvironment,                       true,  true},
-    {kVariantRoughness,   "LC_ROUGHNESS",    "rough",   kVariantEnvironment,                       false, true},
-    {kVariantBaseTexture, "LC_BASE_TEXTURE", "tex",     0,                                         true,  true},
-    {kVariantDebugOutput, "LC_DEBUG_OUTPUT", "debug",   kVariantEnvironment | kVariantLocalBox,   false, true},
+    // bit                   define               name          requires             excludes       vertex fragment
+    {kVariantEnvironment,   "LC_ENVIRONMENT",    "env",        0,                   0,             true,  true},
+    {kVariantRefraction,    "LC_REFRACTION",     "refract",    kVariantEnvironment, 0,             false, true},
+    {kVariantFresnel,       "LC_FRESNEL",        "fresnel",    kVariantRefraction,  0,             false, true},
+    {kVariantLocalBox,      "LC_LOCAL_BOX",      "box",        kVariantEnvironment, 0,             true,  true},
+    {kVariantRoughness,     "LC_ROUGHNESS",      "rough",      kVariantEnvironment, 0,             false, true},
+    {kVariantBaseTexture,   "LC_BASE_TEXTURE",   "tex",        0,                   0,             true,  true},
+    // The debug output replaces the colour, so lighting under it is dead code.
+    {kVariantDebugOutput,   "LC_DEBUG_OUTPUT",   "debug",      kVariantEnvironment | kVariantLocalBox,
+                                                                                    kVariantLit,   false, true},
+    {kVariantLit,           "LC_LIT",            "lit",        0,                   0,             true,  true},
+    {kVariantCubemapShadow, "LC_CUBEMAP_SHADOW", "cubeshadow", kVariantLit,         0,             true,  true},
+    {kVariantShadowMap,     "LC_SHADOW_MAP",     "shadowmap",  kVariantLit,         0,             true,  true},
+    {kVariantPcf4,          "LC_PCF4",           "pcf4",       kVariantShadowMap,   kVariantPcf16, false, true},
+    {kVariantPcf16,         "LC_PCF16",          "pcf16",      kVariantShadowMap,   kVariantPcf4,  false, true},
 };
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));
 
@@ -39,7 +46,7 @@ const char* embedded_shader(const char* name) {
 bool is_valid_variant(VariantKey key) {
     if (key & ~known_bits()) return false;
     for (const VariantFeature& f : kVariantFeatures)
-        if ((key & f.bit) && (key & f.requires) != f.requires) return false;
+        if ((key & f.bit) && ((key & f.requires) != f.requires || (key & f.excludes))) return false;
     return true;
 }
 

@@ -21,7 +21,8 @@ const char* embedded_shader(const char* name);
 
 // A draw's features as a bit set. Each bit becomes one #define (the name in
 // kVariantFeatures) in the stages that read it; a key is valid when it only
-// holds known bits and every bit's requirements are set too.
+// holds known bits, every bit's requirements are set too and none of its
+// exclusions.
 using VariantKey = uint32_t;
 enum VariantBit : VariantKey {
     kVariantEnvironment = 1u << 0,  // sample a probe's cubemap (the reflection)
@@ -31,6 +32,11 @@ enum VariantBit : VariantKey {
     kVariantRoughness = 1u << 4,    // read the cubemap at an explicit LOD
     kVariantBaseTexture = 1u << 5,  // multiply the base colour by a 2D texture
     kVariantDebugOutput = 1u << 6,  // tests only: write intermediate values as colour
+    kVariantLit = 1u << 7,          // diffuse light from one point light, plus ambient
+    kVariantCubemapShadow = 1u << 8,  // the light's visibility from a shadow probe's alpha
+    kVariantShadowMap = 1u << 9,    // the light's visibility from its shadow map (1 tap)
+    kVariantPcf4 = 1u << 10,        // ... from 4 taps
+    kVariantPcf16 = 1u << 11,       // ... from 16 taps
 };
 
 struct VariantFeature {
@@ -38,6 +44,7 @@ struct VariantFeature {
     const char* define;      // "LC_REFRACTION"
     const char* short_name;  // "refract", used in variant names
     VariantKey requires;     // bits that must be set with this one
+    VariantKey excludes;     // bits that must not be
     bool vertex_stage;       // whether the vertex shader reads it
     bool fragment_stage;
 };
