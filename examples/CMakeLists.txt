@@ -7,3 +7,15 @@ target_compile_options(first_frame PRIVATE -Wall -Wextra)
 add_executable(bake_probe bake_probe.c)
 target_link_libraries(bake_probe PRIVATE localcube localcube_platform)
 target_compile_options(bake_probe PRIVATE -Wall -Wextra)
+
+# The chess room: one scene description and one render loop, shared by the
+# offscreen main job (chess_room) and the interactive viewer (chess_viewer).
+add_library(chess_room_common STATIC chess_room/scene.c chess_room/render.c chess_room/options.c
+            chess_room/image.c)
+target_link_libraries(chess_room_common PUBLIC localcube localcube_platform m)
+target_compile_options(chess_room_common PRIVATE -Wall -Wextra)
+
+add_executable(chess_room chess_room/chess_room.c)
+target_link_libraries(chess_room PRIVATE chess_room_common)
+target_compile_options(chess_room PRIVATE -Wall -Wextra)
+

@@ -1,0 +1,198 @@
+/*
+ * chess_room — the main job: the chess room, offscreen.
+ *
+ * Bakes the room's probe once, then renders an animation in which the light
+ * moves outside the windows (no re-bake: the cubemap shadows follow it) and
+ * the pawn crosses the floor casting a shadow-map shadow. Writes every frame,
+ * a contact sheet of some of them, and two side-by-side comparisons (infinite
+ * cubemap vs local correction; no shadows vs cubemap shadows vs both) as PNG
+ * files, and prints what it ran on and how long things took.
+ *
+ *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
+ *              [--cubemap N] [--quality low|medium|high] [--effects LIST]
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "image.h"
+#include "localcube/localcube.h"
+#include "localcube/platform.h"
+#include "options.h"
+#include "render.h"
+#include "scene.h"
+
+/* The moment of the animation the comparisons show: the pawn in the sun. */
+static const float comparison_time = 0.72f;
+
+static double now_seconds(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void print_log(lc_log_level level, const char* message, void* user) {
+    (void)user;
+    if (level != LC_LOG_INFO) fprintf(stderr, "localcube: %s\n", message);
+}
+
+static int compare_doubles(const void* a, const void* b) {
+    const double x = *(const double*)a, y = *(const double*)b;
+    return (x > y) - (x < y);
+}
+
+/* The label scale that reads well on a frame of this height. */
+static uint32_t label_scale(uint32_t height) { return height >= 360 ? 2 : 1; }
+
+/* Renders the animation: every frame to DIR/frame_NNN.png, some into the
+ * contact sheet. Fills frame_ms with each frame's time to glFinish. */
+static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image* frame, double* frame_ms) {
+    /* A grid of up to 3x3 frames spread evenly over the animation, at half size. */
+    const uint32_t cells = o->frames < 9 ? o->frames : 9, columns = cells < 3 ? cells : 3;
+    const uint32_t rows = (cells + columns - 1) / columns, gap = 4, factor = 2;
+    const uint32_t cell_w = o->width / factor, cell_h = o->height / factor;
+    cr_image sheet;
+    if (!cr_image_create(&sheet, columns * cell_w + (columns + 1) * gap, rows * cell_h + (rows + 1) * gap, 24, 24, 28))
+        return 0;
+    uint32_t next_cell = 0;
+    int ok = 1;
+    cr_state state;
+    state.effects = o->effects;
+    for (uint32_t i = 0; i < o->frames && ok; ++i) {
+        cr_state_animate(&state, (float)i / (float)o->frames);
+        const double t0 = now_seconds();
+        ok = cr_render_frame(renderer, &state, o->width, o->height) == LC_OK;
+        cr_render_finish(renderer);
+        frame_ms[i] = 1e3 * (now_seconds() - t0);
+        if (!ok) break;
+        cr_render_read(renderer, o->width, o->height, frame->pixels);
+        char path[1100];
+        snprintf(path, sizeof path, "%s/frame_%03u.png", o->out_dir, i);
+        ok = cr_image_write(frame, path);
+        /* Cell k shows frame k * (frames - 1) / (cells - 1). */
+        if (next_cell < cells && i == (cells > 1 ? next_cell * (o->frames - 1) / (cells - 1) : 0)) {
+            const uint32_t x = gap + (next_cell % columns) * (cell_w + gap), y = gap + (next_cell / columns) * (cell_h + gap);
+            cr_image_blit(&sheet, x, y, frame, factor);
+            char label[32];
+            snprintf(label, sizeof label, "FRAME %u", i);
+            cr_image_label(&sheet, x + 4, y + 4, label, 1);
+            ++next_cell;
+        }
+        cr_show_progress("frames", i + 1, o->frames, NULL);
+    }
+    if (ok) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/contact_sheet.png", o->out_dir);
+        ok = cr_image_write(&sheet, path);
+    }
+    cr_image_destroy(&sheet);
+    return ok;
+}
+
+/* Each comparison: the same moment, once per panel's effects, side by side. */
+static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_image* frame) {
+    const uint32_t gap = 4;
+    for (uint32_t c = 0; c < cr_comparison_count; ++c) {
+        const cr_comparison* cmp = &cr_comparisons[c];
+        cr_image image;
+        if (!cr_image_create(&image, cmp->panel_count * o->width + (cmp->panel_count - 1) * gap, o->height, 255, 255, 255))
+            return 0;
+        int ok = 1;
+        for (uint32_t p = 0; p < cmp->panel_count && ok; ++p) {
+            cr_state state;
+            cr_state_animate(&state, comparison_time);
+            state.effects = (o->effects | cmp->panels[p].on) & ~cmp->panels[p].off;
+            ok = cr_render_frame(renderer, &state, o->width, o->height) == LC_OK;
+            if (!ok) break;
+            cr_render_read(renderer, o->width, o->height, frame->pixels);
+            const uint32_t x = p * (o->width + gap), scale = label_scale(o->height);
+            cr_image_blit(&image, x, 0, frame, 1);
+            cr_image_label(&image, x + 4 * scale, 4 * scale, cmp->panels[p].label, scale);
+        }
+        char path[1100];
+        snprintf(path, sizeof path, "%s/%s", o->out_dir, cmp->file);
+        if (ok) ok = cr_image_write(&image, path);
+        cr_image_destroy(&image);
+        if (!ok) return 0;
+        printf("  %s: %s\n", path, cmp->what);
+    }
+    return 1;
+}
+
+int main(int argc, char** argv) {
+    const double start = now_seconds();
+    cr_options o;
+    const int parsed = cr_options_parse(CR_PROGRAM_OFFSCREEN, argc, argv, &o);
+    if (parsed) return parsed == 1 ? 0 : 2;
+
+    lc_platform_desc pd = {0};
+    pd.backend = o.backend;
+    pd.width = o.width;
+    pd.height = o.height;
+    char error[512];
+    lc_platform* platform = lc_platform_create(&pd, error, sizeof error);
+    if (!platform) {
+        fprintf(stderr, "chess_room: %s\n", error);
+        return 1;
+    }
+    const char* backend = lc_platform_backend_name(lc_platform_get_backend(platform));
+    printf("chess room: %ux%u, %u frames, on %s: %s (%s)\n", o.width, o.height, o.frames, backend,
+           lc_platform_renderer(platform), lc_platform_gl_version(platform));
+
+    lc_context_desc cd = {0};
+    cd.get_proc_address = lc_platform_get_proc_address;
+    cd.loader_user = platform;
+    cd.log = print_log;
+    lc_context* ctx = NULL;
+    lc_result r = lc_context_create(&cd, &ctx);
+    if (r != LC_OK) {
+        fprintf(stderr, "chess_room: lc_context_create: %s\n", lc_result_string(r));
+        lc_platform_destroy(platform);
+        return 1;
+    }
+
+    int status = 1;
+    cr_scene scene;
+    cr_renderer renderer;
+    cr_image frame = {0};
+    double* frame_ms = malloc(o.frames * sizeof(double));
+    cr_scene_settings settings;
+    cr_options_scene_settings(&o, &settings);
+    printf("baking the probe: %u^2 faces, %s mips; shadow map %u^2, %u PCF taps\n", settings.cubemap_size,
+           settings.mips == LC_MIPS_FILTERED ? "filtered" : "box-filtered", settings.shadow_map_size,
+           settings.shadow_map_taps);
+    fflush(stdout);
+    if (!frame_ms || !cr_image_create(&frame, o.width, o.height, 0, 0, 0) ||
+        cr_scene_create(ctx, &settings, &scene) != LC_OK) {
+        free(frame_ms);
+        cr_image_destroy(&frame);
+        lc_context_destroy(ctx);
+        lc_platform_destroy(platform);
+        return 1;
+    }
+    printf("  baked in %.3f s\n", scene.bake_seconds);
+    printf("rendering %u frames into %s/\n", o.frames, o.out_dir);
+    fflush(stdout);
+
+    if (cr_renderer_init(&renderer, &scene, lc_platform_get_proc_address, platform) &&
+        cr_make_directories(o.out_dir) && render_animation(&renderer, &o, &frame, frame_ms)) {
+        qsort(frame_ms, o.frames, sizeof(double), compare_doubles);
+        const double median = o.frames % 2 ? frame_ms[o.frames / 2]
+                                           : 0.5 * (frame_ms[o.frames / 2 - 1] + frame_ms[o.frames / 2]);
+        printf("wrote:\n  %s/frame_000.png .. frame_%03u.png: the animation\n", o.out_dir, o.frames - 1);
+        printf("  %s/contact_sheet.png: %u of its frames\n", o.out_dir, o.frames < 9 ? o.frames : 9);
+        if (render_comparisons(&renderer, &o, &frame)) {
+            printf("summary: backend %s, renderer %s\n", backend, lc_platform_renderer(platform));
+            printf("  bake %.3f s, median frame %.1f ms (to glFinish, %ux%u), total %.1f s\n", scene.bake_seconds,
+                   median, o.width, o.height, now_seconds() - start);
+            status = 0;
+        }
+    }
+    cr_scene_destroy(&scene);
+    cr_image_destroy(&frame);
+    free(frame_ms);
+    lc_context_destroy(ctx);
+    lc_platform_destroy(platform);
+    return status;
+}

@@ -1,0 +1,254 @@
+/*
+ * render.c — one frame of the chess room through the module's API.
+ */
+#include "render.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "options.h"
+
+/* The GL enums used here (the module's header has none, by design). */
+#define GL_DEPTH_BUFFER_BIT 0x00000100u
+#define GL_COLOR_BUFFER_BIT 0x00004000u
+#define GL_RGBA 0x1908u
+#define GL_UNSIGNED_BYTE 0x1401u
+
+/* The sky behind the windows: the colour the bake stored there too. */
+static const float sky[3] = {0.62f, 0.76f, 0.95f};
+/* Skylight from the windows and bounce light: what shadowed places get. */
+static const float ambient[3] = {0.32f, 0.34f, 0.4f};
+static const float near_plane = 0.05f, far_plane = 60.0f;
+
+const cr_comparison cr_comparisons[] = {
+    {"local_vs_infinite.png", "the same frame with an infinite cubemap (left) and local correction (right)", 2,
+     {{"INFINITE CUBEMAP", 0, CR_LOCAL_CORRECTION}, {"LOCAL CORRECTION", CR_LOCAL_CORRECTION, 0}}},
+    {"shadows.png", "no shadows, cubemap shadows only, cubemap + shadow-map shadows", 3,
+     {{"NO SHADOWS", 0, CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP},
+      {"CUBEMAP SHADOWS", CR_CUBEMAP_SHADOWS, CR_SHADOW_MAP},
+      {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0}}},
+};
+const uint32_t cr_comparison_count = sizeof cr_comparisons / sizeof cr_comparisons[0];
+
+int cr_renderer_init(cr_renderer* renderer, cr_scene* scene, lc_get_proc_address_fn get_proc_address, void* user) {
+    memset(renderer, 0, sizeof *renderer);
+    renderer->scene = scene;
+    static const char* const names[] = {"glClearColor", "glClear", "glViewport", "glFinish", "glReadPixels"};
+    lc_gl_proc procs[5];
+    for (int i = 0; i < 5; ++i) {
+        procs[i] = get_proc_address(user, names[i]);
+        if (!procs[i]) {
+            fprintf(stderr, "chess_room: the GL context has no %s\n", names[i]);
+            return 0;
+        }
+    }
+    /* A function pointer cast back to its real type, as every GL loader does. */
+    renderer->clear_color = (void (*)(float, float, float, float))procs[0];
+    renderer->clear = (void (*)(uint32_t))procs[1];
+    renderer->viewport = (void (*)(int32_t, int32_t, int32_t, int32_t))procs[2];
+    renderer->finish = (void (*)(void))procs[3];
+    renderer->read_pixels = (void (*)(int32_t, int32_t, int32_t, int32_t, uint32_t, uint32_t, void*))procs[4];
+    return 1;
+}
+
+/* ------------------------------------------------------------------------ */
+/* The camera                                                               */
+/* ------------------------------------------------------------------------ */
+
+/* The camera's unit axes: right, up, and forward (toward the target). */
+static void camera_basis(float right[3], float up[3], float forward[3]) {
+    float len = 0;
+    for (int i = 0; i < 3; ++i) {
+        forward[i] = cr_camera_target[i] - cr_camera_eye[i];
+        len += forward[i] * forward[i];
+    }
+    len = sqrtf(len);
+    for (int i = 0; i < 3; ++i) forward[i] /= len;
+    right[0] = -forward[2]; /* forward x +Y */
+    right[1] = 0;
+    right[2] = forward[0];
+    len = sqrtf(right[0] * right[0] + right[2] * right[2]);
+    right[0] /= len;
+    right[2] /= len;
+    up[0] = right[1] * forward[2] - right[2] * forward[1];
+    up[1] = right[2] * forward[0] - right[0] * forward[2];
+    up[2] = right[0] * forward[1] - right[1] * forward[0];
+}
+
+/* Column-major perspective * look-at. */
+static void view_projection(float aspect, float out[16]) {
+    float x[3], y[3], f[3];
+    camera_basis(x, y, f);
+    const float* e = cr_camera_eye;
+    const float view[16] = {x[0], y[0], -f[0], 0, x[1], y[1], -f[1], 0, x[2], y[2], -f[2], 0,
+                            -(x[0] * e[0] + x[1] * e[1] + x[2] * e[2]), -(y[0] * e[0] + y[1] * e[1] + y[2] * e[2]),
+                            f[0] * e[0] + f[1] * e[1] + f[2] * e[2], 1};
+    const float t = 1.0f / tanf(0.5f * cr_camera_fov_y), n = near_plane, fa = far_plane;
+    const float proj[16] = {t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, (fa + n) / (n - fa), -1, 0, 0, 2 * fa * n / (n - fa), 0};
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+            float sum = 0;
+            for (int k = 0; k < 4; ++k) sum += proj[k * 4 + r] * view[c * 4 + k];
+            out[c * 4 + r] = sum;
+        }
+}
+
+int cr_render_floor_point(uint32_t width, uint32_t height, float x, float y, float out_xz[2]) {
+    float right[3], up[3], forward[3], ray[3];
+    camera_basis(right, up, forward);
+    const float t = tanf(0.5f * cr_camera_fov_y), aspect = (float)width / (float)height;
+    const float sx = (2.0f * x / (float)width - 1.0f) * t * aspect, sy = (1.0f - 2.0f * y / (float)height) * t;
+    for (int i = 0; i < 3; ++i) ray[i] = forward[i] + sx * right[i] + sy * up[i];
+    if (ray[1] >= -1e-4f) return 0;
+    const float s = -cr_camera_eye[1] / ray[1];
+    out_xz[0] = cr_camera_eye[0] + s * ray[0];
+    out_xz[1] = cr_camera_eye[2] + s * ray[2];
+    return 1;
+}
+
+/* A translation (and uniform scale) as a column-major model matrix. */
+static void place(const float at[3], float scale, float out[16]) {
+    memset(out, 0, 16 * sizeof(float));
+    out[0] = out[5] = out[10] = scale;
+    out[12] = at[0];
+    out[13] = at[1];
+    out[14] = at[2];
+    out[15] = 1.0f;
+}
+
+/* ------------------------------------------------------------------------ */
+/* One frame                                                                */
+/* ------------------------------------------------------------------------ */
+
+static lc_result draw(lc_context* ctx, const lc_draw_desc* d, const char* what) {
+    const lc_result r = lc_draw(ctx, d);
+    if (r != LC_OK) fprintf(stderr, "chess_room: lc_draw(%s): %s\n", what, lc_result_string(r));
+    return r;
+}
+
+lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t width, uint32_t height) {
+    cr_scene* s = renderer->scene;
+    lc_context* ctx = s->ctx;
+    const uint32_t fx = state->effects;
+
+    /* Moving the light is a uniform change: the cubemap shadows follow with
+     * no re-bake. The shadow map is re-rendered for the pawn's new place. */
+    float light[3];
+    cr_state_light_position(state, light);
+    lc_result r = lc_light_set_position(ctx, s->light, light);
+    if (r != LC_OK) {
+        fprintf(stderr, "chess_room: lc_light_set_position: %s\n", lc_result_string(r));
+        return r;
+    }
+    const float pawn_at[3] = {state->pawn[0], 0.0f, state->pawn[1]};
+    lc_shadow_caster caster = {0};
+    caster.mesh = s->pawn;
+    place(pawn_at, 1.0f, caster.model);
+    if (fx & CR_SHADOW_MAP) {
+        r = lc_light_render_shadow_map(ctx, s->light, &caster, 1);
+        if (r != LC_OK) {
+            fprintf(stderr, "chess_room: lc_light_render_shadow_map: %s\n", lc_result_string(r));
+            return r;
+        }
+    }
+
+    renderer->viewport(0, 0, (int32_t)width, (int32_t)height);
+    renderer->clear_color(sky[0], sky[1], sky[2], 1.0f);
+    renderer->clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    /* What every draw shares: the camera, the light, the shadows on. */
+    lc_draw_desc base = {0};
+    view_projection((float)width / (float)height, base.view_projection);
+    memcpy(base.camera_position, cr_camera_eye, sizeof base.camera_position);
+    base.light = s->light;
+    memcpy(base.ambient, ambient, sizeof base.ambient);
+    base.shadows = (fx & CR_CUBEMAP_SHADOWS ? 0u : LC_SHADOWS_NO_CUBEMAP) | (fx & CR_SHADOW_MAP ? 0u : LC_SHADOWS_NO_SHADOW_MAP);
+    const lc_probe environment = fx & CR_LOCAL_CORRECTION ? s->probe_box : s->probe_infinite;
+
+    /* The room, lit; the floor is polished and reflects the room. */
+    for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
+        lc_draw_desc d = base;
+        d.mesh = s->room[i].mesh;
+        d.material.base_texture = s->room[i].texture;
+        memcpy(d.material.base_color, s->room[i].tint, sizeof d.material.base_color);
+        if (i == CR_FLOOR && (fx & CR_REFLECTIONS)) {
+            d.material.environment = environment;
+            d.material.reflectivity = 0.3f;
+            d.material.roughness = 0.04f;
+        }
+        r = draw(ctx, &d, "room");
+    }
+
+    /* The glass queen: refraction through the front face (one interface),
+     * mixed with the reflection by Fresnel; glass has no diffuse term, so
+     * it is drawn unlit. Without refraction: frosted, lit. */
+    if (r == LC_OK) {
+        lc_draw_desc d = base;
+        d.mesh = s->queen;
+        place(cr_queen_position, 1.0f, d.model);
+        if (fx & CR_REFRACTION) {
+            d.light.id = 0;
+            d.material.environment = environment;
+            d.material.reflectivity = 0.95f;
+            d.material.ior = 1.5f;
+            d.material.base_color[0] = 0.85f;
+            d.material.base_color[1] = 0.92f;
+            d.material.base_color[2] = 1.0f;
+        } else {
+            d.material.base_color[0] = d.material.base_color[1] = 0.8f;
+            d.material.base_color[2] = 0.85f;
+        }
+        r = draw(ctx, &d, "queen");
+    }
+
+    /* The pawn: lacquered, lit, in the room's shadows; it casts into the
+     * shadow map but leaves itself out of it, where its own depth would
+     * speckle it (acne) and N.L already darkens its far side. */
+    if (r == LC_OK) {
+        lc_draw_desc d = base;
+        d.mesh = s->pawn;
+        memcpy(d.model, caster.model, sizeof d.model);
+        d.shadows |= LC_SHADOWS_NO_SHADOW_MAP;
+        d.material.base_color[0] = 0.62f;
+        d.material.base_color[1] = 0.1f;
+        d.material.base_color[2] = 0.07f;
+        if (fx & CR_REFLECTIONS) {
+            d.material.environment = environment;
+            d.material.reflectivity = 0.18f;
+            d.material.roughness = 0.1f;
+        }
+        r = draw(ctx, &d, "pawn");
+    }
+
+    /* The light itself, a small bright ball outside, seen through windows. */
+    if (r == LC_OK) {
+        lc_draw_desc d = base;
+        d.light.id = 0;
+        d.shadows = 0;
+        d.mesh = s->sun;
+        place(light, 1.0f, d.model);
+        d.material.base_color[0] = 1.0f;
+        d.material.base_color[1] = 0.95f;
+        d.material.base_color[2] = 0.8f;
+        r = draw(ctx, &d, "sun");
+    }
+    return r;
+}
+
+void cr_render_finish(cr_renderer* renderer) { renderer->finish(); }
+
+void cr_render_read(cr_renderer* renderer, uint32_t width, uint32_t height, uint8_t* rgba8) {
+    renderer->read_pixels(0, 0, (int32_t)width, (int32_t)height, GL_RGBA, GL_UNSIGNED_BYTE, rgba8);
+    /* GL's rows run bottom up; images top down. */
+    const size_t row = (size_t)width * 4;
+    for (uint32_t y = 0; y < height / 2; ++y) {
+        uint8_t* a = rgba8 + y * row;
+        uint8_t* b = rgba8 + (height - 1 - y) * row;
+        for (size_t i = 0; i < row; ++i) {
+            const uint8_t t = a[i];
+            a[i] = b[i];
+            b[i] = t;
+        }
+    }
+}

@@ -1,0 +1,571 @@
+/*
+ * scene.c — the chess room's geometry, textures, materials, bake and light.
+ * Everything is generated here, nothing is loaded.
+ */
+#include "scene.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+
+#define PI 3.14159265358979f
+
+const float cr_room_min[3] = {-4.0f, 0.0f, -4.0f};
+const float cr_room_max[3] = {4.0f, 3.0f, 4.0f};
+const float cr_camera_eye[3] = {-3.3f, 2.05f, 3.3f};
+const float cr_camera_target[3] = {1.2f, 0.55f, -1.1f};
+const float cr_camera_fov_y = 1.0f;
+const float cr_queen_position[3] = {-1.0f, 0.0f, -1.5f};
+
+/* The capture point: the room's middle, at eye height, where nothing of the
+ * static scene stands (the technique's one requirement on it). */
+static const float capture[3] = {0.0f, 1.5f, 0.0f};
+
+/* The light circles the room's axis well outside it (the room's half
+ * diagonal is 5.7 m), so it is always outside the box, as the cubemap
+ * shadows want. */
+static const float light_orbit = 10.0f;
+
+/* Windows as rectangles on their wall, in the wall's own (u, v) metres (see
+ * room_parts below), each split into 2x2 panes by mullions. */
+typedef struct window { int part; float u0, u1, v0, v1; } window;
+static const window windows[] = {
+    {CR_WALL_POS_X, 1.3f, 2.9f, 0.9f, 2.4f},
+    {CR_WALL_POS_X, 4.3f, 5.9f, 0.9f, 2.4f},
+    {CR_WALL_NEG_Z, 5.2f, 6.8f, 0.9f, 2.4f},
+};
+#define WINDOW_COUNT (sizeof windows / sizeof windows[0])
+#define MULLION 0.08f
+
+static double now_seconds(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* One failed module call: say which, and pass the result on. */
+static lc_result check(lc_result r, const char* what) {
+    if (r != LC_OK) fprintf(stderr, "chess_room: %s: %s\n", what, lc_result_string(r));
+    return r;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Geometry: a growing triangle list, uploaded as one mesh                  */
+/* ------------------------------------------------------------------------ */
+
+typedef struct geometry {
+    float* positions;
+    float* normals;
+    float* texcoords;
+    uint32_t* indices;
+    uint32_t vertex_count, index_count, vertex_capacity, index_capacity;
+    int out_of_memory;
+} geometry;
+
+/* Room for `needed` vertices in all three arrays (one capacity for all). */
+static int reserve_vertices(geometry* g, uint32_t needed) {
+    if (needed <= g->vertex_capacity) return 1;
+    uint32_t c = g->vertex_capacity ? 2 * g->vertex_capacity : 256;
+    while (c < needed) c *= 2;
+    float* p = realloc(g->positions, c * 3 * sizeof(float));
+    if (!p) return 0;
+    g->positions = p;
+    if (!(p = realloc(g->normals, c * 3 * sizeof(float)))) return 0;
+    g->normals = p;
+    if (!(p = realloc(g->texcoords, c * 2 * sizeof(float)))) return 0;
+    g->texcoords = p;
+    g->vertex_capacity = c;
+    return 1;
+}
+
+/* Appends a vertex; returns its index. Allocation failures are remembered
+ * and reported once, by upload(). */
+static uint32_t add_vertex(geometry* g, const float p[3], const float n[3], float s, float t) {
+    if (g->out_of_memory || !reserve_vertices(g, g->vertex_count + 1)) {
+        g->out_of_memory = 1;
+        return 0;
+    }
+    memcpy(g->positions + 3 * g->vertex_count, p, 3 * sizeof(float));
+    memcpy(g->normals + 3 * g->vertex_count, n, 3 * sizeof(float));
+    g->texcoords[2 * g->vertex_count] = s;
+    g->texcoords[2 * g->vertex_count + 1] = t;
+    return g->vertex_count++;
+}
+
+static void add_triangle(geometry* g, uint32_t a, uint32_t b, uint32_t c) {
+    if (g->out_of_memory) return;
+    if (g->index_count + 3 > g->index_capacity) {
+        const uint32_t capacity = g->index_capacity ? 2 * g->index_capacity : 768;
+        uint32_t* p = realloc(g->indices, capacity * sizeof(uint32_t));
+        if (!p) {
+            g->out_of_memory = 1;
+            return;
+        }
+        g->indices = p;
+        g->index_capacity = capacity;
+    }
+    g->indices[g->index_count++] = a;
+    g->indices[g->index_count++] = b;
+    g->indices[g->index_count++] = c;
+}
+
+static lc_result upload(lc_context* ctx, geometry* g, const char* label, lc_mesh* out) {
+    lc_result r = LC_ERROR_OUT_OF_MEMORY;
+    if (!g->out_of_memory) {
+        lc_mesh_desc d = {0};
+        d.positions = g->positions;
+        d.normals = g->normals;
+        d.texcoords = g->texcoords;
+        d.vertex_count = g->vertex_count;
+        d.indices = g->indices;
+        d.index_count = g->index_count;
+        d.label = label;
+        r = lc_mesh_create(ctx, &d, out);
+    }
+    free(g->positions);
+    free(g->normals);
+    free(g->texcoords);
+    free(g->indices);
+    memset(g, 0, sizeof *g);
+    return check(r, label);
+}
+
+/* ------------------------------------------------------------------------ */
+/* The room: six planes, the walls with window holes                        */
+/* ------------------------------------------------------------------------ */
+
+/* Each part is a rectangle from `origin` along unit axes u and v (u x v is
+ * the inward normal), `size` metres long on each; texcoords are metres
+ * times `texture_scale`, so a texture tile spans 1 / texture_scale metres. */
+typedef struct room_part {
+    const char* label;
+    float origin[3], u[3], v[3];
+    float size[2];
+    float texture_scale;
+} room_part;
+
+static const room_part room_parts[CR_ROOM_PARTS] = {
+    [CR_FLOOR] = {"floor", {-4, 0, -4}, {0, 0, 1}, {1, 0, 0}, {8, 8}, 1.0f / 8.0f},
+    [CR_CEILING] = {"ceiling", {-4, 3, -4}, {1, 0, 0}, {0, 0, 1}, {8, 8}, 1.0f},
+    [CR_WALL_POS_X] = {"wall +X", {4, 0, -4}, {0, 0, 1}, {0, 1, 0}, {8, 3}, 1.0f},
+    [CR_WALL_NEG_X] = {"wall -X", {-4, 0, 4}, {0, 0, -1}, {0, 1, 0}, {8, 3}, 1.0f},
+    [CR_WALL_POS_Z] = {"wall +Z", {4, 0, 4}, {-1, 0, 0}, {0, 1, 0}, {8, 3}, 1.0f},
+    [CR_WALL_NEG_Z] = {"wall -Z", {-4, 0, -4}, {1, 0, 0}, {0, 1, 0}, {8, 3}, 1.0f},
+};
+
+/* A hue per part, so each wall's reflection can be told from the others. */
+static const float room_tints[CR_ROOM_PARTS][3] = {
+    [CR_FLOOR] = {1.0f, 1.0f, 1.0f},       [CR_CEILING] = {0.95f, 0.95f, 0.92f},
+    [CR_WALL_POS_X] = {0.95f, 0.85f, 0.7f}, [CR_WALL_NEG_X] = {0.6f, 0.75f, 0.95f},
+    [CR_WALL_POS_Z] = {0.7f, 0.9f, 0.7f},   [CR_WALL_NEG_Z] = {0.95f, 0.7f, 0.65f},
+};
+
+static int sort_floats(const void* a, const void* b) {
+    const float x = *(const float*)a, y = *(const float*)b;
+    return (x > y) - (x < y);
+}
+
+/* Whether (u, v) lies in a pane of one of this part's windows. */
+static int in_pane(int part, float u, float v) {
+    for (size_t w = 0; w < WINDOW_COUNT; ++w) {
+        const window* win = &windows[w];
+        if (win->part != part || u < win->u0 || u > win->u1 || v < win->v0 || v > win->v1) continue;
+        const float mid_u = 0.5f * (win->u0 + win->u1), mid_v = 0.5f * (win->v0 + win->v1);
+        if (fabsf(u - mid_u) > 0.5f * MULLION && fabsf(v - mid_v) > 0.5f * MULLION) return 1;
+    }
+    return 0;
+}
+
+/* A room part as a grid of cells cut at every window and mullion edge, the
+ * panes left out: real holes, so the bake stores alpha 0 there and light
+ * reaches the room through them. */
+static void make_room_part(int part, geometry* g) {
+    const room_part* rp = &room_parts[part];
+    float cuts[2][2 + 4 * WINDOW_COUNT];
+    int counts[2] = {0, 0};
+    for (int axis = 0; axis < 2; ++axis) {
+        cuts[axis][counts[axis]++] = 0.0f;
+        cuts[axis][counts[axis]++] = rp->size[axis];
+    }
+    for (size_t w = 0; w < WINDOW_COUNT; ++w) {
+        const window* win = &windows[w];
+        if (win->part != part) continue;
+        const float lo[2] = {win->u0, win->v0}, hi[2] = {win->u1, win->v1};
+        for (int axis = 0; axis < 2; ++axis) {
+            const float mid = 0.5f * (lo[axis] + hi[axis]);
+            cuts[axis][counts[axis]++] = lo[axis];
+            cuts[axis][counts[axis]++] = hi[axis];
+            cuts[axis][counts[axis]++] = mid - 0.5f * MULLION;
+            cuts[axis][counts[axis]++] = mid + 0.5f * MULLION;
+        }
+    }
+    for (int axis = 0; axis < 2; ++axis) qsort(cuts[axis], (size_t)counts[axis], sizeof(float), sort_floats);
+    const float n[3] = {rp->u[1] * rp->v[2] - rp->u[2] * rp->v[1], rp->u[2] * rp->v[0] - rp->u[0] * rp->v[2],
+                        rp->u[0] * rp->v[1] - rp->u[1] * rp->v[0]};
+    for (int i = 0; i + 1 < counts[0]; ++i) {
+        for (int j = 0; j + 1 < counts[1]; ++j) {
+            const float u0 = cuts[0][i], u1 = cuts[0][i + 1], v0 = cuts[1][j], v1 = cuts[1][j + 1];
+            if (u1 - u0 < 1e-5f || v1 - v0 < 1e-5f || in_pane(part, 0.5f * (u0 + u1), 0.5f * (v0 + v1))) continue;
+            const float corners[4][2] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+            uint32_t k[4];
+            for (int c = 0; c < 4; ++c) {
+                float p[3];
+                for (int a = 0; a < 3; ++a) p[a] = rp->origin[a] + corners[c][0] * rp->u[a] + corners[c][1] * rp->v[a];
+                k[c] = add_vertex(g, p, n, corners[c][0] * rp->texture_scale, corners[c][1] * rp->texture_scale);
+            }
+            add_triangle(g, k[0], k[1], k[2]);
+            add_triangle(g, k[0], k[2], k[3]);
+        }
+    }
+}
+
+/* ------------------------------------------------------------------------ */
+/* Chess pieces: surfaces of revolution                                     */
+/* ------------------------------------------------------------------------ */
+
+/* A lathe profile: (radius, height) points from the bottom centre up to the
+ * top centre, made of straight runs and circular arcs. */
+#define PROFILE_MAX 128
+typedef struct profile { float r[PROFILE_MAX], y[PROFILE_MAX]; int count; } profile;
+
+static void point(profile* p, float r, float y) {
+    if (p->count < PROFILE_MAX) {
+        p->r[p->count] = r;
+        p->y[p->count] = y;
+        ++p->count;
+    }
+}
+
+/* An arc around (cr, cy) from angle a0 to a1 in degrees (0 = outward). */
+static void arc(profile* p, float cr, float cy, float radius, float a0, float a1, int steps) {
+    for (int i = 0; i <= steps; ++i) {
+        const float a = (a0 + (a1 - a0) * (float)i / (float)steps) * PI / 180.0f;
+        point(p, fmaxf(cr + radius * cosf(a), 0.0f), cy + radius * sinf(a));
+    }
+}
+
+/* Revolves a profile around y. Normals are smooth along the profile except
+ * where it turns by more than 40 degrees (a crease: the ring is emitted
+ * twice, once for each side), so flat tops stay flat. */
+static void make_lathe(const profile* p, int segments, geometry* g) {
+    float seg_n[PROFILE_MAX][2];      /* outward normal of segment i -> i+1, in (r, y) */
+    for (int i = 0; i + 1 < p->count; ++i) {
+        const float dr = p->r[i + 1] - p->r[i], dy = p->y[i + 1] - p->y[i];
+        const float len = sqrtf(dr * dr + dy * dy);
+        seg_n[i][0] = len > 0 ? dy / len : 0;
+        seg_n[i][1] = len > 0 ? -dr / len : 0;
+    }
+    uint32_t previous_ring = 0;
+    int have_previous = 0;
+    for (int i = 0; i < p->count; ++i) {
+        /* One normal per side of this profile point; equal where it is smooth. */
+        float sides[2][2];
+        int ring_count = 1;
+        const float* below = i > 0 ? seg_n[i - 1] : seg_n[i];
+        const float* above = i + 1 < p->count ? seg_n[i] : seg_n[i - 1];
+        if (below[0] * above[0] + below[1] * above[1] < cosf(40.0f * PI / 180.0f)) {
+            memcpy(sides[0], below, sizeof sides[0]);
+            memcpy(sides[1], above, sizeof sides[1]);
+            ring_count = 2;
+        } else {
+            const float n[2] = {below[0] + above[0], below[1] + above[1]};
+            const float len = sqrtf(n[0] * n[0] + n[1] * n[1]);
+            sides[0][0] = len > 0 ? n[0] / len : 0;
+            sides[0][1] = len > 0 ? n[1] / len : 1;
+        }
+        for (int side = 0; side < ring_count; ++side) {
+            const uint32_t ring = g->vertex_count;
+            for (int s = 0; s <= segments; ++s) {
+                const float phi = 2.0f * PI * (float)s / (float)segments, c = cosf(phi), sn = sinf(phi);
+                const float pos[3] = {p->r[i] * sn, p->y[i], p->r[i] * c};
+                const float nrm[3] = {sides[side][0] * sn, sides[side][1], sides[side][0] * c};
+                add_vertex(g, pos, nrm, (float)s / (float)segments, p->y[i]);
+            }
+            /* Counter-clockwise seen from outside (phi grows toward +x at +z). */
+            if (have_previous && side == 0) {
+                for (int s = 0; s < segments; ++s) {
+                    const uint32_t a = previous_ring + (uint32_t)s, b = a + 1;
+                    const uint32_t c = ring + (uint32_t)s + 1, d = ring + (uint32_t)s;
+                    add_triangle(g, a, b, c);
+                    add_triangle(g, a, c, d);
+                }
+            }
+            previous_ring = ring;
+            have_previous = 1;
+        }
+    }
+}
+
+/* A base common to both pieces: a foot with two rounded mouldings. */
+static void piece_base(profile* p, float radius) {
+    point(p, 0.0f, 0.0f);
+    point(p, radius, 0.0f);
+    arc(p, radius, 0.08f, 0.05f, -90, 90, 8);
+    point(p, radius * 0.82f, 0.15f);
+    arc(p, radius * 0.78f, 0.19f, 0.04f, -90, 90, 6);
+}
+
+static void pawn_profile(profile* p) {
+    piece_base(p, 0.38f);
+    point(p, 0.22f, 0.30f);
+    point(p, 0.15f, 0.46f);
+    point(p, 0.13f, 0.56f);
+    point(p, 0.23f, 0.58f);
+    arc(p, 0.22f, 0.61f, 0.03f, -90, 90, 4);
+    point(p, 0.12f, 0.65f);
+    arc(p, 0.0f, 0.80f, 0.17f, -62, 90, 14);
+}
+
+static void queen_profile(profile* p) {
+    piece_base(p, 0.46f);
+    point(p, 0.27f, 0.32f);
+    point(p, 0.18f, 0.60f);
+    point(p, 0.14f, 0.88f);
+    point(p, 0.26f, 0.91f);
+    arc(p, 0.25f, 0.94f, 0.03f, -90, 90, 4);
+    point(p, 0.14f, 1.00f);
+    point(p, 0.16f, 1.12f);
+    point(p, 0.25f, 1.28f);
+    arc(p, 0.29f, 1.35f, 0.03f, -120, 90, 6);
+    point(p, 0.10f, 1.36f);
+    arc(p, 0.0f, 1.45f, 0.10f, -65, 90, 10);
+}
+
+static void sun_profile(profile* p) { arc(p, 0.0f, 0.0f, 0.4f, -90, 90, 12); }
+
+/* ------------------------------------------------------------------------ */
+/* Textures, generated                                                      */
+/* ------------------------------------------------------------------------ */
+
+/* A repeatable hash of integer coordinates in [0, 1). */
+static float hash(int x, int y, int seed) {
+    uint32_t h = (uint32_t)x * 374761393u + (uint32_t)y * 668265263u + (uint32_t)seed * 2246822519u;
+    h = (h ^ (h >> 13)) * 1274126177u;
+    return (float)((h ^ (h >> 16)) & 0xFFFFu) / 65536.0f;
+}
+
+static void put(uint8_t* texel, float r, float g, float b) {
+    const float c[3] = {r, g, b};
+    for (int i = 0; i < 3; ++i) texel[i] = (uint8_t)(fminf(fmaxf(c[i], 0.0f), 1.0f) * 255.0f + 0.5f);
+    texel[3] = 255;
+}
+
+/* The floor: 8x8 squares of light and dark wood over the whole floor, with
+ * grain along each square and a thin dark joint between squares. */
+#define FLOOR_TEXTURE 512
+static void floor_texel(int x, int y, uint8_t* texel) {
+    const int square = FLOOR_TEXTURE / 8, sx = x / square, sy = y / square, fx = x % square, fy = y % square;
+    const int dark = (sx + sy) % 2;
+    if (fx < 2 || fy < 2) {
+        put(texel, 0.08f, 0.06f, 0.05f);
+        return;
+    }
+    /* Grain runs across alternate squares, as a parquet's does. */
+    const int along = (sx + sy) % 2 ? fx : fy, across = (sx + sy) % 2 ? fy : fx;
+    const float grain = 0.8f + 0.12f * sinf((float)across * 0.9f + 3.0f * hash(along / 16, sx * 8 + sy, 1)) +
+                        0.08f * hash(across, along / 4, 2);
+    if (dark)
+        put(texel, 0.30f * grain, 0.18f * grain, 0.11f * grain);
+    else
+        put(texel, 0.88f * grain, 0.80f * grain, 0.64f * grain);
+}
+
+/* Walls: 1 m tiles of wallpaper with vertical stripes, a diamond in each
+ * stripe, and a dark grid line at the tile's edges: straight lines where a
+ * wrongly corrected reflection would bend or slide. */
+#define WALL_TEXTURE 256
+static void wall_texel(int x, int y, uint8_t* texel) {
+    const int stripe = WALL_TEXTURE / 4, fx = x % stripe, fy = y % stripe;
+    if (x < 3 || y < 3 || x >= WALL_TEXTURE - 3 || y >= WALL_TEXTURE - 3) {
+        put(texel, 0.12f, 0.1f, 0.1f);
+        return;
+    }
+    const float dx = fabsf((float)fx - stripe / 2.0f), dy = fabsf((float)fy - stripe / 2.0f);
+    const float shade = (x / stripe) % 2 ? 0.78f : 0.9f;
+    if (dx + dy < stripe * 0.28f)
+        put(texel, shade * 0.55f, shade * 0.5f, shade * 0.45f);
+    else
+        put(texel, shade, shade, shade * 0.97f);
+}
+
+/* Ceiling: plain panels in a 1 m grid. */
+#define CEILING_TEXTURE 128
+static void ceiling_texel(int x, int y, uint8_t* texel) {
+    const int edge = x < 3 || y < 3 || x >= CEILING_TEXTURE - 3 || y >= CEILING_TEXTURE - 3;
+    const float v = edge ? 0.45f : 0.92f - 0.04f * hash(x / 8, y / 8, 3);
+    put(texel, v, v, v);
+}
+
+static lc_result make_texture(lc_context* ctx, int size, void (*texel)(int, int, uint8_t*), const char* label,
+                              lc_texture* out) {
+    uint8_t* pixels = malloc((size_t)size * (size_t)size * 4);
+    if (!pixels) return check(LC_ERROR_OUT_OF_MEMORY, label);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) texel(x, y, pixels + 4 * ((size_t)y * (size_t)size + (size_t)x));
+    lc_texture_desc d = {0};
+    d.image.width = d.image.height = (uint32_t)size;
+    d.image.pixels = pixels;
+    d.mips = LC_MIPS_GENERATE; /* the floor is seen at grazing angles */
+    d.label = label;
+    const lc_result r = lc_texture_create(ctx, &d, out);
+    free(pixels);
+    return check(r, label);
+}
+
+/* ------------------------------------------------------------------------ */
+/* The scene                                                                */
+/* ------------------------------------------------------------------------ */
+
+/* The bake stores the room's colours unlit; the probe is drawn as it is, so
+ * it is baked at roughly the brightness the lit room shows on average. */
+static const float bake_exposure = 0.5f;
+
+static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
+    lc_bake_item items[CR_ROOM_PARTS];
+    memset(items, 0, sizeof items);
+    for (int i = 0; i < CR_ROOM_PARTS; ++i) {
+        items[i].mesh = s->room[i].mesh;
+        items[i].material.base_texture = s->room[i].texture;
+        for (int c = 0; c < 3; ++c) items[i].material.base_color[c] = s->room[i].tint[c] * bake_exposure;
+    }
+    lc_bake_desc d = {0};
+    memcpy(d.position, capture, sizeof capture);
+    d.size = settings->cubemap_size;
+    d.mips = settings->mips;
+    d.items = items;
+    d.item_count = CR_ROOM_PARTS;
+    /* The sky seen through the windows (alpha 0 there: the light gets in). */
+    d.background[0] = 0.62f;
+    d.background[1] = 0.76f;
+    d.background[2] = 0.95f;
+    d.near_plane = 0.05f;
+    d.far_plane = 50.0f;
+    d.progress = settings->progress;
+    d.progress_user = settings->progress_user;
+    d.label = "chess room";
+    const double t0 = now_seconds();
+    lc_result r = check(lc_cubemap_bake(s->ctx, &d, &s->cubemap), "lc_cubemap_bake");
+    s->bake_seconds = now_seconds() - t0;
+    if (r != LC_OK) return r;
+
+    for (int local = 0; local < 2; ++local) {
+        lc_probe_desc p = {0};
+        p.cubemap = s->cubemap;
+        p.proxy = local ? LC_PROXY_BOX : LC_PROXY_INFINITE;
+        memcpy(p.position, capture, sizeof capture);
+        memcpy(p.box_min, cr_room_min, sizeof p.box_min);
+        memcpy(p.box_max, cr_room_max, sizeof p.box_max);
+        p.label = local ? "room (box)" : "room (infinite)";
+        r = check(lc_probe_create(s->ctx, &p, local ? &s->probe_box : &s->probe_infinite), "lc_probe_create");
+        if (r != LC_OK) return r;
+    }
+    return LC_OK;
+}
+
+static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
+    cr_state start;
+    cr_state_animate(&start, 0.0f);
+    lc_light_desc d = {0};
+    cr_state_light_position(&start, d.position);
+    d.color[0] = 1.0f;
+    d.color[1] = 0.9f;
+    d.color[2] = 0.74f;
+    d.intensity = 1.35f;
+    d.shadow_probe = s->probe_box;
+    /* LOD grows with the distance to the window: a sill's shadow is sharp
+     * next to it and blurred across the room, as in the seed. */
+    d.softness = 1.5f;
+    d.shadow_map_size = settings->shadow_map_size;
+    d.shadow_map_taps = settings->shadow_map_taps;
+    d.label = "sun";
+    return check(lc_light_create(s->ctx, &d, &s->light), "lc_light_create");
+}
+
+lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr_scene* out) {
+    memset(out, 0, sizeof *out);
+    out->ctx = ctx;
+    lc_texture floor_texture, wall_texture, ceiling_texture;
+    lc_result r = make_texture(ctx, FLOOR_TEXTURE, floor_texel, "chessboard", &floor_texture);
+    if (r == LC_OK) r = make_texture(ctx, WALL_TEXTURE, wall_texel, "wallpaper", &wall_texture);
+    if (r == LC_OK) r = make_texture(ctx, CEILING_TEXTURE, ceiling_texel, "ceiling", &ceiling_texture);
+    for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
+        geometry g = {0};
+        make_room_part(i, &g);
+        r = upload(ctx, &g, room_parts[i].label, &out->room[i].mesh);
+        out->room[i].texture = i == CR_FLOOR ? floor_texture : i == CR_CEILING ? ceiling_texture : wall_texture;
+        memcpy(out->room[i].tint, room_tints[i], sizeof out->room[i].tint);
+    }
+    static void (*const profiles[3])(profile*) = {queen_profile, pawn_profile, sun_profile};
+    lc_mesh* const meshes[3] = {&out->queen, &out->pawn, &out->sun};
+    static const char* const labels[3] = {"queen", "pawn", "sun"};
+    for (int i = 0; i < 3 && r == LC_OK; ++i) {
+        profile p = {0};
+        profiles[i](&p);
+        geometry g = {0};
+        make_lathe(&p, 64, &g);
+        r = upload(ctx, &g, labels[i], meshes[i]);
+    }
+    if (r == LC_OK) r = bake(out, settings);
+    if (r == LC_OK) r = create_light(out, settings);
+    if (r != LC_OK) cr_scene_destroy(out);
+    return r;
+}
+
+void cr_scene_destroy(cr_scene* s) {
+    if (!s->ctx) return;
+    /* Stale or zero handles are answered with LC_ERROR_INVALID_HANDLE, so a
+     * half-built scene is destroyed by the same calls; results are moot. */
+    lc_light_destroy(s->ctx, s->light);
+    lc_probe_destroy(s->ctx, s->probe_box);
+    lc_probe_destroy(s->ctx, s->probe_infinite);
+    lc_cubemap_destroy(s->ctx, s->cubemap);
+    lc_mesh_destroy(s->ctx, s->queen);
+    lc_mesh_destroy(s->ctx, s->pawn);
+    lc_mesh_destroy(s->ctx, s->sun);
+    for (int i = 0; i < CR_ROOM_PARTS; ++i) lc_mesh_destroy(s->ctx, s->room[i].mesh);
+    lc_texture_destroy(s->ctx, s->room[CR_FLOOR].texture);
+    lc_texture_destroy(s->ctx, s->room[CR_CEILING].texture);
+    lc_texture_destroy(s->ctx, s->room[CR_WALL_POS_X].texture);
+    memset(s, 0, sizeof *s);
+}
+
+/* ------------------------------------------------------------------------ */
+/* What moves                                                               */
+/* ------------------------------------------------------------------------ */
+
+void cr_state_animate(cr_state* state, float t) {
+    /* The light sweeps from beyond the -Z wall round to beyond +X, so the
+     * window patches travel across the floor and up the walls. */
+    state->light_angle = -1.25f + 1.7f * t;
+    state->light_height = 5.0f + 1.2f * sinf(PI * t);
+    /* The pawn walks a circle across the room; at t = 0.72 (the moment the
+     * comparisons show) it stands in a window's sunlight, its shadow-map
+     * shadow falling on the lit floor. */
+    const float a = 2.0f * PI * (t - 0.72f);
+    state->pawn[0] = 0.9f + 1.3f * cosf(a);
+    state->pawn[1] = 1.0f + 1.3f * sinf(a);
+    cr_state_clamp(state);
+}
+
+void cr_state_clamp(cr_state* state) {
+    state->light_height = fminf(fmaxf(state->light_height, 1.0f), 9.0f);
+    const float margin = 0.6f; /* the pawn's foot, and a little air */
+    for (int i = 0; i < 2; ++i)
+        state->pawn[i] = fminf(fmaxf(state->pawn[i], cr_room_min[2 * i] + margin), cr_room_max[2 * i] - margin);
+    /* Keep it out of the queen: push it to the edge of her circle. */
+    const float dx = state->pawn[0] - cr_queen_position[0], dz = state->pawn[1] - cr_queen_position[2];
+    const float d = sqrtf(dx * dx + dz * dz), keep = 0.9f;
+    if (d < keep) {
+        state->pawn[0] = cr_queen_position[0] + (d > 0 ? dx / d : 1.0f) * keep;
+        state->pawn[1] = cr_queen_position[2] + (d > 0 ? dz / d : 0.0f) * keep;
+    }
+}
+
+void cr_state_light_position(const cr_state* state, float out[3]) {
+    out[0] = light_orbit * cosf(state->light_angle);
+    out[1] = state->light_height;
+    out[2] = light_orbit * sinf(state->light_angle);
+}

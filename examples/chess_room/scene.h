@@ -1,0 +1,87 @@
+/*
+ * scene.h — the chess room, described once for the offscreen demo and the
+ * viewer: a box room with windows (real holes), a chessboard floor, patterned
+ * walls, a glass queen and a lacquered pawn that moves, and a light outside.
+ *
+ * The static room is baked into one probe (colour, and transparency in
+ * alpha: 0 in the windows), which serves three things at once: the floor's
+ * and the pawn's reflections, the queen's refraction and, through the light,
+ * the room's soft shadows. The pawn is dynamic, so it is not in the probe; it
+ * casts through the light's shadow map instead.
+ *
+ * World units are metres, y up, the floor at y = 0.
+ */
+#ifndef CHESS_ROOM_SCENE_H
+#define CHESS_ROOM_SCENE_H
+
+#include <stdint.h>
+
+#include "localcube/localcube.h"
+
+/* The room's box: the probe's proxy volume, and the walls themselves. */
+extern const float cr_room_min[3];
+extern const float cr_room_max[3];
+
+/* Speed/accuracy knobs (see cr_options_scene_settings). */
+typedef struct cr_scene_settings {
+    uint32_t cubemap_size;    /* probe face size */
+    lc_mip_mode mips;         /* LC_MIPS_FILTERED: softness is an angle; GENERATE: box-filtered */
+    uint32_t shadow_map_size; /* texels a side */
+    uint32_t shadow_map_taps; /* PCF taps: 1, 4 or 16 */
+    lc_progress_fn progress;  /* the bake's progress; 0 = none */
+    void* progress_user;
+} cr_scene_settings;
+
+/* One room part as it is drawn: walls, floor and ceiling. */
+typedef struct cr_surface {
+    lc_mesh mesh;
+    lc_texture texture;
+    float tint[3];            /* multiplies the texture */
+} cr_surface;
+
+enum { CR_FLOOR, CR_CEILING, CR_WALL_POS_X, CR_WALL_NEG_X, CR_WALL_POS_Z, CR_WALL_NEG_Z, CR_ROOM_PARTS };
+
+typedef struct cr_scene {
+    lc_context* ctx;
+    cr_surface room[CR_ROOM_PARTS];
+    lc_mesh queen, pawn, sun;      /* the glass piece, the moving piece, the light's marker */
+    lc_cubemap cubemap;            /* baked from the room */
+    lc_probe probe_box;            /* the cubemap corrected against the room's box */
+    lc_probe probe_infinite;       /* the same cubemap, uncorrected (for comparison) */
+    lc_light light;                /* cubemap shadows from probe_box, a shadow map for the pawn */
+    double bake_seconds;
+} cr_scene;
+
+/* Builds the room, the pieces and their textures, bakes the probe and
+ * registers the light. On failure everything made so far is destroyed and
+ * the failing call's result is returned (already printed, with its name). */
+lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr_scene* out);
+void cr_scene_destroy(cr_scene* scene);
+
+/* What changes from frame to frame: the light on its orbit outside, the pawn
+ * on the floor, and which effects are on. */
+typedef struct cr_state {
+    float light_angle;   /* radians around the room's vertical axis; 0 = +X */
+    float light_height;  /* metres above the floor */
+    float pawn[2];       /* the pawn's x and z on the floor */
+    uint32_t effects;    /* CR_* bits of options.h */
+} cr_state;
+
+/* The animation: at t in [0, 1) the light sweeps past the windows and the
+ * pawn walks a loop across the floor (effects are left alone). */
+void cr_state_animate(cr_state* state, float t);
+
+/* Keeps the light above the floor and outside the room, and the pawn on the
+ * floor clear of the walls and of the queen. */
+void cr_state_clamp(cr_state* state);
+
+/* The light's world position for a state. */
+void cr_state_light_position(const cr_state* state, float out[3]);
+
+/* The fixed camera, and where the queen stands. */
+extern const float cr_camera_eye[3];
+extern const float cr_camera_target[3];
+extern const float cr_camera_fov_y;  /* radians */
+extern const float cr_queen_position[3];
+
+#endif
