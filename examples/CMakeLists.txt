@@ -19,3 +19,12 @@ add_executable(chess_room chess_room/chess_room.c)
 target_link_libraries(chess_room PRIVATE chess_room_common)
 target_compile_options(chess_room PRIVATE -Wall -Wextra)
 
+# The viewer needs a window: built only where SDL2 is found (Debian: libsdl2-dev).
+find_package(SDL2 CONFIG QUIET)
+if(TARGET SDL2::SDL2)
+  add_executable(chess_viewer chess_room/chess_viewer.c)
+  target_link_libraries(chess_viewer PRIVATE chess_room_common SDL2::SDL2)
+  target_compile_options(chess_viewer PRIVATE -Wall -Wextra)
+else()
+  message(STATUS "chess_viewer not built: SDL2 not found (Debian: libsdl2-dev)")
+endif()

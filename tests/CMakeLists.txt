@@ -51,3 +51,4 @@ set_tests_properties(c99_header_compiles_and_links PROPERTIES LABELS core)
 add_test(NAME shared_library_exports_only_api
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:localcube> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
 set_tests_properties(shared_library_exports_only_api PROPERTIES LABELS core)
+add_subdirectory(demo)

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The chess-room demo's tests (label demo), one per mode:
+#   demo_test.sh offscreen  CHESS_ROOM PNG_CHECK OUT_DIR
+#   demo_test.sh bad-option CHESS_ROOM
+#   demo_test.sh viewer     CHESS_VIEWER|"" PNG_CHECK OUT_DIR
+# Exit 77 is a skip (ctest SKIP_RETURN_CODE), with the reason printed;
+# under CI=true a missing SDL2 or xvfb-run fails instead, since the quick
+# start installs them there.
+set -uo pipefail
+mode=$1
+
+skip() {
+  if [[ ${CI:-} == true ]]; then
+    echo "FAIL (CI=true, so this must run): $*"
+    exit 1
+  fi
+  echo "SKIP: $*"
+  exit 77
+}
+
+# check FILE MIN_COLOURS [W H]: the picture exists and is not blank.
+check() { "$png_check" "$@" || { echo "FAIL: $1"; exit 1; }; }
+
+case $mode in
+offscreen)
+  chess_room=$2 png_check=$3 out=$4
+  rm -rf "$out"
+  "$chess_room" --size 160x120 --frames 3 --out "$out" || { echo "FAIL: chess_room exited $?"; exit 1; }
+  for i in 000 001 002; do check "$out/frame_$i.png" 500 160 120; done
+  check "$out/contact_sheet.png" 500
+  check "$out/local_vs_infinite.png" 500 324 120   # two panels, a 4-pixel gap
+  check "$out/shadows.png" 500 488 120             # three panels
+  ;;
+bad-option)
+  chess_room=$2
+  for args in "--no-such-option" "--size 12" "--frames zero" "--quality ultra" "--effects sparkles" "--size"; do
+    # shellcheck disable=SC2086 # the words of $args are the arguments
+    err=$("$chess_room" $args 2>&1 >/dev/null)
+    rc=$?
+    if ((rc == 0)) || ! grep -q "^usage:" <<<"$err"; then
+      echo "FAIL: chess_room $args exited $rc; stderr: $err"
+      exit 1
+    fi
+    echo "ok: chess_room $args -> exit $rc, $(head -1 <<<"$err")"
+  done
+  ;;
+viewer)
+  viewer=$2 png_check=$3 out=$4
+  [[ -n $viewer ]] || skip "chess_viewer not built: SDL2 was not found (Debian: libsdl2-dev)"
+  command -v xvfb-run >/dev/null || skip "xvfb-run not found (Debian: xvfb, xauth)"
+  rm -rf "$out" && mkdir -p "$out"
+  xvfb-run -a -s "-screen 0 800x600x24" "$viewer" --size 320x240 --frames 5 --screenshot "$out/viewer.png" ||
+    { echo "FAIL: chess_viewer exited $?"; exit 1; }
+  check "$out/viewer.png" 500 320 240
+  ;;
+*)
+  echo "unknown mode $mode" >&2
+  exit 2
+  ;;
+esac
+echo "PASS"
