@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's Quick start, for a fresh Debian 12 machine:
 #   scripts/quickstart.sh demo   install what is missing, build, run the main job
+#                                (the chess room, offscreen, into out/chess_room/)
 #   scripts/quickstart.sh test   install what is missing, build, run every test
 #                                (a normal build, then one under ASan + UBSan)
 # Packages already installed are left alone, so running it again costs only
@@ -16,7 +17,8 @@ fi
 
 packages=(cmake g++ make pkg-config binutils
           libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
-          libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools libastcenc-dev clang libclang-rt-14-dev)
+          libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools libastcenc-dev clang libclang-rt-14-dev
+          libsdl2-dev xvfb xauth)  # the chess room's viewer, and a display for its test (xvfb-run)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -39,8 +41,8 @@ build() {  # build DIR TARGET [cmake options...]
 }
 
 if [[ $mode == demo ]]; then
-  build build first_frame
-  ./build/examples/first_frame --out out/first_frame.png
+  build build chess_room
+  ./build/examples/chess_room --out out/chess_room
 else
   build build all
   ctest --test-dir build --output-on-failure -j "$jobs"
