@@ -537,10 +537,11 @@ void cr_scene_destroy(cr_scene* s) {
 /* ------------------------------------------------------------------------ */
 
 void cr_state_animate(cr_state* state, float t) {
-    /* The light sweeps from beyond the -Z wall round to beyond +X, so the
-     * window patches travel across the floor and up the walls. */
+    /* The light sweeps from beyond the -Z wall round to beyond +X, sinking
+     * as it goes (an afternoon), so the window patches travel across the
+     * floor and up the walls, and stretch. */
     state->light_angle = -1.25f + 1.7f * t;
-    state->light_height = 5.0f + 1.2f * sinf(PI * t);
+    state->light_height = 6.0f - 2.5f * t;
     /* The pawn walks a circle across the room; at t = 0.72 (the moment the
      * comparisons show) it stands in a window's sunlight, its shadow-map
      * shadow falling on the lit floor. */
