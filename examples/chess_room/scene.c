@@ -487,16 +487,18 @@ static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
 lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr_scene* out) {
     memset(out, 0, sizeof *out);
     out->ctx = ctx;
-    lc_texture floor_texture, wall_texture, ceiling_texture;
+    lc_texture floor_texture = {0}, wall_texture = {0}, ceiling_texture = {0};
     lc_result r = make_texture(ctx, FLOOR_TEXTURE, floor_texel, "chessboard", &floor_texture);
     if (r == LC_OK) r = make_texture(ctx, WALL_TEXTURE, wall_texel, "wallpaper", &wall_texture);
     if (r == LC_OK) r = make_texture(ctx, CEILING_TEXTURE, ceiling_texel, "ceiling", &ceiling_texture);
+    for (int i = 0; i < CR_ROOM_PARTS; ++i) { /* before anything can fail, so destroy finds them */
+        out->room[i].texture = i == CR_FLOOR ? floor_texture : i == CR_CEILING ? ceiling_texture : wall_texture;
+        memcpy(out->room[i].tint, room_tints[i], sizeof out->room[i].tint);
+    }
     for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
         geometry g = {0};
         make_room_part(i, &g);
         r = upload(ctx, &g, room_parts[i].label, &out->room[i].mesh);
-        out->room[i].texture = i == CR_FLOOR ? floor_texture : i == CR_CEILING ? ceiling_texture : wall_texture;
-        memcpy(out->room[i].tint, room_tints[i], sizeof out->room[i].tint);
     }
     static void (*const profiles[3])(profile*) = {queen_profile, pawn_profile, sun_profile};
     lc_mesh* const meshes[3] = {&out->queen, &out->pawn, &out->sun};
@@ -514,21 +516,25 @@ lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr
     return r;
 }
 
+/* Destroys what a (maybe half-built) scene made: zero handles were never
+ * made, and are skipped rather than answered with an error. */
+#define DESTROY(fn, handle) \
+    if ((handle).id) check(fn(s->ctx, handle), #fn)
+
 void cr_scene_destroy(cr_scene* s) {
     if (!s->ctx) return;
-    /* Stale or zero handles are answered with LC_ERROR_INVALID_HANDLE, so a
-     * half-built scene is destroyed by the same calls; results are moot. */
-    lc_light_destroy(s->ctx, s->light);
-    lc_probe_destroy(s->ctx, s->probe_box);
-    lc_probe_destroy(s->ctx, s->probe_infinite);
-    lc_cubemap_destroy(s->ctx, s->cubemap);
-    lc_mesh_destroy(s->ctx, s->queen);
-    lc_mesh_destroy(s->ctx, s->pawn);
-    lc_mesh_destroy(s->ctx, s->sun);
-    for (int i = 0; i < CR_ROOM_PARTS; ++i) lc_mesh_destroy(s->ctx, s->room[i].mesh);
-    lc_texture_destroy(s->ctx, s->room[CR_FLOOR].texture);
-    lc_texture_destroy(s->ctx, s->room[CR_CEILING].texture);
-    lc_texture_destroy(s->ctx, s->room[CR_WALL_POS_X].texture);
+    DESTROY(lc_light_destroy, s->light);
+    DESTROY(lc_probe_destroy, s->probe_box);
+    DESTROY(lc_probe_destroy, s->probe_infinite);
+    DESTROY(lc_cubemap_destroy, s->cubemap);
+    DESTROY(lc_mesh_destroy, s->queen);
+    DESTROY(lc_mesh_destroy, s->pawn);
+    DESTROY(lc_mesh_destroy, s->sun);
+    for (int i = 0; i < CR_ROOM_PARTS; ++i) DESTROY(lc_mesh_destroy, s->room[i].mesh);
+    /* Three textures, shared by the parts. */
+    DESTROY(lc_texture_destroy, s->room[CR_FLOOR].texture);
+    DESTROY(lc_texture_destroy, s->room[CR_CEILING].texture);
+    DESTROY(lc_texture_destroy, s->room[CR_WALL_POS_X].texture);
     memset(s, 0, sizeof *s);
 }
 
