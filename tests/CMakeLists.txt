@@ -7,7 +7,8 @@ find_program(LC_GLSLANG_VALIDATOR glslangValidator)
 add_subdirectory(reference)
 
 add_library(lc_test_support STATIC support/gl_fixture.cpp support/images.cpp support/mirror_sphere.cpp
-            support/room_scene.cpp support/mirror_check.cpp support/room_test.cpp)
+            support/room_scene.cpp support/mirror_check.cpp support/room_test.cpp
+            support/shadow_room.cpp)
 target_include_directories(lc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lc_test_support PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
                            LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
@@ -39,6 +40,7 @@ lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/
                   gl/context_loss_test.cpp)
 
 lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp)
+lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)
 
 # The header is C99: a C program built with every warning as an error, then run.
 add_executable(c99_consumer c99/c99_consumer.c)

@@ -16,6 +16,7 @@ bool Light::upload(const GlApi& gl) {
     gl.GenTextures(1, &depth_texture);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, depth_texture);
+    set_module_pixel_store(gl);  // no host unpack buffer to read the (absent) texels from
     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, GLsizei(shadow_map_size), GLsizei(shadow_map_size), 0,
                   GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
     // Hardware comparison; LINEAR makes each tap weigh 2x2 comparisons.
@@ -86,7 +87,7 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& d, const char* ca
 
 // Makes a light's shadow map, logging why it could not.
 lc_result make_shadow_map(lc_context* ctx, Light* light, const char* call) {
-    auto saved = ctx->guard(kStateTextures | kStateFramebuffer, 1);
+    auto saved = ctx->guard(kStateTextures | kStateFramebuffer | kStatePixelStore, 1);
     if (light->upload(ctx->gl)) return LC_OK;
     ctx->log.error("%s(%s): could not make a %u^2 depth shadow map (out of memory or no depth-renderable format)",
                    call, light->label.c_str(), light->shadow_map_size);

@@ -27,6 +27,7 @@ struct HostGl {
 struct StateSnapshot {
     GLint ints[64] = {};
     GLboolean bools[16] = {};
+    GLfloat floats[2] = {};
     int n_ints = 0, n_bools = 0;
 
     static StateSnapshot take(const lc::detail::GlApi& gl) {
@@ -58,6 +59,9 @@ struct StateSnapshot {
         enabled(GL_CULL_FACE);
         get(GL_CULL_FACE_MODE);
         get(GL_FRONT_FACE);
+        enabled(GL_POLYGON_OFFSET_FILL);
+        gl.GetFloatv(GL_POLYGON_OFFSET_FACTOR, &s.floats[0]);
+        gl.GetFloatv(GL_POLYGON_OFFSET_UNITS, &s.floats[1]);
         enabled(GL_STENCIL_TEST);
         enabled(GL_SCISSOR_TEST);
         gl.GetBooleanv(GL_COLOR_WRITEMASK, &s.bools[s.n_bools]);
@@ -72,7 +76,7 @@ struct StateSnapshot {
     }
     bool operator==(const StateSnapshot& o) const {
         return n_ints == o.n_ints && n_bools == o.n_bools && !std::memcmp(ints, o.ints, sizeof ints) &&
-               !std::memcmp(bools, o.bools, sizeof bools);
+               !std::memcmp(bools, o.bools, sizeof bools) && !std::memcmp(floats, o.floats, sizeof floats);
     }
     std::string differences(const StateSnapshot& o) const {
         std::string text;
@@ -81,6 +85,8 @@ struct StateSnapshot {
                 text += "int #" + std::to_string(i) + ": " + std::to_string(ints[i]) + " -> " + std::to_string(o.ints[i]) + "\n";
         for (int i = 0; i < n_bools; ++i)
             if (bools[i] != o.bools[i]) text += "bool #" + std::to_string(i) + " changed\n";
+        for (int i = 0; i < 2; ++i)
+            if (floats[i] != o.floats[i]) text += "polygon offset #" + std::to_string(i) + " changed\n";
         return text;
     }
 };
@@ -134,6 +140,8 @@ protected:
         gl.Enable(GL_CULL_FACE);
         gl.CullFace(GL_FRONT);
         gl.FrontFace(GL_CW);
+        gl.Enable(GL_POLYGON_OFFSET_FILL);
+        gl.PolygonOffset(1.5f, 3.0f);
         gl.Enable(GL_STENCIL_TEST);
         gl.Enable(GL_SCISSOR_TEST);
         host_.Scissor(1, 2, 3, 4);
@@ -164,7 +172,8 @@ protected:
     }
 
     // Every public entry point that touches GL, each once, and lc_draw with
-    // the variant that binds the most (base texture, box probe, refraction).
+    // the variant that binds the most (base texture, box probe, refraction,
+    // cubemap shadows and a shadow map).
     void call_every_gl_entry_point() {
         MirrorSphere scene;
         ASSERT_EQ(create_mirror_sphere(ctx_, &scene, 8), LC_OK) << log_.errors();
@@ -198,6 +207,22 @@ protected:
         rich.material.reflectivity = 0.5f;
         rich.material.ior = 1.33f;
         ASSERT_EQ(lc_draw(ctx_, &rich), LC_OK) << log_.errors();
+        // A light with both kinds of shadow: its depth pass, then the draw
+        // that binds all four texture units.
+        lc_light_desc light_desc{};
+        light_desc.position[0] = light_desc.position[1] = light_desc.position[2] = 10.0f;
+        light_desc.shadow_probe = probe;
+        light_desc.shadow_map_size = 64;
+        lc_light light;
+        ASSERT_EQ(lc_light_create(ctx_, &light_desc, &light), LC_OK) << log_.errors();
+        lc_shadow_caster caster{};
+        caster.mesh = scene.mesh;
+        ASSERT_EQ(lc_light_render_shadow_map(ctx_, light, &caster, 1), LC_OK) << log_.errors();
+        rich.light = light;
+        ASSERT_EQ(lc_draw(ctx_, &rich), LC_OK) << log_.errors();
+        light_desc.shadow_map_size = 32;
+        ASSERT_EQ(lc_light_update(ctx_, light, &light_desc), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_light_destroy(ctx_, light), LC_OK);
         // A bake whose host callback leaves odd state of its own behind.
         lc_bake_item item{};
         item.mesh = scene.mesh;

@@ -59,9 +59,9 @@ void GlTest::TearDown() {
     platform_ = nullptr;
 }
 
-lc_context* GlTest::make_context(uint32_t flags) {
+lc_context* GlTest::make_context(uint32_t flags, lc_get_proc_address_fn loader) {
     lc_context_desc desc{};
-    desc.get_proc_address = lc_platform_get_proc_address;
+    desc.get_proc_address = loader ? loader : lc_platform_get_proc_address;
     desc.loader_user = platform_;
     desc.log = LogCapture::callback;
     desc.log_user = &log_;

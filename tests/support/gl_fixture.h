@@ -42,9 +42,10 @@ protected:
     void SetUp() override;
     void TearDown() override;
 
-    // Starts the platform (already done by SetUp) and a module context with
-    // `flags`. Returns false (test failed or skipped) when it cannot.
-    lc_context* make_context(uint32_t flags = 0);
+    // A module context with `flags` on the platform SetUp started, loading
+    // GL through `loader` (called with the platform; 0 = the platform's own).
+    // Returns NULL (test failed) when it cannot.
+    lc_context* make_context(uint32_t flags = 0, lc_get_proc_address_fn loader = nullptr);
 
     // Destroys the platform's GL context and starts a new one like it, as
     // Android does on a context loss, and points the module's loader at it.

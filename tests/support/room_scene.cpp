@@ -27,10 +27,6 @@ lc_ref::Texture wall_texture(int wall) {
     return t;
 }
 
-namespace {
-
-// A quad with corners origin, origin + u, origin + u + v, origin + v, front
-// face toward cross(u, v), texcoords over [0, 1]^2.
 lc_ref::Mesh quad(glm::vec3 origin, glm::vec3 u, glm::vec3 v) {
     lc_ref::Mesh m;
     m.positions = {origin, origin + u, origin + u + v, origin + v};
@@ -40,8 +36,6 @@ lc_ref::Mesh quad(glm::vec3 origin, glm::vec3 u, glm::vec3 v) {
     m.indices = {0, 1, 2, 0, 2, 3};
     return m;
 }
-
-}  // namespace
 
 std::vector<lc_ref::Mesh> room_walls(const Room& room) {
     const glm::vec3 lo = room.box_min, hi = room.box_max, e = hi - lo;

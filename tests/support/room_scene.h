@@ -29,6 +29,10 @@ lc_ref::Texture wall_texture(int wall);
 // Fills `environment` with the room's six inward-facing textured walls, and commits it.
 void add_room_walls(const Room& room, lc_ref::Scene* environment);
 
+// A quad with corners origin, origin + u, origin + u + v, origin + v, front
+// face toward cross(u, v), texcoords over [0, 1]^2.
+lc_ref::Mesh quad(glm::vec3 origin, glm::vec3 u, glm::vec3 v);
+
 // Surfaces placed in the room, as triangle meshes with smooth normals.
 lc_ref::Mesh floor_mirror(const Room& room);   // a quad a little above the floor, facing +y
 lc_ref::Mesh wall_mirror(const Room& room);    // a quad a little in front of the +x wall, facing -x

@@ -63,7 +63,8 @@
  * ---------------------------------------------------------------------------
  * When the EGL context is lost, call lc_context_lost(): the module forgets
  * its GL names without deleting them. Once a new context is current, call
- * lc_context_restored(): GL objects are recreated from the CPU copies.
+ * lc_context_restored(): GL objects are recreated from the CPU copies
+ * (lights' shadow maps come back empty until the next render).
  * Handles stay valid throughout; nothing the host registered is lost. Drawing
  * while lost returns LC_ERROR_CONTEXT_LOST.
  */
@@ -512,6 +513,12 @@ typedef struct lc_light { uint32_t id; } lc_light;
  * darker of the two, so a point in either shadow is in shadow. Surfaces
  * facing away from the light get no diffuse term at all. There is no
  * distance falloff (a distant light through windows). */
+/* A softness to start from: the factor whose soft shadows measured closest
+ * to a spherical area light (radius 0.25 m, 4-7 m away, through windows of
+ * a 4 m room, with a 256^2 LC_MIPS_FILTERED bake; see the README's soft
+ * shadow table). A larger light, or a larger cubemap, wants a larger one. */
+#define LC_DEFAULT_SOFTNESS 1.5f
+
 typedef struct lc_light_desc {
     float position[3];             /* world space */
     float color[3];                /* linear RGB in [0, 1]; all zero = white */
@@ -532,8 +539,8 @@ typedef struct lc_light_desc {
  * shadow probe, a shadow_map_size of 0 or 16..4096, taps 0, 1, 4 or 16.
  * Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_INVALID_HANDLE (shadow_probe),
  * LC_ERROR_UNSUPPORTED (no depth texture format), LC_ERROR_OUT_OF_MEMORY,
- * LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST. GL state touched: texture
- * group (unit 0), framebuffer bindings. */
+ * LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST. GL state touched: active
+ * texture, unit 0 2D binding, framebuffer bindings, pixel store. */
 LC_API lc_result lc_light_create(lc_context* ctx, const lc_light_desc* desc, lc_light* out);
 
 /* Changes every setting of a light, validated as lc_light_create; on failure

@@ -1,0 +1,76 @@
+#include "support/shadow_room.h"
+
+#include <algorithm>
+
+namespace lc_test {
+namespace {
+
+bool in_window(const ShadowRoom& room, float z, float y) {
+    for (const glm::vec4& w : room.windows)
+        if (z > w.x && z < w.y && y > w.z && y < w.w) return true;
+    return false;
+}
+
+// The +x wall as a grid cut at every window edge, without the window cells.
+void add_wall_with_windows(const ShadowRoom& room, std::vector<lc_ref::Mesh>* meshes) {
+    std::vector<float> zs{room.box_min.z, room.box_max.z}, ys{room.box_min.y, room.box_max.y};
+    for (const glm::vec4& w : room.windows) {
+        zs.insert(zs.end(), {w.x, w.y});
+        ys.insert(ys.end(), {w.z, w.w});
+    }
+    std::sort(zs.begin(), zs.end());
+    std::sort(ys.begin(), ys.end());
+    for (size_t i = 0; i + 1 < zs.size(); ++i)
+        for (size_t j = 0; j + 1 < ys.size(); ++j) {
+            const float z0 = zs[i], z1 = zs[i + 1], y0 = ys[j], y1 = ys[j + 1];
+            if (z1 <= z0 || y1 <= y0 || in_window(room, 0.5f * (z0 + z1), 0.5f * (y0 + y1))) continue;
+            meshes->push_back(quad({room.box_max.x, y0, z0}, {0, 0, z1 - z0}, {0, y1 - y0, 0}));  // facing -x
+        }
+}
+
+}  // namespace
+
+std::vector<lc_ref::Mesh> shadow_room_meshes(const ShadowRoom& room) {
+    const glm::vec3 lo = room.box_min, hi = room.box_max, e = hi - lo;
+    std::vector<lc_ref::Mesh> meshes = {
+        quad({lo.x, lo.y, lo.z}, {0, e.y, 0}, {0, 0, e.z}),  // x = min, facing +x
+        quad({lo.x, hi.y, lo.z}, {e.x, 0, 0}, {0, 0, e.z}),  // ceiling, facing -y
+        quad({lo.x, lo.y, lo.z}, {0, 0, e.z}, {e.x, 0, 0}),  // floor, facing +y
+        quad({lo.x, lo.y, hi.z}, {0, e.y, 0}, {e.x, 0, 0}),  // z = max, facing -z
+        quad({lo.x, lo.y, lo.z}, {e.x, 0, 0}, {0, e.y, 0}),  // z = min, facing +z
+    };
+    add_wall_with_windows(room, &meshes);
+    return meshes;
+}
+
+std::vector<float> drawn_visibility(const RgbaImage& drawn, const lc_ref::LightImage& truth) {
+    const std::vector<uint8_t> mask = erode(truth.mask, truth.width, truth.height);
+    std::vector<float> visibility(mask.size(), -1.0f);
+    for (size_t i = 0; i < mask.size(); ++i)
+        if (mask[i] && truth.n_dot_l[i] > 0.1f) visibility[i] = float(drawn.pixels[i * 4]) / 255.0f / truth.n_dot_l[i];
+    return visibility;
+}
+
+Agreement classify(const RgbaImage& drawn, const lc_ref::LightImage& truth) {
+    const std::vector<float> visibility = drawn_visibility(drawn, truth);
+    const uint32_t w = truth.width, h = truth.height;
+    auto lit = [&](size_t i) { return truth.visibility[i] > 0.5f; };
+    Agreement a;
+    size_t agree = 0, truth_lit = 0;
+    for (uint32_t y = 1; y + 1 < h; ++y)
+        for (uint32_t x = 1; x + 1 < w; ++x) {
+            const size_t i = size_t(y) * w + x;
+            if (visibility[i] < 0.0f) continue;
+            if (lit(i - 1) != lit(i) || lit(i + 1) != lit(i) || lit(i - w) != lit(i) || lit(i + w) != lit(i)) continue;
+            ++a.judged;
+            truth_lit += lit(i);
+            agree += (visibility[i] > 0.5f) == lit(i);
+        }
+    if (a.judged) {
+        a.fraction = double(agree) / double(a.judged);
+        a.truth_lit = double(truth_lit) / double(a.judged);
+    }
+    return a;
+}
+
+}  // namespace lc_test
