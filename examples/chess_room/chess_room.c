@@ -11,6 +11,8 @@
  *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
  *              [--cubemap N] [--quality low|medium|high] [--effects LIST]
  */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, also under a strict -std=c99 */
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

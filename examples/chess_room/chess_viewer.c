@@ -93,8 +93,8 @@ static void drag_pawn(SDL_Window* window, cr_state* state, int mouse_x, int mous
     if (cr_render_floor_point((uint32_t)dw, (uint32_t)dh, x, y, state->pawn)) cr_state_clamp(state);
 }
 
-/* The interactive loop (or N frames of the animation); returns the state
- * last drawn, for the screenshot. */
+/* The interactive loop (or N frames of the animation), leaving in `state`
+ * what it drew last, for the screenshot. Returns 0 if a frame failed. */
 static int run(SDL_Window* window, cr_renderer* renderer, const cr_options* o, cr_state* state) {
     int running = 1, animating = 1, dragging = 0;
     double t = 0.0, title_ms = 0.0;

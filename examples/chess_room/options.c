@@ -1,6 +1,8 @@
 /*
  * options.c — parsing, usage and the progress bar for both programs.
  */
+#define _POSIX_C_SOURCE 200809L /* isatty, fileno, also under a strict -std=c99 */
+
 #include "options.h"
 
 #include <stdio.h>

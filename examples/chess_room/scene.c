@@ -2,6 +2,8 @@
  * scene.c — the chess room's geometry, textures, materials, bake and light.
  * Everything is generated here, nothing is loaded.
  */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, also under a strict -std=c99 */
+
 #include "scene.h"
 
 #include <math.h>
