@@ -478,8 +478,9 @@ static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
     d.intensity = 1.35f;
     d.shadow_probe = s->probe_box;
     /* LOD grows with the distance to the window: a sill's shadow is sharp
-     * next to it and blurred across the room, as in the seed. */
-    d.softness = 1.5f;
+     * next to it and blurred across the room, as in the seed. The module's
+     * measured starting point suits a room of this size and probe. */
+    d.softness = LC_DEFAULT_SOFTNESS;
     d.shadow_map_size = settings->shadow_map_size;
     d.shadow_map_taps = settings->shadow_map_taps;
     d.label = "sun";
