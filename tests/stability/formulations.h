@@ -54,6 +54,27 @@ glm::dvec3 robust_direction(const Case& c) {
                                                  to<T>(clamp_hi), T(direction_epsilon<T>())));
 }
 
+// The module's cubemap-shadow lookup for a case: a light `light_distance`
+// largest half-extents along the case's ray from its point, the ray to it
+// taken in probe space as the fragment stage does. Returns the lookup
+// direction; *distance gets the travelled distance the softness multiplies.
+template <typename T>
+glm::dvec3 robust_shadow_direction(const Case& c, double light_distance, double* distance) {
+    const glm::dvec3 half = 0.5 * (c.box_max - c.box_min);
+    const double largest = std::max(half.x, std::max(half.y, half.z));
+    const glm::dvec3 lo = (c.box_min - c.capture) / half, hi = (c.box_max - c.capture) / half;
+    const glm::dvec3 axis_scale = largest / half;
+    glm::dvec3 clamp_lo, clamp_hi;
+    lc::detail::box_clamp_bounds(lo, hi, inside_margin<T>(), &clamp_lo, &clamp_hi);
+    const glm::dvec3 light = c.point + glm::normalize(c.direction) * (light_distance * largest);
+    T travelled(0);
+    const glm::dvec3 direction = from(lc::detail::shadow_lookup_direction(
+        to<T>((c.point - c.capture) / half), to<T>((light - c.capture) / half), to<T>(axis_scale), to<T>(lo),
+        to<T>(hi), to<T>(clamp_lo), to<T>(clamp_hi), T(direction_epsilon<T>()), &travelled));
+    *distance = double(travelled);
+    return direction;
+}
+
 // The seed's way: world space throughout, slab planes by division.
 template <typename T>
 glm::dvec3 naive_direction(const Case& c) {

@@ -73,6 +73,57 @@ TEST(Stability, RobustFp16IsFiniteAndWithinOneTexelEverywhere) {
     EXPECT_LE(t.worst, 1.0) << t.worst_group;
 }
 
+// The soft-shadow lookup over the whole matrix, for a light just outside
+// the box's reach and one far away: finite everywhere, on the same exit as
+// the reflection's exact answer, and the travelled distance (what the
+// softness multiplies) right to `distance_tolerance` relative.
+template <typename T>
+void expect_shadow_lookup_sound(const char* name, double light_distance, double texels, double distance_tolerance,
+                                double max_aspect = 1e300) {
+    size_t non_finite = 0, off_exit = 0, off_distance = 0;
+    double worst = 0.0, worst_distance = 0.0;
+    for (const Case& c : matrix()) {
+        if (c.aspect > max_aspect) continue;
+        double distance = 0.0;
+        const glm::dvec3 direction = robust_shadow_direction<T>(c, light_distance, &distance);
+        const glm::dvec3 exact = exact_direction(c, inside_margin<T>());
+        const double e = angle_in_texels(direction, exact);
+        if (!std::isfinite(e) || !std::isfinite(distance)) {
+            ++non_finite;
+            continue;
+        }
+        worst = std::max(worst, e);
+        off_exit += e > texels;
+        // Travelled from the unclamped point to the exit, in largest half-extents.
+        const glm::dvec3 half = 0.5 * (c.box_max - c.box_min);
+        const double exact_distance =
+            glm::length(c.capture + exact - c.point) / std::max(half.x, std::max(half.y, half.z));
+        const double error = std::abs(distance - exact_distance);
+        worst_distance = std::max(worst_distance, error);
+        off_distance += error > distance_tolerance;
+    }
+    std::printf("[ measured ] %-34s light %g half-extents away: %zu non-finite, worst %.3g texels, "
+                "distance within %.2g half-extents\n", name, light_distance, non_finite, worst, worst_distance);
+    EXPECT_EQ(non_finite, 0u);
+    EXPECT_EQ(off_exit, 0u) << "worst " << worst << " texels";
+    EXPECT_EQ(off_distance, 0u) << "worst " << worst_distance;
+}
+
+TEST(Stability, ShadowLookupFp32IsFiniteAndOnTheExitEverywhere) {
+    // 2e-3 half-extents: at LC_DEFAULT_SOFTNESS a LOD error of 0.003.
+    expect_shadow_lookup_sound<float>("robust shadow lookup fp32", 4.0, 0.5, 2e-3);
+    expect_shadow_lookup_sound<float>("robust shadow lookup fp32", 1e4, 0.5, 2e-3);
+}
+
+// In fp16 the light's probe-space position must stay below 65504 on every
+// axis, and probe space stretches a thin box's short axis by its aspect: a
+// light 64 half-extents away is safe only up to aspect 100 (measured: 1e3
+// and more overflow). 2e-2 half-extents: a LOD error of 0.03 at the default.
+TEST(Stability, ShadowLookupFp16IsFiniteAndOnTheExitEverywhere) {
+    expect_shadow_lookup_sound<Half>("robust shadow lookup fp16", 4.0, 1.0, 2e-2);
+    expect_shadow_lookup_sound<Half>("robust shadow lookup fp16 (aspect <= 100)", 64.0, 1.0, 2e-2, 100.0);
+}
+
 bool in_group(const Case& c, const char* words) { return c.group.find(words) != std::string::npos; }
 
 // The seed's formulation, where the matrix says it breaks; the tests fail
