@@ -48,14 +48,14 @@ else
   ctest --test-dir build --output-on-failure -j "$jobs"
   # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer. Leaks
   # inside Mesa's own libraries are not ours to fix; see tests/lsan.supp.
-  # The suites that trace with Embree (labels reflection, refraction, bake)
+  # The suites that trace with Embree (labels reflection, refraction, bake, shadow)
   # run without the leak check: LeakSanitizer's exit-time tracer crashes
   # (signal 11) while Embree's and llvmpipe's threads wind down there. They
   # still run under ASan and UBSan, and every other suite checks leaks.
   build build-asan all -DLC_SANITIZE=ON -DLC_BUILD_EXAMPLES=OFF
   export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  traced='reflection|refraction|bake'
+  traced='reflection|refraction|bake|shadow'
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L "$traced"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
