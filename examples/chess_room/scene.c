@@ -519,10 +519,9 @@ lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr
     return r;
 }
 
-/* Destroys what a (maybe half-built) scene made: zero handles were never
- * made, and are skipped rather than answered with an error. */
-#define DESTROY(fn, handle) \
-    if ((handle).id) check(fn(s->ctx, handle), #fn)
+/* Destroys what a (maybe half-built) scene made: a zero handle was never
+ * made, and destroying it is a no-op, so one path serves both. */
+#define DESTROY(fn, handle) check(fn(s->ctx, handle), #fn)
 
 void cr_scene_destroy(cr_scene* s) {
     if (!s->ctx) return;

@@ -84,11 +84,12 @@ T* lookup(const lc_context* ctx, const HandlePool<T>& pool, uint32_t id, const c
 }
 
 // lc_*_destroy: the object's GL objects (unless the context is lost), then
-// its slot. The pool is named as a member, since ctx may be NULL.
+// its slot; the zero handle is nothing to destroy. The pool is named as a member, since ctx may be NULL.
 template <typename T>
 lc_result destroy_object(lc_context* ctx, HandlePool<T> lc_context::*pool_member, uint32_t id, const char* call,
                          const char* kind) {
     if (lc_result r = require_context(ctx, call)) return r;
+    if (id == 0) return LC_OK;  // like free(NULL): a host's cleanup needs no checks
     HandlePool<T>& pool = ctx->*pool_member;
     T* object = lookup(ctx, pool, id, call, kind);
     if (!object) return LC_ERROR_INVALID_HANDLE;

@@ -220,6 +220,19 @@ TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
     expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.roughness is outside [0, 1]");
 }
 
+// Destroying the zero handle is a no-op, like free(NULL): OK, no log line.
+TEST_P(ApiErrors, DestroyingTheZeroHandleDoesNothing) {
+    log_.clear();
+    EXPECT_EQ(lc_mesh_destroy(ctx_, lc_mesh{0}), LC_OK);
+    EXPECT_EQ(lc_cubemap_destroy(ctx_, lc_cubemap{0}), LC_OK);
+    EXPECT_EQ(lc_texture_destroy(ctx_, lc_texture{0}), LC_OK);
+    EXPECT_EQ(lc_probe_destroy(ctx_, lc_probe{0}), LC_OK);
+    EXPECT_EQ(lc_light_destroy(ctx_, lc_light{0}), LC_OK);
+    EXPECT_TRUE(log_.lines.empty());
+    // A stale non-zero handle is still an error (see StaleAndForeignHandlesAreDetected).
+    expect_rejected(lc_mesh_destroy(ctx_, lc_mesh{0x00010001u}), LC_ERROR_INVALID_HANDLE, "is not a live mesh");
+}
+
 LC_INSTANTIATE_GL_TEST(ApiErrors);
 
 }  // namespace

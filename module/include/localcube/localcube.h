@@ -16,7 +16,9 @@
  * - Handles: resources are small structs holding a 32-bit id (slot index and
  *   generation counter); id 0 is never valid. A destroyed (stale) handle, or
  *   one from another context or of another type, is detected and answered
- *   with LC_ERROR_INVALID_HANDLE; it is never dereferenced. (Generations start
+ *   with LC_ERROR_INVALID_HANDLE; it is never dereferenced. Destroying the
+ *   zero handle ({0}) does nothing and returns LC_OK, like free(NULL), so a
+ *   host can clean up a half-made scene without checks. (Generations start
  *   at a per-context, per-type offset, so a foreign handle is detected unless
  *   its 16-bit generation happens to match: 1 in 65536.)
  * - Desc structs: every lc_*_desc may be zero-initialized; the comment on each
