@@ -17,7 +17,7 @@ fi
 
 packages=(cmake g++ make pkg-config binutils
           libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
-          libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools libastcenc-dev clang libclang-rt-14-dev
+          libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools spirv-tools libastcenc-dev clang libclang-rt-14-dev
           libsdl2-dev xvfb xauth)  # the chess room's viewer, and a display for its test (xvfb-run)
 missing=()
 for p in "${packages[@]}"; do
