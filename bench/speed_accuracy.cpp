@@ -281,11 +281,7 @@ Truth make_truth(const lc_ref::Image& image, uint32_t size) {
 
 // The truth's diffuse term (n.l * visibility) in grey: what a white lit draw writes.
 Truth light_truth(const lc_ref::LightImage& t) {
-    RgbaImage image{t.width, t.height, std::vector<uint8_t>(size_t(t.width) * t.height * 4, 255)};
-    const std::vector<float> diffuse = t.diffuse();
-    for (size_t i = 0; i < diffuse.size(); ++i)
-        for (int c = 0; c < 3; ++c) image.pixels[i * 4 + c] = uint8_t(std::clamp(diffuse[i], 0.0f, 1.0f) * 255.0f + 0.5f);
-    return Truth{image, lc_test::erode(t.mask, t.width, t.height)};
+    return Truth{lc_test::diffuse_image(t), lc_test::erode(t.mask, t.width, t.height)};
 }
 
 lc_cubemap cubemap_from_faces(lc_context* ctx, const std::vector<std::vector<uint8_t>>& faces, int size,

@@ -151,15 +151,6 @@ protected:
     lc_ref::Scene truth_room_, truth_room_and_sphere_;
 };
 
-// The truth's diffuse term as an image, for failure pictures.
-RgbaImage diffuse_image(const lc_ref::LightImage& truth) {
-    RgbaImage image{truth.width, truth.height, std::vector<uint8_t>(size_t(truth.width) * truth.height * 4, 255)};
-    const std::vector<float> diffuse = truth.diffuse();
-    for (size_t i = 0; i < diffuse.size(); ++i)
-        for (int c = 0; c < 3; ++c) image.pixels[i * 4 + c] = uint8_t(std::clamp(diffuse[i], 0.0f, 1.0f) * 255.0f + 0.5f);
-    return image;
-}
-
 void report(const char* what, const Agreement& a) {
     std::printf("[ measured ] %s: %.2f%% of %zu receiver pixels agree (%.0f%% lit in the truth)\n", what,
                 100.0 * a.fraction, a.judged, 100.0 * a.truth_lit);
