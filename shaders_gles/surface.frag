@@ -8,15 +8,6 @@
 // visibility is the darker of the cubemap shadow (LC_CUBEMAP_SHADOW) and the
 // shadow map (LC_SHADOW_MAP), 1 without either.
 
-// A box proxy in its probe's space (see lc_local_correction.glsl).
-struct lc_box {
-    vec3 box_min;
-    vec3 box_max;
-    vec3 axis_scale;   // largest half-extent / half-extent, per axis
-    vec3 clamp_min;    // the box shrunk a hair, for the shaded point
-    vec3 clamp_max;
-};
-
 uniform vec3 u_base_color;
 uniform float u_alpha;                 // 1 - material.transparency
 #ifdef LC_BASE_TEXTURE
@@ -38,9 +29,15 @@ uniform float u_environment_lod;       // roughness * (levels - 1)
 #ifdef LC_REFRACTION
 uniform float u_ior;
 #endif
-#ifdef LC_LOCAL_BOX
+#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
 uniform lc_box u_environment_box;
 in vec3 v_shading_position;
+#endif
+#ifdef LC_PER_VERTEX
+in vec3 v_reflection_lookup;         // corrected at the vertices, interpolated
+#ifdef LC_REFRACTION
+in vec3 v_refraction_lookup;
+#endif
 #endif
 
 #ifdef LC_LIT
@@ -74,7 +71,7 @@ out vec4 o_color;
 #ifdef LC_ENVIRONMENT
 // The direction to look the cubemap up along for a ray leaving the shaded point.
 vec3 lc_lookup_direction(vec3 ray) {
-#ifdef LC_LOCAL_BOX
+#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
     lc_box b = u_environment_box;
     return lc_box_lookup_direction(v_shading_position, ray, b.axis_scale, b.box_min, b.box_max, b.clamp_min,
                                    b.clamp_max);
@@ -83,11 +80,31 @@ vec3 lc_lookup_direction(vec3 ray) {
 #endif
 }
 
-vec3 lc_sample_environment(vec3 ray) {
-#ifdef LC_ROUGHNESS
-    return textureLod(u_environment, lc_lookup_direction(ray), u_environment_lod).rgb;
+// The lookups of the reflected and the refracted ray: corrected here, or,
+// under LC_PER_VERTEX, at the vertices (cheaper, exact only where the
+// correction is close to linear across a triangle).
+vec3 lc_reflection_lookup(vec3 reflected) {
+#ifdef LC_PER_VERTEX
+    return v_reflection_lookup;
 #else
-    return texture(u_environment, lc_lookup_direction(ray)).rgb;
+    return lc_lookup_direction(reflected);
+#endif
+}
+#ifdef LC_REFRACTION
+vec3 lc_refraction_lookup(vec3 refracted) {
+#ifdef LC_PER_VERTEX
+    return v_refraction_lookup;
+#else
+    return lc_lookup_direction(refracted);
+#endif
+}
+#endif
+
+vec3 lc_sample_environment(vec3 lookup) {
+#ifdef LC_ROUGHNESS
+    return textureLod(u_environment, lookup, u_environment_lod).rgb;
+#else
+    return texture(u_environment, lookup).rgb;
 #endif
 }
 #endif
@@ -167,18 +184,17 @@ void main() {
 #ifdef LC_REFRACTION
     vec3 refracted;
     bool refracts = lc_refract(d, n, front ? 1.0 / u_ior : u_ior, refracted);
-    if (refracts) first_ray = refracted;
+    if (refracts) first_ray = refracted;  // else total internal reflection: the reflection
+    vec3 environment =
+        lc_sample_environment(refracts ? lc_refraction_lookup(refracted) : lc_reflection_lookup(reflected));
 #ifdef LC_FRESNEL
-    vec3 environment = lc_sample_environment(first_ray);
     if (refracts) {
         float f = lc_schlick_fresnel(dot(-d, n), u_ior);
-        environment = mix(environment, lc_sample_environment(reflected), f);
+        environment = mix(environment, lc_sample_environment(lc_reflection_lookup(reflected)), f);
     }
-#else
-    vec3 environment = lc_sample_environment(first_ray);  // total internal reflection: the reflection
 #endif
 #else
-    vec3 environment = lc_sample_environment(reflected);
+    vec3 environment = lc_sample_environment(lc_reflection_lookup(reflected));
 #endif
     color = mix(base, environment, u_reflectivity);
 #ifdef LC_DEBUG_OUTPUT

@@ -22,8 +22,19 @@ uniform mat3 u_normal_matrix;          // inverse transpose of the model's upper
 out vec3 v_view_direction;             // camera -> vertex, not normalized
 out vec3 v_normal;
 #endif
-#ifdef LC_LOCAL_BOX
+#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
 out vec3 v_shading_position;           // environment probe space
+#endif
+#ifdef LC_PER_VERTEX
+// The correction done here, once per vertex, and interpolated: the fragment
+// stage then only samples. Whether the camera sees a vertex's front is
+// judged from its normal, since gl_FrontFacing exists only per fragment.
+uniform lc_box u_environment_box;
+uniform float u_ior;
+out vec3 v_reflection_lookup;
+#ifdef LC_REFRACTION
+out vec3 v_refraction_lookup;
+#endif
 #endif
 #ifdef LC_CUBEMAP_SHADOW
 out vec3 v_shadow_position;            // shadow probe space
@@ -40,8 +51,28 @@ void main() {
     v_view_direction = (u_model_to_camera * vec4(a_position, 1.0)).xyz;
     v_normal = u_normal_matrix * a_normal;
 #endif
-#ifdef LC_LOCAL_BOX
+#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
     v_shading_position = (u_model_to_probe * vec4(a_position, 1.0)).xyz;
+#endif
+#ifdef LC_PER_VERTEX
+    {
+        lc_box b = u_environment_box;
+        vec3 p = (u_model_to_probe * vec4(a_position, 1.0)).xyz;
+        vec3 d = normalize(v_view_direction);
+        vec3 n = normalize(v_normal);
+        bool front = dot(d, n) <= 0.0;
+        if (!front) n = -n;
+        vec3 reflected = reflect(d, n);
+        v_reflection_lookup =
+            lc_box_lookup_direction(p, reflected, b.axis_scale, b.box_min, b.box_max, b.clamp_min, b.clamp_max);
+#ifdef LC_REFRACTION
+        vec3 refracted;
+        v_refraction_lookup = lc_refract(d, n, front ? 1.0 / u_ior : u_ior, refracted)
+                                  ? lc_box_lookup_direction(p, refracted, b.axis_scale, b.box_min, b.box_max,
+                                                            b.clamp_min, b.clamp_max)
+                                  : v_reflection_lookup;
+#endif
+    }
 #endif
 #ifdef LC_CUBEMAP_SHADOW
     v_shadow_position = (u_model_to_shadow_probe * vec4(a_position, 1.0)).xyz;

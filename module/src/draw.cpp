@@ -38,6 +38,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     if (!(m.transparency >= 0.0f && m.transparency <= 1.0f)) return fail("material.transparency is outside [0, 1]");
     if (!(m.ior == 0.0f || (m.ior >= 0.25f && m.ior <= 4.0f))) return fail("material.ior is neither 0 nor in [0.25, 4]");
     if (unsigned(m.fresnel) >= LC_FRESNEL_COUNT) return fail("material.fresnel is unknown");
+    if (unsigned(m.correction) >= LC_CORRECTION_COUNT) return fail("material.correction is unknown");
     const lc_host_geometry& g = d.host_geometry;
     if ((d.mesh.id != 0) == (g.vertex_array != 0)) return fail("give exactly one of mesh and host_geometry");
     if (g.vertex_array) {
@@ -123,7 +124,10 @@ VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc) {
     if (m.ior != 0.0f && m.fresnel == LC_FRESNEL_SCHLICK) key |= kVariantFresnel;
     if (m.roughness > 0.0f) key |= kVariantRoughness;
     const Probe* probe = ctx->probes.get(m.environment.id);
-    if (probe && probe->proxy == LC_PROXY_BOX) key |= kVariantLocalBox;
+    if (probe && probe->proxy == LC_PROXY_BOX) {
+        key |= kVariantLocalBox;
+        if (m.correction == LC_CORRECTION_PER_VERTEX) key |= kVariantPerVertex;
+    }
     return key;
 }
 

@@ -218,6 +218,9 @@ TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
     d = scene_.draw;
     d.material.roughness = -0.5f;
     expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.roughness is outside [0, 1]");
+    d = scene_.draw;
+    d.material.correction = lc_correction(7);
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.correction is unknown");
 }
 
 // Destroying the zero handle is a no-op, like free(NULL): OK, no log line.

@@ -40,6 +40,74 @@ TEST_P(LocalReflection, SphereMatchesGroundTruthFromThreeViews) {
 
 LC_INSTANTIATE_GL_TEST(LocalReflection);
 
+// Per-vertex correction: measured against the same truth, next to the
+// per-fragment correction of the same view; fine where the correction is
+// close to linear across a triangle, broken across large ones.
+class PerVertexReflection : public RoomTest {
+protected:
+    struct Errors {
+        ImageError per_vertex, per_fragment;
+    };
+    Errors measure(const std::string& view, const lc_ref::Mesh& surface, const Camera& camera) {
+        const Expected expected = trace(surface, kReflection, camera);
+        lc_material m = mirror();
+        const ImageError per_fragment = compare_rgb(draw(surface, m, true, camera), expected.image, expected.mask, 24.0);
+        m.correction = LC_CORRECTION_PER_VERTEX;
+        const ImageError per_vertex = compare_rgb(draw(surface, m, true, camera), expected.image, expected.mask, 24.0);
+        std::printf("[ measured ] %-24s per vertex %s\n[ measured ] %-24s per fragment %s\n", view.c_str(),
+                    describe(per_vertex).c_str(), view.c_str(), describe(per_fragment).c_str());
+        return {per_vertex, per_fragment};
+    }
+};
+
+// The floor mirror's quad cut into n x n quads (bilinear in its corners).
+lc_ref::Mesh subdivided(const lc_ref::Mesh& quad, int n) {
+    lc_ref::Mesh grid = quad;
+    grid.positions.clear();
+    grid.normals.clear();
+    grid.texcoords.clear();
+    grid.indices.clear();
+    const glm::vec3* c = quad.positions.data();  // corners 0, 1, 2, 3 counter-clockwise
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const float u = float(i) / float(n), v = float(j) / float(n);
+            grid.positions.push_back(glm::mix(glm::mix(c[0], c[1], u), glm::mix(c[3], c[2], u), v));
+            grid.normals.push_back(quad.normals[0]);
+            grid.texcoords.push_back({u, v});
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, d = a + uint32_t(n + 1), e = d + 1;
+            grid.indices.insert(grid.indices.end(), {a, b, e, a, e, d});
+        }
+    return grid;
+}
+
+// The error falls as the triangles shrink: measured mean 2.9 on the 48x96
+// sphere, and on the floor 2.5 at 32x32 quads, 1.3 at 64x64 (0-255, vs the
+// per-fragment 0.4-0.5 on the same views).
+TEST_P(PerVertexReflection, ConvergesAsTrianglesShrink) {
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    const Errors ball = measure("sphere 48x96", sphere(centre, 0.55f), {{-1.5f, 1.5f, 1.6f}, centre, 45.0f});
+    const Camera floor_view{{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}};
+    const Errors coarse = measure("floor 8x8 quads", subdivided(floor_mirror(room_), 8), floor_view);
+    const Errors fine = measure("floor 32x32 quads", subdivided(floor_mirror(room_), 32), floor_view);
+    const Errors finer = measure("floor 64x64 quads", subdivided(floor_mirror(room_), 64), floor_view);
+    EXPECT_LE(ball.per_vertex.mean, 4.0);
+    EXPECT_LE(finer.per_vertex.mean, 2.0);
+    EXPECT_LT(finer.per_vertex.mean, fine.per_vertex.mean);
+    EXPECT_LT(fine.per_vertex.mean, 0.5 * coarse.per_vertex.mean);
+    EXPECT_GE(ball.per_vertex.mean, ball.per_fragment.mean) << "per fragment is the exact one";
+}
+
+TEST_P(PerVertexReflection, BreaksAcrossLargeTriangles) {
+    const Errors quad = measure("floor of 2 triangles", floor_mirror(room_), {{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}});
+    EXPECT_LE(quad.per_fragment.mean, kMaxMean);
+    EXPECT_GE(quad.per_vertex.mean, 5.0 * quad.per_fragment.mean) << "interpolating across 2 triangles must show";
+}
+
+LC_INSTANTIATE_GL_TEST(PerVertexReflection);
+
 class ReflectionMirror : public RoomTest {
 protected:
     ReflectionMirror() {

@@ -601,6 +601,23 @@ typedef enum lc_fresnel {
     LC_FRESNEL_FORCE_32BIT = 0x7FFFFFFF
 } lc_fresnel;
 
+/* Where a box probe's lookups are corrected: the speed/accuracy knob of
+ * local correction. */
+typedef enum lc_correction {
+    /* Zero: every fragment intersects its own ray with the box. Exact up to
+     * the cubemap's resolution. */
+    LC_CORRECTION_PER_FRAGMENT = 0,
+    /* Each vertex does, and the corrected directions are interpolated: the
+     * fragment stage only samples. Cheaper; right where the correction is
+     * close to linear across a triangle (a finely tessellated or distant
+     * surface), wrong across large triangles near the box (a floor of two
+     * triangles). Which side of a surface the camera sees is judged per
+     * vertex from its normal. */
+    LC_CORRECTION_PER_VERTEX,
+    LC_CORRECTION_COUNT,
+    LC_CORRECTION_FORCE_32BIT = 0x7FFFFFFF
+} lc_correction;
+
 /* What a surface looks like. The features used choose the shader variant:
  * a material with no environment compiles no cubemap code, one without ior
  * no refraction code, a probe without a box no correction code.
@@ -624,6 +641,7 @@ typedef struct lc_material {
     int double_sided;        /* 0 = back faces culled (counter-clockwise front) */
     float transparency;      /* 0..1; alpha written = 1 - transparency (what a bake stores
                                 as the scene's transparency); zero = opaque, alpha 1 */
+    lc_correction correction; /* with a box probe: 0 = per fragment */
 } lc_material;
 
 /* Vertex attribute locations of a host's own vertex array (see lc_draw_desc). */

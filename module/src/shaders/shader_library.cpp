@@ -7,9 +7,12 @@ namespace lc::detail {
 const VariantFeature kVariantFeatures[] = {
     // bit                   define               name          requires             excludes       vertex fragment
     {kVariantEnvironment,   "LC_ENVIRONMENT",    "env",        0,                   0,             true,  true},
-    {kVariantRefraction,    "LC_REFRACTION",     "refract",    kVariantEnvironment, 0,             false, true},
+    {kVariantRefraction,    "LC_REFRACTION",     "refract",    kVariantEnvironment, 0,             true,  true},
     {kVariantFresnel,       "LC_FRESNEL",        "fresnel",    kVariantRefraction,  0,             false, true},
     {kVariantLocalBox,      "LC_LOCAL_BOX",      "box",        kVariantEnvironment, 0,             true,  true},
+    // Correct at the vertices: no debug output of the fragment's correction then.
+    {kVariantPerVertex,     "LC_PER_VERTEX",     "pervertex",  kVariantLocalBox,    kVariantDebugOutput,
+                                                                                                   true,  true},
     {kVariantRoughness,     "LC_ROUGHNESS",      "rough",      kVariantEnvironment, 0,             false, true},
     {kVariantBaseTexture,   "LC_BASE_TEXTURE",   "tex",        0,                   0,             true,  true},
     // The debug output replaces the colour, so lighting under it is dead code.
@@ -32,7 +35,7 @@ VariantKey known_bits() {
 }
 
 // The files each stage is made of, in order: shared functions, then the stage.
-const char* const kVertexFiles[] = {"surface.vert"};
+const char* const kVertexFiles[] = {"lc_local_correction.glsl", "surface.vert"};
 const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "surface.frag"};
 
 }  // namespace

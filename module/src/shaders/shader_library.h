@@ -37,6 +37,7 @@ enum VariantBit : VariantKey {
     kVariantShadowMap = 1u << 9,    // the light's visibility from its shadow map (1 tap)
     kVariantPcf4 = 1u << 10,        // ... from 4 taps
     kVariantPcf16 = 1u << 11,       // ... from 16 taps
+    kVariantPerVertex = 1u << 12,   // correct the lookups per vertex and interpolate them
 };
 
 struct VariantFeature {
