@@ -45,12 +45,11 @@ static void print_usage(cr_program program, const char* name, FILE* to) {
     fprintf(to,
             "  --cubemap N         probe face size in pixels, 16..2048 (default: the quality's)\n"
             "  --quality Q         low, medium or high (default medium):\n"
-            "                        low:    128^2 probe, box-filtered mips, 512^2 shadow map, 1 PCF tap\n"
+            "                        low:    128^2 probe, box-filtered mips, 512^2 shadow map, 1 PCF tap,\n"
+            "                                reflections and refraction corrected per vertex\n"
             "                        medium: 256^2 probe, filtered mips (soft shadows by angle),\n"
-            "                                1024^2 shadow map, 4 PCF taps\n"
+            "                                1024^2 shadow map, 4 PCF taps, corrected per fragment\n"
             "                        high:   512^2 probe, filtered mips, 2048^2 shadow map, 16 PCF taps\n"
-            "                      (per-vertex instead of per-fragment correction, a usual low-end\n"
-            "                      knob, is not available: the module corrects per fragment only)\n"
             "  --effects LIST      comma-separated effects to draw: reflections, refraction,\n"
             "                      cubemap-shadows, shadow-map, local-correction, or all, none;\n"
             "                      a name prefixed no- turns that one off (a list of only no-\n"
@@ -166,9 +165,9 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
 
 void cr_options_scene_settings(const cr_options* options, cr_scene_settings* out) {
     static const cr_scene_settings by_quality[3] = {
-        {128, LC_MIPS_GENERATE, 512, 1, 0, 0},
-        {256, LC_MIPS_FILTERED, 1024, 4, 0, 0},
-        {512, LC_MIPS_FILTERED, 2048, 16, 0, 0},
+        {128, LC_MIPS_GENERATE, 512, 1, LC_CORRECTION_PER_VERTEX, 0, 0},
+        {256, LC_MIPS_FILTERED, 1024, 4, LC_CORRECTION_PER_FRAGMENT, 0, 0},
+        {512, LC_MIPS_FILTERED, 2048, 16, LC_CORRECTION_PER_FRAGMENT, 0, 0},
     };
     *out = by_quality[options->quality];
     if (options->cubemap_size) out->cubemap_size = options->cubemap_size;

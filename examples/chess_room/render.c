@@ -176,6 +176,7 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
             d.material.environment = environment;
             d.material.reflectivity = 0.3f;
             d.material.roughness = 0.04f;
+            d.material.correction = s->correction;
         }
         r = draw(ctx, &d, "room");
     }
@@ -192,6 +193,7 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
             d.material.environment = environment;
             d.material.reflectivity = 0.95f;
             d.material.ior = 1.5f;
+            d.material.correction = s->correction;
             d.material.base_color[0] = 0.85f;
             d.material.base_color[1] = 0.92f;
             d.material.base_color[2] = 1.0f;
@@ -217,6 +219,7 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
             d.material.environment = environment;
             d.material.reflectivity = 0.18f;
             d.material.roughness = 0.1f;
+            d.material.correction = s->correction;
         }
         r = draw(ctx, &d, "pawn");
     }

@@ -181,12 +181,15 @@ static int in_pane(int part, float u, float v) {
     return 0;
 }
 
+/* Floor cells a side (see make_room_part). */
+#define FLOOR_CELLS 48
+
 /* A room part as a grid of cells cut at every window and mullion edge, the
  * panes left out: real holes, so the bake stores alpha 0 there and light
  * reaches the room through them. */
 static void make_room_part(int part, geometry* g) {
     const room_part* rp = &room_parts[part];
-    float cuts[2][2 + 4 * WINDOW_COUNT];
+    float cuts[2][2 + 4 * WINDOW_COUNT + FLOOR_CELLS];
     int counts[2] = {0, 0};
     for (int axis = 0; axis < 2; ++axis) {
         cuts[axis][counts[axis]++] = 0.0f;
@@ -204,6 +207,11 @@ static void make_room_part(int part, geometry* g) {
             cuts[axis][counts[axis]++] = mid + 0.5f * MULLION;
         }
     }
+    /* The floor in a fine grid, so a per-vertex correction has vertices to
+     * work with: across one large quad it would be plainly wrong. */
+    if (part == CR_FLOOR)
+        for (int axis = 0; axis < 2; ++axis)
+            for (int k = 1; k < FLOOR_CELLS; ++k) cuts[axis][counts[axis]++] = rp->size[axis] * (float)k / FLOOR_CELLS;
     for (int axis = 0; axis < 2; ++axis) qsort(cuts[axis], (size_t)counts[axis], sizeof(float), sort_floats);
     const float n[3] = {rp->u[1] * rp->v[2] - rp->u[2] * rp->v[1], rp->u[2] * rp->v[0] - rp->u[0] * rp->v[2],
                         rp->u[0] * rp->v[1] - rp->u[1] * rp->v[0]};
@@ -490,6 +498,7 @@ static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
 lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr_scene* out) {
     memset(out, 0, sizeof *out);
     out->ctx = ctx;
+    out->correction = settings->correction;
     lc_texture floor_texture = {0}, wall_texture = {0}, ceiling_texture = {0};
     lc_result r = make_texture(ctx, FLOOR_TEXTURE, floor_texel, "chessboard", &floor_texture);
     if (r == LC_OK) r = make_texture(ctx, WALL_TEXTURE, wall_texel, "wallpaper", &wall_texture);

@@ -28,6 +28,7 @@ typedef struct cr_scene_settings {
     lc_mip_mode mips;         /* LC_MIPS_FILTERED: softness is an angle; GENERATE: box-filtered */
     uint32_t shadow_map_size; /* texels a side */
     uint32_t shadow_map_taps; /* PCF taps: 1, 4 or 16 */
+    lc_correction correction; /* per fragment, or per vertex (cheaper, needs fine meshes) */
     lc_progress_fn progress;  /* the bake's progress; 0 = none */
     void* progress_user;
 } cr_scene_settings;
@@ -47,6 +48,7 @@ typedef struct cr_scene {
     lc_mesh queen, pawn, sun;      /* the glass piece, the moving piece, the light's marker */
     lc_cubemap cubemap;            /* baked from the room */
     lc_probe probe_box;            /* the cubemap corrected against the room's box */
+    lc_correction correction;      /* how the reflective and refractive draws correct */
     lc_probe probe_infinite;       /* the same cubemap, uncorrected (for comparison) */
     lc_light light;                /* cubemap shadows from probe_box, a shadow map for the pawn */
     double bake_seconds;
