@@ -60,29 +60,6 @@ protected:
     }
 };
 
-// The floor mirror's quad cut into n x n quads (bilinear in its corners).
-lc_ref::Mesh subdivided(const lc_ref::Mesh& quad, int n) {
-    lc_ref::Mesh grid = quad;
-    grid.positions.clear();
-    grid.normals.clear();
-    grid.texcoords.clear();
-    grid.indices.clear();
-    const glm::vec3* c = quad.positions.data();  // corners 0, 1, 2, 3 counter-clockwise
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-            const float u = float(i) / float(n), v = float(j) / float(n);
-            grid.positions.push_back(glm::mix(glm::mix(c[0], c[1], u), glm::mix(c[3], c[2], u), v));
-            grid.normals.push_back(quad.normals[0]);
-            grid.texcoords.push_back({u, v});
-        }
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, d = a + uint32_t(n + 1), e = d + 1;
-            grid.indices.insert(grid.indices.end(), {a, b, e, a, e, d});
-        }
-    return grid;
-}
-
 // The error falls as the triangles shrink: measured mean 2.9 on the 48x96
 // sphere, and on the floor 2.5 at 32x32 quads, 1.3 at 64x64 (0-255, vs the
 // per-fragment 0.4-0.5 on the same views).

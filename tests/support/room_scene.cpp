@@ -76,6 +76,28 @@ lc_ref::Mesh water_plane(const Room& room, float height) {
     return quad({lo.x + 0.01f, height, lo.z + e.z - 0.01f}, {e.x - 0.02f, 0, 0}, {0, 0, -(e.z - 0.02f)});
 }
 
+lc_ref::Mesh subdivided(const lc_ref::Mesh& quad, int n) {
+    lc_ref::Mesh grid = quad;
+    grid.positions.clear();
+    grid.normals.clear();
+    grid.texcoords.clear();
+    grid.indices.clear();
+    const glm::vec3* c = quad.positions.data();  // corners 0, 1, 2, 3 counter-clockwise
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const float u = float(i) / float(n), v = float(j) / float(n);
+            grid.positions.push_back(glm::mix(glm::mix(c[0], c[1], u), glm::mix(c[3], c[2], u), v));
+            grid.normals.push_back(quad.normals[0]);
+            grid.texcoords.push_back({u, v});
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, d = a + uint32_t(n + 1), e = d + 1;
+            grid.indices.insert(grid.indices.end(), {a, b, e, a, e, d});
+        }
+    return grid;
+}
+
 lc_ref::Mesh sphere(glm::vec3 centre, float radius, int rings, int segments) {
     lc_ref::Mesh m;
     const float pi = 3.14159265358979f;

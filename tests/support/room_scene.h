@@ -39,6 +39,10 @@ lc_ref::Mesh wall_mirror(const Room& room);    // a quad a little in front of th
 lc_ref::Mesh sphere(glm::vec3 centre, float radius, int rings = 48, int segments = 96);
 lc_ref::Mesh water_plane(const Room& room, float height);  // spans the room, facing +y
 
+// A quad (as `quad` makes it) cut into n x n quads, bilinear in its corners:
+// the tessellation that per-vertex correction needs.
+lc_ref::Mesh subdivided(const lc_ref::Mesh& quad, int n);
+
 // Registers a reference mesh with the module (positions, normals, texcoords, indices).
 lc_result create_module_mesh(lc_context* ctx, const lc_ref::Mesh& mesh, lc_mesh* out);
 
