@@ -54,6 +54,10 @@ uniform float u_shadow_max_lod;
 uniform float u_shadow_weight;         // 1; 0 while the light is inside the box
 in vec3 v_shadow_position;
 #endif
+#ifdef LC_AREA_LIGHT
+uniform float u_shadow_light_radius;   // the light's radius in largest half-extents
+uniform float u_shadow_lod_scale;      // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
+#endif
 #ifdef LC_SHADOW_MAP
 uniform highp sampler2DShadow u_shadow_map;
 uniform vec2 u_shadow_map_texel;       // 1 / size
@@ -117,7 +121,15 @@ float lc_cubemap_visibility() {
     float distance;
     vec3 direction = lc_shadow_lookup_direction(v_shadow_position, u_shadow_light, b.axis_scale, b.box_min,
                                                 b.box_max, b.clamp_min, b.clamp_max, distance);
+#ifdef LC_AREA_LIGHT
+    // The disc the light casts through the opening, R |P-Q| / |P-L|, seen
+    // from C (|Q - C| is |direction| in these units); blur by half its angle.
+    float to_light = length((u_shadow_light - v_shadow_position) / b.axis_scale);
+    float angle = u_shadow_light_radius * distance / max(to_light * length(direction), 1e-6);
+    float lod = clamp(log2(max(angle * u_shadow_lod_scale, 1e-6)), 0.0, u_shadow_max_lod);
+#else
     float lod = min(u_shadow_softness * distance, u_shadow_max_lod);
+#endif
     return 1.0 - u_shadow_weight * textureLod(u_shadow_cubemap, direction, lod).a;
 }
 #endif

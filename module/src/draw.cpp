@@ -54,6 +54,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
 // Everything the shaders need from a box probe, in probe space.
 struct ProbeSpace {
     glm::dmat4 world_to_probe{1.0};
+    glm::dvec3 half_extents{1.0};
     glm::vec3 box_min{0.0f}, box_max{0.0f}, axis_scale{1.0f}, clamp_min{0.0f}, clamp_max{0.0f};
 };
 
@@ -63,6 +64,7 @@ struct ProbeSpace {
 ProbeSpace probe_space(const Probe& probe) {
     ProbeSpace s;
     const glm::dvec3 half = 0.5 * (probe.box_max - probe.box_min);
+    s.half_extents = half;
     s.world_to_probe = glm::scale(glm::dmat4(1.0), 1.0 / half) * glm::translate(glm::dmat4(1.0), -probe.position);
     s.box_min = glm::vec3((probe.box_min - probe.position) / half);
     s.box_max = glm::vec3((probe.box_max - probe.position) / half);
@@ -111,7 +113,10 @@ VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc) {
     if (m.base_texture.id) key |= kVariantBaseTexture;
     if (const Light* light = desc.light.id ? ctx->lights.get(desc.light.id) : nullptr) {
         key |= kVariantLit;
-        if (light->shadow_probe && !(desc.shadows & LC_SHADOWS_NO_CUBEMAP)) key |= kVariantCubemapShadow;
+        if (light->shadow_probe && !(desc.shadows & LC_SHADOWS_NO_CUBEMAP)) {
+            key |= kVariantCubemapShadow;
+            if (light->radius > 0.0f) key |= kVariantAreaLight;
+        }
         if (light->shadow_map_filled && !(desc.shadows & LC_SHADOWS_NO_SHADOW_MAP)) {
             key |= kVariantShadowMap;
             if (light->shadow_map_taps == 4) key |= kVariantPcf4;
@@ -220,6 +225,10 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
         set_box_uniforms(gl, program->shadow_box, shadow_space);
         gl.Uniform3fv(program->shadow_light, 1, glm::value_ptr(light_in_probe));
         gl.Uniform1f(program->shadow_softness, light->softness);
+        const double largest_half = glm::max(shadow_space.half_extents.x,
+                                             glm::max(shadow_space.half_extents.y, shadow_space.half_extents.z));
+        gl.Uniform1f(program->shadow_light_radius, float(light->radius / largest_half));
+        gl.Uniform1f(program->shadow_lod_scale, float(shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE));
         gl.Uniform1f(program->shadow_max_lod, float(shadow_cubemap->mip_levels - 1));
         // A light inside the box has no opening between it and the shaded
         // point for the cubemap to record: the technique does not apply.

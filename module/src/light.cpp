@@ -61,6 +61,7 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& d, const char* ca
         if (!(c >= 0.0f && c <= 1.0f)) return fail("color is outside [0, 1] (or NaN)");
     if (!(d.intensity >= 0.0f) || !std::isfinite(d.intensity)) return fail("intensity is negative, NaN or inf");
     if (!(d.softness >= 0.0f) || !std::isfinite(d.softness)) return fail("softness is negative, NaN or inf");
+    if (!(d.radius >= 0.0f) || !std::isfinite(d.radius)) return fail("radius is negative, NaN or inf");
     if (d.shadow_map_size != 0 && (d.shadow_map_size < 16 || d.shadow_map_size > 4096))
         return fail("shadow_map_size is neither 0 nor in 16..4096");
     if (d.shadow_map_taps != 0 && d.shadow_map_taps != 1 && d.shadow_map_taps != 4 && d.shadow_map_taps != 16)
@@ -78,6 +79,7 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& d, const char* ca
     light->radiance = (white ? glm::vec3(1.0f) : glm::make_vec3(d.color)) * (d.intensity == 0.0f ? 1.0f : d.intensity);
     light->shadow_probe = d.shadow_probe.id;
     light->softness = d.softness;
+    light->radius = d.radius;
     light->shadow_map_size = d.shadow_map_size;
     light->shadow_map_taps = d.shadow_map_taps ? d.shadow_map_taps : 4;
     light->shadow_map_bias = d.shadow_map_bias != 0.0f ? d.shadow_map_bias : 4.0f;

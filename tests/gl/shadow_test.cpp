@@ -231,8 +231,9 @@ double penumbra_width(const std::vector<float>& visibility, const std::vector<gl
 }
 
 // Soft shadows: against a spherical area light, the error per softness
-// factor (the table in the README), the default factor's place in it, and
-// penumbrae that widen with the distance from the opening.
+// factor (the table in the README), the default factor's place in it, the
+// area-light rule (blur from the light's radius), and penumbrae that widen
+// with the distance from the opening.
 TEST_P(Shadows, SoftShadowsWidenWithDistanceAndMatchAnAreaLight) {
     constexpr float kLightRadius = 0.25f;
     const lc_probe probe = bake_probe(LC_MIPS_FILTERED);
@@ -255,7 +256,15 @@ TEST_P(Shadows, SoftShadowsWidenWithDistanceAndMatchAnAreaLight) {
         if (errors[f].mean < errors[best].mean) best = f;
     std::printf("[ measured ] lowest mean error at softness %.1f; LC_DEFAULT_SOFTNESS is %.1f\n", best,
                 double(LC_DEFAULT_SOFTNESS));
+    // The area-light rule: the blur from the light's own radius, no factor.
+    lc_light_desc area = light_desc(kLights[0], probe, 0.0f);
+    area.radius = kLightRadius;
+    ASSERT_EQ(lc_light_update(ctx_, light, &area), LC_OK);
+    const ImageError area_error = compare_rgb(draw_room(light), expected, mask, 8.0);
+    std::printf("[ measured ] radius %.2f (area-light rule) %5.2f %5.1f\n", kLightRadius, area_error.mean,
+                area_error.p99);
     EXPECT_LT(errors[best].mean, 0.7 * errors[0.0f].mean) << "blurring must bring the area light closer";
+    EXPECT_LE(area_error.mean, errors[best].mean) << "no factor to tune, and at least as close as the best one";
     ASSERT_TRUE(errors.count(LC_DEFAULT_SOFTNESS));
     EXPECT_LE(errors[LC_DEFAULT_SOFTNESS].mean, 1.1 * errors[best].mean) << "the default is the measured best";
 
@@ -270,11 +279,17 @@ TEST_P(Shadows, SoftShadowsWidenWithDistanceAndMatchAnAreaLight) {
     const double far_drawn = penumbra_width(drawn, top.position, -0.9f, -0.2f, 0.9f);
     const double near_traced = penumbra_width(traced, top.position, 0.5f, -0.2f, 0.9f);
     const double far_traced = penumbra_width(traced, top.position, -0.9f, -0.2f, 0.9f);
-    std::printf("[ measured ] penumbra 10-90%% width near / far from the opening: drawn %.3f / %.3f m, "
-                "area light %.3f / %.3f m\n", near_drawn, far_drawn, near_traced, far_traced);
+    ASSERT_EQ(lc_light_update(ctx_, light, &area), LC_OK);
+    const std::vector<float> drawn_area = drawn_visibility(draw_room(light, 0, kTopDown), top);
+    const double near_area = penumbra_width(drawn_area, top.position, 0.5f, -0.2f, 0.9f);
+    const double far_area = penumbra_width(drawn_area, top.position, -0.9f, -0.2f, 0.9f);
+    std::printf("[ measured ] penumbra 10-90%% width near / far from the opening: softness %.3f / %.3f m, "
+                "area-light rule %.3f / %.3f m, the area light itself %.3f / %.3f m\n", near_drawn, far_drawn,
+                near_area, far_area, near_traced, far_traced);
     EXPECT_GT(far_traced, 1.4 * near_traced) << "the reference's own penumbra grows (sanity)";
     EXPECT_GT(far_drawn, 1.4 * near_drawn);
     EXPECT_GT(near_drawn, 0.04) << "soft, not hard";
+    EXPECT_GT(far_area, 1.4 * near_area);
 }
 
 // A dynamic sphere through the shadow map, at each PCF setting: its shadow

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "shaders/shader_library.h"
 
@@ -18,10 +19,15 @@ struct StageOf {
     ShaderStage stage;
 };
 
+// Each distinct stage source once: variants that differ only in bits a
+// stage ignores share that stage's text (a fragment-only bit leaves the
+// vertex stage as it was), so validating it again would prove nothing new.
 std::vector<StageOf> every_stage_of_every_variant() {
     std::vector<StageOf> all;
+    std::set<std::string> seen;
     for (VariantKey key : all_variants())
-        for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment}) all.push_back({key, stage});
+        for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment})
+            if (seen.insert(variant_source(key, stage)).second) all.push_back({key, stage});
     return all;
 }
 

@@ -493,9 +493,18 @@ typedef struct lc_light { uint32_t id; } lc_light;
  * visibility = 1 - alpha. Distances are measured in half-extents so one
  * softness factor means the same for a 1 m and a 1 km room. The light is
  * meant to be outside the box (sunlight through windows, as in the seed);
- * where the light lies between P and Q, nothing static is in the way and
- * the visibility is 1. Moving the light needs no re-bake. Soft shadows need
+ * while it is inside, the ray would meet it before the box, the technique
+ * does not apply and cubemap shadows are off (visibility 1). Moving the
+ * light needs no re-bake. Soft shadows need
  * a mip chain; LC_MIPS_FILTERED makes a LOD mean a blur angle.
+ *
+ * Area-light rule (radius > 0), instead of the softness factor: a sphere
+ * of radius R casts, through the opening at Q, a disc of radius
+ * R |P - Q| / |P - light| (similar triangles), which C sees under an angle
+ * a = that / |Q - C|; the alpha is read at the LOD whose LC_MIPS_FILTERED
+ * blur is a / 2, LOD = log2(a * size / (2 LC_FILTERED_LOD_ANGLE)). The
+ * penumbra then grows with distance as a real one does, with no factor to
+ * tune; it needs an LC_MIPS_FILTERED cubemap to mean what it says.
  *
  * Shadow map (dynamic objects): with shadow_map_size > 0 the light owns a
  * depth texture. lc_light_render_shadow_map() renders the casters' depth
@@ -528,6 +537,9 @@ typedef struct lc_light_desc {
     lc_probe shadow_probe;         /* {0} = no cubemap shadows; else a box probe (see above) */
     float softness;                /* >= 0; LOD per half-extent of distance to the box (see above);
                                       0 = hard (LOD 0) */
+    float radius;                  /* >= 0, world units. > 0: the light is a sphere of this radius
+                                      and cubemap shadows take their blur from it (see above),
+                                      ignoring softness; 0 = the softness rule */
     uint32_t shadow_map_size;      /* 0 = no shadow map; else 16..4096 texels a side */
     uint32_t shadow_map_taps;      /* PCF taps: 1, 4 or 16; 0 = 4 */
     float shadow_map_bias;         /* polygon-offset units; 0 = 4 */

@@ -109,6 +109,8 @@ const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, Vari
     p.shadow_softness = location("u_shadow_softness");
     p.shadow_max_lod = location("u_shadow_max_lod");
     p.shadow_weight = location("u_shadow_weight");
+    p.shadow_light_radius = location("u_shadow_light_radius");
+    p.shadow_lod_scale = location("u_shadow_lod_scale");
     p.shadow_box = box("u_shadow_box");
     p.shadow_map = location("u_shadow_map");
     p.shadow_map_texel = location("u_shadow_map_texel");

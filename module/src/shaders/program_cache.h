@@ -26,7 +26,8 @@ struct SurfaceProgram {
     GLint environment = -1, reflectivity = -1, environment_lod = -1, ior = -1;
     BoxUniforms environment_box;
     GLint light_from_camera = -1, light_color = -1, ambient = -1;
-    GLint shadow_cubemap = -1, shadow_light = -1, shadow_softness = -1, shadow_max_lod = -1, shadow_weight = -1;
+    GLint shadow_cubemap = -1, shadow_light = -1, shadow_softness = -1, shadow_max_lod = -1, shadow_weight = -1,
+          shadow_light_radius = -1, shadow_lod_scale = -1;
     BoxUniforms shadow_box;
     GLint shadow_map = -1, shadow_map_texel = -1;
     GLint debug_output = -1;
