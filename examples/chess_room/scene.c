@@ -344,7 +344,10 @@ static void queen_profile(profile* p) {
     arc(p, 0.0f, 1.45f, 0.10f, -65, 90, 10);
 }
 
-static void sun_profile(profile* p) { arc(p, 0.0f, 0.0f, 0.4f, -90, 90, 12); }
+/* The light's marker is the light: a ball of the radius its soft shadows
+ * are computed for. */
+#define SUN_RADIUS 0.4f
+static void sun_profile(profile* p) { arc(p, 0.0f, 0.0f, SUN_RADIUS, -90, 90, 12); }
 
 /* ------------------------------------------------------------------------ */
 /* Textures, generated                                                      */
@@ -485,10 +488,10 @@ static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
     d.color[2] = 0.74f;
     d.intensity = 1.35f;
     d.shadow_probe = s->probe_box;
-    /* LOD grows with the distance to the window: a sill's shadow is sharp
-     * next to it and blurred across the room, as in the seed. The module's
-     * measured starting point suits a room of this size and probe. */
-    d.softness = LC_DEFAULT_SOFTNESS;
+    /* Soft shadows from the light's size (the area-light rule): a sill's
+     * shadow is sharp next to it and blurred across the room, with the
+     * penumbra a ball of this radius casts; no softness factor to tune. */
+    d.radius = SUN_RADIUS;
     d.shadow_map_size = settings->shadow_map_size;
     d.shadow_map_taps = settings->shadow_map_taps;
     d.label = "sun";
