@@ -10,11 +10,24 @@
 namespace lc_bench {
 namespace {
 
-// 3x5 glyphs, one row per 3 bits (MSB left): digits, '.', '-', 'e'.
-const char kGlyphChars[] = "0123456789.-e";
+// 3x5 glyphs, one row per 3 bits (MSB left): digits, '.', '-', capitals
+// (lower case is drawn as capitals), a small 'x' for sizes like 32x32, and
+// a few signs.
+const char kGlyphChars[] = "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZx/+=()";
 const uint16_t kGlyphs[] = {
-    0x7B6F, 0x2C97, 0x73E7, 0x73CF, 0x5BC9, 0x79CF, 0x79EF, 0x7249, 0x7BEF, 0x7BCF, 0x0002, 0x01C0, 0x0FE7,
+    0x7B6F, 0x2C97, 0x73E7, 0x73CF, 0x5BC9, 0x79CF, 0x79EF, 0x7249, 0x7BEF, 0x7BCF, 0x0002, 0x01C0,
+    0x2BED, 0x6BAE, 0x3923, 0x6B6E, 0x79A7, 0x79A4, 0x396B, 0x5BED, 0x7497, 0x126A, 0x5BAD, 0x4927, 0x5FED,
+    0x6B6D, 0x2B6A, 0x6BA4, 0x2B73, 0x6BAD, 0x388E, 0x7492, 0x5B6F, 0x5B6A, 0x5BFD, 0x5AAD, 0x5A92, 0x72A7,
+    0x0AA8, 0x12A4, 0x05D0, 0x0E38, 0x2922, 0x224A,
 };
+
+// The glyph index of a character, or -1 (drawn blank); an 'x' after a
+// digit is the small one ("32x32"), any other letter a capital.
+int glyph(char ch, char previous) {
+    if (ch >= 'a' && ch <= 'z' && !(ch == 'x' && previous >= '0' && previous <= '9')) ch = char(ch - 'a' + 'A');
+    const char* at = ch ? std::strchr(kGlyphChars, ch) : nullptr;
+    return at ? int(at - kGlyphChars) : -1;
+}
 
 class Canvas {
 public:
@@ -43,16 +56,17 @@ public:
     }
     // Text at (x, y) top-left, each font pixel `scale` wide; unknown characters are blank.
     void text(int x, int y, const std::string& s, Rgb c, int scale = 2) {
+        char previous = 0;
         for (char ch : s) {
-            const char* at = std::strchr(kGlyphChars, ch);
-            if (ch && at) {
-                const uint16_t g = kGlyphs[at - kGlyphChars];
+            if (glyph(ch, previous) >= 0) {
+                const uint16_t g = kGlyphs[glyph(ch, previous)];
                 for (int row = 0; row < 5; ++row)
                     for (int col = 0; col < 3; ++col)
                         if (g >> (14 - row * 3 - col) & 1)
                             for (int i = 0; i < scale * scale; ++i) set(x + col * scale + i % scale, y + row * scale + i / scale, c);
             }
             x += 4 * scale;
+            previous = ch;
         }
     }
     static int text_width(const std::string& s, int scale = 2) { return int(s.size()) * 4 * scale; }
@@ -91,7 +105,8 @@ std::vector<double> ticks(double lo, double hi, bool log) {
 
 std::vector<std::pair<double, double>> pareto_front(const std::vector<PlotPoint>& points) {
     std::vector<std::pair<double, double>> sorted;
-    for (const PlotPoint& p : points) sorted.emplace_back(p.x, p.y);
+    for (const PlotPoint& p : points)
+        if (p.on_front) sorted.emplace_back(p.x, p.y);
     std::sort(sorted.begin(), sorted.end());
     std::vector<std::pair<double, double>> front;
     for (const auto& p : sorted)
@@ -142,9 +157,40 @@ bool write_plot_png(const Plot& plot, const std::string& path, int width, int he
         for (size_t i = 1; i < s.points.size(); ++i)
             c.line(fx(s.points[i - 1].first), fy(s.points[i - 1].second), fx(s.points[i].first),
                    fy(s.points[i].second), s.color, 2);
+    for (const PlotPoint& p : plot.points) c.disc(fx(p.x), fy(p.y), 5, p.color);
+    // Labels at scale 1, each at the first of eight spots around its point
+    // that overlaps no label placed before and no point; else the spot that
+    // overlaps least, alternating sides so a crowd fans out.
+    struct Box {
+        int x0, y0, x1, y1;
+        int overlap(const Box& o) const {
+            return std::max(0, std::min(x1, o.x1) - std::max(x0, o.x0)) * std::max(0, std::min(y1, o.y1) - std::max(y0, o.y0));
+        }
+    };
+    std::vector<Box> taken;
+    for (const PlotPoint& p : plot.points) taken.push_back({fx(p.x) - 5, fy(p.y) - 5, fx(p.x) + 6, fy(p.y) + 6});
+    int alternate = 0;
     for (const PlotPoint& p : plot.points) {
-        c.disc(fx(p.x), fy(p.y), 5, p.color);
-        if (p.label >= 0) c.text(fx(p.x) + 7, fy(p.y) - 12, std::to_string(p.label), black);
+        if (p.label.empty()) continue;
+        const int w = Canvas::text_width(p.label, 1), h = 5, x = fx(p.x), y = fy(p.y);
+        const Box spots[] = {{x + 7, y - 9, x + 7 + w, y - 9 + h},     {x + 7, y + 4, x + 7 + w, y + 4 + h},
+                             {x - 7 - w, y - 9, x - 7, y - 9 + h},     {x - 7 - w, y + 4, x - 7, y + 4 + h},
+                             {x + 7, y - 2, x + 7 + w, y - 2 + h},     {x - 7 - w, y - 2, x - 7, y - 2 + h},
+                             {x - w / 2, y - 15, x - w / 2 + w, y - 10}, {x - w / 2, y + 9, x - w / 2 + w, y + 14}};
+        int best = -1, best_overlap = 1 << 30;
+        for (int k = 0; k < 8; ++k) {
+            const int i = (k + 2 * (alternate & 1)) % 8;  // odd labels try the left side first
+            const Box& s = spots[i];
+            if (s.x0 < 0 || s.y0 < 0 || s.x1 > width || s.y1 > height) continue;
+            int o = 0;
+            for (const Box& t : taken) o += s.overlap(t);
+            if (o < best_overlap) best = i, best_overlap = o;
+            if (o == 0) break;
+        }
+        ++alternate;
+        if (best < 0) continue;
+        taken.push_back(spots[best]);
+        c.text(spots[best].x0, spots[best].y0, p.label, black, 1);
     }
     return c.write(path);
 }

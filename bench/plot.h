@@ -1,5 +1,6 @@
 // A tiny rasterizer for the benchmark's plots: axes with ticks, coloured
-// points, polylines and numbers in a built-in 3x5 digit font, written as PNG.
+// points with short labels, polylines, all text in a built-in 3x5 font
+// (digits, capitals, a few signs), written as PNG.
 // No plotting dependency, so the results regenerate on any machine.
 #pragma once
 
@@ -16,7 +17,8 @@ struct Rgb {
 struct PlotPoint {
     double x, y;
     Rgb color;
-    int label;  // drawn next to the point; < 0 = none
+    std::string label;  // drawn next to the point, where it overlaps no other label if it can; "" = none
+    bool on_front = true;  // counted by pareto_front
 };
 
 struct PlotSeries {  // a polyline through points in data space
@@ -31,7 +33,7 @@ struct Plot {
 };
 
 // The Pareto front of (cost x, error y), both lower-better: the points no
-// other point beats on both, sorted by x.
+// other point beats on both, sorted by x; points with on_front false are left out.
 std::vector<std::pair<double, double>> pareto_front(const std::vector<PlotPoint>& points);
 
 // Renders `plot` at width x height into a PNG. Tick values are printed with

@@ -45,6 +45,7 @@
 #include "support/images.h"
 #include "support/room_scene.h"
 #include "support/shadow_room.h"
+#include "stability/formulations.h"
 
 namespace fs = std::filesystem;
 using lc_test::RgbaImage;
@@ -189,18 +190,27 @@ struct Truth {
     std::vector<uint8_t> mask;
 };
 
+// Where a row goes on its effect's Pareto plot: a point that counts for the
+// front (the effect's main view), a point only (another view: its ms is not
+// comparable), or not at all.
+enum class OnPlot { kFront, kPoint, kNone };
+
 struct Config {
     std::string effect, technique, setting, note;
+    std::string label;               // short name on the plot and in the table, e.g. "pv 32x32"
+    OnPlot plot = OnPlot::kFront;
     std::function<void()> frame;     // one frame (or one bake stage), not including glFinish
     const Target* target = nullptr;  // where frame() draws, for the error; null = no error
     const Truth* truth = nullptr;
     int baseline = -1;               // index in the group; -1 = itself
+    int also_vs = -1;                // a second baseline, its ratio put in the note; -1 = none
     std::vector<lc::detail::VariantKey> variants;  // the shader variants its draws use
     std::string id() const { return technique + " " + setting; }
 };
 
 struct Row {
-    std::string effect, technique, setting, note, baseline;
+    std::string effect, technique, setting, note, baseline, label;
+    OnPlot plot = OnPlot::kFront;
     double ms_median = 0, ms_min = 0, ms_max = 0, ratio = 0;
     bool timed = false, has_error = false;
     double mean_err = 0, p99_err = 0;
@@ -234,15 +244,25 @@ std::vector<Row> measure_group(const std::string& name, std::vector<Config>& gro
     for (size_t i = 0; i < group.size(); ++i) {
         const Config& c = group[i];
         Row row{c.effect, c.technique, c.setting, c.note};
+        row.label = c.label;
+        row.plot = c.plot;
         row.timed = true;
         row.ms_median = median(ms[i]);
         row.ms_min = *std::min_element(ms[i].begin(), ms[i].end());
         row.ms_max = *std::max_element(ms[i].begin(), ms[i].end());
+        auto ratio_to = [&](size_t b) {
+            std::vector<double> ratios;
+            for (int r = 0; r < reps; ++r) ratios.push_back(ms[i][size_t(r)] / ms[b][size_t(r)]);
+            return median(ratios);
+        };
         const size_t b = c.baseline < 0 ? i : size_t(c.baseline);
-        std::vector<double> ratios;
-        for (int r = 0; r < reps; ++r) ratios.push_back(ms[i][size_t(r)] / ms[b][size_t(r)]);
-        row.ratio = median(ratios);
+        row.ratio = ratio_to(b);
         row.baseline = group[b].id();
+        if (c.also_vs >= 0) {
+            char text[160];
+            std::snprintf(text, sizeof text, "%.3fx %s", ratio_to(size_t(c.also_vs)), group[size_t(c.also_vs)].id().c_str());
+            row.note = text + (row.note.empty() ? "" : "; " + row.note);
+        }
         row.variants = c.variants;
         if (c.truth) {
             c.frame();
@@ -301,15 +321,39 @@ struct Bench {
     lc_context* ctx = nullptr;
     std::vector<Row> rows;
     std::string cubemap_note;
+    std::string load_at_start;  // /proc/loadavg's first three fields: was the machine quiet?
 
     int reps() const { return opt.reps(); }
 
     void reflection_and_refraction();
+    void per_vertex_reflection(const lc_ref::Scene& environment, lc_probe infinite, lc_probe box, const Target* target);
+    void water_refraction(const lc_ref::Scene& environment, lc_probe infinite, lc_probe box, const Target* target);
+    void correction_rows(const std::string& effect, const std::string& surface, const std::string& label,
+                         const lc_ref::Mesh& mesh, const lc_material& material, const lc_test::Camera& camera,
+                         const Truth& truth, lc_probe infinite, lc_probe box, const Target* target);
     void shadows();
     void bake();
+    void precision();
+    Config draw_config(const std::string& effect, const lc_draw_desc& d, const Target* target, const Truth* truth) const;
     void scaling_resolution(lc_probe infinite, lc_probe box, const lc_ref::Mesh& floor, const lc_ref::Mesh& ball,
                             const lc_test::Camera& camera);
 };
+
+// One lc_draw of d.mesh into `target`, compared with `truth`.
+Config Bench::draw_config(const std::string& effect, const lc_draw_desc& d, const Target* target,
+                          const Truth* truth) const {
+    Config c;
+    c.effect = effect;
+    c.target = target;
+    c.truth = truth;
+    c.variants.push_back(lc::detail::variant_for(ctx, d));
+    lc_context* context = ctx;
+    c.frame = [context, d, target]() {
+        target->begin();
+        check(lc_draw(context, &d), "lc_draw");
+    };
+    return c;
+}
 
 // ---------------------------------------------------------------------------
 // Reflection, refraction and the output-resolution sweep (the textured room)
@@ -369,6 +413,7 @@ void Bench::reflection_and_refraction() {
                 c.effect = "reflection";
                 c.technique = local ? "local_box" : "infinite";
                 c.setting = "cube=" + std::to_string(cube) + (rough ? " roughness=0.3 filtered" : "");
+                c.label = std::string(local ? "box " : "inf ") + std::to_string(cube) + (rough ? " r.3" : "");
                 if (rough) c.note = "error vs a sharp mirror truth: includes the intended blur";
                 c.target = &target;
                 c.truth = &reflection_truth;
@@ -387,6 +432,7 @@ void Bench::reflection_and_refraction() {
         for (const Row& r : measure_group("reflection cube " + std::to_string(cube), group, reps()))
             rows.push_back(r);
     }
+    per_vertex_reflection(environment, main_infinite, main_box, &target);
 
     // Refraction: a glass sphere, ior 1.5 with Schlick Fresnel; the truth is
     // the single-interface refraction and the reflection mixed per pixel by
@@ -417,38 +463,131 @@ void Bench::reflection_and_refraction() {
         }
     const Truth fresnel_truth = make_truth(mixed, size), solid_truth = make_truth(solid, size);
     std::vector<Config> group;
-    auto glass_config = [&](bool local, lc_fresnel fresnel, const Truth* truth, const std::string& technique,
-                            const std::string& note) {
+    auto glass_config = [&](bool local, lc_correction correction, lc_fresnel fresnel, const Truth* truth,
+                            const std::string& technique, const std::string& label, const std::string& note) {
         lc_draw_desc d = camera_draw(glass_camera);
         d.mesh = ball_mesh;
         d.material.reflectivity = 1.0f;
         d.material.ior = 1.5f;
         d.material.fresnel = fresnel;
         d.material.environment = local ? main_box : main_infinite;
-        Config c;
-        c.effect = "refraction";
+        d.material.correction = correction;
+        Config c = draw_config("refraction", d, &target, truth);
         c.technique = technique;
         c.setting = "cube=" + std::to_string(kMainCubemap) + " ior=1.5" + (fresnel == LC_FRESNEL_SCHLICK ? " fresnel" : "");
+        c.label = label;
         c.note = note;
-        c.target = &target;
-        c.truth = truth;
         c.baseline = 0;
-        c.variants.push_back(lc::detail::variant_for(ctx, d));
-        c.frame = [this, d, &target]() {
-            target.begin();
-            check(lc_draw(ctx, &d), "lc_draw");
-        };
         group.push_back(c);
     };
-    glass_config(false, LC_FRESNEL_SCHLICK, &fresnel_truth, "infinite", "vs single-interface truth");
-    glass_config(true, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box", "vs single-interface truth");
-    glass_config(true, LC_FRESNEL_NONE, &solid_truth, "local_box single_interface",
-                 "vs the solid's two-interface truth: the cost of one interface");
+    glass_config(false, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_SCHLICK, &fresnel_truth, "infinite", "inf",
+                 "vs single-interface truth");
+    glass_config(true, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box", "box",
+                 "vs single-interface truth");
+    glass_config(true, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_NONE, &solid_truth, "local_box single_interface",
+                 "box 1 interface", "vs the solid's two-interface truth: the cost of one interface");
+    glass_config(true, LC_CORRECTION_PER_VERTEX, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box per_vertex",
+                 "pv glass", "vs single-interface truth; sphere 48x96");
+    group.back().baseline = 1;  // per fragment on the same mesh
+    group.back().also_vs = 0;
     for (const Row& r : measure_group("refraction", group, reps())) rows.push_back(r);
+    water_refraction(environment, main_infinite, main_box, &target);
 
     scaling_resolution(main_infinite, main_box, floor, ball, reflection_camera);
     check(lc_mesh_destroy(ctx, floor_mesh), "mesh destroy");
     check(lc_mesh_destroy(ctx, ball_mesh), "mesh destroy");
+}
+
+// One surface three ways, timed together: the infinite cubemap, the box
+// corrected per fragment (ratio to infinite) and per vertex (ratio to per
+// fragment, to infinite in the note). Only the per-vertex row is plotted, as
+// a point off the front: its view is not the plot's main one.
+void Bench::correction_rows(const std::string& effect, const std::string& surface, const std::string& label,
+                            const lc_ref::Mesh& mesh, const lc_material& material, const lc_test::Camera& camera,
+                            const Truth& truth, lc_probe infinite, lc_probe box, const Target* target) {
+    lc_mesh module_mesh{0};
+    check(lc_test::create_module_mesh(ctx, mesh, &module_mesh), "mesh");
+    std::vector<Config> group;
+    const char* techniques[] = {"infinite", "local_box", "local_box per_vertex"};
+    const char* prefixes[] = {"inf ", "pf ", "pv "};
+    for (int k = 0; k < 3; ++k) {
+        lc_draw_desc d = camera_draw(camera);
+        d.mesh = module_mesh;
+        d.material = material;
+        d.material.environment = k == 0 ? infinite : box;
+        d.material.correction = k == 2 ? LC_CORRECTION_PER_VERTEX : LC_CORRECTION_PER_FRAGMENT;
+        Config c = draw_config(effect, d, target, &truth);
+        c.technique = techniques[k];
+        c.setting = "cube=" + std::to_string(kMainCubemap) + " " + surface;
+        c.label = prefixes[k] + label;
+        c.plot = k == 2 ? OnPlot::kPoint : OnPlot::kNone;
+        c.baseline = k == 2 ? 1 : 0;
+        c.also_vs = k == 2 ? 0 : -1;
+        group.push_back(c);
+    }
+    for (const Row& r : measure_group(effect + " " + surface, group, reps())) rows.push_back(r);
+    check(lc_mesh_destroy(ctx, module_mesh), "mesh destroy");
+}
+
+// Per-vertex correction mesh by mesh, in the views tests/gl/reflection_test
+// measures it from: the mirror sphere, and the floor mirror (about 4 m x 4 m)
+// as 2 triangles and cut finer, down to the chess-room demo's floor cells
+// (8 m / 48 = 0.167 m, so 24x24 here) and past them.
+void Bench::per_vertex_reflection(const lc_ref::Scene& environment, lc_probe infinite, lc_probe box,
+                                  const Target* target) {
+    lc_material mirror{};
+    mirror.reflectivity = 1.0f;
+    const lc_ref::SecondaryRay reflection{lc_ref::SecondaryRay::Kind::kReflection};
+    auto truth_of = [&](const lc_ref::Mesh& mesh, const lc_test::Camera& camera) {
+        lc_ref::Scene surface;
+        surface.add_mesh(mesh);
+        surface.commit();
+        return make_truth(lc_ref::trace(surface, environment, lc_test::reference_view(camera, size), reflection), size);
+    };
+    progress("tracing the per-vertex reflection truths at %u^2", size);
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    const lc_ref::Mesh ball = lc_test::sphere(centre, 0.55f);
+    const lc_test::Camera ball_view{{-1.5f, 1.5f, 1.6f}, centre, 45.0f};
+    const Truth ball_truth = truth_of(ball, ball_view);
+    correction_rows("reflection", "sphere 48x96", "sphere", ball, mirror, ball_view, ball_truth, infinite, box, target);
+
+    const lc_test::Room room;
+    const lc_ref::Mesh floor = lc_test::floor_mirror(room);
+    const lc_test::Camera floor_view{{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}};
+    const Truth floor_truth = truth_of(floor, floor_view);  // the same plane however it is cut
+    correction_rows("reflection", "floor 2 triangles", "2 tri", floor, mirror, floor_view, floor_truth, infinite, box,
+                    target);
+    for (int n : {8, 24, 32, 64}) {
+        const std::string cut = std::to_string(n) + "x" + std::to_string(n);
+        correction_rows("reflection", "floor " + cut + " quads" + (n == 24 ? " (demo density)" : ""),
+                        cut + (n == 24 ? " demo" : ""), lc_test::subdivided(floor, n), mirror, floor_view,
+                        floor_truth, infinite, box, target);
+    }
+}
+
+// Water (ior 1.33, refraction alone, as the refraction test's view from
+// above): per vertex on its 2 triangles and on a grid of the demo's cell
+// size (the plane is about 5 m across: 30x30).
+void Bench::water_refraction(const lc_ref::Scene& environment, lc_probe infinite, lc_probe box, const Target* target) {
+    const lc_test::Room room;
+    const lc_ref::Mesh water = lc_test::water_plane(room, 0.8f);
+    const lc_test::Camera above{{0.2f, 2.0f, 1.5f}, {0.0f, 0.0f, -1.0f}};
+    lc_ref::Scene surface;
+    surface.add_mesh(water);
+    surface.commit();
+    progress("tracing the water truth at %u^2", size);
+    const Truth truth = make_truth(lc_ref::trace(surface, environment, lc_test::reference_view(above, size),
+                                                 {lc_ref::SecondaryRay::Kind::kRefraction, 1.33f}),
+                                   size);
+    lc_material m{};
+    m.reflectivity = 1.0f;
+    m.ior = 1.33f;
+    m.fresnel = LC_FRESNEL_NONE;  // the refracted ray alone, as the truth traces it
+    m.double_sided = 1;
+    correction_rows("refraction", "water ior=1.33 2 triangles", "water 2 tri", water, m, above, truth, infinite, box,
+                    target);
+    correction_rows("refraction", "water ior=1.33 30x30 quads (demo density)", "water 30x30", lc_test::subdivided(water, 30),
+                    m, above, truth, infinite, box, target);
 }
 
 // Frame time of the mirrors against the output resolution, infinite and box.
@@ -553,11 +692,14 @@ void Bench::shadows() {
     check(lc_probe_create(ctx, &pd, &probe), "shadow probe");
 
     std::vector<lc_light> lights;
-    auto make_light = [&](glm::vec3 position, lc_probe shadow_probe, uint32_t map_size, uint32_t taps) {
+    // radius 0: the softness rule; > 0: the area-light rule (softness ignored).
+    auto make_light = [&](glm::vec3 position, lc_probe shadow_probe, uint32_t map_size, uint32_t taps,
+                          float radius = 0.0f) {
         lc_light_desc d{};
         std::copy_n(glm::value_ptr(position), 3, d.position);
         d.shadow_probe = shadow_probe;
         d.softness = LC_DEFAULT_SOFTNESS;
+        d.radius = radius;
         d.shadow_map_size = map_size;
         d.shadow_map_taps = taps;
         lc_light light{0};
@@ -600,6 +742,7 @@ void Bench::shadows() {
     group.push_back(shadow_config("shadow_map", "map=1024 pcf=4 room casters", make_light(light_position, {0}, 1024, 4),
                                   LC_SHADOWS_NO_CUBEMAP, room_casters, &room_truth));
     group.back().note = "baseline; the room's own meshes re-rendered into the map every frame";
+    group.back().label = "SM 1024/4";
     const std::vector<uint32_t> map_sizes = opt.quick ? std::vector<uint32_t>{1024} : std::vector<uint32_t>{512, 1024, 2048};
     for (uint32_t map : map_sizes)
         for (uint32_t taps : {1u, 4u, 16u}) {
@@ -608,12 +751,19 @@ void Bench::shadows() {
                                           "map=" + std::to_string(map) + " pcf=" + std::to_string(taps) + " room casters",
                                           make_light(light_position, {0}, map, taps), LC_SHADOWS_NO_CUBEMAP,
                                           room_casters, &room_truth));
+            group.back().label = "SM " + std::to_string(map) + "/" + std::to_string(taps);
         }
     group.push_back(shadow_config("cubemap_soft", "bake=256 filtered softness=1.5",
                                   make_light(light_position, probe, 0, 0), 0, {}, &room_truth));
+    group.back().label = "cube 1.5";
+    group.push_back(shadow_config("cubemap_soft", "bake=256 filtered radius=0.25 (area-light rule)",
+                                  make_light(light_position, probe, 0, 0, kLightRadius), 0, {}, &room_truth));
+    group.back().label = "cube r.25";
+    group.back().note = "the light's radius as the truth's; no factor to tune";
     group.push_back(shadow_config("cubemap+shadow_map", "bake=256 softness=1.5 + map=1024 pcf=4 sphere caster",
                                   make_light(light_position, probe, 1024, 4), 0, {sphere_caster}, &sphere_truth));
     group.back().note = "static room from the cubemap, dynamic sphere from the map; truth includes the sphere";
+    group.back().label = "cube+SM";
     for (Config& c : group) c.baseline = 0;
     for (const Row& r : measure_group("shadows", group, reps())) rows.push_back(r);
 
@@ -776,6 +926,46 @@ void Bench::bake() {
 }
 
 // ---------------------------------------------------------------------------
+// Precision: the corrected lookup direction at fp32 and emulated fp16 over
+// the stability work's extreme matrix (tests/stability), in texels of a
+// 256^2 face against the exact answer. CPU arithmetic: nothing to time.
+
+void Bench::precision() {
+    using lc::detail::Half;
+    const std::vector<lc_stability::Case> matrix = lc_stability::extreme_matrix();
+    auto add = [&](const std::string& technique, glm::dvec3 (*direction)(const lc_stability::Case&), double margin) {
+        std::vector<double> errors;
+        for (const lc_stability::Case& c : matrix) {
+            const double e = lc_stability::angle_in_texels(direction(c), lc_stability::exact_direction(c, margin));
+            if (std::isfinite(e)) errors.push_back(e);
+        }
+        std::sort(errors.begin(), errors.end());
+        Row r;
+        r.effect = "precision";
+        r.technique = technique + " (texels)";
+        r.plot = OnPlot::kNone;
+        r.pixels = errors.size();
+        r.has_error = !errors.empty();
+        if (r.has_error) {
+            double sum = 0;
+            for (double e : errors) sum += e;
+            r.mean_err = sum / double(errors.size());
+            r.p99_err = errors[size_t(std::ceil(0.99 * double(errors.size()))) - 1];  // nearest rank
+        }
+        char text[200];
+        std::snprintf(text, sizeof text, "%zu cases, error in texels of a 256^2 face; max %.3g; non-finite %zu",
+                      matrix.size(), r.has_error ? errors.back() : 0.0, matrix.size() - errors.size());
+        r.setting = text;
+        rows.push_back(r);
+    };
+    add("robust fp32", lc_stability::robust_direction<float>, lc_stability::inside_margin<float>());
+    add("robust fp16", lc_stability::robust_direction<Half>, lc_stability::inside_margin<Half>());
+    add("naive fp32", lc_stability::naive_direction<float>, lc_stability::inside_margin<float>());
+    add("naive fp16", lc_stability::naive_direction<Half>, lc_stability::inside_margin<Half>());
+    progress("precision: %zu extreme-matrix cases at fp32 and fp16", matrix.size());
+}
+
+// ---------------------------------------------------------------------------
 // Static cost per shader variant: ops in optimized SPIR-V
 
 struct StaticCost {
@@ -849,6 +1039,15 @@ std::string fmt(double v, int decimals = 3) {
     return buf;
 }
 
+// An error figure: fixed decimals, or 2 significant digits under 1, where
+// fixed decimals lose it (the precision rows' fp32 errors are ~1e-4 texels).
+std::string error_cell(double v, int decimals) {
+    if (v == 0 || std::abs(v) >= 1) return fmt(v, decimals);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2g", v);
+    return buf;
+}
+
 std::string csv_field(const std::string& s) {
     if (s.find_first_of(",\"") == std::string::npos) return s;
     std::string q = "\"";
@@ -863,7 +1062,7 @@ void write_csv(const std::vector<Row>& rows, const fs::path& path) {
         out << csv_field(r.effect) << ',' << csv_field(r.technique) << ',' << csv_field(r.setting) << ',';
         if (r.timed) out << fmt(r.ms_median) << ',' << fmt(r.ms_min) << ',' << fmt(r.ms_max) << ',' << fmt(r.ratio) << ',' << csv_field(r.baseline) << ',';
         else out << ",,,,,";
-        if (r.has_error) out << fmt(r.mean_err) << ',' << fmt(r.p99_err);
+        if (r.has_error) out << error_cell(r.mean_err, 3) << ',' << error_cell(r.p99_err, 3);
         else out << ',';
         out << '\n';
     }
@@ -873,22 +1072,29 @@ const lc_bench::Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, 
                                   {23, 190, 207}, {140, 86, 75}, {227, 119, 194}};
 
 // A Pareto plot of one effect: error (mean) against ms, colour per technique,
-// each point labelled with its row number in summary.md.
-std::string pareto_plot(const std::vector<Row>& rows, const std::string& effect, const fs::path& out,
-                        const std::map<const Row*, int>& numbers) {
+// each point labelled with its row's label in summary.md.
+std::string pareto_plot(const std::vector<Row>& rows, const std::string& effect, const fs::path& out) {
     lc_bench::Plot plot;
     std::vector<std::string> techniques;
+    bool off_front = false;
     for (const Row& r : rows) {
-        if (r.effect != effect || !r.has_error) continue;
+        if (r.effect != effect || !r.has_error || r.plot == OnPlot::kNone) continue;
         auto it = std::find(techniques.begin(), techniques.end(), r.technique);
         if (it == techniques.end()) it = techniques.insert(techniques.end(), r.technique);
         const size_t colour = size_t(it - techniques.begin()) % (sizeof kPalette / sizeof kPalette[0]);
-        plot.points.push_back({r.ms_median, r.mean_err, kPalette[colour], numbers.at(&r)});
+        plot.points.push_back({r.ms_median, r.mean_err, kPalette[colour], r.label, r.plot == OnPlot::kFront});
+        off_front |= r.plot == OnPlot::kPoint;
     }
     plot.lines.push_back({lc_bench::pareto_front(plot.points), {60, 60, 60}});
     const std::string file = "pareto_" + effect + ".png";
     lc_bench::write_plot_png(plot, (out / file).string());
-    std::string legend = "`" + file + "`: x = ms (median), y = mean error (0-255), grey line = Pareto front, number = row # above; colours: ";
+    std::string legend = "`" + file + "`: x = ms (median), y = mean error (0-255), grey line = Pareto front, label = the "
+                         "table's label column";
+    if (off_front)
+        legend += " (points drawn in their own mesh's view, the per-vertex rows \"pv ...\" of the per-mesh groups, are "
+                  "plotted but left out of the front: their ms is of another view; the per-mesh infinite and per-fragment "
+                  "rows are in the table only)";
+    legend += "; colours: ";
     const char* names[] = {"blue", "red", "green", "purple", "orange", "cyan", "brown", "pink"};
     for (size_t i = 0; i < techniques.size(); ++i)
         legend += std::string(i ? ", " : "") + names[i % 8] + " = " + techniques[i];
@@ -937,6 +1143,42 @@ std::string doubling_report(const std::vector<std::pair<double, double>>& xy, co
     return "time ratio per doubling of " + what + ": " + s + ". " + verdict + ".";
 }
 
+// The per-vertex target: mean error under 2/255 on the demo's meshes (its
+// floor's cell size, the sphere for its lathe pieces), or where it breaks.
+void per_vertex_target(const std::vector<Row>& rows, std::ostream& md) {
+    constexpr double kTarget = 2.0;
+    std::string list;
+    const Row *demo = nullptr, *ball = nullptr, *two = nullptr, *coarse = nullptr;
+    for (const Row& r : rows) {
+        if (r.technique != "local_box per_vertex") continue;
+        const Row* pf = find_row(rows, r.effect, "local_box", r.setting);
+        list += std::string(list.empty() ? "" : "; ") + r.effect + " " + r.setting.substr(r.setting.find(' ') + 1) + " " +
+                fmt(r.mean_err, 2) + (pf ? " (per fragment " + fmt(pf->mean_err, 2) + ")" : "") + " at " + fmt(r.ratio, 2) +
+                "x the per-fragment cost";
+        if (r.effect != "reflection") continue;
+        if (r.setting.find("demo density") != std::string::npos) demo = &r;
+        if (r.setting.find("sphere 48x96") != std::string::npos) ball = &r;
+        if (r.setting.find("2 triangles") != std::string::npos) two = &r;
+        if (r.setting.find("8x8 ") != std::string::npos) coarse = &r;
+    }
+    md << "- **Per-vertex correction: mean error under 2/255 on the demo's meshes, or say where it breaks**: mean error per "
+          "vertex, mesh by mesh: " << list << ".";
+    if (!demo || !ball) return void(md << "\n");
+    auto verdict = [&](const Row* r) { return fmt(r->mean_err, 2) + (r->mean_err < kTarget ? " (met)" : " (missed)"); };
+    md << " On the demo's meshes: the floor at the demo's cell size (0.167 m: 24x24 quads on this 4 m floor) " << verdict(demo)
+       << "; the 48x96 mirror sphere, standing in for the lathe pieces, " << verdict(ball) << ".";
+    if (two && coarse) {
+        const Row* pf = find_row(rows, "reflection", "local_box", demo->setting);
+        md << " Where it breaks: across large triangles near the box, where the corrected direction is far from linear "
+              "over a triangle: the floor of 2 triangles " << fmt(two->mean_err, 1) << ", cut 8x8 " << fmt(coarse->mean_err, 1)
+           << ". The error falls as the cells shrink (the floor rows above), but at the demo's floor density it is "
+           << fmt(demo->mean_err, 2) << (pf ? " against per fragment's " + fmt(pf->mean_err, 2) + " on the same view" : "")
+           << (demo->mean_err < kTarget ? ": under the target." : ": the demo's --quality low floor misses the target; a finer floor "
+               "(see the 32x32 and 64x64 rows) or per-fragment correction is what meets it.");
+    }
+    md << "\n";
+}
+
 void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, StaticCost>& costs, const fs::path& out,
                     double seconds) {
     const std::vector<Row>& rows = bench.rows;
@@ -951,14 +1193,12 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
        << "- cubemap: " << kMainCubemap << "^2 faces wherever a row does not state its size; shadow probe baked at 256^2, LC_MIPS_FILTERED\n"
        << "- run: " << (bench.opt.quick ? "--quick" : "full") << ", " << bench.reps()
        << " timed rounds per configuration (bake stages: 5) after warm-up, each frame bounded by glFinish; "
-       << "took " << fmt(seconds, 0) << " s\n"
+       << "took " << fmt(seconds, 0) << " s; load average (1, 5, 15 min) at its start: " << bench.load_at_start << "\n"
        << "- ms: median (min-max) of the timed rounds. ratio: median over rounds of this row / its baseline row in the same round "
        << "(baseline and candidates are run round-robin). Errors: mean and 99th percentile of the per-channel RGB difference in "
-       << "0-255 against the Embree ground truth of the same view, over the surface's pixels eroded by one.\n\n";
+       << "0-255 against the Embree ground truth of the same view, over the surface's pixels eroded by one; "
+       << "except the precision rows, whose errors are in texels of a 256^2 cubemap face (their technique says so).\n\n";
 
-    std::map<const Row*, int> numbers;
-    int n = 0;
-    for (const Row& r : rows) numbers[&r] = ++n;
     const std::pair<const char*, const char*> sections[] = {
         {"reflection", "Mirror floor and mirror sphere in the textured room. Rows with roughness 0.3 read a LC_MIPS_FILTERED chain and are compared with the sharp mirror truth, so their error is mostly the intended blur, not a defect."},
         {"refraction", "Glass sphere, ior 1.5. With Fresnel the truth mixes the single-interface refraction and the reflection by Schlick's F of the hit's normal. The `single_interface` row compares the module's one interface with the solid's two-interface truth (kTwoInterfaces): the error of the approximation itself."},
@@ -967,18 +1207,24 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
         {"scaling_resolution", "Mirror floor + sphere at growing output resolution."},
         {"scaling_draws", "N lit passes over the room, each with its own light and cubemap shadows (draws = passes x room meshes)."},
         {"scaling_casters", "One sphere caster of growing tessellation through a 1024^2 shadow map, PCF 4, plus the lit room."},
+        {"precision", "The corrected lookup direction computed on the CPU over the stability work's extreme matrix (tests/stability: zero and axial directions, points on and outside the box, boxes from 1 mm to 1:10000 aspect, offsets to 1e5), at fp32 and at emulated fp16 (lc::detail::Half, the mediump epsilon and margin), by the module's robust formulation and the seed's naive one. **mean err and p99 err are in texels of a 256^2 face here, not 0-255**: the angle to the exact double-precision answer; the non-finite results are counted in the setting and left out of the mean and p99. No timing: CPU emulation says nothing of a GPU's speed."},
     };
     for (const auto& [effect, text] : sections) {
-        md << "## " << effect << "\n\n" << text << "\n\n| # | technique | setting | ms median (min-max) | ratio | baseline | mean err | p99 err | note |\n|---|---|---|---|---|---|---|---|---|\n";
+        md << "## " << effect << "\n\n" << text << "\n\n| label | technique | setting | ms median (min-max) | ratio | baseline | mean err | p99 err | note |\n|---|---|---|---|---|---|---|---|---|\n";
         for (const Row& r : rows) {
             if (r.effect != effect) continue;
-            md << "| " << numbers[&r] << " | " << r.technique << " | " << r.setting << " | " << fmt(r.ms_median, 2) << " ("
-               << fmt(r.ms_min, 2) << "-" << fmt(r.ms_max, 2) << ") | " << fmt(r.ratio, 3) << " | " << r.baseline << " | "
-               << (r.has_error ? fmt(r.mean_err, 2) : "") << " | " << (r.has_error ? fmt(r.p99_err, 1) : "") << " | " << r.note << " |\n";
+            md << "| " << r.label << " | " << r.technique << " | " << r.setting << " | ";
+            if (r.timed)
+                md << fmt(r.ms_median, 2) << " (" << fmt(r.ms_min, 2) << "-" << fmt(r.ms_max, 2) << ") | " << fmt(r.ratio, 3)
+                   << " | " << r.baseline;
+            else
+                md << " |  | ";
+            md << " | " << (r.has_error ? error_cell(r.mean_err, 2) : "") << " | " << (r.has_error ? error_cell(r.p99_err, 1) : "")
+               << " | " << r.note << " |\n";
         }
         md << "\n";
         if (std::string(effect) == "reflection" || std::string(effect) == "refraction" || std::string(effect) == "shadows")
-            md << pareto_plot(rows, effect, out, numbers) << ".\n\n";
+            md << pareto_plot(rows, effect, out) << ".\n\n";
     }
 
     // Targets.
@@ -1007,10 +1253,14 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
             md << " The most accurate shadow map measured (" << best->setting << ") has mean error " << fmt(best->mean_err, 2)
                << " at " << fmt(best->ms_median, 2) << " ms; the cubemap shadows cost " << fmt(cube->ms_median / best->ms_median, 3)
                << "x that.";
+        if (const Row* area = find_row(rows, "shadows", "cubemap_soft", "bake=256 filtered radius="))
+            md << " The area-light rule (lc_light_desc.radius = the truth's 0.25 m) costs " << fmt(area->ratio, 3)
+               << "x the map at mean error " << fmt(area->mean_err, 2) << " (p99 " << fmt(area->p99_err, 1) << "), with no factor to tune.";
         md << " The map is hard (PCF only softens a texel or two) while the truth is an area light, so its error is mostly the missing penumbra; "
               "the cubemap's softness widens with distance from the opening as the truth's does.\n";
     }
-    md << "- **Per-vertex correction**: not built yet (see below).\n\n";
+    per_vertex_target(rows, md);
+    md << "\n";
 
     // Scaling.
     md << "## Scaling\n\n";
@@ -1021,7 +1271,7 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
             if (r.effect == "scaling_resolution") {
                 const double s = std::stod(r.setting.substr(r.setting.find('=') + 1));
                 (r.technique == "local_box" ? local : infinite).emplace_back(s * s, r.ms_median);
-                plot.points.push_back({s, r.ms_median, kPalette[r.technique == "local_box" ? 1 : 0], -1});
+                plot.points.push_back({s, r.ms_median, kPalette[r.technique == "local_box" ? 1 : 0], ""});
             }
         lc_bench::PlotSeries a{{}, kPalette[1]}, b{{}, kPalette[0]};
         for (auto [p, ms] : local) a.points.emplace_back(std::sqrt(p), ms);
@@ -1060,10 +1310,10 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
         else md << " |  |  | (" << c.why << ") |\n";
     }
     md << "\n## Not measured yet\n\n"
-       << "- Per-vertex against per-fragment local correction: the module corrects per fragment only; there is no per-vertex mode to time.\n"
-       << "- Precision modes (mediump against highp correction): the module builds highp variants only; the mediump epsilon exists in the "
-          "GLSL but no API selects it.\n"
-       << "No rows are emitted for either.\n";
+       << "- A mediump (fp16) shader variant on a GPU: the module builds highp variants only; the precision rows emulate fp16 on "
+          "the CPU (lc::detail::Half, the mediump epsilon and margin) over the extreme matrix instead, with no timing.\n"
+       << "- Per-vertex correction on the chess-room demo's own meshes: the floor grid at the demo's cell size and the 48x96 "
+          "sphere (for the 64-segment lathe pieces) stand in for them, in the textured room.\n";
 }
 
 }  // namespace
@@ -1097,6 +1347,12 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     Bench bench;
     bench.opt = opt;
+    {
+        std::ifstream load("/proc/loadavg");
+        std::string one, five, fifteen;
+        load >> one >> five >> fifteen;
+        bench.load_at_start = one.empty() ? "unknown" : one + ", " + five + ", " + fifteen;
+    }
     bench.size = opt.size ? opt.size : (opt.quick ? 256 : 512);
     const fs::path out(opt.out);
     fs::create_directories(out);
@@ -1123,6 +1379,7 @@ int main(int argc, char** argv) {
     bench.reflection_and_refraction();
     bench.shadows();
     bench.bake();
+    bench.precision();
 
     // Static costs of every variant the rows drew with.
     std::set<lc::detail::VariantKey> keys;
