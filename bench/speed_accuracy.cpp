@@ -474,7 +474,7 @@ void Bench::reflection_and_refraction() {
         d.material.correction = correction;
         Config c = draw_config("refraction", d, &target, truth);
         c.technique = technique;
-        c.setting = "cube=" + std::to_string(kMainCubemap) + " ior=1.5" + (fresnel == LC_FRESNEL_SCHLICK ? " fresnel" : "");
+        c.setting = "cube=" + std::to_string(kMainCubemap) + " glass sphere 48x96 ior=1.5" + (fresnel == LC_FRESNEL_SCHLICK ? " fresnel" : "");
         c.label = label;
         c.note = note;
         c.baseline = 0;
@@ -487,7 +487,7 @@ void Bench::reflection_and_refraction() {
     glass_config(true, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_NONE, &solid_truth, "local_box single_interface",
                  "box 1 interface", "vs the solid's two-interface truth: the cost of one interface");
     glass_config(true, LC_CORRECTION_PER_VERTEX, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box per_vertex",
-                 "pv glass", "vs single-interface truth; sphere 48x96");
+                 "pv glass", "vs single-interface truth");
     group.back().baseline = 1;  // per fragment on the same mesh
     group.back().also_vs = 0;
     for (const Row& r : measure_group("refraction", group, reps())) rows.push_back(r);
@@ -1148,7 +1148,7 @@ std::string doubling_report(const std::vector<std::pair<double, double>>& xy, co
 void per_vertex_target(const std::vector<Row>& rows, std::ostream& md) {
     constexpr double kTarget = 2.0;
     std::string list;
-    const Row *demo = nullptr, *ball = nullptr, *two = nullptr, *coarse = nullptr;
+    const Row *demo = nullptr, *ball = nullptr, *two = nullptr, *coarse = nullptr, *finest = nullptr, *meets = nullptr;
     for (const Row& r : rows) {
         if (r.technique != "local_box per_vertex") continue;
         const Row* pf = find_row(rows, r.effect, "local_box", r.setting);
@@ -1160,6 +1160,10 @@ void per_vertex_target(const std::vector<Row>& rows, std::ostream& md) {
         if (r.setting.find("sphere 48x96") != std::string::npos) ball = &r;
         if (r.setting.find("2 triangles") != std::string::npos) two = &r;
         if (r.setting.find("8x8 ") != std::string::npos) coarse = &r;
+        if (r.setting.find(" floor ") != std::string::npos) {
+            finest = &r;  // the floor rows run coarse to fine
+            if (!meets && r.mean_err < kTarget) meets = &r;
+        }
     }
     md << "- **Per-vertex correction: mean error under 2/255 on the demo's meshes, or say where it breaks**: mean error per "
           "vertex, mesh by mesh: " << list << ".";
@@ -1173,8 +1177,13 @@ void per_vertex_target(const std::vector<Row>& rows, std::ostream& md) {
               "over a triangle: the floor of 2 triangles " << fmt(two->mean_err, 1) << ", cut 8x8 " << fmt(coarse->mean_err, 1)
            << ". The error falls as the cells shrink (the floor rows above), but at the demo's floor density it is "
            << fmt(demo->mean_err, 2) << (pf ? " against per fragment's " + fmt(pf->mean_err, 2) + " on the same view" : "")
-           << (demo->mean_err < kTarget ? ": under the target." : ": the demo's --quality low floor misses the target; a finer floor "
-               "(see the 32x32 and 64x64 rows) or per-fragment correction is what meets it.");
+           << (demo->mean_err < kTarget ? ": under the target." : ": the demo's --quality low floor misses the target. ");
+        if (demo->mean_err >= kTarget) {
+            if (meets) md << "The coarsest floor measured that meets it is " << meets->setting.substr(meets->setting.find("floor")) << ".";
+            else md << "No floor cut measured meets it (the finest, " << finest->setting.substr(finest->setting.find("floor"))
+                    << ", is " << fmt(finest->mean_err, 2) << "), while per fragment is " << (pf ? fmt(pf->mean_err, 2) : "?")
+                    << " on any cut: on this view the target is within reach of per-fragment correction only.";
+        }
     }
     md << "\n";
 }
