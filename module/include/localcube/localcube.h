@@ -93,7 +93,7 @@ extern "C" {
 #define LC_MAKE_VERSION(major, minor, patch) (((major) << 22) | ((minor) << 12) | (patch))
 /* The API this header describes. Compare with lc_api_version() at run time
  * to detect a header/library mismatch. */
-#define LC_API_VERSION LC_MAKE_VERSION(0, 1, 0)
+#define LC_API_VERSION LC_MAKE_VERSION(0, 2, 0)
 
 /* The LC_API_VERSION the library was built with. */
 LC_API uint32_t lc_api_version(void);
