@@ -667,29 +667,8 @@ void Bench::shadows() {
     const Truth sphere_truth = light_truth(lc_ref::trace_light(truth_room, truth_room_and_sphere, view, area));
 
     // The static room baked once into the shadow probe.
-    std::vector<lc_bake_item> items;
-    for (lc_mesh mesh : meshes) {
-        lc_bake_item item{};
-        item.mesh = mesh;
-        item.material.base_color[0] = item.material.base_color[1] = item.material.base_color[2] = 0.8f;
-        items.push_back(item);
-    }
-    lc_bake_desc bake{};
-    std::copy_n(glm::value_ptr(room.capture), 3, bake.position);
-    bake.size = 256;
-    bake.mips = LC_MIPS_FILTERED;
-    bake.items = items.data();
-    bake.item_count = uint32_t(items.size());
-    lc_cubemap shadow_cubemap{0};
-    check(lc_cubemap_bake(ctx, &bake, &shadow_cubemap), "shadow bake");
-    lc_probe_desc pd{};
-    pd.cubemap = shadow_cubemap;
-    pd.proxy = LC_PROXY_BOX;
-    std::copy_n(glm::value_ptr(room.capture), 3, pd.position);
-    std::copy_n(glm::value_ptr(room.box_min), 3, pd.box_min);
-    std::copy_n(glm::value_ptr(room.box_max), 3, pd.box_max);
     lc_probe probe{0};
-    check(lc_probe_create(ctx, &pd, &probe), "shadow probe");
+    check(lc_test::bake_shadow_room_probe(ctx, room, meshes, 256, LC_MIPS_FILTERED, &probe), "shadow bake");
 
     std::vector<lc_light> lights;
     // radius 0: the softness rule; > 0: the area-light rule (softness ignored).

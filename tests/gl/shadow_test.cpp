@@ -58,29 +58,8 @@ protected:
     // The room baked from its capture point into a probe: opaque walls,
     // the windows open (alpha 0).
     lc_probe bake_probe(lc_mip_mode mips) {
-        std::vector<lc_bake_item> items;
-        for (lc_mesh mesh : meshes_) {
-            lc_bake_item item{};
-            item.mesh = mesh;
-            item.material.base_color[0] = item.material.base_color[1] = item.material.base_color[2] = 0.8f;
-            items.push_back(item);
-        }
-        lc_bake_desc bake{};
-        std::copy_n(glm::value_ptr(room_.capture), 3, bake.position);
-        bake.size = kBakeSize;
-        bake.mips = mips;
-        bake.items = items.data();
-        bake.item_count = uint32_t(items.size());
-        lc_cubemap cubemap{0};
-        EXPECT_EQ(lc_cubemap_bake(ctx_, &bake, &cubemap), LC_OK) << log_.errors();
-        lc_probe_desc p{};
-        p.cubemap = cubemap;
-        p.proxy = LC_PROXY_BOX;
-        std::copy_n(glm::value_ptr(room_.capture), 3, p.position);
-        std::copy_n(glm::value_ptr(room_.box_min), 3, p.box_min);
-        std::copy_n(glm::value_ptr(room_.box_max), 3, p.box_max);
         lc_probe probe{0};
-        EXPECT_EQ(lc_probe_create(ctx_, &p, &probe), LC_OK) << log_.errors();
+        EXPECT_EQ(bake_shadow_room_probe(ctx_, room_, meshes_, kBakeSize, mips, &probe), LC_OK) << log_.errors();
         return probe;
     }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <glm/gtc/type_ptr.hpp>
+
 namespace lc_test {
 namespace {
 
@@ -41,6 +43,32 @@ std::vector<lc_ref::Mesh> shadow_room_meshes(const ShadowRoom& room) {
     };
     add_wall_with_windows(room, &meshes);
     return meshes;
+}
+
+lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const std::vector<lc_mesh>& meshes,
+                                 uint32_t size, lc_mip_mode mips, lc_probe* out) {
+    std::vector<lc_bake_item> items;
+    for (lc_mesh mesh : meshes) {
+        lc_bake_item item{};
+        item.mesh = mesh;
+        item.material.base_color[0] = item.material.base_color[1] = item.material.base_color[2] = 0.8f;
+        items.push_back(item);
+    }
+    lc_bake_desc bake{};
+    std::copy_n(glm::value_ptr(room.capture), 3, bake.position);
+    bake.size = size;
+    bake.mips = mips;
+    bake.items = items.data();
+    bake.item_count = uint32_t(items.size());
+    lc_cubemap cubemap{0};
+    if (lc_result r = lc_cubemap_bake(ctx, &bake, &cubemap)) return r;
+    lc_probe_desc p{};
+    p.cubemap = cubemap;
+    p.proxy = LC_PROXY_BOX;
+    std::copy_n(glm::value_ptr(room.capture), 3, p.position);
+    std::copy_n(glm::value_ptr(room.box_min), 3, p.box_min);
+    std::copy_n(glm::value_ptr(room.box_max), 3, p.box_max);
+    return lc_probe_create(ctx, &p, out);
 }
 
 std::vector<float> drawn_visibility(const RgbaImage& drawn, const lc_ref::LightImage& truth) {

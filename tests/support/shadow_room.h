@@ -27,6 +27,12 @@ struct ShadowRoom {
 // The room's inward-facing surfaces, the +x wall in pieces around the windows.
 std::vector<lc_ref::Mesh> shadow_room_meshes(const ShadowRoom& room);
 
+// Bakes the room's registered meshes (grey, opaque) from its capture point
+// into a `size`^2 cubemap with `mips`, and makes the box probe of it that a
+// light's shadow_probe takes: walls alpha 1, the windows 0.
+lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const std::vector<lc_mesh>& meshes,
+                                 uint32_t size, lc_mip_mode mips, lc_probe* out);
+
 // Lit/shadowed agreement between a lit draw and the truth, over the receiver
 // pixels (eroded mask, N.L > 0.1) away from the truth's shadow edges: a
 // pixel next to one of the other class is left out, so the one-pixel band
