@@ -19,13 +19,22 @@ find_path(LC_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 # one shared library built for baseline x86-64 (SSE2), so it runs anywhere;
 # upstream's static builds are named for their ISA (SSE2 is the portable one).
 # The header needs ASTCENC_DYNAMIC_LIBRARY for a shared build's C linkage.
-find_library(LC_ASTCENC_LIBRARY NAMES astcenc astcenc-sse2-static REQUIRED)
-find_path(LC_ASTCENC_INCLUDE_DIR astcenc.h REQUIRED)
+# Without it (LC_WITH_ASTCENC=OFF, e.g. an Android build that ships
+# pre-compressed probes) saving as ASTC returns LC_ERROR_UNSUPPORTED; loading
+# ASTC files needs no encoder and still works.
+option(LC_WITH_ASTCENC "Link astcenc to compress cubemaps to ASTC on save" ON)
 add_library(lc_astcenc INTERFACE)
-target_include_directories(lc_astcenc INTERFACE ${LC_ASTCENC_INCLUDE_DIR})
-target_link_libraries(lc_astcenc INTERFACE ${LC_ASTCENC_LIBRARY})
-if(NOT LC_ASTCENC_LIBRARY MATCHES "\\.a$")
-  target_compile_definitions(lc_astcenc INTERFACE ASTCENC_DYNAMIC_LIBRARY)
+if(LC_WITH_ASTCENC)
+  find_library(LC_ASTCENC_LIBRARY NAMES astcenc astcenc-sse2-static REQUIRED)
+  find_path(LC_ASTCENC_INCLUDE_DIR astcenc.h REQUIRED)
+  target_include_directories(lc_astcenc INTERFACE ${LC_ASTCENC_INCLUDE_DIR})
+  target_link_libraries(lc_astcenc INTERFACE ${LC_ASTCENC_LIBRARY})
+  if(NOT LC_ASTCENC_LIBRARY MATCHES "\\.a$")
+    target_compile_definitions(lc_astcenc INTERFACE ASTCENC_DYNAMIC_LIBRARY)
+  endif()
+  set(LC_ASTC_ENCODER_SOURCE src/astc_encoder.cpp)
+else()
+  set(LC_ASTC_ENCODER_SOURCE src/astc_encoder_none.cpp)
 endif()
 
 # One set of objects, packaged twice: a static library for tests and hosts
@@ -43,7 +52,7 @@ add_library(localcube_objects OBJECT
   src/cubemap_images.cpp
   src/ktx.cpp
   src/ktx_format.cpp
-  src/astc_encoder.cpp
+  ${LC_ASTC_ENCODER_SOURCE}
   src/texture.cpp
   src/probe.cpp
   src/draw.cpp

@@ -60,6 +60,12 @@ else
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L "$traced"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "$traced"
+  # The module alone, as an Android build would take it: no platform
+  # library, no astcenc (saving as ASTC then says it is unsupported), and
+  # nothing linked but the C and C++ runtimes.
+  build build-module-only localcube -DLC_BUILD_PLATFORM=OFF -DLC_WITH_ASTCENC=OFF
+  cmake -DLIBRARY=build-module-only/module/liblocalcube.so "-DBANNED=^lib(GL|GLX|EGL|GLES|OpenGL|OSMesa|X11|xcb|astcenc)" \
+    -P tests/check_needed.cmake
   # libFuzzer (clang, ASan + UBSan) on the KTX parser for 20 s, from seed
   # files of every format; a crash, leak or failed check fails the script.
   echo "== fuzzing the KTX parser"

@@ -53,4 +53,11 @@ set_tests_properties(c99_header_compiles_and_links PROPERTIES LABELS core)
 add_test(NAME shared_library_exports_only_api
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:localcube> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
 set_tests_properties(shared_library_exports_only_api PROPERTIES LABELS core)
+
+# ... and links no GL, EGL, GLES, OSMesa or X11 library: the host's loader
+# supplies GL, so the same library serves EGL, OSMesa and Android.
+add_test(NAME shared_library_links_no_gl_or_window_system
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:localcube> "-DBANNED=^lib(GL|GLX|EGL|GLES|OpenGL|OSMesa|X11|xcb)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
+set_tests_properties(shared_library_links_no_gl_or_window_system PROPERTIES LABELS core)
 add_subdirectory(demo)

@@ -381,7 +381,8 @@ typedef struct lc_ktx_save_desc {
  * GLES-native container). Works from the module's CPU copy, so it needs no
  * GL call. Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (no
  * path, unknown encoding, ASTC from a non-RGBA8 cubemap), LC_ERROR_UNSUPPORTED
- * (an imported cubemap: the module holds no copy of it), LC_ERROR_IO (the
+ * (an imported cubemap: the module holds no copy of it; ASTC from a module
+ * built with LC_WITH_ASTCENC=OFF), LC_ERROR_IO (the
  * file cannot be written; the log names it). GL state touched: none. */
 LC_API lc_result lc_cubemap_save_ktx(lc_context* ctx, lc_cubemap cubemap, const lc_ktx_save_desc* desc);
 
