@@ -54,7 +54,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
 // Everything the shaders need from a box probe, in probe space.
 struct ProbeSpace {
     glm::dmat4 world_to_probe{1.0};
-    glm::dvec3 half_extents{1.0};
+    double largest_half_extent = 1.0;  // world units per probe unit along the longest axis
     glm::vec3 box_min{0.0f}, box_max{0.0f}, axis_scale{1.0f}, clamp_min{0.0f}, clamp_max{0.0f};
 };
 
@@ -64,11 +64,11 @@ struct ProbeSpace {
 ProbeSpace probe_space(const Probe& probe) {
     ProbeSpace s;
     const glm::dvec3 half = 0.5 * (probe.box_max - probe.box_min);
-    s.half_extents = half;
+    s.largest_half_extent = glm::max(half.x, glm::max(half.y, half.z));
     s.world_to_probe = glm::scale(glm::dmat4(1.0), 1.0 / half) * glm::translate(glm::dmat4(1.0), -probe.position);
     s.box_min = glm::vec3((probe.box_min - probe.position) / half);
     s.box_max = glm::vec3((probe.box_max - probe.position) / half);
-    s.axis_scale = glm::vec3(glm::max(half.x, glm::max(half.y, half.z)) / half);
+    s.axis_scale = glm::vec3(s.largest_half_extent / half);
     box_clamp_bounds(s.box_min, s.box_max, kInsideMargin, &s.clamp_min, &s.clamp_max);
     return s;
 }
@@ -225,9 +225,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
         set_box_uniforms(gl, program->shadow_box, shadow_space);
         gl.Uniform3fv(program->shadow_light, 1, glm::value_ptr(light_in_probe));
         gl.Uniform1f(program->shadow_softness, light->softness);
-        const double largest_half = glm::max(shadow_space.half_extents.x,
-                                             glm::max(shadow_space.half_extents.y, shadow_space.half_extents.z));
-        gl.Uniform1f(program->shadow_light_radius, float(light->radius / largest_half));
+        gl.Uniform1f(program->shadow_light_radius, float(light->radius / shadow_space.largest_half_extent));
         gl.Uniform1f(program->shadow_lod_scale, float(shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE));
         gl.Uniform1f(program->shadow_max_lod, float(shadow_cubemap->mip_levels - 1));
         // A light inside the box has no opening between it and the shaded

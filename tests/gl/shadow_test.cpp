@@ -291,28 +291,21 @@ TEST_P(Shadows, ShadowMapCasterAndCubemapShadowsCombine) {
         // The sphere's shadow: lit without the sphere, dark with it; in the
         // drawings, lit without the shadow map, dark with it. Edge pixels of
         // the truth (a neighbour of the other class) are not judged.
-        const uint32_t w = size_;
         size_t in_truth = 0, in_drawn = 0, in_both = 0, room_shadow = 0, room_shadow_dark = 0, sphere_dark = 0;
         size_t sphere_dark_without_map = 0;
-        auto lit = [&](size_t i) { return with_sphere.visibility[i] > 0.5f; };
-        for (uint32_t y = 1; y + 1 < size_; ++y)
-            for (uint32_t x = 1; x + 1 < size_; ++x) {
-                const size_t i = size_t(y) * w + x;
-                if (both[i] < 0.0f) continue;
-                if (lit(i - 1) != lit(i) || lit(i + 1) != lit(i) || lit(i - w) != lit(i) || lit(i + w) != lit(i))
-                    continue;
-                const bool truth_sphere = room_only.visibility[i] > 0.5f && !lit(i);
-                const bool drawn_sphere = cube[i] > 0.5f && both[i] <= 0.5f;
-                in_truth += truth_sphere;
-                in_drawn += drawn_sphere;
-                in_both += truth_sphere && drawn_sphere;
-                sphere_dark += truth_sphere && both[i] <= 0.5f;
-                sphere_dark_without_map += truth_sphere && cube[i] <= 0.5f;
-                if (room_only.visibility[i] <= 0.5f) {
-                    ++room_shadow;
-                    room_shadow_dark += both[i] <= 0.5f;
-                }
+        for (size_t i : judged_pixels(both, with_sphere)) {
+            const bool truth_sphere = room_only.visibility[i] > 0.5f && with_sphere.visibility[i] <= 0.5f;
+            const bool drawn_sphere = cube[i] > 0.5f && both[i] <= 0.5f;
+            in_truth += truth_sphere;
+            in_drawn += drawn_sphere;
+            in_both += truth_sphere && drawn_sphere;
+            sphere_dark += truth_sphere && both[i] <= 0.5f;
+            sphere_dark_without_map += truth_sphere && cube[i] <= 0.5f;
+            if (room_only.visibility[i] <= 0.5f) {
+                ++room_shadow;
+                room_shadow_dark += both[i] <= 0.5f;
             }
+        }
         const double overlap = double(in_both) / double(std::max<size_t>(1, in_truth + in_drawn - in_both));
         std::printf("[ measured ] PCF %2u: sphere shadow %zu px in the truth, %zu drawn, %.2f%% agree "
                     "(intersection over union); room shadow %.2f%% dark in the combined image; "

@@ -79,21 +79,30 @@ std::vector<float> drawn_visibility(const RgbaImage& drawn, const lc_ref::LightI
     return visibility;
 }
 
-Agreement classify(const RgbaImage& drawn, const lc_ref::LightImage& truth) {
-    const std::vector<float> visibility = drawn_visibility(drawn, truth);
+std::vector<size_t> judged_pixels(const std::vector<float>& visibility, const lc_ref::LightImage& truth) {
     const uint32_t w = truth.width, h = truth.height;
     auto lit = [&](size_t i) { return truth.visibility[i] > 0.5f; };
-    Agreement a;
-    size_t agree = 0, truth_lit = 0;
+    std::vector<size_t> judged;
     for (uint32_t y = 1; y + 1 < h; ++y)
         for (uint32_t x = 1; x + 1 < w; ++x) {
             const size_t i = size_t(y) * w + x;
             if (visibility[i] < 0.0f) continue;
             if (lit(i - 1) != lit(i) || lit(i + 1) != lit(i) || lit(i - w) != lit(i) || lit(i + w) != lit(i)) continue;
-            ++a.judged;
-            truth_lit += lit(i);
-            agree += (visibility[i] > 0.5f) == lit(i);
+            judged.push_back(i);
         }
+    return judged;
+}
+
+Agreement classify(const RgbaImage& drawn, const lc_ref::LightImage& truth) {
+    const std::vector<float> visibility = drawn_visibility(drawn, truth);
+    Agreement a;
+    size_t agree = 0, truth_lit = 0;
+    for (size_t i : judged_pixels(visibility, truth)) {
+        const bool lit = truth.visibility[i] > 0.5f;
+        ++a.judged;
+        truth_lit += lit;
+        agree += (visibility[i] > 0.5f) == lit;
+    }
     if (a.judged) {
         a.fraction = double(agree) / double(a.judged);
         a.truth_lit = double(truth_lit) / double(a.judged);

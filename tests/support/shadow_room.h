@@ -48,6 +48,10 @@ Agreement classify(const RgbaImage& drawn, const lc_ref::LightImage& truth);
 // The draw's visibility per pixel (red / N.L of the truth), -1 where not judged.
 std::vector<float> drawn_visibility(const RgbaImage& drawn, const lc_ref::LightImage& truth);
 
+// The pixels judged: receivers (visibility >= 0) none of whose four
+// neighbours is of the other lit/shadowed class in the truth.
+std::vector<size_t> judged_pixels(const std::vector<float>& visibility, const lc_ref::LightImage& truth);
+
 // The truth's diffuse term (max(N.L, 0) * visibility) as an RGBA8 image:
 // what a lit draw of the white room should write.
 RgbaImage diffuse_image(const lc_ref::LightImage& truth);
