@@ -35,7 +35,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "draw.h"
+#include "render/draw.h"
 #include "localcube/localcube.h"
 #include "localcube/platform.h"
 #include "math/local_correction.h"

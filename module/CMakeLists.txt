@@ -32,34 +32,26 @@ if(LC_WITH_ASTCENC)
   if(NOT LC_ASTCENC_LIBRARY MATCHES "\\.a$")
     target_compile_definitions(lc_astcenc INTERFACE ASTCENC_DYNAMIC_LIBRARY)
   endif()
-  set(LC_ASTC_ENCODER_SOURCE src/astc_encoder.cpp)
+  set(LC_ASTC_ENCODER_SOURCE src/image/astc_encoder.cpp)
 else()
-  set(LC_ASTC_ENCODER_SOURCE src/astc_encoder_none.cpp)
+  set(LC_ASTC_ENCODER_SOURCE src/image/astc_encoder_none.cpp)
 endif()
 
 # One set of objects, packaged twice: a static library for tests and hosts
 # that embed it, a shared one that exports only the lc_* API.
+# The layers of src/, lowest first (docs/architecture.md draws them; the
+# layers test checks the include rules).
 add_library(localcube_objects OBJECT
-  src/context.cpp
-  src/gl/gl_api.cpp
-  src/gl/gl_state.cpp
-  src/log.cpp
-  src/mesh.cpp
-  src/cubemap.cpp
-  src/cubemap_filter.cpp
-  src/pixel_format.cpp
-  src/cubemap_files.cpp
-  src/cubemap_images.cpp
-  src/ktx.cpp
-  src/ktx_format.cpp
+  src/image/pixel_format.cpp src/image/box_mips.cpp src/image/filtered_mips.cpp src/image/ktx_format.cpp
   ${LC_ASTC_ENCODER_SOURCE}
-  src/texture.cpp
-  src/probe.cpp
-  src/draw.cpp
-  src/light.cpp
-  src/bake.cpp
-  src/shaders/shader_library.cpp
-  src/shaders/program_cache.cpp
+  src/gl/gl_api.cpp src/gl/gl_state.cpp src/gl/gl_formats.cpp src/gl/gl_texture.cpp
+  src/core/log.cpp src/core/context.cpp
+  src/resources/mesh.cpp src/resources/texture.cpp src/resources/cubemap.cpp src/resources/light.cpp
+  src/shaders/shader_library.cpp src/shaders/program_cache.cpp
+  src/io/image_files.cpp src/io/png_faces.cpp src/io/ktx_files.cpp
+  src/render/draw.cpp src/render/shadow_map.cpp src/render/bake.cpp
+  src/api/context_api.cpp src/api/mesh_api.cpp src/api/texture_api.cpp src/api/cubemap_api.cpp
+  src/api/probe_api.cpp src/api/light_api.cpp src/api/draw_api.cpp
   ${LC_EMBEDDED_SHADERS})
 target_include_directories(localcube_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -61,3 +61,8 @@ add_test(NAME shared_library_links_no_gl_or_window_system
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
 set_tests_properties(shared_library_links_no_gl_or_window_system PROPERTIES LABELS core)
 add_subdirectory(demo)
+
+# module/src keeps its layers' include rules (docs/architecture.md).
+add_test(NAME module_layers_keep_their_include_rules
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/module/src -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(module_layers_keep_their_include_rules PROPERTIES LABELS core)

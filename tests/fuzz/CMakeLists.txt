@@ -1,5 +1,5 @@
-# libFuzzer on the KTX parser (module/src/ktx_format.cpp), which needs no GL
-# context: a project of its own, so it builds with clang alone and none of
+# libFuzzer on the KTX parser (module/src/image/ktx_format.cpp), which needs
+# no GL and no GLM: a project of its own, so it builds with clang alone and none of
 # the GL, platform or test dependencies. scripts/quickstart.sh test runs it:
 #   CXX=clang++ cmake -S tests/fuzz -B build-fuzz && cmake --build build-fuzz
 #   build-fuzz/ktx_seed_corpus build-fuzz/corpus
@@ -16,16 +16,22 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(LC_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-find_path(LC_GLES3_INCLUDE_DIR GLES3/gl3.h REQUIRED)
-find_path(LC_GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 set(LC_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
+# The image layer sees no GL and no GLM (docs/architecture.md). This build
+# proves it for the parser: a stand-in folder, searched before the system's,
+# turns any include of a GL, EGL or GLM header into an error naming it.
+set(LC_FORBIDDEN ${CMAKE_CURRENT_BINARY_DIR}/forbidden)
+foreach(header GLES3/gl3.h GLES2/gl2.h EGL/egl.h GL/gl.h glm/glm.hpp glm/gtc/type_ptr.hpp)
+  file(WRITE ${LC_FORBIDDEN}/${header} "#error \"the KTX parser must not include ${header}\"\n")
+endforeach()
+
 # The parser, instrumented for coverage so libFuzzer can steer by it.
-add_library(lc_ktx_parser STATIC ${LC_ROOT}/module/src/ktx_format.cpp ${LC_ROOT}/module/src/pixel_format.cpp)
-target_include_directories(lc_ktx_parser PUBLIC ${LC_ROOT}/module/include ${LC_ROOT}/module/src
-                           ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR})
-target_compile_definitions(lc_ktx_parser PUBLIC GL_GLES_PROTOTYPES=0)
+add_library(lc_ktx_parser STATIC ${LC_ROOT}/module/src/image/ktx_format.cpp
+            ${LC_ROOT}/module/src/image/pixel_format.cpp)
+target_include_directories(lc_ktx_parser BEFORE PUBLIC ${LC_FORBIDDEN} ${LC_ROOT}/module/include
+                           ${LC_ROOT}/module/src)
 target_compile_options(lc_ktx_parser PUBLIC ${LC_SANITIZERS} -fno-exceptions -fno-rtti -Wall -Wextra -Wshadow
                        PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(lc_ktx_parser PUBLIC ${LC_SANITIZERS})

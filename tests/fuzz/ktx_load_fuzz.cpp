@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "ktx.h"
-#include "pixel_format.h"
+#include "image/ktx_format.h"
+#include "image/pixel_format.h"
 
 namespace {
 
@@ -23,7 +23,7 @@ bool append(const void* bytes, size_t count, void* user) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace lc::detail;
     KtxLayout layout;
-    Cubemap cubemap;
+    CubemapImage cubemap;
     const KtxStatus status = parse_ktx(data, size, &layout, &cubemap);
     if (!status.ok()) {
         if (status.result != LC_ERROR_IO && status.result != LC_ERROR_INVALID_ARGUMENT) std::abort();

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <string>
 
-#include "ktx.h"
-#include "pixel_format.h"
+#include "image/ktx_format.h"
+#include "image/pixel_format.h"
 
 namespace {
 
@@ -14,7 +14,7 @@ bool to_file(const void* bytes, size_t count, void* user) {
 
 bool write_seed(const std::string& path, lc_pixel_format format, uint32_t size, uint32_t levels) {
     using namespace lc::detail;
-    Cubemap cubemap;
+    CubemapImage cubemap;
     cubemap.size = size;
     cubemap.format = format;
     cubemap.mip_levels = levels;

@@ -7,7 +7,7 @@
 
 #include <cstring>
 
-#include "context.h"
+#include "core/context.h"
 #include "math/half.h"
 #include "support/room_test.h"
 

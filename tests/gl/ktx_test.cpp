@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "context.h"
+#include "api/register_cubemap.h"
 #include "math/half.h"
 #include "support/gl_fixture.h"
 #include "support/mirror_sphere.h"
@@ -399,7 +399,7 @@ TEST_P(Ktx, AstcKeepsMeasuredQualityAtEveryMipLevel) {
         // GL samples the blocks as astcenc decodes them: drawing the ASTC
         // cubemap matches drawing an RGBA8 one of the decoded texels.
         lc_cubemap reference{0};
-        ASSERT_EQ(lc::detail::add_cubemap(ctx_, std::move(decoded), "test", &reference), LC_OK) << log_.errors();
+        ASSERT_EQ(lc::detail::register_cubemap(ctx_, std::move(decoded), "test", &reference), LC_OK) << log_.errors();
         for (float roughness : {0.0f, 0.5f}) {
             // Measured: max 1 (filtering rounds a little differently), mean 0.2.
             const ImageError e = compare_rgb(draw_with(loaded, roughness), draw_with(reference, roughness), mask, 2.0);

@@ -15,8 +15,8 @@
 
 #include <GLES3/gl3.h>
 
-#include "context.h"
-#include "draw.h"
+#include "core/context.h"
+#include "render/draw.h"
 #include "support/gl_fixture.h"
 #include "support/images.h"
 #include "support/shadow_room.h"

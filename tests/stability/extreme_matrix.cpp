@@ -4,7 +4,7 @@
 #include <limits>
 #include <random>
 
-#include "math/local_correction.h"
+#include "math/probe_space.h"
 
 namespace lc_stability {
 
@@ -120,11 +120,9 @@ std::vector<Case> extreme_matrix() {
 glm::dvec3 exact_direction(const Case& c, double inside_margin) {
     // Probe space, exactly as the module builds it, with the same clamp a
     // hair inside; then the slab exit with nothing but double rounding.
-    const glm::dvec3 half = 0.5 * (c.box_max - c.box_min);
-    const glm::dvec3 lo = (c.box_min - c.capture) / half, hi = (c.box_max - c.capture) / half;
-    glm::dvec3 clamp_lo, clamp_hi;
-    lc::detail::box_clamp_bounds(lo, hi, inside_margin, &clamp_lo, &clamp_hi);
-    const glm::dvec3 p = glm::clamp((c.point - c.capture) / half, clamp_lo, clamp_hi);
+    const lc::detail::ProbeSpace s = lc::detail::box_probe_space(c.capture, c.box_min, c.box_max, inside_margin);
+    const glm::dvec3 half = s.half_extent, lo = s.box_min, hi = s.box_max;
+    const glm::dvec3 p = glm::clamp(s.to_probe(c.point), s.clamp_min, s.clamp_max);
     const glm::dvec3 d = c.direction / half;  // the ray in probe space
     double t = std::numeric_limits<double>::infinity();
     for (int axis = 0; axis < 3; ++axis) {

@@ -10,6 +10,7 @@
 
 #include "math/half.h"
 #include "math/local_correction.h"
+#include "math/probe_space.h"
 #include "stability/extreme_matrix.h"
 
 namespace lc_stability {
@@ -40,34 +41,21 @@ double inside_margin() {
     return is_mediump<T> ? double(lc::detail::kInsideMarginMediump) : double(lc::detail::kInsideMargin);
 }
 
-// A case's box in probe space, built in double as the CPU does (draw.cpp),
-// with the inside margin of precision T.
-struct ProbeBox {
-    glm::dvec3 half, lo, hi, axis_scale, clamp_lo, clamp_hi;
-    double largest_half;
-    glm::dvec3 to_probe(glm::dvec3 world, glm::dvec3 capture) const { return (world - capture) / half; }
-};
-
+// A case's box in probe space, built by the module's own setup (the one
+// lc_draw uses), with the inside margin of precision T.
 template <typename T>
-ProbeBox probe_box(const Case& c) {
-    ProbeBox b;
-    b.half = 0.5 * (c.box_max - c.box_min);
-    b.largest_half = std::max(b.half.x, std::max(b.half.y, b.half.z));
-    b.lo = b.to_probe(c.box_min, c.capture);
-    b.hi = b.to_probe(c.box_max, c.capture);
-    b.axis_scale = b.largest_half / b.half;
-    lc::detail::box_clamp_bounds(b.lo, b.hi, inside_margin<T>(), &b.clamp_lo, &b.clamp_hi);
-    return b;
+lc::detail::ProbeSpace probe_box(const Case& c) {
+    return lc::detail::box_probe_space(c.capture, c.box_min, c.box_max, inside_margin<T>());
 }
 
 // The module's way. The vertex stage hands the fragment stage p and d,
 // rounded to its precision.
 template <typename T>
 glm::dvec3 robust_direction(const Case& c) {
-    const ProbeBox b = probe_box<T>(c);
-    return from(lc::detail::box_lookup_direction(to<T>(b.to_probe(c.point, c.capture)), to<T>(c.direction),
-                                                 to<T>(b.axis_scale), to<T>(b.lo), to<T>(b.hi), to<T>(b.clamp_lo),
-                                                 to<T>(b.clamp_hi), T(direction_epsilon<T>())));
+    const lc::detail::ProbeSpace b = probe_box<T>(c);
+    return from(lc::detail::box_lookup_direction(to<T>(b.to_probe(c.point)), to<T>(c.direction),
+                                                 to<T>(b.axis_scale), to<T>(b.box_min), to<T>(b.box_max), to<T>(b.clamp_min),
+                                                 to<T>(b.clamp_max), T(direction_epsilon<T>())));
 }
 
 // The module's cubemap-shadow lookup for a case: a light `light_distance`
@@ -76,12 +64,12 @@ glm::dvec3 robust_direction(const Case& c) {
 // direction; *distance gets the travelled distance the softness multiplies.
 template <typename T>
 glm::dvec3 robust_shadow_direction(const Case& c, double light_distance, double* distance) {
-    const ProbeBox b = probe_box<T>(c);
-    const glm::dvec3 light = c.point + glm::normalize(c.direction) * (light_distance * b.largest_half);
+    const lc::detail::ProbeSpace b = probe_box<T>(c);
+    const glm::dvec3 light = c.point + glm::normalize(c.direction) * (light_distance * b.largest_half_extent);
     T travelled(0);
     const glm::dvec3 direction = from(lc::detail::shadow_lookup_direction(
-        to<T>(b.to_probe(c.point, c.capture)), to<T>(b.to_probe(light, c.capture)), to<T>(b.axis_scale),
-        to<T>(b.lo), to<T>(b.hi), to<T>(b.clamp_lo), to<T>(b.clamp_hi), T(direction_epsilon<T>()), &travelled));
+        to<T>(b.to_probe(c.point)), to<T>(b.to_probe(light)), to<T>(b.axis_scale),
+        to<T>(b.box_min), to<T>(b.box_max), to<T>(b.clamp_min), to<T>(b.clamp_max), T(direction_epsilon<T>()), &travelled));
     *distance = double(travelled);
     return direction;
 }

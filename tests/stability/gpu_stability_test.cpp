@@ -23,13 +23,9 @@ constexpr uint32_t kImage = 160;    // output: kImage^2 >= the matrix's cases
 // to the fragment stage (see robust_direction), rounded to T.
 template <typename T>
 std::array<glm::vec3, kAttributes> fragment_inputs(const Case& c) {
-    const glm::dvec3 half = 0.5 * (c.box_max - c.box_min);
-    const glm::dvec3 lo = (c.box_min - c.capture) / half, hi = (c.box_max - c.capture) / half;
-    glm::dvec3 clamp_lo, clamp_hi;
-    lc::detail::box_clamp_bounds(lo, hi, inside_margin<T>(), &clamp_lo, &clamp_hi);
-    const glm::dvec3 values[kAttributes] = {(c.point - c.capture) / half, c.direction,
-                                            std::max(half.x, std::max(half.y, half.z)) / half, lo, hi, clamp_lo,
-                                            clamp_hi};
+    const lc::detail::ProbeSpace b = probe_box<T>(c);
+    const glm::dvec3 values[kAttributes] = {b.to_probe(c.point), c.direction, b.axis_scale, b.box_min,
+                                            b.box_max,           b.clamp_min, b.clamp_max};
     std::array<glm::vec3, kAttributes> out;
     for (int k = 0; k < kAttributes; ++k) out[size_t(k)] = glm::vec3(from(to<T>(values[k])));
     return out;

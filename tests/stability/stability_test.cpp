@@ -95,7 +95,7 @@ void expect_shadow_lookup_sound(const char* name, double light_distance, double 
         worst = std::max(worst, e);
         off_exit += e > texels;
         // Travelled from the unclamped point to the exit, in largest half-extents.
-        const double exact_distance = glm::length(c.capture + exact - c.point) / probe_box<T>(c).largest_half;
+        const double exact_distance = glm::length(c.capture + exact - c.point) / probe_box<T>(c).largest_half_extent;
         const double error = std::abs(distance - exact_distance);
         worst_distance = std::max(worst_distance, error);
         off_distance += error > distance_tolerance;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "draw.h"
+#include "render/draw.h"
 #include "math/local_correction.h"
 
 namespace lc_test {

@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
+#include "image/mips.h"
+#include "image/pixel_format.h"
 #include "math/half.h"
-#include "pixel_format.h"
-#include "resources.h"
 
 namespace lc::detail {
 namespace {
@@ -53,8 +55,8 @@ double texel_solid_angle(uint32_t x, uint32_t y, uint32_t n) {
 
 using TexelValue = std::function<glm::vec4(int face, uint32_t x, uint32_t y)>;
 
-Cubemap make_cubemap(uint32_t size, lc_pixel_format format, const TexelValue& value) {
-    Cubemap c;
+CubemapImage make_cubemap(uint32_t size, lc_pixel_format format, const TexelValue& value) {
+    CubemapImage c;
     c.size = size;
     c.format = format;
     for (int f = 0; f < 6; ++f) {
@@ -78,7 +80,7 @@ Cubemap make_cubemap(uint32_t size, lc_pixel_format format, const TexelValue& va
     return c;
 }
 
-glm::dvec4 texel(const Cubemap& c, int face, uint32_t level, uint32_t x, uint32_t y) {
+glm::dvec4 texel(const CubemapImage& c, int face, uint32_t level, uint32_t x, uint32_t y) {
     const size_t i = 4 * (size_t(y) * level_size(c.size, level) + x);
     const std::vector<uint8_t>& bytes = c.faces[face][level];
     glm::dvec4 v;
@@ -96,7 +98,7 @@ glm::dvec4 texel(const Cubemap& c, int face, uint32_t level, uint32_t x, uint32_
 
 // Calls fn(face, x, y, value, direction, solid angle) for every texel of a level.
 template <typename Fn>
-void for_each_texel(const Cubemap& c, uint32_t level, Fn fn) {
+void for_each_texel(const CubemapImage& c, uint32_t level, Fn fn) {
     const uint32_t n = level_size(c.size, level);
     for (int f = 0; f < 6; ++f)
         for (uint32_t y = 0; y < n; ++y)
@@ -105,7 +107,7 @@ void for_each_texel(const Cubemap& c, uint32_t level, Fn fn) {
 }
 
 // Red x solid angle, summed over one face (or all of them: face = -1).
-double energy(const Cubemap& c, uint32_t level, int face = -1) {
+double energy(const CubemapImage& c, uint32_t level, int face = -1) {
     double sum = 0;
     for_each_texel(c, level, [&](int f, uint32_t, uint32_t, glm::dvec4 v, glm::dvec3, double omega) {
         if (face < 0 || f == face) sum += v.r * omega;
@@ -116,7 +118,7 @@ double energy(const Cubemap& c, uint32_t level, int face = -1) {
 // The angular standard deviation of red around `centre`, per axis:
 // sqrt(E[angle^2] / 2) weighted by value and solid angle (a 2D Gaussian of
 // sigma s has E[angle^2] = 2 s^2).
-double angular_sigma(const Cubemap& c, uint32_t level, glm::dvec3 centre) {
+double angular_sigma(const CubemapImage& c, uint32_t level, glm::dvec3 centre) {
     double moment = 0, mass = 0;
     for_each_texel(c, level, [&](int, uint32_t, uint32_t, glm::dvec4 v, glm::dvec3 dir, double omega) {
         const double angle = std::acos(std::clamp(glm::dot(dir, centre), -1.0, 1.0));
@@ -133,7 +135,7 @@ struct Spot {
     int face;
     uint32_t x, y;
 };
-Cubemap spots(uint32_t size, lc_pixel_format format, std::vector<Spot> list, float value = 1000.0f) {
+CubemapImage spots(uint32_t size, lc_pixel_format format, std::vector<Spot> list, float value = 1000.0f) {
     return make_cubemap(size, format, [=](int f, uint32_t x, uint32_t y) {
         for (const Spot& s : list)
             if (s.face == f && s.x == x && s.y == y) return glm::vec4(value);
@@ -143,7 +145,7 @@ Cubemap spots(uint32_t size, lc_pixel_format format, std::vector<Spot> list, flo
 
 // The spec itself, by brute force: level 0 blurred by the sigma_L lobe (cut
 // at 3 sigma) at each level-L texel, red only.
-std::vector<double> direct_filter(const Cubemap& c, uint32_t level) {
+std::vector<double> direct_filter(const CubemapImage& c, uint32_t level) {
     struct Source {
         glm::dvec3 dir;
         double weight;  // value x solid angle
@@ -182,7 +184,7 @@ TEST(FilteredMips, ChainMatchesTheDirectFilter) {
     const char* const kInputs[3] = {"smooth", "edges", "noise"};
     for (int input = 0; input < 3; ++input) {
         uint32_t state = 7;
-        Cubemap c = make_cubemap(32, LC_FORMAT_RGBA16F, [&](int f, uint32_t x, uint32_t y) {
+        CubemapImage c = make_cubemap(32, LC_FORMAT_RGBA16F, [&](int f, uint32_t x, uint32_t y) {
             const glm::dvec3 d = texel_direction(f, x, y, 32);
             state = state * 1664525u + 1013904223u;
             if (input == 0) return glm::vec4(float(0.5 + 0.4 * std::sin(4 * d.x) * std::cos(3 * d.y + d.z)));
@@ -206,7 +208,7 @@ TEST(FilteredMips, ChainMatchesTheDirectFilter) {
 
 TEST(FilteredMips, DeltaSpreadsBySigmaOfItsLevel) {
     constexpr uint32_t kSize = 64;
-    Cubemap c = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, 32, 32}});
+    CubemapImage c = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, 32, 32}});
     generate_filtered_mips(&c, nullptr, nullptr);
     ASSERT_EQ(c.mip_levels, 7u);
     const glm::dvec3 centre = texel_direction(kPosZ, 32, 32, kSize);
@@ -224,7 +226,7 @@ TEST(FilteredMips, DeltaSpreadsBySigmaOfItsLevel) {
 // printed alongside) misses by up to 11% there too, so those levels only
 // get a 20% bound.
 TEST(FilteredMips, DeltaEnergyIsConservedAndAlphaIsFilteredLikeColour) {
-    Cubemap c = spots(64, LC_FORMAT_RGBA16F, {{kPosZ, 32, 32}});
+    CubemapImage c = spots(64, LC_FORMAT_RGBA16F, {{kPosZ, 32, 32}});
     generate_filtered_mips(&c, nullptr, nullptr);
     const double e0 = energy(c, 0);
     for (uint32_t level = 1; level < c.mip_levels; ++level) {
@@ -253,7 +255,7 @@ TEST(FilteredMips, DeltaOnASeamSpreadsIntoBothFacesAlike) {
     // The +Z texel at the +X edge and its neighbour across the seam on +X:
     // together they sit on the seam.
     constexpr uint32_t kSize = 64;
-    Cubemap c = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, kSize - 1, 32}, {kPosX, 0, 32}});
+    CubemapImage c = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, kSize - 1, 32}, {kPosX, 0, 32}});
     generate_filtered_mips(&c, nullptr, nullptr);
     const double on_z = energy(c, 2, kPosZ), on_x = energy(c, 2, kPosX);
     std::printf("[ measured ] level 2: +Z %.4g, +X %.4g (%.1f%% apart)\n", on_z, on_x,
@@ -266,8 +268,8 @@ TEST(FilteredMips, BoxChainKeepsASeamDeltaOnItsFaceButTheFilterCrosses) {
     // face; the lobe, centred half a texel from the seam, puts nearly half
     // across it (about 45% at level 2, where sigma is 4 texels there).
     constexpr uint32_t kSize = 64;
-    Cubemap box = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, kSize - 1, 32}});
-    Cubemap filtered = box;
+    CubemapImage box = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, kSize - 1, 32}});
+    CubemapImage filtered = box;
     generate_box_mips(&box);
     generate_filtered_mips(&filtered, nullptr, nullptr);
     const double box_share = energy(box, 2, kPosX) / energy(box, 2);
@@ -281,7 +283,7 @@ TEST(FilteredMips, BoxChainKeepsASeamDeltaOnItsFaceButTheFilterCrosses) {
 TEST(FilteredMips, ConstantCubemapStaysConstant) {
     const glm::vec4 colour(200 / 255.0f, 100 / 255.0f, 50 / 255.0f, 1.0f);
     for (lc_pixel_format format : {LC_FORMAT_RGBA8, LC_FORMAT_RGBA16F}) {
-        Cubemap c = make_cubemap(32, format, [&](int, uint32_t, uint32_t) { return colour; });
+        CubemapImage c = make_cubemap(32, format, [&](int, uint32_t, uint32_t) { return colour; });
         generate_filtered_mips(&c, nullptr, nullptr);
         double worst = 0;
         for (uint32_t level = 1; level < c.mip_levels; ++level)
@@ -306,7 +308,7 @@ TEST(FilteredMips, Rgba16fMatchesRgba8OnTheSameInput) {
         values.push_back(v);
     }
     const TexelValue value = [&](int f, uint32_t x, uint32_t y) { return values[(f * 32 + y) * 32 + x]; };
-    Cubemap rgba8 = make_cubemap(32, LC_FORMAT_RGBA8, value), rgba16f = make_cubemap(32, LC_FORMAT_RGBA16F, value);
+    CubemapImage rgba8 = make_cubemap(32, LC_FORMAT_RGBA8, value), rgba16f = make_cubemap(32, LC_FORMAT_RGBA16F, value);
     generate_filtered_mips(&rgba8, nullptr, nullptr);
     generate_filtered_mips(&rgba16f, nullptr, nullptr);
     ASSERT_EQ(rgba8.mip_levels, rgba16f.mip_levels);
@@ -326,7 +328,7 @@ TEST(FilteredMips, Rgba16fMatchesRgba8OnTheSameInput) {
 
 TEST(FilteredMips, ChainHasEveryLevelAndKeepsLevelZero) {
     for (uint32_t size : {1u, 2u, 20u, 64u}) {
-        Cubemap c = make_cubemap(size, LC_FORMAT_RGBA8, [](int f, uint32_t x, uint32_t y) {
+        CubemapImage c = make_cubemap(size, LC_FORMAT_RGBA8, [](int f, uint32_t x, uint32_t y) {
             return glm::vec4(float(f) / 5.0f, float(x % 7) / 6.0f, float(y % 5) / 4.0f, 0.5f);
         });
         const std::vector<uint8_t> level0 = c.faces[3][0];
@@ -355,7 +357,7 @@ void record_progress(const char* stage, uint32_t done, uint32_t total, void* use
 
 TEST(FilteredMips, ReportsProgressEndingWithDoneEqualTotal) {
     for (uint32_t size : {16u, 1u}) {
-        Cubemap c = make_cubemap(size, LC_FORMAT_RGBA8, [](int, uint32_t, uint32_t) { return glm::vec4(0.5f); });
+        CubemapImage c = make_cubemap(size, LC_FORMAT_RGBA8, [](int, uint32_t, uint32_t) { return glm::vec4(0.5f); });
         ProgressLog log;
         generate_filtered_mips(&c, record_progress, &log);
         ASSERT_FALSE(log.done.empty()) << size;
@@ -371,7 +373,7 @@ TEST(FilteredMips, ReportsProgressEndingWithDoneEqualTotal) {
 
 TEST(FilteredMips, FullChainOf256IsFast) {
     uint32_t state = 99;
-    Cubemap c = make_cubemap(256, LC_FORMAT_RGBA8, [&](int, uint32_t, uint32_t) {
+    CubemapImage c = make_cubemap(256, LC_FORMAT_RGBA8, [&](int, uint32_t, uint32_t) {
         state = state * 1664525u + 1013904223u;
         return glm::vec4(float(state >> 24) / 255.0f, float((state >> 16) & 255) / 255.0f, 0.5f, 1.0f);
     });

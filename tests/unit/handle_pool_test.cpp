@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "handle_pool.h"
+#include "core/handle_pool.h"
 
 namespace lc::detail {
 namespace {

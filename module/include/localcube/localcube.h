@@ -226,6 +226,10 @@ LC_API lc_result lc_mesh_destroy(lc_context* ctx, lc_mesh mesh);
 
 typedef struct lc_cubemap { uint32_t id; } lc_cubemap;
 
+/* The largest side of any image the module takes: cubemap faces, textures,
+ * bakes, imports and files. */
+#define LC_MAX_IMAGE_SIZE 16384u
+
 typedef enum lc_pixel_format {
     LC_FORMAT_RGBA8 = 0,   /* zero: 4 x uint8, normalized */
     LC_FORMAT_RGBA16F,     /* 4 x IEEE half float (uint16_t bit patterns) */

@@ -7,10 +7,12 @@
 // the exact result for + - * and sqrt, and off by at most a half ulp in
 // rare ties for /. Overflow gives infinity and subnormals are kept, as IEEE
 // says; GPUs may flush subnormals to zero, which the stability tests treat
-// as a separate case. Header-only; not compiled into the module's library.
+// as a separate case. Header-only: the module uses the conversions (RGBA16F
+// faces, the bake's read-back), the stability tests `Half`.
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -43,6 +45,14 @@ inline float half_to_float(uint16_t h) {
     if (exponent == 0) return sign * std::ldexp(float(mantissa), -24);
     if (exponent == 31) return mantissa ? std::numeric_limits<float>::quiet_NaN() : sign * INFINITY;
     return sign * std::ldexp(float(mantissa | 0x400), exponent - 25);
+}
+
+// Whether any of `count` little-endian halves at `bytes` is inf or NaN (an
+// all-ones exponent).
+inline bool has_non_finite_half(const uint8_t* bytes, size_t count) {
+    for (size_t i = 0; i < count; ++i)
+        if ((bytes[2 * i + 1] & 0x7C) == 0x7C) return true;  // the high byte holds the exponent
+    return false;
 }
 
 // `value` rounded to the nearest half, as a float.

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "gl/gl_api.h"
-#include "log.h"
+#include "core/log.h"
 #include "shaders/shader_library.h"
 
 namespace lc::detail {

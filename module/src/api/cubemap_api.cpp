@@ -1,0 +1,270 @@
+// lc_cubemap_*: every call that makes, reads or writes a cubemap. Argument
+// checks here; the CPU image, files and bake below (image/, io/, render/).
+#include <cstring>
+
+#include "api/register_cubemap.h"
+#include "core/context.h"
+#include "gl/gl_texture.h"
+#include "image/cube_faces.h"
+#include "image/mips.h"
+#include "image/pixel_format.h"
+#include "io/cubemap_files.h"
+#include "math/half.h"
+#include "render/bake.h"
+
+namespace lc::detail {
+namespace {
+
+lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const char* label) {
+    if (unsigned(d.format) >= LC_FORMAT_COUNT) {
+        log.error("lc_cubemap_create(%s): unknown format %d", label, int(d.format));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (pixel_format(d.format)->block) {
+        log.error("lc_cubemap_create(%s): %s cubemaps come from files (lc_cubemap_load_ktx), not raw faces", label,
+                  pixel_format(d.format)->name);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (d.mips != LC_MIPS_NONE && d.mips != LC_MIPS_GENERATE && d.mips != LC_MIPS_FILTERED) {
+        log.error("lc_cubemap_create(%s): unknown mip mode %d", label, int(d.mips));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const uint32_t size = d.faces[0].width;
+    for (int f = 0; f < 6; ++f) {
+        const lc_image& face = d.faces[f];
+        if (!face.pixels) {
+            log.error("lc_cubemap_create(%s): face %d (%s) has no pixels; a cubemap needs all six faces", label, f,
+                      kCubeFaces[f].name);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (face.width == 0 || face.height == 0) {
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u", label, f, kCubeFaces[f].name, face.width, face.height);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (face.width != face.height) {
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u, not square", label, f, kCubeFaces[f].name, face.width,
+                      face.height);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (face.width != size) {
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u but face 0 (+X) is %ux%u", label, f,
+                      kCubeFaces[f].name, face.width, face.height, size, size);
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+    }
+    if (size > LC_MAX_IMAGE_SIZE) {
+        log.error("lc_cubemap_create(%s): faces are %ux%u, over the %u limit", label, size, size, LC_MAX_IMAGE_SIZE);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (d.format == LC_FORMAT_RGBA16F) {
+        for (int f = 0; f < 6; ++f) {
+            if (has_non_finite_half(static_cast<const uint8_t*>(d.faces[f].pixels), size_t(size) * size * 4)) {
+                log.error("lc_cubemap_create(%s): face %d (%s) holds a NaN or infinite half float", label, f,
+                          kCubeFaces[f].name);
+                return LC_ERROR_INVALID_ARGUMENT;
+            }
+        }
+    }
+    return LC_OK;
+}
+
+
+lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d, const char* label) {
+    auto fail = [&](const char* why) {
+        ctx->log.error("lc_cubemap_bake(%s): %s", label, why);
+        return LC_ERROR_INVALID_ARGUMENT;
+    };
+    for (float v : d.position)
+        if (!std::isfinite(v)) return fail("position holds NaN or inf");
+    if (d.size > LC_MAX_IMAGE_SIZE) return fail("size is over LC_MAX_IMAGE_SIZE");
+    if (d.format != LC_FORMAT_RGBA8 && d.format != LC_FORMAT_RGBA16F) return fail("format must be RGBA8 or RGBA16F");
+    if (unsigned(d.mips) > LC_MIPS_FILTERED) return fail("unknown mip mode");
+    if (!d.draw_face && (!d.items || d.item_count == 0)) return fail("nothing to draw: no items and no draw_face");
+    if (d.item_count && !d.items) return fail("item_count is set but items is NULL");
+    if (d.near_plane < 0.0f || d.far_plane < 0.0f || (d.far_plane && d.far_plane <= d.near_plane))
+        return fail("near_plane and far_plane must satisfy 0 < near < far");
+    for (uint32_t i = 0; i < d.item_count; ++i)
+        if (!lookup(ctx, ctx->meshes, d.items[i].mesh.id, "lc_cubemap_bake (item mesh)", "mesh"))
+            return LC_ERROR_INVALID_HANDLE;
+    return LC_OK;
+}
+
+}  // namespace
+
+lc_result register_cubemap(lc_context* ctx, std::unique_ptr<Cubemap> cubemap, const char* call, lc_cubemap* out) {
+    const char* label = cubemap->label.c_str();
+    if (!pool_has_room(ctx, ctx->cubemaps, call, label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
+    const PixelFormat& format = *pixel_format(cubemap->format);
+    if (format.block && !has_gl_extension(ctx->gl, "GL_KHR_texture_compression_astc_ldr")) {
+        ctx->log.error("%s(%s): this GL context cannot sample %s (GL_KHR_texture_compression_astc_ldr missing)", call,
+                       label, format.name);
+        return LC_ERROR_UNSUPPORTED;
+    }
+    {
+        auto saved = ctx->guard(kStateTextures | kStatePixelStore, 1);
+        if (!cubemap->upload(ctx->gl)) {
+            ctx->log.error("%s(%s): GL out of memory for %u^2 faces", call, label, cubemap->size);
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
+    }
+    ctx->check_gl_errors(call);
+    out->id = ctx->cubemaps.insert(std::move(cubemap));
+    return LC_OK;
+}
+
+}  // namespace lc::detail
+
+using namespace lc::detail;
+
+extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_desc* desc, lc_cubemap* out) {
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_create", true)) return r;
+    const char* label = desc->label ? desc->label : "cubemap";
+    if (lc_result r = validate_cubemap(ctx->log, *desc, label)) return r;
+
+    auto cubemap = std::make_unique<Cubemap>();
+    cubemap->label = label;
+    cubemap->size = desc->faces[0].width;
+    cubemap->format = desc->format;
+    const size_t face_bytes = level_bytes(*pixel_format(desc->format), cubemap->size, 0);
+    for (int f = 0; f < 6; ++f) {
+        const uint8_t* pixels = static_cast<const uint8_t*>(desc->faces[f].pixels);
+        cubemap->faces[f] = {std::vector<uint8_t>(pixels, pixels + face_bytes)};
+    }
+    if (desc->mips == LC_MIPS_GENERATE) generate_box_mips(cubemap.get());
+    if (desc->mips == LC_MIPS_FILTERED) generate_filtered_mips(cubemap.get(), nullptr, nullptr);
+    return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_create", out);
+}
+
+extern "C" LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap) {
+    return destroy_object(ctx, &lc_context::cubemaps, cubemap.id, "lc_cubemap_destroy", "cubemap");
+}
+
+extern "C" LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint32_t* out) {
+    if (lc_result r = require_context(ctx, "lc_cubemap_gl_texture")) return r;
+    if (!out) {
+        ctx->log.error("lc_cubemap_gl_texture: out is NULL");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_gl_texture", "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    *out = c->texture;
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_import_desc* desc, lc_cubemap* out) {
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_import", false)) return r;
+    const char* label = desc->label ? desc->label : "imported cubemap";
+    const uint32_t levels = desc->mip_levels ? desc->mip_levels : 1;
+    if (desc->gl_texture == 0 || desc->size == 0 || desc->size > LC_MAX_IMAGE_SIZE ||
+        levels > full_mip_levels(desc->size)) {
+        ctx->log.error("lc_cubemap_import(%s): texture %u of size %u with %u levels is not a valid cubemap", label,
+                       desc->gl_texture, desc->size, levels);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (!pool_has_room(ctx, ctx->cubemaps, "lc_cubemap_import", label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
+    auto cubemap = std::make_unique<Cubemap>();
+    cubemap->label = label;
+    cubemap->size = desc->size;
+    cubemap->mip_levels = levels;
+    cubemap->imported = true;
+    cubemap->texture = desc->gl_texture;
+    out->id = ctx->cubemaps.insert(std::move(cubemap));
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_set_import(lc_context* ctx, lc_cubemap cubemap, uint32_t gl_texture) {
+    if (lc_result r = require_context(ctx, "lc_cubemap_set_import")) return r;
+    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, "lc_cubemap_set_import", "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    if (!c->imported || gl_texture == 0) {
+        ctx->log.error("lc_cubemap_set_import(%s): %s", c->label.c_str(),
+                       c->imported ? "gl_texture is 0" : "the cubemap was not imported; its texture is the module's");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    c->texture = gl_texture;
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_file_desc* desc, lc_cubemap* out) {
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_load", true)) return r;
+    if (unsigned(desc->layout) >= LC_LAYOUT_COUNT) {
+        ctx->log.error("lc_cubemap_load: unknown layout %d", int(desc->layout));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const char* first = desc->layout == LC_LAYOUT_SIX_FILES ? desc->face_paths[0] : desc->cross_path;
+    const char* label = desc->label ? desc->label : (first ? first : "cubemap");
+    CubemapImage image;
+    if (lc_result r = read_image_files(ctx->log, *desc, label, &image)) return r;
+    // Created like any other, so the same checks (size limit) apply.
+    lc_cubemap_desc cubemap{};
+    for (int f = 0; f < 6; ++f) cubemap.faces[f] = lc_image{image.size, image.size, image.faces[f][0].data()};
+    cubemap.format = image.format;
+    cubemap.mips = desc->mips;
+    cubemap.label = label;
+    return lc_cubemap_create(ctx, &cubemap, out);
+}
+
+extern "C" LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_load_desc* desc, lc_cubemap* out) {
+    const char* const call = "lc_cubemap_load_ktx";
+    if (lc_result r = begin_create(ctx, desc, out, call, true)) return r;
+    if (!desc->path) {
+        ctx->log.error("%s: desc->path is NULL", call);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    auto cubemap = std::make_unique<Cubemap>();
+    cubemap->label = desc->label ? desc->label : desc->path;
+    bool generate_mips = false;
+    if (lc_result r = read_ktx_file(ctx->log, desc->path, cubemap->label.c_str(), cubemap.get(), &generate_mips))
+        return r;
+    if (generate_mips) generate_box_mips(cubemap.get());
+    return register_cubemap(ctx, std::move(cubemap), call, out);
+}
+
+extern "C" LC_API lc_result lc_cubemap_save_ktx(lc_context* ctx, lc_cubemap cubemap, const lc_ktx_save_desc* desc) {
+    const char* const call = "lc_cubemap_save_ktx";
+    if (lc_result r = require_context(ctx, call)) return r;
+    if (!desc || !desc->path) {
+        ctx->log.error("%s: %s is NULL", call, desc ? "desc->path" : "desc");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (unsigned(desc->encoding) >= LC_KTX_ENCODING_COUNT) {
+        ctx->log.error("%s: unknown encoding %d", call, int(desc->encoding));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const Cubemap* source = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
+    if (!source) return LC_ERROR_INVALID_HANDLE;
+    const char* label = source->label.c_str();
+    if (source->imported) {
+        ctx->log.error("%s(%s): an imported cubemap is the host's texture; the module holds no copy to save", call,
+                       label);
+        return LC_ERROR_UNSUPPORTED;
+    }
+    return write_ktx_file(ctx->log, *source, label, *desc);
+}
+
+extern "C" LC_API lc_result lc_cubemap_save_png_faces(lc_context* ctx, lc_cubemap cubemap, const char* path_prefix) {
+    const char* const call = "lc_cubemap_save_png_faces";
+    if (lc_result r = require_context(ctx, call)) return r;
+    if (!path_prefix) {
+        ctx->log.error("%s: path_prefix is NULL", call);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const Cubemap* source = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
+    if (!source) return LC_ERROR_INVALID_HANDLE;
+    if (source->imported) {
+        ctx->log.error("%s(%s): an imported cubemap is the host's texture; the module holds no copy to save", call,
+                       source->label.c_str());
+        return LC_ERROR_UNSUPPORTED;
+    }
+    return write_png_faces(ctx->log, *source, source->label.c_str(), path_prefix);
+}
+
+extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out) {
+    if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_bake", true)) return r;
+    const char* label = desc->label ? desc->label : "baked cubemap";
+    if (lc_result r = validate_bake(ctx, *desc, label)) return r;
+    auto cubemap = std::make_unique<Cubemap>();
+    cubemap->label = label;
+    if (lc_result r = bake_cubemap(ctx, *desc, label, cubemap.get())) return r;
+    return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);
+}

@@ -1,0 +1,82 @@
+// lc_probe_*: a cubemap, its capture point and its proxy volume, checked.
+#include <cmath>
+
+#include "core/context.h"
+#include "math/finite.h"
+
+namespace lc::detail {
+namespace {
+
+bool finite3(const float* v) { return finite(v, 3); }
+
+// Checks `d` and, if it is sound, writes it into `probe`.
+lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* call, Probe* probe) {
+    const char* label = d.label ? d.label : "probe";
+    auto fail = [&](const char* why) {
+        ctx->log.error("%s(%s): %s", call, label, why);
+        return LC_ERROR_INVALID_ARGUMENT;
+    };
+    if (!lookup(ctx, ctx->cubemaps, d.cubemap.id, call, "cubemap")) return LC_ERROR_INVALID_HANDLE;
+    if (unsigned(d.proxy) >= LC_PROXY_COUNT) return fail("unknown proxy type");
+    if (!finite3(d.position)) return fail("position holds NaN or inf");
+    const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
+    glm::dvec3 box_min(0.0), box_max(0.0);
+    if (d.proxy == LC_PROXY_BOX) {
+        if (!finite3(d.box_min) || !finite3(d.box_max)) return fail("box holds NaN or inf");
+        box_min = glm::dvec3(d.box_min[0], d.box_min[1], d.box_min[2]);
+        box_max = glm::dvec3(d.box_max[0], d.box_max[1], d.box_max[2]);
+        const glm::dvec3 extent = box_max - box_min;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (!(extent[axis] > 0.0)) {
+                ctx->log.error("%s(%s): box_min.%c %g is not below box_max.%c %g", call, label, "xyz"[axis],
+                               box_min[axis], "xyz"[axis], box_max[axis]);
+                return LC_ERROR_INVALID_ARGUMENT;
+            }
+        }
+        const double largest = glm::max(extent.x, glm::max(extent.y, extent.z));
+        if (glm::min(extent.x, glm::min(extent.y, extent.z)) < 1e-6 * largest)
+            return fail("box is over 1e6 times longer than it is thin");
+        if (glm::any(glm::lessThan(position, box_min)) || glm::any(glm::greaterThan(position, box_max)))
+            return fail("position (the capture point) is outside the box");
+    }
+    probe->label = label;
+    probe->cubemap = d.cubemap.id;
+    probe->proxy = d.proxy;
+    probe->position = position;
+    probe->box_min = box_min;
+    probe->box_max = box_max;
+    return LC_OK;
+}
+
+}  // namespace
+}  // namespace lc::detail
+
+using namespace lc::detail;
+
+extern "C" LC_API lc_result lc_probe_create(lc_context* ctx, const lc_probe_desc* desc, lc_probe* out) {
+    if (lc_result r = begin_create(ctx, desc, out, "lc_probe_create", false)) return r;
+    auto probe = std::make_unique<Probe>();
+    if (lc_result r = validate(ctx, *desc, "lc_probe_create", probe.get())) return r;
+    if (!pool_has_room(ctx, ctx->probes, "lc_probe_create", probe->label.c_str(), "probes"))
+        return LC_ERROR_LIMIT_REACHED;
+    out->id = ctx->probes.insert(std::move(probe));
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_probe_update(lc_context* ctx, lc_probe probe, const lc_probe_desc* desc) {
+    if (lc_result r = require_context(ctx, "lc_probe_update")) return r;
+    Probe* p = lookup(ctx, ctx->probes, probe.id, "lc_probe_update", "probe");
+    if (!p) return LC_ERROR_INVALID_HANDLE;
+    if (!desc) {
+        ctx->log.error("lc_probe_update: desc is NULL");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    Probe updated;
+    if (lc_result r = validate(ctx, *desc, "lc_probe_update", &updated)) return r;
+    *p = updated;
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe) {
+    return destroy_object(ctx, &lc_context::probes, probe.id, "lc_probe_destroy", "probe");
+}

@@ -1,0 +1,43 @@
+// lc_texture_*: 2D RGBA8 base textures, checked, with a CPU copy.
+#include "core/context.h"
+
+using namespace lc::detail;
+
+extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_desc* desc, lc_texture* out) {
+    if (lc_result r = begin_create(ctx, desc, out, "lc_texture_create", true)) return r;
+    const char* label = desc->label ? desc->label : "texture";
+    const lc_image& image = desc->image;
+    if (!image.pixels || image.width == 0 || image.height == 0 || image.width > LC_MAX_IMAGE_SIZE ||
+        image.height > LC_MAX_IMAGE_SIZE) {
+        ctx->log.error("lc_texture_create(%s): image is %ux%u%s; need 1..%u on each side with pixels", label,
+                       image.width, image.height, image.pixels ? "" : " without pixels", LC_MAX_IMAGE_SIZE);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (desc->mips != LC_MIPS_NONE && desc->mips != LC_MIPS_GENERATE) {
+        ctx->log.error("lc_texture_create(%s): unknown mip mode %d", label, int(desc->mips));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (!pool_has_room(ctx, ctx->textures, "lc_texture_create", label, "textures")) return LC_ERROR_LIMIT_REACHED;
+    auto texture = std::make_unique<Texture>();
+    texture->label = label;
+    texture->width = image.width;
+    texture->height = image.height;
+    texture->mipmapped = desc->mips == LC_MIPS_GENERATE;
+    texture->clamp = desc->clamp != 0;
+    const uint8_t* pixels = static_cast<const uint8_t*>(image.pixels);
+    texture->pixels.assign(pixels, pixels + size_t(image.width) * image.height * 4);
+    {
+        auto saved = ctx->guard(kStateTextures | kStatePixelStore, 1);
+        if (!texture->upload(ctx->gl)) {
+            ctx->log.error("lc_texture_create(%s): GL out of memory", label);
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
+    }
+    ctx->check_gl_errors("lc_texture_create");
+    out->id = ctx->textures.insert(std::move(texture));
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_texture_destroy(lc_context* ctx, lc_texture texture) {
+    return destroy_object(ctx, &lc_context::textures, texture.id, "lc_texture_destroy", "texture");
+}

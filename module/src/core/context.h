@@ -1,0 +1,105 @@
+// The state behind an lc_context*: the GL function table, the logger, the
+// resource pools and the program cache. Private to the module.
+#pragma once
+
+#include <memory>
+
+#include "core/handle_pool.h"
+#include "core/log.h"
+#include "gl/gl_api.h"
+#include "gl/gl_state.h"
+#include "resources/cubemap.h"
+#include "resources/light.h"
+#include "resources/mesh.h"
+#include "resources/probe.h"
+#include "resources/texture.h"
+#include "shaders/program_cache.h"
+
+struct lc_context {
+    lc_context_desc desc{};
+    lc::detail::GlApi gl;
+    lc::detail::Logger log;
+    bool lost = false;
+
+    lc::detail::HandlePool<lc::detail::Mesh> meshes;
+    lc::detail::HandlePool<lc::detail::Cubemap> cubemaps;
+    lc::detail::HandlePool<lc::detail::Texture> textures;
+    lc::detail::HandlePool<lc::detail::Probe> probes;
+    lc::detail::HandlePool<lc::detail::Light> lights;
+    lc::detail::ProgramCache programs;
+
+    // Each pool's generations start at their own seed (see handle_pool.h).
+    explicit lc_context(uint16_t (*seed)(const void* context, uint32_t type_tag))
+        : meshes(seed(this, 1)), cubemaps(seed(this, 2)), textures(seed(this, 3)), probes(seed(this, 4)),
+          lights(seed(this, 5)) {}
+
+    bool restores_state() const { return !(desc.flags & LC_CONTEXT_SKIP_STATE_RESTORE); }
+
+    // A guard for the state groups a call is about to change.
+    lc::detail::GlStateGuard guard(uint32_t groups, int texture_units = 0) const {
+        return lc::detail::GlStateGuard(gl, groups, texture_units, restores_state());
+    }
+
+    // Logs any pending GL errors as "<call>: GL error 0x...". Active in debug
+    // builds and with LC_CONTEXT_CHECK_GL_ERRORS. Returns false if there was one.
+    bool check_gl_errors(const char* call) const;
+};
+
+namespace lc::detail {
+
+// Shared guards of the public entry points: log and return the error.
+// `call` is the public function's name, used as the log line's prefix.
+lc_result require_context(const lc_context* ctx, const char* call);
+lc_result require_current(const lc_context* ctx, const char* call);  // not lost, too
+
+}  // namespace lc::detail
+
+namespace lc::detail {
+
+// The opening checks of every lc_*_create: clears *out, then requires the
+// context (not lost, when the call makes GL objects) and non-NULL desc and out.
+template <typename Desc, typename Handle>
+lc_result begin_create(const lc_context* ctx, const Desc* desc, Handle* out, const char* call, bool makes_gl_objects) {
+    if (out) *out = Handle{0};
+    if (lc_result r = makes_gl_objects ? require_current(ctx, call) : require_context(ctx, call)) return r;
+    if (!desc || !out) {
+        ctx->log.error("%s: %s is NULL", call, desc ? "out" : "desc");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    return LC_OK;
+}
+
+// False, after logging "<call>(<label>): too many <kinds>", when `pool` is full.
+template <typename T>
+bool pool_has_room(const lc_context* ctx, const HandlePool<T>& pool, const char* call, const char* label,
+                   const char* kinds) {
+    if (!pool.full()) return true;
+    ctx->log.error("%s(%s): too many %s (limit %u)", call, label, kinds, HandlePool<T>::kMaxSlots);
+    return false;
+}
+
+// The live object behind a handle, or nullptr after logging
+// "<call>: handle 0x... is not a live <kind> of this context".
+template <typename T>
+T* lookup(const lc_context* ctx, const HandlePool<T>& pool, uint32_t id, const char* call, const char* kind) {
+    T* object = pool.get(id);
+    if (!object) ctx->log.error("%s: handle 0x%08x is not a live %s of this context", call, id, kind);
+    return object;
+}
+
+// lc_*_destroy: the object's GL objects (unless the context is lost), then
+// its slot; the zero handle is nothing to destroy. The pool is named as a member, since ctx may be NULL.
+template <typename T>
+lc_result destroy_object(lc_context* ctx, HandlePool<T> lc_context::*pool_member, uint32_t id, const char* call,
+                         const char* kind) {
+    if (lc_result r = require_context(ctx, call)) return r;
+    if (id == 0) return LC_OK;  // like free(NULL): a host's cleanup needs no checks
+    HandlePool<T>& pool = ctx->*pool_member;
+    T* object = lookup(ctx, pool, id, call, kind);
+    if (!object) return LC_ERROR_INVALID_HANDLE;
+    if (!ctx->lost) object->destroy_gl(ctx->gl);
+    pool.erase(id);
+    return LC_OK;
+}
+
+}  // namespace lc::detail

@@ -1,0 +1,22 @@
+#include "gl/gl_formats.h"
+
+namespace lc::detail {
+
+namespace {
+
+// GL_KHR_texture_compression_astc_ldr; not in every GLES3/gl3.h.
+constexpr GLenum kGlCompressedRgbaAstc4x4 = 0x93B0;
+constexpr GLenum kGlCompressedRgbaAstc8x8 = 0x93B7;
+
+const GlFormat kGlFormats[LC_FORMAT_COUNT] = {
+    {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE},
+    {GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT},
+    {kGlCompressedRgbaAstc4x4, 0, 0},
+    {kGlCompressedRgbaAstc8x8, 0, 0},
+};
+
+}  // namespace
+
+const GlFormat& gl_format(lc_pixel_format format) { return kGlFormats[format]; }
+
+}  // namespace lc::detail

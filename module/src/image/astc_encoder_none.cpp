@@ -1,0 +1,21 @@
+// The AstcEncoder of a build without astcenc (LC_WITH_ASTCENC=OFF): it
+// refuses, with the reason, so lc_cubemap_save_ktx answers an ASTC request
+// with LC_ERROR_UNSUPPORTED and a log line that says why.
+#include "image/astc_encoder.h"
+
+namespace lc::detail {
+
+AstcEncoder::~AstcEncoder() = default;
+
+bool AstcEncoder::init(uint32_t /*block*/, std::string* error) {
+    *error = "this build has no ASTC encoder (configured with LC_WITH_ASTCENC=OFF)";
+    return false;
+}
+
+bool AstcEncoder::compress(const uint8_t* /*rgba*/, uint32_t /*size*/, std::vector<uint8_t>* /*blocks*/,
+                           std::string* error) {
+    *error = "this build has no ASTC encoder (configured with LC_WITH_ASTCENC=OFF)";
+    return false;
+}
+
+}  // namespace lc::detail

@@ -1,0 +1,158 @@
+// lc_cubemap_save_ktx and lc_cubemap_load_ktx: KTX 1.1 files around the
+// in-memory reader and writer of image/ktx_format.cpp, with ASTC compression on
+// save. A save writes "<path>.tmp" and renames it over the path, so a failed
+// save leaves neither half a file nor a changed old one.
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "image/astc_encoder.h"
+#include "image/ktx_format.h"
+#include "image/pixel_format.h"
+#include "io/cubemap_files.h"
+
+namespace lc::detail {
+namespace {
+
+constexpr const char* kSave = "lc_cubemap_save_ktx";
+constexpr const char* kLoad = "lc_cubemap_load_ktx";
+
+// A copy of an RGBA8 cubemap with every face and level compressed to the
+// ASTC `format`, reporting progress a face image at a time.
+lc_result compress_to_astc(const Logger& log, const CubemapImage& source, const char* label, lc_pixel_format format,
+                           lc_progress_fn progress, void* progress_user, CubemapImage* out) {
+    const PixelFormat& astc = *pixel_format(format);
+    AstcEncoder encoder;
+    std::string why;
+    if (!encoder.init(astc.block, &why)) {
+        log.error("%s(%s): astcenc cannot encode %s here: %s", kSave, label, astc.name, why.c_str());
+        return LC_ERROR_UNSUPPORTED;
+    }
+    out->size = source.size;
+    out->format = format;
+    out->mip_levels = source.mip_levels;
+    const uint32_t total = 6 * source.mip_levels;
+    uint32_t done = 0;
+    for (uint32_t level = 0; level < source.mip_levels; ++level) {
+        for (int face = 0; face < 6; ++face) {
+            std::vector<uint8_t> blocks;
+            if (!encoder.compress(source.faces[face][level].data(), level_size(source.size, level), &blocks, &why)) {
+                log.error("%s(%s): astcenc failed on level %u face %d: %s", kSave, label, level, face, why.c_str());
+                return LC_ERROR_UNSUPPORTED;
+            }
+            out->faces[face].push_back(std::move(blocks));
+            if (progress) progress(astc.name, ++done, total, progress_user);
+        }
+    }
+    return LC_OK;
+}
+
+// Where write_ktx's bytes go: a FILE*, keeping the first error.
+struct FileSink {
+    FILE* file;
+    int error = 0;
+};
+
+bool write_to_file(const void* bytes, size_t count, void* user) {
+    FileSink* sink = static_cast<FileSink*>(user);
+    if (std::fwrite(bytes, 1, count, sink->file) == count) return true;
+    sink->error = errno ? errno : EIO;
+    return false;
+}
+
+// Reads a KTX file: the header first, checked against the file's length,
+// and only then the whole file, whose length is now one the header accounts
+// for exactly.
+KtxStatus read_file(const char* path, KtxLayout* layout, CubemapImage* out) {
+    FILE* file = std::fopen(path, "rb");
+    if (!file) return {LC_ERROR_IO, std::string("cannot open: ") + std::strerror(errno)};
+    KtxStatus status;
+    uint8_t header[kKtxHeaderBytes];
+    long length = -1;
+    size_t got = 0;
+    if (std::fseek(file, 0, SEEK_END) == 0) length = std::ftell(file);
+    if (length >= 0 && std::fseek(file, 0, SEEK_SET) == 0)
+        got = std::fread(header, 1, std::min(sizeof header, size_t(length)), file);
+    if (length < 0 || std::ferror(file)) {
+        status = {LC_ERROR_IO, std::string("cannot read: ") + std::strerror(errno)};
+    } else if (KtxStatus s = read_ktx_header(header, got, uint64_t(length), layout); !s.ok()) {
+        status = s;
+    } else {
+        std::vector<uint8_t> bytes(size_t(layout->file_bytes));
+        if (std::fseek(file, 0, SEEK_SET) != 0 || std::fread(bytes.data(), 1, bytes.size(), file) != bytes.size())
+            status = {LC_ERROR_IO, std::string("cannot read: ") +
+                                       (std::ferror(file) ? std::strerror(errno) : "it shrank while being read")};
+        else
+            status = parse_ktx(bytes.data(), bytes.size(), layout, out);
+    }
+    std::fclose(file);
+    return status;
+}
+
+}  // namespace
+
+lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const char* label,
+                         const lc_ktx_save_desc& desc) {
+    const bool compress = desc.encoding != LC_KTX_AS_IS;
+    const lc_pixel_format astc = desc.encoding == LC_KTX_ASTC_4x4 ? LC_FORMAT_ASTC_4x4 : LC_FORMAT_ASTC_8x8;
+    if (compress && source.format != LC_FORMAT_RGBA8) {
+        log.error("%s(%s): %s encoding needs an RGBA8 cubemap, this one is %s", kSave, label,
+                       pixel_format(astc)->name, pixel_format(source.format)->name);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+
+    // Opened before compressing, so an unwritable path fails at once.
+    const std::string temp = std::string(desc.path) + ".tmp";
+    FileSink sink{std::fopen(temp.c_str(), "wb")};
+    if (!sink.file) {
+        log.error("%s(%s): cannot create '%s': %s", kSave, label, temp.c_str(), std::strerror(errno));
+        return LC_ERROR_IO;
+    }
+    CubemapImage compressed;
+    if (compress) {
+        if (lc_result r = compress_to_astc(log, source, label, astc, desc.progress, desc.progress_user, &compressed)) {
+            std::fclose(sink.file);
+            std::remove(temp.c_str());
+            return r;
+        }
+    }
+    bool written =
+        write_ktx(compress ? compressed : source, write_to_file, &sink, desc.progress, desc.progress_user);
+    if (std::fflush(sink.file) != 0 && written) {
+        sink.error = errno;
+        written = false;
+    }
+    if (std::fclose(sink.file) != 0 && written) {
+        sink.error = errno;
+        written = false;
+    }
+    if (!written) {
+        std::remove(temp.c_str());
+        log.error("%s(%s): cannot write '%s': %s", kSave, label, temp.c_str(), std::strerror(sink.error));
+        return LC_ERROR_IO;
+    }
+    if (std::rename(temp.c_str(), desc.path) != 0) {
+        const int error = errno;
+        std::remove(temp.c_str());
+        log.error("%s(%s): cannot rename '%s' to '%s': %s", kSave, label, temp.c_str(), desc.path,
+                       std::strerror(error));
+        return LC_ERROR_IO;
+    }
+    return LC_OK;
+}
+
+lc_result read_ktx_file(const Logger& log, const char* path, const char* label, CubemapImage* out,
+                        bool* generate_mips) {
+    KtxLayout layout;
+    if (KtxStatus s = read_file(path, &layout, out); !s.ok()) {
+        log.error("%s(%s): file '%s': %s", kLoad, label, path, s.message.c_str());
+        return s.result;
+    }
+    *generate_mips = layout.generate_mips;
+    return LC_OK;
+}
+
+}  // namespace lc::detail

@@ -1,0 +1,16 @@
+// lc_cubemap_bake's rendering: six faces from the capture point, read back
+// into a CPU image, and its mip chain.
+#pragma once
+
+#include "core/context.h"
+#include "image/cubemap_image.h"
+
+namespace lc::detail {
+
+// Renders the bake's items and callback into `out` (level 0 of six faces,
+// then the mips `d.mips` asks for), reporting progress. The API checked
+// every argument and item. Logs one line and returns the error if GL cannot
+// render the format or a GL error occurs.
+lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label, CubemapImage* out);
+
+}  // namespace lc::detail

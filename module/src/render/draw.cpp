@@ -1,0 +1,257 @@
+// lc_draw: validate, pick the variant the draw needs, set up shading
+// spaces, draw.
+#include "render/draw.h"
+
+#include <cmath>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/context.h"
+#include "math/finite.h"
+#include "math/probe_space.h"
+
+namespace lc::detail {
+namespace {
+
+// Texture units, one per sampler a variant may have (LC_MAX_TEXTURE_UNITS).
+constexpr int kEnvironmentUnit = 0;
+constexpr int kBaseTextureUnit = 1;
+constexpr int kShadowCubemapUnit = 2;
+constexpr int kShadowMapUnit = 3;
+
+lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
+    auto fail = [&](const char* why) {
+        ctx->log.error("lc_draw: %s", why);
+        return LC_ERROR_INVALID_ARGUMENT;
+    };
+    if (!finite(d.model, 16)) return fail("model matrix holds NaN or inf");
+    if (!finite(d.view_projection, 16)) return fail("view_projection holds NaN or inf");
+    if (all_zero(d.view_projection, 16)) return fail("view_projection is all zero");
+    if (!finite(d.camera_position, 3)) return fail("camera_position holds NaN or inf");
+    const lc_material& m = d.material;
+    for (float c : m.base_color)
+        if (!(c >= 0.0f && c <= 1.0f)) return fail("material.base_color is outside [0, 1] (or NaN)");
+    if (!(m.reflectivity >= 0.0f && m.reflectivity <= 1.0f)) return fail("material.reflectivity is outside [0, 1]");
+    if (!(m.roughness >= 0.0f && m.roughness <= 1.0f)) return fail("material.roughness is outside [0, 1]");
+    if (!(m.transparency >= 0.0f && m.transparency <= 1.0f)) return fail("material.transparency is outside [0, 1]");
+    if (!(m.ior == 0.0f || (m.ior >= 0.25f && m.ior <= 4.0f))) return fail("material.ior is neither 0 nor in [0.25, 4]");
+    if (unsigned(m.fresnel) >= LC_FRESNEL_COUNT) return fail("material.fresnel is unknown");
+    if (unsigned(m.correction) >= LC_CORRECTION_COUNT) return fail("material.correction is unknown");
+    const lc_host_geometry& g = d.host_geometry;
+    if ((d.mesh.id != 0) == (g.vertex_array != 0)) return fail("give exactly one of mesh and host_geometry");
+    if (g.vertex_array) {
+        if (g.count == 0 || g.count % 3) return fail("host_geometry.count is not a positive multiple of 3");
+        if (unsigned(g.index_type) > LC_INDEX_UINT32) return fail("host_geometry.index_type is unknown");
+    }
+    for (float a : d.ambient)
+        if (!(a >= 0.0f) || !std::isfinite(a)) return fail("ambient is negative, NaN or inf");
+    if (d.shadows & ~uint32_t(LC_SHADOWS_NO_CUBEMAP | LC_SHADOWS_NO_SHADOW_MAP)) return fail("shadows has unknown flags");
+    return LC_OK;
+}
+
+ProbeSpace probe_space(const Probe& probe) {
+    return box_probe_space(probe.position, probe.box_min, probe.box_max);
+}
+
+void set_box_uniforms(const GlApi& gl, const BoxUniforms& u, const ProbeSpace& s) {
+    gl.Uniform3fv(u.box_min, 1, glm::value_ptr(glm::vec3(s.box_min)));
+    gl.Uniform3fv(u.box_max, 1, glm::value_ptr(glm::vec3(s.box_max)));
+    gl.Uniform3fv(u.axis_scale, 1, glm::value_ptr(glm::vec3(s.axis_scale)));
+    gl.Uniform3fv(u.clamp_min, 1, glm::value_ptr(glm::vec3(s.clamp_min)));
+    gl.Uniform3fv(u.clamp_max, 1, glm::value_ptr(glm::vec3(s.clamp_max)));
+}
+
+void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture, GLint sampler_uniform) {
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    gl.BindTexture(target, texture);
+    gl.BindSampler(GLuint(unit), 0);  // the texture's own filtering, not a host sampler's
+    gl.Uniform1i(sampler_uniform, unit);
+}
+
+// The live cubemap of a probe, or nullptr after logging why not.
+const Cubemap* probe_cubemap(lc_context* ctx, const Probe& probe, const char* what, lc_result* error) {
+    const Cubemap* cubemap = lookup(ctx, ctx->cubemaps, probe.cubemap, what, "cubemap");
+    *error = LC_ERROR_INVALID_HANDLE;
+    if (cubemap && !cubemap->texture) {
+        ctx->log.error("lc_draw: imported cubemap '%s' has no texture since the context loss; "
+                       "call lc_cubemap_set_import()", cubemap->label.c_str());
+        *error = LC_ERROR_CONTEXT_LOST;
+        return nullptr;
+    }
+    return cubemap;
+}
+
+bool inside(const Probe& probe, glm::dvec3 p) {
+    return glm::all(glm::greaterThan(p, probe.box_min)) && glm::all(glm::lessThan(p, probe.box_max));
+}
+
+}  // namespace
+
+VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc) {
+    const lc_material& m = desc.material;
+    VariantKey key = 0;
+    if (m.base_texture.id) key |= kVariantBaseTexture;
+    if (const Light* light = desc.light.id ? ctx->lights.get(desc.light.id) : nullptr) {
+        key |= kVariantLit;
+        if (light->shadow_probe && !(desc.shadows & LC_SHADOWS_NO_CUBEMAP)) {
+            key |= kVariantCubemapShadow;
+            if (light->radius > 0.0f) key |= kVariantAreaLight;
+        }
+        if (light->shadow_map_filled && !(desc.shadows & LC_SHADOWS_NO_SHADOW_MAP)) {
+            key |= kVariantShadowMap;
+            if (light->shadow_map_taps == 4) key |= kVariantPcf4;
+            if (light->shadow_map_taps == 16) key |= kVariantPcf16;
+        }
+    }
+    if (!m.environment.id || m.reflectivity == 0.0f) return key;
+    key |= kVariantEnvironment;
+    if (m.ior != 0.0f) key |= kVariantRefraction;
+    if (m.ior != 0.0f && m.fresnel == LC_FRESNEL_SCHLICK) key |= kVariantFresnel;
+    if (m.roughness > 0.0f) key |= kVariantRoughness;
+    const Probe* probe = ctx->probes.get(m.environment.id);
+    if (probe && probe->proxy == LC_PROXY_BOX) {
+        key |= kVariantLocalBox;
+        if (m.correction == LC_CORRECTION_PER_VERTEX) key |= kVariantPerVertex;
+    }
+    return key;
+}
+
+lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options) {
+    if (lc_result r = validate(ctx, desc)) return r;
+    const lc_material& material = desc.material;
+    const Mesh* mesh = nullptr;
+    if (desc.mesh.id && !(mesh = lookup(ctx, ctx->meshes, desc.mesh.id, "lc_draw (mesh)", "mesh")))
+        return LC_ERROR_INVALID_HANDLE;
+    const Texture* base_texture = nullptr;
+    if (material.base_texture.id &&
+        !(base_texture = lookup(ctx, ctx->textures, material.base_texture.id, "lc_draw (material.base_texture)",
+                                "texture")))
+        return LC_ERROR_INVALID_HANDLE;
+    const Light* light = nullptr;
+    if (desc.light.id && !(light = lookup(ctx, ctx->lights, desc.light.id, "lc_draw (light)", "light")))
+        return LC_ERROR_INVALID_HANDLE;
+    const VariantKey key = variant_for(ctx, desc) | options.extra_bits;
+    lc_result error = LC_OK;
+    const Probe* probe = nullptr;
+    const Cubemap* cubemap = nullptr;
+    if (key & kVariantEnvironment) {
+        probe = lookup(ctx, ctx->probes, material.environment.id, "lc_draw (material.environment)", "probe");
+        if (!probe) return LC_ERROR_INVALID_HANDLE;
+        if (!(cubemap = probe_cubemap(ctx, *probe, "lc_draw (the environment probe's cubemap)", &error))) return error;
+    }
+    const Probe* shadow_probe = nullptr;
+    const Cubemap* shadow_cubemap = nullptr;
+    if (key & kVariantCubemapShadow) {
+        shadow_probe = lookup(ctx, ctx->probes, light->shadow_probe, "lc_draw (the light's shadow_probe)", "probe");
+        if (!shadow_probe) return LC_ERROR_INVALID_HANDLE;
+        if (shadow_probe->proxy != LC_PROXY_BOX) {
+            ctx->log.error("lc_draw: light '%s': its shadow probe '%s' is no longer an LC_PROXY_BOX probe",
+                           light->label.c_str(), shadow_probe->label.c_str());
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (!(shadow_cubemap = probe_cubemap(ctx, *shadow_probe, "lc_draw (the shadow probe's cubemap)", &error)))
+            return error;
+    }
+    if (!is_valid_variant(key)) {
+        ctx->log.error("lc_draw: no shader variant '%s'", variant_name(key).c_str());
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+
+    const GlApi& gl = ctx->gl;
+    const int units = (key & kVariantShadowMap) ? kShadowMapUnit + 1
+                      : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
+                                                      : kBaseTextureUnit + 1;
+    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster, units);
+    const SurfaceProgram* program = ctx->programs.get(gl, ctx->log, key);
+    if (!program) return LC_ERROR_SHADER;
+
+    const glm::dvec3 camera(desc.camera_position[0], desc.camera_position[1], desc.camera_position[2]);
+    const glm::dmat4 model = model_or_identity(desc.model);
+    const glm::dmat4 view_projection = glm::dmat4(glm::make_mat4(desc.view_projection));
+    const ProbeSpace space = (key & kVariantLocalBox) ? probe_space(*probe) : ProbeSpace{};
+    const glm::mat4 model_view_projection(view_projection * model);
+    const glm::mat4 model_to_camera(glm::translate(glm::dmat4(1.0), -camera) * model);
+    const glm::mat4 model_to_probe(space.world_to_probe * model);
+    const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(model))));
+
+    gl.UseProgram(program->program);
+    gl.UniformMatrix4fv(program->model_view_projection, 1, GL_FALSE, glm::value_ptr(model_view_projection));
+    gl.UniformMatrix4fv(program->model_to_camera, 1, GL_FALSE, glm::value_ptr(model_to_camera));
+    gl.UniformMatrix4fv(program->model_to_probe, 1, GL_FALSE, glm::value_ptr(model_to_probe));
+    gl.UniformMatrix3fv(program->normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    gl.Uniform3fv(program->base_color, 1, material.base_color);
+    gl.Uniform1f(program->alpha, 1.0f - material.transparency);
+    if (base_texture) bind_texture(gl, kBaseTextureUnit, GL_TEXTURE_2D, base_texture->texture, program->base_texture);
+    if (cubemap) {
+        bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, cubemap->texture, program->environment);
+        gl.Uniform1f(program->reflectivity, material.reflectivity);
+        gl.Uniform1f(program->environment_lod, material.roughness * float(cubemap->mip_levels - 1));
+        gl.Uniform1f(program->ior, material.ior);
+        set_box_uniforms(gl, program->environment_box, space);
+        gl.Uniform1i(program->debug_output, options.debug_output);
+    }
+    if (light) {
+        const glm::vec3 light_from_camera(light->position - camera);
+        gl.Uniform3fv(program->light_from_camera, 1, glm::value_ptr(light_from_camera));
+        gl.Uniform3fv(program->light_color, 1, glm::value_ptr(light->radiance));
+        gl.Uniform3fv(program->ambient, 1, desc.ambient);
+    }
+    if (shadow_cubemap) {
+        const ProbeSpace shadow_space = probe_space(*shadow_probe);
+        const glm::mat4 model_to_shadow_probe(shadow_space.world_to_probe * model);
+        const glm::vec3 light_in_probe(shadow_space.world_to_probe * glm::dvec4(light->position, 1.0));
+        gl.UniformMatrix4fv(program->model_to_shadow_probe, 1, GL_FALSE, glm::value_ptr(model_to_shadow_probe));
+        bind_texture(gl, kShadowCubemapUnit, GL_TEXTURE_CUBE_MAP, shadow_cubemap->texture, program->shadow_cubemap);
+        set_box_uniforms(gl, program->shadow_box, shadow_space);
+        gl.Uniform3fv(program->shadow_light, 1, glm::value_ptr(light_in_probe));
+        gl.Uniform1f(program->shadow_softness, light->softness);
+        gl.Uniform1f(program->shadow_light_radius, float(light->radius / shadow_space.largest_half_extent));
+        gl.Uniform1f(program->shadow_lod_scale, float(shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE));
+        gl.Uniform1f(program->shadow_max_lod, float(shadow_cubemap->mip_levels - 1));
+        // A light inside the box has no opening between it and the shaded
+        // point for the cubemap to record: the technique does not apply.
+        gl.Uniform1f(program->shadow_weight, inside(*shadow_probe, light->position) ? 0.0f : 1.0f);
+    }
+    if (key & kVariantShadowMap) {
+        const glm::mat4 model_to_light_clip(light->world_to_light_clip * model);
+        gl.UniformMatrix4fv(program->model_to_light_clip, 1, GL_FALSE, glm::value_ptr(model_to_light_clip));
+        bind_texture(gl, kShadowMapUnit, GL_TEXTURE_2D, light->depth_texture, program->shadow_map);
+        const float texel = 1.0f / float(light->shadow_map_size);
+        gl.Uniform2f(program->shadow_map_texel, texel, texel);
+    }
+
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LEQUAL);
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    if (material.double_sided) {
+        gl.Disable(GL_CULL_FACE);
+    } else {
+        gl.Enable(GL_CULL_FACE);
+        gl.CullFace(GL_BACK);
+        gl.FrontFace(GL_CCW);
+    }
+    // ES filters across cube faces always; desktop GL only when asked.
+    if (!gl.is_gles) gl.Enable(kGlTextureCubeMapSeamless);
+
+    if (mesh) {
+        mesh->draw(gl);
+    } else {
+        const lc_host_geometry& g = desc.host_geometry;
+        gl.BindVertexArray(g.vertex_array);
+        if (g.index_type == LC_INDEX_NONE)
+            gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(g.count));
+        else
+            gl.DrawElements(GL_TRIANGLES, GLsizei(g.count),
+                            g.index_type == LC_INDEX_UINT16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT, nullptr);
+    }
+    return ctx->check_gl_errors("lc_draw") ? LC_OK : LC_ERROR_GL;
+}
+
+}  // namespace lc::detail

@@ -1,0 +1,24 @@
+// The object behind an lc_cubemap: its CPU image (kept for context loss and
+// saving) and its GL texture.
+#pragma once
+
+#include <string>
+
+#include "gl/gl_api.h"
+#include "image/cubemap_image.h"
+
+namespace lc::detail {
+
+struct Cubemap : CubemapImage {
+    std::string label;
+    bool imported = false;  // the host's texture: never uploaded or deleted here, and no CPU image
+
+    GLuint texture = 0;
+
+    // Uploads every level of every face. Returns false on GL_OUT_OF_MEMORY.
+    bool upload(const GlApi& gl);
+    void destroy_gl(const GlApi& gl);
+    void forget_gl() { texture = 0; }
+};
+
+}  // namespace lc::detail
