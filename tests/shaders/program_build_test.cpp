@@ -1,5 +1,8 @@
 // Every variant compiles and links on each backend's driver, and a shader
 // that does not is reported with its variant's name and the driver's log.
+#include <cstdio>
+#include <set>
+
 #include "shaders/program_cache.h"
 #include "support/gl_fixture.h"
 
@@ -20,15 +23,28 @@ protected:
     Logger logger() { return Logger{LogCapture::callback, &log_}; }
 };
 
-TEST_P(ProgramBuild, EveryVariantLinks) {
+// Every variant links, through the module's cache, and the cache compiles
+// each distinct stage once: far fewer stages than programs.
+TEST_P(ProgramBuild, EveryVariantLinksFromStagesCompiledOnce) {
+    using lc::detail::ShaderStage;
     GlApi gl;
     ASSERT_TRUE(load(&gl));
-    for (lc::detail::VariantKey key : lc::detail::all_variants()) {
-        const GLuint program = lc::detail::build_program(gl, logger(), key);
-        EXPECT_NE(program, 0u) << lc::detail::variant_name(key) << ": " << log_.errors();
-        if (program) gl.DeleteProgram(program);
+    lc::detail::ProgramCache cache;
+    std::set<lc::detail::VariantKey> vertex_keys, fragment_keys;
+    const std::vector<lc::detail::VariantKey> keys = lc::detail::all_variants();
+    for (lc::detail::VariantKey key : keys) {
+        EXPECT_NE(cache.get(gl, logger(), key), nullptr) << lc::detail::variant_name(key) << ": " << log_.errors();
+        vertex_keys.insert(lc::detail::stage_key(key, ShaderStage::kVertex));
+        fragment_keys.insert(lc::detail::stage_key(key, ShaderStage::kFragment));
     }
     EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+    std::printf("[ measured ] %zu programs from %zu vertex and %zu fragment stages\n", keys.size(),
+                cache.compiled_stage_count(ShaderStage::kVertex), cache.compiled_stage_count(ShaderStage::kFragment));
+    EXPECT_EQ(cache.compiled_stage_count(ShaderStage::kVertex), vertex_keys.size());
+    EXPECT_EQ(cache.compiled_stage_count(ShaderStage::kFragment), fragment_keys.size());
+    // Control: the sharing is real (a cache per program would compile one of each per program).
+    EXPECT_LT(vertex_keys.size() * 4, keys.size());
+    cache.destroy(gl);
 }
 
 TEST_P(ProgramBuild, CompileFailureNamesTheVariantAndCarriesTheDriverLog) {

@@ -2,7 +2,9 @@
 // exactly when its bit is set.
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include "shaders/shader_library.h"
 
@@ -42,6 +44,57 @@ TEST(Variants, EveryStageFileIsEmbedded) {
     for (const char* name : {"surface.vert", "surface.frag", "lc_local_correction.glsl"})
         EXPECT_NE(embedded_shader(name), nullptr) << name;
     EXPECT_EQ(embedded_shader("no_such_file.glsl"), nullptr);
+}
+
+// The LC_* macros a stage's files test in #if / #ifdef / #ifndef / #elif lines.
+std::set<std::string> macros_tested(ShaderStage stage) {
+    std::set<std::string> macros;
+    const std::regex conditional(R"(^\s*#\s*(if|ifdef|ifndef|elif)\b(.*))"), macro(R"(\bLC_[A-Z0-9_]+\b)");
+    for (const char* file : stage_files(stage)) {
+        std::istringstream text(embedded_shader(file));
+        for (std::string line; std::getline(text, line);) {
+            std::smatch m;
+            if (!std::regex_search(line, m, conditional)) continue;
+            const std::string rest = m[2];
+            for (auto it = std::sregex_iterator(rest.begin(), rest.end(), macro); it != std::sregex_iterator(); ++it)
+                macros.insert(it->str());
+        }
+    }
+    return macros;
+}
+
+// Every feature macro the shaders test is a row of the variant table whose
+// flag says the stage reads it, and every row a stage is flagged for is
+// tested there: a missing row would be dead code, a wrong flag a needless
+// recompile (or a feature silently off in that stage).
+TEST(Variants, ShaderMacrosAreTheVariantTableWithItsStageFlags) {
+    // Set by the precision modes and the stability tests' fp16 emulation, not by variant bits.
+    const std::set<std::string> not_variant_bits = {"LC_DIRECTION_EPSILON", "LC_EMULATE_FP16"};
+    for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment}) {
+        const char* stage_name = stage == ShaderStage::kVertex ? "vertex" : "fragment";
+        const std::set<std::string> tested = macros_tested(stage);
+        std::set<std::string> flagged;
+        for (int i = 0; i < kVariantFeatureCount; ++i) {
+            const VariantFeature& f = kVariantFeatures[i];
+            if (stage == ShaderStage::kVertex ? f.vertex_stage : f.fragment_stage) flagged.insert(f.define);
+        }
+        for (const std::string& name : tested)
+            EXPECT_TRUE(flagged.count(name) || not_variant_bits.count(name))
+                << name << " is tested in the " << stage_name << " stage but is no row flagged for it";
+        for (const std::string& name : flagged)
+            EXPECT_TRUE(tested.count(name)) << name << " is flagged for the " << stage_name << " stage, which never tests it";
+    }
+}
+
+TEST(Variants, StageKeysKeepOnlyTheBitsAStageReads) {
+    // Fresnel only changes the fragment stage: two programs share one vertex stage.
+    const VariantKey refract = kVariantEnvironment | kVariantRefraction;
+    EXPECT_EQ(stage_key(refract | kVariantFresnel, ShaderStage::kVertex), stage_key(refract, ShaderStage::kVertex));
+    EXPECT_NE(stage_key(refract | kVariantFresnel, ShaderStage::kFragment),
+              stage_key(refract, ShaderStage::kFragment));
+    for (VariantKey key : all_variants())
+        for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment})
+            EXPECT_EQ(variant_source(key, stage), variant_source(stage_key(key, stage), stage)) << variant_name(key);
 }
 
 }  // namespace

@@ -32,28 +32,12 @@ GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage
     return shader;
 }
 
-}  // namespace
-
-GLuint build_program(const GlApi& gl, const Logger& log, VariantKey key) {
-    return link_program(gl, log, variant_name(key).c_str(), variant_source(key, ShaderStage::kVertex),
-                        variant_source(key, ShaderStage::kFragment));
-}
-
-GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const std::string& vertex_source,
-                    const std::string& fragment_source) {
-    const GLuint vertex = compile(gl, log, name, ShaderStage::kVertex, vertex_source);
-    const GLuint fragment = vertex ? compile(gl, log, name, ShaderStage::kFragment, fragment_source) : 0;
-    if (!fragment) {
-        if (vertex) gl.DeleteShader(vertex);
-        return 0;
-    }
+// Links two compiled stages; the shader objects stay their owner's to delete.
+GLuint link(const GlApi& gl, const Logger& log, const char* name, GLuint vertex, GLuint fragment) {
     const GLuint program = gl.CreateProgram();
     gl.AttachShader(program, vertex);
     gl.AttachShader(program, fragment);
     gl.LinkProgram(program);
-    // The program keeps the compiled stages alive as long as it needs them.
-    gl.DeleteShader(vertex);
-    gl.DeleteShader(fragment);
     GLint ok = GL_FALSE;
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
@@ -65,12 +49,38 @@ GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const 
     return program;
 }
 
+}  // namespace
+
+GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const std::string& vertex_source,
+                    const std::string& fragment_source) {
+    const GLuint vertex = compile(gl, log, name, ShaderStage::kVertex, vertex_source);
+    const GLuint fragment = vertex ? compile(gl, log, name, ShaderStage::kFragment, fragment_source) : 0;
+    const GLuint program = fragment ? link(gl, log, name, vertex, fragment) : 0;
+    if (vertex) gl.DeleteShader(vertex);
+    if (fragment) gl.DeleteShader(fragment);
+    return program;
+}
+
+GLuint ProgramCache::stage(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage stage) {
+    auto [entry, added] = stages_.try_emplace(stage_entry(key, stage), 0);
+    if (added) entry->second = compile(gl, log, variant_name(key).c_str(), stage, variant_source(key, stage));
+    return entry->second;
+}
+
+size_t ProgramCache::compiled_stage_count(ShaderStage stage) const {
+    size_t count = 0;
+    for (const auto& [entry, shader] : stages_) count += (entry >> 32) == uint64_t(stage == ShaderStage::kFragment);
+    return count;
+}
+
 const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, VariantKey key) {
     auto found = programs_.find(key);
     if (found != programs_.end()) return found->second.failed ? nullptr : &found->second.surface;
 
     Entry& entry = programs_[key];
-    const GLuint program = build_program(gl, log, key);
+    const GLuint vertex = stage(gl, log, key, ShaderStage::kVertex);
+    const GLuint fragment = vertex ? stage(gl, log, key, ShaderStage::kFragment) : 0;
+    const GLuint program = fragment ? link(gl, log, variant_name(key).c_str(), vertex, fragment) : 0;
     if (!program) {
         entry.failed = true;
         return nullptr;
@@ -137,6 +147,8 @@ void ProgramCache::destroy(const GlApi& gl) {
     for (auto& [key, entry] : programs_)
         if (entry.surface.program) gl.DeleteProgram(entry.surface.program);
     if (depth_.program.program) gl.DeleteProgram(depth_.program.program);
+    for (auto& [entry, shader] : stages_)
+        if (shader) gl.DeleteShader(shader);
     forget();
 }
 

@@ -1,6 +1,8 @@
 // Linked programs, one per variant key, built the first time a draw needs
-// them. A variant that failed is remembered, so a broken shader is reported
-// once instead of being recompiled every frame.
+// them, from compiled stages cached per stage key: variants that differ only
+// in bits one stage ignores share that stage (all_variants() needs far fewer
+// vertex stages than programs). A variant that failed is remembered, so a
+// broken shader is reported once instead of being recompiled every frame.
 #pragma once
 
 #include <string>
@@ -53,29 +55,36 @@ public:
     // Forgets every program without GL calls (context lost).
     void forget() {
         programs_.clear();
+        stages_.clear();
         depth_ = {};
     }
 
     // Surface variants built (or failed) so far, plus the depth pass once built.
     size_t built_count() const { return programs_.size() + (depth_.tried ? 1 : 0); }
+    // Distinct surface stages compiled (or failed) so far.
+    size_t compiled_stage_count(ShaderStage stage) const;
 
 private:
     struct Entry {
         SurfaceProgram surface;
         bool failed = false;
     };
+    // The compiled stage of a stage key, 0 if it failed; see stage_entry().
+    GLuint stage(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage stage);
+    static uint64_t stage_entry(VariantKey key, ShaderStage stage) {
+        return uint64_t(stage_key(key, stage)) | (uint64_t(stage == ShaderStage::kFragment) << 32);
+    }
+
     std::unordered_map<VariantKey, Entry> programs_;
+    std::unordered_map<uint64_t, GLuint> stages_;
     struct {
         DepthProgram program;
         bool tried = false;
     } depth_;
 };
 
-// Compiles and links one variant. Returns 0 and logs the variant's name and
-// the driver's info log on failure.
-GLuint build_program(const GlApi& gl, const Logger& log, VariantKey key);
-
-// The same for given sources; `name` is what the log calls the variant.
+// Compiles and links a program of two stages' sources. Returns 0 and logs
+// `name` (what the log calls the variant) and the driver's info log on failure.
 GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const std::string& vertex_source,
                     const std::string& fragment_source);
 

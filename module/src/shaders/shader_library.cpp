@@ -1,6 +1,7 @@
 #include "shaders/shader_library.h"
 
 #include <cstring>
+#include <iterator>
 
 namespace lc::detail {
 
@@ -75,30 +76,34 @@ std::vector<VariantKey> all_variants() {
     return keys;
 }
 
+VariantKey stage_key(VariantKey key, ShaderStage stage) {
+    VariantKey bits = 0;
+    for (const VariantFeature& f : kVariantFeatures)
+        if (stage == ShaderStage::kVertex ? f.vertex_stage : f.fragment_stage) bits |= f.bit;
+    return key & bits;
+}
+
+std::vector<const char*> stage_files(ShaderStage stage) {
+    if (stage == ShaderStage::kVertex) return {std::begin(kVertexFiles), std::end(kVertexFiles)};
+    return {std::begin(kFragmentFiles), std::end(kFragmentFiles)};
+}
+
 std::string variant_source(VariantKey key, ShaderStage stage) {
-    const bool vertex = stage == ShaderStage::kVertex;
     std::string source = "#version 300 es\n";
-    // highp everywhere for now; the precision modes come with the stability work.
+    // The module's own surface shaders run highp; mediump behaviour is held
+    // to its bounds by the fp16 emulation of the stability tests.
     source += "precision highp float;\nprecision highp int;\n";
-    for (const VariantFeature& f : kVariantFeatures) {
-        const bool stage_reads = vertex ? f.vertex_stage : f.fragment_stage;
-        if ((key & f.bit) && stage_reads) source += std::string("#define ") + f.define + " 1\n";
-    }
+    for (const VariantFeature& f : kVariantFeatures)
+        if (stage_key(key, stage) & f.bit) source += std::string("#define ") + f.define + " 1\n";
     // Each file starts with "#line 1 N", so a driver's "N:line" in an info
     // log names file N of this list (1-based).
-    int index = 0;
-    auto append_files = [&](const char* const* files, int count) {
-        for (int i = 0; i < count; ++i) source += "// source string " + std::to_string(++index) + ": " + files[i] + "\n";
-        index = 0;
-        for (int i = 0; i < count; ++i) {
-            source += "#line 1 " + std::to_string(++index) + "\n";
-            source += embedded_shader(files[i]);
-        }
-    };
-    if (vertex)
-        append_files(kVertexFiles, int(sizeof kVertexFiles / sizeof kVertexFiles[0]));
-    else
-        append_files(kFragmentFiles, int(sizeof kFragmentFiles / sizeof kFragmentFiles[0]));
+    const std::vector<const char*> files = stage_files(stage);
+    for (size_t i = 0; i < files.size(); ++i)
+        source += "// source string " + std::to_string(i + 1) + ": " + files[i] + "\n";
+    for (size_t i = 0; i < files.size(); ++i) {
+        source += "#line 1 " + std::to_string(i + 1) + "\n";
+        source += embedded_shader(files[i]);
+    }
     return source;
 }
 

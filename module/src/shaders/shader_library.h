@@ -63,7 +63,15 @@ std::vector<VariantKey> all_variants();
 
 enum class ShaderStage { kVertex, kFragment };
 
+// The bits of `key` that `stage` reads (kVariantFeatures' stage flags): two
+// variants whose stage keys match share that stage's compiled shader.
+VariantKey stage_key(VariantKey key, ShaderStage stage);
+
+// The stage files of shaders_gles/ each stage is assembled from, in order.
+std::vector<const char*> stage_files(ShaderStage stage);
+
 // Full GLSL ES 3.00 source of one stage of a variant, #version line first.
+// Depends on stage_key(key, stage) only.
 std::string variant_source(VariantKey key, ShaderStage stage);
 
 }  // namespace lc::detail
