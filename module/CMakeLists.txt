@@ -69,7 +69,8 @@ foreach(lib localcube_static localcube)
 endforeach()
 target_link_libraries(localcube_static PUBLIC lc_astcenc)
 target_link_libraries(localcube PRIVATE lc_astcenc)
-set_target_properties(localcube PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+set_target_properties(localcube PROPERTIES VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)
 target_link_options(localcube PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)
 

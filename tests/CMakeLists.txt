@@ -66,3 +66,10 @@ add_subdirectory(demo)
 add_test(NAME module_layers_keep_their_include_rules
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/module/src -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(module_layers_keep_their_include_rules PROPERTIES LABELS core)
+
+# ... and its SONAME follows the header's major.minor version.
+add_test(NAME shared_library_soname_follows_the_api_version
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:localcube>
+                 -DHEADER=${PROJECT_SOURCE_DIR}/module/include/localcube/localcube.h
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soname.cmake)
+set_tests_properties(shared_library_soname_follows_the_api_version PROPERTIES LABELS core)

@@ -69,6 +69,22 @@
  * (lights' shadow maps come back empty until the next render).
  * Handles stay valid throughout; nothing the host registered is lost. Drawing
  * while lost returns LC_ERROR_CONTEXT_LOST.
+ *
+ * ---------------------------------------------------------------------------
+ * Versioning and compatibility
+ * ---------------------------------------------------------------------------
+ * - LC_API_VERSION is major.minor.patch (LC_MAKE_VERSION); lc_api_version()
+ *   returns the one the library was built with, so a host can refuse a
+ *   mismatched header at run time.
+ * - The promise is source compatibility: a program that zero-initialises its
+ *   desc structs (`lc_mesh_desc d = {0};`) and sets the fields it knows keeps
+ *   compiling and behaving the same across minor versions, because fields
+ *   are only ever added where zero keeps the old behaviour. Binary layout is
+ *   not promised across minor versions while the major version is 0.
+ * - The shared library's SOVERSION is "0.<minor>" and changes with every 0.x
+ *   minor version, so a host linked against one minor never loads another by
+ *   accident. Patch versions change no API.
+ * - CHANGELOG.md lists what each version added or changed.
  */
 #ifndef LOCALCUBE_H
 #define LOCALCUBE_H
@@ -93,7 +109,7 @@ extern "C" {
 #define LC_MAKE_VERSION(major, minor, patch) (((major) << 22) | ((minor) << 12) | (patch))
 /* The API this header describes. Compare with lc_api_version() at run time
  * to detect a header/library mismatch. */
-#define LC_API_VERSION LC_MAKE_VERSION(0, 2, 0)
+#define LC_API_VERSION LC_MAKE_VERSION(0, 3, 0)
 
 /* The LC_API_VERSION the library was built with. */
 LC_API uint32_t lc_api_version(void);
