@@ -293,14 +293,14 @@ typedef enum lc_mip_mode {
 #define LC_FILTERED_LOD_ANGLE 1.0f
 
 typedef struct lc_cubemap_desc {
-    lc_image faces[LC_FACE_COUNT]; /* required: six square faces of equal size, 1..16384 */
+    lc_image faces[LC_FACE_COUNT]; /* required: six square faces of equal size, 1..LC_MAX_IMAGE_SIZE */
     lc_pixel_format format;        /* 0 = LC_FORMAT_RGBA8 */
     lc_mip_mode mips;              /* 0 = LC_MIPS_NONE */
     const char* label;             /* name used in log lines; 0 = "cubemap" */
 } lc_cubemap_desc;
 
 /* Uploads a cubemap from memory. Errors: LC_ERROR_INVALID_ARGUMENT (a missing
- * face, faces not square or of unequal size, zero or > 16384 size, unknown
+ * face, faces not square or of unequal size, zero or > LC_MAX_IMAGE_SIZE size, unknown
  * format; the log line names the face), LC_ERROR_UNSUPPORTED,
  * LC_ERROR_OUT_OF_MEMORY, LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST.
  * On failure `*out` is {0}. GL state touched: active texture, unit 0
@@ -367,7 +367,7 @@ typedef struct lc_cubemap_import_desc {
  * loss, lc_context_restored() leaves an imported cubemap without a texture
  * (draws that use it fail with LC_ERROR_CONTEXT_LOST) until the host calls
  * lc_cubemap_set_import() with the recreated texture. Errors:
- * LC_ERROR_INVALID_ARGUMENT (name 0, size 0 or > 16384, mip_levels beyond
+ * LC_ERROR_INVALID_ARGUMENT (name 0, size 0 or > LC_MAX_IMAGE_SIZE, mip_levels beyond
  * log2(size) + 1). GL state touched: none. */
 LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_import_desc* desc, lc_cubemap* out);
 
@@ -414,7 +414,7 @@ typedef struct lc_ktx_load_desc {
 /* Loads a KTX 1.1 cubemap (6 faces, any number of levels) in RGBA8,
  * RGBA16F or ASTC LDR 4x4/8x8. The header is validated before anything is
  * trusted or allocated: magic, endianness, format, dimensions (square,
- * 1..16384), face and level counts, and every size field against the file's
+ * 1..LC_MAX_IMAGE_SIZE), face and level counts, and every size field against the file's
  * length. Errors: LC_ERROR_IO (missing, unreadable or truncated file),
  * LC_ERROR_INVALID_ARGUMENT (a malformed or unsupported file: the log says
  * which field), LC_ERROR_UNSUPPORTED (ASTC without
@@ -481,7 +481,7 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
 typedef struct lc_texture { uint32_t id; } lc_texture;
 
 typedef struct lc_texture_desc {
-    lc_image image;     /* required: RGBA8, 1..16384 on each side */
+    lc_image image;     /* required: RGBA8, 1..LC_MAX_IMAGE_SIZE on each side */
     lc_mip_mode mips;   /* 0 = LC_MIPS_NONE */
     int clamp;          /* 0 = GL_REPEAT wrapping; non-zero = GL_CLAMP_TO_EDGE */
     const char* label;  /* 0 = "texture" */
@@ -787,7 +787,7 @@ typedef struct lc_bake_desc {
  * context loss like any other (lc_context_restored re-uploads it; nothing
  * is re-baked) and can be saved. To use it, point a probe at it
  * (lc_probe_create or lc_probe_update). Errors: LC_ERROR_INVALID_ARGUMENT
- * (NaN position, size over 16384, nothing to draw, bad item), the item's
+ * (NaN position, size over LC_MAX_IMAGE_SIZE, nothing to draw, bad item), the item's
  * LC_ERROR_INVALID_HANDLE, LC_ERROR_UNSUPPORTED (RGBA16F without a
  * renderable half-float format), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST.
  * GL state touched: all groups (restored). */
