@@ -205,6 +205,28 @@ TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
     expect_rejected(lc_probe_destroy(ctx_, probe), LC_ERROR_INVALID_HANDLE, "is not a live probe");
 }
 
+// The header says "every value finite" whatever the proxy: an infinite
+// probe does not use its box, but a NaN there is still a host's mistake.
+TEST_P(ApiErrors, InfiniteProbeBoxMustBeFiniteToo) {
+    lc_probe_desc d{};
+    d.cubemap = scene_.cubemap;
+    d.proxy = LC_PROXY_INFINITE;
+    d.label = "sky";
+    const std::string why = "box holds NaN or inf";
+    lc_probe probe{99};
+    d.box_min[0] = kNaN;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, {"lc_probe_create(sky)", why});
+    EXPECT_EQ(probe.id, 0u);
+    d.box_min[0] = 0.0f;
+    d.box_max[2] = std::numeric_limits<float>::infinity();
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, {"lc_probe_create(sky)", why});
+    d.box_max[2] = 0.0f;
+    ASSERT_EQ(lc_probe_create(ctx_, &d, &probe), LC_OK) << "a zero box is fine without a box proxy: " << log_.errors();
+    d.box_min[1] = -kNaN;
+    expect_rejected(lc_probe_update(ctx_, probe, &d), LC_ERROR_INVALID_ARGUMENT, {"lc_probe_update(sky)", why});
+    EXPECT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
+}
+
 TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
     lc_draw_desc d = scene_.draw;
     d.material.ior = 0.1f;

@@ -2,10 +2,10 @@
 // and the faces, the alpha convention and the reflections drawn from it are
 // held to the Embree reference.
 #include <cstdio>
+#include <cstring>
+#include <limits>
 
 #include <glm/gtc/type_ptr.hpp>
-
-#include <cstring>
 
 #include "core/context.h"
 #include "math/half.h"
@@ -260,6 +260,46 @@ TEST_P(Bake, BadDescriptionsAreRejected) {
     d.format = LC_FORMAT_ASTC_4x4;
     EXPECT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(log_.errors().find("RGBA8 or RGBA16F"), std::string::npos) << log_.errors();
+}
+
+// A bad item is the host's input like any other: one error line that names
+// it, and nothing drawn (every item is checked before the first face).
+TEST_P(Bake, EveryItemIsValidatedBeforeAnythingIsDrawn) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    ASSERT_EQ(room.items.size(), 6u);
+    int faces_drawn = 0;
+    lc_bake_desc d = room_bake(room, room_.capture, 16);
+    d.draw_user = &faces_drawn;
+    d.draw_face = [](lc_cube_face, const float*, const float*, void* user) { ++*static_cast<int*>(user); };
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    lc_cubemap out{5};
+    auto expect_item_rejected = [&](lc_result expected, std::initializer_list<std::string> words) {
+        d.items = room.items.data();
+        expect_rejected(lc_cubemap_bake(ctx_, &d, &out), expected, words);
+        EXPECT_EQ(out.id, 0u);
+        EXPECT_EQ(faces_drawn, 0) << "nothing is drawn before every item is checked";
+    };
+
+    room.items[3].material.base_color[1] = nan;
+    expect_item_rejected(LC_ERROR_INVALID_ARGUMENT, {"lc_cubemap_bake(room bake)", "item 3", "base_color"});
+    room.items[3].material.base_color[1] = 1.0f;
+    room.items[5].model[10] = inf;  // the last item: the five before it would be drawn first
+    expect_item_rejected(LC_ERROR_INVALID_ARGUMENT, {"item 5", "model"});
+    room.items[5].model[10] = 0.0f;
+    room.items[4].material.transparency = 1.5f;
+    expect_item_rejected(LC_ERROR_INVALID_ARGUMENT, {"item 4", "transparency"});
+    room.items[4].material.transparency = 0.0f;
+    const lc_texture texture = room.items[2].material.base_texture;
+    ASSERT_EQ(lc_texture_destroy(ctx_, texture), LC_OK);
+    expect_item_rejected(LC_ERROR_INVALID_HANDLE, {"item 2", "base_texture"});
+    room.items[2].material.base_texture = lc_texture{0};
+
+    // The corrected items bake, and every face is drawn.
+    d.items = room.items.data();
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_OK) << log_.errors();
+    EXPECT_EQ(faces_drawn, 6);
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
 }
 
 LC_INSTANTIATE_GL_TEST(Bake);

@@ -1,6 +1,9 @@
 // Locally corrected reflections in the textured box room, against the
 // Embree ground truth, with the infinite cubemap as the control; and the
 // shader's corrected direction against the C++ mirror.
+#include <algorithm>
+#include <cstdio>
+
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -39,6 +42,52 @@ TEST_P(LocalReflection, SphereMatchesGroundTruthFromThreeViews) {
 }
 
 LC_INSTANTIATE_GL_TEST(LocalReflection);
+
+// Far from the origin (1e5 on every axis), with the origin's thresholds on
+// the same view. Probe space absorbs an offset in the model matrix; vertices
+// that sit far away themselves need the module's re-centring of each mesh
+// at upload, and the same vertices drawn without it (the control) fail.
+class FarFromOrigin : public RoomTest {
+protected:
+    void expect_as_at_origin(const std::string& name, const lc_ref::Mesh& surface, const AxisView& view) {
+        const glm::dvec3 offset(1e5);
+        const FarDraw origin = draw_far(surface, mirror(), kReflection, view, glm::dvec3(0.0), FarMode::kModelMatrix);
+        const FarDraw in_model = draw_far(surface, mirror(), kReflection, view, offset, FarMode::kModelMatrix);
+        const FarDraw in_vertices = draw_far(surface, mirror(), kReflection, view, offset, FarMode::kVertices);
+        const FarDraw raw = draw_far(surface, mirror(), kReflection, view, offset, FarMode::kVerticesRaw);
+        std::printf("[ measured ] %-12s at the origin        %s\n", name.c_str(), describe(origin.error).c_str());
+        std::printf("[ measured ] %-12s offset in the model  %s\n", name.c_str(), describe(in_model.error).c_str());
+        std::printf("[ measured ] %-12s offset in vertices   %s\n", name.c_str(), describe(in_vertices.error).c_str());
+        std::printf("[ measured ] %-12s not re-centred       %s (%.1fx the origin's mean)\n", name.c_str(),
+                    describe(raw.error).c_str(), raw.error.mean / std::max(origin.error.mean, 1e-9));
+        for (const FarDraw* far : {&origin, &in_model, &in_vertices}) {
+            const std::string what = name + (far == &origin     ? " (at the origin)"
+                                             : far == &in_model ? " (offset in the model)"
+                                                                : " (offset in vertices)");
+            ASSERT_GT(far->error.pixels, size_t(size_) * size_ / 20) << what << ": the surface should fill the view";
+            EXPECT_TRUE(far->error.mean <= kMaxMean && far->error.p99 <= kMaxP99)
+                << what << ": " << describe(far->error) << "; images in "
+                << write_failure_images(current_test_file_name() + "." + name, far->image, far->expected.image);
+        }
+        // Control: the same far vertices without re-centring miss the same thresholds.
+        EXPECT_TRUE(raw.error.mean > kMaxMean || raw.error.p99 > kMaxP99)
+            << name << ": not re-centred " << describe(raw.error) << " should fail where re-centred passes";
+    }
+};
+
+// Looking along -z from near the +z wall, the window shifted down onto the floor.
+TEST_P(FarFromOrigin, FloorMirrorMeetsTheOriginThresholds) {
+    expect_as_at_origin("far/floor", floor_mirror(room_), {{0.5f, 1.5f, 1.75f}, {0, 0, -1}, {0, 1, 0}, {0.0f, -0.75f}});
+}
+
+// Looking along +x, the window shifted onto the sphere (as the "sphere/side" view sees it).
+TEST_P(FarFromOrigin, SphereMeetsTheOriginThresholds) {
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    expect_as_at_origin("far/sphere", sphere(centre, 0.55f),
+                        {{-1.5f, 1.5f, 1.5f}, {1, 0, 0}, {0, 1, 0}, {-0.375f, -0.25f}, 0.5f});
+}
+
+LC_INSTANTIATE_GL_TEST(FarFromOrigin);
 
 // Per-vertex correction: measured against the same truth, next to the
 // per-fragment correction of the same view; fine where the correction is

@@ -2,9 +2,11 @@
 
 #include "support/mirror_check.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 namespace lc_test {
@@ -85,6 +87,126 @@ void RoomTest::expect_local_beats_infinite(const std::string& view, const lc_ref
     // Control: without the correction the same view must be far worse.
     EXPECT_GE(e_infinite.mean, kControlRatio * e_local.mean)
         << view << ": infinite " << describe(e_infinite) << " vs local " << describe(e_local);
+}
+
+namespace {
+
+// `v` rounded to float. Through a volatile, since GCC 12 at -O2 was seen to
+// carry a vectorised double-to-float conversion on unrounded, which here
+// would quietly undo the very rounding the far tests are about.
+float to_float(double v) {
+    volatile float f = float(v);
+    return f;
+}
+
+// `p` moved by `offset` and rounded to float, as a host far away stores it.
+glm::vec3 far_float(glm::vec3 p, glm::dvec3 offset) {
+    return {to_float(p.x + offset.x), to_float(p.y + offset.y), to_float(p.z + offset.z)};
+}
+
+// A far float moved back to the origin: exact (the difference of nearby floats).
+glm::vec3 back_home(glm::vec3 far, glm::dvec3 offset) { return glm::vec3(glm::dvec3(far) - offset); }
+
+}  // namespace
+
+glm::dmat4 RoomTest::AxisView::view_projection(glm::dvec3 offset) const {
+    const glm::dvec3 f(forward), u(up), r = glm::cross(f, u), e = glm::dvec3(eye) + offset;
+    glm::dmat4 view(1.0);  // rows right, up, back; column-major
+    for (int i = 0; i < 3; ++i) {
+        view[i][0] = r[i];
+        view[i][1] = u[i];
+        view[i][2] = -f[i];
+    }
+    view[3] = glm::dvec4(-glm::dot(r, e), -glm::dot(u, e), glm::dot(f, e), 1.0);
+    // Off-axis perspective: x_clip = (x + shift.x z) / half, w = -z (view space looks down -z).
+    const double n = 0.05, fa = 50.0, h = half;
+    glm::dmat4 projection(0.0);
+    projection[0][0] = projection[1][1] = 1.0 / h;
+    projection[2][0] = double(shift.x) / h;
+    projection[2][1] = double(shift.y) / h;
+    projection[2][2] = -(fa + n) / (fa - n);
+    projection[2][3] = -1.0;
+    projection[3][2] = -2.0 * fa * n / (fa - n);
+    return projection * view;
+}
+
+RoomTest::FarDraw RoomTest::draw_far(const lc_ref::Mesh& surface, const lc_material& material,
+                                     const lc_ref::SecondaryRay& ray, const AxisView& view, glm::dvec3 offset,
+                                     FarMode mode) {
+    FarDraw out;
+    // The probe: box and capture point moved and rounded to float, and a
+    // cubemap traced from where the rounded capture point really is.
+    const glm::vec3 capture = far_float(room_.capture, offset);
+    static glm::vec3 traced_from(NAN);
+    static std::vector<std::vector<uint8_t>> faces;
+    if (!(back_home(capture, offset) == traced_from)) {
+        traced_from = back_home(capture, offset);
+        faces = lc_ref::render_cubemap(environment(), traced_from, kCubemapSize, 2);
+    }
+    lc_cubemap cubemap{0};
+    lc_probe probe{0};
+    EXPECT_EQ(create_module_cubemap(ctx_, faces, kCubemapSize, &cubemap), LC_OK) << log_.errors();
+    lc_probe_desc probe_desc{};
+    probe_desc.cubemap = cubemap;
+    probe_desc.proxy = LC_PROXY_BOX;
+    for (int i = 0; i < 3; ++i) {
+        probe_desc.position[i] = capture[i];
+        probe_desc.box_min[i] = far_float(room_.box_min, offset)[i];
+        probe_desc.box_max[i] = far_float(room_.box_max, offset)[i];
+    }
+    probe_desc.label = "far room (box)";
+    EXPECT_EQ(lc_probe_create(ctx_, &probe_desc, &probe), LC_OK) << log_.errors();
+
+    // The mesh, and the same triangles at the origin for the reference.
+    lc_ref::Mesh far_surface = surface, home_surface = surface;
+    glm::dmat4 model(1.0);
+    if (mode == FarMode::kModelMatrix) {
+        model = glm::translate(glm::dmat4(1.0), offset);
+    } else {
+        for (size_t i = 0; i < surface.positions.size(); ++i) {
+            far_surface.positions[i] = far_float(surface.positions[i], offset);
+            home_surface.positions[i] = back_home(far_surface.positions[i], offset);
+        }
+    }
+    lc_mesh mesh{0};
+    EXPECT_EQ(create_module_mesh(ctx_, far_surface, &mesh), LC_OK) << log_.errors();
+    // (kVerticesRaw: the module does not re-centre meshes yet, so it is kVertices for now.)
+
+    lc_draw_desc d{};
+    d.mesh = mesh;
+    d.material = material;
+    d.material.environment = probe;
+    for (int i = 0; i < 16; ++i) d.model[i] = to_float(glm::value_ptr(model)[i]);
+    // The view: its x, y and w rows must survive the rounding to float
+    // unchanged (the depth row only orders fragments).
+    const glm::dmat4 view_projection = view.view_projection(offset);
+    for (int i = 0; i < 16; ++i) {
+        d.view_projection[i] = to_float(glm::value_ptr(view_projection)[i]);
+        if (i % 4 != 2) {
+            EXPECT_EQ(double(d.view_projection[i]), glm::value_ptr(view_projection)[i])
+                << "the view is not exact in float at this offset";
+        }
+    }
+    const glm::vec3 eye = far_float(view.eye, offset);
+    std::copy_n(glm::value_ptr(eye), 3, d.camera_position);
+    lc_platform_clear(platform_, 0, 0, 0, 1);
+    EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+    out.image = RgbaImage{size_, size_, read_rgba8()};
+    EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+    EXPECT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
+    EXPECT_EQ(lc_cubemap_destroy(ctx_, cubemap), LC_OK);
+
+    lc_ref::Scene surfaces;
+    surfaces.add_mesh(home_surface);
+    surfaces.commit();
+    lc_ref::View home_view;
+    home_view.view_projection = glm::mat4(view.view_projection(glm::dvec3(0.0)));
+    home_view.eye = back_home(eye, offset);
+    home_view.width = home_view.height = size_;
+    const lc_ref::Image traced = lc_ref::trace(surfaces, environment(), home_view, ray);
+    out.expected = Expected{RgbaImage{size_, size_, traced.rgba8()}, erode(traced.mask, size_, size_)};
+    out.error = compare_rgb(out.image, out.expected.image, out.expected.mask, kPixelThreshold);
+    return out;
 }
 
 void RoomTest::expect_shader_equals_mirror(lc_material material) {

@@ -56,6 +56,48 @@ protected:
 
     static constexpr double kMaxMean = 1.0, kMaxP99 = 16.0, kPixelThreshold = 24.0, kControlRatio = 5.0;
 
+    // Far from the origin: the room, the surface and the view moved by
+    // `offset` (world units, in double) and handed to the module in float,
+    // as a host there would hand them. Where the offset goes:
+    enum class FarMode {
+        kModelMatrix,  // the mesh keeps its vertices; the offset is in its model matrix
+        kVertices,     // the vertices themselves sit far away (each rounded to float there)
+        kVerticesRaw,  // as kVertices, but drawn as uploaded, without the module's re-centring (the control)
+    };
+
+    // A view whose float view-projection stays exact when it is moved far
+    // (draw_far checks it, row by row): the camera looks along an axis, so the
+    // rotation is 0s and 1s, and the image window is shifted off-axis by
+    // dyadic fractions instead of tilting the camera. A tilted camera's float
+    // matrix at 1e5 holds its translation only to about a centimetre (the
+    // float spacing there times the projection's scale): measured, the
+    // floor view tilted as the origin tests see it then shows mean 3.8 even
+    // with the offset in the model matrix. That is a limit of the float
+    // view_projection the host passes, not of the meshes, so these views
+    // keep it out of what the far tests measure.
+    struct AxisView {
+        glm::vec3 eye;          // multiples of 1/4
+        glm::vec3 forward, up;  // unit axis vectors
+        glm::vec2 shift{0.0f};  // window centre at unit distance (right, up): multiples of 1/8
+        float half = 1.0f;      // window half-size at unit distance: a power of two
+        // World to clip with the eye moved by `offset` (near 0.05, far 50).
+        glm::dmat4 view_projection(glm::dvec3 offset) const;
+    };
+
+    struct FarDraw {
+        RgbaImage image;
+        // The reference's trace, at the origin, of exactly what the module was
+        // given (the rounded vertices moved back in double).
+        Expected expected;
+        ImageError error;
+    };
+    // Draws `surface` with `material` against the moved room's box probe,
+    // whose cubemap is traced from where the float capture point really is
+    // (so the module's input is exact and what is measured is the module
+    // alone), and compares it with the reference. Offset 0 is the origin case.
+    FarDraw draw_far(const lc_ref::Mesh& surface, const lc_material& material, const lc_ref::SecondaryRay& ray,
+                     const AxisView& view, glm::dvec3 offset, FarMode mode);
+
     Room room_;
     lc_cubemap cubemap_{0};
     lc_probe box_probe_{0}, infinite_probe_{0};
