@@ -457,7 +457,9 @@ typedef struct lc_probe_desc {
     const char* label;    /* 0 = "probe" */
 } lc_probe_desc;
 
-/* Registers a probe. Validation: every value finite; with a box, min < max
+/* Registers a probe. Validation: every value finite, the box's too whatever
+ * the proxy (an infinite probe ignores it, but NaN there is still a
+ * mistake); with a box, min < max
  * on each axis, no extent below 1e-6 times the largest (the per-axis scale
  * of probe space would leave fp32's comfortable range), and the capture
  * point inside the box or on its faces:

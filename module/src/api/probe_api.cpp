@@ -21,8 +21,10 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
     if (!finite3(d.position)) return fail("position holds NaN or inf");
     const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
     glm::dvec3 box_min(0.0), box_max(0.0);
+    // Every value finite, as the header says, whatever the proxy: an
+    // infinite probe ignores its box, but a NaN there is still a mistake.
+    if (!finite3(d.box_min) || !finite3(d.box_max)) return fail("box holds NaN or inf");
     if (d.proxy == LC_PROXY_BOX) {
-        if (!finite3(d.box_min) || !finite3(d.box_max)) return fail("box holds NaN or inf");
         box_min = glm::dvec3(d.box_min[0], d.box_min[1], d.box_min[2]);
         box_max = glm::dvec3(d.box_max[0], d.box_max[1], d.box_max[2]);
         const glm::dvec3 extent = box_max - box_min;
