@@ -262,6 +262,30 @@ TEST_P(Bake, BadDescriptionsAreRejected) {
     EXPECT_NE(log_.errors().find("RGBA8 or RGBA16F"), std::string::npos) << log_.errors();
 }
 
+// The planes and the background are checked after their defaults: NaN, or a
+// near plane beyond the default far one, would make a face's projection meaningless.
+TEST_P(Bake, PlanesAndBackgroundAreChecked) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    lc_bake_desc d = room_bake(room, room_.capture, 8);
+    lc_cubemap out{5};
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    d.near_plane = nan;
+    expect_rejected(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT, {"lc_cubemap_bake(room bake)", "near"});
+    d.near_plane = 2000.0f;  // beyond the default far plane, 1000
+    expect_rejected(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT, "near_plane and far_plane");
+    d.near_plane = 0.0f;
+    d.far_plane = std::numeric_limits<float>::infinity();
+    expect_rejected(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT, "near_plane and far_plane");
+    d.far_plane = 0.0f;
+    d.background[1] = nan;
+    expect_rejected(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT, "background holds NaN");
+    EXPECT_EQ(out.id, 0u);
+    d.background[1] = 0.0f;
+    d.near_plane = 5.0f;  // with the default far plane
+    EXPECT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_OK) << log_.errors();
+}
+
 // A bad item is the host's input like any other: one error line that names
 // it, and nothing drawn (every item is checked before the first face).
 TEST_P(Bake, EveryItemIsValidatedBeforeAnythingIsDrawn) {

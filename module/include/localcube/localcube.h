@@ -761,8 +761,9 @@ typedef void (*lc_bake_face_fn)(lc_cube_face face, const float view[16], const f
  * material (base colour and texture; `transparency` gives its alpha). */
 typedef struct lc_bake_item {
     lc_mesh mesh;          /* required */
-    lc_material material;  /* base_color, base_texture and transparency are used */
-    float model[16];       /* object to world; all zero = identity */
+    lc_material material;  /* base_color, base_texture, transparency and double_sided are used
+                              and checked as lc_draw checks them; the rest is ignored */
+    float model[16];       /* object to world, finite; all zero = identity */
 } lc_bake_item;
 
 typedef struct lc_bake_desc {
@@ -774,9 +775,9 @@ typedef struct lc_bake_desc {
     uint32_t item_count;
     lc_bake_face_fn draw_face;  /* ... and then calls this, if set (both may be used) */
     void* draw_user;
-    float background[3];        /* colour where nothing is drawn (alpha there is 0) */
-    float near_plane;           /* 0 = 0.01 */
-    float far_plane;            /* 0 = 1000 */
+    float background[3];        /* colour where nothing is drawn (alpha there is 0), finite */
+    float near_plane;           /* > 0; 0 = 0.01 */
+    float far_plane;            /* finite, > near_plane (after its default); 0 = 1000 */
     lc_progress_fn progress;    /* 0 = none; stages "bake faces", then mips */
     void* progress_user;
     const char* label;          /* 0 = "baked cubemap" */
@@ -788,11 +789,14 @@ typedef struct lc_bake_desc {
  * are read back into the module's CPU copy, so a baked cubemap survives a
  * context loss like any other (lc_context_restored re-uploads it; nothing
  * is re-baked) and can be saved. To use it, point a probe at it
- * (lc_probe_create or lc_probe_update). Errors: LC_ERROR_INVALID_ARGUMENT
- * (NaN position, size over LC_MAX_IMAGE_SIZE, nothing to draw, bad item), the item's
- * LC_ERROR_INVALID_HANDLE, LC_ERROR_UNSUPPORTED (RGBA16F without a
- * renderable half-float format), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST.
- * GL state touched: all groups (restored). */
+ * (lc_probe_create or lc_probe_update). Every item is checked before
+ * anything is drawn; a bad one fails the bake with one log line that names
+ * it. Errors: LC_ERROR_INVALID_ARGUMENT (NaN position or background, size
+ * over LC_MAX_IMAGE_SIZE, planes out of order, nothing to draw, a bad item
+ * value), an item's LC_ERROR_INVALID_HANDLE (mesh or base texture),
+ * LC_ERROR_UNSUPPORTED (RGBA16F without a renderable half-float format),
+ * LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL state touched: all groups
+ * (restored). */
 LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out);
 
 #ifdef __cplusplus

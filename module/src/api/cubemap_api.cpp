@@ -1,6 +1,8 @@
 // lc_cubemap_*: every call that makes, reads or writes a cubemap. Argument
 // checks here; the CPU image, files and bake below (image/, io/, render/).
+#include <cmath>
 #include <cstring>
+#include <string>
 
 #include "api/register_cubemap.h"
 #include "core/context.h"
@@ -9,6 +11,7 @@
 #include "image/mips.h"
 #include "image/pixel_format.h"
 #include "io/cubemap_files.h"
+#include "math/finite.h"
 #include "math/half.h"
 #include "render/bake.h"
 
@@ -69,7 +72,29 @@ lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const ch
 }
 
 
-lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d, const char* label) {
+// One bake item, as the bake will draw it: every field a bake uses, checked
+// as lc_draw would check it, so that no face fails halfway with a second line.
+lc_result validate_bake_item(const lc_context* ctx, const lc_bake_item& item, uint32_t index, const char* label) {
+    const std::string what = "lc_cubemap_bake(" + std::string(label) + "): item " + std::to_string(index);
+    auto fail = [&](const char* why) {
+        ctx->log.error("%s: %s", what.c_str(), why);
+        return LC_ERROR_INVALID_ARGUMENT;
+    };
+    if (!lookup(ctx, ctx->meshes, item.mesh.id, (what + "'s mesh").c_str(), "mesh")) return LC_ERROR_INVALID_HANDLE;
+    if (!finite(item.model, 16)) return fail("model matrix holds NaN or inf");
+    const lc_material& m = item.material;
+    for (float c : m.base_color)
+        if (!(c >= 0.0f && c <= 1.0f)) return fail("material.base_color is outside [0, 1] (or NaN)");
+    if (!(m.transparency >= 0.0f && m.transparency <= 1.0f)) return fail("material.transparency is outside [0, 1]");
+    if (m.base_texture.id &&
+        !lookup(ctx, ctx->textures, m.base_texture.id, (what + "'s material.base_texture").c_str(), "texture"))
+        return LC_ERROR_INVALID_HANDLE;
+    return LC_OK;
+}
+
+// Checks a bake desc with its defaults filled in (bake_desc_defaults), every item included.
+lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d) {
+    const char* label = d.label;
     auto fail = [&](const char* why) {
         ctx->log.error("lc_cubemap_bake(%s): %s", label, why);
         return LC_ERROR_INVALID_ARGUMENT;
@@ -81,11 +106,11 @@ lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d, const char
     if (unsigned(d.mips) > LC_MIPS_FILTERED) return fail("unknown mip mode");
     if (!d.draw_face && (!d.items || d.item_count == 0)) return fail("nothing to draw: no items and no draw_face");
     if (d.item_count && !d.items) return fail("item_count is set but items is NULL");
-    if (d.near_plane < 0.0f || d.far_plane < 0.0f || (d.far_plane && d.far_plane <= d.near_plane))
-        return fail("near_plane and far_plane must satisfy 0 < near < far");
+    if (!finite(d.background, 3)) return fail("background holds NaN or inf");
+    if (!(d.near_plane > 0.0f && d.far_plane > d.near_plane && std::isfinite(d.far_plane)))
+        return fail("near_plane and far_plane must satisfy 0 < near < far (finite; 0 = their defaults)");
     for (uint32_t i = 0; i < d.item_count; ++i)
-        if (!lookup(ctx, ctx->meshes, d.items[i].mesh.id, "lc_cubemap_bake (item mesh)", "mesh"))
-            return LC_ERROR_INVALID_HANDLE;
+        if (lc_result r = validate_bake_item(ctx, d.items[i], i, label)) return r;
     return LC_OK;
 }
 
@@ -261,10 +286,10 @@ extern "C" LC_API lc_result lc_cubemap_save_png_faces(lc_context* ctx, lc_cubema
 
 extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out) {
     if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_bake", true)) return r;
-    const char* label = desc->label ? desc->label : "baked cubemap";
-    if (lc_result r = validate_bake(ctx, *desc, label)) return r;
+    const lc_bake_desc d = bake_desc_defaults(*desc);
+    if (lc_result r = validate_bake(ctx, d)) return r;
     auto cubemap = std::make_unique<Cubemap>();
-    cubemap->label = label;
-    if (lc_result r = bake_cubemap(ctx, *desc, label, cubemap.get())) return r;
+    cubemap->label = d.label;
+    if (lc_result r = bake_cubemap(ctx, d, d.label, cubemap.get())) return r;
     return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);
 }

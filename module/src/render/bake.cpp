@@ -50,10 +50,18 @@ void report(const lc_bake_desc& d, const char* stage, uint32_t done, uint32_t to
 
 }  // namespace
 
+lc_bake_desc bake_desc_defaults(const lc_bake_desc& d) {
+    lc_bake_desc r = d;
+    if (r.size == 0) r.size = 256;
+    if (r.near_plane == 0.0f) r.near_plane = 0.01f;
+    if (r.far_plane == 0.0f) r.far_plane = 1000.0f;
+    if (!r.label) r.label = "baked cubemap";
+    return r;
+}
+
 lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label, CubemapImage* out) {
-    const uint32_t size = d.size ? d.size : 256;
-    const float near_plane = d.near_plane ? d.near_plane : 0.01f;
-    const float far_plane = d.far_plane ? d.far_plane : 1000.0f;
+    const uint32_t size = d.size;
+    const float near_plane = d.near_plane, far_plane = d.far_plane;
     const bool half_float = d.format == LC_FORMAT_RGBA16F;
     const GlApi& gl = ctx->gl;
 
@@ -87,8 +95,11 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
                 const lc_bake_item& item = d.items[i];
                 lc_draw_desc draw{};
                 draw.mesh = item.mesh;
-                draw.material = item.material;
-                draw.material.environment = lc_probe{0};  // a bake draws the scene unlit
+                // Unlit, and only what a bake uses (and the API checked): nothing else can fail the draw.
+                std::memcpy(draw.material.base_color, item.material.base_color, sizeof draw.material.base_color);
+                draw.material.base_texture = item.material.base_texture;
+                draw.material.transparency = item.material.transparency;
+                draw.material.double_sided = item.material.double_sided;
                 std::memcpy(draw.model, item.model, sizeof draw.model);
                 const glm::mat4 view_projection = projection * view;
                 std::memcpy(draw.view_projection, glm::value_ptr(view_projection), sizeof draw.view_projection);

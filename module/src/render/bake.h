@@ -7,9 +7,14 @@
 
 namespace lc::detail {
 
+// `d` with every zero that stands for a default replaced by it (size,
+// near and far planes, label): the one place a bake's defaults live.
+lc_bake_desc bake_desc_defaults(const lc_bake_desc& d);
+
 // Renders the bake's items and callback into `out` (level 0 of six faces,
-// then the mips `d.mips` asks for), reporting progress. The API checked
-// every argument and item. Logs one line and returns the error if GL cannot
+// then the mips `d.mips` asks for), reporting progress. `d` has its
+// defaults filled in (bake_desc_defaults), and the API checked every
+// argument and item. Logs one line and returns the error if GL cannot
 // render the format or a GL error occurs.
 lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label, CubemapImage* out);
 
