@@ -2,6 +2,8 @@
 
 #include "support/mirror_check.h"
 
+#include "core/context.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -104,6 +106,19 @@ glm::vec3 far_float(glm::vec3 p, glm::dvec3 offset) {
     return {to_float(p.x + offset.x), to_float(p.y + offset.y), to_float(p.z + offset.z)};
 }
 
+// The test hook to the path before re-centring: puts the mesh's centre back
+// into its stored positions (exactly: each is float(host - centre) with the
+// difference exact) and uploads them as the host gave them.
+void undo_recentring(lc_context* ctx, lc_mesh handle) {
+    lc::detail::Mesh* mesh = ctx->meshes.get(handle.id);
+    ASSERT_NE(mesh, nullptr);
+    for (size_t i = 0; i < mesh->positions.size(); ++i)
+        mesh->positions[i] = to_float(double(mesh->positions[i]) + mesh->centre[int(i % 3)]);
+    mesh->centre = glm::dvec3(0.0);
+    mesh->destroy_gl(ctx->gl);
+    ASSERT_TRUE(mesh->upload(ctx->gl));
+}
+
 // A far float moved back to the origin: exact (the difference of nearby floats).
 glm::vec3 back_home(glm::vec3 far, glm::dvec3 offset) { return glm::vec3(glm::dvec3(far) - offset); }
 
@@ -170,7 +185,7 @@ RoomTest::FarDraw RoomTest::draw_far(const lc_ref::Mesh& surface, const lc_mater
     }
     lc_mesh mesh{0};
     EXPECT_EQ(create_module_mesh(ctx_, far_surface, &mesh), LC_OK) << log_.errors();
-    // (kVerticesRaw: the module does not re-centre meshes yet, so it is kVertices for now.)
+    if (mode == FarMode::kVerticesRaw) undo_recentring(ctx_, mesh);
 
     lc_draw_desc d{};
     d.mesh = mesh;

@@ -62,7 +62,7 @@ protected:
     enum class FarMode {
         kModelMatrix,  // the mesh keeps its vertices; the offset is in its model matrix
         kVertices,     // the vertices themselves sit far away (each rounded to float there)
-        kVerticesRaw,  // as kVertices, but drawn as uploaded, without the module's re-centring (the control)
+        kVerticesRaw,  // as kVertices, with the module's re-centring undone (a test hook): the control
     };
 
     // A view whose float view-projection stays exact when it is moved far

@@ -227,9 +227,13 @@ typedef struct lc_mesh_desc {
 } lc_mesh_desc;
 
 /* Uploads a mesh. Validation: positions and normals finite, counts as above.
- * Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_OUT_OF_MEMORY, LC_ERROR_LIMIT_REACHED,
- * LC_ERROR_CONTEXT_LOST. On failure `*out` is {0}. GL state touched: vertex
- * array binding, GL_ARRAY_BUFFER binding. */
+ * The module stores the positions relative to the centre of their bounding
+ * box and keeps that centre in double, adding it back (in double, with the
+ * model matrix) wherever the mesh is drawn: vertices far from the origin
+ * (1e5, say) draw as well as the same mesh at the origin moved there by its
+ * model matrix. Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_OUT_OF_MEMORY,
+ * LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST. On failure `*out` is {0}.
+ * GL state touched: vertex array binding, GL_ARRAY_BUFFER binding. */
 LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* desc, lc_mesh* out);
 
 /* Destroys a mesh; its handle becomes stale. Errors: LC_ERROR_INVALID_HANDLE.

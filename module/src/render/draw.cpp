@@ -168,7 +168,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     if (!program) return LC_ERROR_SHADER;
 
     const glm::dvec3 camera(desc.camera_position[0], desc.camera_position[1], desc.camera_position[2]);
-    const glm::dmat4 model = model_or_identity(desc.model);
+    const glm::dmat4 model = mesh ? mesh->model_matrix(desc.model) : model_or_identity(desc.model);
     const glm::dmat4 view_projection = glm::dmat4(glm::make_mat4(desc.view_projection));
     const ProbeSpace space = (key & kVariantLocalBox) ? probe_space(*probe) : ProbeSpace{};
     const glm::mat4 model_view_projection(view_projection * model);

@@ -50,7 +50,7 @@ lc_result render_shadow_map(lc_context* ctx, Light* l, const lc_shadow_caster* c
     Sphere bounds;
     for (uint32_t i = 0; i < caster_count; ++i) {
         const Mesh* mesh = ctx->meshes.get(casters[i].mesh.id);
-        const glm::dmat4 model = model_or_identity(casters[i].model);
+        const glm::dmat4 model = mesh->model_matrix(casters[i].model);
         const double scale = glm::sqrt(glm::max(glm::dot(glm::dvec3(model[0]), glm::dvec3(model[0])),
                                                 glm::max(glm::dot(glm::dvec3(model[1]), glm::dvec3(model[1])),
                                                          glm::dot(glm::dvec3(model[2]), glm::dvec3(model[2])))));
@@ -88,9 +88,10 @@ lc_result render_shadow_map(lc_context* ctx, Light* l, const lc_shadow_caster* c
     gl.Clear(GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(program->program);
     for (uint32_t i = 0; i < caster_count; ++i) {
-        const glm::mat4 to_clip(l->world_to_light_clip * model_or_identity(casters[i].model));
+        const Mesh* mesh = ctx->meshes.get(casters[i].mesh.id);
+        const glm::mat4 to_clip(l->world_to_light_clip * mesh->model_matrix(casters[i].model));
         gl.UniformMatrix4fv(program->model_to_light_clip, 1, GL_FALSE, glm::value_ptr(to_clip));
-        ctx->meshes.get(casters[i].mesh.id)->draw(gl);
+        mesh->draw(gl);
     }
     l->shadow_map_filled = true;
     return ctx->check_gl_errors(call) ? LC_OK : LC_ERROR_GL;

@@ -1,13 +1,27 @@
 // Meshes: the CPU copy, its bounds, the GL upload and the draw call.
 #include "resources/mesh.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "gl/gl_texture.h"
+#include "math/finite.h"
 
 namespace lc::detail {
 
 void Mesh::assign(const lc_mesh_desc& desc) {
     vertex_count = desc.vertex_count;
-    positions.assign(desc.positions, desc.positions + size_t(desc.vertex_count) * 3);
+    // The bounding box's centre in double (exact for float corners); each
+    // position minus it is exact in double and small, so its float loses
+    // nothing that matters however far from the origin the mesh sits.
+    glm::dvec3 lo(desc.positions[0], desc.positions[1], desc.positions[2]), hi = lo;
+    for (size_t i = 0; i < vertex_count; ++i) {
+        const glm::dvec3 p(desc.positions[i * 3], desc.positions[i * 3 + 1], desc.positions[i * 3 + 2]);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    centre = 0.5 * (lo + hi);
+    positions.resize(size_t(vertex_count) * 3);
+    for (size_t i = 0; i < positions.size(); ++i) positions[i] = float(double(desc.positions[i]) - centre[int(i % 3)]);
     normals.assign(desc.normals, desc.normals + size_t(desc.vertex_count) * 3);
     if (desc.texcoords) texcoords.assign(desc.texcoords, desc.texcoords + size_t(desc.vertex_count) * 2);
     if (desc.indices) indices.assign(desc.indices, desc.indices + desc.index_count);
@@ -49,6 +63,10 @@ bool Mesh::upload(const GlApi& gl) {
         return false;
     }
     return true;
+}
+
+glm::dmat4 Mesh::model_matrix(const float host_model[16]) const {
+    return model_or_identity(host_model) * glm::translate(glm::dmat4(1.0), centre);
 }
 
 void Mesh::destroy_gl(const GlApi& gl) {
