@@ -227,6 +227,21 @@ TEST_P(ApiErrors, InfiniteProbeBoxMustBeFiniteToo) {
     EXPECT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
 }
 
+TEST_P(ApiErrors, LightFlagsOutsideTheEnumAreRejected) {
+    lc_light_desc d{};
+    d.label = "sun";
+    d.flags = LC_LIGHT_EXPLICIT_COLOR | (1u << 9);
+    lc_light light{3};
+    expect_rejected(lc_light_create(ctx_, &d, &light), LC_ERROR_INVALID_ARGUMENT, {"lc_light_create(sun)", "flags"});
+    EXPECT_EQ(light.id, 0u);
+    d.flags = LC_LIGHT_EXPLICIT_COLOR | LC_LIGHT_EXPLICIT_INTENSITY | LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS |
+              LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS;
+    ASSERT_EQ(lc_light_create(ctx_, &d, &light), LC_OK) << "every flag together is fine: " << log_.errors();
+    d.flags = 1u << 31;
+    expect_rejected(lc_light_update(ctx_, light, &d), LC_ERROR_INVALID_ARGUMENT, {"lc_light_update(sun)", "flags"});
+    EXPECT_EQ(lc_light_destroy(ctx_, light), LC_OK);
+}
+
 TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
     lc_draw_desc d = scene_.draw;
     d.material.ior = 0.1f;

@@ -557,10 +557,25 @@ typedef struct lc_light { uint32_t id; } lc_light;
  * shadow table). A larger light, or a larger cubemap, wants a larger one. */
 #define LC_DEFAULT_SOFTNESS 1.5f
 
+/* Which zeros of an lc_light_desc are meant as zero rather than "the
+ * default": without its flag, a zero in that field means the default the
+ * field's comment gives (so a zero-initialised desc keeps meaning a white
+ * light of intensity 1 with the default biases); with it, the value is
+ * used exactly as given, zero included. A flag changes nothing for a
+ * non-zero value. */
+typedef enum lc_light_flags {
+    LC_LIGHT_EXPLICIT_COLOR = 1u << 0,                 /* all-zero color: a black light */
+    LC_LIGHT_EXPLICIT_INTENSITY = 1u << 1,             /* intensity 0: the light is off */
+    LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS = 1u << 2,       /* shadow_map_bias 0: no constant depth offset */
+    LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS = 1u << 3, /* shadow_map_slope_bias 0: no slope-scaled offset */
+    LC_LIGHT_FLAGS_FORCE_32BIT = 0x7FFFFFFF
+} lc_light_flags;
+
 typedef struct lc_light_desc {
     float position[3];             /* world space */
-    float color[3];                /* linear RGB in [0, 1]; all zero = white */
-    float intensity;               /* >= 0, multiplies color; 0 = 1 */
+    float color[3];                /* linear RGB in [0, 1]; all zero = white
+                                      (black with LC_LIGHT_EXPLICIT_COLOR) */
+    float intensity;               /* >= 0, multiplies color; 0 = 1 (0 with LC_LIGHT_EXPLICIT_INTENSITY) */
     lc_probe shadow_probe;         /* {0} = no cubemap shadows; else a box probe (see above) */
     float softness;                /* >= 0; LOD per half-extent of distance to the box (see above);
                                       0 = hard (LOD 0) */
@@ -569,15 +584,18 @@ typedef struct lc_light_desc {
                                       ignoring softness; 0 = the softness rule */
     uint32_t shadow_map_size;      /* 0 = no shadow map; else 16..4096 texels a side */
     uint32_t shadow_map_taps;      /* PCF taps: 1, 4 or 16; 0 = 4 */
-    float shadow_map_bias;         /* polygon-offset units; 0 = 4 */
-    float shadow_map_slope_bias;   /* polygon-offset factor; 0 = 2 */
+    float shadow_map_bias;         /* polygon-offset units; 0 = 4 (0 with LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS) */
+    float shadow_map_slope_bias;   /* polygon-offset factor; 0 = 2 (0 with
+                                      LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS) */
     const char* label;             /* 0 = "light" */
+    uint32_t flags;                /* lc_light_flags; 0 = every zero above means its default */
 } lc_light_desc;
 
 /* Registers a light (and, with shadow_map_size, allocates its depth texture
  * and framebuffer; the map starts empty, i.e. nothing shadowed). Validation:
  * finite values, colour in [0, 1], intensity and softness >= 0, a box
- * shadow probe, a shadow_map_size of 0 or 16..4096, taps 0, 1, 4 or 16.
+ * shadow probe, a shadow_map_size of 0 or 16..4096, taps 0, 1, 4 or 16,
+ * no flag outside lc_light_flags.
  * Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_INVALID_HANDLE (shadow_probe),
  * LC_ERROR_UNSUPPORTED (no depth texture format), LC_ERROR_OUT_OF_MEMORY,
  * LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST. GL state touched: active

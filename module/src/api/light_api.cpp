@@ -11,13 +11,19 @@
 namespace lc::detail {
 namespace {
 
-// Checks `d` and, if it is sound, writes its settings into `light` (not its GL objects).
-lc_result validate(const lc_context* ctx, const lc_light_desc& d, const char* call, Light* light) {
-    const char* label = d.label ? d.label : "light";
+constexpr uint32_t kLightFlags = LC_LIGHT_EXPLICIT_COLOR | LC_LIGHT_EXPLICIT_INTENSITY |
+                                 LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS | LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS;
+
+// Checks the host's `desc` with its defaults filled in and, if it is sound,
+// writes its settings into `light` (not its GL objects).
+lc_result validate(const lc_context* ctx, const lc_light_desc& desc, const char* call, Light* light) {
+    const lc_light_desc d = light_desc_defaults(desc);
+    const char* label = d.label;
     auto fail = [&](const char* why) {
         ctx->log.error("%s(%s): %s", call, label, why);
         return LC_ERROR_INVALID_ARGUMENT;
     };
+    if (d.flags & ~kLightFlags) return fail("flags holds bits that are no lc_light_flags");
     if (!finite(d.position, 3)) return fail("position holds NaN or inf");
     for (float c : d.color)
         if (!(c >= 0.0f && c <= 1.0f)) return fail("color is outside [0, 1] (or NaN)");
@@ -26,7 +32,7 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& d, const char* ca
     if (!(d.radius >= 0.0f) || !std::isfinite(d.radius)) return fail("radius is negative, NaN or inf");
     if (d.shadow_map_size != 0 && (d.shadow_map_size < 16 || d.shadow_map_size > 4096))
         return fail("shadow_map_size is neither 0 nor in 16..4096");
-    if (d.shadow_map_taps != 0 && d.shadow_map_taps != 1 && d.shadow_map_taps != 4 && d.shadow_map_taps != 16)
+    if (d.shadow_map_taps != 1 && d.shadow_map_taps != 4 && d.shadow_map_taps != 16)
         return fail("shadow_map_taps is not 0, 1, 4 or 16");
     if (!std::isfinite(d.shadow_map_bias) || !std::isfinite(d.shadow_map_slope_bias))
         return fail("a shadow map bias is NaN or inf");
@@ -37,15 +43,14 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& d, const char* ca
     }
     light->label = label;
     light->position = glm::dvec3(d.position[0], d.position[1], d.position[2]);
-    const bool white = d.color[0] == 0.0f && d.color[1] == 0.0f && d.color[2] == 0.0f;
-    light->radiance = (white ? glm::vec3(1.0f) : glm::make_vec3(d.color)) * (d.intensity == 0.0f ? 1.0f : d.intensity);
+    light->radiance = glm::make_vec3(d.color) * d.intensity;
     light->shadow_probe = d.shadow_probe.id;
     light->softness = d.softness;
     light->radius = d.radius;
     light->shadow_map_size = d.shadow_map_size;
-    light->shadow_map_taps = d.shadow_map_taps ? d.shadow_map_taps : 4;
-    light->shadow_map_bias = d.shadow_map_bias != 0.0f ? d.shadow_map_bias : 4.0f;
-    light->shadow_map_slope_bias = d.shadow_map_slope_bias != 0.0f ? d.shadow_map_slope_bias : 2.0f;
+    light->shadow_map_taps = d.shadow_map_taps;
+    light->shadow_map_bias = d.shadow_map_bias;
+    light->shadow_map_slope_bias = d.shadow_map_slope_bias;
     return LC_OK;
 }
 

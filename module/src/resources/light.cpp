@@ -6,6 +6,19 @@
 
 namespace lc::detail {
 
+lc_light_desc light_desc_defaults(const lc_light_desc& d) {
+    lc_light_desc r = d;
+    if (!r.label) r.label = "light";
+    const bool black = r.color[0] == 0.0f && r.color[1] == 0.0f && r.color[2] == 0.0f;
+    if (black && !(r.flags & LC_LIGHT_EXPLICIT_COLOR)) r.color[0] = r.color[1] = r.color[2] = 1.0f;
+    if (r.intensity == 0.0f && !(r.flags & LC_LIGHT_EXPLICIT_INTENSITY)) r.intensity = 1.0f;
+    if (r.shadow_map_taps == 0) r.shadow_map_taps = 4;
+    if (r.shadow_map_bias == 0.0f && !(r.flags & LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS)) r.shadow_map_bias = 4.0f;
+    if (r.shadow_map_slope_bias == 0.0f && !(r.flags & LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS))
+        r.shadow_map_slope_bias = 2.0f;
+    return r;
+}
+
 bool Light::upload(const GlApi& gl) {
     if (shadow_map_size == 0) return true;
     drain_out_of_memory(gl);

@@ -7,8 +7,14 @@
 #include <glm/glm.hpp>
 
 #include "gl/gl_api.h"
+#include "localcube/localcube.h"
 
 namespace lc::detail {
+
+// `d` with every zero that stands for a default replaced by that default
+// (the flags say which zeros are meant): the one place a light's defaults
+// live. Validation and the Light read the result.
+lc_light_desc light_desc_defaults(const lc_light_desc& d);
 
 // A point light and, with shadow_map_size, its shadow map: a depth texture
 // with hardware comparison and the framebuffer that renders into it. After
