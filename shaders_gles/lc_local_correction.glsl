@@ -3,15 +3,6 @@
 // [-2, 2]^3). Mirrored line for line by module/src/math/local_correction.h;
 // change both together.
 
-// A box proxy in its probe's space, as the draw's uniforms hold it.
-struct lc_box {
-    vec3 box_min;
-    vec3 box_max;
-    vec3 axis_scale;   // largest half-extent / half-extent, per axis
-    vec3 clamp_min;    // the box shrunk a hair, for the shaded point
-    vec3 clamp_max;
-};
-
 // Smallest magnitude of a direction component before its reciprocal is
 // taken; see kDirectionEpsilon (highp) and kDirectionEpsilonMediump, which
 // a mediump build defines instead, since 1 / 1e-6 overflows fp16.

@@ -8,8 +8,8 @@
 // visibility is the darker of the cubemap shadow (LC_CUBEMAP_SHADOW) and the
 // shadow map (LC_SHADOW_MAP), 1 without either.
 
-uniform vec3 u_base_color;
-uniform float u_alpha;                 // 1 - material.transparency
+// Uniforms: the blocks of lc_blocks.glsl; samplers on the fixed units of
+// module/src/shaders/uniform_blocks.h.
 #ifdef LC_BASE_TEXTURE
 uniform sampler2D u_base_texture;
 in vec2 v_texcoord;
@@ -21,16 +21,8 @@ in vec3 v_normal;
 #endif
 #ifdef LC_ENVIRONMENT
 uniform samplerCube u_environment;
-uniform float u_reflectivity;
-#endif
-#ifdef LC_ROUGHNESS
-uniform float u_environment_lod;       // roughness * (levels - 1)
-#endif
-#ifdef LC_REFRACTION
-uniform float u_ior;
 #endif
 #if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
-uniform lc_box u_environment_box;
 in vec3 v_shading_position;
 #endif
 #ifdef LC_PER_VERTEX
@@ -40,35 +32,18 @@ in vec3 v_refraction_lookup;
 #endif
 #endif
 
-#ifdef LC_LIT
-uniform vec3 u_light_from_camera;      // light - camera, world axes
-uniform vec3 u_light_color;            // colour * intensity
-uniform vec3 u_ambient;
-#endif
 #ifdef LC_CUBEMAP_SHADOW
 uniform samplerCube u_shadow_cubemap;  // alpha: the static scene's opacity
-uniform lc_box u_shadow_box;
-uniform vec3 u_shadow_light;           // the light in shadow probe space
-uniform float u_shadow_softness;       // LOD per half-extent of distance to the box
-uniform float u_shadow_max_lod;
-uniform float u_shadow_weight;         // 1; 0 while the light is inside the box
 in vec3 v_shadow_position;
-#endif
-#ifdef LC_AREA_LIGHT
-uniform float u_shadow_light_radius;   // the light's radius in largest half-extents
-uniform float u_shadow_lod_scale;      // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
 #endif
 #ifdef LC_SHADOW_MAP
 uniform highp sampler2DShadow u_shadow_map;
-uniform vec2 u_shadow_map_texel;       // 1 / size
 in vec4 v_light_clip;
 #endif
 
-#ifdef LC_DEBUG_OUTPUT
-// Tests only: 0 writes the corrected lookup direction of the first lookup,
-// 1 the shaded point, 2 the unit view direction, 3 the unit normal, as floats.
-uniform int u_debug_output;
-#endif
+// Tests only, under LC_DEBUG_OUTPUT: lc_environment.debug_output 0 writes the
+// corrected lookup direction of the first lookup, 1 the shaded point, 2 the
+// unit view direction, 3 the unit normal, as floats.
 
 out vec4 o_color;
 
@@ -76,7 +51,7 @@ out vec4 o_color;
 // The direction to look the cubemap up along for a ray leaving the shaded point.
 vec3 lc_lookup_direction(vec3 ray) {
 #if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
-    lc_box b = u_environment_box;
+    lc_proxy b = lc_environment.proxy;
     return lc_box_lookup_direction(v_shading_position, ray, b.axis_scale, b.box_min, b.box_max, b.clamp_min,
                                    b.clamp_max);
 #else
@@ -106,7 +81,7 @@ vec3 lc_refraction_lookup(vec3 refracted) {
 
 vec3 lc_sample_environment(vec3 lookup) {
 #ifdef LC_ROUGHNESS
-    return textureLod(u_environment, lookup, u_environment_lod).rgb;
+    return textureLod(u_environment, lookup, lc_environment.lod).rgb;
 #else
     return texture(u_environment, lookup).rgb;
 #endif
@@ -117,20 +92,20 @@ vec3 lc_sample_environment(vec3 lookup) {
 // 1 - the static scene's opacity where the ray to the light leaves the box,
 // blurred by a LOD that grows with the distance travelled to get there.
 float lc_cubemap_visibility() {
-    lc_box b = u_shadow_box;
+    lc_proxy b = lc_cubemap_shadow.proxy;
     float distance;
-    vec3 direction = lc_shadow_lookup_direction(v_shadow_position, u_shadow_light, b.axis_scale, b.box_min,
+    vec3 direction = lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.axis_scale, b.box_min,
                                                 b.box_max, b.clamp_min, b.clamp_max, distance);
 #ifdef LC_AREA_LIGHT
     // The disc the light casts through the opening, R |P-Q| / |P-L|, seen
     // from C (|Q - C| is |direction| in these units); blur by half its angle.
-    float to_light = length((u_shadow_light - v_shadow_position) / b.axis_scale);
-    float angle = u_shadow_light_radius * distance / max(to_light * length(direction), 1e-6);
-    float lod = clamp(log2(max(angle * u_shadow_lod_scale, 1e-6)), 0.0, u_shadow_max_lod);
+    float to_light = length((lc_cubemap_shadow.light - v_shadow_position) / b.axis_scale);
+    float angle = lc_cubemap_shadow.light_radius * distance / max(to_light * length(direction), 1e-6);
+    float lod = clamp(log2(max(angle * lc_cubemap_shadow.lod_scale, 1e-6)), 0.0, lc_cubemap_shadow.max_lod);
 #else
-    float lod = min(u_shadow_softness * distance, u_shadow_max_lod);
+    float lod = min(lc_cubemap_shadow.softness * distance, lc_cubemap_shadow.max_lod);
 #endif
-    return 1.0 - u_shadow_weight * textureLod(u_shadow_cubemap, direction, lod).a;
+    return 1.0 - lc_cubemap_shadow.weight * textureLod(u_shadow_cubemap, direction, lod).a;
 }
 #endif
 
@@ -146,13 +121,13 @@ float lc_shadow_map_visibility() {
     float sum = 0.0;
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < 4; ++x)
-            sum += texture(u_shadow_map, vec3(p.xy + (vec2(x, y) - 1.5) * u_shadow_map_texel, p.z));
+            sum += texture(u_shadow_map, vec3(p.xy + (vec2(x, y) - 1.5) * lc_shadow_map.texel, p.z));
     return sum / 16.0;
 #elif defined(LC_PCF4)
     float sum = 0.0;
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x)
-            sum += texture(u_shadow_map, vec3(p.xy + (vec2(x, y) - 0.5) * u_shadow_map_texel, p.z));
+            sum += texture(u_shadow_map, vec3(p.xy + (vec2(x, y) - 0.5) * lc_shadow_map.texel, p.z));
     return sum / 4.0;
 #else
     return texture(u_shadow_map, p);
@@ -162,8 +137,8 @@ float lc_shadow_map_visibility() {
 
 #ifdef LC_LIT
 vec3 lc_lit(vec3 base, vec3 n) {
-    float n_dot_l = dot(n, normalize(u_light_from_camera - v_view_direction));
-    if (n_dot_l <= 0.0) return base * u_ambient;  // facing away: in its own shadow
+    float n_dot_l = dot(n, normalize(lc_light.light_from_camera - v_view_direction));
+    if (n_dot_l <= 0.0) return base * lc_light.ambient;  // facing away: in its own shadow
     float visibility = 1.0;
 #ifdef LC_CUBEMAP_SHADOW
     visibility = min(visibility, lc_cubemap_visibility());
@@ -171,12 +146,12 @@ vec3 lc_lit(vec3 base, vec3 n) {
 #ifdef LC_SHADOW_MAP
     visibility = min(visibility, lc_shadow_map_visibility());
 #endif
-    return base * (u_ambient + u_light_color * (n_dot_l * visibility));
+    return base * (lc_light.ambient + lc_light.color * (n_dot_l * visibility));
 }
 #endif
 
 void main() {
-    vec3 base = u_base_color;
+    vec3 base = lc_material.base_color;
 #ifdef LC_BASE_TEXTURE
     base *= texture(u_base_texture, v_texcoord).rgb;
 #endif
@@ -195,27 +170,27 @@ void main() {
     vec3 first_ray = reflected;
 #ifdef LC_REFRACTION
     vec3 refracted;
-    bool refracts = lc_refract(d, n, front ? 1.0 / u_ior : u_ior, refracted);
+    bool refracts = lc_refract(d, n, front ? 1.0 / lc_environment.ior : lc_environment.ior, refracted);
     if (refracts) first_ray = refracted;  // else total internal reflection: the reflection
     vec3 environment =
         lc_sample_environment(refracts ? lc_refraction_lookup(refracted) : lc_reflection_lookup(reflected));
 #ifdef LC_FRESNEL
     if (refracts) {
-        float f = lc_schlick_fresnel(dot(-d, n), u_ior);
+        float f = lc_schlick_fresnel(dot(-d, n), lc_environment.ior);
         environment = mix(environment, lc_sample_environment(lc_reflection_lookup(reflected)), f);
     }
 #endif
 #else
     vec3 environment = lc_sample_environment(lc_reflection_lookup(reflected));
 #endif
-    color = mix(base, environment, u_reflectivity);
+    color = mix(base, environment, lc_environment.reflectivity);
 #ifdef LC_DEBUG_OUTPUT
-    if (u_debug_output == 0) color = lc_lookup_direction(first_ray);
-    // (alpha stays u_alpha: the tests clear to alpha 0 and draw opaque, so 1 marks coverage)
-    else if (u_debug_output == 1) color = v_shading_position;
-    else if (u_debug_output == 2) color = d;
+    if (lc_environment.debug_output == 0) color = lc_lookup_direction(first_ray);
+    // (alpha stays lc_material.alpha: the tests clear to alpha 0 and draw opaque, so 1 marks coverage)
+    else if (lc_environment.debug_output == 1) color = v_shading_position;
+    else if (lc_environment.debug_output == 2) color = d;
     else color = n;
 #endif
 #endif
-    o_color = vec4(color, u_alpha);
+    o_color = vec4(color, lc_material.alpha);
 }

@@ -11,12 +11,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_texcoord;
 
-uniform mat4 u_model_view_projection;
-uniform mat4 u_model_to_camera;        // world orientation, camera at the origin
-uniform mat4 u_model_to_probe;         // the environment probe's space
-uniform mat4 u_model_to_shadow_probe;  // the light's shadow probe's space
-uniform mat4 u_model_to_light_clip;    // the shadow map's clip space
-uniform mat3 u_normal_matrix;          // inverse transpose of the model's upper 3x3
+// Uniforms: the blocks of lc_blocks.glsl.
 
 #if defined(LC_ENVIRONMENT) || defined(LC_LIT)
 out vec3 v_view_direction;             // camera -> vertex, not normalized
@@ -29,8 +24,6 @@ out vec3 v_shading_position;           // environment probe space
 // The correction done here, once per vertex, and interpolated: the fragment
 // stage then only samples. Whether the camera sees a vertex's front is
 // judged from its normal, since gl_FrontFacing exists only per fragment.
-uniform lc_box u_environment_box;
-uniform float u_ior;
 out vec3 v_reflection_lookup;
 #ifdef LC_REFRACTION
 out vec3 v_refraction_lookup;
@@ -48,16 +41,16 @@ out vec2 v_texcoord;
 
 void main() {
 #if defined(LC_ENVIRONMENT) || defined(LC_LIT)
-    v_view_direction = (u_model_to_camera * vec4(a_position, 1.0)).xyz;
-    v_normal = u_normal_matrix * a_normal;
+    v_view_direction = (lc_object.model_to_camera * vec4(a_position, 1.0)).xyz;
+    v_normal = lc_object.normal_matrix * a_normal;
 #endif
 #if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
-    v_shading_position = (u_model_to_probe * vec4(a_position, 1.0)).xyz;
+    v_shading_position = (lc_object.model_to_probe * vec4(a_position, 1.0)).xyz;
 #endif
 #ifdef LC_PER_VERTEX
     {
-        lc_box b = u_environment_box;
-        vec3 p = (u_model_to_probe * vec4(a_position, 1.0)).xyz;
+        lc_proxy b = lc_environment.proxy;
+        vec3 p = (lc_object.model_to_probe * vec4(a_position, 1.0)).xyz;
         vec3 d = normalize(v_view_direction);
         vec3 n = normalize(v_normal);
         bool front = dot(d, n) <= 0.0;
@@ -67,7 +60,7 @@ void main() {
             lc_box_lookup_direction(p, reflected, b.axis_scale, b.box_min, b.box_max, b.clamp_min, b.clamp_max);
 #ifdef LC_REFRACTION
         vec3 refracted;
-        v_refraction_lookup = lc_refract(d, n, front ? 1.0 / u_ior : u_ior, refracted)
+        v_refraction_lookup = lc_refract(d, n, front ? 1.0 / lc_environment.ior : lc_environment.ior, refracted)
                                   ? lc_box_lookup_direction(p, refracted, b.axis_scale, b.box_min, b.box_max,
                                                             b.clamp_min, b.clamp_max)
                                   : v_reflection_lookup;
@@ -75,13 +68,13 @@ void main() {
     }
 #endif
 #ifdef LC_CUBEMAP_SHADOW
-    v_shadow_position = (u_model_to_shadow_probe * vec4(a_position, 1.0)).xyz;
+    v_shadow_position = (lc_cubemap_shadow.model_to_shadow_probe * vec4(a_position, 1.0)).xyz;
 #endif
 #ifdef LC_SHADOW_MAP
-    v_light_clip = u_model_to_light_clip * vec4(a_position, 1.0);
+    v_light_clip = lc_shadow_map.model_to_light_clip * vec4(a_position, 1.0);
 #endif
 #ifdef LC_BASE_TEXTURE
     v_texcoord = a_texcoord;
 #endif
-    gl_Position = u_model_view_projection * vec4(a_position, 1.0);
+    gl_Position = lc_object.model_view_projection * vec4(a_position, 1.0);
 }

@@ -25,7 +25,7 @@ endfunction()
 lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp unit/ktx_gl_names_test.cpp)
 lc_add_test_suite(filter_tests bake unit/cubemap_filter_test.cpp)
 lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
-                  shaders/program_build_test.cpp)
+                  shaders/program_build_test.cpp shaders/uniform_block_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
 lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp unit/local_correction_test.cpp
                   gl/cubemap_sources_test.cpp gl/material_test.cpp)

@@ -58,6 +58,7 @@
  *   - colour write mask
  *   - GL_PACK_ALIGNMENT and GL_UNPACK_ALIGNMENT
  *   - GL_TEXTURE_CUBE_MAP_SEAMLESS enable (desktop GL only; always on in ES)
+ *   - the GL_UNIFORM_BUFFER binding and indexed uniform-buffer bindings 0..7
  * Each function's comment says which of these groups it touches.
  *
  * ---------------------------------------------------------------------------
@@ -764,7 +765,8 @@ typedef struct lc_draw_desc {
  * GL state touched: program, vertex array, active texture and the
  * bindings and samplers of units 0 (environment), 1 (base texture),
  * 2 (shadow probe's cubemap) and 3 (shadow map), depth, blend, culling, stencil/scissor enables, colour mask, cube-map
- * seamless. */
+ * seamless, and the uniform-buffer bindings (GL_UNIFORM_BUFFER and indexed
+ * bindings 0..5: the module's uniform blocks). */
 LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
 
 /* ------------------------------------------------------------------------ */

@@ -68,6 +68,14 @@ GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, 
         gl.GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pack_buffer_);
         gl.GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack_buffer_);
     }
+    if (groups_ & kStateUniformBuffers) {
+        gl.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &uniform_buffer_);
+        for (int i = 0; i < kUniformBufferBindings; ++i) {
+            gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, GLuint(i), &uniform_buffers_[i]);
+            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_START, GLuint(i), &uniform_buffer_start_[i]);
+            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, GLuint(i), &uniform_buffer_size_[i]);
+        }
+    }
 }
 
 GlStateGuard::~GlStateGuard() {
@@ -110,6 +118,17 @@ GlStateGuard::~GlStateGuard() {
         for (int i = 0; i < 10; ++i) gl.PixelStorei(kPixelStoreParameters[i].name, pixel_store_[i]);
         gl.BindBuffer(GL_PIXEL_PACK_BUFFER, GLuint(pack_buffer_));
         gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, GLuint(unpack_buffer_));
+    }
+    if (groups_ & kStateUniformBuffers) {
+        for (int i = 0; i < kUniformBufferBindings; ++i) {
+            // Size 0 is a glBindBufferBase binding: the whole buffer, however it grows.
+            if (uniform_buffers_[i] && uniform_buffer_size_[i] > 0)
+                gl.BindBufferRange(GL_UNIFORM_BUFFER, GLuint(i), GLuint(uniform_buffers_[i]),
+                                   GLintptr(uniform_buffer_start_[i]), GLsizeiptr(uniform_buffer_size_[i]));
+            else
+                gl.BindBufferBase(GL_UNIFORM_BUFFER, GLuint(i), GLuint(uniform_buffers_[i]));
+        }
+        gl.BindBuffer(GL_UNIFORM_BUFFER, GLuint(uniform_buffer_));  // after: each indexed bind moved it
     }
 }
 

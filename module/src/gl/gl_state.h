@@ -18,7 +18,8 @@ enum GlStateGroup : uint32_t {
     kStateRaster = 1u << 5,       // depth, blend, cull, front face, polygon offset, stencil/scissor enables,
                                   // colour mask, seamless
     kStatePixelStore = 1u << 6,   // pack/unpack parameters and the pixel pack/unpack buffer bindings
-    kStateAll = 0x7Fu
+    kStateUniformBuffers = 1u << 7,  // GL_UNIFORM_BUFFER_BINDING and indexed bindings 0..7 (buffer, start, size)
+    kStateAll = 0xFFu
 };
 
 class GlStateGuard {
@@ -51,6 +52,9 @@ private:
     GLboolean color_mask_[4] = {};
     GLint pixel_store_[10] = {};
     GLint pack_buffer_ = 0, unpack_buffer_ = 0;
+    static constexpr int kUniformBufferBindings = 8;
+    GLint uniform_buffer_ = 0, uniform_buffers_[kUniformBufferBindings] = {};
+    GLint64 uniform_buffer_start_[kUniformBufferBindings] = {}, uniform_buffer_size_[kUniformBufferBindings] = {};
 };
 
 // The pixel-store parameters saved by kStatePixelStore, with the values the

@@ -3,6 +3,7 @@
 #include "render/draw.h"
 
 #include <cmath>
+#include <cstring>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -11,15 +12,10 @@
 #include "core/context.h"
 #include "math/finite.h"
 #include "math/probe_space.h"
+#include "shaders/uniform_blocks.h"
 
 namespace lc::detail {
 namespace {
-
-// Texture units, one per sampler a variant may have (LC_MAX_TEXTURE_UNITS).
-constexpr int kEnvironmentUnit = 0;
-constexpr int kBaseTextureUnit = 1;
-constexpr int kShadowCubemapUnit = 2;
-constexpr int kShadowMapUnit = 3;
 
 lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     auto fail = [&](const char* why) {
@@ -55,19 +51,26 @@ ProbeSpace probe_space(const Probe& probe) {
     return box_probe_space(probe.position, probe.box_min, probe.box_max);
 }
 
-void set_box_uniforms(const GlApi& gl, const BoxUniforms& u, const ProbeSpace& s) {
-    gl.Uniform3fv(u.box_min, 1, glm::value_ptr(glm::vec3(s.box_min)));
-    gl.Uniform3fv(u.box_max, 1, glm::value_ptr(glm::vec3(s.box_max)));
-    gl.Uniform3fv(u.axis_scale, 1, glm::value_ptr(glm::vec3(s.axis_scale)));
-    gl.Uniform3fv(u.clamp_min, 1, glm::value_ptr(glm::vec3(s.clamp_min)));
-    gl.Uniform3fv(u.clamp_max, 1, glm::value_ptr(glm::vec3(s.clamp_max)));
+// std140 wants vec3s and matrix columns as whole vec4s; these copy into them.
+void copy3(float* out, glm::dvec3 v) {
+    out[0] = float(v.x);
+    out[1] = float(v.y);
+    out[2] = float(v.z);
+}
+void copy_mat4(float* out, const glm::mat4& m) { std::memcpy(out, glm::value_ptr(m), sizeof(float) * 16); }
+
+void set_box_proxy(ProxyStd140* out, const ProbeSpace& s) {
+    copy3(out->box_min, s.box_min);
+    copy3(out->box_max, s.box_max);
+    copy3(out->axis_scale, s.axis_scale);
+    copy3(out->clamp_min, s.clamp_min);
+    copy3(out->clamp_max, s.clamp_max);
 }
 
-void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture, GLint sampler_uniform) {
+void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture) {
     gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
     gl.BindTexture(target, texture);
     gl.BindSampler(GLuint(unit), 0);  // the texture's own filtering, not a host sampler's
-    gl.Uniform1i(sampler_uniform, unit);
 }
 
 // The live cubemap of a probe, or nullptr after logging why not.
@@ -163,7 +166,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     const int units = (key & kVariantShadowMap) ? kShadowMapUnit + 1
                       : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
                                                       : kBaseTextureUnit + 1;
-    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster, units);
+    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster | kStateUniformBuffers, units);
     const SurfaceProgram* program = ctx->programs.get(gl, ctx->log, key);
     if (!program) return LC_ERROR_SHADER;
 
@@ -177,49 +180,59 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(model))));
 
     gl.UseProgram(program->program);
-    gl.UniformMatrix4fv(program->model_view_projection, 1, GL_FALSE, glm::value_ptr(model_view_projection));
-    gl.UniformMatrix4fv(program->model_to_camera, 1, GL_FALSE, glm::value_ptr(model_to_camera));
-    gl.UniformMatrix4fv(program->model_to_probe, 1, GL_FALSE, glm::value_ptr(model_to_probe));
-    gl.UniformMatrix3fv(program->normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-    gl.Uniform3fv(program->base_color, 1, material.base_color);
-    gl.Uniform1f(program->alpha, 1.0f - material.transparency);
-    if (base_texture) bind_texture(gl, kBaseTextureUnit, GL_TEXTURE_2D, base_texture->texture, program->base_texture);
+    UniformBuffers& blocks = ctx->programs.uniform_buffers;
+    {
+        LcObjectBlock object{};
+        copy_mat4(object.model_view_projection, model_view_projection);
+        copy_mat4(object.model_to_camera, model_to_camera);
+        copy_mat4(object.model_to_probe, model_to_probe);
+        for (int column = 0; column < 3; ++column) copy3(object.normal_matrix[column], normal_matrix[column]);
+        blocks.upload(gl, kBlockObject, object);
+        LcMaterialBlock surface{};
+        std::memcpy(surface.base_color, material.base_color, sizeof surface.base_color);
+        surface.alpha = 1.0f - material.transparency;
+        blocks.upload(gl, kBlockMaterial, surface);
+    }
+    if (base_texture) bind_texture(gl, kBaseTextureUnit, GL_TEXTURE_2D, base_texture->texture);
     if (cubemap) {
-        bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, cubemap->texture, program->environment);
-        gl.Uniform1f(program->reflectivity, material.reflectivity);
-        gl.Uniform1f(program->environment_lod, material.roughness * float(cubemap->mip_levels - 1));
-        gl.Uniform1f(program->ior, material.ior);
-        set_box_uniforms(gl, program->environment_box, space);
-        gl.Uniform1i(program->debug_output, options.debug_output);
+        bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, cubemap->texture);
+        LcEnvironmentBlock environment{};
+        set_box_proxy(&environment.proxy, space);
+        environment.reflectivity = material.reflectivity;
+        environment.lod = material.roughness * float(cubemap->mip_levels - 1);
+        environment.ior = material.ior;
+        environment.debug_output = options.debug_output;
+        blocks.upload(gl, kBlockEnvironment, environment);
     }
     if (light) {
-        const glm::vec3 light_from_camera(light->position - camera);
-        gl.Uniform3fv(program->light_from_camera, 1, glm::value_ptr(light_from_camera));
-        gl.Uniform3fv(program->light_color, 1, glm::value_ptr(light->radiance));
-        gl.Uniform3fv(program->ambient, 1, desc.ambient);
+        LcLightBlock lit{};
+        copy3(lit.light_from_camera, light->position - camera);
+        copy3(lit.color, light->radiance);
+        copy3(lit.ambient, glm::make_vec3(desc.ambient));
+        blocks.upload(gl, kBlockLight, lit);
     }
     if (shadow_cubemap) {
         const ProbeSpace shadow_space = probe_space(*shadow_probe);
-        const glm::mat4 model_to_shadow_probe(shadow_space.world_to_probe * model);
-        const glm::vec3 light_in_probe(shadow_space.world_to_probe * glm::dvec4(light->position, 1.0));
-        gl.UniformMatrix4fv(program->model_to_shadow_probe, 1, GL_FALSE, glm::value_ptr(model_to_shadow_probe));
-        bind_texture(gl, kShadowCubemapUnit, GL_TEXTURE_CUBE_MAP, shadow_cubemap->texture, program->shadow_cubemap);
-        set_box_uniforms(gl, program->shadow_box, shadow_space);
-        gl.Uniform3fv(program->shadow_light, 1, glm::value_ptr(light_in_probe));
-        gl.Uniform1f(program->shadow_softness, light->softness);
-        gl.Uniform1f(program->shadow_light_radius, float(light->radius / shadow_space.largest_half_extent));
-        gl.Uniform1f(program->shadow_lod_scale, float(shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE));
-        gl.Uniform1f(program->shadow_max_lod, float(shadow_cubemap->mip_levels - 1));
+        bind_texture(gl, kShadowCubemapUnit, GL_TEXTURE_CUBE_MAP, shadow_cubemap->texture);
+        LcCubemapShadowBlock shadow{};
+        copy_mat4(shadow.model_to_shadow_probe, glm::mat4(shadow_space.world_to_probe * model));
+        set_box_proxy(&shadow.proxy, shadow_space);
+        copy3(shadow.light, glm::dvec3(shadow_space.world_to_probe * glm::dvec4(light->position, 1.0)));
+        shadow.softness = light->softness;
+        shadow.light_radius = float(light->radius / shadow_space.largest_half_extent);
+        shadow.lod_scale = float(shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE);
+        shadow.max_lod = float(shadow_cubemap->mip_levels - 1);
         // A light inside the box has no opening between it and the shaded
         // point for the cubemap to record: the technique does not apply.
-        gl.Uniform1f(program->shadow_weight, inside(*shadow_probe, light->position) ? 0.0f : 1.0f);
+        shadow.weight = inside(*shadow_probe, light->position) ? 0.0f : 1.0f;
+        blocks.upload(gl, kBlockCubemapShadow, shadow);
     }
     if (key & kVariantShadowMap) {
-        const glm::mat4 model_to_light_clip(light->world_to_light_clip * model);
-        gl.UniformMatrix4fv(program->model_to_light_clip, 1, GL_FALSE, glm::value_ptr(model_to_light_clip));
-        bind_texture(gl, kShadowMapUnit, GL_TEXTURE_2D, light->depth_texture, program->shadow_map);
-        const float texel = 1.0f / float(light->shadow_map_size);
-        gl.Uniform2f(program->shadow_map_texel, texel, texel);
+        bind_texture(gl, kShadowMapUnit, GL_TEXTURE_2D, light->depth_texture);
+        LcShadowMapBlock shadow_map{};
+        copy_mat4(shadow_map.model_to_light_clip, glm::mat4(light->world_to_light_clip * model));
+        shadow_map.texel[0] = shadow_map.texel[1] = 1.0f / float(light->shadow_map_size);
+        blocks.upload(gl, kBlockShadowMap, shadow_map);
     }
 
     gl.Enable(GL_DEPTH_TEST);

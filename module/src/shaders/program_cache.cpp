@@ -87,44 +87,17 @@ const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, Vari
     }
     SurfaceProgram& p = entry.surface;
     p.program = program;
-    auto location = [&](const char* name) { return gl.GetUniformLocation(program, name); };
-    p.model_view_projection = location("u_model_view_projection");
-    p.model_to_camera = location("u_model_to_camera");
-    p.model_to_probe = location("u_model_to_probe");
-    p.normal_matrix = location("u_normal_matrix");
-    p.base_color = location("u_base_color");
-    p.base_texture = location("u_base_texture");
-    p.alpha = location("u_alpha");
-    p.environment = location("u_environment");
-    p.reflectivity = location("u_reflectivity");
-    p.environment_lod = location("u_environment_lod");
-    p.ior = location("u_ior");
-    auto box = [&](const std::string& name) {
-        BoxUniforms b;
-        b.box_min = location((name + ".box_min").c_str());
-        b.box_max = location((name + ".box_max").c_str());
-        b.axis_scale = location((name + ".axis_scale").c_str());
-        b.clamp_min = location((name + ".clamp_min").c_str());
-        b.clamp_max = location((name + ".clamp_max").c_str());
-        return b;
-    };
-    p.environment_box = box("u_environment_box");
-    p.model_to_shadow_probe = location("u_model_to_shadow_probe");
-    p.model_to_light_clip = location("u_model_to_light_clip");
-    p.light_from_camera = location("u_light_from_camera");
-    p.light_color = location("u_light_color");
-    p.ambient = location("u_ambient");
-    p.shadow_cubemap = location("u_shadow_cubemap");
-    p.shadow_light = location("u_shadow_light");
-    p.shadow_softness = location("u_shadow_softness");
-    p.shadow_max_lod = location("u_shadow_max_lod");
-    p.shadow_weight = location("u_shadow_weight");
-    p.shadow_light_radius = location("u_shadow_light_radius");
-    p.shadow_lod_scale = location("u_shadow_lod_scale");
-    p.shadow_box = box("u_shadow_box");
-    p.shadow_map = location("u_shadow_map");
-    p.shadow_map_texel = location("u_shadow_map_texel");
-    p.debug_output = location("u_debug_output");
+    // Each block the variant declares to its fixed point, each sampler to its
+    // unit. The caller's state guard covers the program switch.
+    for (const UniformBlockInfo& block : kUniformBlocks) {
+        const GLuint index = gl.GetUniformBlockIndex(program, block.glsl_name);
+        if (index != GL_INVALID_INDEX) gl.UniformBlockBinding(program, index, block.binding);
+    }
+    gl.UseProgram(program);
+    for (const SamplerUniform& sampler : kSamplerUniforms) {
+        const GLint location = gl.GetUniformLocation(program, sampler.name);
+        if (location >= 0) gl.Uniform1i(location, sampler.unit);
+    }
     log.info("built shader variant '%s'", variant_name(key).c_str());
     return &p;
 }
@@ -149,6 +122,7 @@ void ProgramCache::destroy(const GlApi& gl) {
     if (depth_.program.program) gl.DeleteProgram(depth_.program.program);
     for (auto& [entry, shader] : stages_)
         if (shader) gl.DeleteShader(shader);
+    uniform_buffers.destroy(gl);
     forget();
 }
 

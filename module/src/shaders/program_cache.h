@@ -11,28 +11,15 @@
 #include "gl/gl_api.h"
 #include "core/log.h"
 #include "shaders/shader_library.h"
+#include "shaders/uniform_blocks.h"
 
 namespace lc::detail {
 
-// The locations of one lc_box uniform (surface.frag).
-struct BoxUniforms {
-    GLint box_min = -1, box_max = -1, axis_scale = -1, clamp_min = -1, clamp_max = -1;
-};
-
-// Uniform locations every surface program may have (-1 when a variant lacks one).
+// A linked surface variant. Its uniforms are the blocks of uniform_blocks.h,
+// bound to their fixed points when it was built, and its samplers are set to
+// their fixed units then too: a draw only binds buffers and textures.
 struct SurfaceProgram {
     GLuint program = 0;
-    GLint model_view_projection = -1, model_to_camera = -1, model_to_probe = -1, model_to_shadow_probe = -1,
-          model_to_light_clip = -1, normal_matrix = -1;
-    GLint base_color = -1, base_texture = -1, alpha = -1;
-    GLint environment = -1, reflectivity = -1, environment_lod = -1, ior = -1;
-    BoxUniforms environment_box;
-    GLint light_from_camera = -1, light_color = -1, ambient = -1;
-    GLint shadow_cubemap = -1, shadow_light = -1, shadow_softness = -1, shadow_max_lod = -1, shadow_weight = -1,
-          shadow_light_radius = -1, shadow_lod_scale = -1;
-    BoxUniforms shadow_box;
-    GLint shadow_map = -1, shadow_map_texel = -1;
-    GLint debug_output = -1;
 };
 
 // The shadow-map depth pass (shadow_depth.vert/.frag).
@@ -50,14 +37,19 @@ public:
     // The depth pass program, built on first use; nullptr if it fails.
     const DepthProgram* depth(const GlApi& gl, const Logger& log);
 
-    // Deletes every program (the context must be current).
+    // Deletes every program and uniform buffer (the context must be current).
     void destroy(const GlApi& gl);
-    // Forgets every program without GL calls (context lost).
+    // Forgets every program and uniform buffer without GL calls (context lost).
     void forget() {
         programs_.clear();
         stages_.clear();
         depth_ = {};
+        uniform_buffers.forget();
     }
+
+    // The buffers behind the surface programs' blocks; they live and die
+    // with the programs that read them.
+    UniformBuffers uniform_buffers;
 
     // Surface variants built (or failed) so far, plus the depth pass once built.
     size_t built_count() const { return programs_.size() + (depth_.tried ? 1 : 0); }

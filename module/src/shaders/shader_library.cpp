@@ -37,8 +37,8 @@ VariantKey known_bits() {
 }
 
 // The files each stage is made of, in order: shared functions, then the stage.
-const char* const kVertexFiles[] = {"lc_local_correction.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "surface.frag"};
+const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_blocks.glsl", "surface.vert"};
+const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_blocks.glsl", "surface.frag"};
 
 }  // namespace
 
@@ -93,6 +93,8 @@ std::string variant_source(VariantKey key, ShaderStage stage) {
     // The module's own surface shaders run highp; mediump behaviour is held
     // to its bounds by the fp16 emulation of the stability tests.
     source += "precision highp float;\nprecision highp int;\n";
+    // lc_blocks.glsl declares each block only in the stages that read it.
+    source += stage == ShaderStage::kVertex ? "#define LC_VERTEX_STAGE 1\n" : "#define LC_FRAGMENT_STAGE 1\n";
     for (const VariantFeature& f : kVariantFeatures)
         if (stage_key(key, stage) & f.bit) source += std::string("#define ") + f.define + " 1\n";
     // Each file starts with "#line 1 N", so a driver's "N:line" in an info

@@ -1,0 +1,92 @@
+#include "shaders/uniform_blocks.h"
+
+namespace lc::detail {
+namespace {
+
+// One row per GLSL member: its name in the block (as the driver reports it)
+// and the C++ offset. Written from the struct's member, so the name the test
+// looks up and the offset the draw writes come from the same spelling.
+#define LC_BLOCK_MEMBER(block, glsl_block, member) {glsl_block "." #member, offsetof(block, member)}
+#define LC_PROXY_MEMBERS(block, glsl_block, proxy)                                                 \
+    LC_BLOCK_MEMBER(block, glsl_block, proxy.box_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.box_max), \
+        LC_BLOCK_MEMBER(block, glsl_block, proxy.axis_scale), LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_min), \
+        LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_max)
+
+const BlockMember kObjectMembers[] = {
+    LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_view_projection),
+    LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_to_camera),
+    LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_to_probe),
+    LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", normal_matrix),
+};
+const BlockMember kMaterialMembers[] = {
+    LC_BLOCK_MEMBER(LcMaterialBlock, "LcMaterial", base_color),
+    LC_BLOCK_MEMBER(LcMaterialBlock, "LcMaterial", alpha),
+};
+const BlockMember kEnvironmentMembers[] = {
+    LC_PROXY_MEMBERS(LcEnvironmentBlock, "LcEnvironment", proxy),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", reflectivity),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", lod),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", ior),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", debug_output),
+};
+const BlockMember kLightMembers[] = {
+    LC_BLOCK_MEMBER(LcLightBlock, "LcLight", light_from_camera),
+    LC_BLOCK_MEMBER(LcLightBlock, "LcLight", color),
+    LC_BLOCK_MEMBER(LcLightBlock, "LcLight", ambient),
+};
+const BlockMember kCubemapShadowMembers[] = {
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", model_to_shadow_probe),
+    LC_PROXY_MEMBERS(LcCubemapShadowBlock, "LcCubemapShadow", proxy),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", light),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", softness),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", light_radius),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", lod_scale),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", max_lod),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", weight),
+};
+const BlockMember kShadowMapMembers[] = {
+    LC_BLOCK_MEMBER(LcShadowMapBlock, "LcShadowMap", model_to_light_clip),
+    LC_BLOCK_MEMBER(LcShadowMapBlock, "LcShadowMap", texel),
+};
+
+#undef LC_PROXY_MEMBERS
+#undef LC_BLOCK_MEMBER
+
+template <size_t N>
+constexpr int count(const BlockMember (&)[N]) {
+    return int(N);
+}
+
+}  // namespace
+
+const UniformBlockInfo kUniformBlocks[kBlockCount] = {
+    {"LcObject", kBlockObject, sizeof(LcObjectBlock), 0, kObjectMembers, count(kObjectMembers)},
+    {"LcMaterial", kBlockMaterial, sizeof(LcMaterialBlock), 0, kMaterialMembers, count(kMaterialMembers)},
+    {"LcEnvironment", kBlockEnvironment, sizeof(LcEnvironmentBlock), kVariantEnvironment, kEnvironmentMembers,
+     count(kEnvironmentMembers)},
+    {"LcLight", kBlockLight, sizeof(LcLightBlock), kVariantLit, kLightMembers, count(kLightMembers)},
+    {"LcCubemapShadow", kBlockCubemapShadow, sizeof(LcCubemapShadowBlock), kVariantCubemapShadow,
+     kCubemapShadowMembers, count(kCubemapShadowMembers)},
+    {"LcShadowMap", kBlockShadowMap, sizeof(LcShadowMapBlock), kVariantShadowMap, kShadowMapMembers,
+     count(kShadowMapMembers)},
+};
+
+void UniformBuffers::upload(const GlApi& gl, UniformBlockBinding binding, const void* data, size_t size) {
+    GLuint& buffer = buffers_[binding];
+    const bool first = !buffer;
+    if (first) gl.GenBuffers(1, &buffer);
+    // Binding to the indexed point binds the generic one too, which the writes below go through.
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, buffer);
+    // The store is made once (a block's size never changes) and rewritten per
+    // draw: no GL allocation per frame.
+    if (first) gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(size), nullptr, GL_DYNAMIC_DRAW);
+    gl.BufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(size), data);
+}
+
+void UniformBuffers::destroy(const GlApi& gl) {
+    for (GLuint& buffer : buffers_)
+        if (buffer) gl.DeleteBuffers(1, &buffer);
+    forget();
+}
+
+}  // namespace lc::detail

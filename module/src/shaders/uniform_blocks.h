@@ -1,0 +1,162 @@
+// The surface programs' interface: one std140 uniform block per feature,
+// each defined once here (as the bytes the draw uploads) and once in
+// shaders_gles/lc_blocks.glsl, plus the fixed texture units of the samplers.
+// A new uniform is a member here (with its offset asserted and a row in the
+// block's member table) and the same member in lc_blocks.glsl; the uniform
+// block test reads every offset back from the driver.
+//
+// std140, as the structs below spell it out: float/int 4 bytes, aligned 4;
+// vec2 8, aligned 8; vec3 12 but aligned 16 (a float may follow in the
+// same 16 bytes); vec4 16; mat4 four vec4 columns; mat3 three vec4 columns;
+// a struct is aligned to 16 and its size rounded up to 16.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "gl/gl_api.h"
+#include "shaders/shader_library.h"
+
+namespace lc::detail {
+
+// Binding points, one per block. GLSL ES 3.00 has no binding qualifier:
+// the program cache binds each block of a new program to its point once.
+enum UniformBlockBinding : GLuint {
+    kBlockObject = 0,         // LcObject: the vertex stage's transforms
+    kBlockMaterial = 1,       // LcMaterial: base colour and alpha
+    kBlockEnvironment = 2,    // LcEnvironment: the environment probe and its proxy
+    kBlockLight = 3,          // LcLight
+    kBlockCubemapShadow = 4,  // LcCubemapShadow: the light's shadow probe
+    kBlockShadowMap = 5,      // LcShadowMap
+    kBlockCount = 6,
+};
+// The bindings the module may change: the state guard's kStateUniformBuffers saves 0..7.
+static_assert(kBlockCount <= 8, "kStateUniformBuffers saves uniform-buffer bindings 0..7 only");
+
+// Texture units, one per sampler a variant may have (LC_MAX_TEXTURE_UNITS).
+// Samplers stay plain uniforms, set once per program after it is linked.
+enum TextureUnit : int {
+    kEnvironmentUnit = 0,
+    kBaseTextureUnit = 1,
+    kShadowCubemapUnit = 2,
+    kShadowMapUnit = 3,
+};
+struct SamplerUniform {
+    const char* name;  // in surface.frag
+    TextureUnit unit;
+};
+inline constexpr SamplerUniform kSamplerUniforms[] = {
+    {"u_environment", kEnvironmentUnit},
+    {"u_base_texture", kBaseTextureUnit},
+    {"u_shadow_cubemap", kShadowCubemapUnit},
+    {"u_shadow_map", kShadowMapUnit},
+};
+
+// A proxy volume in its probe's space (GLSL struct lc_proxy). Every proxy
+// shape reads the fields it needs; the box reads them all.
+struct ProxyStd140 {
+    float box_min[3], pad0;
+    float box_max[3], pad1;
+    float axis_scale[3], pad2;  // largest half-extent / half-extent, per axis
+    float clamp_min[3], pad3;   // the box shrunk a hair, for the shaded point
+    float clamp_max[3], pad4;
+};
+static_assert(offsetof(ProxyStd140, box_max) == 16 && offsetof(ProxyStd140, axis_scale) == 32 &&
+              offsetof(ProxyStd140, clamp_min) == 48 && offsetof(ProxyStd140, clamp_max) == 64);
+static_assert(sizeof(ProxyStd140) == 80);
+
+struct LcObjectBlock {
+    float model_view_projection[16];
+    float model_to_camera[16];    // world orientation, camera at the origin
+    float model_to_probe[16];     // the environment probe's space (box proxies)
+    float normal_matrix[3][4];    // mat3: inverse transpose of the model's upper 3x3, columns padded
+};
+static_assert(offsetof(LcObjectBlock, model_to_camera) == 64 && offsetof(LcObjectBlock, model_to_probe) == 128 &&
+              offsetof(LcObjectBlock, normal_matrix) == 192);
+static_assert(sizeof(LcObjectBlock) == 240);
+
+struct LcMaterialBlock {
+    float base_color[3];
+    float alpha;  // 1 - material.transparency
+};
+static_assert(offsetof(LcMaterialBlock, alpha) == 12);
+static_assert(sizeof(LcMaterialBlock) == 16);
+
+struct LcEnvironmentBlock {
+    ProxyStd140 proxy;
+    float reflectivity;
+    float lod;           // roughness * (levels - 1)
+    float ior;
+    int32_t debug_output;  // tests only, with kVariantDebugOutput (see surface.frag)
+};
+static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 80 && offsetof(LcEnvironmentBlock, lod) == 84 &&
+              offsetof(LcEnvironmentBlock, ior) == 88 && offsetof(LcEnvironmentBlock, debug_output) == 92);
+static_assert(sizeof(LcEnvironmentBlock) == 96);
+
+struct LcLightBlock {
+    float light_from_camera[3], pad0;  // light - camera, world axes
+    float color[3], pad1;              // colour * intensity
+    float ambient[3], pad2;
+};
+static_assert(offsetof(LcLightBlock, color) == 16 && offsetof(LcLightBlock, ambient) == 32);
+static_assert(sizeof(LcLightBlock) == 48);
+
+struct LcCubemapShadowBlock {
+    float model_to_shadow_probe[16];
+    ProxyStd140 proxy;    // the shadow probe's box
+    float light[3];       // the light in shadow probe space
+    float softness;       // LOD per half-extent of distance to the box
+    float light_radius;   // the light's radius in largest half-extents
+    float lod_scale;      // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
+    float max_lod;
+    float weight;         // 1; 0 while the light is inside the box
+};
+static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 144 &&
+              offsetof(LcCubemapShadowBlock, softness) == 156 && offsetof(LcCubemapShadowBlock, light_radius) == 160 &&
+              offsetof(LcCubemapShadowBlock, lod_scale) == 164 && offsetof(LcCubemapShadowBlock, max_lod) == 168 &&
+              offsetof(LcCubemapShadowBlock, weight) == 172);
+static_assert(sizeof(LcCubemapShadowBlock) == 176);
+
+struct LcShadowMapBlock {
+    float model_to_light_clip[16];
+    float texel[2], pad[2];  // 1 / size
+};
+static_assert(offsetof(LcShadowMapBlock, texel) == 64);
+static_assert(sizeof(LcShadowMapBlock) == 80);
+
+// What the uniform block test compares with the driver: each block's GLSL
+// name, binding, size and members ("LcEnvironment.proxy.box_min" -> offset).
+struct BlockMember {
+    const char* glsl_name;
+    size_t offset;
+};
+struct UniformBlockInfo {
+    const char* glsl_name;
+    UniformBlockBinding binding;
+    size_t size;
+    VariantKey feature;  // the variant bit that declares it; 0 = every surface program
+    const BlockMember* members;
+    int member_count;
+};
+extern const UniformBlockInfo kUniformBlocks[kBlockCount];  // indexed by binding
+
+// The GL buffers behind the blocks, one per binding, owned by the context
+// (through its program cache) and made on first use.
+class UniformBuffers {
+public:
+    // Writes `size` bytes (always the block's size) into the block's buffer,
+    // made on the first call, and binds it to the block's binding point.
+    void upload(const GlApi& gl, UniformBlockBinding binding, const void* data, size_t size);
+    template <typename Block>
+    void upload(const GlApi& gl, UniformBlockBinding binding, const Block& block) {
+        upload(gl, binding, &block, sizeof block);
+    }
+
+    void destroy(const GlApi& gl);              // context current
+    void forget() { *this = UniformBuffers{}; }  // context lost: no GL calls
+
+private:
+    GLuint buffers_[kBlockCount] = {};
+};
+
+}  // namespace lc::detail

@@ -1,0 +1,71 @@
+// The surface programs' uniform blocks, std140, one per feature. The C++
+// side of each (the bytes the draw uploads, with every offset asserted) is
+// module/src/shaders/uniform_blocks.h: change both together. Each block is
+// declared only in the stages and variants that read it; a block declared in
+// both stages is this same text in both, as GLSL requires.
+
+// A proxy volume in its probe's space (capture point at the origin, scaled
+// per axis so the box spans 2 on each). Every proxy shape reads the fields
+// it needs; see lc_proxy.glsl.
+struct lc_proxy {
+    vec3 box_min;
+    vec3 box_max;
+    vec3 axis_scale;   // largest half-extent / half-extent, per axis
+    vec3 clamp_min;    // the box shrunk a hair, for the shaded point
+    vec3 clamp_max;
+};
+
+#ifdef LC_VERTEX_STAGE
+layout(std140) uniform LcObject {
+    mat4 model_view_projection;
+    mat4 model_to_camera;        // world orientation, camera at the origin
+    mat4 model_to_probe;         // the environment probe's space
+    mat3 normal_matrix;          // inverse transpose of the model's upper 3x3
+} lc_object;
+#endif
+
+#ifdef LC_FRAGMENT_STAGE
+layout(std140) uniform LcMaterial {
+    vec3 base_color;
+    float alpha;                 // 1 - material.transparency
+} lc_material;
+#endif
+
+// The vertex stage reads the probe only when it does the correction.
+#if defined(LC_ENVIRONMENT) && (defined(LC_FRAGMENT_STAGE) || defined(LC_PER_VERTEX))
+layout(std140) uniform LcEnvironment {
+    lc_proxy proxy;
+    float reflectivity;
+    float lod;                   // roughness * (levels - 1)
+    float ior;
+    int debug_output;            // tests only, under LC_DEBUG_OUTPUT (see surface.frag)
+} lc_environment;
+#endif
+
+#if defined(LC_LIT) && defined(LC_FRAGMENT_STAGE)
+layout(std140) uniform LcLight {
+    vec3 light_from_camera;      // light - camera, world axes
+    vec3 color;                  // colour * intensity
+    vec3 ambient;
+} lc_light;
+#endif
+
+#ifdef LC_CUBEMAP_SHADOW
+layout(std140) uniform LcCubemapShadow {
+    mat4 model_to_shadow_probe;  // the light's shadow probe's space
+    lc_proxy proxy;              // the shadow probe's box
+    vec3 light;                  // the light in shadow probe space
+    float softness;              // LOD per half-extent of distance to the box
+    float light_radius;          // the light's radius in largest half-extents
+    float lod_scale;             // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
+    float max_lod;
+    float weight;                // 1; 0 while the light is inside the box
+} lc_cubemap_shadow;
+#endif
+
+#ifdef LC_SHADOW_MAP
+layout(std140) uniform LcShadowMap {
+    mat4 model_to_light_clip;    // the shadow map's clip space
+    vec2 texel;                  // 1 / size
+} lc_shadow_map;
+#endif
