@@ -4,16 +4,7 @@
 // declared only in the stages and variants that read it; a block declared in
 // both stages is this same text in both, as GLSL requires.
 
-// A proxy volume in its probe's space (capture point at the origin, scaled
-// per axis so the box spans 2 on each). Every proxy shape reads the fields
-// it needs; see lc_proxy.glsl.
-struct lc_proxy {
-    vec3 box_min;
-    vec3 box_max;
-    vec3 axis_scale;   // largest half-extent / half-extent, per axis
-    vec3 clamp_min;    // the box shrunk a hair, for the shaded point
-    vec3 clamp_max;
-};
+// lc_proxy, the proxy data both probe blocks hold, is in lc_proxy.glsl.
 
 #ifdef LC_VERTEX_STAGE
 layout(std140) uniform LcObject {

@@ -3,8 +3,9 @@
 //   colour = mix(lit, environment_term, reflectivity)
 // where the environment term is the reflection, or with LC_REFRACTION the
 // refraction (mixed with the reflection by Fresnel under LC_FRESNEL; the
-// reflection alone on total internal reflection). Under LC_LOCAL_BOX every
-// environment lookup is locally corrected against the probe's box; the
+// reflection alone on total internal reflection). Under a local proxy
+// (LC_LOCAL_PROXY, lc_proxy.glsl) every environment lookup is corrected
+// against the probe's proxy shape; the
 // visibility is the darker of the cubemap shadow (LC_CUBEMAP_SHADOW) and the
 // shadow map (LC_SHADOW_MAP), 1 without either.
 
@@ -22,7 +23,7 @@ in vec3 v_normal;
 #ifdef LC_ENVIRONMENT
 uniform samplerCube u_environment;
 #endif
-#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
+#if defined(LC_LOCAL_PROXY) && !defined(LC_PER_VERTEX)
 in vec3 v_shading_position;
 #endif
 #ifdef LC_PER_VERTEX
@@ -50,12 +51,12 @@ out vec4 o_color;
 #ifdef LC_ENVIRONMENT
 // The direction to look the cubemap up along for a ray leaving the shaded point.
 vec3 lc_lookup_direction(vec3 ray) {
-#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
-    lc_proxy b = lc_environment.proxy;
-    return lc_box_lookup_direction(v_shading_position, ray, b.axis_scale, b.box_min, b.box_max, b.clamp_min,
-                                   b.clamp_max);
+#if defined(LC_PER_VERTEX)
+    return ray;  // unused: the lookups come corrected from the vertices
+#elif defined(LC_LOCAL_PROXY)
+    return lc_proxy_lookup_direction(v_shading_position, ray, lc_environment.proxy);
 #else
-    return ray;  // infinite cubemap: right only at the capture point
+    return lc_proxy_lookup_direction(vec3(0.0), ray, lc_environment.proxy);  // no shaded point to correct
 #endif
 }
 

@@ -4,8 +4,8 @@
 // The CPU builds every transform below in double precision, so however far
 // from the origin the world is, the fragment stage only ever sees values of
 // order 1: view and light directions come from camera-relative world space,
-// the shaded point of a box probe from probe space (capture point at the
-// origin, box scaled to span 2 on each axis).
+// the shaded point of a local proxy from probe space (capture point at the
+// origin, a box scaled to span 2 on each axis).
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -17,7 +17,7 @@ layout(location = 2) in vec2 a_texcoord;
 out vec3 v_view_direction;             // camera -> vertex, not normalized
 out vec3 v_normal;
 #endif
-#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
+#if defined(LC_LOCAL_PROXY) && !defined(LC_PER_VERTEX)
 out vec3 v_shading_position;           // environment probe space
 #endif
 #ifdef LC_PER_VERTEX
@@ -44,25 +44,22 @@ void main() {
     v_view_direction = (lc_object.model_to_camera * vec4(a_position, 1.0)).xyz;
     v_normal = lc_object.normal_matrix * a_normal;
 #endif
-#if defined(LC_LOCAL_BOX) && !defined(LC_PER_VERTEX)
+#if defined(LC_LOCAL_PROXY) && !defined(LC_PER_VERTEX)
     v_shading_position = (lc_object.model_to_probe * vec4(a_position, 1.0)).xyz;
 #endif
 #ifdef LC_PER_VERTEX
     {
-        lc_proxy b = lc_environment.proxy;
         vec3 p = (lc_object.model_to_probe * vec4(a_position, 1.0)).xyz;
         vec3 d = normalize(v_view_direction);
         vec3 n = normalize(v_normal);
         bool front = dot(d, n) <= 0.0;
         if (!front) n = -n;
         vec3 reflected = reflect(d, n);
-        v_reflection_lookup =
-            lc_box_lookup_direction(p, reflected, b.axis_scale, b.box_min, b.box_max, b.clamp_min, b.clamp_max);
+        v_reflection_lookup = lc_proxy_lookup_direction(p, reflected, lc_environment.proxy);
 #ifdef LC_REFRACTION
         vec3 refracted;
         v_refraction_lookup = lc_refract(d, n, front ? 1.0 / lc_environment.ior : lc_environment.ior, refracted)
-                                  ? lc_box_lookup_direction(p, refracted, b.axis_scale, b.box_min, b.box_max,
-                                                            b.clamp_min, b.clamp_max)
+                                  ? lc_proxy_lookup_direction(p, refracted, lc_environment.proxy)
                                   : v_reflection_lookup;
 #endif
     }

@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/context.h"
+#include "render/proxy_shapes.h"
 #include "math/finite.h"
 #include "render/shadow_map.h"
 
@@ -39,7 +40,8 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& desc, const char*
     if (d.shadow_probe.id) {
         const Probe* probe = lookup(ctx, ctx->probes, d.shadow_probe.id, call, "probe (shadow_probe)");
         if (!probe) return LC_ERROR_INVALID_HANDLE;
-        if (probe->proxy != LC_PROXY_BOX) return fail("shadow_probe is not an LC_PROXY_BOX probe");
+        if (!proxy_shape(probe->proxy).casts_cubemap_shadows)
+            return fail("shadow_probe is not an LC_PROXY_BOX probe");  // the only shape that casts them
     }
     light->label = label;
     light->position = glm::dvec3(d.position[0], d.position[1], d.position[2]);

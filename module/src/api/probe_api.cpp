@@ -3,6 +3,7 @@
 
 #include "core/context.h"
 #include "math/finite.h"
+#include "render/proxy_shapes.h"
 
 namespace lc::detail {
 namespace {
@@ -20,27 +21,16 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
     if (unsigned(d.proxy) >= LC_PROXY_COUNT) return fail("unknown proxy type");
     if (!finite3(d.position)) return fail("position holds NaN or inf");
     const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
-    glm::dvec3 box_min(0.0), box_max(0.0);
     // Every value finite, as the header says, whatever the proxy: an
     // infinite probe ignores its box, but a NaN there is still a mistake.
     if (!finite3(d.box_min) || !finite3(d.box_max)) return fail("box holds NaN or inf");
-    if (d.proxy == LC_PROXY_BOX) {
-        box_min = glm::dvec3(d.box_min[0], d.box_min[1], d.box_min[2]);
-        box_max = glm::dvec3(d.box_max[0], d.box_max[1], d.box_max[2]);
-        const glm::dvec3 extent = box_max - box_min;
-        for (int axis = 0; axis < 3; ++axis) {
-            if (!(extent[axis] > 0.0)) {
-                ctx->log.error("%s(%s): box_min.%c %g is not below box_max.%c %g", call, label, "xyz"[axis],
-                               box_min[axis], "xyz"[axis], box_max[axis]);
-                return LC_ERROR_INVALID_ARGUMENT;
-            }
-        }
-        const double largest = glm::max(extent.x, glm::max(extent.y, extent.z));
-        if (glm::min(extent.x, glm::min(extent.y, extent.z)) < 1e-6 * largest)
-            return fail("box is over 1e6 times longer than it is thin");
-        if (glm::any(glm::lessThan(position, box_min)) || glm::any(glm::greaterThan(position, box_max)))
-            return fail("position (the capture point) is outside the box");
-    }
+    // The shape's own fields, checked by its row of the proxy table.
+    const ProxyShape& shape = proxy_shape(d.proxy);
+    const std::string why = shape.validate(d);
+    if (!why.empty()) return fail(why.c_str());
+    const bool has_box = shape.variant_bit != 0;  // the fields every local shape reads
+    const glm::dvec3 box_min = has_box ? glm::dvec3(d.box_min[0], d.box_min[1], d.box_min[2]) : glm::dvec3(0.0);
+    const glm::dvec3 box_max = has_box ? glm::dvec3(d.box_max[0], d.box_max[1], d.box_max[2]) : glm::dvec3(0.0);
     probe->label = label;
     probe->cubemap = d.cubemap.id;
     probe->proxy = d.proxy;

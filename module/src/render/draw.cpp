@@ -12,6 +12,7 @@
 #include "core/context.h"
 #include "math/finite.h"
 #include "math/probe_space.h"
+#include "render/proxy_shapes.h"
 #include "shaders/uniform_blocks.h"
 
 namespace lc::detail {
@@ -47,9 +48,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     return LC_OK;
 }
 
-ProbeSpace probe_space(const Probe& probe) {
-    return box_probe_space(probe.position, probe.box_min, probe.box_max);
-}
+ProbeSpace probe_space(const Probe& probe) { return proxy_shape(probe.proxy).space(probe); }
 
 // std140 wants vec3s and matrix columns as whole vec4s; these copy into them.
 void copy3(float* out, glm::dvec3 v) {
@@ -58,14 +57,6 @@ void copy3(float* out, glm::dvec3 v) {
     out[2] = float(v.z);
 }
 void copy_mat4(float* out, const glm::mat4& m) { std::memcpy(out, glm::value_ptr(m), sizeof(float) * 16); }
-
-void set_box_proxy(ProxyStd140* out, const ProbeSpace& s) {
-    copy3(out->box_min, s.box_min);
-    copy3(out->box_max, s.box_max);
-    copy3(out->axis_scale, s.axis_scale);
-    copy3(out->clamp_min, s.clamp_min);
-    copy3(out->clamp_max, s.clamp_max);
-}
 
 void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture) {
     gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
@@ -114,8 +105,8 @@ VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc) {
     if (m.ior != 0.0f && m.fresnel == LC_FRESNEL_SCHLICK) key |= kVariantFresnel;
     if (m.roughness > 0.0f) key |= kVariantRoughness;
     const Probe* probe = ctx->probes.get(m.environment.id);
-    if (probe && probe->proxy == LC_PROXY_BOX) {
-        key |= kVariantLocalBox;
+    if (probe && proxy_shape(probe->proxy).variant_bit) {
+        key |= proxy_shape(probe->proxy).variant_bit;
         if (m.correction == LC_CORRECTION_PER_VERTEX) key |= kVariantPerVertex;
     }
     return key;
@@ -149,7 +140,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     if (key & kVariantCubemapShadow) {
         shadow_probe = lookup(ctx, ctx->probes, light->shadow_probe, "lc_draw (the light's shadow_probe)", "probe");
         if (!shadow_probe) return LC_ERROR_INVALID_HANDLE;
-        if (shadow_probe->proxy != LC_PROXY_BOX) {
+        if (!proxy_shape(shadow_probe->proxy).casts_cubemap_shadows) {
             ctx->log.error("lc_draw: light '%s': its shadow probe '%s' is no longer an LC_PROXY_BOX probe",
                            light->label.c_str(), shadow_probe->label.c_str());
             return LC_ERROR_INVALID_ARGUMENT;
@@ -173,7 +164,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     const glm::dvec3 camera(desc.camera_position[0], desc.camera_position[1], desc.camera_position[2]);
     const glm::dmat4 model = mesh ? mesh->model_matrix(desc.model) : model_or_identity(desc.model);
     const glm::dmat4 view_projection = glm::dmat4(glm::make_mat4(desc.view_projection));
-    const ProbeSpace space = (key & kVariantLocalBox) ? probe_space(*probe) : ProbeSpace{};
+    const ProbeSpace space = probe ? probe_space(*probe) : ProbeSpace{};
     const glm::mat4 model_view_projection(view_projection * model);
     const glm::mat4 model_to_camera(glm::translate(glm::dmat4(1.0), -camera) * model);
     const glm::mat4 model_to_probe(space.world_to_probe * model);
@@ -197,7 +188,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     if (cubemap) {
         bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, cubemap->texture);
         LcEnvironmentBlock environment{};
-        set_box_proxy(&environment.proxy, space);
+        proxy_shape(probe->proxy).set_block(space, &environment.proxy);
         environment.reflectivity = material.reflectivity;
         environment.lod = material.roughness * float(cubemap->mip_levels - 1);
         environment.ior = material.ior;
@@ -216,7 +207,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
         bind_texture(gl, kShadowCubemapUnit, GL_TEXTURE_CUBE_MAP, shadow_cubemap->texture);
         LcCubemapShadowBlock shadow{};
         copy_mat4(shadow.model_to_shadow_probe, glm::mat4(shadow_space.world_to_probe * model));
-        set_box_proxy(&shadow.proxy, shadow_space);
+        proxy_shape(shadow_probe->proxy).set_block(shadow_space, &shadow.proxy);
         copy3(shadow.light, glm::dvec3(shadow_space.world_to_probe * glm::dvec4(light->position, 1.0)));
         shadow.softness = light->softness;
         shadow.light_radius = float(light->radius / shadow_space.largest_half_extent);

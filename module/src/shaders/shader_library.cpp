@@ -37,8 +37,8 @@ VariantKey known_bits() {
 }
 
 // The files each stage is made of, in order: shared functions, then the stage.
-const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_blocks.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_blocks.glsl", "surface.frag"};
+const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_blocks.glsl", "surface.vert"};
+const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_blocks.glsl", "surface.frag"};
 
 }  // namespace
 

@@ -1,0 +1,65 @@
+#include "render/proxy_shapes.h"
+
+#include <cstdio>
+
+#include "math/finite.h"
+
+namespace lc::detail {
+namespace {
+
+// LC_PROXY_INFINITE: the cubemap as if infinitely far; no fields, no correction.
+std::string validate_infinite(const lc_probe_desc&) { return {}; }
+ProbeSpace infinite_space(const Probe&) { return ProbeSpace{}; }
+void set_infinite_block(const ProbeSpace&, ProxyStd140* block) { *block = ProxyStd140{}; }
+
+// LC_PROXY_BOX: an axis-aligned box around the capture point.
+std::string validate_box(const lc_probe_desc& d) {
+    if (!finite(d.box_min, 3) || !finite(d.box_max, 3)) return "box holds NaN or inf";
+    const glm::dvec3 box_min(d.box_min[0], d.box_min[1], d.box_min[2]);
+    const glm::dvec3 box_max(d.box_max[0], d.box_max[1], d.box_max[2]);
+    const glm::dvec3 extent = box_max - box_min;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (!(extent[axis] > 0.0)) {
+            char why[96];
+            std::snprintf(why, sizeof why, "box_min.%c %g is not below box_max.%c %g", "xyz"[axis], box_min[axis],
+                          "xyz"[axis], box_max[axis]);
+            return why;
+        }
+    }
+    const double largest = glm::max(extent.x, glm::max(extent.y, extent.z));
+    if (glm::min(extent.x, glm::min(extent.y, extent.z)) < 1e-6 * largest)
+        return "box is over 1e6 times longer than it is thin";
+    const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
+    if (glm::any(glm::lessThan(position, box_min)) || glm::any(glm::greaterThan(position, box_max)))
+        return "position (the capture point) is outside the box";
+    return {};
+}
+ProbeSpace box_space(const Probe& probe) { return box_probe_space(probe.position, probe.box_min, probe.box_max); }
+
+void copy3(float* out, glm::dvec3 v) {
+    out[0] = float(v.x);
+    out[1] = float(v.y);
+    out[2] = float(v.z);
+}
+void set_box_block(const ProbeSpace& s, ProxyStd140* block) {
+    *block = ProxyStd140{};
+    copy3(block->box_min, s.box_min);
+    copy3(block->box_max, s.box_max);
+    copy3(block->axis_scale, s.axis_scale);
+    copy3(block->clamp_min, s.clamp_min);
+    copy3(block->clamp_max, s.clamp_max);
+}
+
+}  // namespace
+
+const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
+    // proxy            name                 bit               GLSL lookup                      shadows
+    {LC_PROXY_INFINITE, "LC_PROXY_INFINITE", 0,                "lc_infinite_lookup_direction",  false,
+     validate_infinite, infinite_space, set_infinite_block},
+    {LC_PROXY_BOX,      "LC_PROXY_BOX",      kVariantLocalBox, "lc_box_proxy_lookup_direction", true,
+     validate_box, box_space, set_box_block},
+};
+
+const ProxyShape& proxy_shape(lc_proxy proxy) { return kProxyShapes[proxy]; }
+
+}  // namespace lc::detail
