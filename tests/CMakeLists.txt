@@ -23,7 +23,7 @@ function(lc_add_test_suite name label)
 endfunction()
 
 lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp unit/ktx_gl_names_test.cpp
-                  unit/proxy_shapes_test.cpp)
+                  unit/proxy_shapes_test.cpp unit/variant_key_test.cpp)
 lc_add_test_suite(filter_tests bake unit/cubemap_filter_test.cpp)
 lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
                   shaders/program_build_test.cpp shaders/uniform_block_test.cpp)
@@ -38,7 +38,7 @@ lc_add_test_suite(stability_tests stability stability/stability_test.cpp stabili
 target_link_libraries(stability_tests PRIVATE lc_stability)
 lc_add_test_suite(bake_tests bake gl/bake_test.cpp)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
-                  gl/context_loss_test.cpp)
+                  gl/context_loss_test.cpp gl/draw_pipeline_test.cpp)
 
 lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp)
 lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)

@@ -1,5 +1,5 @@
-// lc_draw: validate, pick the variant the draw needs, set up shading
-// spaces, draw.
+// lc_draw's pipeline: resolve (checks and lookups), variant_key (pure),
+// apply (GL). See draw.h.
 #include "render/draw.h"
 
 #include <cmath>
@@ -48,7 +48,27 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     return LC_OK;
 }
 
-ProbeSpace probe_space(const Probe& probe) { return proxy_shape(probe.proxy).space(probe); }
+// The live object behind a handle, or nullptr after logging why not (unless `quiet`).
+template <typename T>
+const T* find(const lc_context* ctx, const HandlePool<T>& pool, uint32_t id, bool quiet, const char* call,
+              const char* kind) {
+    return quiet ? pool.get(id) : lookup(ctx, pool, id, call, kind);
+}
+
+// The live cubemap of a probe, or nullptr after logging why not (unless `quiet`).
+const Cubemap* probe_cubemap(const lc_context* ctx, const Probe& probe, bool quiet, const char* what,
+                             lc_result* error) {
+    const Cubemap* cubemap = find(ctx, ctx->cubemaps, probe.cubemap, quiet, what, "cubemap");
+    *error = LC_ERROR_INVALID_HANDLE;
+    if (cubemap && !cubemap->texture) {
+        if (!quiet)
+            ctx->log.error("lc_draw: imported cubemap '%s' has no texture since the context loss; "
+                           "call lc_cubemap_set_import()", cubemap->label.c_str());
+        *error = LC_ERROR_CONTEXT_LOST;
+        return nullptr;
+    }
+    return cubemap;
+}
 
 // std140 wants vec3s and matrix columns as whole vec4s; these copy into them.
 void copy3(float* out, glm::dvec3 v) {
@@ -56,7 +76,88 @@ void copy3(float* out, glm::dvec3 v) {
     out[1] = float(v.y);
     out[2] = float(v.z);
 }
-void copy_mat4(float* out, const glm::mat4& m) { std::memcpy(out, glm::value_ptr(m), sizeof(float) * 16); }
+void copy_mat4(float* out, const glm::dmat4& m) {
+    const glm::mat4 rounded(m);  // built in double, rounded once
+    std::memcpy(out, glm::value_ptr(rounded), sizeof(float) * 16);
+}
+
+// The one place a draw's model matrix is made: object (as stored) to world, in double.
+glm::dmat4 model_matrix(const ResolvedDraw& d) {
+    return d.mesh ? d.mesh->model_matrix(d.desc.model) : model_or_identity(d.desc.model);
+}
+
+// The transforms and spaces every block below is built from, computed once per draw.
+struct DrawSpaces {
+    glm::dmat4 model{1.0};
+    glm::dvec3 camera{0.0};
+    ProbeSpace environment;  // the environment probe's (identity without one)
+};
+
+// One function per uniform block: the block's values for a draw.
+LcObjectBlock object_block(const ResolvedDraw& d, const DrawSpaces& s) {
+    LcObjectBlock b{};
+    copy_mat4(b.model_view_projection, glm::dmat4(glm::make_mat4(d.desc.view_projection)) * s.model);
+    copy_mat4(b.model_to_camera, glm::translate(glm::dmat4(1.0), -s.camera) * s.model);
+    copy_mat4(b.model_to_probe, s.environment.world_to_probe * s.model);
+    const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(s.model))));
+    for (int column = 0; column < 3; ++column) copy3(b.normal_matrix[column], normal_matrix[column]);
+    return b;
+}
+
+LcMaterialBlock material_block(const ResolvedDraw& d) {
+    LcMaterialBlock b{};
+    std::memcpy(b.base_color, d.desc.material.base_color, sizeof b.base_color);
+    b.alpha = 1.0f - d.desc.material.transparency;
+    return b;
+}
+
+LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s) {
+    const lc_material& m = d.desc.material;
+    LcEnvironmentBlock b{};
+    proxy_shape(d.probe->proxy).set_block(s.environment, &b.proxy);
+    b.reflectivity = m.reflectivity;
+    b.lod = m.roughness * float(d.cubemap->mip_levels - 1);
+    b.ior = m.ior;
+    b.debug_output = d.options.debug_output;
+    return b;
+}
+
+LcLightBlock light_block(const ResolvedDraw& d, const DrawSpaces& s) {
+    LcLightBlock b{};
+    copy3(b.light_from_camera, d.light->position - s.camera);
+    copy3(b.color, d.light->radiance);
+    copy3(b.ambient, glm::make_vec3(d.desc.ambient));
+    return b;
+}
+
+bool inside(const Probe& probe, glm::dvec3 p) {
+    return glm::all(glm::greaterThan(p, probe.box_min)) && glm::all(glm::lessThan(p, probe.box_max));
+}
+
+LcCubemapShadowBlock cubemap_shadow_block(const ResolvedDraw& d, const DrawSpaces& s) {
+    const Light& light = *d.light;
+    const ProxyShape& shape = proxy_shape(d.shadow_probe->proxy);
+    const ProbeSpace space = shape.space(*d.shadow_probe);
+    LcCubemapShadowBlock b{};
+    copy_mat4(b.model_to_shadow_probe, space.world_to_probe * s.model);
+    shape.set_block(space, &b.proxy);
+    copy3(b.light, glm::dvec3(space.world_to_probe * glm::dvec4(light.position, 1.0)));
+    b.softness = light.softness;
+    b.light_radius = float(light.radius / space.largest_half_extent);
+    b.lod_scale = float(d.shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE);
+    b.max_lod = float(d.shadow_cubemap->mip_levels - 1);
+    // A light inside the box has no opening between it and the shaded
+    // point for the cubemap to record: the technique does not apply.
+    b.weight = inside(*d.shadow_probe, light.position) ? 0.0f : 1.0f;
+    return b;
+}
+
+LcShadowMapBlock shadow_map_block(const ResolvedDraw& d, const DrawSpaces& s) {
+    LcShadowMapBlock b{};
+    copy_mat4(b.model_to_light_clip, d.light->world_to_light_clip * s.model);
+    b.texel[0] = b.texel[1] = 1.0f / float(d.light->shadow_map_size);
+    return b;
+}
 
 void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture) {
     gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
@@ -64,166 +165,131 @@ void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture) {
     gl.BindSampler(GLuint(unit), 0);  // the texture's own filtering, not a host sampler's
 }
 
-// The live cubemap of a probe, or nullptr after logging why not.
-const Cubemap* probe_cubemap(lc_context* ctx, const Probe& probe, const char* what, lc_result* error) {
-    const Cubemap* cubemap = lookup(ctx, ctx->cubemaps, probe.cubemap, what, "cubemap");
-    *error = LC_ERROR_INVALID_HANDLE;
-    if (cubemap && !cubemap->texture) {
-        ctx->log.error("lc_draw: imported cubemap '%s' has no texture since the context loss; "
-                       "call lc_cubemap_set_import()", cubemap->label.c_str());
-        *error = LC_ERROR_CONTEXT_LOST;
-        return nullptr;
-    }
-    return cubemap;
+}  // namespace
+
+lc_draw_desc draw_desc_defaults(const lc_draw_desc& desc) {
+    lc_draw_desc d = desc;
+    if (all_zero(d.model, 16))
+        for (int i = 0; i < 4; ++i) d.model[i * 5] = 1.0f;
+    // lc_material: no zero stands for anything else (0 reflectivity, ior,
+    // roughness, transparency, fresnel and correction are what they say).
+    return d;
 }
 
-bool inside(const Probe& probe, glm::dvec3 p) {
-    return glm::all(glm::greaterThan(p, probe.box_min)) && glm::all(glm::lessThan(p, probe.box_max));
+namespace {
+
+// The objects a checked desc names that its draw uses, into `r`. `quiet`
+// (variant_for) logs nothing.
+lc_result resolve_objects(const lc_context* ctx, bool quiet, ResolvedDraw* out) {
+    ResolvedDraw& r = *out;
+    const lc_draw_desc& d = r.desc;
+    const lc_material& m = d.material;
+    if (d.mesh.id && !(r.mesh = find(ctx, ctx->meshes, d.mesh.id, quiet, "lc_draw (mesh)", "mesh")))
+        return LC_ERROR_INVALID_HANDLE;
+    if (m.base_texture.id && !(r.base_texture = find(ctx, ctx->textures, m.base_texture.id, quiet,
+                                                     "lc_draw (material.base_texture)", "texture")))
+        return LC_ERROR_INVALID_HANDLE;
+    if (d.light.id && !(r.light = find(ctx, ctx->lights, d.light.id, quiet, "lc_draw (light)", "light")))
+        return LC_ERROR_INVALID_HANDLE;
+    lc_result error = LC_OK;
+    // A zero reflectivity leaves the environment out, probe and all.
+    if (m.environment.id && m.reflectivity != 0.0f) {
+        r.probe = find(ctx, ctx->probes, m.environment.id, quiet, "lc_draw (material.environment)", "probe");
+        if (!r.probe) return LC_ERROR_INVALID_HANDLE;
+        if (!(r.cubemap = probe_cubemap(ctx, *r.probe, quiet, "lc_draw (the environment probe's cubemap)", &error)))
+            return error;
+    }
+    const Light* light = r.light;
+    if (light && light->shadow_probe && !(d.shadows & LC_SHADOWS_NO_CUBEMAP)) {
+        r.shadow_probe =
+            find(ctx, ctx->probes, light->shadow_probe, quiet, "lc_draw (the light's shadow_probe)", "probe");
+        if (!r.shadow_probe) return LC_ERROR_INVALID_HANDLE;
+        if (!proxy_shape(r.shadow_probe->proxy).casts_cubemap_shadows) {
+            if (!quiet)
+                ctx->log.error("lc_draw: light '%s': its shadow probe '%s' is no longer an LC_PROXY_BOX probe",
+                               light->label.c_str(), r.shadow_probe->label.c_str());
+            return LC_ERROR_INVALID_ARGUMENT;
+        }
+        if (!(r.shadow_cubemap =
+                  probe_cubemap(ctx, *r.shadow_probe, quiet, "lc_draw (the shadow probe's cubemap)", &error)))
+            return error;
+    }
+    r.shadow_map = light && light->shadow_map_filled && !(d.shadows & LC_SHADOWS_NO_SHADOW_MAP);
+    return LC_OK;
 }
 
 }  // namespace
 
-VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc) {
-    const lc_material& m = desc.material;
-    VariantKey key = 0;
-    if (m.base_texture.id) key |= kVariantBaseTexture;
-    if (const Light* light = desc.light.id ? ctx->lights.get(desc.light.id) : nullptr) {
+lc_result resolve(const lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options, ResolvedDraw* out) {
+    ResolvedDraw r;
+    r.desc = draw_desc_defaults(desc);
+    r.options = options;
+    if (lc_result e = validate(ctx, r.desc)) return e;
+    if (lc_result e = resolve_objects(ctx, false, &r)) return e;
+    *out = r;
+    return LC_OK;
+}
+
+VariantKey variant_key(const ResolvedDraw& d) {
+    const lc_material& m = d.desc.material;
+    VariantKey key = d.options.extra_bits;
+    if (d.base_texture) key |= kVariantBaseTexture;
+    if (d.light) {
         key |= kVariantLit;
-        if (light->shadow_probe && !(desc.shadows & LC_SHADOWS_NO_CUBEMAP)) {
+        if (d.shadow_probe) {
             key |= kVariantCubemapShadow;
-            if (light->radius > 0.0f) key |= kVariantAreaLight;
+            if (d.light->radius > 0.0f) key |= kVariantAreaLight;
         }
-        if (light->shadow_map_filled && !(desc.shadows & LC_SHADOWS_NO_SHADOW_MAP)) {
+        if (d.shadow_map) {
             key |= kVariantShadowMap;
-            if (light->shadow_map_taps == 4) key |= kVariantPcf4;
-            if (light->shadow_map_taps == 16) key |= kVariantPcf16;
+            if (d.light->shadow_map_taps == 4) key |= kVariantPcf4;
+            if (d.light->shadow_map_taps == 16) key |= kVariantPcf16;
         }
     }
-    if (!m.environment.id || m.reflectivity == 0.0f) return key;
+    if (!d.probe) return key;
     key |= kVariantEnvironment;
     if (m.ior != 0.0f) key |= kVariantRefraction;
     if (m.ior != 0.0f && m.fresnel == LC_FRESNEL_SCHLICK) key |= kVariantFresnel;
     if (m.roughness > 0.0f) key |= kVariantRoughness;
-    const Probe* probe = ctx->probes.get(m.environment.id);
-    if (probe && proxy_shape(probe->proxy).variant_bit) {
-        key |= proxy_shape(probe->proxy).variant_bit;
+    if (const VariantKey proxy_bit = proxy_shape(d.probe->proxy).variant_bit) {
+        key |= proxy_bit;
         if (m.correction == LC_CORRECTION_PER_VERTEX) key |= kVariantPerVertex;
     }
     return key;
 }
 
-lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options) {
-    if (lc_result r = validate(ctx, desc)) return r;
-    const lc_material& material = desc.material;
-    const Mesh* mesh = nullptr;
-    if (desc.mesh.id && !(mesh = lookup(ctx, ctx->meshes, desc.mesh.id, "lc_draw (mesh)", "mesh")))
-        return LC_ERROR_INVALID_HANDLE;
-    const Texture* base_texture = nullptr;
-    if (material.base_texture.id &&
-        !(base_texture = lookup(ctx, ctx->textures, material.base_texture.id, "lc_draw (material.base_texture)",
-                                "texture")))
-        return LC_ERROR_INVALID_HANDLE;
-    const Light* light = nullptr;
-    if (desc.light.id && !(light = lookup(ctx, ctx->lights, desc.light.id, "lc_draw (light)", "light")))
-        return LC_ERROR_INVALID_HANDLE;
-    const VariantKey key = variant_for(ctx, desc) | options.extra_bits;
-    lc_result error = LC_OK;
-    const Probe* probe = nullptr;
-    const Cubemap* cubemap = nullptr;
-    if (key & kVariantEnvironment) {
-        probe = lookup(ctx, ctx->probes, material.environment.id, "lc_draw (material.environment)", "probe");
-        if (!probe) return LC_ERROR_INVALID_HANDLE;
-        if (!(cubemap = probe_cubemap(ctx, *probe, "lc_draw (the environment probe's cubemap)", &error))) return error;
-    }
-    const Probe* shadow_probe = nullptr;
-    const Cubemap* shadow_cubemap = nullptr;
-    if (key & kVariantCubemapShadow) {
-        shadow_probe = lookup(ctx, ctx->probes, light->shadow_probe, "lc_draw (the light's shadow_probe)", "probe");
-        if (!shadow_probe) return LC_ERROR_INVALID_HANDLE;
-        if (!proxy_shape(shadow_probe->proxy).casts_cubemap_shadows) {
-            ctx->log.error("lc_draw: light '%s': its shadow probe '%s' is no longer an LC_PROXY_BOX probe",
-                           light->label.c_str(), shadow_probe->label.c_str());
-            return LC_ERROR_INVALID_ARGUMENT;
-        }
-        if (!(shadow_cubemap = probe_cubemap(ctx, *shadow_probe, "lc_draw (the shadow probe's cubemap)", &error)))
-            return error;
-    }
-    if (!is_valid_variant(key)) {
-        ctx->log.error("lc_draw: no shader variant '%s'", variant_name(key).c_str());
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
-
+lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     const GlApi& gl = ctx->gl;
     const int units = (key & kVariantShadowMap) ? kShadowMapUnit + 1
                       : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
                                                       : kBaseTextureUnit + 1;
-    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster | kStateUniformBuffers, units);
+    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster | kStateUniformBuffers,
+                            units);
     const SurfaceProgram* program = ctx->programs.get(gl, ctx->log, key);
     if (!program) return LC_ERROR_SHADER;
 
-    const glm::dvec3 camera(desc.camera_position[0], desc.camera_position[1], desc.camera_position[2]);
-    const glm::dmat4 model = mesh ? mesh->model_matrix(desc.model) : model_or_identity(desc.model);
-    const glm::dmat4 view_projection = glm::dmat4(glm::make_mat4(desc.view_projection));
-    const ProbeSpace space = probe ? probe_space(*probe) : ProbeSpace{};
-    const glm::mat4 model_view_projection(view_projection * model);
-    const glm::mat4 model_to_camera(glm::translate(glm::dmat4(1.0), -camera) * model);
-    const glm::mat4 model_to_probe(space.world_to_probe * model);
-    const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(model))));
+    DrawSpaces spaces;
+    spaces.model = model_matrix(d);
+    spaces.camera = glm::dvec3(d.desc.camera_position[0], d.desc.camera_position[1], d.desc.camera_position[2]);
+    if (d.probe) spaces.environment = proxy_shape(d.probe->proxy).space(*d.probe);
 
     gl.UseProgram(program->program);
     UniformBuffers& blocks = ctx->programs.uniform_buffers;
-    {
-        LcObjectBlock object{};
-        copy_mat4(object.model_view_projection, model_view_projection);
-        copy_mat4(object.model_to_camera, model_to_camera);
-        copy_mat4(object.model_to_probe, model_to_probe);
-        for (int column = 0; column < 3; ++column) copy3(object.normal_matrix[column], normal_matrix[column]);
-        blocks.upload(gl, kBlockObject, object);
-        LcMaterialBlock surface{};
-        std::memcpy(surface.base_color, material.base_color, sizeof surface.base_color);
-        surface.alpha = 1.0f - material.transparency;
-        blocks.upload(gl, kBlockMaterial, surface);
+    blocks.upload(gl, kBlockObject, object_block(d, spaces));
+    blocks.upload(gl, kBlockMaterial, material_block(d));
+    if (d.base_texture) bind_texture(gl, kBaseTextureUnit, GL_TEXTURE_2D, d.base_texture->texture);
+    if (d.probe) {
+        bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, d.cubemap->texture);
+        blocks.upload(gl, kBlockEnvironment, environment_block(d, spaces));
     }
-    if (base_texture) bind_texture(gl, kBaseTextureUnit, GL_TEXTURE_2D, base_texture->texture);
-    if (cubemap) {
-        bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, cubemap->texture);
-        LcEnvironmentBlock environment{};
-        proxy_shape(probe->proxy).set_block(space, &environment.proxy);
-        environment.reflectivity = material.reflectivity;
-        environment.lod = material.roughness * float(cubemap->mip_levels - 1);
-        environment.ior = material.ior;
-        environment.debug_output = options.debug_output;
-        blocks.upload(gl, kBlockEnvironment, environment);
+    if (d.light) blocks.upload(gl, kBlockLight, light_block(d, spaces));
+    if (d.shadow_probe) {
+        bind_texture(gl, kShadowCubemapUnit, GL_TEXTURE_CUBE_MAP, d.shadow_cubemap->texture);
+        blocks.upload(gl, kBlockCubemapShadow, cubemap_shadow_block(d, spaces));
     }
-    if (light) {
-        LcLightBlock lit{};
-        copy3(lit.light_from_camera, light->position - camera);
-        copy3(lit.color, light->radiance);
-        copy3(lit.ambient, glm::make_vec3(desc.ambient));
-        blocks.upload(gl, kBlockLight, lit);
-    }
-    if (shadow_cubemap) {
-        const ProbeSpace shadow_space = probe_space(*shadow_probe);
-        bind_texture(gl, kShadowCubemapUnit, GL_TEXTURE_CUBE_MAP, shadow_cubemap->texture);
-        LcCubemapShadowBlock shadow{};
-        copy_mat4(shadow.model_to_shadow_probe, glm::mat4(shadow_space.world_to_probe * model));
-        proxy_shape(shadow_probe->proxy).set_block(shadow_space, &shadow.proxy);
-        copy3(shadow.light, glm::dvec3(shadow_space.world_to_probe * glm::dvec4(light->position, 1.0)));
-        shadow.softness = light->softness;
-        shadow.light_radius = float(light->radius / shadow_space.largest_half_extent);
-        shadow.lod_scale = float(shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE);
-        shadow.max_lod = float(shadow_cubemap->mip_levels - 1);
-        // A light inside the box has no opening between it and the shaded
-        // point for the cubemap to record: the technique does not apply.
-        shadow.weight = inside(*shadow_probe, light->position) ? 0.0f : 1.0f;
-        blocks.upload(gl, kBlockCubemapShadow, shadow);
-    }
-    if (key & kVariantShadowMap) {
-        bind_texture(gl, kShadowMapUnit, GL_TEXTURE_2D, light->depth_texture);
-        LcShadowMapBlock shadow_map{};
-        copy_mat4(shadow_map.model_to_light_clip, glm::mat4(light->world_to_light_clip * model));
-        shadow_map.texel[0] = shadow_map.texel[1] = 1.0f / float(light->shadow_map_size);
-        blocks.upload(gl, kBlockShadowMap, shadow_map);
+    if (d.shadow_map) {
+        bind_texture(gl, kShadowMapUnit, GL_TEXTURE_2D, d.light->depth_texture);
+        blocks.upload(gl, kBlockShadowMap, shadow_map_block(d, spaces));
     }
 
     gl.Enable(GL_DEPTH_TEST);
@@ -234,7 +300,7 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     gl.Disable(GL_SCISSOR_TEST);
     gl.Disable(GL_POLYGON_OFFSET_FILL);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    if (material.double_sided) {
+    if (d.desc.material.double_sided) {
         gl.Disable(GL_CULL_FACE);
     } else {
         gl.Enable(GL_CULL_FACE);
@@ -244,10 +310,10 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
     // ES filters across cube faces always; desktop GL only when asked.
     if (!gl.is_gles) gl.Enable(kGlTextureCubeMapSeamless);
 
-    if (mesh) {
-        mesh->draw(gl);
+    if (d.mesh) {
+        d.mesh->draw(gl);
     } else {
-        const lc_host_geometry& g = desc.host_geometry;
+        const lc_host_geometry& g = d.desc.host_geometry;
         gl.BindVertexArray(g.vertex_array);
         if (g.index_type == LC_INDEX_NONE)
             gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(g.count));
@@ -256,6 +322,24 @@ lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOpti
                             g.index_type == LC_INDEX_UINT16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT, nullptr);
     }
     return ctx->check_gl_errors("lc_draw") ? LC_OK : LC_ERROR_GL;
+}
+
+lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options) {
+    ResolvedDraw draw;
+    if (lc_result r = resolve(ctx, desc, options, &draw)) return r;
+    const VariantKey key = variant_key(draw);
+    if (!is_valid_variant(key)) {
+        ctx->log.error("lc_draw: no shader variant '%s'", variant_name(key).c_str());
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    return apply(ctx, draw, key);
+}
+
+VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc) {
+    // The objects only: a desc that is not yet drawable (no mesh, say) still has a key.
+    ResolvedDraw draw;
+    draw.desc = draw_desc_defaults(desc);
+    return resolve_objects(ctx, true, &draw) == LC_OK ? variant_key(draw) : 0;
 }
 
 }  // namespace lc::detail

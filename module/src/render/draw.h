@@ -1,19 +1,66 @@
-// The draw behind lc_draw, with the hooks the tests use.
+// The draw behind lc_draw (and each item of a bake), in three steps:
+//   resolve(ctx, desc)  -> ResolvedDraw  every check and every handle lookup, once
+//   variant_key(draw)   -> VariantKey    a pure function of what was resolved
+//   apply(ctx, draw, key)                program, uniform blocks, textures, state, the draw call
 #pragma once
 
 #include "localcube/localcube.h"
 #include "shaders/shader_library.h"
 
+struct lc_context;
+
 namespace lc::detail {
+
+struct Cubemap;
+struct Light;
+struct Mesh;
+struct Probe;
+struct Texture;
 
 struct DrawOptions {
     VariantKey extra_bits = 0;  // e.g. kVariantDebugOutput, added to the material's key
     int debug_output = 0;       // with kVariantDebugOutput: which value to write (see surface.frag)
 };
 
+// `desc` with every zero that stands for a default replaced by it: the one
+// place the defaults of lc_draw_desc and its lc_material live. (A zero model
+// is the identity; every other zero of both structs means what it says.)
+lc_draw_desc draw_desc_defaults(const lc_draw_desc& desc);
+
+// A checked draw: its desc with defaults filled in and the live objects it
+// uses. An object the draw does not use is not looked up and stays null.
+struct ResolvedDraw {
+    lc_draw_desc desc{};
+    DrawOptions options;
+    const Mesh* mesh = nullptr;             // null: desc.host_geometry
+    const Texture* base_texture = nullptr;
+    const Light* light = nullptr;           // null: unlit
+    // The environment term (an environment probe and reflectivity > 0).
+    const Probe* probe = nullptr;
+    const Cubemap* cubemap = nullptr;
+    // The light's shadows the draw uses (desc.shadows may leave them out).
+    const Probe* shadow_probe = nullptr;    // cubemap shadows
+    const Cubemap* shadow_cubemap = nullptr;
+    bool shadow_map = false;                // the light's shadow map, rendered since it was made
+};
+
+// Checks `desc` and looks up every object it names that the draw uses.
+// On failure logs one line ("lc_draw: ...") and returns the error.
+lc_result resolve(const lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options, ResolvedDraw* out);
+
+// The variant a resolved draw needs: the bits of the features it uses and
+// nothing else. No GL, no context.
+VariantKey variant_key(const ResolvedDraw& draw);
+
+// Draws a resolved draw with the program of `key` (a valid variant).
+lc_result apply(lc_context* ctx, const ResolvedDraw& draw, VariantKey key);
+
+// resolve, variant_key, apply.
 lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options);
 
-// The variant a draw's material needs: nothing it does not use.
+// The variant `desc` would draw with: its objects resolved as resolve does
+// (silently; 0 if one is not live), its values unchecked. For the tests and
+// the bench, which ask about descs that are not drawn (no mesh, say).
 VariantKey variant_for(const lc_context* ctx, const lc_draw_desc& desc);
 
 }  // namespace lc::detail
