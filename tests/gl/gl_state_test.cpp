@@ -807,6 +807,16 @@ void HostGlState::call_every_gl_entry_point() {
     hosts.host_geometry.index_type = LC_INDEX_NONE;
     draw("host geometry, no indices", hosts);
 
+    // A pass: one save at lc_begin, one restore at lc_end, a shadow map and
+    // draws of every unit count in between.
+    kept("lc_begin, draws, a shadow map, more draws, lc_end", [&] {
+        ASSERT_EQ(lc_begin(ctx_), LC_OK) << log_.errors();
+        for (const lc_draw_desc& d : {base, textured, boxed, lit}) ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_light_render_shadow_map(ctx_, light, casters, 2), LC_OK) << log_.errors();
+        for (const lc_draw_desc& d : {lit, hosts, refraction}) ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_end(ctx_), LC_OK) << log_.errors();
+    });
+
     // Bakes: the module's items, the host's callback, both.
     lc_bake_item items[2] = {};
     items[0].mesh = scene.mesh;
@@ -1110,6 +1120,87 @@ TEST_P(HostGlLeaks, AHostErrorPendingBeforeACallIsNotTheModules) {
         });
         lc_context_destroy(ctx);
     }
+}
+
+// lc_begin / lc_end: inside the pass draws leave the module's state (that is
+// the saving), every other call still restores its own, and lc_end brings
+// back everything lc_begin saved.
+TEST_P(HostGlLeaks, APassSavesOnceAndRestoresAtItsEnd) {
+    const HostGl& gl = host_;
+    lc_draw_desc draw{};
+    draw.mesh = mesh_;
+    draw.view_projection[0] = draw.view_projection[5] = draw.view_projection[10] = draw.view_projection[15] = 1.0f;
+    lc_light_desc light_desc{};
+    light_desc.position[2] = 10.0f;
+    light_desc.shadow_map_size = 32;
+    lc_light light{0};
+    ASSERT_EQ(lc_light_create(ctx_, &light_desc, &light), LC_OK) << log_.errors();
+    lc_shadow_caster caster{};
+    caster.mesh = mesh_;
+    GLint program_in_pass = 0, framebuffer_after_shadow = 0, viewport_after_shadow[4] = {};
+    kept("the pass", [&] {
+        ASSERT_EQ(lc_begin(ctx_), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_draw(ctx_, &draw), LC_OK) << log_.errors();
+        program_in_pass = gl.integer(GL_CURRENT_PROGRAM);
+        ASSERT_EQ(lc_light_render_shadow_map(ctx_, light, &caster, 1), LC_OK) << log_.errors();
+        framebuffer_after_shadow = gl.integer(GL_DRAW_FRAMEBUFFER_BINDING);
+        gl.GetIntegerv(GL_VIEWPORT, viewport_after_shadow);
+        draw.light = light;
+        ASSERT_EQ(lc_draw(ctx_, &draw), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_end(ctx_), LC_OK) << log_.errors();
+    });
+    EXPECT_TRUE(changes_.empty()) << joined(changes_);
+    EXPECT_NE(GLuint(program_in_pass), program_) << "a draw in a pass restores nothing: the module's program is bound";
+    EXPECT_EQ(GLuint(framebuffer_after_shadow), framebuffers_[0]) << "the shadow map restores the host's framebuffer";
+    EXPECT_EQ(viewport_after_shadow[2], 40) << "... and viewport, for the draws after it";
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+    EXPECT_EQ(lc_light_destroy(ctx_, light), LC_OK);
+}
+
+TEST_P(HostGlLeaks, PassMisuseIsOneErrorLine) {
+    expect_rejected(lc_end(ctx_), LC_ERROR_INVALID_ARGUMENT, {"lc_end", "no pass"});
+    EXPECT_EQ(lc_begin(nullptr), LC_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(lc_end(nullptr), LC_ERROR_INVALID_ARGUMENT);
+    // A nested lc_begin is refused and the open pass keeps what it saved.
+    kept("a pass with a nested lc_begin", [&] {
+        ASSERT_EQ(lc_begin(ctx_), LC_OK);
+        host_.UseProgram(0);  // the host's own GL inside the pass: not what lc_begin saved
+        expect_rejected(lc_begin(ctx_), LC_ERROR_INVALID_ARGUMENT, {"lc_begin", "already open"});
+        ASSERT_EQ(lc_end(ctx_), LC_OK);
+    });
+    EXPECT_TRUE(changes_.empty()) << joined(changes_);
+    // Destroying a context inside its pass: one line, and the state back.
+    lc_context* second = nullptr;
+    lc_context_desc desc{};
+    desc.get_proc_address = lc_platform_get_proc_address;
+    desc.loader_user = platform_;
+    desc.log = LogCapture::callback;
+    desc.log_user = &log_;
+    ASSERT_EQ(lc_context_create(&desc, &second), LC_OK);
+    log_.clear();
+    kept("lc_context_destroy inside a pass", [&] {
+        ASSERT_EQ(lc_begin(second), LC_OK);
+        std::swap(ctx_, second);
+        const lc_mesh mesh = make_square();
+        lc_draw_desc draw{};
+        draw.mesh = mesh;
+        draw.view_projection[0] = draw.view_projection[5] = draw.view_projection[10] = draw.view_projection[15] = 1;
+        EXPECT_EQ(lc_draw(ctx_, &draw), LC_OK) << log_.errors();
+        std::swap(ctx_, second);
+        lc_context_destroy(second);
+    });
+    EXPECT_TRUE(changes_.empty()) << joined(changes_);
+    expect_rejected(LC_OK, LC_OK, {"lc_context_destroy", "pass is still open"});
+    // A loss inside a pass: lc_begin is refused while lost, lc_end closes
+    // the pass without a GL call, and a new pass works after the restore.
+    ASSERT_EQ(lc_begin(ctx_), LC_OK);
+    ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
+    expect_rejected(lc_begin(ctx_), LC_ERROR_CONTEXT_LOST, {"lc_begin", "lost"});
+    EXPECT_EQ(lc_end(ctx_), LC_OK) << log_.errors();
+    ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
+    EXPECT_EQ(lc_begin(ctx_), LC_OK);
+    EXPECT_EQ(lc_end(ctx_), LC_OK);
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
 }
 
 LC_INSTANTIATE_GL_TEST(HostGlState);

@@ -40,26 +40,53 @@
  * Every call that touches GL saves the state it changes and restores it
  * before returning, unless the context was created with
  * LC_CONTEXT_SKIP_STATE_RESTORE (for hosts that set their own state before
- * each draw anyway; glGet* can be slow on some drivers). The state a call may
- * change, and hence restores, is drawn from this list:
- *   - current program (GL_CURRENT_PROGRAM)
- *   - vertex array binding (GL_VERTEX_ARRAY_BINDING)
- *   - GL_ARRAY_BUFFER binding (element-array bindings belong to the VAO)
- *   - active texture unit (GL_ACTIVE_TEXTURE)
- *   - on the texture units the module uses (units 0..LC_MAX_TEXTURE_UNITS-1):
- *     the GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP bindings and the sampler binding
- *   - draw and read framebuffer bindings
+ * each draw anyway; glGet* can be slow on some drivers), or the call is an
+ * lc_draw between lc_begin() and lc_end() (one save and restore for the
+ * whole pass). The state a call may change, and hence restores, is drawn
+ * from this list, by group; nothing outside it is changed:
+ *   - program: GL_CURRENT_PROGRAM. A host program deleted while current
+ *     (glDeleteProgram on the bound program) is deleted for good once the
+ *     module binds its own; the module then leaves 0 current rather than
+ *     bind a name that is no longer a program
+ *   - vertex array: GL_VERTEX_ARRAY_BINDING and the GL_ARRAY_BUFFER binding
+ *     (element-array bindings belong to the VAO; the host's VAOs are never
+ *     modified)
+ *   - textures: GL_ACTIVE_TEXTURE and, on units 0..LC_MAX_TEXTURE_UNITS-1,
+ *     the GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP bindings and the sampler
+ *     binding (no other unit or texture target is touched)
+ *   - framebuffer: draw and read framebuffer bindings (the module draws
+ *     into its own framebuffers' buffers only; the host's framebuffers'
+ *     draw and read buffers are never set)
  *   - viewport
- *   - depth: GL_DEPTH_TEST enable, depth func, depth write mask
- *   - blend: GL_BLEND enable
- *   - culling: GL_CULL_FACE enable, cull face mode, front face
- *   - polygon offset: GL_POLYGON_OFFSET_FILL enable, factor and units
- *   - GL_STENCIL_TEST and GL_SCISSOR_TEST enables
- *   - colour write mask
- *   - GL_PACK_ALIGNMENT and GL_UNPACK_ALIGNMENT
- *   - GL_TEXTURE_CUBE_MAP_SEAMLESS enable (desktop GL only; always on in ES)
- *   - the GL_UNIFORM_BUFFER binding and indexed uniform-buffer bindings 0..7
+ *   - raster: GL_DEPTH_TEST enable, depth func, depth write mask; GL_BLEND
+ *     enable; GL_CULL_FACE enable, cull face mode, front face;
+ *     GL_POLYGON_OFFSET_FILL enable, factor and units; GL_STENCIL_TEST and
+ *     GL_SCISSOR_TEST enables; colour write mask;
+ *     GL_TEXTURE_CUBE_MAP_SEAMLESS enable (desktop GL only; always on in ES)
+ *   - pixel store: GL_PACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS,
+ *     GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS,
+ *     _IMAGE_HEIGHT, _SKIP_IMAGES, and the GL_PIXEL_PACK_BUFFER and
+ *     GL_PIXEL_UNPACK_BUFFER bindings
+ *   - clear values: clear colour, clear depth, clear stencil
+ *   - renderbuffer: GL_RENDERBUFFER_BINDING
+ *   - uniform buffers: the generic GL_UNIFORM_BUFFER binding and the indexed
+ *     bindings (buffer, offset, size) of binding points 0..7, where the
+ *     module's uniform blocks go; points 8 and up are never touched
+ * Blend function, equation and colour, stencil functions, operations and
+ * masks, depth range, scissor box, dither, sample coverage, rasterizer
+ * discard, primitive restart, line width, hints, generic vertex attribute
+ * values and the copy, transform feedback and other buffer bindings are
+ * never changed (tests/gl/gl_state_test.cpp checks all of these, and the
+ * list above, around every call).
  * Each function's comment says which of these groups it touches.
+ *
+ * GL errors the host left pending when a call starts are the host's. GL
+ * cannot put an error back once read, so a call that reads errors itself
+ * (debug builds, LC_CONTEXT_CHECK_GL_ERRORS, and the creating calls, which
+ * watch for GL_OUT_OF_MEMORY) first reads them and logs one warning naming
+ * them as the host's ("lc_draw: GL error 0x0500 was left pending by the host
+ * before the call; not localcube's"); they never fail the call. A call that
+ * reads no errors leaves them pending for the host's own glGetError.
  *
  * ---------------------------------------------------------------------------
  * Context loss (Android)
@@ -189,18 +216,24 @@ typedef struct lc_context lc_context;
 LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out);
 
 /* Deletes every GL object the context made and frees it. Its GL context must
- * be current (or lost: then no GL call is made). NULL is ignored. */
+ * be current (or lost: then no GL call is made). NULL is ignored. Inside an
+ * lc_begin() pass (a misuse: one error line) it first restores the host's
+ * state as lc_end() would. */
 LC_API void lc_context_destroy(lc_context* ctx);
 
 /* The GL context was lost: forget every GL name without deleting it. No GL
- * call is made. Handles stay valid. Calling it twice is harmless. */
+ * call is made. Handles stay valid. Calling it twice is harmless. Inside an
+ * lc_begin() pass the pass stays open, but the state it saved is dropped
+ * (it belonged to the lost context): lc_end() then restores nothing, and
+ * draws until then restore their own state again. */
 LC_API lc_result lc_context_lost(lc_context* ctx);
 
 /* A new GL context is current: reload entry points and recreate every mesh,
  * cubemap and texture from its CPU copy (imported cubemaps wait for
  * lc_cubemap_set_import). Programs are rebuilt on the next draw.
  * Errors: as lc_context_create; on failure the context stays lost and may be
- * restored again. GL state touched: texture and buffer groups. */
+ * restored again. GL state touched: vertex array, textures (unit 0),
+ * framebuffer, pixel store. */
 LC_API lc_result lc_context_restored(lc_context* ctx);
 
 /* Replaces the loader used from now on, e.g. before lc_context_restored()
@@ -633,7 +666,7 @@ typedef struct lc_shadow_caster {
  * (casters NULL with a count, NaN in a model matrix, a light without a
  * shadow map), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL state touched:
  * program, vertex array, framebuffer, viewport, raster (incl. polygon
- * offset). */
+ * offset), clear values, uniform buffers. */
 LC_API lc_result lc_light_render_shadow_map(lc_context* ctx, lc_light light, const lc_shadow_caster* casters,
                                             uint32_t caster_count);
 
@@ -762,12 +795,28 @@ typedef struct lc_draw_desc {
  * of mesh and host geometry), LC_ERROR_INVALID_HANDLE (mesh, light, probe or its
  * cubemap, texture), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST (also for an
  * imported cubemap not yet set again after a loss).
- * GL state touched: program, vertex array, active texture and the
- * bindings and samplers of units 0 (environment), 1 (base texture),
- * 2 (shadow probe's cubemap) and 3 (shadow map), depth, blend, culling, stencil/scissor enables, colour mask, cube-map
- * seamless, and the uniform-buffer bindings (GL_UNIFORM_BUFFER and indexed
- * bindings 0..5: the module's uniform blocks). */
+ * GL state touched: program, vertex array, textures (units 0 environment,
+ * 1 base texture, 2 shadow probe's cubemap, 3 shadow map), raster, uniform
+ * buffers; none of it restored between lc_begin() and lc_end(). */
 LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
+
+/* One save and restore of the host's state for many draws. lc_begin() saves
+ * every group lc_draw touches (program, vertex array, textures of units
+ * 0..LC_MAX_TEXTURE_UNITS-1, raster, uniform buffers); each lc_draw until
+ * lc_end() then saves and restores nothing, and lc_end() restores what
+ * lc_begin() saved. Between them the state of those groups is the module's:
+ * GL calls of the host's own in between must set whatever of it they rely
+ * on. Every other call inside a pass (shadow maps, bakes, creation)
+ * still restores what it changes, so the host's framebuffer and viewport
+ * stay bound for the draws. Passes do not nest. With
+ * LC_CONTEXT_SKIP_STATE_RESTORE both only check their pairing.
+ * lc_begin errors: LC_ERROR_INVALID_ARGUMENT (ctx NULL; a pass already open:
+ * it stays open as it was), LC_ERROR_CONTEXT_LOST. lc_end errors:
+ * LC_ERROR_INVALID_ARGUMENT (ctx NULL; no pass open). After a context loss
+ * inside a pass, lc_end() closes it and restores nothing (see
+ * lc_context_lost). */
+LC_API lc_result lc_begin(lc_context* ctx);
+LC_API lc_result lc_end(lc_context* ctx);
 
 /* ------------------------------------------------------------------------ */
 /* Baking: the generation stage                                             */
@@ -777,8 +826,10 @@ LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
  * face's framebuffer (colour and depth, cleared) and set the viewport; the
  * host draws with `view` and `projection` (column-major; 90 degree field of
  * view, the GL cubemap face orientation), and writes its transparency to
- * alpha (opaque 1, openings 0). It may change any GL state: the module
- * restores the host's state after the last face, not between faces. */
+ * alpha (opaque 1, openings 0). It may change any state of the list in "The
+ * host's GL state" above: the module restores the host's state after the
+ * last face, not between faces. GL errors it leaves pending are logged as
+ * the host's (see there), never failing the bake. */
 typedef void (*lc_bake_face_fn)(lc_cube_face face, const float view[16], const float projection[16], void* user);
 
 /* Static scene geometry the module draws itself: a mesh with an unlit
@@ -819,8 +870,8 @@ typedef struct lc_bake_desc {
  * over LC_MAX_IMAGE_SIZE, planes out of order, nothing to draw, a bad item
  * value), an item's LC_ERROR_INVALID_HANDLE (mesh or base texture),
  * LC_ERROR_UNSUPPORTED (RGBA16F without a renderable half-float format),
- * LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL state touched: all groups
- * (restored). */
+ * LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL state touched: every group
+ * of the list (restored). */
 LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out);
 
 #ifdef __cplusplus

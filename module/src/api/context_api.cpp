@@ -87,6 +87,7 @@ LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out
 
 LC_API void lc_context_destroy(lc_context* ctx) {
     if (!ctx) return;
+    close_pass_before_destroy(ctx);
     if (!ctx->lost) {
         ctx->meshes.for_each([&](Mesh& m) { m.destroy_gl(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { c.destroy_gl(ctx->gl); });
@@ -105,9 +106,14 @@ LC_API lc_result lc_context_lost(lc_context* ctx) {
     ctx->textures.for_each([](Texture& t) { t.forget_gl(); });
     ctx->lights.for_each([](Light& l) { l.forget_gl(); });
     ctx->programs.forget();
+    forget_pass_on_loss(ctx);
     ctx->lost = true;
     return LC_OK;
 }
+
+LC_API lc_result lc_begin(lc_context* ctx) { return begin_pass(ctx); }
+
+LC_API lc_result lc_end(lc_context* ctx) { return end_pass(ctx); }
 
 LC_API lc_result lc_context_set_loader(lc_context* ctx, lc_get_proc_address_fn get_proc_address, void* loader_user) {
     if (lc_result r = require_context(ctx, "lc_context_set_loader")) return r;
@@ -129,7 +135,8 @@ LC_API lc_result lc_context_restored(lc_context* ctx) {
     if (lc_result r = load_gl(ctx, "lc_context_restored")) return r;
     bool uploaded = true;
     {
-        auto saved = ctx->guard(kStateVertexArray | kStateTextures | kStatePixelStore | kStateFramebuffer, 1);
+        auto saved = ctx->guard("lc_context_restored", kStateVertexArray | kStateTextures | kStatePixelStore |
+                                                         kStateFramebuffer, 1, lc_context::kGuardWatchesOutOfMemory);
         ctx->meshes.for_each([&](Mesh& m) { uploaded = uploaded && m.upload(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { uploaded = uploaded && (c.imported || c.upload(ctx->gl)); });
         ctx->textures.for_each([&](Texture& t) { uploaded = uploaded && t.upload(ctx->gl); });

@@ -126,7 +126,7 @@ lc_result register_cubemap(lc_context* ctx, std::unique_ptr<Cubemap> cubemap, co
         return LC_ERROR_UNSUPPORTED;
     }
     {
-        auto saved = ctx->guard(kStateTextures | kStatePixelStore, 1);
+        auto saved = ctx->guard(call, kStateTextures | kStatePixelStore, 1, lc_context::kGuardWatchesOutOfMemory);
         if (!cubemap->upload(ctx->gl)) {
             ctx->log.error("%s(%s): GL out of memory for %u^2 faces", call, label, cubemap->size);
             return LC_ERROR_OUT_OF_MEMORY;

@@ -58,7 +58,8 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& desc, const char*
 
 // Makes a light's shadow map, logging why it could not.
 lc_result make_shadow_map(lc_context* ctx, Light* light, const char* call) {
-    auto saved = ctx->guard(kStateTextures | kStateFramebuffer | kStatePixelStore, 1);
+    auto saved = ctx->guard(call, kStateTextures | kStateFramebuffer | kStatePixelStore, 1,
+                            lc_context::kGuardWatchesOutOfMemory);
     if (light->upload(ctx->gl)) return LC_OK;
     ctx->log.error("%s(%s): could not make a %u^2 depth shadow map (out of memory or no depth-renderable format)",
                    call, light->label.c_str(), light->shadow_map_size);

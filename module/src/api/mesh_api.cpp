@@ -52,7 +52,7 @@ extern "C" LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* 
     mesh->assign(*desc);
 
     {
-        auto saved = ctx->guard(kStateVertexArray);
+        auto saved = ctx->guard("lc_mesh_create", kStateVertexArray, 0, lc_context::kGuardWatchesOutOfMemory);
         if (!mesh->upload(ctx->gl)) {
             ctx->log.error("lc_mesh_create(%s): GL out of memory", label);
             return LC_ERROR_OUT_OF_MEMORY;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "core/handle_pool.h"
 #include "core/log.h"
@@ -33,12 +34,38 @@ struct lc_context {
         : meshes(seed(this, 1)), cubemaps(seed(this, 2)), textures(seed(this, 3)), probes(seed(this, 4)),
           lights(seed(this, 5)) {}
 
-    bool restores_state() const { return !(desc.flags & LC_CONTEXT_SKIP_STATE_RESTORE); }
+    // Between lc_begin and lc_end: `pass` holds the host's state saved by
+    // lc_begin (empty once forgotten on a context loss, or with
+    // LC_CONTEXT_SKIP_STATE_RESTORE).
+    bool in_pass = false;
+    std::optional<lc::detail::GlStateGuard> pass;
 
-    // A guard for the state groups a call is about to change.
-    lc::detail::GlStateGuard guard(uint32_t groups, int texture_units = 0) const {
-        return lc::detail::GlStateGuard(gl, groups, texture_units, restores_state());
-    }
+    bool restores_state() const { return !(desc.flags & LC_CONTEXT_SKIP_STATE_RESTORE); }
+    // Debug builds, or LC_CONTEXT_CHECK_GL_ERRORS: calls read glGetError.
+    bool checks_gl_errors() const;
+
+    // How a call's guard behaves beyond saving its groups.
+    enum GuardFlags : uint32_t {
+        // The call drains glGetError for GL_OUT_OF_MEMORY even without error
+        // checks, so it always takes the host's pending errors first.
+        kGuardWatchesOutOfMemory = 1u << 0,
+        // lc_draw: inside an lc_begin/lc_end pass that saved the host's
+        // state (kPassStateGroups), the draw saves and restores nothing.
+        kGuardSkippedInPass = 1u << 1,
+    };
+
+    // The start of a call's GL work: takes the GL errors the host left
+    // pending (take_host_errors) and saves the state groups the call is
+    // about to change, restored when the guard goes out of scope.
+    lc::detail::GlStateGuard guard(const char* call, uint32_t groups, int texture_units = 0, uint32_t flags = 0) const;
+
+    // GL errors pending when a call starts are the host's. GL cannot put an
+    // error back, so when this call is about to read errors itself (error
+    // checks on, or `always`) it reads them now and logs one warning,
+    // "<call>: GL error 0x0500 was left pending by the host before the call;
+    // it is not localcube's"; otherwise it leaves them pending for the host.
+    // `when` replaces "before the call" (e.g. after a host callback).
+    void take_host_errors(const char* call, const char* when = "before the call", bool always = false) const;
 
     // Logs any pending GL errors as "<call>: GL error 0x...". Active in debug
     // builds and with LC_CONTEXT_CHECK_GL_ERRORS. Returns false if there was one.
@@ -46,6 +73,17 @@ struct lc_context {
 };
 
 namespace lc::detail {
+
+// What lc_begin saves once for the pass: every group lc_draw changes, on
+// units 0..LC_MAX_TEXTURE_UNITS-1.
+constexpr uint32_t kPassStateGroups =
+    kStateProgram | kStateVertexArray | kStateTextures | kStateRaster | kStateUniformBuffers;
+
+// lc_begin / lc_end / the pass's end in lc_context_destroy and lc_context_lost.
+lc_result begin_pass(lc_context* ctx);
+lc_result end_pass(lc_context* ctx);
+void close_pass_before_destroy(lc_context* ctx);  // logs the misuse, restores the host's state
+void forget_pass_on_loss(lc_context* ctx);        // keeps the pass open, saved state dropped
 
 // Shared guards of the public entry points: log and return the error.
 // `call` is the public function's name, used as the log line's prefix.

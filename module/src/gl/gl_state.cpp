@@ -28,7 +28,14 @@ void set_enabled(const GlApi& gl, GLenum cap, GLboolean on) {
 
 GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, bool enabled)
     : gl_(gl), groups_(enabled ? groups : 0), units_(texture_units < kMaxUnits ? texture_units : kMaxUnits) {
-    if (groups_ & kStateProgram) gl.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
+    if (groups_ & kStateProgram) {
+        gl.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
+        if (program_) {
+            GLint deleted = GL_FALSE;
+            gl.GetProgramiv(GLuint(program_), GL_DELETE_STATUS, &deleted);
+            program_pending_deletion_ = deleted == GL_TRUE;
+        }
+    }
     if (groups_ & kStateVertexArray) {
         gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array_);
         gl.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buffer_);
@@ -68,19 +75,39 @@ GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, 
         gl.GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pack_buffer_);
         gl.GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack_buffer_);
     }
+    if (groups_ & kStateClear) {
+        gl.GetFloatv(GL_COLOR_CLEAR_VALUE, clear_color_);
+        gl.GetFloatv(GL_DEPTH_CLEAR_VALUE, &clear_depth_);
+        gl.GetIntegerv(GL_STENCIL_CLEAR_VALUE, &clear_stencil_);
+    }
+    if (groups_ & kStateRenderbuffer) gl.GetIntegerv(GL_RENDERBUFFER_BINDING, &renderbuffer_);
     if (groups_ & kStateUniformBuffers) {
         gl.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &uniform_buffer_);
-        for (int i = 0; i < kUniformBufferBindings; ++i) {
+        for (int i = 0; i < kModuleUniformBindings; ++i) {
             gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, GLuint(i), &uniform_buffers_[i]);
-            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_START, GLuint(i), &uniform_buffer_start_[i]);
-            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, GLuint(i), &uniform_buffer_size_[i]);
+            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_START, GLuint(i), &uniform_offsets_[i]);
+            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, GLuint(i), &uniform_sizes_[i]);
         }
     }
 }
 
 GlStateGuard::~GlStateGuard() {
     const GlApi& gl = gl_;
-    if (groups_ & kStateProgram) gl.UseProgram(GLuint(program_));
+    if (groups_ & kStateProgram) {
+        if (program_pending_deletion_) {
+            // Deleted while current, it lived only while it stayed current:
+            // binding ours deleted it, and its name may since be reused, so
+            // 0 is what the host has now (Dear ImGui #6220).
+            GLint current = 0;
+            gl.GetIntegerv(GL_CURRENT_PROGRAM, &current);
+            if (current != program_) gl.UseProgram(0);
+        } else {
+            // A name that is no longer a program (a bake callback may delete
+            // one) would be GL_INVALID_VALUE.
+            const GLuint program = GLuint(program_);
+            gl.UseProgram(program && gl.IsProgram(program) ? program : 0);
+        }
+    }
     if (groups_ & kStateVertexArray) {
         gl.BindVertexArray(GLuint(vertex_array_));
         gl.BindBuffer(GL_ARRAY_BUFFER, GLuint(array_buffer_));
@@ -119,16 +146,23 @@ GlStateGuard::~GlStateGuard() {
         gl.BindBuffer(GL_PIXEL_PACK_BUFFER, GLuint(pack_buffer_));
         gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, GLuint(unpack_buffer_));
     }
+    if (groups_ & kStateClear) {
+        gl.ClearColor(clear_color_[0], clear_color_[1], clear_color_[2], clear_color_[3]);
+        gl.ClearDepthf(clear_depth_);
+        gl.ClearStencil(clear_stencil_);
+    }
+    if (groups_ & kStateRenderbuffer) gl.BindRenderbuffer(GL_RENDERBUFFER, GLuint(renderbuffer_));
     if (groups_ & kStateUniformBuffers) {
-        for (int i = 0; i < kUniformBufferBindings; ++i) {
-            // Size 0 is a glBindBufferBase binding: the whole buffer, however it grows.
-            if (uniform_buffers_[i] && uniform_buffer_size_[i] > 0)
-                gl.BindBufferRange(GL_UNIFORM_BUFFER, GLuint(i), GLuint(uniform_buffers_[i]),
-                                   GLintptr(uniform_buffer_start_[i]), GLsizeiptr(uniform_buffer_size_[i]));
+        for (int i = 0; i < kModuleUniformBindings; ++i) {
+            // Size 0 is how GL reports glBindBufferBase (the whole buffer).
+            const GLuint buffer = GLuint(uniform_buffers_[i]);
+            if (buffer && uniform_sizes_[i] > 0)
+                gl.BindBufferRange(GL_UNIFORM_BUFFER, GLuint(i), buffer, GLintptr(uniform_offsets_[i]),
+                                   GLsizeiptr(uniform_sizes_[i]));
             else
-                gl.BindBufferBase(GL_UNIFORM_BUFFER, GLuint(i), GLuint(uniform_buffers_[i]));
+                gl.BindBufferBase(GL_UNIFORM_BUFFER, GLuint(i), buffer);
         }
-        gl.BindBuffer(GL_UNIFORM_BUFFER, GLuint(uniform_buffer_));  // after: each indexed bind moved it
+        gl.BindBuffer(GL_UNIFORM_BUFFER, GLuint(uniform_buffer_));  // last: the indexed binds set it too
     }
 }
 

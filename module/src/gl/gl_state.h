@@ -18,9 +18,16 @@ enum GlStateGroup : uint32_t {
     kStateRaster = 1u << 5,       // depth, blend, cull, front face, polygon offset, stencil/scissor enables,
                                   // colour mask, seamless
     kStatePixelStore = 1u << 6,   // pack/unpack parameters and the pixel pack/unpack buffer bindings
-    kStateUniformBuffers = 1u << 7,  // GL_UNIFORM_BUFFER_BINDING and indexed bindings 0..7 (buffer, start, size)
-    kStateAll = 0xFFu
+    kStateClear = 1u << 7,        // clear colour, depth and stencil values
+    kStateRenderbuffer = 1u << 8, // GL_RENDERBUFFER_BINDING
+    kStateUniformBuffers = 1u << 9,  // the generic GL_UNIFORM_BUFFER binding and the indexed bindings
+                                     // 0..kModuleUniformBindings-1 (buffer, offset, size)
+    kStateAll = 0x3FFu
 };
+
+// The uniform-buffer binding points the module binds its std140 blocks at:
+// 0..kModuleUniformBindings-1. Points above are never touched.
+constexpr int kModuleUniformBindings = 8;
 
 class GlStateGuard {
 public:
@@ -28,6 +35,11 @@ public:
     // is how many units from 0 up the call binds textures on.
     GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, bool enabled);
     ~GlStateGuard();
+
+    // Drops what was saved without a GL call (the GL context is lost): the
+    // destructor then restores nothing.
+    void forget() { groups_ = 0; }
+    bool saves_anything() const { return groups_ != 0; }
 
     GlStateGuard(const GlStateGuard&) = delete;
     GlStateGuard& operator=(const GlStateGuard&) = delete;
@@ -40,6 +52,7 @@ private:
     int units_;
 
     GLint program_ = 0;
+    bool program_pending_deletion_ = false;  // glDeleteProgram'd while current: gone once unbound
     GLint vertex_array_ = 0, array_buffer_ = 0;
     GLint active_texture_ = 0;
     GLint texture_2d_[kMaxUnits] = {}, texture_cube_[kMaxUnits] = {}, sampler_[kMaxUnits] = {};
@@ -52,9 +65,11 @@ private:
     GLboolean color_mask_[4] = {};
     GLint pixel_store_[10] = {};
     GLint pack_buffer_ = 0, unpack_buffer_ = 0;
-    static constexpr int kUniformBufferBindings = 8;
-    GLint uniform_buffer_ = 0, uniform_buffers_[kUniformBufferBindings] = {};
-    GLint64 uniform_buffer_start_[kUniformBufferBindings] = {}, uniform_buffer_size_[kUniformBufferBindings] = {};
+    GLfloat clear_color_[4] = {}, clear_depth_ = 0.0f;
+    GLint clear_stencil_ = 0;
+    GLint renderbuffer_ = 0;
+    GLint uniform_buffer_ = 0, uniform_buffers_[kModuleUniformBindings] = {};
+    GLint64 uniform_offsets_[kModuleUniformBindings] = {}, uniform_sizes_[kModuleUniformBindings] = {};
 };
 
 // The pixel-store parameters saved by kStatePixelStore, with the values the

@@ -6,7 +6,10 @@
 
 namespace lc::detail {
 
-// Drains glGetError; true when it reported GL_OUT_OF_MEMORY.
+// Drains glGetError after an upload; true when it reported GL_OUT_OF_MEMORY.
+// The call took the host's pending errors before its GL work (its guard
+// has lc_context::kGuardWatchesOutOfMemory), so what is drained here is the
+// module's own and the host's are never taken for an out-of-memory.
 bool drain_out_of_memory(const GlApi& gl);
 
 // Makes a texture of `target` on unit 0: tightly packed pixel store,
@@ -18,7 +21,6 @@ bool drain_out_of_memory(const GlApi& gl);
 enum class Mips { kNone, kGenerateMips, kUploadedMips };
 template <typename Upload>
 GLuint create_gl_texture(const GlApi& gl, GLenum target, Mips mips, GLenum wrap, Upload&& upload) {
-    drain_out_of_memory(gl);  // start from a clean error state
     GLuint texture = 0;
     gl.GenTextures(1, &texture);
     gl.ActiveTexture(GL_TEXTURE0);

@@ -69,7 +69,8 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
     cubemap->size = size;
     cubemap->format = d.format;
     {
-        auto saved = ctx->guard(kStateAll, LC_MAX_TEXTURE_UNITS);
+        // Every group: the host's draw_face callback may change any of them.
+        auto saved = ctx->guard("lc_cubemap_bake", kStateAll, LC_MAX_TEXTURE_UNITS);
         FaceTarget target;
         if (!target.create(gl, gl_format(d.format).internal_format, size)) {
             target.destroy(gl);
@@ -113,6 +114,7 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
             if (d.draw_face) {
                 d.draw_face(lc_cube_face(face), glm::value_ptr(view), glm::value_ptr(projection), d.draw_user);
                 gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);  // the host may have moved it
+                ctx->take_host_errors("lc_cubemap_bake", "by the draw_face callback");  // not the bake's
             }
             // Read the face into the CPU copy; its rows are the face's rows (see image/cube_faces.h).
             set_module_pixel_store(gl);

@@ -263,8 +263,7 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     const int units = (key & kVariantShadowMap) ? kShadowMapUnit + 1
                       : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
                                                       : kBaseTextureUnit + 1;
-    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateTextures | kStateRaster | kStateUniformBuffers,
-                            units);
+    auto saved = ctx->guard("lc_draw", kPassStateGroups, units, lc_context::kGuardSkippedInPass);
     const SurfaceProgram* program = ctx->programs.get(gl, ctx->log, key);
     if (!program) return LC_ERROR_SHADER;
 

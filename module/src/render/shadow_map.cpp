@@ -68,7 +68,8 @@ lc_result render_shadow_map(lc_context* ctx, Light* l, const lc_shadow_caster* c
     }
 
     const GlApi& gl = ctx->gl;
-    auto saved = ctx->guard(kStateProgram | kStateVertexArray | kStateFramebuffer | kStateViewport | kStateRaster);
+    auto saved = ctx->guard(call, kStateProgram | kStateVertexArray | kStateFramebuffer | kStateViewport |
+                                         kStateRaster | kStateClear | kStateUniformBuffers);
     const DepthProgram* program = ctx->programs.depth(gl, ctx->log);
     if (!program) return LC_ERROR_SHADER;
     gl.BindFramebuffer(GL_FRAMEBUFFER, l->framebuffer);

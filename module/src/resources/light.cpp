@@ -21,7 +21,6 @@ lc_light_desc light_desc_defaults(const lc_light_desc& d) {
 
 bool Light::upload(const GlApi& gl) {
     if (shadow_map_size == 0) return true;
-    drain_out_of_memory(gl);
     gl.GenTextures(1, &depth_texture);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, depth_texture);

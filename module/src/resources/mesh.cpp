@@ -29,7 +29,6 @@ void Mesh::assign(const lc_mesh_desc& desc) {
 }
 
 bool Mesh::upload(const GlApi& gl) {
-    drain_out_of_memory(gl);  // start from a clean error state
     const GLsizeiptr position_bytes = GLsizeiptr(positions.size() * sizeof(float));
     const GLsizeiptr normal_bytes = GLsizeiptr(normals.size() * sizeof(float));
     const GLsizeiptr texcoord_bytes = GLsizeiptr(texcoords.size() * sizeof(float));

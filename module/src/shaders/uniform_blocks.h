@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "gl/gl_api.h"
+#include "gl/gl_state.h"
 #include "shaders/shader_library.h"
 
 namespace lc::detail {
@@ -30,8 +31,8 @@ enum UniformBlockBinding : GLuint {
     kBlockShadowMap = 5,      // LcShadowMap
     kBlockCount = 6,
 };
-// The bindings the module may change: the state guard's kStateUniformBuffers saves 0..7.
-static_assert(kBlockCount <= 8, "kStateUniformBuffers saves uniform-buffer bindings 0..7 only");
+// The bindings the module may change are the ones the state guard saves.
+static_assert(kBlockCount <= kModuleUniformBindings, "kStateUniformBuffers saves only bindings below kModuleUniformBindings");
 
 // Texture units, one per sampler a variant may have (LC_MAX_TEXTURE_UNITS).
 // Samplers stay plain uniforms, set once per program after it is linked.
