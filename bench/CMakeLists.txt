@@ -10,3 +10,8 @@ find_program(LC_SPIRV_DIS spirv-dis)
 add_executable(speed_accuracy speed_accuracy.cpp plot.cpp)
 target_link_libraries(speed_accuracy PRIVATE lc_test_support lc_stability)
 target_compile_definitions(speed_accuracy PRIVATE LC_SPIRV_OPT="${LC_SPIRV_OPT}" LC_SPIRV_DIS="${LC_SPIRV_DIS}")
+
+# The host-state guard's cost per draw (restore, skip, one lc_begin/lc_end
+# pass); self-contained: the module and the offscreen platform only.
+add_executable(guard_cost guard_cost.cpp)
+target_link_libraries(guard_cost PRIVATE localcube_internal localcube_platform)
