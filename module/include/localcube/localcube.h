@@ -54,9 +54,8 @@
  *   - textures: GL_ACTIVE_TEXTURE and, on units 0..LC_MAX_TEXTURE_UNITS-1,
  *     the GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP bindings and the sampler
  *     binding (no other unit or texture target is touched)
- *   - framebuffer: draw and read framebuffer bindings (the module draws
- *     into its own framebuffers' buffers only; the host's framebuffers'
- *     draw and read buffers are never set)
+ *   - framebuffer: draw and read framebuffer bindings (glDrawBuffers and
+ *     glReadBuffer are only ever called on the module's own framebuffers)
  *   - viewport
  *   - raster: GL_DEPTH_TEST enable, depth func, depth write mask; GL_BLEND
  *     enable; GL_CULL_FACE enable, cull face mode, front face;
