@@ -6,14 +6,18 @@ find_program(LC_GLSLANG_VALIDATOR glslangValidator)
 
 add_subdirectory(reference)
 
-add_library(lc_test_support STATIC support/gl_fixture.cpp support/images.cpp support/mirror_sphere.cpp
-            support/room_scene.cpp support/mirror_check.cpp support/room_test.cpp
-            support/shadow_room.cpp)
-target_include_directories(lc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(lc_test_support PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
+# Two libraries from tests/support: lc_test_kit, the scenes, images,
+# comparisons and the Embree glue, with no GoogleTest (the bench links it);
+# lc_test_support, the gtest fixtures (gl_fixture, room_test) on top of it.
+add_library(lc_test_kit STATIC support/images.cpp support/mirror_sphere.cpp support/room_scene.cpp
+            support/mirror_check.cpp support/shadow_room.cpp)
+target_include_directories(lc_test_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lc_test_kit PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
                            LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-target_link_libraries(lc_test_support PUBLIC localcube_internal localcube_platform lc_reference PkgConfig::STB
-                      GTest::gtest)
+target_link_libraries(lc_test_kit PUBLIC localcube_internal localcube_platform lc_reference PkgConfig::STB)
+
+add_library(lc_test_support STATIC support/gl_fixture.cpp support/room_test.cpp)
+target_link_libraries(lc_test_support PUBLIC lc_test_kit GTest::gtest)
 
 # lc_add_test_suite(NAME LABEL sources...): one executable, its tests labelled LABEL.
 function(lc_add_test_suite name label)

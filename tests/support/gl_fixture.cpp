@@ -17,6 +17,14 @@ bool running_in_ci() {
     return ci && std::strcmp(ci, "true") == 0;
 }
 
+std::string current_test_file_name() {
+    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "." + info->name();
+    for (char& c : name)
+        if (c == '/') c = '_';
+    return name;
+}
+
 int LogCapture::count(lc_log_level level) const {
     int n = 0;
     for (const auto& line : lines) n += line.first == level;

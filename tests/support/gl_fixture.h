@@ -26,6 +26,9 @@ std::string backend_test_name(const testing::TestParamInfo<lc_platform_backend>&
 
 bool running_in_ci();
 
+// The name of the running test with '/' replaced, for output files.
+std::string current_test_file_name();
+
 // Log lines the module sent to the test's logger.
 struct LogCapture {
     std::vector<std::pair<lc_log_level, std::string>> lines;

@@ -1,6 +1,5 @@
 #include "support/images.h"
 
-#include <gtest/gtest.h>
 #include <localcube/platform.h>
 
 #include <algorithm>
@@ -42,14 +41,6 @@ std::string describe(const ImageError& e) {
     std::snprintf(text, sizeof text, "mean %.2f, p99 %.1f, max %.0f, %.2f%% over threshold, %zu pixels", e.mean, e.p99,
                   e.max, 100.0 * e.fraction_over, e.pixels);
     return text;
-}
-
-std::string current_test_file_name() {
-    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    for (char& c : name)
-        if (c == '/') c = '_';
-    return name;
 }
 
 std::string write_failure_images(const std::string& test_name, const RgbaImage& actual, const RgbaImage& expected) {

@@ -48,7 +48,4 @@ struct SphereMesh {
 };
 SphereMesh make_sphere(int rings, int segments);
 
-// The name of the running test with '/' replaced, for output files.
-std::string current_test_file_name();
-
 }  // namespace lc_test
