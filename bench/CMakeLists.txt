@@ -3,15 +3,26 @@ add_executable(stability_table stability_table.cpp)
 target_link_libraries(stability_table PRIVATE lc_stability)
 
 # Speed against accuracy of every technique and knob, against the Embree
-# ground truth; shares the tests' scenes through lc_test_support and the
-# extreme matrix (precision rows) through lc_stability.
+# ground truth; shares the tests' scenes through lc_test_kit (no GoogleTest:
+# it is a program, not a test) and the extreme matrix (precision rows)
+# through lc_stability. One file per role, see speed_accuracy/main.cpp.
 find_program(LC_SPIRV_OPT spirv-opt)
 find_program(LC_SPIRV_DIS spirv-dis)
-add_executable(speed_accuracy speed_accuracy.cpp plot.cpp)
-target_link_libraries(speed_accuracy PRIVATE lc_test_support lc_stability)
+add_executable(speed_accuracy speed_accuracy/main.cpp speed_accuracy/harness.cpp speed_accuracy/reflection.cpp
+               speed_accuracy/refraction.cpp speed_accuracy/shadows.cpp speed_accuracy/scaling.cpp
+               speed_accuracy/bake.cpp speed_accuracy/precision.cpp speed_accuracy/static_costs.cpp
+               speed_accuracy/targets.cpp speed_accuracy/report.cpp plot.cpp)
+target_include_directories(speed_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(speed_accuracy PRIVATE lc_test_kit lc_stability)
 target_compile_definitions(speed_accuracy PRIVATE LC_SPIRV_OPT="${LC_SPIRV_OPT}" LC_SPIRV_DIS="${LC_SPIRV_DIS}")
 
 # The host-state guard's cost per draw (restore, skip, one lc_begin/lc_end
 # pass); self-contained: the module and the offscreen platform only.
 add_executable(guard_cost guard_cost.cpp)
 target_link_libraries(guard_cost PRIVATE localcube_internal localcube_platform)
+
+# The bench and the kit it shares with the tests hold no GoogleTest.
+add_test(NAME bench_links_no_gtest
+         COMMAND ${CMAKE_COMMAND} "-DFILES=$<TARGET_FILE:speed_accuracy>;$<TARGET_FILE:lc_test_kit>"
+                 -P ${PROJECT_SOURCE_DIR}/tests/check_no_gtest.cmake)
+set_tests_properties(bench_links_no_gtest PROPERTIES LABELS core)

@@ -1,0 +1,119 @@
+// Bake rows: lc_cubemap_bake of the textured room by mip mode, and
+// lc_cubemap_save_ktx of the filtered chain in each format a probe ships
+// in, with the bytes per probe.
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "groups.h"
+
+namespace fs = std::filesystem;
+
+namespace lc_bench {
+
+void bake(Bench& bench) {
+    lc_context* ctx = bench.ctx;
+    const lc_test::Room room;
+    std::vector<lc_mesh> meshes;
+    std::vector<lc_texture> textures;
+    std::vector<lc_bake_item> items;
+    const std::vector<lc_ref::Mesh> walls = lc_test::room_walls(room);
+    for (size_t w = 0; w < walls.size(); ++w) {
+        lc_mesh mesh{0};
+        check(lc_test::create_module_mesh(ctx, walls[w], &mesh), "wall");
+        const lc_ref::Texture tex = lc_test::wall_texture(int(w));
+        lc_texture_desc td{};
+        td.image = {tex.width, tex.height, tex.rgba8.data()};
+        lc_texture texture{0};
+        check(lc_texture_create(ctx, &td, &texture), "wall texture");
+        meshes.push_back(mesh);
+        textures.push_back(texture);
+        lc_bake_item item{};
+        item.mesh = mesh;
+        item.material.base_color[0] = item.material.base_color[1] = item.material.base_color[2] = 1.0f;
+        item.material.base_texture = texture;
+        items.push_back(item);
+    }
+    const fs::path scratch = fs::temp_directory_path() / ("lc_bench_" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    auto bake_desc = [&](uint32_t s, lc_mip_mode mips, lc_pixel_format format) {
+        lc_bake_desc d{};
+        std::copy_n(glm::value_ptr(room.capture), 3, d.position);
+        d.size = s;
+        d.mips = mips;
+        d.format = format;
+        d.items = items.data();
+        d.item_count = uint32_t(items.size());
+        return d;
+    };
+    const int bake_reps = 5;  // a bake or an ASTC encode is seconds, not milliseconds
+    for (uint32_t s : bench.opt.quick ? std::vector<uint32_t>{256} : std::vector<uint32_t>{256, 512}) {
+        const std::string at = "size=" + std::to_string(s);
+        std::vector<Config> group;
+        const std::pair<const char*, lc_mip_mode> stages[] = {{"faces LC_MIPS_NONE", LC_MIPS_NONE},
+                                                              {"faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE},
+                                                              {"faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED}};
+        for (const auto& [name, mips] : stages) {
+            Config c;
+            c.effect = "bake";
+            c.technique = "lc_cubemap_bake";
+            c.setting = std::string(name) + " " + at;
+            c.baseline = 0;
+            const lc_bake_desc d = bake_desc(s, mips, LC_FORMAT_RGBA8);
+            c.frame = [ctx, d]() {
+                lc_cubemap cubemap{0};
+                check(lc_cubemap_bake(ctx, &d, &cubemap), "lc_cubemap_bake");
+                check(lc_cubemap_destroy(ctx, cubemap), "cubemap destroy");
+            };
+            group.push_back(c);
+        }
+        // What is saved: the filtered chain, in each format a probe can ship in.
+        lc_cubemap rgba8{0}, rgba16f{0};
+        lc_bake_desc d8 = bake_desc(s, LC_MIPS_FILTERED, LC_FORMAT_RGBA8),
+                     d16 = bake_desc(s, LC_MIPS_FILTERED, LC_FORMAT_RGBA16F);
+        check(lc_cubemap_bake(ctx, &d8, &rgba8), "bake rgba8");
+        check(lc_cubemap_bake(ctx, &d16, &rgba16f), "bake rgba16f");
+        struct Save {
+            const char* name;
+            lc_cubemap cubemap;
+            lc_ktx_encoding encoding;
+        };
+        const Save saves[] = {{"RGBA8", rgba8, LC_KTX_AS_IS},
+                              {"RGBA16F", rgba16f, LC_KTX_AS_IS},
+                              {"ASTC_4x4", rgba8, LC_KTX_ASTC_4x4},
+                              {"ASTC_8x8", rgba8, LC_KTX_ASTC_8x8}};
+        std::vector<std::string> paths;
+        for (const Save& save : saves) {
+            const std::string path = (scratch / (std::string(save.name) + "_" + std::to_string(s) + ".ktx")).string();
+            paths.push_back(path);
+            Config c;
+            c.effect = "bake";
+            c.technique = "lc_cubemap_save_ktx";
+            c.setting = std::string(save.name) + " filtered mips " + at;
+            c.baseline = 0;
+            c.frame = [ctx, save, path]() {
+                lc_ktx_save_desc k{};
+                k.path = path.c_str();
+                k.encoding = save.encoding;
+                check(lc_cubemap_save_ktx(ctx, save.cubemap, &k), "lc_cubemap_save_ktx");
+            };
+            group.push_back(c);
+        }
+        std::vector<Row> measured = measure_group("bake " + at, group, bake_reps, 1);
+        for (size_t i = 0; i < measured.size(); ++i) {
+            if (i >= 3) {
+                const auto bytes = fs::file_size(paths[i - 3]);
+                measured[i].setting += " bytes=" + std::to_string(bytes);
+                measured[i].note = "bytes per probe (KTX file, all mip levels)";
+            }
+            bench.rows.push_back(measured[i]);
+        }
+        check(lc_cubemap_destroy(ctx, rgba8), "destroy");
+        check(lc_cubemap_destroy(ctx, rgba16f), "destroy");
+    }
+    fs::remove_all(scratch);
+    for (lc_mesh m : meshes) check(lc_mesh_destroy(ctx, m), "mesh destroy");
+    for (lc_texture t : textures) check(lc_texture_destroy(ctx, t), "texture destroy");
+}
+
+}  // namespace lc_bench

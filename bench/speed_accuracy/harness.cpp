@@ -1,0 +1,224 @@
+#include "harness.h"
+
+#include <chrono>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <type_traits>
+
+#include "support/shadow_room.h"
+
+namespace lc_bench {
+
+void progress(const char* fmt, ...) {
+    static const auto start = std::chrono::steady_clock::now();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "[%6.1fs] ", t);
+    va_list args;
+    va_start(args, fmt);
+    std::vfprintf(stderr, fmt, args);
+    va_end(args);
+    std::fputc('\n', stderr);
+}
+
+void check(lc_result r, const char* what) {
+    if (r == LC_OK) return;
+    std::fprintf(stderr, "speed_accuracy: %s failed: %s\n", what, lc_result_string(r));
+    std::exit(1);
+}
+
+void log_to_stderr(lc_log_level level, const char* message, void*) {
+    if (level <= LC_LOG_WARNING) std::fprintf(stderr, "localcube: %s\n", message);
+}
+
+// ---------------------------------------------------------------------------
+// GL
+
+Gl gl;
+
+void Gl::load(lc_platform* platform) {
+    auto get = [&](auto& fn, const char* name) {
+        fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(lc_platform_get_proc_address(platform, name));
+        if (!fn) {
+            std::fprintf(stderr, "speed_accuracy: no %s\n", name);
+            std::exit(1);
+        }
+    };
+    get(GenFramebuffers, "glGenFramebuffers");
+    get(BindFramebuffer, "glBindFramebuffer");
+    get(GenRenderbuffers, "glGenRenderbuffers");
+    get(BindRenderbuffer, "glBindRenderbuffer");
+    get(RenderbufferStorage, "glRenderbufferStorage");
+    get(FramebufferRenderbuffer, "glFramebufferRenderbuffer");
+    get(CheckFramebufferStatus, "glCheckFramebufferStatus");
+    get(DeleteFramebuffers, "glDeleteFramebuffers");
+    get(DeleteRenderbuffers, "glDeleteRenderbuffers");
+    get(Viewport, "glViewport");
+    get(ClearColor, "glClearColor");
+    get(Clear, "glClear");
+    get(Finish, "glFinish");
+    get(ReadPixels, "glReadPixels");
+    get(PixelStorei, "glPixelStorei");
+}
+
+Target::Target(uint32_t s) : size(s) {
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.GenRenderbuffers(1, &colour);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, colour);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, GLsizei(s), GLsizei(s));
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    gl.GenRenderbuffers(1, &depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, GLsizei(s), GLsizei(s));
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        std::fprintf(stderr, "speed_accuracy: %ux%u framebuffer incomplete\n", s, s);
+        std::exit(1);
+    }
+}
+
+Target::~Target() {
+    gl.DeleteFramebuffers(1, &fbo);
+    gl.DeleteRenderbuffers(1, &colour);
+    gl.DeleteRenderbuffers(1, &depth);
+}
+
+void Target::begin() const {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
+    gl.ClearColor(0, 0, 0, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+RgbaImage Target::read() const {
+    RgbaImage image{size, size, std::vector<uint8_t>(size_t(size) * size * 4)};
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::vector<uint8_t> rows(image.pixels.size());
+    gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    const size_t stride = size_t(size) * 4;
+    for (uint32_t y = 0; y < size; ++y)
+        std::memcpy(&image.pixels[y * stride], &rows[(size - 1 - y) * stride], stride);
+    return image;
+}
+
+// ---------------------------------------------------------------------------
+// Measurement
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+namespace {
+
+double time_ms(const std::function<void()>& f) {
+    gl.Finish();  // start from an idle pipeline
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    gl.Finish();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::vector<Row> measure_group(const std::string& name, std::vector<Config>& group, int reps, int warmups) {
+    progress("%s: %zu configurations, %d warm-up + %d timed rounds", name.c_str(), group.size(), warmups, reps);
+    for (Config& c : group)
+        for (int i = 0; i < warmups; ++i) time_ms(c.frame);
+    std::vector<std::vector<double>> ms(group.size());
+    for (int r = 0; r < reps; ++r)
+        for (size_t i = 0; i < group.size(); ++i) ms[i].push_back(time_ms(group[i].frame));
+    std::vector<Row> rows;
+    for (size_t i = 0; i < group.size(); ++i) {
+        const Config& c = group[i];
+        Row row{c.effect, c.technique, c.setting, c.note};
+        row.label = c.label;
+        row.plot = c.plot;
+        row.timed = true;
+        row.ms_median = median(ms[i]);
+        row.ms_min = *std::min_element(ms[i].begin(), ms[i].end());
+        row.ms_max = *std::max_element(ms[i].begin(), ms[i].end());
+        auto ratio_to = [&](size_t b) {
+            std::vector<double> ratios;
+            for (int r = 0; r < reps; ++r) ratios.push_back(ms[i][size_t(r)] / ms[b][size_t(r)]);
+            return median(ratios);
+        };
+        const size_t b = c.baseline < 0 ? i : size_t(c.baseline);
+        row.ratio = ratio_to(b);
+        row.baseline = group[b].id();
+        if (c.also_vs >= 0) {
+            char text[160];
+            std::snprintf(text, sizeof text, "%.3fx %s", ratio_to(size_t(c.also_vs)),
+                          group[size_t(c.also_vs)].id().c_str());
+            row.note = text + (row.note.empty() ? "" : "; " + row.note);
+        }
+        row.variants = c.variants;
+        if (c.truth) {
+            c.frame();
+            const lc_test::ImageError e = lc_test::compare_rgb(c.target->read(), c.truth->image, c.truth->mask, 24.0);
+            row.has_error = true;
+            row.mean_err = e.mean;
+            row.p99_err = e.p99;
+            row.pixels = e.pixels;
+        }
+        progress("  %-44s %8.2f ms  x%.3f%s", row.id().c_str(), row.ms_median, row.ratio,
+                 row.has_error
+                     ? (" err mean " + std::to_string(row.mean_err) + " p99 " + std::to_string(row.p99_err)).c_str()
+                     : "");
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+void Bench::measure(const std::string& name, std::vector<Config>& group) {
+    for (const Row& r : measure_group(name, group, reps())) rows.push_back(r);
+}
+
+// ---------------------------------------------------------------------------
+// Scene helpers
+
+lc_draw_desc camera_draw(const lc_test::Camera& camera) {
+    lc_draw_desc d{};
+    copy_matrix(camera.view_projection(), d.view_projection);
+    std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
+    return d;
+}
+
+Truth make_truth(const lc_ref::Image& image, uint32_t size) {
+    return Truth{RgbaImage{size, size, image.rgba8()}, lc_test::erode(image.mask, size, size)};
+}
+
+Truth light_truth(const lc_ref::LightImage& t) {
+    return Truth{lc_test::diffuse_image(t), lc_test::erode(t.mask, t.width, t.height)};
+}
+
+lc_cubemap cubemap_from_faces(lc_context* ctx, const std::vector<std::vector<uint8_t>>& faces, int size,
+                              lc_mip_mode mips) {
+    lc_cubemap_desc d{};
+    for (int f = 0; f < 6; ++f) d.faces[f] = {uint32_t(size), uint32_t(size), faces[size_t(f)].data()};
+    d.mips = mips;
+    lc_cubemap cubemap{0};
+    check(lc_cubemap_create(ctx, &d, &cubemap), "lc_cubemap_create");
+    return cubemap;
+}
+
+Config Bench::draw_config(const std::string& effect, const lc_draw_desc& d, const Target* target,
+                          const Truth* truth) const {
+    Config c;
+    c.effect = effect;
+    c.target = target;
+    c.truth = truth;
+    c.variants.push_back(lc::detail::variant_for(ctx, d));
+    lc_context* context = ctx;
+    c.frame = [context, d, target]() {
+        target->begin();
+        check(lc_draw(context, &d), "lc_draw");
+    };
+    return c;
+}
+
+}  // namespace lc_bench

@@ -1,0 +1,158 @@
+// Reflection rows (the textured room): the mirrors by cubemap size, sharp and
+// rough, infinite against box; then per-vertex correction mesh by mesh.
+#include <chrono>
+
+#include "groups.h"
+
+namespace lc_bench {
+
+void TexturedRoom::create(Bench& bench) {
+    lc_test::add_room_walls(room, &environment);
+    floor = lc_test::floor_mirror(room);
+    ball = lc_test::sphere(centre, 0.55f);
+    check(lc_test::create_module_mesh(bench.ctx, floor, &floor_mesh), "floor mesh");
+    check(lc_test::create_module_mesh(bench.ctx, ball, &ball_mesh), "sphere mesh");
+    target = std::make_unique<Target>(bench.size);
+}
+
+void TexturedRoom::destroy(Bench& bench) {
+    check(lc_mesh_destroy(bench.ctx, floor_mesh), "mesh destroy");
+    check(lc_mesh_destroy(bench.ctx, ball_mesh), "mesh destroy");
+    target.reset();
+}
+
+namespace {
+
+// Per-vertex correction mesh by mesh, in the views tests/gl/reflection_test
+// measures it from: the mirror sphere, and the floor mirror (about 4 m x 4 m)
+// as 2 triangles and cut finer, down to the chess-room demo's floor cells
+// (8 m / 48 = 0.167 m, so 24x24 here) and past them.
+void per_vertex_reflection(Bench& bench, const TexturedRoom& scene) {
+    const uint32_t size = bench.size;
+    lc_material mirror{};
+    mirror.reflectivity = 1.0f;
+    const lc_ref::SecondaryRay reflection{lc_ref::SecondaryRay::Kind::kReflection};
+    auto truth_of = [&](const lc_ref::Mesh& mesh, const lc_test::Camera& camera) {
+        lc_ref::Scene surface;
+        surface.add_mesh(mesh);
+        surface.commit();
+        return make_truth(lc_ref::trace(surface, scene.environment, lc_test::reference_view(camera, size), reflection),
+                          size);
+    };
+    progress("tracing the per-vertex reflection truths at %u^2", size);
+    const lc_test::Camera ball_view{{-1.5f, 1.5f, 1.6f}, scene.centre, 45.0f};
+    const Truth ball_truth = truth_of(scene.ball, ball_view);
+    correction_rows(bench, "reflection", "sphere 48x96", "sphere", scene.ball, mirror, ball_view, ball_truth,
+                    scene.main_infinite, scene.main_box, scene.target.get());
+
+    const lc_test::Camera floor_view{{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}};
+    const Truth floor_truth = truth_of(scene.floor, floor_view);  // the same plane however it is cut
+    correction_rows(bench, "reflection", "floor 2 triangles", "2 tri", scene.floor, mirror, floor_view, floor_truth,
+                    scene.main_infinite, scene.main_box, scene.target.get());
+    for (int n : {8, 24, 32, 64}) {
+        const std::string cut = std::to_string(n) + "x" + std::to_string(n);
+        correction_rows(bench, "reflection", "floor " + cut + " quads" + (n == 24 ? " (demo density)" : ""),
+                        cut + (n == 24 ? " demo" : ""), lc_test::subdivided(scene.floor, n), mirror, floor_view,
+                        floor_truth, scene.main_infinite, scene.main_box, scene.target.get());
+    }
+}
+
+}  // namespace
+
+// Only the per-vertex row is plotted, as a point off the front: its view is
+// not the plot's main one. Per fragment's ratio is to infinite; per vertex's
+// to per fragment, with the ratio to infinite in the note.
+void correction_rows(Bench& bench, const std::string& effect, const std::string& surface, const std::string& label,
+                     const lc_ref::Mesh& mesh, const lc_material& material, const lc_test::Camera& camera,
+                     const Truth& truth, lc_probe infinite, lc_probe box, const Target* target) {
+    lc_mesh module_mesh{0};
+    check(lc_test::create_module_mesh(bench.ctx, mesh, &module_mesh), "mesh");
+    std::vector<Config> group;
+    const char* techniques[] = {"infinite", "local_box", "local_box per_vertex"};
+    const char* prefixes[] = {"inf ", "pf ", "pv "};
+    for (int k = 0; k < 3; ++k) {
+        lc_draw_desc d = camera_draw(camera);
+        d.mesh = module_mesh;
+        d.material = material;
+        d.material.environment = k == 0 ? infinite : box;
+        d.material.correction = k == 2 ? LC_CORRECTION_PER_VERTEX : LC_CORRECTION_PER_FRAGMENT;
+        Config c = bench.draw_config(effect, d, target, &truth);
+        c.technique = techniques[k];
+        c.setting = "cube=" + std::to_string(kMainCubemap) + " " + surface;
+        c.label = prefixes[k] + label;
+        c.plot = k == 2 ? OnPlot::kPoint : OnPlot::kNone;
+        c.baseline = k == 2 ? 1 : 0;
+        c.also_vs = k == 2 ? 0 : -1;
+        group.push_back(c);
+    }
+    bench.measure(effect + " " + surface, group);
+    check(lc_mesh_destroy(bench.ctx, module_mesh), "mesh destroy");
+}
+
+void reflection(Bench& bench, TexturedRoom& scene) {
+    lc_context* ctx = bench.ctx;
+    const uint32_t size = bench.size;
+
+    // A mirror floor and a mirror sphere, seen together.
+    lc_ref::Scene mirrors;
+    mirrors.add_mesh(scene.floor);
+    mirrors.add_mesh(scene.ball);
+    mirrors.commit();
+    progress("tracing the reflection truth at %u^2", size);
+    const Truth reflection_truth =
+        make_truth(lc_ref::trace(mirrors, scene.environment, lc_test::reference_view(scene.reflection_camera, size),
+                                 {lc_ref::SecondaryRay::Kind::kReflection}),
+                   size);
+
+    const Target& target = *scene.target;
+    const lc_mesh floor_mesh = scene.floor_mesh, ball_mesh = scene.ball_mesh;
+    const std::vector<int> sizes =
+        bench.opt.quick ? std::vector<int>{64, 256} : std::vector<int>{64, 128, 256, 512, 1024};
+    for (int cube : sizes) {
+        progress("tracing the room into a %d^2 cubemap", cube);
+        const auto faces = lc_ref::render_cubemap(scene.environment, scene.room.capture, cube, 2);
+        const lc_cubemap sharp = cubemap_from_faces(ctx, faces, cube, LC_MIPS_NONE);
+        const auto t0 = std::chrono::steady_clock::now();
+        const lc_cubemap filtered = cubemap_from_faces(ctx, faces, cube, LC_MIPS_FILTERED);
+        progress("  LC_MIPS_FILTERED chain of %d^2 built in %.1f s", cube,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        lc_probe probes[2][2];  // [filtered][local]
+        for (int f = 0; f < 2; ++f)
+            for (int local = 0; local < 2; ++local)
+                check(lc_test::create_room_probe(ctx, scene.room, f ? filtered : sharp, local != 0, &probes[f][local]),
+                      "probe");
+        if (cube == kMainCubemap) scene.main_infinite = probes[0][0], scene.main_box = probes[0][1];
+
+        std::vector<Config> group;
+        for (int rough = 0; rough < 2; ++rough)
+            for (int local = 0; local < 2; ++local) {
+                lc_draw_desc d = camera_draw(scene.reflection_camera);
+                d.material.reflectivity = 1.0f;
+                d.material.roughness = rough ? 0.3f : 0.0f;
+                d.material.environment = probes[rough][local];
+                Config c;
+                c.effect = "reflection";
+                c.technique = local ? "local_box" : "infinite";
+                c.setting = "cube=" + std::to_string(cube) + (rough ? " roughness=0.3 filtered" : "");
+                c.label = std::string(local ? "box " : "inf ") + std::to_string(cube) + (rough ? " r.3" : "");
+                if (rough) c.note = "error vs a sharp mirror truth: includes the intended blur";
+                c.target = &target;
+                c.truth = &reflection_truth;
+                c.baseline = rough ? 2 : 0;  // the infinite cubemap of the same mips and roughness
+                d.mesh = floor_mesh;
+                c.variants.push_back(lc::detail::variant_for(ctx, d));
+                c.frame = [ctx, d, &target, floor_mesh, ball_mesh]() mutable {
+                    target.begin();
+                    d.mesh = floor_mesh;
+                    check(lc_draw(ctx, &d), "lc_draw");
+                    d.mesh = ball_mesh;
+                    check(lc_draw(ctx, &d), "lc_draw");
+                };
+                group.push_back(c);
+            }
+        bench.measure("reflection cube " + std::to_string(cube), group);
+    }
+    per_vertex_reflection(bench, scene);
+}
+
+}  // namespace lc_bench

@@ -1,0 +1,102 @@
+// Scaling rows: frame time against the output resolution (the textured
+// room's mirrors), the number of lit passes and the caster's triangle count
+// (the shadow room).
+#include "groups.h"
+
+namespace lc_bench {
+
+// The mirrors at growing output resolution, infinite and box.
+void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
+    lc_context* ctx = bench.ctx;
+    lc_mesh floor_mesh{0}, ball_mesh{0};
+    check(lc_test::create_module_mesh(ctx, scene.floor, &floor_mesh), "floor mesh");
+    check(lc_test::create_module_mesh(ctx, scene.ball, &ball_mesh), "sphere mesh");
+    const std::vector<uint32_t> sizes = bench.opt.quick ? std::vector<uint32_t>{256, 512, 1024}
+                                                        : std::vector<uint32_t>{256, 512, 1024, 2048};
+    std::vector<std::unique_ptr<Target>> targets;
+    std::vector<Config> group;
+    for (uint32_t s : sizes) {
+        targets.push_back(std::make_unique<Target>(s));
+        const Target* t = targets.back().get();
+        for (int local = 0; local < 2; ++local) {
+            lc_draw_desc d = camera_draw(scene.reflection_camera);
+            d.material.reflectivity = 1.0f;
+            d.material.environment = local ? scene.main_box : scene.main_infinite;
+            Config c;
+            c.effect = "scaling_resolution";
+            c.technique = local ? "local_box" : "infinite";
+            c.setting = "output=" + std::to_string(s) + " cube=" + std::to_string(kMainCubemap);
+            c.baseline = int(group.size()) - local;  // the infinite cubemap at the same resolution
+            c.frame = [ctx, d, t, floor_mesh, ball_mesh]() mutable {
+                t->begin();
+                d.mesh = floor_mesh;
+                check(lc_draw(ctx, &d), "lc_draw");
+                d.mesh = ball_mesh;
+                check(lc_draw(ctx, &d), "lc_draw");
+            };
+            group.push_back(c);
+        }
+    }
+    bench.measure("output resolution", group);
+    check(lc_mesh_destroy(ctx, floor_mesh), "mesh destroy");
+    check(lc_mesh_destroy(ctx, ball_mesh), "mesh destroy");
+}
+
+// N lit, cubemap-shadowed passes over the room, one light each.
+void scaling_draws(Bench& bench, ShadowScene& scene) {
+    lc_context* ctx = bench.ctx;
+    const glm::vec3 positions[8] = {{5.0f, 3.5f, 0.5f}, {4.5f, 3.0f, -1.5f}, {6.0f, 4.5f, 1.2f}, {5.5f, 3.2f, -0.8f},
+                                    {4.8f, 4.0f, 1.0f}, {6.5f, 3.8f, -0.2f}, {5.2f, 2.8f, 0.0f}, {4.6f, 3.6f, -1.0f}};
+    std::vector<lc_light> pass_lights;
+    for (const glm::vec3& p : positions) pass_lights.push_back(scene.make_light(bench, p, scene.probe, 0, 0));
+    const Target* t = scene.target.get();
+    const std::vector<lc_mesh>* meshes = &scene.meshes;
+    std::vector<Config> group;
+    for (int n : {1, 2, 4, 8}) {
+        lc_draw_desc d = scene.room_draw;
+        d.light = pass_lights[0];
+        d.mesh = scene.meshes[0];
+        Config c;
+        c.effect = "scaling_draws";
+        c.technique = "cubemap_soft";
+        c.setting = "lit_passes=" + std::to_string(n) + " draws=" + std::to_string(n * int(scene.meshes.size()));
+        c.baseline = 0;
+        c.variants.push_back(lc::detail::variant_for(ctx, d));
+        c.frame = [ctx, d, n, t, meshes, pass_lights]() mutable {
+            t->begin();
+            for (int i = 0; i < n; ++i) {
+                d.light = pass_lights[size_t(i)];
+                for (lc_mesh mesh : *meshes) {
+                    d.mesh = mesh;
+                    check(lc_draw(ctx, &d), "lc_draw");
+                }
+            }
+        };
+        group.push_back(c);
+    }
+    bench.measure("lit draws", group);
+}
+
+// One sphere caster of growing tessellation through the shadow map, plus the lit room.
+void scaling_casters(Bench& bench, ShadowScene& scene) {
+    std::vector<Config> group;
+    std::vector<lc_mesh> tessellated;
+    const lc_light map_light = scene.make_light(bench, scene.light_position, {0}, 1024, 4);
+    for (int n : {16, 32, 64, 128, 160}) {
+        const lc_ref::Mesh m = lc_test::sphere(glm::vec3(0.0f), 1.0f, n, n);
+        lc_mesh mesh{0};
+        check(lc_test::create_module_mesh(bench.ctx, m, &mesh), "caster");
+        tessellated.push_back(mesh);
+        lc_shadow_caster caster = scene.sphere_caster;
+        caster.mesh = mesh;
+        Config c = scene.shadow_config(bench, "shadow_map", "", map_light, LC_SHADOWS_NO_CUBEMAP, {caster}, nullptr);
+        c.effect = "scaling_casters";
+        c.setting = "map=1024 pcf=4 caster_triangles=" + std::to_string(m.indices.size() / 3);
+        c.baseline = 0;
+        group.push_back(c);
+    }
+    bench.measure("caster triangles", group);
+    for (lc_mesh m : tessellated) check(lc_mesh_destroy(bench.ctx, m), "mesh destroy");
+}
+
+}  // namespace lc_bench
