@@ -17,7 +17,7 @@ namespace lc_bench {
 // the run's output size.
 struct TexturedRoom {
     lc_test::Room room;
-    lc_ref::Scene environment;  // the room's walls, for the truths
+    lc_ref::Scene environment;           // the room's walls, for the truths
     glm::vec3 centre{0.9f, 1.0f, 0.6f};  // the mirror (and glass) sphere's
     lc_ref::Mesh floor, ball;
     lc_test::Camera reflection_camera{{-1.4f, 1.9f, 1.8f}, {0.6f, 0.4f, -0.6f}, 60.0f};

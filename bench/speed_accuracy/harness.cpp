@@ -99,8 +99,7 @@ RgbaImage Target::read() const {
     std::vector<uint8_t> rows(image.pixels.size());
     gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
     const size_t stride = size_t(size) * 4;
-    for (uint32_t y = 0; y < size; ++y)
-        std::memcpy(&image.pixels[y * stride], &rows[(size - 1 - y) * stride], stride);
+    for (uint32_t y = 0; y < size; ++y) std::memcpy(&image.pixels[y * stride], &rows[(size - 1 - y) * stride], stride);
     return image;
 }
 

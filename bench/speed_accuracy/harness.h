@@ -106,13 +106,13 @@ enum class OnPlot { kFront, kPoint, kNone };
 
 struct Config {
     std::string effect, technique, setting, note;
-    std::string label;               // short name on the plot and in the table, e.g. "pv 32x32"
+    std::string label;  // short name on the plot and in the table, e.g. "pv 32x32"
     OnPlot plot = OnPlot::kFront;
     std::function<void()> frame;     // one frame (or one bake stage), not including glFinish
     const Target* target = nullptr;  // where frame() draws, for the error; null = no error
     const Truth* truth = nullptr;
-    int baseline = -1;               // index in the group; -1 = itself
-    int also_vs = -1;                // a second baseline, its ratio put in the note; -1 = none
+    int baseline = -1;                             // index in the group; -1 = itself
+    int also_vs = -1;                              // a second baseline, its ratio put in the note; -1 = none
     std::vector<lc::detail::VariantKey> variants;  // the shader variants its draws use
     std::string id() const { return technique + " " + setting; }
 };

@@ -95,8 +95,8 @@ void refraction(Bench& bench, TexturedRoom& scene) {
                  "vs single-interface truth");
     glass_config(true, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_NONE, &solid_truth, "local_box single_interface",
                  "box 1 interface", "vs the solid's two-interface truth: the cost of one interface");
-    glass_config(true, LC_CORRECTION_PER_VERTEX, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box per_vertex",
-                 "pv glass", "vs single-interface truth");
+    glass_config(true, LC_CORRECTION_PER_VERTEX, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box per_vertex", "pv glass",
+                 "vs single-interface truth");
     group.back().baseline = 1;  // per fragment on the same mesh
     group.back().also_vs = 0;
     bench.measure("refraction", group);

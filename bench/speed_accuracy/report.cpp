@@ -42,8 +42,8 @@ std::string csv_field(const std::string& s) {
     return q + "\"";
 }
 
-const Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}, {255, 127, 14},
-                                  {23, 190, 207}, {140, 86, 75}, {227, 119, 194}};
+const Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44}, {148, 103, 189},
+                        {255, 127, 14}, {23, 190, 207}, {140, 86, 75}, {227, 119, 194}};
 
 // A Pareto plot of one effect: error (mean) against ms, colour per technique,
 // each point labelled with its row's label in summary.md.
@@ -62,12 +62,14 @@ std::string pareto_plot(const std::vector<Row>& rows, const std::string& effect,
     plot.lines.push_back({pareto_front(plot.points), {60, 60, 60}});
     const std::string file = "pareto_" + effect + ".png";
     write_plot_png(plot, (out / file).string());
-    std::string legend = "`" + file + "`: x = ms (median), y = mean error (0-255), grey line = Pareto front, label = the "
+    std::string legend = "`" + file +
+                         "`: x = ms (median), y = mean error (0-255), grey line = Pareto front, label = the "
                          "table's label column";
     if (off_front)
-        legend += " (points drawn in their own mesh's view, the per-vertex rows \"pv ...\" of the per-mesh groups, are "
-                  "plotted but left out of the front: their ms is of another view; the per-mesh infinite and per-fragment "
-                  "rows are in the table only)";
+        legend +=
+            " (points drawn in their own mesh's view, the per-vertex rows \"pv ...\" of the per-mesh groups, are "
+            "plotted but left out of the front: their ms is of another view; the per-mesh infinite and per-fragment "
+            "rows are in the table only)";
     legend += "; colours: ";
     const char* names[] = {"blue", "red", "green", "purple", "orange", "cyan", "brown", "pink"};
     for (size_t i = 0; i < techniques.size(); ++i)
@@ -85,14 +87,15 @@ std::string machine_line() {
             cpu = line.substr(line.find(':') + 2);
             break;
         }
-    return cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, " + u.sysname + " " + u.release;
+    return cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, " + u.sysname + " " +
+           u.release;
 }
-
 
 const Row* find_row(const std::vector<Row>& rows, const std::string& effect, const std::string& technique,
                     const std::string& setting_prefix) {
     for (const Row& r : rows)
-        if (r.effect == effect && r.technique == technique && r.setting.compare(0, setting_prefix.size(), setting_prefix) == 0)
+        if (r.effect == effect && r.technique == technique &&
+            r.setting.compare(0, setting_prefix.size(), setting_prefix) == 0)
             return &r;
     return nullptr;
 }
@@ -106,14 +109,22 @@ std::string doubling_report(const std::vector<std::pair<double, double>>& xy, co
     for (size_t i = 1; i < xy.size(); ++i) {
         const double steps = std::log2(xy[i].first / xy[i - 1].first);
         const double per_doubling = std::pow(xy[i].second / xy[i - 1].second, 1.0 / steps);
-        s += (i > 1 ? ", " : "") + fmt(per_doubling, 2) + " (" + fmt(xy[i - 1].first, 0) + "->" + fmt(xy[i].first, 0) + ")";
+        s += (i > 1 ? ", " : "") + fmt(per_doubling, 2) + " (" + fmt(xy[i - 1].first, 0) + "->" + fmt(xy[i].first, 0) +
+             ")";
         if (per_doubling >= 1.7 && linear_from < 0) linear_from = int(i - 1);
         if (per_doubling < 1.7 && linear_from >= 0) linear_from = -2;  // linear, then not: noted below
     }
-    if (linear_from == -1) verdict = "sub-linear over the whole range: a fixed per-frame cost dominates (linear would be 2.00 per doubling of " + what + ")";
-    else if (linear_from == -2) verdict = "not monotonic in its growth; see the rows";
-    else if (linear_from == 0) verdict = "close to linear in " + what + " over the whole range (2.00 = linear)";
-    else verdict = "sub-linear up to " + fmt(xy[size_t(linear_from)].first, 0) + " (fixed cost), then close to linear in " + what + " (2.00 = linear)";
+    if (linear_from == -1)
+        verdict =
+            "sub-linear over the whole range: a fixed per-frame cost dominates (linear would be 2.00 per doubling of " +
+            what + ")";
+    else if (linear_from == -2)
+        verdict = "not monotonic in its growth; see the rows";
+    else if (linear_from == 0)
+        verdict = "close to linear in " + what + " over the whole range (2.00 = linear)";
+    else
+        verdict = "sub-linear up to " + fmt(xy[size_t(linear_from)].first, 0) +
+                  " (fixed cost), then close to linear in " + what + " (2.00 = linear)";
     return "time ratio per doubling of " + what + ": " + s + ". " + verdict + ".";
 }
 
@@ -126,9 +137,9 @@ void per_vertex_target(const std::vector<Row>& rows, const Goal& goal, std::ostr
     for (const Row& r : rows) {
         if (r.technique != goal.candidate.technique) continue;
         const Row* pf = find_row(rows, r.effect, goal.baseline.technique, r.setting);
-        list += std::string(list.empty() ? "" : "; ") + r.effect + " " + r.setting.substr(r.setting.find(' ') + 1) + " " +
-                fmt(r.mean_err, 2) + (pf ? " (per fragment " + fmt(pf->mean_err, 2) + ")" : "") + " at " + fmt(r.ratio, 2) +
-                "x the per-fragment cost";
+        list += std::string(list.empty() ? "" : "; ") + r.effect + " " + r.setting.substr(r.setting.find(' ') + 1) +
+                " " + fmt(r.mean_err, 2) + (pf ? " (per fragment " + fmt(pf->mean_err, 2) + ")" : "") + " at " +
+                fmt(r.ratio, 2) + "x the per-fragment cost";
         if (r.effect != goal.effect) continue;
         if (r.setting.find("demo density") != std::string::npos) demo = &r;
         if (r.setting.find("sphere 48x96") != std::string::npos) ball = &r;
@@ -142,20 +153,27 @@ void per_vertex_target(const std::vector<Row>& rows, const Goal& goal, std::ostr
     md << "- **" << goal.claim << "**: mean error per vertex, mesh by mesh: " << list << ".";
     if (!demo || !ball) return void(md << "\n");
     auto verdict = [&](const Row* r) { return fmt(r->mean_err, 2) + (r->mean_err < kTarget ? " (met)" : " (missed)"); };
-    md << " On the demo's meshes: the floor at the demo's cell size (0.167 m: 24x24 quads on this 4 m floor) " << verdict(demo)
-       << "; the 48x96 mirror sphere, standing in for the lathe pieces, " << verdict(ball) << ".";
+    md << " On the demo's meshes: the floor at the demo's cell size (0.167 m: 24x24 quads on this 4 m floor) "
+       << verdict(demo) << "; the 48x96 mirror sphere, standing in for the lathe pieces, " << verdict(ball) << ".";
     if (two && coarse) {
         const Row* pf = find_row(rows, goal.effect, goal.baseline.technique, demo->setting);
         md << " Where it breaks: across large triangles near the box, where the corrected direction is far from linear "
-              "over a triangle: the floor of 2 triangles " << fmt(two->mean_err, 1) << ", cut 8x8 " << fmt(coarse->mean_err, 1)
+              "over a triangle: the floor of 2 triangles "
+           << fmt(two->mean_err, 1) << ", cut 8x8 " << fmt(coarse->mean_err, 1)
            << ". The error falls as the cells shrink (the floor rows above), but at the demo's floor density it is "
-           << fmt(demo->mean_err, 2) << (pf ? " against per fragment's " + fmt(pf->mean_err, 2) + " on the same view" : "")
-           << (demo->mean_err < kTarget ? ": under the target." : ": the demo's --quality low floor misses the target. ");
+           << fmt(demo->mean_err, 2)
+           << (pf ? " against per fragment's " + fmt(pf->mean_err, 2) + " on the same view" : "")
+           << (demo->mean_err < kTarget ? ": under the target."
+                                        : ": the demo's --quality low floor misses the target. ");
         if (demo->mean_err >= kTarget) {
-            if (meets) md << "The coarsest floor measured that meets it is " << meets->setting.substr(meets->setting.find("floor")) << ".";
-            else md << "No floor cut measured meets it (the finest, " << finest->setting.substr(finest->setting.find("floor"))
-                    << ", is " << fmt(finest->mean_err, 2) << "), while per fragment is " << (pf ? fmt(pf->mean_err, 2) : "?")
-                    << " on any cut: on this view the target is within reach of per-fragment correction only.";
+            if (meets)
+                md << "The coarsest floor measured that meets it is "
+                   << meets->setting.substr(meets->setting.find("floor")) << ".";
+            else
+                md << "No floor cut measured meets it (the finest, "
+                   << finest->setting.substr(finest->setting.find("floor")) << ", is " << fmt(finest->mean_err, 2)
+                   << "), while per fragment is " << (pf ? fmt(pf->mean_err, 2) : "?")
+                   << " on any cut: on this view the target is within reach of per-fragment correction only.";
         }
     }
     md << "\n";
@@ -214,10 +232,15 @@ void write_csv(const std::vector<Row>& rows, const fs::path& path) {
     out << "effect,technique,setting,ms_median,ms_min,ms_max,ratio,baseline,mean_err,p99_err\n";
     for (const Row& r : rows) {
         out << csv_field(r.effect) << ',' << csv_field(r.technique) << ',' << csv_field(r.setting) << ',';
-        if (r.timed) out << fmt(r.ms_median) << ',' << fmt(r.ms_min) << ',' << fmt(r.ms_max) << ',' << fmt(r.ratio) << ',' << csv_field(r.baseline) << ',';
-        else out << ",,,,,";
-        if (r.has_error) out << error_cell(r.mean_err, 3) << ',' << error_cell(r.p99_err, 3);
-        else out << ',';
+        if (r.timed)
+            out << fmt(r.ms_median) << ',' << fmt(r.ms_min) << ',' << fmt(r.ms_max) << ',' << fmt(r.ratio) << ','
+                << csv_field(r.baseline) << ',';
+        else
+            out << ",,,,,";
+        if (r.has_error)
+            out << error_cell(r.mean_err, 3) << ',' << error_cell(r.p99_err, 3);
+        else
+            out << ',';
         out << '\n';
     }
 }
@@ -230,51 +253,81 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
        << "Generated by `build/bench/speed_accuracy --out " << bench.opt.out << (bench.opt.quick ? " --quick" : "")
        << "` (bench/speed_accuracy/); do not edit by hand.\n\n"
        << "- machine: " << machine_line() << "\n"
-       << "- backend: " << lc_platform_backend_name(lc_platform_get_backend(bench.platform)) << "; renderer: "
-       << lc_platform_renderer(bench.platform) << "; GL: " << lc_platform_gl_version(bench.platform) << "\n"
+       << "- backend: " << lc_platform_backend_name(lc_platform_get_backend(bench.platform))
+       << "; renderer: " << lc_platform_renderer(bench.platform) << "; GL: " << lc_platform_gl_version(bench.platform)
+       << "\n"
        << "- output resolution: " << bench.size << "x" << bench.size << " (the scaling rows state their own)\n"
-       << "- cubemap: " << kMainCubemap << "^2 faces wherever a row does not state its size; shadow probe baked at 256^2, LC_MIPS_FILTERED\n"
+       << "- cubemap: " << kMainCubemap
+       << "^2 faces wherever a row does not state its size; shadow probe baked at 256^2, LC_MIPS_FILTERED\n"
        << "- run: " << (bench.opt.quick ? "--quick" : "full") << ", " << bench.reps()
        << " timed rounds per configuration (bake stages: 5) after warm-up, each frame bounded by glFinish; "
        << "took " << fmt(seconds, 0) << " s; load average (1, 5, 15 min) at its start: " << bench.load_at_start << "\n"
-       << "- ms: median (min-max) of the timed rounds. ratio: median over rounds of this row / its baseline row in the same round "
-       << "(baseline and candidates are run round-robin). Errors: mean and 99th percentile of the per-channel RGB difference in "
+       << "- ms: median (min-max) of the timed rounds. ratio: median over rounds of this row / its baseline row in the "
+          "same round "
+       << "(baseline and candidates are run round-robin). Errors: mean and 99th percentile of the per-channel RGB "
+          "difference in "
        << "0-255 against the Embree ground truth of the same view, over the surface's pixels eroded by one; "
-       << "except the precision rows, whose errors are in texels of a 256^2 cubemap face (their technique says so).\n\n";
+       << "except the precision rows, whose errors are in texels of a 256^2 cubemap face (their technique says "
+          "so).\n\n";
 
     const std::pair<const char*, const char*> sections[] = {
-        {"reflection", "Mirror floor and mirror sphere in the textured room. Rows with roughness 0.3 read a LC_MIPS_FILTERED chain and are compared with the sharp mirror truth, so their error is mostly the intended blur, not a defect."},
-        {"refraction", "Glass sphere, ior 1.5. With Fresnel the truth mixes the single-interface refraction and the reflection by Schlick's F of the hit's normal. The `single_interface` row compares the module's one interface with the solid's two-interface truth (kTwoInterfaces): the error of the approximation itself."},
-        {"shadows", "The room with two windows, light outside, white surfaces (lit = N.L * visibility). Truth: a spherical area light of radius 0.25 m (trace_light, as shadow_test's soft test). Shadow-map rows render the room's own meshes into the light's map every frame (cost included) and draw with LC_SHADOWS_NO_CUBEMAP."},
-        {"bake", "The textured room baked by lc_cubemap_bake (time per probe, including the read-back to the CPU copy), and lc_cubemap_save_ktx of the filtered chain; bytes per probe in the setting."},
+        {"reflection",
+         "Mirror floor and mirror sphere in the textured room. Rows with roughness 0.3 read a LC_MIPS_FILTERED chain "
+         "and are compared with the sharp mirror truth, so their error is mostly the intended blur, not a defect."},
+        {"refraction",
+         "Glass sphere, ior 1.5. With Fresnel the truth mixes the single-interface refraction and the reflection by "
+         "Schlick's F of the hit's normal. The `single_interface` row compares the module's one interface with the "
+         "solid's two-interface truth (kTwoInterfaces): the error of the approximation itself."},
+        {"shadows",
+         "The room with two windows, light outside, white surfaces (lit = N.L * visibility). Truth: a spherical area "
+         "light of radius 0.25 m (trace_light, as shadow_test's soft test). Shadow-map rows render the room's own "
+         "meshes into the light's map every frame (cost included) and draw with LC_SHADOWS_NO_CUBEMAP."},
+        {"bake",
+         "The textured room baked by lc_cubemap_bake (time per probe, including the read-back to the CPU copy), and "
+         "lc_cubemap_save_ktx of the filtered chain; bytes per probe in the setting."},
         {"scaling_resolution", "Mirror floor + sphere at growing output resolution."},
-        {"scaling_draws", "N lit passes over the room, each with its own light and cubemap shadows (draws = passes x room meshes)."},
-        {"scaling_casters", "One sphere caster of growing tessellation through a 1024^2 shadow map, PCF 4, plus the lit room."},
-        {"precision", "The corrected lookup direction computed on the CPU over the stability work's extreme matrix (tests/stability: zero and axial directions, points on and outside the box, boxes from 1 mm to 1:10000 aspect, offsets to 1e5), at fp32 and at emulated fp16 (lc::detail::Half, the mediump epsilon and margin), by the module's robust formulation and the seed's naive one. **mean err and p99 err are in texels of a 256^2 face here, not 0-255**: the angle to the exact double-precision answer; the non-finite results are counted in the setting and left out of the mean and p99. No timing: CPU emulation says nothing of a GPU's speed."},
+        {"scaling_draws",
+         "N lit passes over the room, each with its own light and cubemap shadows (draws = passes x room meshes)."},
+        {"scaling_casters",
+         "One sphere caster of growing tessellation through a 1024^2 shadow map, PCF 4, plus the lit room."},
+        {"precision",
+         "The corrected lookup direction computed on the CPU over the stability work's extreme matrix "
+         "(tests/stability: zero and axial directions, points on and outside the box, boxes from 1 mm to 1:10000 "
+         "aspect, offsets to 1e5), at fp32 and at emulated fp16 (lc::detail::Half, the mediump epsilon and margin), by "
+         "the module's robust formulation and the seed's naive one. **mean err and p99 err are in texels of a 256^2 "
+         "face here, not 0-255**: the angle to the exact double-precision answer; the non-finite results are counted "
+         "in the setting and left out of the mean and p99. No timing: CPU emulation says nothing of a GPU's speed."},
     };
     for (const auto& [effect, text] : sections) {
-        md << "## " << effect << "\n\n" << text << "\n\n| label | technique | setting | ms median (min-max) | ratio | baseline | mean err | p99 err | note |\n|---|---|---|---|---|---|---|---|---|\n";
+        md << "## " << effect << "\n\n"
+           << text
+           << "\n\n| label | technique | setting | ms median (min-max) | ratio | baseline | mean err | p99 err | note "
+              "|\n|---|---|---|---|---|---|---|---|---|\n";
         for (const Row& r : rows) {
             if (r.effect != effect) continue;
             md << "| " << r.label << " | " << r.technique << " | " << r.setting << " | ";
             if (r.timed)
-                md << fmt(r.ms_median, 2) << " (" << fmt(r.ms_min, 2) << "-" << fmt(r.ms_max, 2) << ") | " << fmt(r.ratio, 3)
-                   << " | " << r.baseline;
+                md << fmt(r.ms_median, 2) << " (" << fmt(r.ms_min, 2) << "-" << fmt(r.ms_max, 2) << ") | "
+                   << fmt(r.ratio, 3) << " | " << r.baseline;
             else
                 md << " |  | ";
-            md << " | " << (r.has_error ? error_cell(r.mean_err, 2) : "") << " | " << (r.has_error ? error_cell(r.p99_err, 1) : "")
-               << " | " << r.note << " |\n";
+            md << " | " << (r.has_error ? error_cell(r.mean_err, 2) : "") << " | "
+               << (r.has_error ? error_cell(r.p99_err, 1) : "") << " | " << r.note << " |\n";
         }
         md << "\n";
-        if (std::string(effect) == "reflection" || std::string(effect) == "refraction" || std::string(effect) == "shadows")
+        if (std::string(effect) == "reflection" || std::string(effect) == "refraction" ||
+            std::string(effect) == "shadows")
             md << pareto_plot(rows, effect, out) << ".\n\n";
     }
 
     md << "## Targets\n\n";
     for (const Goal& goal : goals()) {
-        if (goal.effect == "scaling_resolution") resolution_target(rows, goal, md);
-        else if (goal.effect == "shadows") shadow_target(rows, goal, md);
-        else per_vertex_target(rows, goal, md);
+        if (goal.effect == "scaling_resolution")
+            resolution_target(rows, goal, md);
+        else if (goal.effect == "shadows")
+            shadow_target(rows, goal, md);
+        else
+            per_vertex_target(rows, goal, md);
     }
     md << "\n";
 
@@ -297,40 +350,53 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
         write_plot_png(plot, (out / "scaling_resolution.png").string());
         md << "- output resolution, local box: " << doubling_report(local, "pixel count") << "\n"
            << "- output resolution, infinite: " << doubling_report(infinite, "pixel count") << "\n"
-           << "  (`scaling_resolution.png`: x = output side in pixels, y = ms, both log; red = local_box, blue = infinite.)\n";
+           << "  (`scaling_resolution.png`: x = output side in pixels, y = ms, both log; red = local_box, blue = "
+              "infinite.)\n";
     }
     {
         std::vector<std::pair<double, double>> xy;
         for (const Row& r : rows)
-            if (r.effect == "scaling_draws") xy.emplace_back(std::stod(r.setting.substr(r.setting.find('=') + 1)), r.ms_median);
+            if (r.effect == "scaling_draws")
+                xy.emplace_back(std::stod(r.setting.substr(r.setting.find('=') + 1)), r.ms_median);
         md << "- lit + shadowed passes: " << doubling_report(xy, "passes") << "\n";
     }
     {
         std::vector<std::pair<double, double>> xy;
         for (const Row& r : rows)
-            if (r.effect == "scaling_casters") xy.emplace_back(std::stod(r.setting.substr(r.setting.rfind('=') + 1)), r.ms_median);
+            if (r.effect == "scaling_casters")
+                xy.emplace_back(std::stod(r.setting.substr(r.setting.rfind('=') + 1)), r.ms_median);
         md << "- caster triangles through the shadow map: " << doubling_report(xy, "triangles") << "\n\n";
     }
 
     md << "## Static cost per shader variant\n\n"
-       << "Fragment stage of each variant the rows drew with (lc::detail::variant_source), compiled as ES 3.10 to OpenGL SPIR-V "
-          "(`glslangValidator -G --auto-map-locations --auto-map-bindings`; SPIR-V needs ES >= 3.10 and the module's uniforms carry "
-          "no locations), `spirv-opt -O`, `spirv-dis`. Counts are static (every branch counted once), independent of this machine: "
-          "fetches = OpImage* ops, ALU = OpF*/OpI*/OpU*/OpS* arithmetic, OpExtInst (GLSL.std.450), OpDot, OpVectorTimes*, "
-          "OpMatrixTimes*, OpSelect, OpLogical*, conversions; all = every instruction in function bodies (also loads, composites, "
-          "branches); a loop body counts once, so PCF 16 (a loop) counts as PCF 4. The shadow map's depth pass is not a library variant and is not counted.\n\n"
+       << "Fragment stage of each variant the rows drew with (lc::detail::variant_source), compiled as ES 3.10 to "
+          "OpenGL SPIR-V "
+          "(`glslangValidator -G --auto-map-locations --auto-map-bindings`; SPIR-V needs ES >= 3.10 and the module's "
+          "uniforms carry "
+          "no locations), `spirv-opt -O`, `spirv-dis`. Counts are static (every branch counted once), independent of "
+          "this machine: "
+          "fetches = OpImage* ops, ALU = OpF*/OpI*/OpU*/OpS* arithmetic, OpExtInst (GLSL.std.450), OpDot, "
+          "OpVectorTimes*, "
+          "OpMatrixTimes*, OpSelect, OpLogical*, conversions; all = every instruction in function bodies (also loads, "
+          "composites, "
+          "branches); a loop body counts once, so PCF 16 (a loop) counts as PCF 4. The shadow map's depth pass is not "
+          "a library variant and is not counted.\n\n"
        << "| variant | ALU ops | texture fetches | all ops |\n|---|---|---|---|\n";
     for (const auto& [key, c] : costs) {
         md << "| " << lc::detail::variant_name(key) << " | ";
-        if (c.ok) md << c.alu << " | " << c.fetches << " | " << c.total << " |\n";
-        else md << " |  |  | (" << c.why << ") |\n";
+        if (c.ok)
+            md << c.alu << " | " << c.fetches << " | " << c.total << " |\n";
+        else
+            md << " |  |  | (" << c.why << ") |\n";
     }
     md << "\n## Not measured yet\n\n"
-       << "- A mediump (fp16) shader variant on a GPU: the module builds highp variants only; the precision rows emulate fp16 on "
-          "the CPU (lc::detail::Half, the mediump epsilon and margin) over the extreme matrix instead, with no timing.\n"
-       << "- Per-vertex correction on the chess-room demo's own meshes: the floor grid at the demo's cell size and the 48x96 "
+       << "- A mediump (fp16) shader variant on a GPU: the module builds highp variants only; the precision rows "
+          "emulate fp16 on "
+          "the CPU (lc::detail::Half, the mediump epsilon and margin) over the extreme matrix instead, with no "
+          "timing.\n"
+       << "- Per-vertex correction on the chess-room demo's own meshes: the floor grid at the demo's cell size and the "
+          "48x96 "
           "sphere (for the 64-segment lathe pieces) stand in for them, in the textured room.\n";
 }
-
 
 }  // namespace lc_bench

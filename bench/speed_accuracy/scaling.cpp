@@ -11,8 +11,8 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
     lc_mesh floor_mesh{0}, ball_mesh{0};
     check(lc_test::create_module_mesh(ctx, scene.floor, &floor_mesh), "floor mesh");
     check(lc_test::create_module_mesh(ctx, scene.ball, &ball_mesh), "sphere mesh");
-    const std::vector<uint32_t> sizes = bench.opt.quick ? std::vector<uint32_t>{256, 512, 1024}
-                                                        : std::vector<uint32_t>{256, 512, 1024, 2048};
+    const std::vector<uint32_t> sizes =
+        bench.opt.quick ? std::vector<uint32_t>{256, 512, 1024} : std::vector<uint32_t>{256, 512, 1024, 2048};
     std::vector<std::unique_ptr<Target>> targets;
     std::vector<Config> group;
     for (uint32_t s : sizes) {

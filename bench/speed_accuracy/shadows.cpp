@@ -118,14 +118,13 @@ void shadows(Bench& bench, ShadowScene& scene) {
                                         scene.make_light(bench, light, scene.probe, 0, 0), 0, {}, &scene.room_truth));
     group.back().label = "cube 1.5";
     group.push_back(scene.shadow_config(bench, "cubemap_soft", "bake=256 filtered radius=0.25 (area-light rule)",
-                                        scene.make_light(bench, light, scene.probe, 0, 0, ShadowScene::kLightRadius),
-                                        0, {}, &scene.room_truth));
+                                        scene.make_light(bench, light, scene.probe, 0, 0, ShadowScene::kLightRadius), 0,
+                                        {}, &scene.room_truth));
     group.back().label = "cube r.25";
     group.back().note = "the light's radius as the truth's; no factor to tune";
-    group.push_back(scene.shadow_config(bench, "cubemap+shadow_map",
-                                        "bake=256 softness=1.5 + map=1024 pcf=4 sphere caster",
-                                        scene.make_light(bench, light, scene.probe, 1024, 4), 0, {scene.sphere_caster},
-                                        &scene.sphere_truth));
+    group.push_back(scene.shadow_config(
+        bench, "cubemap+shadow_map", "bake=256 softness=1.5 + map=1024 pcf=4 sphere caster",
+        scene.make_light(bench, light, scene.probe, 1024, 4), 0, {scene.sphere_caster}, &scene.sphere_truth));
     group.back().note = "static room from the cubemap, dynamic sphere from the map; truth includes the sphere";
     group.back().label = "cube+SM";
     for (Config& c : group) c.baseline = 0;

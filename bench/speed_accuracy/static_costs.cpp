@@ -62,9 +62,8 @@ StaticCost static_cost(lc::detail::VariantKey key, const fs::path& folder) {
         if (starts("OpImage"))
             ++cost.fetches, ++cost.total;
         else if (starts("OpF") || starts("OpI") || signed_arithmetic || starts("OpExtInst") || starts("OpDot") ||
-                 starts("OpVectorTimes") || starts("OpMatrixTimes") || starts("OpOuterProduct") ||
-                 starts("OpSelect") || starts("OpLogical") || starts("OpU") || starts("OpConvert") ||
-                 starts("OpTranspose"))
+                 starts("OpVectorTimes") || starts("OpMatrixTimes") || starts("OpOuterProduct") || starts("OpSelect") ||
+                 starts("OpLogical") || starts("OpU") || starts("OpConvert") || starts("OpTranspose"))
             ++cost.alu, ++cost.total;
         else if (!starts("OpDecorate") && !starts("OpName") && !starts("OpMemberName") && !starts("OpType") &&
                  !starts("OpConstant") && !starts("OpCapability") && !starts("OpExt") && !starts("OpMemoryModel") &&

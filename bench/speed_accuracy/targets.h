@@ -21,10 +21,10 @@ constexpr double kNoWorseThanBaseline = -1.0;
 struct Goal {
     std::string effect;  // the rows' effect
     RowPick candidate;
-    RowPick baseline;    // what the ratio (and a relative error target) compares with
-    double max_ratio;    // candidate ms / baseline ms in the same round; 0 = no cost target
-    double max_error;    // candidate mean error in 0-255; 0 = none; kNoWorseThanBaseline
-    std::string claim;   // the target as stated, the report's bold lead
+    RowPick baseline;   // what the ratio (and a relative error target) compares with
+    double max_ratio;   // candidate ms / baseline ms in the same round; 0 = no cost target
+    double max_error;   // candidate mean error in 0-255; 0 = none; kNoWorseThanBaseline
+    std::string claim;  // the target as stated, the report's bold lead
 };
 
 // In the order the report lists them.
