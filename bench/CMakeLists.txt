@@ -1,5 +1,6 @@
 # Measurements, not tests: programs that print tables for bench/results/.
 add_executable(stability_table stability_table.cpp)
+target_compile_options(stability_table PRIVATE -Wall -Wextra)
 target_link_libraries(stability_table PRIVATE lc_stability)
 
 # Speed against accuracy of every technique and knob, against the Embree
@@ -13,6 +14,7 @@ add_executable(speed_accuracy speed_accuracy/main.cpp speed_accuracy/harness.cpp
                speed_accuracy/bake.cpp speed_accuracy/precision.cpp speed_accuracy/static_costs.cpp
                speed_accuracy/targets.cpp speed_accuracy/report.cpp plot.cpp)
 target_include_directories(speed_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(speed_accuracy PRIVATE -Wall -Wextra)
 target_link_libraries(speed_accuracy PRIVATE lc_test_kit lc_stability)
 target_compile_definitions(speed_accuracy PRIVATE LC_SPIRV_OPT="${LC_SPIRV_OPT}" LC_SPIRV_DIS="${LC_SPIRV_DIS}")
 

@@ -134,7 +134,11 @@ std::vector<Row> measure_group(const std::string& name, std::vector<Config>& gro
     std::vector<Row> rows;
     for (size_t i = 0; i < group.size(); ++i) {
         const Config& c = group[i];
-        Row row{c.effect, c.technique, c.setting, c.note};
+        Row row;
+        row.effect = c.effect;
+        row.technique = c.technique;
+        row.setting = c.setting;
+        row.note = c.note;
         row.label = c.label;
         row.plot = c.plot;
         row.timed = true;
