@@ -2,8 +2,10 @@
 # The README's Quick start, for a fresh Debian 12 machine:
 #   scripts/quickstart.sh demo   install what is missing, build, run the main job
 #                                (the chess room, offscreen, into out/chess_room/)
-#   scripts/quickstart.sh test   install what is missing, build, run every test
-#                                (a normal build, then one under ASan + UBSan)
+#   scripts/quickstart.sh test   install what is missing, check the format,
+#                                build with -Werror, run every test, then a
+#                                clang build of the core, one under ASan + UBSan,
+#                                the module alone, and the KTX fuzzer
 # Packages already installed are left alone, so running it again costs only
 # the incremental build.
 set -euo pipefail
@@ -18,6 +20,7 @@ fi
 packages=(cmake g++ make pkg-config binutils
           libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
           libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools spirv-tools libastcenc-dev clang libclang-rt-14-dev
+          clang-format  # scripts/check_format.sh
           libsdl2-dev xvfb xauth)  # the chess room's viewer, and a display for its test (xvfb-run)
 missing=()
 for p in "${packages[@]}"; do
@@ -32,20 +35,39 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc)
-build() {  # build DIR TARGET [cmake options...]
-  local dir=$1 target=$2
+build() {  # build DIR "TARGET..." [cmake options...]
+  local dir=$1 targets=$2
   shift 2
-  echo "== building $target in $dir"
+  echo "== building $targets in $dir"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-  cmake --build "$dir" -j "$jobs" --target "$target"
+  # shellcheck disable=SC2086  # one word per target
+  cmake --build "$dir" -j "$jobs" --target $targets
 }
 
 if [[ $mode == demo ]]; then
   build build chess_room
   ./build/examples/chess_room --out out/chess_room
 else
-  build build all
+  # The format check first: it takes seconds. LC_SKIP_FORMAT_CHECK=1 skips
+  # it for a local run only; CI never sets it.
+  if [[ ${LC_SKIP_FORMAT_CHECK:-0} == 1 ]]; then
+    echo "== format check SKIPPED (LC_SKIP_FORMAT_CHECK=1)"
+  else
+    echo "== checking the format"
+    scripts/check_format.sh
+  fi
+  # The main build treats every warning in the project's own code as an error.
+  build build all -DLC_WERROR=ON
   ctest --test-dir build --output-on-failure -j "$jobs"
+  # The core again with clang, warnings as errors: the module, the platform
+  # library, the C99 consumer and the GL-free and shader suites. Debug: the
+  # point is clang's diagnostics, and -O0 builds in about half the time.
+  build build-clang "localcube localcube_platform c99_consumer unit_tests variant_tests" \
+    -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DLC_WERROR=ON \
+    -DLC_BUILD_EXAMPLES=OFF
+  ./build-clang/tests/c99_consumer
+  ./build-clang/tests/unit_tests
+  ./build-clang/tests/variant_tests
   # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer. Leaks
   # inside Mesa's own libraries are not ours to fix; see tests/lsan.supp.
   # The suites that trace with Embree (labels reflection, refraction, bake, shadow)
