@@ -21,10 +21,10 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "render/draw.h"
 #include "localcube/localcube.h"
 #include "localcube/platform.h"
 #include "reference/reference.h"
+#include "render/draw.h"
 #include "support/images.h"
 #include "support/room_scene.h"
 
