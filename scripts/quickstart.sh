@@ -60,14 +60,16 @@ else
   build build all -DLC_WERROR=ON
   ctest --test-dir build --output-on-failure -j "$jobs"
   # The core again with clang, warnings as errors: the module, the platform
-  # library, the C99 consumer and the GL-free and shader suites. Debug: the
-  # point is clang's diagnostics, and -O0 builds in about half the time.
+  # library, the C99 consumer, unit_tests and variant_tests (a minute or two
+  # on 2 cores). Debug: the point is clang's diagnostics, not its optimiser.
   build build-clang "localcube localcube_platform c99_consumer unit_tests variant_tests" \
     -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DLC_WERROR=ON \
     -DLC_BUILD_EXAMPLES=OFF
   ./build-clang/tests/c99_consumer
   ./build-clang/tests/unit_tests
-  ./build-clang/tests/variant_tests
+  # Less the glslangValidator runs (EveryVariant/*): they test the shader
+  # text, not the compiler, and the main build's ctest runs them.
+  ./build-clang/tests/variant_tests --gtest_filter='-EveryVariant/*'
   # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer. Leaks
   # inside Mesa's own libraries are not ours to fix; see tests/lsan.supp.
   # The suites that trace with Embree (labels reflection, refraction, bake, shadow)
