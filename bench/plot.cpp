@@ -15,10 +15,10 @@ namespace {
 // a few signs.
 const char kGlyphChars[] = "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZx/+=()";
 const uint16_t kGlyphs[] = {
-    0x7B6F, 0x2C97, 0x73E7, 0x73CF, 0x5BC9, 0x79CF, 0x79EF, 0x7249, 0x7BEF, 0x7BCF, 0x0002, 0x01C0,
-    0x2BED, 0x6BAE, 0x3923, 0x6B6E, 0x79A7, 0x79A4, 0x396B, 0x5BED, 0x7497, 0x126A, 0x5BAD, 0x4927, 0x5FED,
-    0x6B6D, 0x2B6A, 0x6BA4, 0x2B73, 0x6BAD, 0x388E, 0x7492, 0x5B6F, 0x5B6A, 0x5BFD, 0x5AAD, 0x5A92, 0x72A7,
-    0x0AA8, 0x12A4, 0x05D0, 0x0E38, 0x2922, 0x224A,
+    0x7B6F, 0x2C97, 0x73E7, 0x73CF, 0x5BC9, 0x79CF, 0x79EF, 0x7249, 0x7BEF, 0x7BCF, 0x0002,
+    0x01C0, 0x2BED, 0x6BAE, 0x3923, 0x6B6E, 0x79A7, 0x79A4, 0x396B, 0x5BED, 0x7497, 0x126A,
+    0x5BAD, 0x4927, 0x5FED, 0x6B6D, 0x2B6A, 0x6BA4, 0x2B73, 0x6BAD, 0x388E, 0x7492, 0x5B6F,
+    0x5B6A, 0x5BFD, 0x5AAD, 0x5A92, 0x72A7, 0x0AA8, 0x12A4, 0x05D0, 0x0E38, 0x2922, 0x224A,
 };
 
 // The glyph index of a character, or -1 (drawn blank); an 'x' after a
@@ -42,7 +42,8 @@ public:
         const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0), sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
         int err = dx + dy;
         for (;;) {
-            for (int t = 0; t < thickness; ++t) set(x0 + t / 2 * ((t & 1) ? 1 : -1), y0 + ((t + 1) / 2) * ((t & 1) ? -1 : 1), c);
+            for (int t = 0; t < thickness; ++t)
+                set(x0 + t / 2 * ((t & 1) ? 1 : -1), y0 + ((t + 1) / 2) * ((t & 1) ? -1 : 1), c);
             if (x0 == x1 && y0 == y1) break;
             const int e2 = 2 * err;
             if (e2 >= dy) err += dy, x0 += sx;
@@ -63,7 +64,8 @@ public:
                 for (int row = 0; row < 5; ++row)
                     for (int col = 0; col < 3; ++col)
                         if (g >> (14 - row * 3 - col) & 1)
-                            for (int i = 0; i < scale * scale; ++i) set(x + col * scale + i % scale, y + row * scale + i / scale, c);
+                            for (int i = 0; i < scale * scale; ++i)
+                                set(x + col * scale + i % scale, y + row * scale + i / scale, c);
             }
             x += 4 * scale;
             previous = ch;
@@ -81,8 +83,10 @@ private:
 
 std::string tick_label(double v) {
     char buf[32];
-    if (v != 0 && (std::abs(v) >= 10000 || std::abs(v) < 0.01)) std::snprintf(buf, sizeof buf, "%.0e", v);
-    else std::snprintf(buf, sizeof buf, "%g", v);
+    if (v != 0 && (std::abs(v) >= 10000 || std::abs(v) < 0.01))
+        std::snprintf(buf, sizeof buf, "%.0e", v);
+    else
+        std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
 }
 
@@ -97,7 +101,8 @@ std::vector<double> ticks(double lo, double hi, bool log) {
     }
     const double raw = (hi - lo) / 6.0, mag = std::pow(10.0, std::floor(std::log10(raw)));
     const double step = raw / mag < 2 ? 2 * mag : raw / mag < 5 ? 5 * mag : 10 * mag;
-    for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) t.push_back(std::abs(v) < 1e-12 ? 0 : v);
+    for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step)
+        t.push_back(std::abs(v) < 1e-12 ? 0 : v);
     return t;
 }
 
@@ -118,13 +123,16 @@ bool write_plot_png(const Plot& plot, const std::string& path, int width, int he
     Canvas c(width, height);
     const int left = 70, right = 20, top = 20, bottom = 40;
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    auto extend = [&](double x, double y) { x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y); };
+    auto extend = [&](double x, double y) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    };
     for (const PlotPoint& p : plot.points) extend(p.x, p.y);
     for (const PlotSeries& s : plot.lines)
         for (const auto& p : s.points) extend(p.first, p.second);
     if (x0 > x1) return false;
     auto pad = [](double& lo, double& hi, bool log) {
-        if (log) lo /= 1.25, hi *= 1.25;
+        if (log)
+            lo /= 1.25, hi *= 1.25;
         else {
             const double m = hi > lo ? 0.08 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
             lo = std::max(0.0, lo - m) == 0.0 && lo >= 0 ? 0.0 : lo - m, hi += m;
@@ -155,8 +163,8 @@ bool write_plot_png(const Plot& plot, const std::string& path, int width, int he
     c.line(left, height - bottom, width - right, height - bottom, black, 2);
     for (const PlotSeries& s : plot.lines)
         for (size_t i = 1; i < s.points.size(); ++i)
-            c.line(fx(s.points[i - 1].first), fy(s.points[i - 1].second), fx(s.points[i].first),
-                   fy(s.points[i].second), s.color, 2);
+            c.line(fx(s.points[i - 1].first), fy(s.points[i - 1].second), fx(s.points[i].first), fy(s.points[i].second),
+                   s.color, 2);
     for (const PlotPoint& p : plot.points) c.disc(fx(p.x), fy(p.y), 5, p.color);
     // Labels at scale 1, each at the first of eight spots around its point
     // that overlaps no label placed before and no point; else the spot that
@@ -164,7 +172,8 @@ bool write_plot_png(const Plot& plot, const std::string& path, int width, int he
     struct Box {
         int x0, y0, x1, y1;
         int overlap(const Box& o) const {
-            return std::max(0, std::min(x1, o.x1) - std::max(x0, o.x0)) * std::max(0, std::min(y1, o.y1) - std::max(y0, o.y0));
+            return std::max(0, std::min(x1, o.x1) - std::max(x0, o.x0)) *
+                   std::max(0, std::min(y1, o.y1) - std::max(y0, o.y0));
         }
     };
     std::vector<Box> taken;
@@ -173,9 +182,9 @@ bool write_plot_png(const Plot& plot, const std::string& path, int width, int he
     for (const PlotPoint& p : plot.points) {
         if (p.label.empty()) continue;
         const int w = Canvas::text_width(p.label, 1), h = 5, x = fx(p.x), y = fy(p.y);
-        const Box spots[] = {{x + 7, y - 9, x + 7 + w, y - 9 + h},     {x + 7, y + 4, x + 7 + w, y + 4 + h},
-                             {x - 7 - w, y - 9, x - 7, y - 9 + h},     {x - 7 - w, y + 4, x - 7, y + 4 + h},
-                             {x + 7, y - 2, x + 7 + w, y - 2 + h},     {x - 7 - w, y - 2, x - 7, y - 2 + h},
+        const Box spots[] = {{x + 7, y - 9, x + 7 + w, y - 9 + h},       {x + 7, y + 4, x + 7 + w, y + 4 + h},
+                             {x - 7 - w, y - 9, x - 7, y - 9 + h},       {x - 7 - w, y + 4, x - 7, y + 4 + h},
+                             {x + 7, y - 2, x + 7 + w, y - 2 + h},       {x - 7 - w, y - 2, x - 7, y - 2 + h},
                              {x - w / 2, y - 15, x - w / 2 + w, y - 10}, {x - w / 2, y + 9, x - w / 2 + w, y + 14}};
         int best = -1, best_overlap = 1 << 30;
         for (int k = 0; k < 8; ++k) {

@@ -17,7 +17,7 @@ struct Rgb {
 struct PlotPoint {
     double x, y;
     Rgb color;
-    std::string label;  // drawn next to the point, where it overlaps no other label if it can; "" = none
+    std::string label;     // drawn next to the point, where it overlaps no other label if it can; "" = none
     bool on_front = true;  // counted by pareto_front
 };
 

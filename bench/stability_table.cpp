@@ -59,9 +59,10 @@ int main() {
         {"box 1:10000", [](const Case& c) { return c.aspect == 1e4; }},
         {"offset 1e5", [](const Case& c) { return c.offset == 1e5; }},
     };
-    std::printf("Worst error in texels of a 256² face / non-finite results, over %zu cases\n"
-                "(`build/bench/stability_table`; the cases are in tests/stability/extreme_matrix.cpp).\n\n",
-                matrix.size());
+    std::printf(
+        "Worst error in texels of a 256² face / non-finite results, over %zu cases\n"
+        "(`build/bench/stability_table`; the cases are in tests/stability/extreme_matrix.cpp).\n\n",
+        matrix.size());
     std::printf("| formulation |");
     for (const auto& column : columns) std::printf(" %s |", column.first);
     std::printf("\n| --- |");

@@ -49,7 +49,7 @@ static void show_progress(const char* stage, uint32_t done, uint32_t total, void
 
 /* Wall w's texture: its own hue and a grid, so the faces are easy to read. */
 static void make_wall_texture(int wall, uint8_t* texels) {
-    static const uint8_t hues[6][3] = {{200, 70, 60}, {60, 160, 80}, {235, 230, 210},
+    static const uint8_t hues[6][3] = {{200, 70, 60},  {60, 160, 80}, {235, 230, 210},
                                        {150, 120, 90}, {70, 90, 200}, {210, 180, 60}};
     for (int y = 0; y < WALL_TEXTURE; ++y)
         for (int x = 0; x < WALL_TEXTURE; ++x) {
@@ -103,10 +103,10 @@ static lc_result build_scene(lc_context* ctx, lc_bake_item* items, uint32_t* cou
             /* The +X wall: a frame of four quads around a window opening. */
             const float x = hi[0];
             const float parts[4][3][3] = {
-                {{x, lo[1], lo[2]}, {0, 0, ez}, {0, 1.0f, 0}},            /* below the window */
-                {{x, 2.2f, lo[2]}, {0, 0, ez}, {0, hi[1] - 2.2f, 0}},     /* above */
-                {{x, 1.0f, lo[2]}, {0, 0, 2.0f}, {0, 1.2f, 0}},           /* left */
-                {{x, 1.0f, 1.0f}, {0, 0, hi[2] - 1.0f}, {0, 1.2f, 0}},    /* right */
+                {{x, lo[1], lo[2]}, {0, 0, ez}, {0, 1.0f, 0}},         /* below the window */
+                {{x, 2.2f, lo[2]}, {0, 0, ez}, {0, hi[1] - 2.2f, 0}},  /* above */
+                {{x, 1.0f, lo[2]}, {0, 0, 2.0f}, {0, 1.2f, 0}},        /* left */
+                {{x, 1.0f, 1.0f}, {0, 0, hi[2] - 1.0f}, {0, 1.2f, 0}}, /* right */
             };
             make_wall_texture(w, texels[w]);
             lc_texture_desc td = {0};
@@ -171,10 +171,14 @@ int main(int argc, char** argv) {
             size = (uint32_t)s;
         } else if (!strcmp(argv[i], "--mips") && i + 1 < argc) {
             const char* m = argv[++i];
-            if (!strcmp(m, "none")) mips = LC_MIPS_NONE;
-            else if (!strcmp(m, "box")) mips = LC_MIPS_GENERATE;
-            else if (!strcmp(m, "filtered")) mips = LC_MIPS_FILTERED;
-            else return usage(argv[0]);
+            if (!strcmp(m, "none"))
+                mips = LC_MIPS_NONE;
+            else if (!strcmp(m, "box"))
+                mips = LC_MIPS_GENERATE;
+            else if (!strcmp(m, "filtered"))
+                mips = LC_MIPS_FILTERED;
+            else
+                return usage(argv[0]);
         } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
             out_dir = argv[++i];
         } else if (!strcmp(argv[i], "--load") && i + 6 < argc) {
@@ -246,7 +250,8 @@ int main(int argc, char** argv) {
     static const struct {
         const char* file;
         lc_ktx_encoding encoding;
-    } outputs[] = {{"probe.ktx", LC_KTX_AS_IS}, {"probe_astc4x4.ktx", LC_KTX_ASTC_4x4}, {"probe_astc8x8.ktx", LC_KTX_ASTC_8x8}};
+    } outputs[] = {
+        {"probe.ktx", LC_KTX_AS_IS}, {"probe_astc4x4.ktx", LC_KTX_ASTC_4x4}, {"probe_astc8x8.ktx", LC_KTX_ASTC_8x8}};
     int status = 0;
     for (size_t i = 0; i < sizeof outputs / sizeof outputs[0] && status == 0; ++i) {
         char path[1024];

@@ -52,8 +52,12 @@ static void make_sphere(float* positions, float* normals, uint32_t* indices) {
     for (int r = 0; r < SPHERE_RINGS; ++r) {
         for (int s = 0; s < SPHERE_SEGMENTS; ++s) {
             const uint32_t a = (uint32_t)(r * (SPHERE_SEGMENTS + 1) + s), b = a + SPHERE_SEGMENTS + 1;
-            *indices++ = a; *indices++ = b; *indices++ = a + 1;
-            *indices++ = a + 1; *indices++ = b; *indices++ = b + 1;
+            *indices++ = a;
+            *indices++ = b;
+            *indices++ = a + 1;
+            *indices++ = a + 1;
+            *indices++ = b;
+            *indices++ = b + 1;
         }
     }
 }
@@ -61,7 +65,7 @@ static void make_sphere(float* positions, float* normals, uint32_t* indices) {
 /* The colour of the room's wall at point p on it: a hue per wall and a
  * dark line every half metre, so a misplaced reflection is easy to see. */
 static void wall_color(const float p[3], int wall, uint8_t out[3]) {
-    static const uint8_t hues[6][3] = {{200, 70, 60}, {60, 160, 80}, {235, 230, 210},
+    static const uint8_t hues[6][3] = {{200, 70, 60},  {60, 160, 80}, {235, 230, 210},
                                        {150, 120, 90}, {70, 90, 200}, {210, 180, 60}};
     int line = 0;
     for (int i = 0; i < 3; ++i) {
@@ -108,14 +112,27 @@ static void view_projection(const float from[3], const float to[3], float aspect
     for (int i = 0; i < 3; ++i) z[i] /= len;
     float x[3] = {z[2], 0.0f, -z[0]}; /* up is +Y */
     len = sqrtf(x[0] * x[0] + x[2] * x[2]);
-    x[0] /= len; x[2] /= len;
+    x[0] /= len;
+    x[2] /= len;
     const float y[3] = {z[1] * x[2], z[2] * x[0] - z[0] * x[2], -z[1] * x[0]};
-    const float view[16] = {x[0], y[0], z[0], 0, x[1], y[1], z[1], 0, x[2], y[2], z[2], 0,
+    const float view[16] = {x[0],
+                            y[0],
+                            z[0],
+                            0,
+                            x[1],
+                            y[1],
+                            z[1],
+                            0,
+                            x[2],
+                            y[2],
+                            z[2],
+                            0,
                             -(x[0] * from[0] + x[1] * from[1] + x[2] * from[2]),
                             -(y[0] * from[0] + y[1] * from[1] + y[2] * from[2]),
-                            -(z[0] * from[0] + z[1] * from[1] + z[2] * from[2]), 1};
-    const float proj[16] = {f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (far + near) / (near - far), -1,
-                            0, 0, 2 * far * near / (near - far), 0};
+                            -(z[0] * from[0] + z[1] * from[1] + z[2] * from[2]),
+                            1};
+    const float proj[16] = {
+        f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (far + near) / (near - far), -1, 0, 0, 2 * far * near / (near - far), 0};
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) {
             float sum = 0;

@@ -74,7 +74,8 @@ static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image
         ok = cr_image_write(frame, path);
         /* Cell k shows frame k * (frames - 1) / (cells - 1). */
         if (next_cell < cells && i == (cells > 1 ? next_cell * (o->frames - 1) / (cells - 1) : 0)) {
-            const uint32_t x = gap + (next_cell % columns) * (cell_w + gap), y = gap + (next_cell / columns) * (cell_h + gap);
+            const uint32_t x = gap + (next_cell % columns) * (cell_w + gap),
+                           y = gap + (next_cell / columns) * (cell_h + gap);
             cr_image_blit(&sheet, x, y, frame, factor);
             char label[32];
             snprintf(label, sizeof label, "FRAME %u", i);
@@ -98,7 +99,8 @@ static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_ima
     for (uint32_t c = 0; c < cr_comparison_count; ++c) {
         const cr_comparison* cmp = &cr_comparisons[c];
         cr_image image;
-        if (!cr_image_create(&image, cmp->panel_count * o->width + (cmp->panel_count - 1) * gap, o->height, 255, 255, 255))
+        if (!cr_image_create(&image, cmp->panel_count * o->width + (cmp->panel_count - 1) * gap, o->height, 255, 255,
+                             255))
             return 0;
         int ok = 1;
         for (uint32_t p = 0; p < cmp->panel_count && ok; ++p) {
@@ -177,11 +179,11 @@ int main(int argc, char** argv) {
     printf("rendering %u frames into %s/\n", o.frames, o.out_dir);
     fflush(stdout);
 
-    if (cr_renderer_init(&renderer, &scene, lc_platform_get_proc_address, platform) &&
-        cr_make_directories(o.out_dir) && render_animation(&renderer, &o, &frame, frame_ms)) {
+    if (cr_renderer_init(&renderer, &scene, lc_platform_get_proc_address, platform) && cr_make_directories(o.out_dir) &&
+        render_animation(&renderer, &o, &frame, frame_ms)) {
         qsort(frame_ms, o.frames, sizeof(double), compare_doubles);
-        const double median = o.frames % 2 ? frame_ms[o.frames / 2]
-                                           : 0.5 * (frame_ms[o.frames / 2 - 1] + frame_ms[o.frames / 2]);
+        const double median =
+            o.frames % 2 ? frame_ms[o.frames / 2] : 0.5 * (frame_ms[o.frames / 2 - 1] + frame_ms[o.frames / 2]);
         printf("wrote:\n  %s/frame_000.png .. frame_%03u.png: the animation\n", o.out_dir, o.frames - 1);
         printf("  %s/contact_sheet.png: %u of its frames\n", o.out_dir, o.frames < 9 ? o.frames : 9);
         if (render_comparisons(&renderer, &o, &frame)) {

@@ -48,7 +48,10 @@ static lc_gl_proc get_proc_address(void* user, const char* name) {
 /* A window with a GL ES 3.0 context, or else desktop GL 3.3 core (the
  * module takes it with GL_ARB_ES3_compatibility). */
 static SDL_Window* open_window(const cr_options* o, SDL_GLContext* context) {
-    static const struct { int profile, major, minor; const char* name; } tries[] = {
+    static const struct {
+        int profile, major, minor;
+        const char* name;
+    } tries[] = {
         {SDL_GL_CONTEXT_PROFILE_ES, 3, 0, "OpenGL ES 3.0"},
         {SDL_GL_CONTEXT_PROFILE_CORE, 3, 3, "OpenGL 3.3 core"},
     };
@@ -200,9 +203,11 @@ int main(int argc, char** argv) {
         return 1;
     }
     SDL_GL_SetSwapInterval(o.frames ? 0 : 1); /* a fixed run goes as fast as it can */
-    const unsigned char* (*get_string)(uint32_t) = (const unsigned char* (*)(uint32_t))get_proc_address(NULL, "glGetString");
+    const unsigned char* (*get_string)(uint32_t) =
+        (const unsigned char* (*)(uint32_t))get_proc_address(NULL, "glGetString");
     printf("chess viewer: %s video, %s (%s)\n", SDL_GetCurrentVideoDriver(),
-           get_string ? (const char*)get_string(GL_RENDERER) : "?", get_string ? (const char*)get_string(GL_VERSION) : "?");
+           get_string ? (const char*)get_string(GL_RENDERER) : "?",
+           get_string ? (const char*)get_string(GL_VERSION) : "?");
 
     lc_context_desc cd = {0};
     cd.get_proc_address = get_proc_address;

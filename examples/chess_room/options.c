@@ -36,8 +36,9 @@ static void print_usage(cr_program program, const char* name, FILE* to) {
     if (offscreen) {
         fprintf(to, "  --frames N          frames of animation to render (default 36)\n");
         fprintf(to, "  --out DIR           where the PNG files go (default out/chess_room)\n");
-        fprintf(to, "  --backend NAME      auto, egl-surfaceless, egl-device or osmesa (default auto:\n"
-                    "                      LC_PLATFORM if set, else the first that starts)\n");
+        fprintf(to,
+                "  --backend NAME      auto, egl-surfaceless, egl-device or osmesa (default auto:\n"
+                "                      LC_PLATFORM if set, else the first that starts)\n");
     } else {
         fprintf(to, "  --frames N          render N animated frames, then exit (default 0: until closed)\n");
         fprintf(to, "  --screenshot FILE   write the last frame shown as a PNG on exit\n");
@@ -142,10 +143,14 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
         } else if (!strcmp(opt, "--cubemap") && value) {
             ok = parse_count(value, 16, 2048, &out->cubemap_size);
         } else if (!strcmp(opt, "--quality") && value) {
-            if (!strcmp(value, "low")) out->quality = CR_QUALITY_LOW;
-            else if (!strcmp(value, "medium")) out->quality = CR_QUALITY_MEDIUM;
-            else if (!strcmp(value, "high")) out->quality = CR_QUALITY_HIGH;
-            else ok = 0;
+            if (!strcmp(value, "low"))
+                out->quality = CR_QUALITY_LOW;
+            else if (!strcmp(value, "medium"))
+                out->quality = CR_QUALITY_MEDIUM;
+            else if (!strcmp(value, "high"))
+                out->quality = CR_QUALITY_HIGH;
+            else
+                ok = 0;
         } else if (!strcmp(opt, "--effects") && value) {
             ok = parse_effects(value, &out->effects);
         } else {

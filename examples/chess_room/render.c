@@ -22,9 +22,13 @@ static const float ambient[3] = {0.32f, 0.34f, 0.4f};
 static const float near_plane = 0.05f, far_plane = 60.0f;
 
 const cr_comparison cr_comparisons[] = {
-    {"local_vs_infinite.png", "the same frame with an infinite cubemap (left) and local correction (right)", 2,
+    {"local_vs_infinite.png",
+     "the same frame with an infinite cubemap (left) and local correction (right)",
+     2,
      {{"INFINITE CUBEMAP", 0, CR_LOCAL_CORRECTION}, {"LOCAL CORRECTION", CR_LOCAL_CORRECTION, 0}}},
-    {"shadows.png", "no shadows, cubemap shadows only, cubemap + shadow-map shadows", 3,
+    {"shadows.png",
+     "no shadows, cubemap shadows only, cubemap + shadow-map shadows",
+     3,
      {{"NO SHADOWS", 0, CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP},
       {"CUBEMAP SHADOWS", CR_CUBEMAP_SHADOWS, CR_SHADOW_MAP},
       {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0}}},
@@ -81,11 +85,25 @@ static void view_projection(float aspect, float out[16]) {
     float x[3], y[3], f[3];
     camera_basis(x, y, f);
     const float* e = cr_camera_eye;
-    const float view[16] = {x[0], y[0], -f[0], 0, x[1], y[1], -f[1], 0, x[2], y[2], -f[2], 0,
-                            -(x[0] * e[0] + x[1] * e[1] + x[2] * e[2]), -(y[0] * e[0] + y[1] * e[1] + y[2] * e[2]),
-                            f[0] * e[0] + f[1] * e[1] + f[2] * e[2], 1};
+    const float view[16] = {x[0],
+                            y[0],
+                            -f[0],
+                            0,
+                            x[1],
+                            y[1],
+                            -f[1],
+                            0,
+                            x[2],
+                            y[2],
+                            -f[2],
+                            0,
+                            -(x[0] * e[0] + x[1] * e[1] + x[2] * e[2]),
+                            -(y[0] * e[0] + y[1] * e[1] + y[2] * e[2]),
+                            f[0] * e[0] + f[1] * e[1] + f[2] * e[2],
+                            1};
     const float t = 1.0f / tanf(0.5f * cr_camera_fov_y), n = near_plane, fa = far_plane;
-    const float proj[16] = {t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, (fa + n) / (n - fa), -1, 0, 0, 2 * fa * n / (n - fa), 0};
+    const float proj[16] = {t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, (fa + n) / (n - fa), -1, 0, 0, 2 * fa * n / (n - fa),
+                            0};
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) {
             float sum = 0;
@@ -163,7 +181,8 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
     memcpy(base.camera_position, cr_camera_eye, sizeof base.camera_position);
     base.light = s->light;
     memcpy(base.ambient, ambient, sizeof base.ambient);
-    base.shadows = (fx & CR_CUBEMAP_SHADOWS ? 0u : LC_SHADOWS_NO_CUBEMAP) | (fx & CR_SHADOW_MAP ? 0u : LC_SHADOWS_NO_SHADOW_MAP);
+    base.shadows =
+        (fx & CR_CUBEMAP_SHADOWS ? 0u : LC_SHADOWS_NO_CUBEMAP) | (fx & CR_SHADOW_MAP ? 0u : LC_SHADOWS_NO_SHADOW_MAP);
     const lc_probe environment = fx & CR_LOCAL_CORRECTION ? s->probe_box : s->probe_infinite;
 
     /* The room, lit; the floor is polished and reflects the room. */

@@ -45,8 +45,8 @@ int cr_render_floor_point(uint32_t width, uint32_t height, float x, float y, flo
  * forced on and some off. */
 #define CR_MAX_PANELS 3
 typedef struct cr_comparison {
-    const char* file;      /* e.g. "local_vs_infinite.png" */
-    const char* what;      /* a line for the summary */
+    const char* file; /* e.g. "local_vs_infinite.png" */
+    const char* what; /* a line for the summary */
     uint32_t panel_count;
     struct {
         const char* label; /* drawn on the panel (capitals, digits, + - /) */

@@ -12,7 +12,6 @@
 #include <string.h>
 #include <time.h>
 
-
 #define PI 3.14159265358979f
 
 const float cr_room_min[3] = {-4.0f, 0.0f, -4.0f};
@@ -33,7 +32,10 @@ static const float light_orbit = 10.0f;
 
 /* Windows as rectangles on their wall, in the wall's own (u, v) metres (see
  * room_parts below), each split into 2x2 panes by mullions. */
-typedef struct window { int part; float u0, u1, v0, v1; } window;
+typedef struct window {
+    int part;
+    float u0, u1, v0, v1;
+} window;
 static const window windows[] = {
     {CR_WALL_POS_X, 1.3f, 2.9f, 0.9f, 2.4f},
     {CR_WALL_POS_X, 4.3f, 5.9f, 0.9f, 2.4f},
@@ -160,7 +162,7 @@ static const room_part room_parts[CR_ROOM_PARTS] = {
 
 /* A hue per part, so each wall's reflection can be told from the others. */
 static const float room_tints[CR_ROOM_PARTS][3] = {
-    [CR_FLOOR] = {1.0f, 1.0f, 1.0f},       [CR_CEILING] = {0.95f, 0.95f, 0.92f},
+    [CR_FLOOR] = {1.0f, 1.0f, 1.0f},        [CR_CEILING] = {0.95f, 0.95f, 0.92f},
     [CR_WALL_POS_X] = {0.95f, 0.85f, 0.7f}, [CR_WALL_NEG_X] = {0.6f, 0.75f, 0.95f},
     [CR_WALL_POS_Z] = {0.7f, 0.9f, 0.7f},   [CR_WALL_NEG_Z] = {0.95f, 0.7f, 0.65f},
 };
@@ -239,7 +241,10 @@ static void make_room_part(int part, geometry* g) {
 /* A lathe profile: (radius, height) points from the bottom centre up to the
  * top centre, made of straight runs and circular arcs. */
 #define PROFILE_MAX 128
-typedef struct profile { float r[PROFILE_MAX], y[PROFILE_MAX]; int count; } profile;
+typedef struct profile {
+    float r[PROFILE_MAX], y[PROFILE_MAX];
+    int count;
+} profile;
 
 static void point(profile* p, float r, float y) {
     if (p->count < PROFILE_MAX) {
@@ -261,7 +266,7 @@ static void arc(profile* p, float cr, float cy, float radius, float a0, float a1
  * where it turns by more than 40 degrees (a crease: the ring is emitted
  * twice, once for each side), so flat tops stay flat. */
 static void make_lathe(const profile* p, int segments, geometry* g) {
-    float seg_n[PROFILE_MAX][2];      /* outward normal of segment i -> i+1, in (r, y) */
+    float seg_n[PROFILE_MAX][2]; /* outward normal of segment i -> i+1, in (r, y) */
     for (int i = 0; i + 1 < p->count; ++i) {
         const float dr = p->r[i + 1] - p->r[i], dy = p->y[i + 1] - p->y[i];
         const float len = sqrtf(dr * dr + dy * dy);

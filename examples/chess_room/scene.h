@@ -37,7 +37,7 @@ typedef struct cr_scene_settings {
 typedef struct cr_surface {
     lc_mesh mesh;
     lc_texture texture;
-    float tint[3];            /* multiplies the texture */
+    float tint[3]; /* multiplies the texture */
 } cr_surface;
 
 enum { CR_FLOOR, CR_CEILING, CR_WALL_POS_X, CR_WALL_NEG_X, CR_WALL_POS_Z, CR_WALL_NEG_Z, CR_ROOM_PARTS };
@@ -45,12 +45,12 @@ enum { CR_FLOOR, CR_CEILING, CR_WALL_POS_X, CR_WALL_NEG_X, CR_WALL_POS_Z, CR_WAL
 typedef struct cr_scene {
     lc_context* ctx;
     cr_surface room[CR_ROOM_PARTS];
-    lc_mesh queen, pawn, sun;      /* the glass piece, the moving piece, the light's marker */
-    lc_cubemap cubemap;            /* baked from the room */
-    lc_probe probe_box;            /* the cubemap corrected against the room's box */
-    lc_correction correction;      /* how the reflective and refractive draws correct */
-    lc_probe probe_infinite;       /* the same cubemap, uncorrected (for comparison) */
-    lc_light light;                /* cubemap shadows from probe_box, a shadow map for the pawn */
+    lc_mesh queen, pawn, sun; /* the glass piece, the moving piece, the light's marker */
+    lc_cubemap cubemap;       /* baked from the room */
+    lc_probe probe_box;       /* the cubemap corrected against the room's box */
+    lc_correction correction; /* how the reflective and refractive draws correct */
+    lc_probe probe_infinite;  /* the same cubemap, uncorrected (for comparison) */
+    lc_light light;           /* cubemap shadows from probe_box, a shadow map for the pawn */
     double bake_seconds;
 } cr_scene;
 
@@ -63,10 +63,10 @@ void cr_scene_destroy(cr_scene* scene);
 /* What changes from frame to frame: the light on its orbit outside, the pawn
  * on the floor, and which effects are on. */
 typedef struct cr_state {
-    float light_angle;   /* radians around the room's vertical axis; 0 = +X */
-    float light_height;  /* metres above the floor */
-    float pawn[2];       /* the pawn's x and z on the floor */
-    uint32_t effects;    /* CR_* bits of options.h */
+    float light_angle;  /* radians around the room's vertical axis; 0 = +X */
+    float light_height; /* metres above the floor */
+    float pawn[2];      /* the pawn's x and z on the floor */
+    uint32_t effects;   /* CR_* bits of options.h */
 } cr_state;
 
 /* The animation: at t in [0, 1) the light sweeps past the windows and the
@@ -83,7 +83,7 @@ void cr_state_light_position(const cr_state* state, float out[3]);
 /* The fixed camera, and where the queen stands. */
 extern const float cr_camera_eye[3];
 extern const float cr_camera_target[3];
-extern const float cr_camera_fov_y;  /* radians */
+extern const float cr_camera_fov_y; /* radians */
 extern const float cr_queen_position[3];
 
 #endif

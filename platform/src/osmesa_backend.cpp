@@ -33,12 +33,8 @@ public:
     ~OsmesaBackend() override {
         if (context) destroy_context(context);
     }
-    bool make_current() override {
-        return make_current_fn(context, buffer.data(), GL_UNSIGNED_BYTE, width, height);
-    }
-    lc_gl_proc get_proc_address(const char* name) override {
-        return reinterpret_cast<lc_gl_proc>(get_proc(name));
-    }
+    bool make_current() override { return make_current_fn(context, buffer.data(), GL_UNSIGNED_BYTE, width, height); }
+    lc_gl_proc get_proc_address(const char* name) override { return reinterpret_cast<lc_gl_proc>(get_proc(name)); }
 };
 
 }  // namespace
@@ -59,8 +55,17 @@ std::unique_ptr<Backend> create_osmesa(uint32_t width, uint32_t height, std::str
         *error = "osmesa: libOSMesa lacks OSMesaCreateContextAttribs (need Mesa >= 12)";
         return nullptr;
     }
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
     b->context = b->create_context(attributes, nullptr);
     if (!b->context) {
         *error = "osmesa: OSMesaCreateContextAttribs could not make a core profile 3.3 context";

@@ -62,7 +62,7 @@ void set_error(char* error, size_t size, const std::string& text) {
 
 bool load_gl(lc_platform* p, std::string* error) {
     bool ok = true;
-#define LC_PLATFORM_GL(name)                                                                 \
+#define LC_PLATFORM_GL(name)                                                                    \
     p->gl.name = reinterpret_cast<decltype(p->gl.name)>(p->impl->get_proc_address("gl" #name)); \
     ok = ok && p->gl.name;
     LC_PLATFORM_GL(GetString)
@@ -132,8 +132,8 @@ bool create_framebuffer(lc_platform* p, std::string* error) {
     return true;
 }
 
-std::unique_ptr<lc::platform::Backend> start(lc_platform_backend backend, const lc_platform_desc& d, bool explicit_choice,
-                                             std::string* error) {
+std::unique_ptr<lc::platform::Backend> start(lc_platform_backend backend, const lc_platform_desc& d,
+                                             bool explicit_choice, std::string* error) {
     switch (backend) {
         case LC_PLATFORM_EGL_SURFACELESS: return lc::platform::create_egl_surfaceless(error);
         case LC_PLATFORM_EGL_DEVICE: return lc::platform::create_egl_device(explicit_choice, error);

@@ -19,10 +19,16 @@ int main(void) {
     lc_draw_desc draw = {0};
     int failures = 0;
 
-    if (lc_api_version() != LC_API_VERSION) { puts("version mismatch"); ++failures; }
+    if (lc_api_version() != LC_API_VERSION) {
+        puts("version mismatch");
+        ++failures;
+    }
     if (strcmp(lc_result_string(LC_ERROR_INVALID_HANDLE), "LC_ERROR_INVALID_HANDLE") != 0) ++failures;
     desc.get_proc_address = no_gl;
-    if (lc_context_create(&desc, &ctx) != LC_ERROR_UNSUPPORTED || ctx != NULL) { puts("create"); ++failures; }
+    if (lc_context_create(&desc, &ctx) != LC_ERROR_UNSUPPORTED || ctx != NULL) {
+        puts("create");
+        ++failures;
+    }
     if (lc_mesh_destroy(NULL, mesh) != LC_ERROR_INVALID_ARGUMENT) ++failures;
     (void)cubemap_desc;
     if (lc_draw(NULL, &draw) != LC_ERROR_INVALID_ARGUMENT) ++failures;

@@ -58,7 +58,8 @@ TEST_P(ApiErrors, MeshDescriptionsAreValidated) {
     positions[4] = 0;
     d.indices = indices;
     d.index_count = 3;
-    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "index 3 at position 2 is out of range");
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                    "index 3 at position 2 is out of range");
     indices[2] = 2;
     d.index_count = 2;
     expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "multiple of 3");
@@ -76,13 +77,15 @@ TEST_P(ApiErrors, MalformedCubemapFacesAreRejectedNamingTheFace) {
     lc_cubemap cube{777};
 
     d.faces[3].pixels = nullptr;
-    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "lc_cubemap_create(room): face 3 (-Y) has no pixels");
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT,
+                    "lc_cubemap_create(room): face 3 (-Y) has no pixels");
     EXPECT_EQ(cube.id, 0u);
     d.faces[3].pixels = texels.data();
     d.faces[2].height = 4;
     expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "face 2 (+Y) is 8x4, not square");
     d.faces[2] = lc_image{4, 4, texels.data()};
-    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "face 2 (+Y) is 4x4 but face 0 (+X) is 8x8");
+    expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT,
+                    "face 2 (+Y) is 4x4 but face 0 (+X) is 8x8");
     for (int f = 0; f < 6; ++f) d.faces[f] = lc_image{0, 0, texels.data()};
     expect_rejected(lc_cubemap_create(ctx_, &d, &cube), LC_ERROR_INVALID_ARGUMENT, "face 0 (+X) is 0x0");
     for (int f = 0; f < 6; ++f) d.faces[f] = lc_image{8, 8, texels.data()};
@@ -172,7 +175,8 @@ TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
     lc_probe probe{99};
     reset();
     d.box_min[1] = 2.0f;
-    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "lc_probe_create(room): box_min.y 2 is not below box_max.y 2");
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT,
+                    "lc_probe_create(room): box_min.y 2 is not below box_max.y 2");
     EXPECT_EQ(probe.id, 0u);
     reset();
     d.box_max[2] = kNaN;

@@ -256,8 +256,7 @@ TEST_P(CubemapFiles, BadFilesAreRejectedNamingTheFileAndTheFault) {
     const std::vector<uint8_t> wide(size_t(kFace) * (kFace / 2) * 4, 200);
     write_png(paths[3], kFace, kFace / 2, wide.data());
     out = {777};
-    expect_rejected(load_six(ctx_, paths, &out), LC_ERROR_INVALID_ARGUMENT, out,
-                    {paths[3], "32x16", "must be square"});
+    expect_rejected(load_six(ctx_, paths, &out), LC_ERROR_INVALID_ARGUMENT, out, {paths[3], "32x16", "must be square"});
 
     paths = good;
     paths[4] = write_face_pngs(folder_, direction_cubemap_faces(kFace / 2), kFace / 2, "small")[4];
@@ -274,8 +273,7 @@ TEST_P(CubemapFiles, BadFilesAreRejectedNamingTheFileAndTheFault) {
     for (int f = 0; f < 6; ++f) desc.face_paths[f] = good[f].c_str();
     desc.face_paths[3] = nullptr;
     out = {777};
-    expect_rejected(lc_cubemap_load(ctx_, &desc, &out), LC_ERROR_INVALID_ARGUMENT, out,
-                    {"face_paths[3]", "is NULL"});
+    expect_rejected(lc_cubemap_load(ctx_, &desc, &out), LC_ERROR_INVALID_ARGUMENT, out, {"face_paths[3]", "is NULL"});
 
     // A square image is 4x4 cells: neither cross.
     const std::string square_path = path("square.png");

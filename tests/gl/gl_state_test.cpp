@@ -26,6 +26,8 @@ namespace {
 constexpr GLenum kTextureCubeMapSeamless = 0x884F;  // desktop GL only; always on in ES
 
 // Every GL entry point the test calls itself.
+// A table aligned by hand, so clang-format leaves it alone.
+// clang-format off
 #define LC_HOST_GL_FUNCTIONS(X)                                                                                     \
     X(ACTIVETEXTURE, ActiveTexture) X(ATTACHSHADER, AttachShader) X(BINDBUFFER, BindBuffer)                         \
     X(BINDBUFFERRANGE, BindBufferRange) X(BINDFRAMEBUFFER, BindFramebuffer) X(BINDRENDERBUFFER, BindRenderbuffer)   \
@@ -53,6 +55,7 @@ constexpr GLenum kTextureCubeMapSeamless = 0x884F;  // desktop GL only; always o
     X(SCISSOR, Scissor) X(SHADERSOURCE, ShaderSource) X(STENCILFUNCSEPARATE, StencilFuncSeparate)                   \
     X(STENCILMASKSEPARATE, StencilMaskSeparate) X(STENCILOPSEPARATE, StencilOpSeparate) X(USEPROGRAM, UseProgram)   \
     X(VERTEXATTRIB4F, VertexAttrib4f) X(VERTEXATTRIBPOINTER, VertexAttribPointer) X(VIEWPORT, Viewport)
+// clang-format on
 
 struct HostGl {
 #define LC_HOST_GL_MEMBER(upper, name) PFNGL##upper##PROC name = nullptr;
@@ -62,11 +65,11 @@ struct HostGl {
 
     // Loads every function through the platform; false names the first missing one.
     bool load(lc_platform* platform, std::string* missing) {
-#define LC_HOST_GL_LOAD(upper, name)                                                                   \
+#define LC_HOST_GL_LOAD(upper, name)                                                                 \
     name = reinterpret_cast<PFNGL##upper##PROC>(lc_platform_get_proc_address(platform, "gl" #name)); \
-    if (!name) {                                                                                       \
-        *missing = "gl" #name;                                                                         \
-        return false;                                                                                  \
+    if (!name) {                                                                                     \
+        *missing = "gl" #name;                                                                       \
+        return false;                                                                                \
     }
         LC_HOST_GL_FUNCTIONS(LC_HOST_GL_LOAD)
 #undef LC_HOST_GL_LOAD
@@ -113,8 +116,8 @@ struct Limits {
         Limits l;
         l.units = std::min(gl.integer(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS), kMaxWatchedUnits);
         l.uniform_buffers = std::min(gl.integer(GL_MAX_UNIFORM_BUFFER_BINDINGS), kMaxWatchedUniformBuffers);
-        l.draw_buffers = std::min({gl.integer(GL_MAX_DRAW_BUFFERS), gl.integer(GL_MAX_COLOR_ATTACHMENTS),
-                                   kMaxWatchedDrawBuffers});
+        l.draw_buffers =
+            std::min({gl.integer(GL_MAX_DRAW_BUFFERS), gl.integer(GL_MAX_COLOR_ATTACHMENTS), kMaxWatchedDrawBuffers});
         l.attributes = std::min(gl.integer(GL_MAX_VERTEX_ATTRIBS), kMaxWatchedAttributes);
         l.uniform_alignment = std::max(gl.integer(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT), 1);
         GLfloat range[2] = {1.0f, 1.0f};
@@ -154,8 +157,8 @@ std::vector<StateRow> state_table(const HostGl& host, const Limits& limits) {
                         }});
     };
     auto enabled = [&](std::string name, GLenum cap, bool sentinel_is_default = false) {
-        rows.push_back(
-            {std::move(name), [cap](const HostGl& gl) { return Values{double(gl.IsEnabled(cap))}; }, sentinel_is_default});
+        rows.push_back({std::move(name), [cap](const HostGl& gl) { return Values{double(gl.IsEnabled(cap))}; },
+                        sentinel_is_default});
     };
 #define LC_INTS(pname, ...) ints(#pname, pname, ##__VA_ARGS__)
 #define LC_FLOATS(pname, ...) floats(#pname, pname, ##__VA_ARGS__)
@@ -193,20 +196,20 @@ std::vector<StateRow> state_table(const HostGl& host, const Limits& limits) {
     for (int i = 0; i < limits.uniform_buffers; ++i)
         rows.push_back({"GL_UNIFORM_BUFFER_BINDING[" + std::to_string(i) + "] (buffer, start, size)",
                         [i](const HostGl& gl) {
-                            GLint buffer = 0;
-                            GLint64 start = 0, size = 0;
-                            gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, GLuint(i), &buffer);
-                            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_START, GLuint(i), &start);
-                            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, GLuint(i), &size);
-                            return Values{double(buffer), double(start), double(size)};
+            GLint buffer = 0;
+            GLint64 start = 0, size = 0;
+            gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, GLuint(i), &buffer);
+            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_START, GLuint(i), &start);
+            gl.GetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, GLuint(i), &size);
+            return Values{double(buffer), double(start), double(size)};
                         }});
 
     // Textures and samplers on every unit the host may use.
     LC_INTS(GL_ACTIVE_TEXTURE);
     for (int unit = 0; unit < limits.units; ++unit) {
-        for (GLenum pname : {GLenum(GL_TEXTURE_BINDING_2D), GLenum(GL_TEXTURE_BINDING_CUBE_MAP),
-                             GLenum(GL_TEXTURE_BINDING_3D), GLenum(GL_TEXTURE_BINDING_2D_ARRAY),
-                             GLenum(GL_SAMPLER_BINDING)}) {
+        for (GLenum pname :
+             {GLenum(GL_TEXTURE_BINDING_2D), GLenum(GL_TEXTURE_BINDING_CUBE_MAP), GLenum(GL_TEXTURE_BINDING_3D),
+              GLenum(GL_TEXTURE_BINDING_2D_ARRAY), GLenum(GL_SAMPLER_BINDING)}) {
             const char* what = pname == GL_TEXTURE_BINDING_2D         ? "GL_TEXTURE_BINDING_2D"
                                : pname == GL_TEXTURE_BINDING_CUBE_MAP ? "GL_TEXTURE_BINDING_CUBE_MAP"
                                : pname == GL_TEXTURE_BINDING_3D       ? "GL_TEXTURE_BINDING_3D"
@@ -280,9 +283,9 @@ std::vector<StateRow> state_table(const HostGl& host, const Limits& limits) {
     LC_ENABLED(GL_PRIMITIVE_RESTART_FIXED_INDEX);
     rows.push_back({"GL_LINE_WIDTH",
                     [](const HostGl& gl) {
-                        GLfloat v = 0.0f;
-                        gl.GetFloatv(GL_LINE_WIDTH, &v);
-                        return Values{v};
+        GLfloat v = 0.0f;
+        gl.GetFloatv(GL_LINE_WIDTH, &v);
+        return Values{v};
                     },
                     limits.line_width_max < 2.0f});  // a driver without wide lines keeps 1
 
@@ -474,8 +477,7 @@ protected:
         const HostGl& gl = host_;
         gl.UseProgram(program_);
         gl.BindVertexArray(vaos_[kHostVao]);
-        for (int a = 0; a < limits_.attributes; ++a)
-            gl.VertexAttrib4f(GLuint(a), 0.5f + float(a), -2.0f, 3.25f, 7.0f);
+        for (int a = 0; a < limits_.attributes; ++a) gl.VertexAttrib4f(GLuint(a), 0.5f + float(a), -2.0f, 3.25f, 7.0f);
 
         gl.BindBuffer(GL_ARRAY_BUFFER, buffers_[kArray]);
         gl.BindBuffer(GL_COPY_READ_BUFFER, buffers_[kCopyRead]);
@@ -639,8 +641,19 @@ protected:
     int calls_ = 0;
 
     enum Buffer {
-        kArray, kElements, kCopyRead, kCopyWrite, kPack, kUnpack, kTransformFeedback, kUniformGeneric,
-        kUniformRanges, kVertexData, kGeometryVertices, kGeometryIndices, kBufferCount
+        kArray,
+        kElements,
+        kCopyRead,
+        kCopyWrite,
+        kPack,
+        kUnpack,
+        kTransformFeedback,
+        kUniformGeneric,
+        kUniformRanges,
+        kVertexData,
+        kGeometryVertices,
+        kGeometryIndices,
+        kBufferCount
     };
     enum Vao { kHostVao, kGeometryVao };
     bool made_ = false;
@@ -660,8 +673,10 @@ void HostGlState::call_every_gl_entry_point() {
 
     // Cubemaps of every kind the module makes.
     lc_cubemap mipped{0}, filtered{0}, half{0};
-    kept("lc_cubemap_create (RGBA8, LC_MIPS_GENERATE)", [&] { mipped = make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_GENERATE); });
-    kept("lc_cubemap_create (RGBA8, LC_MIPS_FILTERED)", [&] { filtered = make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_FILTERED); });
+    kept("lc_cubemap_create (RGBA8, LC_MIPS_GENERATE)",
+         [&] { mipped = make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_GENERATE); });
+    kept("lc_cubemap_create (RGBA8, LC_MIPS_FILTERED)",
+         [&] { filtered = make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_FILTERED); });
     kept("lc_cubemap_create (RGBA16F)", [&] { half = make_cubemap(LC_FORMAT_RGBA16F, LC_MIPS_NONE); });
     const std::vector<std::string> paths = write_face_files();
     lc_cubemap loaded{0};
@@ -733,7 +748,8 @@ void HostGlState::call_every_gl_entry_point() {
     light_desc.shadow_map_size = 64;
     light_desc.shadow_map_taps = 16;
     lc_light light{0};
-    kept("lc_light_create (shadow map)", [&] { ASSERT_EQ(lc_light_create(ctx_, &light_desc, &light), LC_OK) << log_.errors(); });
+    kept("lc_light_create (shadow map)",
+         [&] { ASSERT_EQ(lc_light_create(ctx_, &light_desc, &light), LC_OK) << log_.errors(); });
     lc_shadow_caster casters[2] = {};
     casters[0].mesh = scene.mesh;
     casters[1].mesh = square;
@@ -753,7 +769,8 @@ void HostGlState::call_every_gl_entry_point() {
 
     // lc_draw: every effect, each family of variants.
     auto draw = [&](const std::string& what, lc_draw_desc desc) {
-        kept("lc_draw (" + what + ")", [&] { ASSERT_EQ(lc_draw(ctx_, &desc), LC_OK) << what << ": " << log_.errors(); });
+        kept("lc_draw (" + what + ")",
+             [&] { ASSERT_EQ(lc_draw(ctx_, &desc), LC_OK) << what << ": " << log_.errors(); });
     };
     lc_draw_desc base = scene.draw;
     base.material.environment = lc_probe{0};
@@ -829,7 +846,8 @@ void HostGlState::call_every_gl_entry_point() {
     bake.mips = LC_MIPS_GENERATE;
     bake.background[0] = 0.75f;
     lc_cubemap baked[3] = {};
-    kept("lc_cubemap_bake (items, RGBA8)", [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[0]), LC_OK) << log_.errors(); });
+    kept("lc_cubemap_bake (items, RGBA8)",
+         [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[0]), LC_OK) << log_.errors(); });
     // The host's callback leaves odd state of its own behind, all of it
     // state the header lists (it may change any of that).
     struct Callback {
@@ -856,7 +874,8 @@ void HostGlState::call_every_gl_entry_point() {
     bake.item_count = 0;
     bake.format = LC_FORMAT_RGBA8;
     bake.mips = LC_MIPS_NONE;
-    kept("lc_cubemap_bake (callback only)", [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[2]), LC_OK) << log_.errors(); });
+    kept("lc_cubemap_bake (callback only)",
+         [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[2]), LC_OK) << log_.errors(); });
 
     // Rejected calls leave the state alone too (each logs its one line).
     kept("lc_light_render_shadow_map (rejected: NaN model)", [&] {
@@ -899,7 +918,8 @@ void HostGlState::call_every_gl_entry_point() {
     kept("lc_context_destroy (with a mesh)", [&] { lc_context_destroy(second); });
 
     // Everything goes, in an order that deletes what draws used last.
-    for (lc_cubemap c : baked) kept("lc_cubemap_destroy (baked)", [&] { ASSERT_EQ(lc_cubemap_destroy(ctx_, c), LC_OK); });
+    for (lc_cubemap c : baked)
+        kept("lc_cubemap_destroy (baked)", [&] { ASSERT_EQ(lc_cubemap_destroy(ctx_, c), LC_OK); });
     kept("lc_light_destroy", [&] { ASSERT_EQ(lc_light_destroy(ctx_, light), LC_OK); });
     kept("lc_probe_destroy", [&] { ASSERT_EQ(lc_probe_destroy(ctx_, box_probe), LC_OK); });
     kept("lc_probe_destroy (imported)", [&] { ASSERT_EQ(lc_probe_destroy(ctx_, imported_probe), LC_OK); });

@@ -391,12 +391,13 @@ TEST_P(Roughness, ZeroIsTheMirrorOneIsTheLastMipLevelHalfIsBetween) {
     const ImageError mirror_error = compare_rgb(mirror, sharp_, mask_, kPixelThreshold);
     const ImageError half_error = compare_rgb(half, sharp_, mask_, kPixelThreshold);
     const ImageError full_error = compare_rgb(full, sharp_, mask_, kPixelThreshold);
-    std::printf("[ measured ] vs the mirror: roughness 0 %s\n[ measured ] roughness 0.5 %s\n[ measured ] roughness 1 %s\n",
-                describe(mirror_error).c_str(), describe(half_error).c_str(), describe(full_error).c_str());
+    std::printf(
+        "[ measured ] vs the mirror: roughness 0 %s\n[ measured ] roughness 0.5 %s\n[ measured ] roughness 1 %s\n",
+        describe(mirror_error).c_str(), describe(half_error).c_str(), describe(full_error).c_str());
     ASSERT_GT(mirror_error.pixels, kSize * kSize / 4) << "the sphere should cover a good part of the view";
-    EXPECT_TRUE(within_thresholds(mirror_error)) << "roughness 0 must be the mirror: " << describe(mirror_error)
-                                                 << "; images in "
-                                                 << write_failure_images(current_test_file_name(), mirror, sharp_);
+    EXPECT_TRUE(within_thresholds(mirror_error))
+        << "roughness 0 must be the mirror: " << describe(mirror_error) << "; images in "
+        << write_failure_images(current_test_file_name(), mirror, sharp_);
     // Control: the blurred lookup is nowhere near the mirror.
     EXPECT_GT(full_error.mean, 10 * kMaxMean) << describe(full_error);
     EXPECT_GT(full_error.fraction_over, 0.5) << describe(full_error);
@@ -416,8 +417,8 @@ TEST_P(Roughness, ZeroIsTheMirrorOneIsTheLastMipLevelHalfIsBetween) {
     for (size_t p = 0; p < mask_.size(); ++p) {
         if (!mask_[p]) continue;
         // The expected mirror image encodes the reflected ray: colour = 0.5 + 0.5 R.
-        const glm::vec3 reflected = glm::vec3(sharp_.pixels[p * 4], sharp_.pixels[p * 4 + 1], sharp_.pixels[p * 4 + 2]) /
-                                        127.5f - 1.0f;
+        const glm::vec3 reflected =
+            glm::vec3(sharp_.pixels[p * 4], sharp_.pixels[p * 4 + 1], sharp_.pixels[p * 4 + 2]) / 127.5f - 1.0f;
         const glm::vec3 want = one_texel_cube_lookup(reflected, averages);
         for (int c = 0; c < 3; ++c) {
             const int error = int(std::lround(std::abs(float(full.pixels[p * 4 + c]) - want[c])));

@@ -22,7 +22,8 @@ class LocalReflection : public RoomTest {};
 TEST_P(LocalReflection, FloorMirrorMatchesGroundTruthFromThreeViews) {
     const lc_ref::Mesh floor = floor_mirror(room_);
     expect_local_beats_infinite("floor/front", floor, mirror(), kReflection, {{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}});
-    expect_local_beats_infinite("floor/corner", floor, mirror(), kReflection, {{-1.5f, 2.0f, -2.5f}, {1.0f, 0.0f, 0.5f}});
+    expect_local_beats_infinite("floor/corner", floor, mirror(), kReflection,
+                                {{-1.5f, 2.0f, -2.5f}, {1.0f, 0.0f, 0.5f}});
     expect_local_beats_infinite("floor/low", floor, mirror(), kReflection, {{2.5f, 0.6f, 1.8f}, {-1.0f, 0.0f, -2.0f}});
 }
 
@@ -100,7 +101,8 @@ protected:
     Errors measure(const std::string& view, const lc_ref::Mesh& surface, const Camera& camera) {
         const Expected expected = trace(surface, kReflection, camera);
         lc_material m = mirror();
-        const ImageError per_fragment = compare_rgb(draw(surface, m, true, camera), expected.image, expected.mask, 24.0);
+        const ImageError per_fragment =
+            compare_rgb(draw(surface, m, true, camera), expected.image, expected.mask, 24.0);
         m.correction = LC_CORRECTION_PER_VERTEX;
         const ImageError per_vertex = compare_rgb(draw(surface, m, true, camera), expected.image, expected.mask, 24.0);
         std::printf("[ measured ] %-24s per vertex %s\n[ measured ] %-24s per fragment %s\n", view.c_str(),

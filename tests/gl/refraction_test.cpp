@@ -75,8 +75,10 @@ TEST_P(Refraction, FresnelMixesTheReflectionIn) {
     const RgbaImage without = draw(water, glass(1.33f), true, camera);
     const ImageError e_with = compare_rgb(with, expected, mask, kPixelThreshold);
     const ImageError e_without = compare_rgb(without, expected, mask, kPixelThreshold);
-    std::printf("[ measured ] water/fresnel (F %.3f..%.3f)   schlick  %s\n[ measured ] water/fresnel               none     %s\n",
-                f_min, f_max, describe(e_with).c_str(), describe(e_without).c_str());
+    std::printf(
+        "[ measured ] water/fresnel (F %.3f..%.3f)   schlick  %s\n[ measured ] water/fresnel               none     "
+        "%s\n",
+        f_min, f_max, describe(e_with).c_str(), describe(e_without).c_str());
     EXPECT_LE(e_with.mean, kMaxMean) << "images in " << write_failure_images(current_test_file_name(), with, expected);
     EXPECT_LE(e_with.p99, kMaxP99);
     EXPECT_GE(e_without.mean, kControlRatio * e_with.mean) << "control: refraction without Fresnel";
@@ -112,9 +114,10 @@ TEST_P(Refraction, SolidSphereIsBoundedAgainstTwoInterfaces) {
     const Expected one = trace(ball, refraction(1.5f), camera);
     const ImageError vs_truth = compare_rgb(local, truth.image, truth.mask, kPixelThreshold);
     const ImageError vs_one = compare_rgb(local, one.image, one.mask, kPixelThreshold);
-    std::printf("[ measured ] glass sphere, local single interface vs two-interface truth: %s\n"
-                "[ measured ] glass sphere, local single interface vs single-interface trace: %s\n",
-                describe(vs_truth).c_str(), describe(vs_one).c_str());
+    std::printf(
+        "[ measured ] glass sphere, local single interface vs two-interface truth: %s\n"
+        "[ measured ] glass sphere, local single interface vs single-interface trace: %s\n",
+        describe(vs_truth).c_str(), describe(vs_one).c_str());
     if (std::getenv("LC_TEST_WRITE_IMAGES")) {
         write_failure_images(current_test_file_name() + ".vs_truth", local, truth.image);
         write_failure_images(current_test_file_name() + ".vs_one", local, one.image);

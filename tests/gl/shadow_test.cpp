@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -112,8 +112,7 @@ protected:
     lc_shadow_caster sphere_caster() const {
         lc_shadow_caster c{};
         c.mesh = sphere_;
-        const glm::mat4 model =
-            glm::scale(glm::translate(glm::mat4(1.0f), kSphereCentre), glm::vec3(kSphereRadius));
+        const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), kSphereCentre), glm::vec3(kSphereRadius));
         std::copy_n(glm::value_ptr(model), 16, c.model);
         return c;
     }
@@ -144,7 +143,8 @@ TEST_P(Shadows, HardCubemapShadowsAgreeWithTheTruth) {
     const RgbaImage drawn = draw_room(light);
     const Agreement shadowed = classify(drawn, expected);
     if (shadowed.fraction < 0.97 || std::getenv("LC_TEST_IMAGES"))
-        std::printf("images in %s\n", write_failure_images(current_test_file_name(), drawn, diffuse_image(expected)).c_str());
+        std::printf("images in %s\n",
+                    write_failure_images(current_test_file_name(), drawn, diffuse_image(expected)).c_str());
     const Agreement unshadowed = classify(draw_room(light, LC_SHADOWS_NO_CUBEMAP), expected);
     report("cubemap shadows", shadowed);
     report("control, no shadow term", unshadowed);
@@ -172,7 +172,6 @@ TEST_P(Shadows, OneBakeFollowsTheLight) {
     // The three really are different lightings, not the same picture thrice.
     EXPECT_GT(std::max({lit[0], lit[1], lit[2]}) - std::min({lit[0], lit[1], lit[2]}), 0.02);
 }
-
 
 // Straight down onto the floor under the +z window's patch, for profiles.
 const Camera kTopDown{{-0.2f, 2.45f, 0.35f}, {-0.19f, 0.0f, 0.35f}, 60.0f};
@@ -262,9 +261,10 @@ TEST_P(Shadows, SoftShadowsWidenWithDistanceAndMatchAnAreaLight) {
     const std::vector<float> drawn_area = drawn_visibility(draw_room(light, 0, kTopDown), top);
     const double near_area = penumbra_width(drawn_area, top.position, 0.5f, -0.2f, 0.9f);
     const double far_area = penumbra_width(drawn_area, top.position, -0.9f, -0.2f, 0.9f);
-    std::printf("[ measured ] penumbra 10-90%% width near / far from the opening: softness %.3f / %.3f m, "
-                "area-light rule %.3f / %.3f m, the area light itself %.3f / %.3f m\n", near_drawn, far_drawn,
-                near_area, far_area, near_traced, far_traced);
+    std::printf(
+        "[ measured ] penumbra 10-90%% width near / far from the opening: softness %.3f / %.3f m, "
+        "area-light rule %.3f / %.3f m, the area light itself %.3f / %.3f m\n",
+        near_drawn, far_drawn, near_area, far_area, near_traced, far_traced);
     EXPECT_GT(far_traced, 1.4 * near_traced) << "the reference's own penumbra grows (sanity)";
     EXPECT_GT(far_drawn, 1.4 * near_drawn);
     EXPECT_GT(near_drawn, 0.04) << "soft, not hard";
@@ -307,11 +307,12 @@ TEST_P(Shadows, ShadowMapCasterAndCubemapShadowsCombine) {
             }
         }
         const double overlap = double(in_both) / double(std::max<size_t>(1, in_truth + in_drawn - in_both));
-        std::printf("[ measured ] PCF %2u: sphere shadow %zu px in the truth, %zu drawn, %.2f%% agree "
-                    "(intersection over union); room shadow %.2f%% dark in the combined image; "
-                    "control without the map: %.2f%% of the sphere's shadow dark\n",
-                    taps, in_truth, in_drawn, 100.0 * overlap, 100.0 * room_shadow_dark / double(room_shadow),
-                    100.0 * sphere_dark_without_map / double(std::max<size_t>(1, in_truth)));
+        std::printf(
+            "[ measured ] PCF %2u: sphere shadow %zu px in the truth, %zu drawn, %.2f%% agree "
+            "(intersection over union); room shadow %.2f%% dark in the combined image; "
+            "control without the map: %.2f%% of the sphere's shadow dark\n",
+            taps, in_truth, in_drawn, 100.0 * overlap, 100.0 * room_shadow_dark / double(room_shadow),
+            100.0 * sphere_dark_without_map / double(std::max<size_t>(1, in_truth)));
         EXPECT_GE(in_truth, 150u) << "the sphere's shadow is in view";
         EXPECT_GE(overlap, 0.95) << taps << " taps";
         EXPECT_GE(double(sphere_dark) / double(in_truth), 0.95) << "combined: the sphere's shadow";
@@ -346,11 +347,11 @@ TEST_P(Shadows, NoCasterMeansNoShadowMapCode) {
 
 // GL calls that make objects or storage, counted behind the module's back.
 int g_allocations = 0;
-#define LC_COUNTED(Name, Ret, Params, Args)                 \
-    Ret(GL_APIENTRY* real_##Name) Params = nullptr;         \
-    Ret GL_APIENTRY counted_##Name Params {                 \
-        ++g_allocations;                                    \
-        return real_##Name Args;                            \
+#define LC_COUNTED(Name, Ret, Params, Args)         \
+    Ret(GL_APIENTRY* real_##Name) Params = nullptr; \
+    Ret GL_APIENTRY counted_##Name Params {         \
+        ++g_allocations;                            \
+        return real_##Name Args;                    \
     }
 LC_COUNTED(glGenTextures, void, (GLsizei n, GLuint* t), (n, t))
 LC_COUNTED(glGenBuffers, void, (GLsizei n, GLuint* b), (n, b))
@@ -368,16 +369,18 @@ LC_COUNTED(glRenderbufferStorage, void, (GLenum t, GLenum f, GLsizei w, GLsizei 
 
 lc_gl_proc counting_loader(void* platform, const char* name) {
     const lc_gl_proc real = lc_platform_get_proc_address(platform, name);
-#define LC_WRAP(Name)                                                 \
-    if (std::strcmp(name, #Name) == 0) {                              \
+#define LC_WRAP(Name)                                                \
+    if (std::strcmp(name, #Name) == 0) {                             \
         real_##Name = reinterpret_cast<decltype(real_##Name)>(real); \
-        return reinterpret_cast<lc_gl_proc>(counted_##Name);          \
+        return reinterpret_cast<lc_gl_proc>(counted_##Name);         \
     }
+    // clang-format off
     LC_WRAP(glGenTextures) LC_WRAP(glGenBuffers) LC_WRAP(glGenFramebuffers) LC_WRAP(glGenRenderbuffers)
     LC_WRAP(glGenVertexArrays) LC_WRAP(glCreateProgram) LC_WRAP(glCreateShader) LC_WRAP(glTexImage2D)
     LC_WRAP(glBufferData) LC_WRAP(glRenderbufferStorage)
 #undef LC_WRAP
     return real;
+    // clang-format on
 }
 
 class ShadowFrames : public Shadows {
@@ -408,8 +411,10 @@ TEST_P(ShadowFrames, MovingTheLightBuildsAndAllocatesNothing) {
     for (int i = 1; i <= 10; ++i) frame(i);
     EXPECT_EQ(ctx_->programs.built_count(), programs);
     EXPECT_EQ(g_allocations, allocations) << "GL objects or storage made while the light moved";
-    std::printf("[ measured ] 10 frames of a moving light and caster: %zu programs before and after, "
-                "%d GL allocations during\n", programs, g_allocations - allocations);
+    std::printf(
+        "[ measured ] 10 frames of a moving light and caster: %zu programs before and after, "
+        "%d GL allocations during\n",
+        programs, g_allocations - allocations);
 }
 
 // Bad light input gets the documented error and one log line.

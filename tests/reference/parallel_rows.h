@@ -43,8 +43,6 @@ void for_each_row(uint32_t rows, const RowFunction& row_function) {
 }
 
 // round(clamp(v, 0, 1) * 255), as a UNORM8 render target stores it.
-inline uint8_t to_unorm8(float v) {
-    return uint8_t(std::lround(glm::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
+inline uint8_t to_unorm8(float v) { return uint8_t(std::lround(glm::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
 }  // namespace lc_ref::detail

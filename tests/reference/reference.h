@@ -112,11 +112,11 @@ struct Image {
 // What to follow after the primary ray hits a surface of `surfaces`.
 struct SecondaryRay {
     enum class Kind {
-        kReflection,       // reflect(D, N), traced in the environment
-        kRefraction,       // one interface: refract(D, N, eta) from the hit, traced in the
-                           // environment; total internal reflection gives the reflection
-        kTwoInterfaces     // a solid: refract in, find the exit through `surfaces`, refract
-                           // out (internal reflections followed up to max_bounces), then trace
+        kReflection,    // reflect(D, N), traced in the environment
+        kRefraction,    // one interface: refract(D, N, eta) from the hit, traced in the
+                        // environment; total internal reflection gives the reflection
+        kTwoInterfaces  // a solid: refract in, find the exit through `surfaces`, refract
+                        // out (internal reflections followed up to max_bounces), then trace
     };
     Kind kind = Kind::kReflection;
     // Index of refraction of the surface's inside relative to the side the
@@ -159,10 +159,10 @@ float light_visibility(const Scene& occluders, glm::vec3 point, glm::vec3 normal
 // cleanly where an interpolated normal may point into it.
 struct LightImage {
     uint32_t width = 0, height = 0;
-    std::vector<float> visibility;      // 0..1; 0 where mask is 0
-    std::vector<float> n_dot_l;         // max(dot(N, unit(L - P)), 0); 0 where mask is 0
-    std::vector<glm::vec3> position;    // world-space hit point
-    std::vector<uint8_t> mask;          // 1 where the primary ray hit `receivers`
+    std::vector<float> visibility;    // 0..1; 0 where mask is 0
+    std::vector<float> n_dot_l;       // max(dot(N, unit(L - P)), 0); 0 where mask is 0
+    std::vector<glm::vec3> position;  // world-space hit point
+    std::vector<uint8_t> mask;        // 1 where the primary ray hit `receivers`
     // The diffuse term a white surface, white light of intensity 1 and no ambient give:
     // n_dot_l * visibility, per pixel.
     std::vector<float> diffuse() const;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "reference/reference.h"
 
@@ -48,13 +48,15 @@ Mesh square_facing(glm::vec3 centre, glm::vec3 normal, float half, glm::vec3 col
 
 // A closed box room of half size `half` around `centre`; wall f (outward axis kAxes[f]) faces inward.
 void add_room(Scene& scene, glm::vec3 centre = glm::vec3(0.0f), float half = kRoomHalf) {
-    for (int f = 0; f < 6; ++f) scene.add_mesh(square_facing(centre + half * kAxes[f], -kAxes[f], half, kWallColors[f]));
+    for (int f = 0; f < 6; ++f)
+        scene.add_mesh(square_facing(centre + half * kAxes[f], -kAxes[f], half, kWallColors[f]));
 }
 
 // The room with its far (-Z) wall in 4 x 4 tiles of distinct colours, so that rays bent a little
 // further toward or away from the far wall see a different colour.
 void add_tiled_room(Scene& scene) {
-    for (int f = 0; f < 5; ++f) scene.add_mesh(square_facing(kRoomHalf * kAxes[f], -kAxes[f], kRoomHalf, kWallColors[f]));
+    for (int f = 0; f < 5; ++f)
+        scene.add_mesh(square_facing(kRoomHalf * kAxes[f], -kAxes[f], kRoomHalf, kWallColors[f]));
     const float tile_half = kRoomHalf / 4.0f;
     for (int j = 0; j < 4; ++j) {
         for (int i = 0; i < 4; ++i) {
@@ -124,8 +126,8 @@ View look_at(glm::vec3 eye, glm::vec3 target, float fov_degrees, uint32_t size) 
     View view;
     view.eye = eye;
     view.width = view.height = size;
-    view.view_projection = glm::perspective(glm::radians(fov_degrees), 1.0f, 0.1f, 20.0f) *
-                           glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+    view.view_projection =
+        glm::perspective(glm::radians(fov_degrees), 1.0f, 0.1f, 20.0f) * glm::lookAt(eye, target, glm::vec3(0, 1, 0));
     return view;
 }
 
@@ -181,7 +183,9 @@ TEST(SampleLinear, TexelCentresAverageAndWrapModes) {
 
 TEST(Intersect, QuadHitsBackFacesMissesAndInterpolation) {
     Mesh mesh = quad({0, 0, -2}, {1, 0, 0}, {0, 1, 0});  // faces +z
-    const glm::vec3 normals[4] = {{0, 0, 1}, glm::normalize(glm::vec3(1, 0, 1)), glm::normalize(glm::vec3(0, 1, 1)),
+    const glm::vec3 normals[4] = {{0, 0, 1},
+                                  glm::normalize(glm::vec3(1, 0, 1)),
+                                  glm::normalize(glm::vec3(0, 1, 1)),
                                   glm::normalize(glm::vec3(-1, 0, 1))};
     mesh.normals.assign(normals, normals + 4);
     Scene scene;
@@ -398,8 +402,8 @@ SecondaryRay refraction(float ior, SecondaryRay::Kind kind = SecondaryRay::Kind:
 
 // Pixels of `image` whose colour differs from what `surfaces` then `environment` show along the primary ray
 // unbent; `masked` gets the number of masked pixels.
-int differs_from_straight_through(const Image& image, const Scene& surfaces, const Scene& environment,
-                                  const View& view, int* masked) {
+int differs_from_straight_through(const Image& image, const Scene& surfaces, const Scene& environment, const View& view,
+                                  int* masked) {
     int differ = 0;
     *masked = 0;
     for (uint32_t y = 0; y < view.height; ++y) {
@@ -428,13 +432,16 @@ TEST(Trace, RefractionThroughAWaterSurface) {
     EXPECT_GT(differs_from_straight_through(water, scene.water, scene.room, above, &masked), masked / 5);
     // Snell's law at the plane, worked out on the test side.
     int callable = 0;
-    const double matching = fraction_matching(water, [&](uint32_t x, uint32_t y, glm::vec3* color) {
+    const double matching = fraction_matching(
+        water,
+        [&](uint32_t x, uint32_t y, glm::vec3* color) {
         const glm::vec3 d = pixel_direction(above, x, y);
         if (d.y >= 0.0f) return false;
         const glm::vec3 p = above.eye + (-above.eye.y / d.y) * d;
         if (std::max(std::abs(p.x), std::abs(p.z)) > 1.85f) return false;  // near or past the water's edge
         return tiled_room_color(p, glm::refract(d, glm::vec3(0, 1, 0), 1.0f / 1.33f), color);
-    }, &callable);
+        },
+        &callable);
     EXPECT_GT(callable, 500);
     EXPECT_EQ(matching, 1.0);
 
@@ -444,7 +451,8 @@ TEST(Trace, RefractionThroughAWaterSurface) {
     const float elevation = glm::radians(15.0f);
     const View below = look_at(eye, eye + glm::vec3(0, std::sin(elevation), -std::cos(elevation)), 30.0f, 48);
     const Image under = lc_ref::trace(scene.water, scene.room, below, refraction(1.33f));
-    const Image mirror = lc_ref::trace(scene.water, scene.room, below, refraction(1.0f, SecondaryRay::Kind::kReflection));
+    const Image mirror =
+        lc_ref::trace(scene.water, scene.room, below, refraction(1.0f, SecondaryRay::Kind::kReflection));
     const Image through = lc_ref::trace(scene.water, scene.room, below, refraction(1.0f));
     ASSERT_GT(masked_count(under), 200u);
     EXPECT_EQ(under.mask, mirror.mask);
@@ -518,7 +526,9 @@ TEST(Trace, TwoInterfacesThroughAGlassSphere) {
     // The tessellated sphere bends rays a little differently, so compare away from the silhouette and allow a few
     // pixels whose far-wall hit lands on the other side of a seam.
     int callable = 0;
-    const double matching = fraction_matching(lens, [&](uint32_t x, uint32_t y, glm::vec3* color) {
+    const double matching = fraction_matching(
+        lens,
+        [&](uint32_t x, uint32_t y, glm::vec3* color) {
         const glm::vec3 d = pixel_direction(view, x, y);
         const float b = glm::dot(view.eye, d), c = glm::dot(view.eye, view.eye) - 0.25f;
         if (b * b - c <= 0.0f) return false;
@@ -529,7 +539,8 @@ TEST(Trace, TwoInterfacesThroughAGlassSphere) {
         const glm::vec3 exit = entry - 2.0f * glm::dot(entry, inside) * inside;
         const glm::vec3 out = glm::refract(inside, -exit / 0.5f, 1.5f);
         return tiled_room_color(exit, out, color, 0.05f);
-    }, &callable);
+        },
+        &callable);
     EXPECT_GT(callable, 200);
     EXPECT_GT(matching, 0.99);
 }
@@ -614,8 +625,8 @@ TEST(LightVisibility, WindowLetsLightOntoTheFloorWhereGeometrySays) {
     // too, so a shadow ray that hit its own start would show.
     Scene occluders;
     const auto wall_piece = [&](float y0, float y1, float z0, float z1) {
-        occluders.add_mesh(quad({0, 0.5f * (y0 + y1), 0.5f * (z0 + z1)}, {0, 0.5f * (y1 - y0), 0},
-                                {0, 0, 0.5f * (z1 - z0)}));
+        occluders.add_mesh(
+            quad({0, 0.5f * (y0 + y1), 0.5f * (z0 + z1)}, {0, 0.5f * (y1 - y0), 0}, {0, 0, 0.5f * (z1 - z0)}));
     };
     wall_piece(0, 1, -3, 3);
     wall_piece(2, 4.5f, -3, 3);
@@ -726,8 +737,7 @@ TEST(TraceLight, MatchesLightVisibilityAtItsPixels) {
     EXPECT_EQ(lc_ref::trace_light(floor, occluders, view, light).visibility, image.visibility)
         << "deterministic whatever the thread schedule";
     EXPECT_THROW(lc_ref::trace_light(floor, occluders, view, Light{{0, 3, 0}, -1.0f}), std::invalid_argument);
-    EXPECT_THROW(lc_ref::light_visibility(occluders, {0, 0, 0}, kUp, Light{{0, 3, 0}, 0.5f, 0}),
-                 std::invalid_argument);
+    EXPECT_THROW(lc_ref::light_visibility(occluders, {0, 0, 0}, kUp, Light{{0, 3, 0}, 0.5f, 0}), std::invalid_argument);
 }
 
 // square_facing cut into n x n quads in one mesh: the same surface in 2 n^2 triangles.
@@ -739,8 +749,8 @@ Mesh tessellated_square(glm::vec3 centre, glm::vec3 normal, float half, int n) {
     Mesh mesh;
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-            const Mesh piece = quad(centre + cell * (float(2 * i + 1 - n) * u + float(2 * j + 1 - n) * v), cell * u,
-                                    cell * v);
+            const Mesh piece =
+                quad(centre + cell * (float(2 * i + 1 - n) * u + float(2 * j + 1 - n) * v), cell * u, cell * v);
             const uint32_t first = uint32_t(mesh.positions.size());
             mesh.positions.insert(mesh.positions.end(), piece.positions.begin(), piece.positions.end());
             for (uint32_t index : piece.indices) mesh.indices.push_back(first + index);

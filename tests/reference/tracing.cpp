@@ -27,9 +27,7 @@ bool refract_glsl(glm::vec3 incident, glm::vec3 normal, float eta, glm::vec3* re
 }
 
 // Relative index for crossing `hit`: `ior` is inside over outside, and front faces face outside.
-float crossing_eta(const Hit& hit, float ior) {
-    return hit.front_face ? 1.0f / ior : ior;
-}
+float crossing_eta(const Hit& hit, float ior) { return hit.front_face ? 1.0f / ior : ior; }
 
 // A ray travelling inside the solid `surfaces` from `origin`: find where it
 // leaves, refracting out or reflecting internally (at most max_bounces times;

@@ -51,7 +51,8 @@ TEST_P(ProgramBuild, CompileFailureNamesTheVariantAndCarriesTheDriverLog) {
     GlApi gl;
     ASSERT_TRUE(load(&gl));
     const std::string vertex = lc::detail::variant_source(0, lc::detail::ShaderStage::kVertex);
-    const std::string broken = "#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = undeclared_thing; }\n";
+    const std::string broken =
+        "#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = undeclared_thing; }\n";
     EXPECT_EQ(lc::detail::link_program(gl, logger(), "test-broken", vertex, broken), 0u);
     ASSERT_EQ(log_.count(LC_LOG_ERROR), 1);
     const std::string line = log_.errors();

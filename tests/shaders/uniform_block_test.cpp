@@ -33,8 +33,8 @@ void expect_layout(const GlApi& gl, GLuint program, GLuint index, const UniformB
     EXPECT_EQ(size_t(size), block.size) << variant << ": " << block.glsl_name << " size";
     GLint active = 0;
     gl.GetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS, &active);
-    EXPECT_EQ(active, block.member_count) << variant << ": " << block.glsl_name
-                                          << " has members the C++ table does not list (or lacks some)";
+    EXPECT_EQ(active, block.member_count)
+        << variant << ": " << block.glsl_name << " has members the C++ table does not list (or lacks some)";
     for (int m = 0; m < block.member_count; ++m) {
         const BlockMember& member = block.members[m];
         GLuint uniform = GL_INVALID_INDEX;

@@ -53,7 +53,8 @@ std::vector<std::pair<std::string, glm::dvec3>> directions() {
         d.push_back({"diagonal", glm::normalize(glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1))});
     std::mt19937 random(20261213);
     std::normal_distribution<double> normal;
-    for (int i = 0; i < 12; ++i) d.push_back({"random", glm::normalize(glm::dvec3(normal(random), normal(random), normal(random)))});
+    for (int i = 0; i < 12; ++i)
+        d.push_back({"random", glm::normalize(glm::dvec3(normal(random), normal(random), normal(random)))});
     // Refracted rays for index ratios 0.5 to 2, reflected on total internal reflection.
     for (double eta : {0.5, 0.75, 1.0, 1.33, 1.5, 2.0}) {
         const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 1.0, -0.2));
@@ -135,7 +136,8 @@ glm::dvec3 exact_direction(const Case& c, double inside_margin) {
 
 double angle_in_texels(glm::dvec3 a, glm::dvec3 b) {
     const double la = glm::length(a), lb = glm::length(b);
-    if (!std::isfinite(la) || !std::isfinite(lb) || la == 0.0 || lb == 0.0) return std::numeric_limits<double>::infinity();
+    if (!std::isfinite(la) || !std::isfinite(lb) || la == 0.0 || lb == 0.0)
+        return std::numeric_limits<double>::infinity();
     const double angle = std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
     const double texel = (3.14159265358979323846 / 2.0) / 256.0;
     return angle / texel;

@@ -14,13 +14,13 @@
 namespace lc_stability {
 
 struct Case {
-    std::string group;               // e.g. "zero components", "1 mm box", "offset 1e5"
-    glm::dvec3 box_min, box_max;     // world space
-    glm::dvec3 capture;              // inside the box
-    glm::dvec3 point;                // the shaded point; may be on or outside the box
-    glm::dvec3 direction;            // the ray leaving it (reflected or refracted), unit or exactly axial
-    double aspect = 1.0;             // largest / smallest box extent
-    double offset = 0.0;             // distance of the box from the world origin
+    std::string group;            // e.g. "zero components", "1 mm box", "offset 1e5"
+    glm::dvec3 box_min, box_max;  // world space
+    glm::dvec3 capture;           // inside the box
+    glm::dvec3 point;             // the shaded point; may be on or outside the box
+    glm::dvec3 direction;         // the ray leaving it (reflected or refracted), unit or exactly axial
+    double aspect = 1.0;          // largest / smallest box extent
+    double offset = 0.0;          // distance of the box from the world origin
 };
 
 // Every case, in a fixed order.

@@ -53,8 +53,8 @@ lc::detail::ProbeSpace probe_box(const Case& c) {
 template <typename T>
 glm::dvec3 robust_direction(const Case& c) {
     const lc::detail::ProbeSpace b = probe_box<T>(c);
-    return from(lc::detail::box_lookup_direction(to<T>(b.to_probe(c.point)), to<T>(c.direction),
-                                                 to<T>(b.axis_scale), to<T>(b.box_min), to<T>(b.box_max), to<T>(b.clamp_min),
+    return from(lc::detail::box_lookup_direction(to<T>(b.to_probe(c.point)), to<T>(c.direction), to<T>(b.axis_scale),
+                                                 to<T>(b.box_min), to<T>(b.box_max), to<T>(b.clamp_min),
                                                  to<T>(b.clamp_max), T(direction_epsilon<T>())));
 }
 
@@ -68,8 +68,8 @@ glm::dvec3 robust_shadow_direction(const Case& c, double light_distance, double*
     const glm::dvec3 light = c.point + glm::normalize(c.direction) * (light_distance * b.largest_half_extent);
     T travelled(0);
     const glm::dvec3 direction = from(lc::detail::shadow_lookup_direction(
-        to<T>(b.to_probe(c.point)), to<T>(b.to_probe(light)), to<T>(b.axis_scale),
-        to<T>(b.box_min), to<T>(b.box_max), to<T>(b.clamp_min), to<T>(b.clamp_max), T(direction_epsilon<T>()), &travelled));
+        to<T>(b.to_probe(c.point)), to<T>(b.to_probe(light)), to<T>(b.axis_scale), to<T>(b.box_min), to<T>(b.box_max),
+        to<T>(b.clamp_min), to<T>(b.clamp_max), T(direction_epsilon<T>()), &travelled));
     *distance = double(travelled);
     return direction;
 }

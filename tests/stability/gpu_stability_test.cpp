@@ -15,9 +15,9 @@ namespace {
 
 using lc::detail::Half;
 
-constexpr int kAttributes = 7;      // p, ray, axis scale, box min, box max, clamp min, clamp max
-constexpr int kCasesPerRow = 128;   // in the input texture, kAttributes texels per case
-constexpr uint32_t kImage = 160;    // output: kImage^2 >= the matrix's cases
+constexpr int kAttributes = 7;     // p, ray, axis scale, box min, box max, clamp min, clamp max
+constexpr int kCasesPerRow = 128;  // in the input texture, kAttributes texels per case
+constexpr uint32_t kImage = 160;   // output: kImage^2 >= the matrix's cases
 
 // The probe-space inputs of a case, as the CPU and vertex stage hand them
 // to the fragment stage (see robust_direction), rounded to T.
@@ -81,11 +81,12 @@ protected:
         defines += "#define ATTRIBUTES " + std::to_string(kAttributes) + "\n#define CASES_PER_ROW " +
                    std::to_string(kCasesPerRow) + "\n#define IMAGE " + std::to_string(kImage) + "\n#define CASES " +
                    std::to_string(cases.size()) + "\n";
-        const std::string fragment = defines + lc::detail::embedded_shader("lc_local_correction.glsl") + kFragmentShader;
+        const std::string fragment =
+            defines + lc::detail::embedded_shader("lc_local_correction.glsl") + kFragmentShader;
         const std::string vertex = "#version 300 es\n" + std::string(kVertexShader);
         const lc::detail::Logger logger{lc_test::LogCapture::callback, &log_};
-        const GLuint program = lc::detail::link_program(gl, logger, fp16 ? "stability-fp16" : "stability-fp32",
-                                                        vertex, fragment);
+        const GLuint program =
+            lc::detail::link_program(gl, logger, fp16 ? "stability-fp16" : "stability-fp32", vertex, fragment);
         EXPECT_NE(program, 0u) << log_.errors();
         if (!program) return {};
 
@@ -95,7 +96,8 @@ protected:
         for (size_t i = 0; i < cases.size(); ++i) {
             const auto inputs = fragment_inputs<T>(cases[i]);
             for (int k = 0; k < kAttributes; ++k)
-                for (int c = 0; c < 3; ++c) texels[(i * kAttributes + size_t(k)) * 4 + size_t(c)] = inputs[size_t(k)][c];
+                for (int c = 0; c < 3; ++c)
+                    texels[(i * kAttributes + size_t(k)) * 4 + size_t(c)] = inputs[size_t(k)][c];
         }
         GLuint texture = 0, vertex_array = 0;
         gl.GenTextures(1, &texture);
@@ -144,10 +146,12 @@ TEST_P(GpuStability, Fp32IsFiniteAndEqualsTheMirror) {
             continue;
         }
         worst_vs_mirror = std::max(worst_vs_mirror, e);
-        worst_vs_exact = std::max(worst_vs_exact, angle_in_texels(gpu[i], exact_direction(cases[i], inside_margin<float>())));
+        worst_vs_exact =
+            std::max(worst_vs_exact, angle_in_texels(gpu[i], exact_direction(cases[i], inside_margin<float>())));
     }
-    std::printf("[ measured ] GPU fp32: %zu cases, %zu non-finite, worst %.3g texels from the mirror, %.3g from exact\n",
-                cases.size(), non_finite, worst_vs_mirror, worst_vs_exact);
+    std::printf(
+        "[ measured ] GPU fp32: %zu cases, %zu non-finite, worst %.3g texels from the mirror, %.3g from exact\n",
+        cases.size(), non_finite, worst_vs_mirror, worst_vs_exact);
     EXPECT_EQ(non_finite, 0u);
     EXPECT_LE(worst_vs_mirror, 0.01);
     EXPECT_LE(worst_vs_exact, 0.5);
@@ -166,11 +170,13 @@ TEST_P(GpuStability, Fp16EmulationIsFiniteAndWithinOneTexel) {
             continue;
         }
         worst_vs_mirror = std::max(worst_vs_mirror, e);
-        worst_vs_exact = std::max(worst_vs_exact, angle_in_texels(gpu[i], exact_direction(cases[i], inside_margin<Half>())));
+        worst_vs_exact =
+            std::max(worst_vs_exact, angle_in_texels(gpu[i], exact_direction(cases[i], inside_margin<Half>())));
     }
-    std::printf("[ measured ] GPU fp16 emulation: %zu cases, %zu non-finite, worst %.3g texels from the Half mirror, "
-                "%.3g from exact\n",
-                cases.size(), non_finite, worst_vs_mirror, worst_vs_exact);
+    std::printf(
+        "[ measured ] GPU fp16 emulation: %zu cases, %zu non-finite, worst %.3g texels from the Half mirror, "
+        "%.3g from exact\n",
+        cases.size(), non_finite, worst_vs_mirror, worst_vs_exact);
     EXPECT_EQ(non_finite, 0u);
     EXPECT_LE(worst_vs_exact, 1.0);
 }

@@ -51,13 +51,11 @@ Tally tally(glm::dvec3 (*formulation)(const Case&), const std::function<bool(con
 bool everywhere(const Case&) { return true; }
 
 void print(const char* name, const Tally& t) {
-    std::printf("[ measured ] %-34s %6zu cases, %5zu non-finite, worst %.3g texels at %s\n", name, t.cases, t.non_finite,
-                t.worst, t.worst_group.c_str());
+    std::printf("[ measured ] %-34s %6zu cases, %5zu non-finite, worst %.3g texels at %s\n", name, t.cases,
+                t.non_finite, t.worst, t.worst_group.c_str());
 }
 
-TEST(Stability, MatrixCoversTheExtremes) {
-    EXPECT_GT(matrix().size(), 10000u);
-}
+TEST(Stability, MatrixCoversTheExtremes) { EXPECT_GT(matrix().size(), 10000u); }
 
 TEST(Stability, RobustFp32IsFiniteAndWithinHalfATexelEverywhere) {
     const Tally t = tally<float>(robust_direction<float>, everywhere);
@@ -100,8 +98,10 @@ void expect_shadow_lookup_sound(const char* name, double light_distance, double 
         worst_distance = std::max(worst_distance, error);
         off_distance += error > distance_tolerance;
     }
-    std::printf("[ measured ] %-34s light %g half-extents away: %zu non-finite, worst %.3g texels, "
-                "distance within %.2g half-extents\n", name, light_distance, non_finite, worst, worst_distance);
+    std::printf(
+        "[ measured ] %-34s light %g half-extents away: %zu non-finite, worst %.3g texels, "
+        "distance within %.2g half-extents\n",
+        name, light_distance, non_finite, worst, worst_distance);
     EXPECT_EQ(non_finite, 0u);
     EXPECT_EQ(off_exit, 0u) << "worst " << worst << " texels";
     EXPECT_EQ(off_distance, 0u) << "worst " << worst_distance;
@@ -129,15 +129,16 @@ bool in_group(const Case& c, const char* words) { return c.group.find(words) != 
 TEST(Stability, NaiveFp32BreaksOnFacesWithZeroComponentsAndOutside) {
     print("naive fp32", tally<float>(naive_direction<float>, everywhere));
     // On a face with a zero component: (face - p) / 0 = 0 / 0 = NaN.
-    const Tally on_face = tally<float>(naive_direction<float>, [](const Case& c) {
-        return in_group(c, "on a face / axial, signed zeros");
-    });
+    const Tally on_face = tally<float>(naive_direction<float>,
+                                       [](const Case& c) { return in_group(c, "on a face / axial, signed zeros"); });
     EXPECT_GT(on_face.non_finite, on_face.cases / 10) << "of " << on_face.cases;
     // Outside the box the slabs behind the point win: a mirrored, wrong lookup.
-    const Tally outside = tally<float>(naive_direction<float>, [](const Case& c) { return in_group(c, "far outside"); });
+    const Tally outside =
+        tally<float>(naive_direction<float>, [](const Case& c) { return in_group(c, "far outside"); });
     EXPECT_GT(outside.worst, 100.0);
     // The robust formulation on the same cases, for contrast.
-    EXPECT_EQ(tally<float>(robust_direction<float>, [](const Case& c) { return in_group(c, "on a face"); }).non_finite, 0u);
+    EXPECT_EQ(tally<float>(robust_direction<float>, [](const Case& c) { return in_group(c, "on a face"); }).non_finite,
+              0u);
 }
 
 TEST(Stability, NaiveFp16BreaksFarFromTheOrigin) {
@@ -146,9 +147,8 @@ TEST(Stability, NaiveFp16BreaksFarFromTheOrigin) {
     const Tally far = tally<Half>(naive_direction<Half>, [](const Case& c) { return c.offset == 1e5; });
     EXPECT_EQ(far.non_finite, far.cases);
     // At 1e3 fp16 still holds the coordinates, but not their differences.
-    const Tally mid = tally<Half>(naive_direction<Half>, [](const Case& c) {
-        return c.offset == 1e3 && in_group(c, "random");
-    });
+    const Tally mid =
+        tally<Half>(naive_direction<Half>, [](const Case& c) { return c.offset == 1e3 && in_group(c, "random"); });
     EXPECT_GT(mid.worst, 10.0);
     const Tally robust_far = tally<Half>(robust_direction<Half>, [](const Case& c) { return c.offset == 1e5; });
     EXPECT_EQ(robust_far.non_finite, 0u);

@@ -77,7 +77,8 @@ protected:
     LogCapture log_;
 };
 
-#define LC_INSTANTIATE_GL_TEST(suite) \
-    INSTANTIATE_TEST_SUITE_P(Backends, suite, testing::ValuesIn(lc_test::gl_test_backends()), lc_test::backend_test_name)
+#define LC_INSTANTIATE_GL_TEST(suite)                                                         \
+    INSTANTIATE_TEST_SUITE_P(Backends, suite, testing::ValuesIn(lc_test::gl_test_backends()), \
+                             lc_test::backend_test_name)
 
 }  // namespace lc_test

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "render/draw.h"
 #include "math/local_correction.h"
+#include "render/draw.h"
 
 namespace lc_test {
 

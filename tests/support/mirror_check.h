@@ -13,10 +13,10 @@
 namespace lc_test {
 
 struct MirrorCheck {
-    size_t fragments = 0;      // covered pixels compared
-    double max_relative = 0;   // largest |gpu - mirror| / |mirror|
-    size_t non_finite = 0;     // fragments where the GPU wrote NaN or inf
-    std::string error;         // a failed call, if any
+    size_t fragments = 0;     // covered pixels compared
+    double max_relative = 0;  // largest |gpu - mirror| / |mirror|
+    size_t non_finite = 0;    // fragments where the GPU wrote NaN or inf
+    std::string error;        // a failed call, if any
 };
 
 // Draws `draw` (whose material's probe is the room's box probe) four times

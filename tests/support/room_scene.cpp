@@ -18,9 +18,11 @@ lc_ref::Texture wall_texture(int wall) {
         for (int x = 0; x < 128; ++x) {
             const bool checker = ((x / 16) + (y / 16)) % 2;
             const bool line = (x % 32) < 2 || (y % 32) < 2;
-            glm::vec3 c = hues[wall] * (checker ? 1.0f : 0.6f) + glm::vec3(0.15f * x / 127.0f, 0.0f, 0.15f * y / 127.0f);
+            glm::vec3 c =
+                hues[wall] * (checker ? 1.0f : 0.6f) + glm::vec3(0.15f * x / 127.0f, 0.0f, 0.15f * y / 127.0f);
             if (line) c *= 0.25f;
-            for (int i = 0; i < 3; ++i) t.rgba8[(y * 128 + x) * 4 + i] = uint8_t(std::lround(glm::clamp(c[i], 0.0f, 1.0f) * 255.0f));
+            for (int i = 0; i < 3; ++i)
+                t.rgba8[(y * 128 + x) * 4 + i] = uint8_t(std::lround(glm::clamp(c[i], 0.0f, 1.0f) * 255.0f));
             t.rgba8[(y * 128 + x) * 4 + 3] = 255;
         }
     }

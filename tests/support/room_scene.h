@@ -34,8 +34,8 @@ void add_room_walls(const Room& room, lc_ref::Scene* environment);
 lc_ref::Mesh quad(glm::vec3 origin, glm::vec3 u, glm::vec3 v);
 
 // Surfaces placed in the room, as triangle meshes with smooth normals.
-lc_ref::Mesh floor_mirror(const Room& room);   // a quad a little above the floor, facing +y
-lc_ref::Mesh wall_mirror(const Room& room);    // a quad a little in front of the +x wall, facing -x
+lc_ref::Mesh floor_mirror(const Room& room);  // a quad a little above the floor, facing +y
+lc_ref::Mesh wall_mirror(const Room& room);   // a quad a little in front of the +x wall, facing -x
 lc_ref::Mesh sphere(glm::vec3 centre, float radius, int rings = 48, int segments = 96);
 lc_ref::Mesh water_plane(const Room& room, float height);  // spans the room, facing +y
 

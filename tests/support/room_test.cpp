@@ -82,7 +82,8 @@ void RoomTest::expect_local_beats_infinite(const std::string& view, const lc_ref
         write_failure_images(current_test_file_name() + "." + view + ".local", local, expected.image);
         write_failure_images(current_test_file_name() + "." + view + ".infinite", infinite, expected.image);
     }
-    ASSERT_GT(e_local.pixels, size_t(size_) * size_ / 20) << view << ": the surface should fill a good part of the view";
+    ASSERT_GT(e_local.pixels, size_t(size_) * size_ / 20)
+        << view << ": the surface should fill a good part of the view";
     const bool ok = e_local.mean <= kMaxMean && e_local.p99 <= kMaxP99;
     EXPECT_TRUE(ok) << view << ": local correction vs ground truth: " << describe(e_local) << "; images in "
                     << write_failure_images(current_test_file_name() + "." + view, local, expected.image);

@@ -38,8 +38,8 @@ lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const 
 // pixel next to one of the other class is left out, so the one-pixel band
 // where rasterization and the tracer's pixel centres may differ is not judged.
 struct Agreement {
-    double fraction = 0.0;       // of the judged pixels, classified alike
-    double truth_lit = 0.0;      // of the judged pixels, lit in the truth
+    double fraction = 0.0;   // of the judged pixels, classified alike
+    double truth_lit = 0.0;  // of the judged pixels, lit in the truth
     size_t judged = 0;
 };
 // `visibility` of the draw is its value / N.L; lit means visibility > 0.5.

@@ -26,12 +26,12 @@ constexpr int kPosX = 0, kPosZ = 4;
 // of the module's tables.
 glm::dvec3 face_direction(int face, double sc, double tc) {
     switch (face) {
-    case 0: return {1, -tc, -sc};
-    case 1: return {-1, -tc, sc};
-    case 2: return {sc, 1, tc};
-    case 3: return {sc, -1, -tc};
-    case 4: return {sc, -tc, 1};
-    default: return {-sc, -tc, -1};
+        case 0: return {1, -tc, -sc};
+        case 1: return {-1, -tc, sc};
+        case 2: return {sc, 1, tc};
+        case 3: return {sc, -1, -tc};
+        case 4: return {sc, -tc, 1};
+        default: return {-sc, -tc, -1};
     }
 }
 

@@ -58,8 +58,8 @@ TEST(LocalCorrection, FloatAgreesWithDoubleOnAGrid) {
         const dvec3 exact = exit_point(p, d);
         glm::vec3 cmin, cmax;
         box_clamp_bounds(glm::vec3(-1), glm::vec3(1), kInsideMargin, &cmin, &cmax);
-        const glm::vec3 single = box_exit_point(glm::vec3(p), glm::vec3(d), glm::vec3(-1), glm::vec3(1), cmin, cmax,
-                                                kDirectionEpsilon);
+        const glm::vec3 single =
+            box_exit_point(glm::vec3(p), glm::vec3(d), glm::vec3(-1), glm::vec3(1), cmin, cmax, kDirectionEpsilon);
         worst = std::max(worst, glm::length(dvec3(single) - exact));
     }
     EXPECT_LT(worst, 1e-5);

@@ -90,11 +90,11 @@ TEST_F(VariantKeyTest, EachFeatureSetsItsBit) {
 // Values a draw sets for a feature it does not use leave no bit behind.
 TEST_F(VariantKeyTest, FeaturesADrawDoesNotUseAreNotInItsKey) {
     ResolvedDraw d = draw;
-    d.desc.material.ior = 1.5f;               // refraction, Fresnel ...
+    d.desc.material.ior = 1.5f;  // refraction, Fresnel ...
     d.desc.material.fresnel = LC_FRESNEL_SCHLICK;
-    d.desc.material.roughness = 0.7f;         // ... roughness ...
+    d.desc.material.roughness = 0.7f;                       // ... roughness ...
     d.desc.material.correction = LC_CORRECTION_PER_VERTEX;  // ... and the correction knob, all without a probe
-    d.desc.ambient[0] = 0.3f;                 // ambient without a light
+    d.desc.ambient[0] = 0.3f;                               // ambient without a light
     EXPECT_EQ(variant_key(d), 0u);
 
     d = with_environment(infinite);

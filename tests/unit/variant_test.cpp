@@ -85,7 +85,8 @@ TEST(Variants, ShaderMacrosAreTheVariantTableWithItsStageFlags) {
             EXPECT_TRUE(flagged.count(name) || not_variant_bits.count(name))
                 << name << " is tested in the " << stage_name << " stage but is no row flagged for it";
         for (const std::string& name : flagged)
-            EXPECT_TRUE(tested.count(name)) << name << " is flagged for the " << stage_name << " stage, which never tests it";
+            EXPECT_TRUE(tested.count(name))
+                << name << " is flagged for the " << stage_name << " stage, which never tests it";
     }
 }
 
@@ -93,8 +94,7 @@ TEST(Variants, StageKeysKeepOnlyTheBitsAStageReads) {
     // Fresnel only changes the fragment stage: two programs share one vertex stage.
     const VariantKey refract = kVariantEnvironment | kVariantRefraction;
     EXPECT_EQ(stage_key(refract | kVariantFresnel, ShaderStage::kVertex), stage_key(refract, ShaderStage::kVertex));
-    EXPECT_NE(stage_key(refract | kVariantFresnel, ShaderStage::kFragment),
-              stage_key(refract, ShaderStage::kFragment));
+    EXPECT_NE(stage_key(refract | kVariantFresnel, ShaderStage::kFragment), stage_key(refract, ShaderStage::kFragment));
     for (VariantKey key : all_variants())
         for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment})
             EXPECT_EQ(variant_source(key, stage), variant_source(stage_key(key, stage), stage)) << variant_name(key);

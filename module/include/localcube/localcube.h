@@ -147,15 +147,15 @@ LC_API uint32_t lc_api_version(void);
 
 typedef enum lc_result {
     LC_OK = 0,
-    LC_ERROR_INVALID_ARGUMENT,  /* null pointer, NaN or inf, zero or absurd size, bad enum */
-    LC_ERROR_INVALID_HANDLE,    /* id 0, destroyed, or from another context */
-    LC_ERROR_OUT_OF_MEMORY,     /* CPU allocation or GL_OUT_OF_MEMORY */
-    LC_ERROR_LIMIT_REACHED,     /* a resource pool is full (65535 objects of one type) */
-    LC_ERROR_UNSUPPORTED,       /* the GL context lacks a required version, entry point or format */
-    LC_ERROR_SHADER,            /* a shader variant failed to compile or link (info log is logged) */
-    LC_ERROR_GL,                /* an unexpected GL error */
-    LC_ERROR_CONTEXT_LOST,      /* called between lc_context_lost() and lc_context_restored() */
-    LC_ERROR_IO,                /* a file could not be opened, read or decoded (the log names it) */
+    LC_ERROR_INVALID_ARGUMENT, /* null pointer, NaN or inf, zero or absurd size, bad enum */
+    LC_ERROR_INVALID_HANDLE,   /* id 0, destroyed, or from another context */
+    LC_ERROR_OUT_OF_MEMORY,    /* CPU allocation or GL_OUT_OF_MEMORY */
+    LC_ERROR_LIMIT_REACHED,    /* a resource pool is full (65535 objects of one type) */
+    LC_ERROR_UNSUPPORTED,      /* the GL context lacks a required version, entry point or format */
+    LC_ERROR_SHADER,           /* a shader variant failed to compile or link (info log is logged) */
+    LC_ERROR_GL,               /* an unexpected GL error */
+    LC_ERROR_CONTEXT_LOST,     /* called between lc_context_lost() and lc_context_restored() */
+    LC_ERROR_IO,               /* a file could not be opened, read or decoded (the log names it) */
     LC_RESULT_COUNT,
     LC_RESULT_FORCE_32BIT = 0x7FFFFFFF
 } lc_result;
@@ -164,9 +164,9 @@ typedef enum lc_result {
 LC_API const char* lc_result_string(lc_result result);
 
 typedef enum lc_log_level {
-    LC_LOG_ERROR = 0,   /* a call failed; the line says which call and why */
-    LC_LOG_WARNING,     /* a call succeeded but something was adjusted or ignored */
-    LC_LOG_INFO,        /* one-off facts: GL version, programs built */
+    LC_LOG_ERROR = 0, /* a call failed; the line says which call and why */
+    LC_LOG_WARNING,   /* a call succeeded but something was adjusted or ignored */
+    LC_LOG_INFO,      /* one-off facts: GL version, programs built */
     LC_LOG_FORCE_32BIT = 0x7FFFFFFF
 } lc_log_level;
 
@@ -245,18 +245,20 @@ LC_API lc_result lc_context_set_loader(lc_context* ctx, lc_get_proc_address_fn g
 /* Meshes                                                                   */
 /* ------------------------------------------------------------------------ */
 
-typedef struct lc_mesh { uint32_t id; } lc_mesh;
+typedef struct lc_mesh {
+    uint32_t id;
+} lc_mesh;
 
 /* Triangle list geometry. Arrays are copied; the caller may free them after
  * the call. Attributes are tightly packed floats. */
 typedef struct lc_mesh_desc {
-    const float* positions;   /* required: 3 floats per vertex, object space */
-    const float* normals;     /* required: 3 floats per vertex, need not be unit length */
-    const float* texcoords;   /* 2 floats per vertex; 0 = none */
-    uint32_t vertex_count;    /* required, > 0 */
-    const uint32_t* indices;  /* 0 = non-indexed, vertices taken three at a time */
-    uint32_t index_count;     /* with indices: > 0 and a multiple of 3; each index < vertex_count */
-    const char* label;        /* name used in log lines; 0 = "mesh" */
+    const float* positions;  /* required: 3 floats per vertex, object space */
+    const float* normals;    /* required: 3 floats per vertex, need not be unit length */
+    const float* texcoords;  /* 2 floats per vertex; 0 = none */
+    uint32_t vertex_count;   /* required, > 0 */
+    const uint32_t* indices; /* 0 = non-indexed, vertices taken three at a time */
+    uint32_t index_count;    /* with indices: > 0 and a multiple of 3; each index < vertex_count */
+    const char* label;       /* name used in log lines; 0 = "mesh" */
 } lc_mesh_desc;
 
 /* Uploads a mesh. Validation: positions and normals finite, counts as above.
@@ -277,17 +279,19 @@ LC_API lc_result lc_mesh_destroy(lc_context* ctx, lc_mesh mesh);
 /* Cubemaps                                                                 */
 /* ------------------------------------------------------------------------ */
 
-typedef struct lc_cubemap { uint32_t id; } lc_cubemap;
+typedef struct lc_cubemap {
+    uint32_t id;
+} lc_cubemap;
 
 /* The largest side of any image the module takes: cubemap faces, textures,
  * bakes, imports and files. */
 #define LC_MAX_IMAGE_SIZE 16384u
 
 typedef enum lc_pixel_format {
-    LC_FORMAT_RGBA8 = 0,   /* zero: 4 x uint8, normalized */
-    LC_FORMAT_RGBA16F,     /* 4 x IEEE half float (uint16_t bit patterns) */
-    LC_FORMAT_ASTC_4x4,    /* ASTC LDR, 4x4 blocks (8 bits a texel); from files only */
-    LC_FORMAT_ASTC_8x8,    /* ASTC LDR, 8x8 blocks (2 bits a texel); from files only */
+    LC_FORMAT_RGBA8 = 0, /* zero: 4 x uint8, normalized */
+    LC_FORMAT_RGBA16F,   /* 4 x IEEE half float (uint16_t bit patterns) */
+    LC_FORMAT_ASTC_4x4,  /* ASTC LDR, 4x4 blocks (8 bits a texel); from files only */
+    LC_FORMAT_ASTC_8x8,  /* ASTC LDR, 8x8 blocks (2 bits a texel); from files only */
     LC_FORMAT_COUNT,
     LC_FORMAT_FORCE_32BIT = 0x7FFFFFFF
 } lc_pixel_format;
@@ -296,8 +300,12 @@ typedef enum lc_pixel_format {
  * the GL cubemap conventions (OpenGL ES 3.0 §3.8.10): rows top to bottom as
  * glTexImage2D takes them. */
 typedef enum lc_cube_face {
-    LC_FACE_POSITIVE_X = 0, LC_FACE_NEGATIVE_X, LC_FACE_POSITIVE_Y,
-    LC_FACE_NEGATIVE_Y, LC_FACE_POSITIVE_Z, LC_FACE_NEGATIVE_Z,
+    LC_FACE_POSITIVE_X = 0,
+    LC_FACE_NEGATIVE_X,
+    LC_FACE_POSITIVE_Y,
+    LC_FACE_NEGATIVE_Y,
+    LC_FACE_POSITIVE_Z,
+    LC_FACE_NEGATIVE_Z,
     LC_FACE_COUNT,
     LC_FACE_FORCE_32BIT = 0x7FFFFFFF
 } lc_cube_face;
@@ -310,8 +318,8 @@ typedef struct lc_image {
 } lc_image;
 
 typedef enum lc_mip_mode {
-    LC_MIPS_NONE = 0,     /* zero: one level, no mip chain */
-    LC_MIPS_GENERATE,     /* full chain: cubemaps box-filter it on the CPU (kept, saved,
+    LC_MIPS_NONE = 0, /* zero: one level, no mip chain */
+    LC_MIPS_GENERATE, /* full chain: cubemaps box-filter it on the CPU (kept, saved,
                              the same on every driver); 2D textures use glGenerateMipmap */
     /* Cubemaps only: a full chain where level L is level 0 blurred by a
      * Gaussian lobe on the sphere, across face seams, whose width grows
@@ -374,11 +382,11 @@ typedef enum lc_cubemap_layout {
 } lc_cubemap_layout;
 
 typedef struct lc_cubemap_file_desc {
-    lc_cubemap_layout layout;               /* 0 = LC_LAYOUT_SIX_FILES */
-    const char* face_paths[LC_FACE_COUNT];  /* six files, with LC_LAYOUT_SIX_FILES */
-    const char* cross_path;                 /* one file, with a cross layout */
-    lc_mip_mode mips;                       /* 0 = LC_MIPS_NONE */
-    const char* label;                      /* 0 = the first path */
+    lc_cubemap_layout layout;              /* 0 = LC_LAYOUT_SIX_FILES */
+    const char* face_paths[LC_FACE_COUNT]; /* six files, with LC_LAYOUT_SIX_FILES */
+    const char* cross_path;                /* one file, with a cross layout */
+    lc_mip_mode mips;                      /* 0 = LC_MIPS_NONE */
+    const char* label;                     /* 0 = the first path */
 } lc_cubemap_file_desc;
 
 /* Loads a cubemap from PNG, JPEG (any stb_image format) or Radiance HDR
@@ -393,10 +401,10 @@ typedef struct lc_cubemap_file_desc {
 LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_file_desc* desc, lc_cubemap* out);
 
 typedef struct lc_cubemap_import_desc {
-    uint32_t gl_texture;     /* required: a complete GL_TEXTURE_CUBE_MAP texture of the host's */
-    uint32_t size;           /* required: its level-0 face size in pixels */
-    uint32_t mip_levels;     /* levels the host filled; 0 = 1 */
-    const char* label;       /* 0 = "imported cubemap" */
+    uint32_t gl_texture; /* required: a complete GL_TEXTURE_CUBE_MAP texture of the host's */
+    uint32_t size;       /* required: its level-0 face size in pixels */
+    uint32_t mip_levels; /* levels the host filled; 0 = 1 */
+    const char* label;   /* 0 = "imported cubemap" */
 } lc_cubemap_import_desc;
 
 /* Wraps a host's own cubemap texture. The module samples it but never
@@ -420,17 +428,17 @@ LC_API lc_result lc_cubemap_set_import(lc_context* ctx, lc_cubemap cubemap, uint
 typedef void (*lc_progress_fn)(const char* stage, uint32_t done, uint32_t total, void* user);
 
 typedef enum lc_ktx_encoding {
-    LC_KTX_AS_IS = 0,     /* zero: the cubemap's own format (RGBA8, RGBA16F or ASTC) */
-    LC_KTX_ASTC_4x4,      /* compress an RGBA8 cubemap to ASTC LDR 4x4 blocks (8 bits a texel) */
-    LC_KTX_ASTC_8x8,      /* compress an RGBA8 cubemap to ASTC LDR 8x8 blocks (2 bits a texel) */
+    LC_KTX_AS_IS = 0, /* zero: the cubemap's own format (RGBA8, RGBA16F or ASTC) */
+    LC_KTX_ASTC_4x4,  /* compress an RGBA8 cubemap to ASTC LDR 4x4 blocks (8 bits a texel) */
+    LC_KTX_ASTC_8x8,  /* compress an RGBA8 cubemap to ASTC LDR 8x8 blocks (2 bits a texel) */
     LC_KTX_ENCODING_COUNT,
     LC_KTX_ENCODING_FORCE_32BIT = 0x7FFFFFFF
 } lc_ktx_encoding;
 
 typedef struct lc_ktx_save_desc {
-    const char* path;          /* required: the file to write (replaced if it exists) */
-    lc_ktx_encoding encoding;  /* 0 = LC_KTX_AS_IS */
-    lc_progress_fn progress;   /* 0 = no progress reports */
+    const char* path;         /* required: the file to write (replaced if it exists) */
+    lc_ktx_encoding encoding; /* 0 = LC_KTX_AS_IS */
+    lc_progress_fn progress;  /* 0 = no progress reports */
     void* progress_user;
 } lc_ktx_save_desc;
 
@@ -444,8 +452,8 @@ typedef struct lc_ktx_save_desc {
 LC_API lc_result lc_cubemap_save_ktx(lc_context* ctx, lc_cubemap cubemap, const lc_ktx_save_desc* desc);
 
 typedef struct lc_ktx_load_desc {
-    const char* path;   /* required */
-    const char* label;  /* 0 = the path */
+    const char* path;  /* required */
+    const char* label; /* 0 = the path */
 } lc_ktx_load_desc;
 
 /* Loads a KTX 1.1 cubemap (6 faces, any number of levels) in RGBA8,
@@ -469,7 +477,9 @@ LC_API lc_result lc_cubemap_save_png_faces(lc_context* ctx, lc_cubemap cubemap, 
 /* Probes                                                                   */
 /* ------------------------------------------------------------------------ */
 
-typedef struct lc_probe { uint32_t id; } lc_probe;
+typedef struct lc_probe {
+    uint32_t id;
+} lc_probe;
 
 /* The proxy volume a probe's lookups are corrected against. */
 typedef enum lc_proxy {
@@ -486,12 +496,12 @@ typedef enum lc_proxy {
 
 /* A probe: a cubemap, where it was captured, and what it shows. */
 typedef struct lc_probe_desc {
-    lc_cubemap cubemap;   /* required */
-    lc_proxy proxy;       /* 0 = LC_PROXY_INFINITE */
-    float position[3];    /* capture point C, world space; with a box it must lie inside or on it */
-    float box_min[3];     /* with LC_PROXY_BOX: the box, world space; min < max on every */
-    float box_max[3];     /*   axis, extents at least 1e-6 of the largest one */
-    const char* label;    /* 0 = "probe" */
+    lc_cubemap cubemap; /* required */
+    lc_proxy proxy;     /* 0 = LC_PROXY_INFINITE */
+    float position[3];  /* capture point C, world space; with a box it must lie inside or on it */
+    float box_min[3];   /* with LC_PROXY_BOX: the box, world space; min < max on every */
+    float box_max[3];   /*   axis, extents at least 1e-6 of the largest one */
+    const char* label;  /* 0 = "probe" */
 } lc_probe_desc;
 
 /* Registers a probe. Validation: every value finite, the box's too whatever
@@ -517,13 +527,15 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
 /* Textures                                                                 */
 /* ------------------------------------------------------------------------ */
 
-typedef struct lc_texture { uint32_t id; } lc_texture;
+typedef struct lc_texture {
+    uint32_t id;
+} lc_texture;
 
 typedef struct lc_texture_desc {
-    lc_image image;     /* required: RGBA8, 1..LC_MAX_IMAGE_SIZE on each side */
-    lc_mip_mode mips;   /* 0 = LC_MIPS_NONE */
-    int clamp;          /* 0 = GL_REPEAT wrapping; non-zero = GL_CLAMP_TO_EDGE */
-    const char* label;  /* 0 = "texture" */
+    lc_image image;    /* required: RGBA8, 1..LC_MAX_IMAGE_SIZE on each side */
+    lc_mip_mode mips;  /* 0 = LC_MIPS_NONE */
+    int clamp;         /* 0 = GL_REPEAT wrapping; non-zero = GL_CLAMP_TO_EDGE */
+    const char* label; /* 0 = "texture" */
 } lc_texture_desc;
 
 /* Uploads a 2D RGBA8 texture (a material's base texture), keeping a CPU
@@ -539,7 +551,9 @@ LC_API lc_result lc_texture_destroy(lc_context* ctx, lc_texture texture);
 /* Lights and shadows                                                       */
 /* ------------------------------------------------------------------------ */
 
-typedef struct lc_light { uint32_t id; } lc_light;
+typedef struct lc_light {
+    uint32_t id;
+} lc_light;
 
 /* A point light, and the two kinds of shadow it can cast.
  *
@@ -605,23 +619,23 @@ typedef enum lc_light_flags {
 } lc_light_flags;
 
 typedef struct lc_light_desc {
-    float position[3];             /* world space */
-    float color[3];                /* linear RGB in [0, 1]; all zero = white
+    float position[3];           /* world space */
+    float color[3];              /* linear RGB in [0, 1]; all zero = white
                                       (black with LC_LIGHT_EXPLICIT_COLOR) */
-    float intensity;               /* >= 0, multiplies color; 0 = 1 (0 with LC_LIGHT_EXPLICIT_INTENSITY) */
-    lc_probe shadow_probe;         /* {0} = no cubemap shadows; else a box probe (see above) */
-    float softness;                /* >= 0; LOD per half-extent of distance to the box (see above);
+    float intensity;             /* >= 0, multiplies color; 0 = 1 (0 with LC_LIGHT_EXPLICIT_INTENSITY) */
+    lc_probe shadow_probe;       /* {0} = no cubemap shadows; else a box probe (see above) */
+    float softness;              /* >= 0; LOD per half-extent of distance to the box (see above);
                                       0 = hard (LOD 0) */
-    float radius;                  /* >= 0, world units. > 0: the light is a sphere of this radius
+    float radius;                /* >= 0, world units. > 0: the light is a sphere of this radius
                                       and cubemap shadows take their blur from it (see above),
                                       ignoring softness; 0 = the softness rule */
-    uint32_t shadow_map_size;      /* 0 = no shadow map; else 16..4096 texels a side */
-    uint32_t shadow_map_taps;      /* PCF taps: 1, 4 or 16; 0 = 4 */
-    float shadow_map_bias;         /* polygon-offset units; 0 = 4 (0 with LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS) */
-    float shadow_map_slope_bias;   /* polygon-offset factor; 0 = 2 (0 with
+    uint32_t shadow_map_size;    /* 0 = no shadow map; else 16..4096 texels a side */
+    uint32_t shadow_map_taps;    /* PCF taps: 1, 4 or 16; 0 = 4 */
+    float shadow_map_bias;       /* polygon-offset units; 0 = 4 (0 with LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS) */
+    float shadow_map_slope_bias; /* polygon-offset factor; 0 = 2 (0 with
                                       LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS) */
-    const char* label;             /* 0 = "light" */
-    uint32_t flags;                /* lc_light_flags; 0 = every zero above means its default */
+    const char* label;           /* 0 = "light" */
+    uint32_t flags;              /* lc_light_flags; 0 = every zero above means its default */
 } lc_light_desc;
 
 /* Registers a light (and, with shadow_map_size, allocates its depth texture
@@ -651,8 +665,8 @@ LC_API lc_result lc_light_destroy(lc_context* ctx, lc_light light);
 
 /* A dynamic object that casts shadow-map shadows this frame. */
 typedef struct lc_shadow_caster {
-    lc_mesh mesh;      /* required */
-    float model[16];   /* object to world, column-major; all zero = identity */
+    lc_mesh mesh;    /* required */
+    float model[16]; /* object to world, column-major; all zero = identity */
 } lc_shadow_caster;
 
 /* Renders the casters' depth from the light into its shadow map (call after
@@ -716,33 +730,33 @@ typedef enum lc_correction {
  * environment_term is the reflection when ior is 0, else
  * mix(refraction, reflection, F) with F per `fresnel`. */
 typedef struct lc_material {
-    float base_color[3];     /* RGB in [0, 1]; multiplied by base_texture if set; zero = black */
-    lc_texture base_texture; /* {0} = none; sampled at the mesh's texcoords */
-    lc_probe environment;    /* {0} = no environment term */
-    float reflectivity;      /* 0..1 weight of the environment term over the base; with
+    float base_color[3];      /* RGB in [0, 1]; multiplied by base_texture if set; zero = black */
+    lc_texture base_texture;  /* {0} = none; sampled at the mesh's texcoords */
+    lc_probe environment;     /* {0} = no environment term */
+    float reflectivity;       /* 0..1 weight of the environment term over the base; with
                                 an environment only; zero = base only (no cubemap code) */
-    float roughness;         /* 0..1; the cubemap is read at LOD roughness * (levels - 1),
+    float roughness;          /* 0..1; the cubemap is read at LOD roughness * (levels - 1),
                                 so it needs a mip chain to blur; zero = mirror (LOD 0) */
-    float ior;               /* index of refraction of the surface's inside relative to the
+    float ior;                /* index of refraction of the surface's inside relative to the
                                 camera's side (1.33 water, 1.5 glass); 0 = opaque, no
                                 refraction; otherwise 1/4..4. Front faces refract with
                                 eta = 1/ior, back faces (seen from inside) with eta = ior */
-    lc_fresnel fresnel;      /* with ior: 0 = Schlick mixing */
-    int double_sided;        /* 0 = back faces culled (counter-clockwise front) */
-    float transparency;      /* 0..1; alpha written = 1 - transparency (what a bake stores
+    lc_fresnel fresnel;       /* with ior: 0 = Schlick mixing */
+    int double_sided;         /* 0 = back faces culled (counter-clockwise front) */
+    float transparency;       /* 0..1; alpha written = 1 - transparency (what a bake stores
                                 as the scene's transparency); zero = opaque, alpha 1 */
     lc_correction correction; /* with a box probe: 0 = per fragment */
 } lc_material;
 
 /* Vertex attribute locations of a host's own vertex array (see lc_draw_desc). */
-#define LC_ATTRIB_POSITION 0  /* vec3, object space */
-#define LC_ATTRIB_NORMAL 1    /* vec3 */
-#define LC_ATTRIB_TEXCOORD 2  /* vec2, only read with a base texture */
+#define LC_ATTRIB_POSITION 0 /* vec3, object space */
+#define LC_ATTRIB_NORMAL 1   /* vec3 */
+#define LC_ATTRIB_TEXCOORD 2 /* vec2, only read with a base texture */
 
 typedef enum lc_index_type {
-    LC_INDEX_NONE = 0,   /* zero: glDrawArrays */
-    LC_INDEX_UINT16,     /* glDrawElements with GL_UNSIGNED_SHORT */
-    LC_INDEX_UINT32,     /* glDrawElements with GL_UNSIGNED_INT */
+    LC_INDEX_NONE = 0, /* zero: glDrawArrays */
+    LC_INDEX_UINT16,   /* glDrawElements with GL_UNSIGNED_SHORT */
+    LC_INDEX_UINT32,   /* glDrawElements with GL_UNSIGNED_INT */
     LC_INDEX_FORCE_32BIT = 0x7FFFFFFF
 } lc_index_type;
 
@@ -750,24 +764,24 @@ typedef enum lc_index_type {
  * object whose attributes follow LC_ATTRIB_* (and, indexed, whose element
  * buffer is bound in it). Drawn as GL_TRIANGLES. */
 typedef struct lc_host_geometry {
-    uint32_t vertex_array;     /* 0 = not used: draw lc_draw_desc.mesh */
-    uint32_t count;            /* vertices (or indices) to draw, a multiple of 3 */
-    lc_index_type index_type;  /* 0 = non-indexed */
+    uint32_t vertex_array;    /* 0 = not used: draw lc_draw_desc.mesh */
+    uint32_t count;           /* vertices (or indices) to draw, a multiple of 3 */
+    lc_index_type index_type; /* 0 = non-indexed */
 } lc_host_geometry;
 
 /* Which of the light's shadows a lit draw leaves out (e.g. a dynamic object
  * that should not shadow itself through the shadow map). Leaving a shadow
  * out also leaves its code out of the shader variant. */
 typedef enum lc_shadow_flags {
-    LC_SHADOWS_NO_CUBEMAP = 1u << 0,     /* ignore the light's shadow probe */
-    LC_SHADOWS_NO_SHADOW_MAP = 1u << 1,  /* ignore the light's shadow map */
+    LC_SHADOWS_NO_CUBEMAP = 1u << 0,    /* ignore the light's shadow probe */
+    LC_SHADOWS_NO_SHADOW_MAP = 1u << 1, /* ignore the light's shadow map */
     LC_SHADOW_FLAGS_FORCE_32BIT = 0x7FFFFFFF
 } lc_shadow_flags;
 
 /* One mesh drawn with one material. Matrices are column-major 4x4, as
  * glUniformMatrix4fv takes them with transpose = GL_FALSE. */
 typedef struct lc_draw_desc {
-    lc_mesh mesh;              /* a registered mesh, or {0} with host_geometry */
+    lc_mesh mesh;                   /* a registered mesh, or {0} with host_geometry */
     lc_host_geometry host_geometry; /* zero = draw `mesh` */
     lc_material material;
     float model[16];           /* object to world; all zero = identity */
@@ -834,27 +848,27 @@ typedef void (*lc_bake_face_fn)(lc_cube_face face, const float view[16], const f
 /* Static scene geometry the module draws itself: a mesh with an unlit
  * material (base colour and texture; `transparency` gives its alpha). */
 typedef struct lc_bake_item {
-    lc_mesh mesh;          /* required */
-    lc_material material;  /* base_color, base_texture, transparency and double_sided are used
+    lc_mesh mesh;         /* required */
+    lc_material material; /* base_color, base_texture, transparency and double_sided are used
                               and checked as lc_draw checks them; the rest is ignored */
-    float model[16];       /* object to world, finite; all zero = identity */
+    float model[16];      /* object to world, finite; all zero = identity */
 } lc_bake_item;
 
 typedef struct lc_bake_desc {
-    float position[3];          /* the capture point, world space */
-    uint32_t size;              /* face size in pixels; 0 = 256 */
-    lc_pixel_format format;     /* 0 = RGBA8; or LC_FORMAT_RGBA16F */
-    lc_mip_mode mips;           /* 0 = LC_MIPS_NONE; GENERATE or FILTERED */
-    const lc_bake_item* items;  /* the module draws these, in order ... */
+    float position[3];         /* the capture point, world space */
+    uint32_t size;             /* face size in pixels; 0 = 256 */
+    lc_pixel_format format;    /* 0 = RGBA8; or LC_FORMAT_RGBA16F */
+    lc_mip_mode mips;          /* 0 = LC_MIPS_NONE; GENERATE or FILTERED */
+    const lc_bake_item* items; /* the module draws these, in order ... */
     uint32_t item_count;
-    lc_bake_face_fn draw_face;  /* ... and then calls this, if set (both may be used) */
+    lc_bake_face_fn draw_face; /* ... and then calls this, if set (both may be used) */
     void* draw_user;
-    float background[3];        /* colour where nothing is drawn (alpha there is 0), finite */
-    float near_plane;           /* > 0; 0 = 0.01 */
-    float far_plane;            /* finite, > near_plane (after its default); 0 = 1000 */
-    lc_progress_fn progress;    /* 0 = none; stages "bake faces", then mips */
+    float background[3];     /* colour where nothing is drawn (alpha there is 0), finite */
+    float near_plane;        /* > 0; 0 = 0.01 */
+    float far_plane;         /* finite, > near_plane (after its default); 0 = 1000 */
+    lc_progress_fn progress; /* 0 = none; stages "bake faces", then mips */
     void* progress_user;
-    const char* label;          /* 0 = "baked cubemap" */
+    const char* label; /* 0 = "baked cubemap" */
 } lc_bake_desc;
 
 /* Renders the scene into a new cubemap from `position`: colour in rgb,

@@ -135,8 +135,9 @@ LC_API lc_result lc_context_restored(lc_context* ctx) {
     if (lc_result r = load_gl(ctx, "lc_context_restored")) return r;
     bool uploaded = true;
     {
-        auto saved = ctx->guard("lc_context_restored", kStateVertexArray | kStateTextures | kStatePixelStore |
-                                                         kStateFramebuffer, 1, lc_context::kGuardWatchesOutOfMemory);
+        auto saved =
+            ctx->guard("lc_context_restored", kStateVertexArray | kStateTextures | kStatePixelStore | kStateFramebuffer,
+                       1, lc_context::kGuardWatchesOutOfMemory);
         ctx->meshes.for_each([&](Mesh& m) { uploaded = uploaded && m.upload(ctx->gl); });
         ctx->cubemaps.for_each([&](Cubemap& c) { uploaded = uploaded && (c.imported || c.upload(ctx->gl)); });
         ctx->textures.for_each([&](Texture& t) { uploaded = uploaded && t.upload(ctx->gl); });

@@ -41,12 +41,13 @@ lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const ch
             return LC_ERROR_INVALID_ARGUMENT;
         }
         if (face.width == 0 || face.height == 0) {
-            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u", label, f, kCubeFaces[f].name, face.width, face.height);
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u", label, f, kCubeFaces[f].name, face.width,
+                      face.height);
             return LC_ERROR_INVALID_ARGUMENT;
         }
         if (face.width != face.height) {
-            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u, not square", label, f, kCubeFaces[f].name, face.width,
-                      face.height);
+            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u, not square", label, f, kCubeFaces[f].name,
+                      face.width, face.height);
             return LC_ERROR_INVALID_ARGUMENT;
         }
         if (face.width != size) {
@@ -70,7 +71,6 @@ lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const ch
     }
     return LC_OK;
 }
-
 
 // One bake item, as the bake will draw it: every field a bake uses, checked
 // as lc_draw would check it, so that no face fails halfway with a second line.

@@ -5,8 +5,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/context.h"
-#include "render/proxy_shapes.h"
 #include "math/finite.h"
+#include "render/proxy_shapes.h"
 #include "render/shadow_map.h"
 
 namespace lc::detail {
@@ -61,8 +61,8 @@ lc_result make_shadow_map(lc_context* ctx, Light* light, const char* call) {
     auto saved = ctx->guard(call, kStateTextures | kStateFramebuffer | kStatePixelStore, 1,
                             lc_context::kGuardWatchesOutOfMemory);
     if (light->upload(ctx->gl)) return LC_OK;
-    ctx->log.error("%s(%s): could not make a %u^2 depth shadow map (out of memory or no depth-renderable format)",
-                   call, light->label.c_str(), light->shadow_map_size);
+    ctx->log.error("%s(%s): could not make a %u^2 depth shadow map (out of memory or no depth-renderable format)", call,
+                   light->label.c_str(), light->shadow_map_size);
     return LC_ERROR_OUT_OF_MEMORY;
 }
 
@@ -139,8 +139,8 @@ extern "C" LC_API lc_result lc_light_shadow_map_texture(lc_context* ctx, lc_ligh
     return LC_OK;
 }
 
-extern "C" LC_API lc_result lc_light_render_shadow_map(lc_context* ctx, lc_light light,
-                                                       const lc_shadow_caster* casters, uint32_t caster_count) {
+extern "C" LC_API lc_result lc_light_render_shadow_map(lc_context* ctx, lc_light light, const lc_shadow_caster* casters,
+                                                       uint32_t caster_count) {
     const char* call = "lc_light_render_shadow_map";
     if (lc_result r = require_current(ctx, call)) return r;
     Light* l = lookup(ctx, ctx->lights, light.id, call, "light");

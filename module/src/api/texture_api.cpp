@@ -27,8 +27,8 @@ extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_
     const uint8_t* pixels = static_cast<const uint8_t*>(image.pixels);
     texture->pixels.assign(pixels, pixels + size_t(image.width) * image.height * 4);
     {
-        auto saved = ctx->guard("lc_texture_create", kStateTextures | kStatePixelStore, 1,
-                                lc_context::kGuardWatchesOutOfMemory);
+        auto saved =
+            ctx->guard("lc_texture_create", kStateTextures | kStatePixelStore, 1, lc_context::kGuardWatchesOutOfMemory);
         if (!texture->upload(ctx->gl)) {
             ctx->log.error("lc_texture_create(%s): GL out of memory", label);
             return LC_ERROR_OUT_OF_MEMORY;

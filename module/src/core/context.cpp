@@ -32,8 +32,8 @@ void lc_context::take_host_errors(const char* call, const char* when, bool alway
         errors += hex;
     }
     if (count)
-        log.warning("%s: GL error%s %s %s left pending by the host %s; not localcube's", call,
-                    count > 1 ? "s" : "", errors.c_str(), count > 1 ? "were" : "was", when);
+        log.warning("%s: GL error%s %s %s left pending by the host %s; not localcube's", call, count > 1 ? "s" : "",
+                    errors.c_str(), count > 1 ? "were" : "was", when);
 }
 
 bool lc_context::check_gl_errors(const char* call) const {
@@ -72,8 +72,9 @@ lc_result end_pass(lc_context* ctx) {
 
 void close_pass_before_destroy(lc_context* ctx) {
     if (!ctx->in_pass) return;
-    ctx->log.error("lc_context_destroy: a pass is still open (lc_begin without lc_end); the host's state is "
-                   "restored first");
+    ctx->log.error(
+        "lc_context_destroy: a pass is still open (lc_begin without lc_end); the host's state is "
+        "restored first");
     end_pass(ctx);
 }
 

@@ -16,12 +16,12 @@ void emit(const Logger& logger, lc_log_level level, const char* format, va_list 
 
 }  // namespace
 
-#define LC_LOGGER_METHOD(method, level)                   \
+#define LC_LOGGER_METHOD(method, level)                  \
     void Logger::method(const char* format, ...) const { \
-        va_list args;                                     \
-        va_start(args, format);                           \
-        emit(*this, level, format, args);                 \
-        va_end(args);                                     \
+        va_list args;                                    \
+        va_start(args, format);                          \
+        emit(*this, level, format, args);                \
+        va_end(args);                                    \
     }
 LC_LOGGER_METHOD(error, LC_LOG_ERROR)
 LC_LOGGER_METHOD(warning, LC_LOG_WARNING)

@@ -19,11 +19,11 @@ void parse_version(const char* text, GlApi* api) {
 
 bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const char** missing) {
     GlApi loaded;
-#define LC_GL_FUNCTION(type, name)                                            \
-    loaded.name = reinterpret_cast<type>(loader(user, "gl" #name));           \
-    if (!loaded.name) {                                                       \
-        *missing = "gl" #name;                                                \
-        return false;                                                         \
+#define LC_GL_FUNCTION(type, name)                                  \
+    loaded.name = reinterpret_cast<type>(loader(user, "gl" #name)); \
+    if (!loaded.name) {                                             \
+        *missing = "gl" #name;                                      \
+        return false;                                               \
     }
 #include "gl/gl_functions.h"
 #undef LC_GL_FUNCTION

@@ -3,10 +3,9 @@
 namespace lc::detail {
 
 const PixelStoreParameter kPixelStoreParameters[10] = {
-    {GL_PACK_ALIGNMENT, 4},     {GL_PACK_ROW_LENGTH, 0},      {GL_PACK_SKIP_ROWS, 0},
-    {GL_PACK_SKIP_PIXELS, 0},   {GL_UNPACK_ALIGNMENT, 4},     {GL_UNPACK_ROW_LENGTH, 0},
-    {GL_UNPACK_SKIP_ROWS, 0},   {GL_UNPACK_SKIP_PIXELS, 0},   {GL_UNPACK_IMAGE_HEIGHT, 0},
-    {GL_UNPACK_SKIP_IMAGES, 0},
+    {GL_PACK_ALIGNMENT, 4},      {GL_PACK_ROW_LENGTH, 0},    {GL_PACK_SKIP_ROWS, 0},   {GL_PACK_SKIP_PIXELS, 0},
+    {GL_UNPACK_ALIGNMENT, 4},    {GL_UNPACK_ROW_LENGTH, 0},  {GL_UNPACK_SKIP_ROWS, 0}, {GL_UNPACK_SKIP_PIXELS, 0},
+    {GL_UNPACK_IMAGE_HEIGHT, 0}, {GL_UNPACK_SKIP_IMAGES, 0},
 };
 
 void set_module_pixel_store(const GlApi& gl) {

@@ -15,11 +15,11 @@ enum GlStateGroup : uint32_t {
     kStateTextures = 1u << 2,     // active unit; 2D, cube and sampler bindings of units 0..N-1
     kStateFramebuffer = 1u << 3,  // draw and read framebuffer bindings
     kStateViewport = 1u << 4,
-    kStateRaster = 1u << 5,       // depth, blend, cull, front face, polygon offset, stencil/scissor enables,
-                                  // colour mask, seamless
-    kStatePixelStore = 1u << 6,   // pack/unpack parameters and the pixel pack/unpack buffer bindings
-    kStateClear = 1u << 7,        // clear colour, depth and stencil values
-    kStateRenderbuffer = 1u << 8, // GL_RENDERBUFFER_BINDING
+    kStateRaster = 1u << 5,          // depth, blend, cull, front face, polygon offset, stencil/scissor enables,
+                                     // colour mask, seamless
+    kStatePixelStore = 1u << 6,      // pack/unpack parameters and the pixel pack/unpack buffer bindings
+    kStateClear = 1u << 7,           // clear colour, depth and stencil values
+    kStateRenderbuffer = 1u << 8,    // GL_RENDERBUFFER_BINDING
     kStateUniformBuffers = 1u << 9,  // the generic GL_UNIFORM_BUFFER binding and the indexed bindings
                                      // 0..kModuleUniformBindings-1 (buffer, offset, size)
     kStateAll = 0x3FFu
@@ -58,8 +58,8 @@ private:
     GLint texture_2d_[kMaxUnits] = {}, texture_cube_[kMaxUnits] = {}, sampler_[kMaxUnits] = {};
     GLint draw_framebuffer_ = 0, read_framebuffer_ = 0;
     GLint viewport_[4] = {};
-    GLboolean depth_test_ = 0, depth_mask_ = 0, blend_ = 0, cull_face_ = 0, stencil_test_ = 0,
-              scissor_test_ = 0, seamless_ = 0, polygon_offset_fill_ = 0;
+    GLboolean depth_test_ = 0, depth_mask_ = 0, blend_ = 0, cull_face_ = 0, stencil_test_ = 0, scissor_test_ = 0,
+              seamless_ = 0, polygon_offset_fill_ = 0;
     GLfloat polygon_offset_factor_ = 0.0f, polygon_offset_units_ = 0.0f;
     GLint depth_func_ = 0, cull_mode_ = 0, front_face_ = 0;
     GLboolean color_mask_[4] = {};

@@ -43,8 +43,8 @@ Rgba8 average_rgba8(Rgba8 a, Rgba8 b, Rgba8 c, Rgba8 d) {
 Rgba16f average_rgba16f(Rgba16f a, Rgba16f b, Rgba16f c, Rgba16f d) {
     Rgba16f r;
     for (int i = 0; i < 4; ++i)
-        r.c[i] = half_bits(0.25f * (half_to_float(a.c[i]) + half_to_float(b.c[i]) + half_to_float(c.c[i]) +
-                                    half_to_float(d.c[i])));
+        r.c[i] = half_bits(
+            0.25f * (half_to_float(a.c[i]) + half_to_float(b.c[i]) + half_to_float(c.c[i]) + half_to_float(d.c[i])));
     return r;
 }
 

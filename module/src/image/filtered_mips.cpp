@@ -29,8 +29,7 @@ FaceBasis face_basis(int f) {
     return {glm::vec3(face.n[0], face.n[1], face.n[2]), glm::vec3(face.u[0], face.u[1], face.u[2]),
             glm::vec3(face.v[0], face.v[1], face.v[2])};
 }
-const FaceBasis kFaces[6] = {face_basis(0), face_basis(1), face_basis(2),
-                             face_basis(3), face_basis(4), face_basis(5)};
+const FaceBasis kFaces[6] = {face_basis(0), face_basis(1), face_basis(2), face_basis(3), face_basis(4), face_basis(5)};
 
 // Every texel of one level: xyz its unit direction, w its solid angle.
 struct LevelTable {
@@ -256,7 +255,8 @@ void generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void
         const Lobe lobe(std::sqrt(sigma(level) * sigma(level) - sigma(level - 1) * sigma(level - 1)));
         for (int f = 0; f < 6; ++f) {
             if (level > 1)
-                filter_face(source, target, f, lobe, [&](int g, uint32_t j) { return previous[g][j]; }, &current[f]);
+                filter_face(
+                    source, target, f, lobe, [&](int g, uint32_t j) { return previous[g][j]; }, &current[f]);
             else if (half_float)
                 filter_face(source, target, f, lobe, level0_rgba16f, &current[f]);
             else

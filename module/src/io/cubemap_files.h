@@ -19,12 +19,10 @@ lc_result write_png_faces(const Logger& log, const CubemapImage& image, const ch
 
 // lc_cubemap_save_ktx: the image as KTX 1.1, compressed to ASTC first if
 // `desc.encoding` asks (`desc.path` is set and the encoding valid).
-lc_result write_ktx_file(const Logger& log, const CubemapImage& image, const char* label,
-                         const lc_ktx_save_desc& desc);
+lc_result write_ktx_file(const Logger& log, const CubemapImage& image, const char* label, const lc_ktx_save_desc& desc);
 
 // lc_cubemap_load_ktx: a KTX 1.1 cubemap file. `generate_mips` says the file
 // asks the reader to build the chain (numberOfMipmapLevels 0).
-lc_result read_ktx_file(const Logger& log, const char* path, const char* label, CubemapImage* out,
-                        bool* generate_mips);
+lc_result read_ktx_file(const Logger& log, const char* path, const char* label, CubemapImage* out, bool* generate_mips);
 
 }  // namespace lc::detail

@@ -112,7 +112,7 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
             const char* path = desc->face_paths[f];
             if (!path) {
                 log.error("lc_cubemap_load(%s): face_paths[%d] (%s) is NULL; six files are needed", name, f,
-                               kCubeFaces[f].name);
+                          kCubeFaces[f].name);
                 return LC_ERROR_INVALID_ARGUMENT;
             }
             Decoded image;
@@ -123,9 +123,9 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
             }
             if (image.width != image.height || (f > 0 && (uint32_t(image.width) != size || image.hdr != hdr))) {
                 log.error("lc_cubemap_load(%s): face %s file '%s' is %dx%d%s, but %s", name, kCubeFaces[f].name, path,
-                               image.width, image.height, image.hdr ? " HDR" : "",
-                               image.width != image.height ? "faces must be square"
-                                                           : "every face must match the first in size and kind");
+                          image.width, image.height, image.hdr ? " HDR" : "",
+                          image.width != image.height ? "faces must be square"
+                                                      : "every face must match the first in size and kind");
                 return LC_ERROR_INVALID_ARGUMENT;
             }
             size = uint32_t(image.width);
@@ -148,8 +148,7 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
         const int cell = image.width / cols;
         if (cell == 0 || image.width != cell * cols || image.height != cell * rows) {
             log.error("lc_cubemap_load(%s): file '%s' is %dx%d; a %s cross is %d by %d square cells", name,
-                           desc->cross_path, image.width, image.height, horizontal ? "horizontal" : "vertical", cols,
-                           rows);
+                      desc->cross_path, image.width, image.height, horizontal ? "horizontal" : "vertical", cols, rows);
             return LC_ERROR_INVALID_ARGUMENT;
         }
         const CrossCell* cells = horizontal ? kHorizontalCross : kVerticalCross;

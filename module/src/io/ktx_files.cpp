@@ -99,8 +99,8 @@ lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const ch
     const bool compress = desc.encoding != LC_KTX_AS_IS;
     const lc_pixel_format astc = desc.encoding == LC_KTX_ASTC_4x4 ? LC_FORMAT_ASTC_4x4 : LC_FORMAT_ASTC_8x8;
     if (compress && source.format != LC_FORMAT_RGBA8) {
-        log.error("%s(%s): %s encoding needs an RGBA8 cubemap, this one is %s", kSave, label,
-                       pixel_format(astc)->name, pixel_format(source.format)->name);
+        log.error("%s(%s): %s encoding needs an RGBA8 cubemap, this one is %s", kSave, label, pixel_format(astc)->name,
+                  pixel_format(source.format)->name);
         return LC_ERROR_INVALID_ARGUMENT;
     }
 
@@ -119,8 +119,7 @@ lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const ch
             return r;
         }
     }
-    bool written =
-        write_ktx(compress ? compressed : source, write_to_file, &sink, desc.progress, desc.progress_user);
+    bool written = write_ktx(compress ? compressed : source, write_to_file, &sink, desc.progress, desc.progress_user);
     if (std::fflush(sink.file) != 0 && written) {
         sink.error = errno;
         written = false;
@@ -138,7 +137,7 @@ lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const ch
         const int error = errno;
         std::remove(temp.c_str());
         log.error("%s(%s): cannot rename '%s' to '%s': %s", kSave, label, temp.c_str(), desc.path,
-                       std::strerror(error));
+                  std::strerror(error));
         return LC_ERROR_IO;
     }
     return LC_OK;

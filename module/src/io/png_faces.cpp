@@ -75,7 +75,7 @@ lc_result write_png_faces(const Logger& log, const CubemapImage& image, const ch
             // rename fails only if the target is a directory or the disk is gone.
             for (int left = f; left < 6; ++left) std::remove(temps[left].c_str());
             log.error("%s(%s): cannot rename '%s' to '%s': %s", kCall, label, temps[f].c_str(), paths[f].c_str(),
-                           std::strerror(error));
+                      std::strerror(error));
             return LC_ERROR_IO;
         }
     }

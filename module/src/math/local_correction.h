@@ -53,8 +53,8 @@ Vec3<T> keep_away_from_zero(Vec3<T> d, T epsilon) {
 // margin). In probe space that point is also the corrected lookup direction
 // C->P, since C is the origin. d need not be unit length.
 template <typename T>
-Vec3<T> box_exit_point(Vec3<T> p, Vec3<T> d, Vec3<T> box_min, Vec3<T> box_max, Vec3<T> clamp_min,
-                       Vec3<T> clamp_max, T epsilon) {
+Vec3<T> box_exit_point(Vec3<T> p, Vec3<T> d, Vec3<T> box_min, Vec3<T> box_max, Vec3<T> clamp_min, Vec3<T> clamp_max,
+                       T epsilon) {
     p = glm::clamp(p, clamp_min, clamp_max);
     const Vec3<T> safe = keep_away_from_zero(d, epsilon);
     const Vec3<T> inverse = T(1) / safe;

@@ -113,7 +113,7 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
             }
             if (d.draw_face) {
                 d.draw_face(lc_cube_face(face), glm::value_ptr(view), glm::value_ptr(projection), d.draw_user);
-                gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);  // the host may have moved it
+                gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);            // the host may have moved it
                 ctx->take_host_errors("lc_cubemap_bake", "by the draw_face callback");  // not the bake's
             }
             // Read the face into the CPU copy; its rows are the face's rows (see image/cube_faces.h).

@@ -33,7 +33,8 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     if (!(m.reflectivity >= 0.0f && m.reflectivity <= 1.0f)) return fail("material.reflectivity is outside [0, 1]");
     if (!(m.roughness >= 0.0f && m.roughness <= 1.0f)) return fail("material.roughness is outside [0, 1]");
     if (!(m.transparency >= 0.0f && m.transparency <= 1.0f)) return fail("material.transparency is outside [0, 1]");
-    if (!(m.ior == 0.0f || (m.ior >= 0.25f && m.ior <= 4.0f))) return fail("material.ior is neither 0 nor in [0.25, 4]");
+    if (!(m.ior == 0.0f || (m.ior >= 0.25f && m.ior <= 4.0f)))
+        return fail("material.ior is neither 0 nor in [0.25, 4]");
     if (unsigned(m.fresnel) >= LC_FRESNEL_COUNT) return fail("material.fresnel is unknown");
     if (unsigned(m.correction) >= LC_CORRECTION_COUNT) return fail("material.correction is unknown");
     const lc_host_geometry& g = d.host_geometry;
@@ -44,7 +45,8 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     }
     for (float a : d.ambient)
         if (!(a >= 0.0f) || !std::isfinite(a)) return fail("ambient is negative, NaN or inf");
-    if (d.shadows & ~uint32_t(LC_SHADOWS_NO_CUBEMAP | LC_SHADOWS_NO_SHADOW_MAP)) return fail("shadows has unknown flags");
+    if (d.shadows & ~uint32_t(LC_SHADOWS_NO_CUBEMAP | LC_SHADOWS_NO_SHADOW_MAP))
+        return fail("shadows has unknown flags");
     return LC_OK;
 }
 
@@ -62,8 +64,10 @@ const Cubemap* probe_cubemap(const lc_context* ctx, const Probe& probe, bool qui
     *error = LC_ERROR_INVALID_HANDLE;
     if (cubemap && !cubemap->texture) {
         if (!quiet)
-            ctx->log.error("lc_draw: imported cubemap '%s' has no texture since the context loss; "
-                           "call lc_cubemap_set_import()", cubemap->label.c_str());
+            ctx->log.error(
+                "lc_draw: imported cubemap '%s' has no texture since the context loss; "
+                "call lc_cubemap_set_import()",
+                cubemap->label.c_str());
         *error = LC_ERROR_CONTEXT_LOST;
         return nullptr;
     }
@@ -260,7 +264,7 @@ VariantKey variant_key(const ResolvedDraw& d) {
 
 lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     const GlApi& gl = ctx->gl;
-    const int units = (key & kVariantShadowMap) ? kShadowMapUnit + 1
+    const int units = (key & kVariantShadowMap)       ? kShadowMapUnit + 1
                       : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
                                                       : kBaseTextureUnit + 1;
     auto saved = ctx->guard("lc_draw", kPassStateGroups, units, lc_context::kGuardSkippedInPass);

@@ -32,16 +32,16 @@ lc_draw_desc draw_desc_defaults(const lc_draw_desc& desc);
 struct ResolvedDraw {
     lc_draw_desc desc{};
     DrawOptions options;
-    const Mesh* mesh = nullptr;             // null: desc.host_geometry
+    const Mesh* mesh = nullptr;  // null: desc.host_geometry
     const Texture* base_texture = nullptr;
-    const Light* light = nullptr;           // null: unlit
+    const Light* light = nullptr;  // null: unlit
     // The environment term (an environment probe and reflectivity > 0).
     const Probe* probe = nullptr;
     const Cubemap* cubemap = nullptr;
     // The light's shadows the draw uses (desc.shadows may leave them out).
-    const Probe* shadow_probe = nullptr;    // cubemap shadows
+    const Probe* shadow_probe = nullptr;  // cubemap shadows
     const Cubemap* shadow_cubemap = nullptr;
-    bool shadow_map = false;                // the light's shadow map, rendered since it was made
+    bool shadow_map = false;  // the light's shadow map, rendered since it was made
 };
 
 // Checks `desc` and looks up every object it names that the draw uses.

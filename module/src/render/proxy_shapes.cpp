@@ -54,10 +54,10 @@ void set_box_block(const ProbeSpace& s, ProxyStd140* block) {
 
 const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
     // proxy            name                 bit               GLSL lookup                      shadows
-    {LC_PROXY_INFINITE, "LC_PROXY_INFINITE", 0,                "lc_infinite_lookup_direction",  false,
-     validate_infinite, infinite_space, set_infinite_block},
-    {LC_PROXY_BOX,      "LC_PROXY_BOX",      kVariantLocalBox, "lc_box_proxy_lookup_direction", true,
-     validate_box, box_space, set_box_block},
+    {LC_PROXY_INFINITE, "LC_PROXY_INFINITE", 0, "lc_infinite_lookup_direction", false, validate_infinite,
+     infinite_space, set_infinite_block},
+    {LC_PROXY_BOX, "LC_PROXY_BOX", kVariantLocalBox, "lc_box_proxy_lookup_direction", true, validate_box, box_space,
+     set_box_block},
 };
 
 const ProxyShape& proxy_shape(lc_proxy proxy) { return kProxyShapes[proxy]; }

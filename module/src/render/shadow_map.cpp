@@ -38,8 +38,8 @@ bool fit_frustum(glm::dvec3 eye, const Sphere& bounds, glm::dmat4* world_to_clip
     const double half_angle = std::asin(radius / distance);
     const double near_plane = (distance - radius) * 0.999, far_plane = distance + radius;
     const glm::dvec3 up = std::abs(axis.y) < 0.9 * distance ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
-    *world_to_clip = glm::perspective(2.0 * half_angle, 1.0, near_plane, far_plane) *
-                     glm::lookAt(eye, bounds.centre, up);
+    *world_to_clip =
+        glm::perspective(2.0 * half_angle, 1.0, near_plane, far_plane) * glm::lookAt(eye, bounds.centre, up);
     return true;
 }
 
@@ -61,15 +61,17 @@ lc_result render_shadow_map(lc_context* ctx, Light* l, const lc_shadow_caster* c
     if (caster_count == 0) return LC_OK;
     if (!fit_frustum(l->position, bounds, &l->world_to_light_clip)) {
         if (!l->warned_no_frustum)
-            ctx->log.warning("%s(%s): the light is inside its casters' bounding sphere; no shadow map this time "
-                             "(logged once)", call, l->label.c_str());
+            ctx->log.warning(
+                "%s(%s): the light is inside its casters' bounding sphere; no shadow map this time "
+                "(logged once)",
+                call, l->label.c_str());
         l->warned_no_frustum = true;
         return LC_OK;
     }
 
     const GlApi& gl = ctx->gl;
     auto saved = ctx->guard(call, kStateProgram | kStateVertexArray | kStateFramebuffer | kStateViewport |
-                                         kStateRaster | kStateClear | kStateUniformBuffers);
+                                      kStateRaster | kStateClear | kStateUniformBuffers);
     const DepthProgram* program = ctx->programs.depth(gl, ctx->log);
     if (!program) return LC_ERROR_SHADER;
     gl.BindFramebuffer(GL_FRAMEBUFFER, l->framebuffer);

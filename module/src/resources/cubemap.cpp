@@ -12,22 +12,22 @@ bool Cubemap::upload(const GlApi& gl) {
     const GlFormat& f = gl_format(format);
     texture = create_gl_texture(gl, GL_TEXTURE_CUBE_MAP, mip_levels > 1 ? Mips::kUploadedMips : Mips::kNone,
                                 GL_CLAMP_TO_EDGE, [&] {
-        for (uint32_t level = 0; level < mip_levels; ++level) {
-            const GLsizei s = GLsizei(level_size(size, level));
-            for (int face = 0; face < 6; ++face) {
-                const GLenum target = GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face);
-                const std::vector<uint8_t>& data = faces[face][level];
-                if (compressed)
-                    gl.CompressedTexImage2D(target, GLint(level), f.internal_format, s, s, 0, GLsizei(data.size()),
-                                            data.data());
-                else
-                    gl.TexImage2D(target, GLint(level), GLint(f.internal_format), s, s, 0, f.format, f.type,
-                                  data.data());
-            }
-        }
-        // A chain shorter than full is still complete up to its last level.
-        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(mip_levels - 1));
-    });
+                                    for (uint32_t level = 0; level < mip_levels; ++level) {
+                                        const GLsizei s = GLsizei(level_size(size, level));
+                                        for (int face = 0; face < 6; ++face) {
+                                            const GLenum target = GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face);
+                                            const std::vector<uint8_t>& data = faces[face][level];
+                                            if (compressed)
+                                                gl.CompressedTexImage2D(target, GLint(level), f.internal_format, s, s,
+                                                                        0, GLsizei(data.size()), data.data());
+                                            else
+                                                gl.TexImage2D(target, GLint(level), GLint(f.internal_format), s, s, 0,
+                                                              f.format, f.type, data.data());
+                                        }
+                                    }
+                                    // A chain shorter than full is still complete up to its last level.
+                                    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(mip_levels - 1));
+                                });
     return texture != 0;
 }
 

@@ -21,18 +21,18 @@ lc_light_desc light_desc_defaults(const lc_light_desc& d);
 // a context loss the map is remade empty; the host renders it every frame.
 struct Light {
     std::string label;
-    glm::dvec3 position{0.0};  // double, like probes, for far-from-origin worlds
-    glm::vec3 radiance{1.0f};  // colour * intensity
-    uint32_t shadow_probe = 0; // handle id; 0 = no cubemap shadows
+    glm::dvec3 position{0.0};   // double, like probes, for far-from-origin worlds
+    glm::vec3 radiance{1.0f};   // colour * intensity
+    uint32_t shadow_probe = 0;  // handle id; 0 = no cubemap shadows
     float softness = 0.0f;
-    float radius = 0.0f;       // > 0: the area-light rule instead of softness
+    float radius = 0.0f;  // > 0: the area-light rule instead of softness
     uint32_t shadow_map_size = 0, shadow_map_taps = 4;
     float shadow_map_bias = 4.0f, shadow_map_slope_bias = 2.0f;
 
     GLuint depth_texture = 0, framebuffer = 0;
-    bool shadow_map_filled = false;         // casters were rendered into it since it was made
-    glm::dmat4 world_to_light_clip{1.0};    // the frustum of the last render
-    bool warned_no_frustum = false;         // the light-inside-the-casters warning is logged once
+    bool shadow_map_filled = false;       // casters were rendered into it since it was made
+    glm::dmat4 world_to_light_clip{1.0};  // the frustum of the last render
+    bool warned_no_frustum = false;       // the light-inside-the-casters warning is logged once
 
     // Makes the (empty) shadow map, if the light has one. False on GL_OUT_OF_MEMORY
     // or an incomplete framebuffer (nothing left behind).

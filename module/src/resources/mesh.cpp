@@ -99,4 +99,3 @@ void Mesh::compute_bounds() {
 }
 
 }  // namespace lc::detail
-

@@ -8,9 +8,9 @@ namespace lc::detail {
 bool Texture::upload(const GlApi& gl) {
     texture = create_gl_texture(gl, GL_TEXTURE_2D, mipmapped ? Mips::kGenerateMips : Mips::kNone,
                                 clamp ? GL_CLAMP_TO_EDGE : GL_REPEAT, [&] {
-        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(width), GLsizei(height), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                      pixels.data());
-    });
+                                    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(width), GLsizei(height), 0,
+                                                  GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+                                });
     return texture != 0;
 }
 
@@ -20,4 +20,3 @@ void Texture::destroy_gl(const GlApi& gl) {
 }
 
 }  // namespace lc::detail
-

@@ -25,7 +25,8 @@ GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
         log.error("shader variant '%s': %s stage failed to compile: %s", name,
-                  stage == ShaderStage::kVertex ? "vertex" : "fragment", info_log(shader, gl.GetShaderiv, gl.GetShaderInfoLog).c_str());
+                  stage == ShaderStage::kVertex ? "vertex" : "fragment",
+                  info_log(shader, gl.GetShaderiv, gl.GetShaderInfoLog).c_str());
         gl.DeleteShader(shader);
         return 0;
     }

@@ -8,8 +8,8 @@
 #include <string>
 #include <unordered_map>
 
-#include "gl/gl_api.h"
 #include "core/log.h"
+#include "gl/gl_api.h"
 #include "shaders/shader_library.h"
 #include "shaders/uniform_blocks.h"
 

@@ -5,6 +5,8 @@
 
 namespace lc::detail {
 
+// A table aligned by hand, so clang-format leaves it alone.
+// clang-format off
 const VariantFeature kVariantFeatures[] = {
     // bit                   define               name          requires             excludes       vertex fragment
     {kVariantEnvironment,   "LC_ENVIRONMENT",    "env",        0,                   0,             true,  true},
@@ -26,6 +28,7 @@ const VariantFeature kVariantFeatures[] = {
     {kVariantPcf4,          "LC_PCF4",           "pcf4",       kVariantShadowMap,   kVariantPcf16, false, true},
     {kVariantPcf16,         "LC_PCF16",          "pcf16",      kVariantShadowMap,   kVariantPcf4,  false, true},
 };
+// clang-format on
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));
 
 namespace {

@@ -6,9 +6,10 @@ namespace {
 // One row per GLSL member: its name in the block (as the driver reports it)
 // and the C++ offset. Written from the struct's member, so the name the test
 // looks up and the offset the draw writes come from the same spelling.
-#define LC_BLOCK_MEMBER(block, glsl_block, member) {glsl_block "." #member, offsetof(block, member)}
-#define LC_PROXY_MEMBERS(block, glsl_block, proxy)                                                 \
-    LC_BLOCK_MEMBER(block, glsl_block, proxy.box_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.box_max), \
+#define LC_BLOCK_MEMBER(block, glsl_block, member) \
+    { glsl_block "." #member, offsetof(block, member) }
+#define LC_PROXY_MEMBERS(block, glsl_block, proxy)                                                                 \
+    LC_BLOCK_MEMBER(block, glsl_block, proxy.box_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.box_max),          \
         LC_BLOCK_MEMBER(block, glsl_block, proxy.axis_scale), LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_min), \
         LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_max)
 
@@ -65,8 +66,8 @@ const UniformBlockInfo kUniformBlocks[kBlockCount] = {
     {"LcEnvironment", kBlockEnvironment, sizeof(LcEnvironmentBlock), kVariantEnvironment, kEnvironmentMembers,
      count(kEnvironmentMembers)},
     {"LcLight", kBlockLight, sizeof(LcLightBlock), kVariantLit, kLightMembers, count(kLightMembers)},
-    {"LcCubemapShadow", kBlockCubemapShadow, sizeof(LcCubemapShadowBlock), kVariantCubemapShadow,
-     kCubemapShadowMembers, count(kCubemapShadowMembers)},
+    {"LcCubemapShadow", kBlockCubemapShadow, sizeof(LcCubemapShadowBlock), kVariantCubemapShadow, kCubemapShadowMembers,
+     count(kCubemapShadowMembers)},
     {"LcShadowMap", kBlockShadowMap, sizeof(LcShadowMapBlock), kVariantShadowMap, kShadowMapMembers,
      count(kShadowMapMembers)},
 };

@@ -32,7 +32,8 @@ enum UniformBlockBinding : GLuint {
     kBlockCount = 6,
 };
 // The bindings the module may change are the ones the state guard saves.
-static_assert(kBlockCount <= kModuleUniformBindings, "kStateUniformBuffers saves only bindings below kModuleUniformBindings");
+static_assert(kBlockCount <= kModuleUniformBindings,
+              "kStateUniformBuffers saves only bindings below kModuleUniformBindings");
 
 // Texture units, one per sampler a variant may have (LC_MAX_TEXTURE_UNITS).
 // Samplers stay plain uniforms, set once per program after it is linked.
@@ -68,9 +69,9 @@ static_assert(sizeof(ProxyStd140) == 80);
 
 struct LcObjectBlock {
     float model_view_projection[16];
-    float model_to_camera[16];    // world orientation, camera at the origin
-    float model_to_probe[16];     // the environment probe's space (box proxies)
-    float normal_matrix[3][4];    // mat3: inverse transpose of the model's upper 3x3, columns padded
+    float model_to_camera[16];  // world orientation, camera at the origin
+    float model_to_probe[16];   // the environment probe's space (box proxies)
+    float normal_matrix[3][4];  // mat3: inverse transpose of the model's upper 3x3, columns padded
 };
 static_assert(offsetof(LcObjectBlock, model_to_camera) == 64 && offsetof(LcObjectBlock, model_to_probe) == 128 &&
               offsetof(LcObjectBlock, normal_matrix) == 192);
@@ -86,7 +87,7 @@ static_assert(sizeof(LcMaterialBlock) == 16);
 struct LcEnvironmentBlock {
     ProxyStd140 proxy;
     float reflectivity;
-    float lod;           // roughness * (levels - 1)
+    float lod;  // roughness * (levels - 1)
     float ior;
     int32_t debug_output;  // tests only, with kVariantDebugOutput (see surface.frag)
 };
@@ -104,13 +105,13 @@ static_assert(sizeof(LcLightBlock) == 48);
 
 struct LcCubemapShadowBlock {
     float model_to_shadow_probe[16];
-    ProxyStd140 proxy;    // the shadow probe's box
-    float light[3];       // the light in shadow probe space
-    float softness;       // LOD per half-extent of distance to the box
-    float light_radius;   // the light's radius in largest half-extents
-    float lod_scale;      // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
+    ProxyStd140 proxy;   // the shadow probe's box
+    float light[3];      // the light in shadow probe space
+    float softness;      // LOD per half-extent of distance to the box
+    float light_radius;  // the light's radius in largest half-extents
+    float lod_scale;     // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
     float max_lod;
-    float weight;         // 1; 0 while the light is inside the box
+    float weight;  // 1; 0 while the light is inside the box
 };
 static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 144 &&
               offsetof(LcCubemapShadowBlock, softness) == 156 && offsetof(LcCubemapShadowBlock, light_radius) == 160 &&
@@ -153,7 +154,7 @@ public:
         upload(gl, binding, &block, sizeof block);
     }
 
-    void destroy(const GlApi& gl);              // context current
+    void destroy(const GlApi& gl);               // context current
     void forget() { *this = UniformBuffers{}; }  // context lost: no GL calls
 
 private:

@@ -41,15 +41,15 @@ typedef enum lc_platform_backend {
 
 /* Pixel format of the offscreen colour buffer. */
 typedef enum lc_platform_color_format {
-    LC_PLATFORM_COLOR_RGBA8 = 0,   /* zero: 8-bit normalized */
-    LC_PLATFORM_COLOR_RGBA32F,     /* needs EXT_color_buffer_float on ES */
+    LC_PLATFORM_COLOR_RGBA8 = 0, /* zero: 8-bit normalized */
+    LC_PLATFORM_COLOR_RGBA32F,   /* needs EXT_color_buffer_float on ES */
     LC_PLATFORM_COLOR_FORCE_32BIT = 0x7FFFFFFF
 } lc_platform_color_format;
 
 typedef struct lc_platform_desc {
-    lc_platform_backend backend;          /* 0 = LC_PLATFORM_AUTO */
-    uint32_t width;                       /* 0 = 256 */
-    uint32_t height;                      /* 0 = 256 */
+    lc_platform_backend backend;           /* 0 = LC_PLATFORM_AUTO */
+    uint32_t width;                        /* 0 = 256 */
+    uint32_t height;                       /* 0 = 256 */
     lc_platform_color_format color_format; /* 0 = RGBA8 */
 } lc_platform_desc;
 
