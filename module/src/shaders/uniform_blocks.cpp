@@ -1,5 +1,7 @@
 #include "shaders/uniform_blocks.h"
 
+#include <cstring>
+
 namespace lc::detail {
 namespace {
 
@@ -73,20 +75,28 @@ const UniformBlockInfo kUniformBlocks[kBlockCount] = {
 };
 
 void UniformBuffers::upload(const GlApi& gl, UniformBlockBinding binding, const void* data, size_t size) {
-    GLuint& buffer = buffers_[binding];
-    const bool first = !buffer;
-    if (first) gl.GenBuffers(1, &buffer);
-    // Binding to the indexed point binds the generic one too, which the writes below go through.
-    gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, buffer);
-    // The store is made once (a block's size never changes) and rewritten per
-    // draw: no GL allocation per frame.
-    if (first) gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(size), nullptr, GL_DYNAMIC_DRAW);
+    Ring& ring = rings_[binding];
+    if (!ring.buffers[0]) {
+        // The stores are made once (a block's size never changes) and rewritten
+        // per draw: no GL allocation per frame.
+        gl.GenBuffers(kRing, ring.buffers);
+        for (GLuint buffer : ring.buffers) {
+            gl.BindBuffer(GL_UNIFORM_BUFFER, buffer);
+            gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(size), nullptr, GL_DYNAMIC_DRAW);
+        }
+    }
+    const bool same = ring.current >= 0 && std::memcmp(ring.last, data, size) == 0;
+    if (!same) ring.current = (ring.current + 1) % kRing;
+    // Binding to the indexed point binds the generic one too, which the write below goes through.
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, ring.buffers[ring.current]);
+    if (same) return;
     gl.BufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(size), data);
+    std::memcpy(ring.last, data, size);
 }
 
 void UniformBuffers::destroy(const GlApi& gl) {
-    for (GLuint& buffer : buffers_)
-        if (buffer) gl.DeleteBuffers(1, &buffer);
+    for (Ring& ring : rings_)
+        if (ring.buffers[0]) gl.DeleteBuffers(kRing, ring.buffers);
     forget();
 }
 

@@ -142,15 +142,28 @@ struct UniformBlockInfo {
 };
 extern const UniformBlockInfo kUniformBlocks[kBlockCount];  // indexed by binding
 
-// The GL buffers behind the blocks, one per binding, owned by the context
-// (through its program cache) and made on first use.
+// The largest block, for the copy of each block's last upload.
+constexpr size_t kMaxBlockSize = 256;
+
+// The GL buffers behind the blocks, owned by the context (through its
+// program cache) and made on first use: per block, a ring of kRing buffers
+// written in turn. Rewriting a buffer that a queued draw still reads makes
+// some drivers finish that draw first (llvmpipe: tens of microseconds a
+// draw, bench/results/guard_cost.md); in a ring, the buffer written was last
+// read kRing changes ago. An upload equal to the block's last one only binds
+// it, so blocks that stay the same from draw to draw cost no write.
 class UniformBuffers {
 public:
-    // Writes `size` bytes (always the block's size) into the block's buffer,
-    // made on the first call, and binds it to the block's binding point.
+    static constexpr int kRing = 32;
+
+    // Makes the block's ring on the first call (every buffer at once, so
+    // later draws allocate nothing), writes `size` bytes (always the block's
+    // size, at most kMaxBlockSize) into its next buffer unless they equal
+    // the last upload, and binds that buffer to the block's binding point.
     void upload(const GlApi& gl, UniformBlockBinding binding, const void* data, size_t size);
     template <typename Block>
     void upload(const GlApi& gl, UniformBlockBinding binding, const Block& block) {
+        static_assert(sizeof(Block) <= kMaxBlockSize, "raise kMaxBlockSize");
         upload(gl, binding, &block, sizeof block);
     }
 
@@ -158,7 +171,12 @@ public:
     void forget() { *this = UniformBuffers{}; }  // context lost: no GL calls
 
 private:
-    GLuint buffers_[kBlockCount] = {};
+    struct Ring {
+        GLuint buffers[kRing] = {};
+        int current = -1;  // the buffer holding `last`; -1 before the first write
+        uint8_t last[kMaxBlockSize] = {};
+    };
+    Ring rings_[kBlockCount];
 };
 
 }  // namespace lc::detail
