@@ -97,15 +97,19 @@ float lc_cubemap_visibility() {
     float distance;
     vec3 direction = lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.axis_scale, b.box_min,
                                                 b.box_max, b.clamp_min, b.clamp_max, distance);
-#ifdef LC_AREA_LIGHT
-    // The disc the light casts through the opening, R |P-Q| / |P-L|, seen
-    // from C (|Q - C| is |direction| in these units); blur by half its angle.
-    float to_light = length((lc_cubemap_shadow.light - v_shadow_position) / b.axis_scale);
-    float angle = lc_cubemap_shadow.light_radius * distance / max(to_light * length(direction), 1e-6);
-    float lod = clamp(log2(max(angle * lc_cubemap_shadow.lod_scale, 1e-6)), 0.0, lc_cubemap_shadow.max_lod);
-#else
-    float lod = min(lc_cubemap_shadow.softness * distance, lc_cubemap_shadow.max_lod);
-#endif
+    // The area-light rule is a uniform branch, not a variant: the same for
+    // every fragment of a draw, and measured to cost nothing on its own
+    // (bench rows cubemap_soft, before and after).
+    float lod;
+    if (lc_cubemap_shadow.light_radius > 0.0) {
+        // The disc the light casts through the opening, R |P-Q| / |P-L|, seen
+        // from C (|Q - C| is |direction| in these units); blur by half its angle.
+        float to_light = length((lc_cubemap_shadow.light - v_shadow_position) / b.axis_scale);
+        float angle = lc_cubemap_shadow.light_radius * distance / max(to_light * length(direction), 1e-6);
+        lod = clamp(log2(max(angle * lc_cubemap_shadow.lod_scale, 1e-6)), 0.0, lc_cubemap_shadow.max_lod);
+    } else {
+        lod = min(lc_cubemap_shadow.softness * distance, lc_cubemap_shadow.max_lod);
+    }
     return 1.0 - lc_cubemap_shadow.weight * textureLod(u_shadow_cubemap, direction, lod).a;
 }
 #endif

@@ -69,8 +69,8 @@ TEST_F(VariantKeyTest, EachFeatureSetsItsBit) {
     d = lit();
     d.shadow_probe = &box;
     EXPECT_EQ(variant_key(d), VariantKey(kVariantLit | kVariantCubemapShadow));
-    light.radius = 0.25f;
-    EXPECT_EQ(variant_key(d), VariantKey(kVariantLit | kVariantCubemapShadow | kVariantAreaLight));
+    light.radius = 0.25f;  // the area-light rule is a uniform branch: the same program
+    EXPECT_EQ(variant_key(d), VariantKey(kVariantLit | kVariantCubemapShadow));
     light.radius = 0.0f;
 
     d = lit();

@@ -242,7 +242,6 @@ VariantKey variant_key(const ResolvedDraw& d) {
         key |= kVariantLit;
         if (d.shadow_probe) {
             key |= kVariantCubemapShadow;
-            if (d.light->radius > 0.0f) key |= kVariantAreaLight;
         }
         if (d.shadow_map) {
             key |= kVariantShadowMap;

@@ -23,7 +23,6 @@ const VariantFeature kVariantFeatures[] = {
                                                                                     kVariantLit,   false, true},
     {kVariantLit,           "LC_LIT",            "lit",        0,                   0,             true,  true},
     {kVariantCubemapShadow, "LC_CUBEMAP_SHADOW", "cubeshadow", kVariantLit,         0,             true,  true},
-    {kVariantAreaLight,     "LC_AREA_LIGHT",     "arealight",  kVariantCubemapShadow, 0,           false, true},
     {kVariantShadowMap,     "LC_SHADOW_MAP",     "shadowmap",  kVariantLit,         0,             true,  true},
     {kVariantPcf4,          "LC_PCF4",           "pcf4",       kVariantShadowMap,   kVariantPcf16, false, true},
     {kVariantPcf16,         "LC_PCF16",          "pcf16",      kVariantShadowMap,   kVariantPcf4,  false, true},

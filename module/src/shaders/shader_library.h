@@ -38,7 +38,6 @@ enum VariantBit : VariantKey {
     kVariantPcf4 = 1u << 10,          // ... from 4 taps
     kVariantPcf16 = 1u << 11,         // ... from 16 taps
     kVariantPerVertex = 1u << 12,     // correct the lookups per vertex and interpolate them
-    kVariantAreaLight = 1u << 13,     // cubemap shadows blurred by the light's size, not a softness factor
 };
 
 struct VariantFeature {
