@@ -82,12 +82,15 @@ else
   traced='reflection|refraction|bake|shadow'
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L "$traced"
-  # The same tracer now and then crashes at exit in the other suites too,
-  # after the test itself has passed ("Tracer caught signal 11"): a
-  # test that fails is run again, up to three times in all. A real leak
-  # fails every time.
+  # One more test crashes that tracer at exit on every run, after it has
+  # passed: the host-state test that leaves the module's state bound
+  # (LC_CONTEXT_SKIP_STATE_RESTORE) under OSMesa. It runs without the leak
+  # check too; the same test under EGL keeps it.
+  untraceable='HostGlState.SkipRestoreFlagLeavesTheModulesState/osmesa'
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -R "$untraceable"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "$traced" --repeat until-pass:3
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "$traced" -E "$untraceable"
   # The module alone, as an Android build would take it: no platform
   # library, no astcenc (saving as ASTC then says it is unsupported), and
   # nothing linked but the C and C++ runtimes.
