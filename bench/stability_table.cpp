@@ -73,8 +73,9 @@ int main() {
         for (const auto& column : columns) std::printf(" %s |", cell(measure_column(column.second)).c_str());
         std::printf("\n");
     };
-    row("robust, fp32", [&](const auto& in) { return measure<float>(robust_direction<float>, matrix, in); });
-    row("robust, fp16", [&](const auto& in) { return measure<Half>(robust_direction<Half>, matrix, in); });
+    row("module (lean exit), fp32",
+        [&](const auto& in) { return measure<float>(robust_direction<float>, matrix, in); });
+    row("module (lean exit), fp16", [&](const auto& in) { return measure<Half>(robust_direction<Half>, matrix, in); });
     row("seed's naive, fp32", [&](const auto& in) { return measure<float>(naive_direction<float>, matrix, in); });
     row("seed's naive, fp16", [&](const auto& in) { return measure<Half>(naive_direction<Half>, matrix, in); });
     return 0;

@@ -22,8 +22,9 @@ layout(std140) uniform LcMaterial {
 } lc_material;
 #endif
 
-// The vertex stage reads the probe only when it does the correction.
-#if defined(LC_ENVIRONMENT) && (defined(LC_FRAGMENT_STAGE) || defined(LC_PER_VERTEX))
+// The vertex stage reads the probe only when it brings the shaded point
+// inside a proxy or does the correction.
+#if defined(LC_ENVIRONMENT) && (defined(LC_FRAGMENT_STAGE) || defined(LC_LOCAL_PROXY))
 layout(std140) uniform LcEnvironment {
     lc_proxy proxy;
     float reflectivity;

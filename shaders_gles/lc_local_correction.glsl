@@ -1,14 +1,8 @@
 // Local correction against an axis-aligned box, in probe space (capture
-// point at the origin, scaled per axis so the box spans 2 on each, within
-// [-2, 2]^3). Mirrored line for line by module/src/math/local_correction.h;
-// change both together.
-
-// Smallest magnitude of a direction component before its reciprocal is
-// taken; see kDirectionEpsilon (highp) and kDirectionEpsilonMediump, which
-// a mediump build defines instead, since 1 / 1e-6 overflows fp16.
-#ifndef LC_DIRECTION_EPSILON
-#define LC_DIRECTION_EPSILON 1e-6
-#endif
+// point at the origin, divided by the box's largest half-extent, so the box
+// lies within [-2, 2]^3 and directions are world directions). Mirrored line
+// for line by module/src/math/local_correction.h, which says why this form
+// (the lean exit) needs no division and no epsilon; change both together.
 
 // lc_rounded(x) is x, except in the stability tests' fp16 emulation
 // (LC_EMULATE_FP16), where it rounds to half precision: desktop drivers run
@@ -25,45 +19,50 @@ vec3 lc_rounded(vec3 v) { return v; }
 float lc_rounded(float v) { return v; }
 #endif
 
-// Each component at least LC_DIRECTION_EPSILON away from zero, sign kept;
-// +0 and -0 count as positive. No division below can give an infinity.
-vec3 lc_keep_away_from_zero(vec3 d) {
-    return vec3(d.x >= 0.0 ? max(d.x, LC_DIRECTION_EPSILON) : min(d.x, -LC_DIRECTION_EPSILON),
-                d.y >= 0.0 ? max(d.y, LC_DIRECTION_EPSILON) : min(d.y, -LC_DIRECTION_EPSILON),
-                d.z >= 0.0 ? max(d.z, LC_DIRECTION_EPSILON) : min(d.z, -LC_DIRECTION_EPSILON));
+// The vertex stage's clamp: the shaded point brought a hair inside the box.
+// Once per vertex is enough: the box is convex, so every point interpolated
+// between clamped vertices is inside too.
+vec3 lc_clamp_into_box(vec3 p, vec3 clamp_min, vec3 clamp_max) {
+    return clamp(p, clamp_min, clamp_max);
 }
 
-// Where the ray p + t d leaves the box, after clamping p a hair inside it.
-// In probe space this is the corrected lookup direction C->P.
-vec3 lc_box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max, vec3 clamp_min, vec3 clamp_max) {
-    p = clamp(p, clamp_min, clamp_max);
-    vec3 safe = lc_keep_away_from_zero(d);
-    vec3 inverse = lc_rounded(1.0 / safe);
-    vec3 to_max = lc_rounded(lc_rounded(box_max - p) * inverse);
-    vec3 to_min = lc_rounded(lc_rounded(box_min - p) * inverse);
-    vec3 exits = max(to_max, to_min);  // per axis, the plane ahead of the ray
-    float t = min(min(exits.x, exits.y), exits.z);
-    return lc_rounded(p + lc_rounded(safe * t));
+// Where the ray p + t d leaves the box, as t = exit.x / exit.y: the distance
+// to the plane ahead on the exit axis and the ray's speed along it. The
+// nearest plane is found by comparing products, a_i s_k < a_k s_i, not by
+// dividing; a still axis (s = 0) never beats a moving one, since p is inside.
+vec2 lc_box_exit(vec3 p, vec3 d, vec3 box_min, vec3 box_max) {
+    vec3 ahead = abs(lc_rounded(mix(box_min, box_max, greaterThanEqual(d, vec3(0.0))) - p));
+    vec3 speed = abs(d);
+    vec2 nearest = vec2(ahead.x, speed.x);
+    if (lc_rounded(ahead.y * nearest.y) < lc_rounded(nearest.x * speed.y)) nearest = vec2(ahead.y, speed.y);
+    if (lc_rounded(ahead.z * nearest.y) < lc_rounded(nearest.x * speed.z)) nearest = vec2(ahead.z, speed.z);
+    return nearest;
 }
 
 // The corrected lookup direction for a ray (world orientation) leaving the
-// probe-space point p. Probe space is scaled per axis so the box spans 2 on
-// each: the ray is taken there by axis_scale and the exit brought back.
-vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 axis_scale, vec3 box_min, vec3 box_max, vec3 clamp_min,
-                             vec3 clamp_max) {
-    vec3 probe_ray = lc_rounded(ray * axis_scale);
-    return lc_rounded(lc_box_exit_point(p, probe_ray, box_min, box_max, clamp_min, clamp_max) / axis_scale);
+// probe-space point p: the exit p + ray a / s, times s (a cubemap lookup
+// ignores the positive factor).
+vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 box_min, vec3 box_max) {
+    vec2 exit = lc_box_exit(p, ray, box_min, box_max);
+    return lc_rounded(lc_rounded(p * exit.y) + lc_rounded(ray * exit.x));
 }
 
 // The cubemap-shadow lookup for probe-space point p and light: the ray
-// p -> light leaves the box at q; returns the direction C->q (world axes,
-// for the cubemap) and, in `distance`, |p - q| in units of the box's largest
-// half-extent (what the softness factor multiplies).
-vec3 lc_shadow_lookup_direction(vec3 p, vec3 light, vec3 axis_scale, vec3 box_min, vec3 box_max, vec3 clamp_min,
-                                vec3 clamp_max, out float distance) {
-    vec3 q = lc_box_exit_point(p, lc_rounded(light - p), box_min, box_max, clamp_min, clamp_max);
-    distance = lc_rounded(length(lc_rounded(lc_rounded(q - p) / axis_scale)));
-    return lc_rounded(q / axis_scale);
+// p -> light leaves the box at q; returns q (the direction C->q) and, in
+// `distance`, |p - q| in units of the box's largest half-extent (what the
+// softness factor multiplies). One division, by a speed that is not zero.
+vec3 lc_shadow_lookup_direction(vec3 p, vec3 light, vec3 box_min, vec3 box_max, out float distance) {
+    vec3 to_light = lc_rounded(light - p);
+    vec2 exit = lc_box_exit(p, to_light, box_min, box_max);
+    vec3 travelled = lc_rounded(to_light * lc_rounded(exit.x / exit.y));
+    distance = lc_rounded(length(travelled));
+    return lc_rounded(p + travelled);
+}
+
+// The reflection of d about a normal n of any length, neither normalized:
+// |n|^2 d - 2 (n.d) n is |n|^2 times reflect(d, n / |n|).
+vec3 lc_reflect_unnormalized(vec3 d, vec3 n) {
+    return dot(n, n) * d - 2.0 * dot(n, d) * n;
 }
 
 // refract() that says whether it refracted, instead of returning zero on

@@ -1,37 +1,44 @@
-// The proxy shapes, one lookup function each, all with one signature: the
-// direction to look the cubemap up along for a ray (world orientation)
-// leaving the probe-space point p. The variant's proxy bit picks which one
+// The proxy shapes, two functions each, each with one signature: the
+// shaded point brought inside the shape (once per vertex), and the direction
+// to look the cubemap up along for a ray (world orientation) leaving the
+// probe-space point p, which that first function has brought inside. The variant's proxy bit picks which one
 // lc_proxy_lookup_direction is; the C++ side of each shape is its row in
 // module/src/render/proxy_shapes.cpp (which names the function below).
 
-// A proxy volume in its probe's space (capture point at the origin, scaled
-// per axis so a box spans 2 on each), as the LcEnvironment and
+// A proxy volume in its probe's space (capture point at the origin, divided
+// by the box's largest half-extent), as the LcEnvironment and
 // LcCubemapShadow blocks hold it (ProxyStd140 in uniform_blocks.h). Every
 // shape reads the fields it needs; the box reads them all.
 struct lc_proxy {
     vec3 box_min;
     vec3 box_max;
-    vec3 axis_scale;   // largest half-extent / half-extent, per axis
-    vec3 clamp_min;    // the box shrunk a hair, for the shaded point
+    vec3 clamp_min;    // the box shrunk a hair: the vertex stage clamps the shaded point into it
     vec3 clamp_max;
 };
 
 // LC_PROXY_INFINITE: the cubemap as if infinitely far; right only at the capture point.
+vec3 lc_infinite_shaded_point(vec3 p, lc_proxy proxy) {
+    return p;
+}
 vec3 lc_infinite_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return ray;
 }
 
 // LC_PROXY_BOX (LC_LOCAL_BOX): the ray's exit from the box, seen from the capture point.
+vec3 lc_box_proxy_shaded_point(vec3 p, lc_proxy proxy) {
+    return lc_clamp_into_box(p, proxy.clamp_min, proxy.clamp_max);
+}
 vec3 lc_box_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
-    return lc_box_lookup_direction(p, ray, proxy.axis_scale, proxy.box_min, proxy.box_max, proxy.clamp_min,
-                                   proxy.clamp_max);
+    return lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max);
 }
 
 // The variant's shape. LC_LOCAL_PROXY: some shape corrects the lookups, so
 // the stages carry the probe-space shaded point.
 #if defined(LC_LOCAL_BOX)
 #define LC_LOCAL_PROXY 1
+#define lc_proxy_shaded_point lc_box_proxy_shaded_point
 #define lc_proxy_lookup_direction lc_box_proxy_lookup_direction
 #else
+#define lc_proxy_shaded_point lc_infinite_shaded_point
 #define lc_proxy_lookup_direction lc_infinite_lookup_direction
 #endif

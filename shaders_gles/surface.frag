@@ -43,7 +43,8 @@ in vec4 v_light_clip;
 #endif
 
 // Tests only, under LC_DEBUG_OUTPUT: lc_environment.debug_output 0 writes the
-// corrected lookup direction of the first lookup, 1 the shaded point, 2 the
+// corrected lookup direction of the first lookup (times a positive factor),
+// 1 the shaded point (inside the proxy), 2 the
 // unit view direction, 3 the unit normal, as floats.
 
 out vec4 o_color;
@@ -60,9 +61,9 @@ vec3 lc_lookup_direction(vec3 ray) {
 #endif
 }
 
-// The lookups of the reflected and the refracted ray: corrected here, or,
-// under LC_PER_VERTEX, at the vertices (cheaper, exact only where the
-// correction is close to linear across a triangle).
+// The lookup of the reflected ray: corrected here, or, under LC_PER_VERTEX,
+// at the vertices (cheaper, exact only where the correction is close to
+// linear across a triangle).
 vec3 lc_reflection_lookup(vec3 reflected) {
 #ifdef LC_PER_VERTEX
     return v_reflection_lookup;
@@ -71,11 +72,14 @@ vec3 lc_reflection_lookup(vec3 reflected) {
 #endif
 }
 #ifdef LC_REFRACTION
-vec3 lc_refraction_lookup(vec3 refracted) {
+// The lookup of the ray that leaves the surface into the probe: the refracted
+// one, or the reflected one on total internal reflection. Per fragment that
+// is one correction, of whichever ray it is.
+vec3 lc_transmission_lookup(vec3 leaving, bool refracts) {
 #ifdef LC_PER_VERTEX
-    return v_refraction_lookup;
+    return refracts ? v_refraction_lookup : v_reflection_lookup;
 #else
-    return lc_lookup_direction(refracted);
+    return lc_lookup_direction(leaving);
 #endif
 }
 #endif
@@ -95,8 +99,8 @@ vec3 lc_sample_environment(vec3 lookup) {
 float lc_cubemap_visibility() {
     lc_proxy b = lc_cubemap_shadow.proxy;
     float distance;
-    vec3 direction = lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.axis_scale, b.box_min,
-                                                b.box_max, b.clamp_min, b.clamp_max, distance);
+    vec3 direction =
+        lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.box_min, b.box_max, distance);
     // The area-light rule is a uniform branch, not a variant: the same for
     // every fragment of a draw, and measured to cost nothing on its own
     // (bench rows cubemap_soft, before and after).
@@ -104,7 +108,7 @@ float lc_cubemap_visibility() {
     if (lc_cubemap_shadow.light_radius > 0.0) {
         // The disc the light casts through the opening, R |P-Q| / |P-L|, seen
         // from C (|Q - C| is |direction| in these units); blur by half its angle.
-        float to_light = length((lc_cubemap_shadow.light - v_shadow_position) / b.axis_scale);
+        float to_light = length(lc_cubemap_shadow.light - v_shadow_position);
         float angle = lc_cubemap_shadow.light_radius * distance / max(to_light * length(direction), 1e-6);
         lod = clamp(log2(max(angle * lc_cubemap_shadow.lod_scale, 1e-6)), 0.0, lc_cubemap_shadow.max_lod);
     } else {
@@ -161,7 +165,13 @@ void main() {
     base *= texture(u_base_texture, v_texcoord).rgb;
 #endif
 #if defined(LC_ENVIRONMENT) || defined(LC_LIT)
+    // Unit length only where a cosine needs it (lighting, refraction,
+    // Fresnel): a reflection is the same for a normal of any length.
+#if defined(LC_LIT) || defined(LC_REFRACTION)
     vec3 n = normalize(v_normal);
+#else
+    vec3 n = v_normal;
+#endif
     bool front = gl_FrontFacing;
     if (!front) n = -n;  // seen from behind (double-sided, or from inside a refractor)
 #endif
@@ -170,15 +180,18 @@ void main() {
 #endif
     vec3 color = base;
 #ifdef LC_ENVIRONMENT
-    vec3 d = normalize(v_view_direction);
-    vec3 reflected = reflect(d, n);
+#ifdef LC_REFRACTION
+    vec3 d = normalize(v_view_direction);  // refract() and Fresnel take unit vectors
+#else
+    vec3 d = v_view_direction;
+#endif
+    vec3 reflected = lc_reflect_unnormalized(d, n);
     vec3 first_ray = reflected;
 #ifdef LC_REFRACTION
     vec3 refracted;
     bool refracts = lc_refract(d, n, front ? 1.0 / lc_environment.ior : lc_environment.ior, refracted);
     if (refracts) first_ray = refracted;  // else total internal reflection: the reflection
-    vec3 environment =
-        lc_sample_environment(refracts ? lc_refraction_lookup(refracted) : lc_reflection_lookup(reflected));
+    vec3 environment = lc_sample_environment(lc_transmission_lookup(first_ray, refracts));
 #ifdef LC_FRESNEL
     if (refracts) {
         float f = lc_schlick_fresnel(dot(-d, n), lc_environment.ior);
@@ -193,8 +206,8 @@ void main() {
     if (lc_environment.debug_output == 0) color = lc_lookup_direction(first_ray);
     // (alpha stays lc_material.alpha: the tests clear to alpha 0 and draw opaque, so 1 marks coverage)
     else if (lc_environment.debug_output == 1) color = v_shading_position;
-    else if (lc_environment.debug_output == 2) color = d;
-    else color = n;
+    else if (lc_environment.debug_output == 2) color = normalize(d);
+    else color = normalize(n);
 #endif
 #endif
     o_color = vec4(color, lc_material.alpha);

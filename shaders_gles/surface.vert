@@ -18,7 +18,7 @@ out vec3 v_view_direction;             // camera -> vertex, not normalized
 out vec3 v_normal;
 #endif
 #if defined(LC_LOCAL_PROXY) && !defined(LC_PER_VERTEX)
-out vec3 v_shading_position;           // environment probe space
+out vec3 v_shading_position;           // environment probe space, inside the proxy
 #endif
 #ifdef LC_PER_VERTEX
 // The correction done here, once per vertex, and interpolated: the fragment
@@ -30,7 +30,7 @@ out vec3 v_refraction_lookup;
 #endif
 #endif
 #ifdef LC_CUBEMAP_SHADOW
-out vec3 v_shadow_position;            // shadow probe space
+out vec3 v_shadow_position;            // shadow probe space, inside the box
 #endif
 #ifdef LC_SHADOW_MAP
 out vec4 v_light_clip;
@@ -45,16 +45,24 @@ void main() {
     v_normal = lc_object.normal_matrix * a_normal;
 #endif
 #if defined(LC_LOCAL_PROXY) && !defined(LC_PER_VERTEX)
-    v_shading_position = (lc_object.model_to_probe * vec4(a_position, 1.0)).xyz;
+    // Brought inside here, once per vertex: the proxy is convex, so every
+    // interpolated point is inside too, and the fragment stage need not clamp.
+    // (A triangle partly outside the proxy is shaded, inside, at points
+    // interpolated from its clamped corners, not at its own clamped points.)
+    v_shading_position =
+        lc_proxy_shaded_point((lc_object.model_to_probe * vec4(a_position, 1.0)).xyz, lc_environment.proxy);
 #endif
 #ifdef LC_PER_VERTEX
     {
-        vec3 p = (lc_object.model_to_probe * vec4(a_position, 1.0)).xyz;
+        vec3 p = lc_proxy_shaded_point((lc_object.model_to_probe * vec4(a_position, 1.0)).xyz, lc_environment.proxy);
         vec3 d = normalize(v_view_direction);
         vec3 n = normalize(v_normal);
         bool front = dot(d, n) <= 0.0;
         if (!front) n = -n;
         vec3 reflected = reflect(d, n);
+        // Interpolated as the lean exit returns them, times their factor:
+        // measured against unit directions and exit points (note of issue 13),
+        // best on fine meshes and the sphere, a little worse on 8x8 quads.
         v_reflection_lookup = lc_proxy_lookup_direction(p, reflected, lc_environment.proxy);
 #ifdef LC_REFRACTION
         vec3 refracted;
@@ -65,7 +73,8 @@ void main() {
     }
 #endif
 #ifdef LC_CUBEMAP_SHADOW
-    v_shadow_position = (lc_cubemap_shadow.model_to_shadow_probe * vec4(a_position, 1.0)).xyz;
+    v_shadow_position = lc_clamp_into_box((lc_cubemap_shadow.model_to_shadow_probe * vec4(a_position, 1.0)).xyz,
+                                          lc_cubemap_shadow.proxy.clamp_min, lc_cubemap_shadow.proxy.clamp_max);
 #endif
 #ifdef LC_SHADOW_MAP
     v_light_clip = lc_shadow_map.model_to_light_clip * vec4(a_position, 1.0);

@@ -136,6 +136,31 @@ TEST_P(PerVertexReflection, BreaksAcrossLargeTriangles) {
 
 LC_INSTANTIATE_GL_TEST(PerVertexReflection);
 
+// Geometry partly outside the box: the vertex stage clamps the shaded point
+// into the box once per vertex, so a triangle that leaves the box is shaded,
+// inside it too, at points interpolated from its clamped corners. A floor
+// twice the room's size as 2 triangles is seen squeezed into the box; the
+// same floor cut into a grid is exact again wherever its cells are inside.
+// (Measured: 2 triangles mean 52; 16x16 cells 0.24 on this view, which sees
+// only floor inside the room, well away from the walls.)
+class OutsideTheBox : public PerVertexReflection {};
+
+TEST_P(OutsideTheBox, TrianglesLeavingTheBoxAreShadedAtClampedPointsAndAGridIsExact) {
+    const glm::vec3 lo = room_.box_min, e = room_.box_max - room_.box_min;
+    const lc_ref::Mesh wide =
+        quad({lo.x - 0.5f * e.x, lo.y + 0.02f, lo.z + 1.5f * e.z}, {2.0f * e.x, 0, 0}, {0, 0, -2.0f * e.z});
+    // From inside, looking steeply down at the floor's middle: every visible
+    // fragment is inside the room.
+    const Camera view{{0.4f, 2.2f, -0.4f}, {0.5f, 0.0f, -0.5f}, 40.0f};
+    const Errors two = measure("wide floor of 2 triangles", wide, view);
+    const Errors grid = measure("wide floor, 16x16 cells", subdivided(wide, 16), view);
+    EXPECT_GE(two.per_fragment.mean, 10.0 * kMaxMean) << "the clamped corners must show on 2 triangles";
+    EXPECT_LE(grid.per_fragment.mean, kMaxMean);
+    EXPECT_LE(grid.per_fragment.p99, kMaxP99);
+}
+
+LC_INSTANTIATE_GL_TEST(OutsideTheBox);
+
 class ReflectionMirror : public RoomTest {
 protected:
     ReflectionMirror() {

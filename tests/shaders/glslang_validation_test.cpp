@@ -73,8 +73,8 @@ TEST(GlslangValidatorExtras, Fp16EmulationBuildIsGlslEs300) {
     expect_valid("fp16_emulation.frag",
                  std::string("#version 300 es\nprecision highp float;\n#define LC_EMULATE_FP16 1\n") +
                      embedded_shader("lc_local_correction.glsl") +
-                     "out vec4 o;\nvoid main() { o = vec4(lc_box_lookup_direction(vec3(0.1), vec3(1.0), vec3(1.0),"
-                     " vec3(-1.0), vec3(1.0), vec3(-0.9), vec3(0.9)), 1.0); }\n");
+                     "out vec4 o;\nvoid main() { o = vec4(lc_box_lookup_direction(vec3(0.1), vec3(1.0), vec3(-1.0),"
+                     " vec3(1.0)), 1.0); }\n");
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryVariant, GlslangValidator, testing::ValuesIn(every_stage_of_every_variant()), test_name);

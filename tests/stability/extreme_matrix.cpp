@@ -122,16 +122,22 @@ glm::dvec3 exact_direction(const Case& c, double inside_margin) {
     // Probe space, exactly as the module builds it, with the same clamp a
     // hair inside; then the slab exit with nothing but double rounding.
     const lc::detail::ProbeSpace s = lc::detail::box_probe_space(c.capture, c.box_min, c.box_max, inside_margin);
-    const glm::dvec3 half = s.half_extent, lo = s.box_min, hi = s.box_max;
-    const glm::dvec3 p = glm::clamp(s.to_probe(c.point), s.clamp_min, s.clamp_max);
-    const glm::dvec3 d = c.direction / half;  // the ray in probe space
+    return exact_exit(s, exact_shaded_point(c, inside_margin), c.direction);  // one scale: directions are kept
+}
+
+glm::dvec3 exact_exit(const lc::detail::ProbeSpace& s, glm::dvec3 p, glm::dvec3 d) {
     double t = std::numeric_limits<double>::infinity();
     for (int axis = 0; axis < 3; ++axis) {
         if (d[axis] == 0.0) continue;  // parallel to that pair of faces: never leaves through them
-        const double plane = d[axis] > 0.0 ? hi[axis] : lo[axis];
+        const double plane = d[axis] > 0.0 ? s.box_max[axis] : s.box_min[axis];
         t = std::min(t, (plane - p[axis]) / d[axis]);
     }
-    return (p + t * d) * half;  // back to world axes
+    return p + t * d;  // C -> exit, in probe units
+}
+
+glm::dvec3 exact_shaded_point(const Case& c, double inside_margin) {
+    const lc::detail::ProbeSpace s = lc::detail::box_probe_space(c.capture, c.box_min, c.box_max, inside_margin);
+    return glm::clamp(s.to_probe(c.point), s.clamp_min, s.clamp_max);
 }
 
 double angle_in_texels(glm::dvec3 a, glm::dvec3 b) {

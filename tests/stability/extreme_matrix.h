@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include "math/probe_space.h"
+
 namespace lc_stability {
 
 struct Case {
@@ -31,7 +33,17 @@ std::vector<Case> extreme_matrix();
 // points on or outside the box are brought in), the ray's exit from the
 // box with axes of zero direction skipped (no epsilon), and the direction
 // from the capture point.
+// The result is in probe units (capture point at the origin, divided by the
+// box's largest half-extent).
 glm::dvec3 exact_direction(const Case& c, double inside_margin);
+
+// The shaded point the exact answer starts from: the case's point in probe
+// units, clamped `inside_margin` inside the box.
+glm::dvec3 exact_shaded_point(const Case& c, double inside_margin);
+
+// Where the ray p + t d (probe units, p inside) leaves the box of `space`,
+// in double, skipping axes of zero direction.
+glm::dvec3 exact_exit(const lc::detail::ProbeSpace& space, glm::dvec3 p, glm::dvec3 d);
 
 // Angle between two directions, in texels of a 256^2 cubemap face (a face
 // spans 90 degrees over 256 texels). Infinite when either is non-finite or zero.

@@ -1,6 +1,6 @@
 // The lookup direction of a case computed three ways, at any precision T
 // (float for highp, lc::detail::Half for mediump, double):
-// - robust: the module's formulation (module/src/math/local_correction.h)
+// - robust: the module's lean formulation (module/src/math/local_correction.h)
 //   on probe-space inputs, as the fragment stage receives them;
 // - naive: the seed's world-space formulation, which relies on 1/0 = inf;
 //   compiled only into tests and benchmarks, as the thing to beat.
@@ -28,14 +28,10 @@ glm::dvec3 from(Vec3<T> v) {
     return glm::dvec3(double(v.x), double(v.y), double(v.z));
 }
 
-// The direction-component epsilon and inside margin each precision uses
-// (see local_correction.h): mediump for Half, highp otherwise.
+// The inside margin each precision uses (see local_correction.h): mediump
+// for Half, highp otherwise.
 template <typename T>
 constexpr bool is_mediump = std::is_same<T, lc::detail::Half>::value;
-template <typename T>
-double direction_epsilon() {
-    return is_mediump<T> ? double(lc::detail::kDirectionEpsilonMediump) : double(lc::detail::kDirectionEpsilon);
-}
 template <typename T>
 double inside_margin() {
     return is_mediump<T> ? double(lc::detail::kInsideMarginMediump) : double(lc::detail::kInsideMargin);
@@ -48,28 +44,41 @@ lc::detail::ProbeSpace probe_box(const Case& c) {
     return lc::detail::box_probe_space(c.capture, c.box_min, c.box_max, inside_margin<T>());
 }
 
-// The module's way. The vertex stage hands the fragment stage p and d,
-// rounded to its precision.
+// The shaded point as the fragment stage receives it: brought into the box
+// by the vertex stage (highp, float) and rounded to the fragment's precision.
+template <typename T>
+Vec3<T> shaded_point(const lc::detail::ProbeSpace& b, glm::dvec3 world_point) {
+    const glm::vec3 p =
+        lc::detail::clamp_into_box(glm::vec3(b.to_probe(world_point)), glm::vec3(b.clamp_min), glm::vec3(b.clamp_max));
+    return to<T>(glm::dvec3(p));
+}
+
+// The module's way: the lean exit on what the fragment stage receives.
 template <typename T>
 glm::dvec3 robust_direction(const Case& c) {
     const lc::detail::ProbeSpace b = probe_box<T>(c);
-    return from(lc::detail::box_lookup_direction(to<T>(b.to_probe(c.point)), to<T>(c.direction), to<T>(b.axis_scale),
-                                                 to<T>(b.box_min), to<T>(b.box_max), to<T>(b.clamp_min),
-                                                 to<T>(b.clamp_max), T(direction_epsilon<T>())));
+    return from(lc::detail::box_lookup_direction(shaded_point<T>(b, c.point), to<T>(c.direction), to<T>(b.box_min),
+                                                 to<T>(b.box_max)));
 }
 
 // The module's cubemap-shadow lookup for a case: a light `light_distance`
 // largest half-extents along the case's ray from its point, the ray to it
-// taken in probe space as the fragment stage does. Returns the lookup
+// taken in probe space from the shaded point the vertex stage clamps in, as
+// the fragment stage does (for a point outside the box, that ray is not
+// the case's direction). Returns the lookup
 // direction; *distance gets the travelled distance the softness multiplies.
+template <typename T>
+glm::dvec3 shadow_light(const Case& c, double light_distance) {
+    const lc::detail::ProbeSpace b = probe_box<T>(c);
+    return c.point + glm::normalize(c.direction) * (light_distance * b.largest_half_extent);
+}
 template <typename T>
 glm::dvec3 robust_shadow_direction(const Case& c, double light_distance, double* distance) {
     const lc::detail::ProbeSpace b = probe_box<T>(c);
-    const glm::dvec3 light = c.point + glm::normalize(c.direction) * (light_distance * b.largest_half_extent);
+    const glm::dvec3 light = shadow_light<T>(c, light_distance);
     T travelled(0);
     const glm::dvec3 direction = from(lc::detail::shadow_lookup_direction(
-        to<T>(b.to_probe(c.point)), to<T>(b.to_probe(light)), to<T>(b.axis_scale), to<T>(b.box_min), to<T>(b.box_max),
-        to<T>(b.clamp_min), to<T>(b.clamp_max), T(direction_epsilon<T>()), &travelled));
+        shaded_point<T>(b, c.point), to<T>(b.to_probe(light)), to<T>(b.box_min), to<T>(b.box_max), &travelled));
     *distance = double(travelled);
     return direction;
 }

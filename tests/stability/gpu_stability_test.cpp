@@ -15,7 +15,7 @@ namespace {
 
 using lc::detail::Half;
 
-constexpr int kAttributes = 7;     // p, ray, axis scale, box min, box max, clamp min, clamp max
+constexpr int kAttributes = 4;     // p (clamped in by the vertex stage), ray, box min, box max
 constexpr int kCasesPerRow = 128;  // in the input texture, kAttributes texels per case
 constexpr uint32_t kImage = 160;   // output: kImage^2 >= the matrix's cases
 
@@ -24,8 +24,7 @@ constexpr uint32_t kImage = 160;   // output: kImage^2 >= the matrix's cases
 template <typename T>
 std::array<glm::vec3, kAttributes> fragment_inputs(const Case& c) {
     const lc::detail::ProbeSpace b = probe_box<T>(c);
-    const glm::dvec3 values[kAttributes] = {b.to_probe(c.point), c.direction, b.axis_scale, b.box_min,
-                                            b.box_max,           b.clamp_min, b.clamp_max};
+    const glm::dvec3 values[kAttributes] = {from(shaded_point<T>(b, c.point)), c.direction, b.box_min, b.box_max};
     std::array<glm::vec3, kAttributes> out;
     for (int k = 0; k < kAttributes; ++k) out[size_t(k)] = glm::vec3(from(to<T>(values[k])));
     return out;
@@ -54,9 +53,8 @@ void main() {
         o_direction = vec4(0.0);
         return;
     }
-    vec3 direction = lc_box_lookup_direction(input_of(index, 0), input_of(index, 1), input_of(index, 2),
-                                             input_of(index, 3), input_of(index, 4), input_of(index, 5),
-                                             input_of(index, 6));
+    vec3 direction =
+        lc_box_lookup_direction(input_of(index, 0), input_of(index, 1), input_of(index, 2), input_of(index, 3));
     o_direction = vec4(direction, 1.0);
 }
 )";
@@ -77,7 +75,7 @@ protected:
         EXPECT_TRUE(lc::detail::load_gl_api(lc_platform_get_proc_address, platform_, &gl, &missing)) << missing;
         const bool fp16 = is_mediump<T>;
         std::string defines = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
-        if (fp16) defines += "#define LC_EMULATE_FP16 1\n#define LC_DIRECTION_EPSILON (1.0 / 4096.0)\n";
+        if (fp16) defines += "#define LC_EMULATE_FP16 1\n";
         defines += "#define ATTRIBUTES " + std::to_string(kAttributes) + "\n#define CASES_PER_ROW " +
                    std::to_string(kCasesPerRow) + "\n#define IMAGE " + std::to_string(kImage) + "\n#define CASES " +
                    std::to_string(cases.size()) + "\n";

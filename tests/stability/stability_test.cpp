@@ -72,19 +72,20 @@ TEST(Stability, RobustFp16IsFiniteAndWithinOneTexelEverywhere) {
 }
 
 // The soft-shadow lookup over the whole matrix, for a light just outside
-// the box's reach and one far away: finite everywhere, on the same exit as
-// the reflection's exact answer, and the travelled distance (what the
-// softness multiplies) right to `distance_tolerance` relative.
+// the box's reach and one far away: finite everywhere, on the exact exit of
+// the ray from the clamped-in point to the light, and the travelled
+// distance (what the softness multiplies) right to `distance_tolerance`.
 template <typename T>
-void expect_shadow_lookup_sound(const char* name, double light_distance, double texels, double distance_tolerance,
-                                double max_aspect = 1e300) {
+void expect_shadow_lookup_sound(const char* name, double light_distance, double texels, double distance_tolerance) {
     size_t non_finite = 0, off_exit = 0, off_distance = 0;
     double worst = 0.0, worst_distance = 0.0;
     for (const Case& c : matrix()) {
-        if (c.aspect > max_aspect) continue;
         double distance = 0.0;
         const glm::dvec3 direction = robust_shadow_direction<T>(c, light_distance, &distance);
-        const glm::dvec3 exact = exact_direction(c, inside_margin<T>());
+        // The exact exit of the ray from the clamped-in point to the light.
+        const lc::detail::ProbeSpace space = probe_box<T>(c);
+        const glm::dvec3 p = exact_shaded_point(c, inside_margin<T>());
+        const glm::dvec3 exact = exact_exit(space, p, space.to_probe(shadow_light<T>(c, light_distance)) - p);
         const double e = angle_in_texels(direction, exact);
         if (!std::isfinite(e) || !std::isfinite(distance)) {
             ++non_finite;
@@ -92,8 +93,9 @@ void expect_shadow_lookup_sound(const char* name, double light_distance, double 
         }
         worst = std::max(worst, e);
         off_exit += e > texels;
-        // Travelled from the unclamped point to the exit, in largest half-extents.
-        const double exact_distance = glm::length(c.capture + exact - c.point) / probe_box<T>(c).largest_half_extent;
+        // Travelled from the point the vertex stage clamps in to the exit, in
+        // largest half-extents (probe units).
+        const double exact_distance = glm::length(exact - p);
         const double error = std::abs(distance - exact_distance);
         worst_distance = std::max(worst_distance, error);
         off_distance += error > distance_tolerance;
@@ -114,12 +116,13 @@ TEST(Stability, ShadowLookupFp32IsFiniteAndOnTheExitEverywhere) {
 }
 
 // In fp16 the light's probe-space position must stay below 65504 on every
-// axis, and probe space stretches a thin box's short axis by its aspect: a
-// light 64 half-extents away is safe only up to aspect 100 (measured: 1e3
-// and more overflow). 2e-2 half-extents: a LOD error of 0.03 at the default.
+// axis. Probe space has one scale for every axis, so a thin box no longer
+// stretches its short axis: a light 64 half-extents away is safe at every
+// aspect (the per-axis space of 0.3.0 overflowed from aspect 1e3).
+// 2e-2 half-extents: a LOD error of 0.03 at the default.
 TEST(Stability, ShadowLookupFp16IsFiniteAndOnTheExitEverywhere) {
     expect_shadow_lookup_sound<Half>("robust shadow lookup fp16", 4.0, 1.0, 2e-2);
-    expect_shadow_lookup_sound<Half>("robust shadow lookup fp16 (aspect <= 100)", 64.0, 1.0, 2e-2, 100.0);
+    expect_shadow_lookup_sound<Half>("robust shadow lookup fp16", 64.0, 1.0, 2e-2);
 }
 
 bool in_group(const Case& c, const char* words) { return c.group.find(words) != std::string::npos; }

@@ -27,11 +27,12 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
             return check;
         }
     }
-    // The probe-space box, worked out here in double from the room itself.
+    // The probe-space box, worked out here in double from the room itself:
+    // the capture point at the origin, divided by the largest half-extent.
     const glm::dvec3 c(room.capture), lo(room.box_min), hi(room.box_max);
     const glm::dvec3 half = 0.5 * (hi - lo);
-    const glm::vec3 box_min((lo - c) / half), box_max((hi - c) / half);
-    const glm::vec3 axis_scale(std::max(half.x, std::max(half.y, half.z)) / half);
+    const double largest = std::max(half.x, std::max(half.y, half.z));
+    const glm::vec3 box_min((lo - c) / largest), box_max((hi - c) / largest);
     glm::vec3 clamp_min, clamp_max;
     lc::detail::box_clamp_bounds(box_min, box_max, lc::detail::kInsideMargin, &clamp_min, &clamp_max);
     const float ior = draw.material.ior;
@@ -50,9 +51,13 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
             // Every covered fragment of these tests is a front face: eta = 1 / ior.
             if (lc::detail::refract_direction(d, n, 1.0f / ior, &refracted)) ray = refracted;
         }
-        const glm::vec3 mirror = lc::detail::box_lookup_direction(p, ray, axis_scale, box_min, box_max, clamp_min,
-                                                                  clamp_max, lc::detail::kDirectionEpsilon);
-        const double relative = double(glm::length(gpu - mirror)) / std::max(1e-6, double(glm::length(mirror)));
+        // The GPU's p is already inside (the vertex stage clamps it); it
+        // must be, or the exit below is not the box's.
+        if (p != lc::detail::clamp_into_box(p, clamp_min, clamp_max)) ++check.outside;
+        const glm::vec3 mirror = lc::detail::box_lookup_direction(p, ray, box_min, box_max);
+        // Both are the exit times a positive factor, not the same factor (the
+        // GPU reflects about a normal it has not normalized): compare directions.
+        const double relative = double(glm::length(glm::normalize(gpu) - glm::normalize(mirror)));
         check.max_relative = std::max(check.max_relative, relative);
         ++check.fragments;
     }

@@ -14,8 +14,9 @@ namespace lc_test {
 
 struct MirrorCheck {
     size_t fragments = 0;     // covered pixels compared
-    double max_relative = 0;  // largest |gpu - mirror| / |mirror|
+    double max_relative = 0;  // largest difference of the unit directions gpu and mirror
     size_t non_finite = 0;    // fragments where the GPU wrote NaN or inf
+    size_t outside = 0;       // fragments whose shaded point the vertex stage left outside the clamp bounds
     std::string error;        // a failed call, if any
 };
 

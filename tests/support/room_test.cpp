@@ -242,6 +242,7 @@ void RoomTest::expect_shader_equals_mirror(lc_material material) {
     std::printf("[ measured ] %zu fragments, largest relative difference %.3g\n", check.fragments, check.max_relative);
     EXPECT_GT(check.fragments, 500u);
     EXPECT_EQ(check.non_finite, 0u);
+    EXPECT_EQ(check.outside, 0u);
     EXPECT_LE(check.max_relative, 1e-5);
 }
 

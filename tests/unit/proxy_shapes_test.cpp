@@ -33,8 +33,9 @@ TEST(ProxyShapes, EachRowsBitIsAVariantFeatureReadByBothStages) {
     }
 }
 
-// The GLSL side of each row: its function, with the one signature, and the
-// selection that makes it lc_proxy_lookup_direction under the row's define.
+// The GLSL side of each row: its two functions, each with the one signature,
+// and the selections that make them lc_proxy_shaded_point and
+// lc_proxy_lookup_direction under the row's define.
 TEST(ProxyShapes, EachRowsGlslFunctionIsDefinedAndSelected) {
     const std::string glsl = embedded_shader("lc_proxy.glsl");
     for (const ProxyShape& shape : kProxyShapes) {
@@ -42,6 +43,11 @@ TEST(ProxyShapes, EachRowsGlslFunctionIsDefinedAndSelected) {
                   std::string::npos)
             << shape.name;
         EXPECT_NE(glsl.find(std::string("#define lc_proxy_lookup_direction ") + shape.glsl_lookup), std::string::npos)
+            << shape.name;
+        EXPECT_NE(glsl.find(std::string("vec3 ") + shape.glsl_shaded_point + "(vec3 p, lc_proxy proxy)"),
+                  std::string::npos)
+            << shape.name;
+        EXPECT_NE(glsl.find(std::string("#define lc_proxy_shaded_point ") + shape.glsl_shaded_point), std::string::npos)
             << shape.name;
         // The assembled stages of a variant with the row's bit carry the selection file.
         const VariantKey key = kVariantEnvironment | shape.variant_bit;
@@ -80,10 +86,11 @@ TEST(ProxyShapes, TheBoxRowsBlockIsItsProbeSpace) {
     const ProbeSpace space = box.space(probe);
     ProxyStd140 block;
     box.set_block(space, &block);
-    EXPECT_FLOAT_EQ(block.box_min[0], -1.0f);  // (-1 - 1) / 2
-    EXPECT_FLOAT_EQ(block.box_max[0], 1.0f);
-    EXPECT_FLOAT_EQ(block.axis_scale[0], 2.0f);  // largest half-extent 4 / 2
-    EXPECT_FLOAT_EQ(block.axis_scale[2], 1.0f);
+    // One scale for every axis: the largest half-extent, 4.
+    EXPECT_FLOAT_EQ(block.box_min[0], -0.5f);  // (-1 - 1) / 4
+    EXPECT_FLOAT_EQ(block.box_max[0], 0.5f);
+    EXPECT_FLOAT_EQ(block.box_min[1], -0.5f);
+    EXPECT_FLOAT_EQ(block.box_max[2], 1.0f);
     EXPECT_LT(block.clamp_max[0], block.box_max[0]) << "the shaded point is clamped a hair inside";
 }
 

@@ -795,14 +795,17 @@ typedef struct lc_draw_desc {
 /* Draws into the currently bound draw framebuffer, with the host's viewport,
  * depth test on (GL_LEQUAL, writes on), no blending, culling per material.
  * With a box probe every lookup is locally corrected: the shaded point,
- * taken relative to the capture point and scaled on each axis by the box's
- * half-extent there (so the fragment stage sees values of order 1 whatever
- * the world coordinates, box size or aspect ratio), is clamped a hair
- * inside the box; the ray's direction
- * components are kept at least 1e-6 from zero (sign kept, +0 positive), so
- * no infinity ever arises; and the direction from the capture point to the
- * ray's exit from the box is looked up. The same math, in C++, is what the
- * tests hold the shaders to.
+ * taken relative to the capture point and divided by the box's largest
+ * half-extent (so the fragment stage sees values of order 1 whatever the
+ * world coordinates or box size), is clamped a hair inside the box at each
+ * vertex; per fragment, the plane the ray leaves through is found by
+ * comparing products, with no division and no epsilon, so no infinity or
+ * NaN ever arises; and the direction from the capture point to the ray's
+ * exit from the box is looked up. The same math, in C++, is what the tests
+ * hold the shaders to. Because the clamp is per vertex, a triangle that
+ * leaves the box is shaded, inside the box too, at points interpolated from
+ * its clamped corners (a floor larger than the box, as 2 triangles, looks
+ * squeezed into it): cut such geometry at the box's faces, or into cells.
  * Errors: LC_ERROR_INVALID_ARGUMENT (desc NULL, NaN in a matrix or colour,
  * a material value out of its range, zero view_projection, both or neither
  * of mesh and host geometry), LC_ERROR_INVALID_HANDLE (mesh, light, probe or its

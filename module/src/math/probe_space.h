@@ -15,15 +15,14 @@ struct ProbeSpace {
     glm::dmat4 world_to_probe{1.0};
     glm::dvec3 capture{0.0}, half_extent{1.0};
     double largest_half_extent = 1.0;  // world units per probe unit along the longest axis
-    // The box, its clamp bounds (the box shrunk by the inside margin) and the
-    // per-axis ray scale, all in probe space.
-    glm::dvec3 box_min{0.0}, box_max{0.0}, clamp_min{0.0}, clamp_max{0.0}, axis_scale{1.0};
+    // The box and its clamp bounds (the box shrunk by the inside margin), in probe space.
+    glm::dvec3 box_min{0.0}, box_max{0.0}, clamp_min{0.0}, clamp_max{0.0};
 
-    glm::dvec3 to_probe(glm::dvec3 world) const { return (world - capture) / half_extent; }
+    glm::dvec3 to_probe(glm::dvec3 world) const { return (world - capture) / largest_half_extent; }
 };
 
-// Capture point at the origin, each axis scaled by 1 / the box's half-extent
-// on it. Built in double, so large world coordinates cancel before anything
+// Capture point at the origin, every axis divided by the box's largest
+// half-extent (one scale for all three, so directions need none). Built in double, so large world coordinates cancel before anything
 // is rounded. `inside_margin` is the fragment precision's (kInsideMargin or
 // kInsideMarginMediump).
 inline ProbeSpace box_probe_space(glm::dvec3 capture, glm::dvec3 box_min, glm::dvec3 box_max,
@@ -32,10 +31,10 @@ inline ProbeSpace box_probe_space(glm::dvec3 capture, glm::dvec3 box_min, glm::d
     s.capture = capture;
     s.half_extent = 0.5 * (box_max - box_min);
     s.largest_half_extent = glm::max(s.half_extent.x, glm::max(s.half_extent.y, s.half_extent.z));
-    s.world_to_probe = glm::scale(glm::dmat4(1.0), 1.0 / s.half_extent) * glm::translate(glm::dmat4(1.0), -capture);
+    s.world_to_probe = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / s.largest_half_extent)) *
+                       glm::translate(glm::dmat4(1.0), -capture);
     s.box_min = s.to_probe(box_min);
     s.box_max = s.to_probe(box_max);
-    s.axis_scale = s.largest_half_extent / s.half_extent;
     box_clamp_bounds(s.box_min, s.box_max, inside_margin, &s.clamp_min, &s.clamp_max);
     return s;
 }

@@ -45,7 +45,6 @@ void set_box_block(const ProbeSpace& s, ProxyStd140* block) {
     *block = ProxyStd140{};
     copy3(block->box_min, s.box_min);
     copy3(block->box_max, s.box_max);
-    copy3(block->axis_scale, s.axis_scale);
     copy3(block->clamp_min, s.clamp_min);
     copy3(block->clamp_max, s.clamp_max);
 }
@@ -53,11 +52,11 @@ void set_box_block(const ProbeSpace& s, ProxyStd140* block) {
 }  // namespace
 
 const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
-    // proxy            name                 bit               GLSL lookup                      shadows
-    {LC_PROXY_INFINITE, "LC_PROXY_INFINITE", 0, "lc_infinite_lookup_direction", false, validate_infinite,
-     infinite_space, set_infinite_block},
-    {LC_PROXY_BOX, "LC_PROXY_BOX", kVariantLocalBox, "lc_box_proxy_lookup_direction", true, validate_box, box_space,
-     set_box_block},
+    // proxy, name, variant bit, GLSL shaded point and lookup, casts cubemap shadows
+    {LC_PROXY_INFINITE, "LC_PROXY_INFINITE", 0, "lc_infinite_shaded_point", "lc_infinite_lookup_direction", false,
+     validate_infinite, infinite_space, set_infinite_block},
+    {LC_PROXY_BOX, "LC_PROXY_BOX", kVariantLocalBox, "lc_box_proxy_shaded_point", "lc_box_proxy_lookup_direction", true,
+     validate_box, box_space, set_box_block},
 };
 
 const ProxyShape& proxy_shape(lc_proxy proxy) { return kProxyShapes[proxy]; }

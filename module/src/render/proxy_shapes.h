@@ -17,10 +17,11 @@ namespace lc::detail {
 
 struct ProxyShape {
     lc_proxy proxy;
-    const char* name;            // "LC_PROXY_BOX", for log lines
-    VariantKey variant_bit;      // the correction's variant bit; 0 = no correction code at all
-    const char* glsl_lookup;     // what lc_proxy_lookup_direction is under that bit (lc_proxy.glsl)
-    bool casts_cubemap_shadows;  // may be a light's shadow_probe (the shadow lookup is the box's)
+    const char* name;               // "LC_PROXY_BOX", for log lines
+    VariantKey variant_bit;         // the correction's variant bit; 0 = no correction code at all
+    const char* glsl_shaded_point;  // what lc_proxy_shaded_point is under that bit (lc_proxy.glsl)
+    const char* glsl_lookup;        // what lc_proxy_lookup_direction is under that bit
+    bool casts_cubemap_shadows;     // may be a light's shadow_probe (the shadow lookup is the box's)
     // The desc's proxy fields checked: an empty string when sound, else why
     // not (the text of the one log line).
     std::string (*validate)(const lc_probe_desc& desc);

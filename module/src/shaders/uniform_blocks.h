@@ -59,13 +59,12 @@ inline constexpr SamplerUniform kSamplerUniforms[] = {
 struct ProxyStd140 {
     float box_min[3], pad0;
     float box_max[3], pad1;
-    float axis_scale[3], pad2;  // largest half-extent / half-extent, per axis
-    float clamp_min[3], pad3;   // the box shrunk a hair, for the shaded point
-    float clamp_max[3], pad4;
+    float clamp_min[3], pad2;  // the box shrunk a hair: the vertex stage clamps the shaded point into it
+    float clamp_max[3], pad3;
 };
-static_assert(offsetof(ProxyStd140, box_max) == 16 && offsetof(ProxyStd140, axis_scale) == 32 &&
-              offsetof(ProxyStd140, clamp_min) == 48 && offsetof(ProxyStd140, clamp_max) == 64);
-static_assert(sizeof(ProxyStd140) == 80);
+static_assert(offsetof(ProxyStd140, box_max) == 16 && offsetof(ProxyStd140, clamp_min) == 32 &&
+              offsetof(ProxyStd140, clamp_max) == 48);
+static_assert(sizeof(ProxyStd140) == 64);
 
 struct LcObjectBlock {
     float model_view_projection[16];
@@ -91,9 +90,9 @@ struct LcEnvironmentBlock {
     float ior;
     int32_t debug_output;  // tests only, with kVariantDebugOutput (see surface.frag)
 };
-static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 80 && offsetof(LcEnvironmentBlock, lod) == 84 &&
-              offsetof(LcEnvironmentBlock, ior) == 88 && offsetof(LcEnvironmentBlock, debug_output) == 92);
-static_assert(sizeof(LcEnvironmentBlock) == 96);
+static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 64 && offsetof(LcEnvironmentBlock, lod) == 68 &&
+              offsetof(LcEnvironmentBlock, ior) == 72 && offsetof(LcEnvironmentBlock, debug_output) == 76);
+static_assert(sizeof(LcEnvironmentBlock) == 80);
 
 struct LcLightBlock {
     float light_from_camera[3], pad0;  // light - camera, world axes
@@ -113,11 +112,11 @@ struct LcCubemapShadowBlock {
     float max_lod;
     float weight;  // 1; 0 while the light is inside the box
 };
-static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 144 &&
-              offsetof(LcCubemapShadowBlock, softness) == 156 && offsetof(LcCubemapShadowBlock, light_radius) == 160 &&
-              offsetof(LcCubemapShadowBlock, lod_scale) == 164 && offsetof(LcCubemapShadowBlock, max_lod) == 168 &&
-              offsetof(LcCubemapShadowBlock, weight) == 172);
-static_assert(sizeof(LcCubemapShadowBlock) == 176);
+static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 128 &&
+              offsetof(LcCubemapShadowBlock, softness) == 140 && offsetof(LcCubemapShadowBlock, light_radius) == 144 &&
+              offsetof(LcCubemapShadowBlock, lod_scale) == 148 && offsetof(LcCubemapShadowBlock, max_lod) == 152 &&
+              offsetof(LcCubemapShadowBlock, weight) == 156);
+static_assert(sizeof(LcCubemapShadowBlock) == 160);
 
 struct LcShadowMapBlock {
     float model_to_light_clip[16];
