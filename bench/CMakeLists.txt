@@ -3,20 +3,30 @@ add_executable(stability_table stability_table.cpp)
 target_compile_options(stability_table PRIVATE -Wall -Wextra)
 target_link_libraries(stability_table PRIVATE lc_stability)
 
+# The static op counter of speed_accuracy, standalone so that its unit test
+# (tests/unit/spirv_cost_test.cpp, suite spirv_cost_tests) checks it on known SPIR-V.
+find_program(LC_SPIRV_AS spirv-as)
+find_program(LC_SPIRV_OPT spirv-opt)
+find_program(LC_SPIRV_DIS spirv-dis)
+find_program(LC_SPIRV_VAL spirv-val)
+add_library(lc_spirv_cost STATIC speed_accuracy/spirv_cost.cpp)
+target_include_directories(lc_spirv_cost PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/speed_accuracy)
+target_compile_options(lc_spirv_cost PRIVATE -Wall -Wextra)
+target_compile_definitions(lc_spirv_cost PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
+                           LC_SPIRV_AS="${LC_SPIRV_AS}" LC_SPIRV_OPT="${LC_SPIRV_OPT}" LC_SPIRV_DIS="${LC_SPIRV_DIS}"
+                           LC_SPIRV_VAL="${LC_SPIRV_VAL}")
+
 # Speed against accuracy of every technique and knob, against the Embree
 # ground truth; shares the tests' scenes through lc_test_kit (no GoogleTest:
 # it is a program, not a test) and the extreme matrix (precision rows)
 # through lc_stability. One file per role, see speed_accuracy/main.cpp.
-find_program(LC_SPIRV_OPT spirv-opt)
-find_program(LC_SPIRV_DIS spirv-dis)
 add_executable(speed_accuracy speed_accuracy/main.cpp speed_accuracy/harness.cpp speed_accuracy/reflection.cpp
                speed_accuracy/refraction.cpp speed_accuracy/shadows.cpp speed_accuracy/scaling.cpp
                speed_accuracy/bake.cpp speed_accuracy/precision.cpp speed_accuracy/static_costs.cpp
                speed_accuracy/targets.cpp speed_accuracy/report.cpp plot.cpp)
 target_include_directories(speed_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(speed_accuracy PRIVATE -Wall -Wextra)
-target_link_libraries(speed_accuracy PRIVATE lc_test_kit lc_stability)
-target_compile_definitions(speed_accuracy PRIVATE LC_SPIRV_OPT="${LC_SPIRV_OPT}" LC_SPIRV_DIS="${LC_SPIRV_DIS}")
+target_link_libraries(speed_accuracy PRIVATE lc_test_kit lc_stability lc_spirv_cost)
 
 # The host-state guard's cost per draw (restore, skip, one lc_begin/lc_end
 # pass); self-contained: the module and the offscreen platform only.

@@ -28,6 +28,9 @@ endfunction()
 
 lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp unit/ktx_gl_names_test.cpp
                   unit/proxy_shapes_test.cpp unit/variant_key_test.cpp)
+# The bench's static op counter (lc_spirv_cost, defined in bench/).
+lc_add_test_suite(spirv_cost_tests core unit/spirv_cost_test.cpp)
+target_link_libraries(spirv_cost_tests PRIVATE lc_spirv_cost)
 lc_add_test_suite(filter_tests bake unit/cubemap_filter_test.cpp)
 lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
                   shaders/program_build_test.cpp shaders/uniform_block_test.cpp)

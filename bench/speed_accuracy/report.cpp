@@ -370,24 +370,24 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
 
     md << "## Static cost per shader variant\n\n"
        << "Fragment stage of each variant the rows drew with (lc::detail::variant_source), compiled as ES 3.10 to "
-          "OpenGL SPIR-V "
-          "(`glslangValidator -G --auto-map-locations --auto-map-bindings`; SPIR-V needs ES >= 3.10 and the module's "
-          "uniforms carry "
-          "no locations), `spirv-opt -O`, `spirv-dis`. Counts are static (every branch counted once), independent of "
-          "this machine: "
-          "fetches = OpImage* ops, ALU = OpF*/OpI*/OpU*/OpS* arithmetic, OpExtInst (GLSL.std.450), OpDot, "
-          "OpVectorTimes*, "
-          "OpMatrixTimes*, OpSelect, OpLogical*, conversions; all = every instruction in function bodies (also loads, "
-          "composites, "
-          "branches); a loop body counts once, so PCF 16 (a loop) counts as PCF 4. The shadow map's depth pass is not "
-          "a library variant and is not counted.\n\n"
-       << "| variant | ALU ops | texture fetches | all ops |\n|---|---|---|---|\n";
+          "OpenGL SPIR-V (`glslangValidator -G --auto-map-locations --auto-map-bindings`; SPIR-V needs ES >= 3.10 "
+          "and the module's uniforms carry no locations), every loop marked Unroll, `spirv-opt -O` (which unrolls "
+          "the loops of constant trip count, as a GPU compiler does with small constant loops), `spirv-dis`; the "
+          "counter is bench/speed_accuracy/spirv_cost.cpp, checked by tests/unit/spirv_cost_test.cpp. Counts are "
+          "static (every branch counted once), independent of this machine, by the SPIR-V specification's "
+          "instruction classes: fetches = image instructions that read texels, one per call site after unrolling "
+          "(PCF 4 counts 4, PCF 16 counts 16); ALU = arithmetic, bit, relational and logical, derivative and numeric "
+          "conversion instructions and GLSL.std.450 calls; all = every instruction in function bodies (also loads, "
+          "stores, composites, phis, branches, returns) less OpFunction, OpFunctionParameter, OpFunctionEnd, "
+          "OpLabel and the merge declarations. Loops left: loops the optimizer could not unroll, whose bodies count "
+          "once. The shadow map's depth pass is not a library variant and is not counted.\n\n"
+       << "| variant | ALU ops | texture fetches | all ops | loops left |\n|---|---|---|---|---|\n";
     for (const auto& [key, c] : costs) {
         md << "| " << lc::detail::variant_name(key) << " | ";
         if (c.ok)
-            md << c.alu << " | " << c.fetches << " | " << c.total << " |\n";
+            md << c.alu << " | " << c.fetches << " | " << c.total << " | " << c.loops_left << " |\n";
         else
-            md << " |  |  | (" << c.why << ") |\n";
+            md << " |  |  |  | (" << c.why << ") |\n";
     }
     md << "\n## Not measured yet\n\n"
        << "- A mediump (fp16) shader variant on a GPU: the module builds highp variants only; the precision rows "
