@@ -21,6 +21,7 @@ packages=(cmake g++ make pkg-config binutils
           libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
           libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools spirv-tools libastcenc-dev clang libclang-rt-14-dev
           clang-format  # scripts/check_format.sh
+          python3-matplotlib  # bench/plot_results.py draws the bench plots
           libsdl2-dev xvfb xauth)  # the chess room's viewer, and a display for its test (xvfb-run)
 missing=()
 for p in "${packages[@]}"; do

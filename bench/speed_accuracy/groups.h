@@ -83,6 +83,10 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene);
 void scaling_draws(Bench& bench, ShadowScene& scene);
 void scaling_casters(Bench& bench, ShadowScene& scene);
 
+// harness.cpp: the colour+depth clear at each output size, which every
+// other row does before its timed span.
+void clear_rows(Bench& bench);
+
 // bake.cpp: bake stages and bytes per probe.
 void bake(Bench& bench);
 

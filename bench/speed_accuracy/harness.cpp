@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <type_traits>
 
 #include "support/shadow_room.h"
@@ -36,6 +37,17 @@ void log_to_stderr(lc_log_level level, const char* message, void*) {
 // GL
 
 Gl gl;
+
+namespace {
+
+// The targets a configuration's frame begins, recorded in its first warm-up
+// (begin() appends itself while `g_begun` is set) ...
+std::vector<const Target*>* g_begun = nullptr;
+// ... and those the harness has just cleared before a timed frame: begin()
+// skips the clear once for each.
+std::vector<const Target*> g_cleared;
+
+}  // namespace
 
 void Gl::load(lc_platform* platform) {
     auto get = [&](auto& fn, const char* name) {
@@ -88,6 +100,18 @@ Target::~Target() {
 void Target::begin() const {
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
+    if (g_begun && std::find(g_begun->begin(), g_begun->end(), this) == g_begun->end()) g_begun->push_back(this);
+    const auto cleared = std::find(g_cleared.begin(), g_cleared.end(), this);
+    if (cleared != g_cleared.end()) {
+        g_cleared.erase(cleared);  // cleared outside the timed span
+        return;
+    }
+    clear();
+}
+
+void Target::clear() const {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
     gl.ClearColor(0, 0, 0, 1);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
@@ -112,25 +136,57 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+Spread ratio_spread(const Row& a, const Row& b) {
+    Spread s;
+    if (a.group < 0 || a.group != b.group || a.ms.size() != b.ms.size() || a.ms.empty()) return s;
+    std::vector<double> per_repeat;
+    for (size_t r = 0; r < a.ms.size(); ++r) {
+        std::vector<double> ratios;
+        for (size_t k = 0; k < a.ms[r].size() && k < b.ms[r].size(); ++k) ratios.push_back(a.ms[r][k] / b.ms[r][k]);
+        per_repeat.push_back(median(ratios));
+    }
+    s.median = median(per_repeat);
+    s.min = *std::min_element(per_repeat.begin(), per_repeat.end());
+    s.max = *std::max_element(per_repeat.begin(), per_repeat.end());
+    s.repeats = int(per_repeat.size());
+    return s;
+}
+
 namespace {
 
-double time_ms(const std::function<void()>& f) {
-    gl.Finish();  // start from an idle pipeline
+// One frame; `cleared` are the targets it begins, cleared here before the
+// timed span (begin() then skips their clear).
+double time_ms(const std::function<void()>& f, const std::vector<const Target*>& cleared = {}) {
+    for (const Target* t : cleared) t->clear();
+    gl.Finish();  // start from an idle pipeline, the clears done
+    g_cleared = cleared;
     const auto t0 = std::chrono::steady_clock::now();
     f();
     gl.Finish();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    g_cleared.clear();  // in case the frame did not begin one of them
+    return ms;
 }
 
 }  // namespace
 
-std::vector<Row> measure_group(const std::string& name, std::vector<Config>& group, int reps, int warmups) {
-    progress("%s: %zu configurations, %d warm-up + %d timed rounds", name.c_str(), group.size(), warmups, reps);
-    for (Config& c : group)
-        for (int i = 0; i < warmups; ++i) time_ms(c.frame);
-    std::vector<std::vector<double>> ms(group.size());
-    for (int r = 0; r < reps; ++r)
-        for (size_t i = 0; i < group.size(); ++i) ms[i].push_back(time_ms(group[i].frame));
+std::vector<Row> measure_group(const std::string& name, std::vector<Config>& group, int rounds, int warmups,
+                               int repeats) {
+    static int groups_measured = 0;
+    const int group_id = groups_measured++;
+    progress("%s: %zu configurations, %d warm-up + %d x %d timed rounds", name.c_str(), group.size(), warmups, repeats,
+             rounds);
+    std::vector<std::vector<const Target*>> begun(group.size());
+    for (size_t i = 0; i < group.size(); ++i)
+        for (int w = 0; w < warmups; ++w) {
+            g_begun = w == 0 ? &begun[i] : nullptr;  // which targets the frame draws into
+            time_ms(group[i].frame);
+            g_begun = nullptr;
+        }
+    std::vector<std::vector<std::vector<double>>> ms(group.size(), std::vector<std::vector<double>>(size_t(repeats)));
+    for (int r = 0; r < repeats; ++r)
+        for (int k = 0; k < rounds; ++k)
+            for (size_t i = 0; i < group.size(); ++i) ms[i][size_t(r)].push_back(time_ms(group[i].frame, begun[i]));
     std::vector<Row> rows;
     for (size_t i = 0; i < group.size(); ++i) {
         const Config& c = group[i];
@@ -142,20 +198,27 @@ std::vector<Row> measure_group(const std::string& name, std::vector<Config>& gro
         row.label = c.label;
         row.plot = c.plot;
         row.timed = true;
-        row.ms_median = median(ms[i]);
-        row.ms_min = *std::min_element(ms[i].begin(), ms[i].end());
-        row.ms_max = *std::max_element(ms[i].begin(), ms[i].end());
-        auto ratio_to = [&](size_t b) {
-            std::vector<double> ratios;
-            for (int r = 0; r < reps; ++r) ratios.push_back(ms[i][size_t(r)] / ms[b][size_t(r)]);
-            return median(ratios);
-        };
+        row.group = group_id;
+        row.ms = ms[i];
+        std::vector<double> all;
+        for (const std::vector<double>& run : ms[i]) all.insert(all.end(), run.begin(), run.end());
+        row.ms_median = median(all);
+        row.ms_min = *std::min_element(all.begin(), all.end());
+        row.ms_max = *std::max_element(all.begin(), all.end());
+        rows.push_back(row);
+    }
+    for (size_t i = 0; i < group.size(); ++i) {
+        const Config& c = group[i];
+        Row& row = rows[i];
         const size_t b = c.baseline < 0 ? i : size_t(c.baseline);
-        row.ratio = ratio_to(b);
+        const Spread to_baseline = ratio_spread(row, rows[b]);
+        row.ratio = to_baseline.median;
+        row.ratio_min = to_baseline.min;
+        row.ratio_max = to_baseline.max;
         row.baseline = group[b].id();
         if (c.also_vs >= 0) {
             char text[160];
-            std::snprintf(text, sizeof text, "%.3fx %s", ratio_to(size_t(c.also_vs)),
+            std::snprintf(text, sizeof text, "%.3fx %s", ratio_spread(row, rows[size_t(c.also_vs)]).median,
                           group[size_t(c.also_vs)].id().c_str());
             row.note = text + (row.note.empty() ? "" : "; " + row.note);
         }
@@ -168,17 +231,38 @@ std::vector<Row> measure_group(const std::string& name, std::vector<Config>& gro
             row.p99_err = e.p99;
             row.pixels = e.pixels;
         }
-        progress("  %-44s %8.2f ms  x%.3f%s", row.id().c_str(), row.ms_median, row.ratio,
+        progress("  %-44s %8.2f ms  x%.3f (%.3f-%.3f)%s", row.id().c_str(), row.ms_median, row.ratio, row.ratio_min,
+                 row.ratio_max,
                  row.has_error
                      ? (" err mean " + std::to_string(row.mean_err) + " p99 " + std::to_string(row.p99_err)).c_str()
                      : "");
-        rows.push_back(row);
     }
     return rows;
 }
 
 void Bench::measure(const std::string& name, std::vector<Config>& group) {
-    for (const Row& r : measure_group(name, group, reps())) rows.push_back(r);
+    for (const Row& r : measure_group(name, group, opt.rounds(), 2, opt.repeats())) rows.push_back(r);
+}
+
+void clear_rows(Bench& bench) {
+    const std::vector<uint32_t> sizes =
+        bench.opt.quick ? std::vector<uint32_t>{512, 1024} : std::vector<uint32_t>{256, 512, 1024, 2048};
+    std::vector<std::unique_ptr<Target>> targets;
+    std::vector<Config> group;
+    for (uint32_t s : sizes) {
+        targets.push_back(std::make_unique<Target>(s));
+        const Target* t = targets.back().get();
+        Config c;
+        c.effect = "clear";
+        c.technique = "clear";
+        c.setting = "output=" + std::to_string(s) + " colour+depth";
+        c.label = "clear " + std::to_string(s);
+        c.baseline = 0;
+        c.plot = OnPlot::kNone;
+        c.frame = [t]() { t->clear(); };  // not begin(): the clear itself is what is timed
+        group.push_back(c);
+    }
+    bench.measure("colour+depth clear", group);
 }
 
 // ---------------------------------------------------------------------------

@@ -6,8 +6,11 @@
 // Timings: every configuration of a group is warmed up (its variant built),
 // then the group's configurations are run round-robin, one timed frame each
 // per round, so noise hits a candidate and its baseline alike; each frame is
-// bounded by glFinish. The ratio is the median over rounds of candidate /
-// baseline of the same round.
+// bounded by glFinish, and the colour+depth clear of its target is done
+// before the timed span (the clear has rows of its own). A run of the rounds
+// is repeated: a ratio is the median over rounds of candidate / baseline of
+// the same round, per repeat, then the median over repeats, with the
+// repeats' minimum and maximum as its spread.
 #pragma once
 
 #include <GLES3/gl3.h>
@@ -36,11 +39,13 @@ using lc_test::RgbaImage;
 // Options and progress
 
 struct Options {
-    bool quick = false;
+    bool quick = false;  // fewer configurations, rounds and repeats; the same output sizes
     std::string out = "bench/results";
     lc_platform_backend backend = LC_PLATFORM_EGL_SURFACELESS;
-    uint32_t size = 0;  // 0 = 512, quick 256
-    int reps() const { return quick ? 5 : 9; }
+    uint32_t size = 512;  // output resolution of the error rows
+    int repeat = 0;       // repeats of each group's rounds; 0 = 5, quick 2
+    int rounds() const { return quick ? 5 : 9; }
+    int repeats() const { return repeat > 0 ? repeat : (quick ? 2 : 5); }
 };
 
 // A line on stderr, prefixed with the seconds since the first call.
@@ -85,8 +90,12 @@ struct Target {
     Target(const Target&) = delete;
     Target& operator=(const Target&) = delete;
 
-    // Binds it, sets the viewport and clears to black (the module draws into what is bound).
+    // Binds it and sets the viewport (the module draws into what is bound),
+    // then clears it to black, unless the harness cleared it just before a
+    // timed frame: a frame calls begin() and is timed without the clear.
     void begin() const;
+    // Binds it and clears colour and depth.
+    void clear() const;
     // Top row first, like the reference's images.
     RgbaImage read() const;
 };
@@ -121,19 +130,32 @@ struct Config {
 struct Row {
     std::string effect, technique, setting, note, baseline, label;
     OnPlot plot = OnPlot::kFront;
-    double ms_median = 0, ms_min = 0, ms_max = 0, ratio = 0;
+    double ms_median = 0, ms_min = 0, ms_max = 0;    // over every timed frame of every repeat
+    double ratio = 0, ratio_min = 0, ratio_max = 0;  // to `baseline`: median and spread over repeats
     bool timed = false, has_error = false;
     double mean_err = 0, p99_err = 0;
     size_t pixels = 0;
     std::vector<lc::detail::VariantKey> variants;
+    int group = -1;                       // which measure_group call timed it: ratios pair rows of one group
+    std::vector<std::vector<double>> ms;  // [repeat][round], the frames behind the figures
     std::string id() const { return technique + " " + setting; }
 };
 
 double median(std::vector<double> v);
 
-// Warms every configuration of `group` up, times `reps` rounds round-robin,
-// then draws each configuration with a truth once more and measures its error.
-std::vector<Row> measure_group(const std::string& name, std::vector<Config>& group, int reps, int warmups = 2);
+// A ratio over repeats: the median, minimum and maximum of the per-repeat
+// ratios, each the median over rounds of a / b in the same round.
+struct Spread {
+    double median = 0, min = 0, max = 0;
+    int repeats = 0;  // 0: not comparable (not timed in the same group)
+};
+Spread ratio_spread(const Row& a, const Row& b);
+
+// Warms every configuration of `group` up, times `repeats` runs of `rounds`
+// rounds round-robin, then draws each configuration with a truth once more
+// and measures its error.
+std::vector<Row> measure_group(const std::string& name, std::vector<Config>& group, int rounds, int warmups = 2,
+                               int repeats = 1);
 
 // ---------------------------------------------------------------------------
 // Scene helpers
@@ -163,11 +185,9 @@ struct Bench {
     lc_platform* platform = nullptr;
     lc_context* ctx = nullptr;
     std::vector<Row> rows;
-    std::string load_at_start;  // /proc/loadavg's first three fields: was the machine quiet?
+    std::string load_at_start, load_at_end;  // /proc/loadavg's first three fields: was the machine quiet?
 
-    int reps() const { return opt.reps(); }
-
-    // Measures `group` with the run's rounds and appends its rows.
+    // Measures `group` with the run's rounds and repeats and appends its rows.
     void measure(const std::string& name, std::vector<Config>& group);
 
     // One lc_draw of d.mesh into `target`, compared with `truth`.

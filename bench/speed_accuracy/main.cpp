@@ -1,17 +1,22 @@
 // speed_accuracy: the speed/accuracy trade of every technique and knob the
 // module has, side by side in one run, on the same views, against the
 // Embree ground truth. Not a test: nothing is asserted; it writes
-// summary.csv, summary.md and PNG plots into --out.
+// summary.csv and summary.md into --out, and the PNG plots through
+// bench/plot_results.py (matplotlib; skipped with a line on stderr without it).
 //
-//   build/bench/speed_accuracy --out bench/results [--quick] [--backend egl-surfaceless|osmesa] [--size N]
+//   build/bench/speed_accuracy --out bench/results [--quick] [--repeat N]
+//                              [--backend egl-surfaceless|egl-device|osmesa] [--size N]
 //
 // The program by role: harness.* (offscreen target, round-robin timing,
 // rows), one file per measurement group (reflection, refraction, shadows,
 // scaling, bake, precision), static_costs.* (SPIR-V op counts), targets.*
 // (the targets as data) and report.* (CSV, markdown, plots).
+#include <sys/wait.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,6 +27,36 @@
 
 namespace fs = std::filesystem;
 using namespace lc_bench;
+
+namespace {
+
+// /proc/loadavg's 1, 5 and 15 minute load averages, "a, b, c".
+std::string load_average() {
+    std::ifstream load("/proc/loadavg");
+    std::string one, five, fifteen;
+    load >> one >> five >> fifteen;
+    return one.empty() ? "unknown" : one + ", " + five + ", " + fifteen;
+}
+
+// Draws the plots from summary.csv with bench/plot_results.py: the system
+// python3 first (Debian's python3-matplotlib is for it), then python3 from
+// PATH. Returns "" when drawn, else why not.
+std::string draw_plots(const fs::path& out, const std::string& caption) {
+    std::string why = "no python3";
+    for (const char* python : {LC_SYSTEM_PYTHON3, "python3"}) {
+        if (!*python || std::strstr(python, "NOTFOUND")) continue;
+        const std::string cmd = "'" + std::string(python) + "' '" + LC_PLOT_SCRIPT + "' '" +
+                                (out / "summary.csv").string() + "' '" + out.string() + "' --caption '" + caption + "'";
+        const int status = std::system(cmd.c_str());
+        if (status == 0) return "";
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        why = std::string(python) + (code == 3 ? ": no matplotlib (Debian: python3-matplotlib)"
+                                               : ": plot_results.py failed (exit status " + std::to_string(code) + ")");
+    }
+    return why;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     Options opt;
@@ -40,6 +75,16 @@ int main(int argc, char** argv) {
             opt.out = value();
         } else if (a == "--size") {
             opt.size = uint32_t(std::strtoul(value().c_str(), nullptr, 10));
+            if (opt.size < 16) {
+                std::fprintf(stderr, "speed_accuracy: --size needs at least 16\n");
+                return 2;
+            }
+        } else if (a == "--repeat") {
+            opt.repeat = std::atoi(value().c_str());
+            if (opt.repeat < 1) {
+                std::fprintf(stderr, "speed_accuracy: --repeat needs a count >= 1\n");
+                return 2;
+            }
         } else if (a == "--backend") {
             const std::string name = value();
             if (!lc_platform_backend_from_name(name.c_str(), &opt.backend)) {
@@ -48,22 +93,16 @@ int main(int argc, char** argv) {
             }
         } else {
             std::fprintf(stderr,
-                         "usage: speed_accuracy [--quick] [--out DIR] [--backend egl-surfaceless|osmesa] [--size N]\n");
+                         "usage: speed_accuracy [--quick] [--repeat N] [--out DIR] "
+                         "[--backend egl-surfaceless|egl-device|osmesa] [--size N]\n");
             return a == "--help" ? 0 : 2;
         }
     }
     const auto start = std::chrono::steady_clock::now();
     Bench bench;
     bench.opt = opt;
-    {
-        std::ifstream load("/proc/loadavg");
-        std::string one, five, fifteen;
-        load >> one >> five >> fifteen;
-        bench.load_at_start = one.empty() ? "unknown" : one + ", " + five + ", " + fifteen;
-    }
-    bench.size = opt.size ? opt.size : (opt.quick ? 256 : 512);
-    const fs::path out(opt.out);
-    fs::create_directories(out);
+    bench.load_at_start = load_average();
+    bench.size = opt.size;
 
     lc_platform_desc pd{};
     pd.backend = opt.backend;
@@ -74,15 +113,18 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "speed_accuracy: %s\n", error);
         return 1;
     }
+    const fs::path out(opt.out);
+    fs::create_directories(out);
     gl.load(bench.platform);
     lc_context_desc cd{};
     cd.get_proc_address = lc_platform_get_proc_address;
     cd.loader_user = bench.platform;
     cd.log = log_to_stderr;
     check(lc_context_create(&cd, &bench.ctx), "lc_context_create");
-    progress("%s on %s (%s), output %u^2, %s run", lc_platform_backend_name(lc_platform_get_backend(bench.platform)),
-             lc_platform_renderer(bench.platform), lc_platform_gl_version(bench.platform), bench.size,
-             opt.quick ? "quick" : "full");
+    progress("%s on %s (%s), output %u^2, %s run, %d x %d rounds",
+             lc_platform_backend_name(lc_platform_get_backend(bench.platform)), lc_platform_renderer(bench.platform),
+             lc_platform_gl_version(bench.platform), bench.size, opt.quick ? "quick" : "full", opt.repeats(),
+             opt.rounds());
 
     // The groups in the order of the results' rows.
     {
@@ -101,15 +143,26 @@ int main(int argc, char** argv) {
         scaling_casters(bench, scene);
         scene.destroy(bench);
     }
+    clear_rows(bench);
     bake(bench);
     precision(bench);
 
     const std::map<lc::detail::VariantKey, StaticCost> costs = static_costs(bench.rows);
 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bench.load_at_end = load_average();
     write_csv(bench.rows, out / "summary.csv");
-    write_markdown(bench, costs, out, seconds);
-    progress("wrote %s/summary.csv, summary.md and plots in %.0f s", out.string().c_str(), seconds);
+    const std::string caption = std::string(lc_platform_backend_name(lc_platform_get_backend(bench.platform))) + ", " +
+                                lc_platform_renderer(bench.platform) + (opt.quick ? ", --quick" : "");
+    std::string unsafe = "'\\";
+    std::string safe_caption;
+    for (char ch : caption)
+        if (unsafe.find(ch) == std::string::npos) safe_caption += ch;  // it goes into a shell command
+    const std::string plots = draw_plots(out, safe_caption);
+    if (!plots.empty()) std::fprintf(stderr, "speed_accuracy: plots skipped: %s\n", plots.c_str());
+    write_markdown(bench, costs, out, seconds, plots);
+    progress("wrote %s/summary.csv, summary.md%s in %.0f s", out.string().c_str(), plots.empty() ? " and plots" : "",
+             seconds);
 
     lc_context_destroy(bench.ctx);
     lc_platform_destroy(bench.platform);

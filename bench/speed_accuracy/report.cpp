@@ -10,7 +10,6 @@
 #include <string>
 #include <thread>
 
-#include "plot.h"
 #include "shaders/shader_library.h"
 #include "targets.h"
 
@@ -42,38 +41,21 @@ std::string csv_field(const std::string& s) {
     return q + "\"";
 }
 
-const Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44}, {148, 103, 189},
-                        {255, 127, 14}, {23, 190, 207}, {140, 86, 75}, {227, 119, 194}};
-
-// A Pareto plot of one effect: error (mean) against ms, colour per technique,
-// each point labelled with its row's label in summary.md.
-std::string pareto_plot(const std::vector<Row>& rows, const std::string& effect, const fs::path& out) {
-    Plot plot;
-    std::vector<std::string> techniques;
-    bool off_front = false;
-    for (const Row& r : rows) {
-        if (r.effect != effect || !r.has_error || r.plot == OnPlot::kNone) continue;
-        auto it = std::find(techniques.begin(), techniques.end(), r.technique);
-        if (it == techniques.end()) it = techniques.insert(techniques.end(), r.technique);
-        const size_t colour = size_t(it - techniques.begin()) % (sizeof kPalette / sizeof kPalette[0]);
-        plot.points.push_back({r.ms_median, r.mean_err, kPalette[colour], r.label, r.plot == OnPlot::kFront});
-        off_front |= r.plot == OnPlot::kPoint;
-    }
-    plot.lines.push_back({pareto_front(plot.points), {60, 60, 60}});
+// What the plot of an effect shows (bench/plot_results.py draws it from summary.csv).
+std::string plot_legend(const std::vector<Row>& rows, const std::string& effect, const std::string& plots) {
     const std::string file = "pareto_" + effect + ".png";
-    write_plot_png(plot, (out / file).string());
+    if (!plots.empty()) return "`" + file + "` not drawn: " + plots;
+    bool off_front = false;
+    for (const Row& r : rows) off_front |= r.effect == effect && r.plot == OnPlot::kPoint;
     std::string legend = "`" + file +
-                         "`: x = ms (median), y = mean error (0-255), grey line = Pareto front, label = the "
-                         "table's label column";
+                         "`: x = frame time in ms (median of every timed frame), y = mean error against the Embree "
+                         "truth (0-255), one colour per technique (legend), each point named by the table's label "
+                         "column, grey line = Pareto front";
     if (off_front)
         legend +=
             " (points drawn in their own mesh's view, the per-vertex rows \"pv ...\" of the per-mesh groups, are "
-            "plotted but left out of the front: their ms is of another view; the per-mesh infinite and per-fragment "
+            "hollow and left out of the front: their ms is of another view; the per-mesh infinite and per-fragment "
             "rows are in the table only)";
-    legend += "; colours: ";
-    const char* names[] = {"blue", "red", "green", "purple", "orange", "cyan", "brown", "pink"};
-    for (size_t i = 0; i < techniques.size(); ++i)
-        legend += std::string(i ? ", " : "") + names[i % 8] + " = " + techniques[i];
     return legend;
 }
 
@@ -98,6 +80,19 @@ const Row* find_row(const std::vector<Row>& rows, const std::string& effect, con
             r.setting.compare(0, setting_prefix.size(), setting_prefix) == 0)
             return &r;
     return nullptr;
+}
+
+const Row* find_row(const std::vector<Row>& rows, const std::string& effect, const RowPick& pick) {
+    return find_row(rows, effect, pick.technique, pick.setting_prefix);
+}
+
+// "1.362 (1.310-1.401)": a ratio's median and its spread over repeats.
+std::string spread_cell(double median, double min, double max) {
+    return fmt(median, 3) + " (" + fmt(min, 3) + "-" + fmt(max, 3) + ")";
+}
+
+std::string pick_text(const RowPick& pick) {
+    return pick.technique + (pick.setting_prefix.empty() ? "" : " \"" + pick.setting_prefix + "...\"");
 }
 
 // "a, b, c" ratios per doubling of `x` between consecutive rows, and a verdict
@@ -179,57 +174,143 @@ void per_vertex_target(const std::vector<Row>& rows, const Goal& goal, std::ostr
     md << "\n";
 }
 
-// The cost target at one output resolution: the candidate's ratio to its
-// baseline, run in the same rounds.
-void resolution_target(const std::vector<Row>& rows, const Goal& goal, std::ostream& md) {
-    const Row* local = find_row(rows, goal.effect, goal.candidate.technique, goal.candidate.setting_prefix);
-    if (!local) return;
-    md << "- **" << goal.claim << "**: measured " << fmt(local->ratio, 3) << "x (" << fmt(local->ms_median, 2)
-       << " ms against " << fmt(local->ms_median / local->ratio, 2) << " ms). "
-       << (local->ratio <= goal.max_ratio
-               ? "Met."
-               : "Missed by " + fmt(100.0 * (local->ratio / goal.max_ratio - 1.0), 1) +
-                     "%: on llvmpipe the fragment shader runs on the CPU, so the correction's ray/box ALU (see the "
-                     "static costs: the box variant's extra ops over the infinite one) is paid in full, with no "
-                     "latency to hide it behind as on a GPU.")
-       << "\n";
+// The per-vertex goal's verdict for the targets table: met when the demo's
+// floor cut and the 48x96 sphere are both under the goal's mean error.
+std::string per_vertex_verdict(const std::vector<Row>& rows, const Goal& goal, std::string* errors) {
+    const Row *demo = nullptr, *ball = nullptr;
+    for (const Row& r : rows) {
+        if (r.effect != goal.effect || r.technique != goal.candidate.technique) continue;
+        if (r.setting.find("demo density") != std::string::npos) demo = &r;
+        if (r.setting.find("sphere 48x96") != std::string::npos) ball = &r;
+    }
+    if (!demo || !ball) return "**not measured yet** (no per-vertex row of the demo's floor cut or the 48x96 sphere)";
+    *errors = "floor " + fmt(demo->mean_err, 2) + ", sphere " + fmt(ball->mean_err, 2);
+    const bool met = demo->mean_err < goal.max_error && ball->mean_err < goal.max_error;
+    return met ? "**met**" : "**missed** (where it breaks: below)";
 }
 
-// Cubemap shadows against the runtime map: a cost ratio and an error no worse than the map's.
-void shadow_target(const std::vector<Row>& rows, const Goal& goal, std::ostream& md) {
-    const Row* cube = find_row(rows, goal.effect, goal.candidate.technique, goal.candidate.setting_prefix);
-    const Row* base = find_row(rows, goal.effect, goal.baseline.technique, goal.baseline.setting_prefix);
-    if (!cube || !base) return;
-    const double max_error = goal.max_error == kNoWorseThanBaseline ? base->mean_err : goal.max_error;
-    const bool cheap = cube->ratio <= goal.max_ratio, accurate = cube->mean_err <= max_error;
-    md << "- **" << goal.claim << "**: cost " << fmt(cube->ratio, 3) << "x the 1024^2/PCF4 map ("
-       << fmt(cube->ms_median, 2) << " vs " << fmt(base->ms_median, 2) << " ms), mean error " << fmt(cube->mean_err, 2)
-       << " vs " << fmt(base->mean_err, 2) << " (p99 " << fmt(cube->p99_err, 1) << " vs " << fmt(base->p99_err, 1)
-       << "). Cost " << (cheap ? "met" : "missed by " + fmt(100.0 * (cube->ratio / goal.max_ratio - 1.0), 1) + "%")
-       << "; error " << (accurate ? "met" : "missed (" + fmt(cube->mean_err / base->mean_err, 2) + "x the map's)")
-       << ".";
-    const Row* best = nullptr;
-    for (const Row& r : rows)
-        if (r.effect == goal.effect && r.technique == goal.baseline.technique && (!best || r.mean_err < best->mean_err))
-            best = &r;
-    if (best)
-        md << " The most accurate shadow map measured (" << best->setting << ") has mean error "
-           << fmt(best->mean_err, 2) << " at " << fmt(best->ms_median, 2) << " ms; the cubemap shadows cost "
-           << fmt(cube->ms_median / best->ms_median, 3) << "x that.";
-    if (const Row* area = find_row(rows, goal.effect, goal.candidate.technique, "bake=256 filtered radius="))
-        md << " The area-light rule (lc_light_desc.radius = the truth's 0.25 m) costs " << fmt(area->ratio, 3)
-           << "x the map at mean error " << fmt(area->mean_err, 2) << " (p99 " << fmt(area->p99_err, 1)
-           << "), with no factor to tune.";
-    md << " The map is hard (PCF only softens a texel or two) while the truth is an area light, so its error is "
-          "mostly the missing penumbra; the cubemap's softness widens with distance from the opening as the truth's "
-          "does.\n";
+// One line of the targets table for a ratio goal: the ratio's median and
+// spread over repeats, its limit, the errors and the verdict.
+void ratio_goal_row(const std::vector<Row>& rows, const Goal& goal, std::ostream& md) {
+    const Row* cand = find_row(rows, goal.effect, goal.candidate);
+    const Row* base = find_row(rows, goal.effect, goal.baseline);
+    const Spread r = cand && base ? ratio_spread(*cand, *base) : Spread{};
+    md << "| " << goal.claim << " | " << (cand ? cand->id() : pick_text(goal.candidate)) << " | "
+       << (base ? base->id() : pick_text(goal.baseline)) << " | ";
+    if (r.repeats == 0) {
+        md << " | " << fmt(goal.max_ratio, 2) << " |  | **not measured yet** ("
+           << (!cand   ? "no row " + pick_text(goal.candidate) + " in " + goal.effect
+               : !base ? "no row " + pick_text(goal.baseline) + " in " + goal.effect
+                       : std::string("the two rows are not timed in the same rounds"))
+           << ") |\n";
+        return;
+    }
+    std::string errors, why;
+    bool accurate = true;
+    if (goal.max_error != 0) {
+        const double limit = goal.max_error == kNoWorseThanBaseline ? base->mean_err : goal.max_error;
+        accurate = cand->mean_err <= limit;
+        errors = fmt(cand->mean_err, 2) + " vs " + fmt(base->mean_err, 2);
+        if (!accurate) why = "error " + fmt(cand->mean_err / base->mean_err, 2) + "x the baseline's";
+    }
+    const bool cheap = r.median <= goal.max_ratio;
+    if (!cheap)
+        why = "cost " + fmt(100.0 * (r.median / goal.max_ratio - 1.0), 1) + "% over" + (why.empty() ? "" : "; " + why);
+    std::string verdict = cheap && accurate ? "**met**" : "**missed** (" + why + ")";
+    if (cheap && accurate && r.max > goal.max_ratio)
+        verdict += " (by the median; the slowest repeat is " + fmt(r.max, 3) + ")";
+    md << spread_cell(r.median, r.min, r.max) << " | " << fmt(goal.max_ratio, 2) << " | " << errors << " | " << verdict
+       << " |\n";
+}
+
+// The targets: a table of every goal (met, missed or not measured yet), then
+// what the figures behind it are.
+void targets(const std::vector<Row>& rows, int repeats, std::ostream& md) {
+    md << "## Targets\n\n"
+       << "Ratio: candidate / baseline timed in the same rounds, the median over " << repeats
+       << " repeats of each repeat's median over rounds, (min-max) over the repeats; a goal is met when the median is "
+          "within the limit. Mean error in 0-255 against the Embree truth, candidate vs baseline.\n\n"
+       << "| target | candidate | baseline | ratio (min-max) | limit | mean err | verdict |\n"
+       << "|---|---|---|---|---|---|---|\n";
+    for (const Goal& goal : goals()) {
+        if (goal.kind == GoalKind::kRatio) {
+            ratio_goal_row(rows, goal, md);
+        } else {
+            std::string errors;
+            const std::string verdict = per_vertex_verdict(rows, goal, &errors);
+            md << "| " << goal.claim << " | " << pick_text(goal.candidate) << " on the demo's meshes | "
+               << pick_text(goal.baseline) << " on the same mesh |  |  | " << errors << " (limit "
+               << fmt(goal.max_error, 1) << ") | " << verdict << " |\n";
+        }
+    }
+    md << "\n";
+
+    // What the figures are, goal by goal.
+    const Row* clear_1024 = find_row(rows, "clear", "clear", "output=1024 ");
+    bool shadow_notes = false;
+    for (const Goal& goal : goals()) {
+        if (goal.kind == GoalKind::kPerVertex) {
+            per_vertex_target(rows, goal, md);
+            continue;
+        }
+        const Row* cand = find_row(rows, goal.effect, goal.candidate);
+        const Row* base = find_row(rows, goal.effect, goal.baseline);
+        if (!cand || !base || ratio_spread(*cand, *base).repeats == 0) continue;
+        const Spread r = ratio_spread(*cand, *base);
+        if (goal.effect == "scaling_resolution") {
+            md << "- **" << goal.claim << "**: " << fmt(cand->ms_median, 2) << " ms against " << fmt(base->ms_median, 2)
+               << " ms (medians).";
+            if (clear_1024 && goal.baseline.setting_prefix == "output=1024 ")
+                md << " The colour+depth clear, left out of both (" << fmt(clear_1024->ms_median, 2)
+                   << " ms at 1024^2), would pull the ratio to about "
+                   << fmt((cand->ms_median + clear_1024->ms_median) / (base->ms_median + clear_1024->ms_median), 3)
+                   << " if it were timed inside the frames.";
+            if (r.median > goal.max_ratio)
+                md << " On llvmpipe the fragment shader runs on the CPU, so the correction's ALU (see the static "
+                      "costs: "
+                      "the variant's extra ops over the infinite one) is paid in full, with no latency to hide it "
+                      "behind as on a GPU.";
+            md << "\n";
+        } else if (goal.effect == "shadows" && !shadow_notes) {
+            shadow_notes = true;
+            md << "- **Cubemap soft shadows** (" << cand->id() << "): " << fmt(cand->ms_median, 2) << " ms, mean error "
+               << fmt(cand->mean_err, 2) << " (p99 " << fmt(cand->p99_err, 1) << ").";
+            const Row* best = nullptr;
+            for (const Row& m : rows)
+                if (m.effect == goal.effect && m.technique == goal.baseline.technique &&
+                    (!best || m.mean_err < best->mean_err))
+                    best = &m;
+            if (best)
+                md << " The most accurate shadow map measured (" << best->setting << ") has mean error "
+                   << fmt(best->mean_err, 2) << " at " << fmt(best->ms_median, 2) << " ms; the cubemap shadows cost "
+                   << fmt(ratio_spread(*cand, *best).median, 3) << "x that.";
+            if (const Row* area = find_row(rows, goal.effect, goal.candidate.technique, "bake=256 filtered radius=")) {
+                md << " The area-light rule (lc_light_desc.radius = the truth's 0.25 m) is at mean error "
+                   << fmt(area->mean_err, 2) << " (p99 " << fmt(area->p99_err, 1) << "), with no factor to tune";
+                const char* separator = "; it costs ";
+                for (const Goal& g : goals())
+                    if (g.effect == "shadows" && g.kind == GoalKind::kRatio)
+                        if (const Row* b = find_row(rows, g.effect, g.baseline)) {
+                            const Spread a = ratio_spread(*area, *b);
+                            md << separator << spread_cell(a.median, a.min, a.max) << "x " << b->id();
+                            separator = " and ";
+                        }
+                md << ".";
+            }
+            md << " The map is hard (PCF only softens a texel or two) while the truth is an area light, so its error "
+                  "is mostly the missing penumbra; the cubemap's softness widens with distance from the opening as the "
+                  "truth's does.\n";
+        }
+    }
+    md << "\n";
 }
 
 }  // namespace
 
 void write_csv(const std::vector<Row>& rows, const fs::path& path) {
     std::ofstream out(path);
-    out << "effect,technique,setting,ms_median,ms_min,ms_max,ratio,baseline,mean_err,p99_err\n";
+    out << "effect,technique,setting,ms_median,ms_min,ms_max,ratio,baseline,mean_err,p99_err,ratio_min,ratio_max,"
+           "repeats,label,plot\n";
     for (const Row& r : rows) {
         out << csv_field(r.effect) << ',' << csv_field(r.technique) << ',' << csv_field(r.setting) << ',';
         if (r.timed)
@@ -241,17 +322,27 @@ void write_csv(const std::vector<Row>& rows, const fs::path& path) {
             out << error_cell(r.mean_err, 3) << ',' << error_cell(r.p99_err, 3);
         else
             out << ',';
-        out << '\n';
+        out << ',';
+        if (r.timed)
+            out << fmt(r.ratio_min) << ',' << fmt(r.ratio_max) << ',' << r.ms.size();
+        else
+            out << ",,";
+        const char* plot = r.plot == OnPlot::kFront ? "front" : r.plot == OnPlot::kPoint ? "point" : "";
+        out << ',' << csv_field(r.label) << ',' << (r.has_error ? plot : "") << '\n';
     }
 }
 
 void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, StaticCost>& costs, const fs::path& out,
-                    double seconds) {
+                    double seconds, const std::string& plots) {
     const std::vector<Row>& rows = bench.rows;
+    const Options& opt = bench.opt;
+    std::string command = "build/bench/speed_accuracy --out " + opt.out + (opt.quick ? " --quick" : "");
+    if (opt.repeat) command += " --repeat " + std::to_string(opt.repeat);
+    if (opt.backend != Options{}.backend) command += std::string(" --backend ") + lc_platform_backend_name(opt.backend);
+    if (opt.size != Options{}.size) command += " --size " + std::to_string(opt.size);
     std::ofstream md(out / "summary.md");
     md << "# Speed against accuracy\n\n"
-       << "Generated by `build/bench/speed_accuracy --out " << bench.opt.out << (bench.opt.quick ? " --quick" : "")
-       << "` (bench/speed_accuracy/); do not edit by hand.\n\n"
+       << "Generated by `" << command << "` (bench/speed_accuracy/); do not edit by hand.\n\n"
        << "- machine: " << machine_line() << "\n"
        << "- backend: " << lc_platform_backend_name(lc_platform_get_backend(bench.platform))
        << "; renderer: " << lc_platform_renderer(bench.platform) << "; GL: " << lc_platform_gl_version(bench.platform)
@@ -259,16 +350,20 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
        << "- output resolution: " << bench.size << "x" << bench.size << " (the scaling rows state their own)\n"
        << "- cubemap: " << kMainCubemap
        << "^2 faces wherever a row does not state its size; shadow probe baked at 256^2, LC_MIPS_FILTERED\n"
-       << "- run: " << (bench.opt.quick ? "--quick" : "full") << ", " << bench.reps()
-       << " timed rounds per configuration (bake stages: 5) after warm-up, each frame bounded by glFinish; "
-       << "took " << fmt(seconds, 0) << " s; load average (1, 5, 15 min) at its start: " << bench.load_at_start << "\n"
-       << "- ms: median (min-max) of the timed rounds. ratio: median over rounds of this row / its baseline row in the "
-          "same round "
-       << "(baseline and candidates are run round-robin). Errors: mean and 99th percentile of the per-channel RGB "
-          "difference in "
-       << "0-255 against the Embree ground truth of the same view, over the surface's pixels eroded by one; "
-       << "except the precision rows, whose errors are in texels of a 256^2 cubemap face (their technique says "
+       << "- run: " << (opt.quick ? "--quick" : "full") << ", " << opt.repeats() << " repeats of " << opt.rounds()
+       << " timed rounds per group (bake stages: 1 x 5) after warm-up, each frame bounded by glFinish, the target "
+          "cleared before the timed span; took "
+       << fmt(seconds, 0) << " s\n"
+       << "- load average (1, 5, 15 min): " << bench.load_at_start << " at the start, " << bench.load_at_end
+       << " at the end\n"
+       << "- ms: median (min-max) of every timed frame. ratio: this row / its baseline row in the same round, the "
+          "median over rounds per repeat, then the median (min-max) over the repeats (baseline and candidates run "
+          "round-robin, so noise hits both). Errors: mean and 99th percentile of the per-channel RGB difference in "
+          "0-255 against the Embree ground truth of the same view, over the surface's pixels eroded by one; "
+          "except the precision rows, whose errors are in texels of a 256^2 cubemap face (their technique says "
           "so).\n\n";
+
+    targets(rows, opt.repeats(), md);
 
     const std::pair<const char*, const char*> sections[] = {
         {"reflection",
@@ -282,6 +377,10 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
          "The room with two windows, light outside, white surfaces (lit = N.L * visibility). Truth: a spherical area "
          "light of radius 0.25 m (trace_light, as shadow_test's soft test). Shadow-map rows render the room's own "
          "meshes into the light's map every frame (cost included) and draw with LC_SHADOWS_NO_CUBEMAP."},
+        {"clear",
+         "The colour+depth clear of the output target alone, at each output size. Every other row clears its target "
+         "before its timed span (after the previous frame's glFinish), so the clear, which costs every technique the "
+         "same, does not pull their ratios toward 1."},
         {"bake",
          "The textured room baked by lc_cubemap_bake (time per probe, including the read-back to the CPU copy), and "
          "lc_cubemap_save_ktx of the filtered chain; bytes per probe in the setting."},
@@ -301,14 +400,15 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
     for (const auto& [effect, text] : sections) {
         md << "## " << effect << "\n\n"
            << text
-           << "\n\n| label | technique | setting | ms median (min-max) | ratio | baseline | mean err | p99 err | note "
-              "|\n|---|---|---|---|---|---|---|---|---|\n";
+           << "\n\n| label | technique | setting | ms median (min-max) | ratio (min-max over repeats) | baseline | "
+              "mean "
+              "err | p99 err | note |\n|---|---|---|---|---|---|---|---|---|\n";
         for (const Row& r : rows) {
             if (r.effect != effect) continue;
             md << "| " << r.label << " | " << r.technique << " | " << r.setting << " | ";
             if (r.timed)
                 md << fmt(r.ms_median, 2) << " (" << fmt(r.ms_min, 2) << "-" << fmt(r.ms_max, 2) << ") | "
-                   << fmt(r.ratio, 3) << " | " << r.baseline;
+                   << spread_cell(r.ratio, r.ratio_min, r.ratio_max) << " | " << r.baseline;
             else
                 md << " |  | ";
             md << " | " << (r.has_error ? error_cell(r.mean_err, 2) : "") << " | "
@@ -317,41 +417,26 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
         md << "\n";
         if (std::string(effect) == "reflection" || std::string(effect) == "refraction" ||
             std::string(effect) == "shadows")
-            md << pareto_plot(rows, effect, out) << ".\n\n";
+            md << plot_legend(rows, effect, plots) << ".\n\n";
     }
-
-    md << "## Targets\n\n";
-    for (const Goal& goal : goals()) {
-        if (goal.effect == "scaling_resolution")
-            resolution_target(rows, goal, md);
-        else if (goal.effect == "shadows")
-            shadow_target(rows, goal, md);
-        else
-            per_vertex_target(rows, goal, md);
-    }
-    md << "\n";
 
     // Scaling.
     md << "## Scaling\n\n";
     {
         std::vector<std::pair<double, double>> local, infinite;
-        Plot plot;
         for (const Row& r : rows)
-            if (r.effect == "scaling_resolution") {
-                const double s = std::stod(r.setting.substr(r.setting.find('=') + 1));
-                (r.technique == "local_box" ? local : infinite).emplace_back(s * s, r.ms_median);
-                plot.points.push_back({s, r.ms_median, kPalette[r.technique == "local_box" ? 1 : 0], ""});
+            if (r.effect == "scaling_resolution" && (r.technique == "local_box" || r.technique == "infinite")) {
+                const double side = std::stod(r.setting.substr(r.setting.find('=') + 1));
+                (r.technique == "local_box" ? local : infinite).emplace_back(side * side, r.ms_median);
             }
-        PlotSeries a{{}, kPalette[1]}, b{{}, kPalette[0]};
-        for (auto [p, ms] : local) a.points.emplace_back(std::sqrt(p), ms);
-        for (auto [p, ms] : infinite) b.points.emplace_back(std::sqrt(p), ms);
-        plot.lines = {a, b};
-        plot.log_x = plot.log_y = true;
-        write_plot_png(plot, (out / "scaling_resolution.png").string());
         md << "- output resolution, local box: " << doubling_report(local, "pixel count") << "\n"
            << "- output resolution, infinite: " << doubling_report(infinite, "pixel count") << "\n"
-           << "  (`scaling_resolution.png`: x = output side in pixels, y = ms, both log; red = local_box, blue = "
-              "infinite.)\n";
+           << "  ("
+           << (plots.empty() ? "`scaling_resolution.png`: left, ms against output side in pixels, both log, per "
+                               "technique; right, each technique's ratio to the infinite cubemap at the same side, "
+                               "median with the min-max over repeats as a bar"
+                             : "`scaling_resolution.png` not drawn: " + plots)
+           << ".)\n";
     }
     {
         std::vector<std::pair<double, double>> xy;
@@ -389,14 +474,17 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
         else
             md << " |  |  |  | (" << c.why << ") |\n";
     }
-    md << "\n## Not measured yet\n\n"
-       << "- A mediump (fp16) shader variant on a GPU: the module builds highp variants only; the precision rows "
-          "emulate fp16 on "
-          "the CPU (lc::detail::Half, the mediump epsilon and margin) over the extreme matrix instead, with no "
-          "timing.\n"
+    md << "\n## Not measured yet\n\n";
+    for (const Goal& goal : goals())
+        if (goal.kind == GoalKind::kRatio &&
+            (!find_row(rows, goal.effect, goal.candidate) || !find_row(rows, goal.effect, goal.baseline)))
+            md << "- " << goal.claim << ": no row " << pick_text(goal.candidate) << " (or its baseline "
+               << pick_text(goal.baseline) << ") in " << goal.effect << " yet.\n";
+    md << "- A mediump (fp16) shader variant on a GPU: the module builds highp variants only; the precision rows "
+          "emulate fp16 on the CPU (lc::detail::Half, the mediump epsilon and margin) over the extreme matrix "
+          "instead, with no timing.\n"
        << "- Per-vertex correction on the chess-room demo's own meshes: the floor grid at the demo's cell size and the "
-          "48x96 "
-          "sphere (for the 64-segment lathe pieces) stand in for them, in the textured room.\n";
+          "48x96 sphere (for the 64-segment lathe pieces) stand in for them, in the textured room.\n";
 }
 
 }  // namespace lc_bench
