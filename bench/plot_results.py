@@ -102,6 +102,7 @@ def pareto_plot(plt, rows, effect, out_dir, caption):
     ax.set_xlabel("frame time (ms, median of the timed frames)")
     ax.set_ylabel("mean error against the Embree truth (0-255" + (", log scale)" if ax.get_yscale() == "log" else ")"))
     ax.set_title(f"{effect}: error against cost" + (f"\n{caption}" if caption else ""), fontsize=10)
+    ax.margins(x=0.08, y=0.08)  # room for the labels of the outermost points
     ax.grid(True, which="both", color="0.9", lw=0.6)
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()

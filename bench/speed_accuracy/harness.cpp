@@ -174,6 +174,7 @@ std::vector<Row> measure_group(const std::string& name, std::vector<Config>& gro
                                int repeats) {
     static int groups_measured = 0;
     const int group_id = groups_measured++;
+    warmups = std::max(warmups, 1);  // the first warm-up records the targets the frames draw into
     progress("%s: %zu configurations, %d warm-up + %d x %d timed rounds", name.c_str(), group.size(), warmups, repeats,
              rounds);
     std::vector<std::vector<const Target*>> begun(group.size());

@@ -151,9 +151,10 @@ struct Spread {
 };
 Spread ratio_spread(const Row& a, const Row& b);
 
-// Warms every configuration of `group` up, times `repeats` runs of `rounds`
-// rounds round-robin, then draws each configuration with a truth once more
-// and measures its error.
+// Warms every configuration of `group` up (at least once: the first warm-up
+// records the targets its frame begins, cleared before each timed frame),
+// times `repeats` runs of `rounds` rounds round-robin, then draws each
+// configuration with a truth once more and measures its error.
 std::vector<Row> measure_group(const std::string& name, std::vector<Config>& group, int rounds, int warmups = 2,
                                int repeats = 1);
 
