@@ -60,6 +60,7 @@ std::string draw_plots(const fs::path& out, const std::string& caption) {
 
 int main(int argc, char** argv) {
     Options opt;
+    bool print_renderer = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
@@ -71,6 +72,8 @@ int main(int argc, char** argv) {
         };
         if (a == "--quick") {
             opt.quick = true;
+        } else if (a == "--print-renderer") {
+            print_renderer = true;
         } else if (a == "--out") {
             opt.out = value();
         } else if (a == "--size") {
@@ -94,7 +97,7 @@ int main(int argc, char** argv) {
         } else {
             std::fprintf(stderr,
                          "usage: speed_accuracy [--quick] [--repeat N] [--out DIR] "
-                         "[--backend egl-surfaceless|egl-device|osmesa] [--size N]\n");
+                         "[--backend egl-surfaceless|egl-device|osmesa] [--size N] [--print-renderer]\n");
             return a == "--help" ? 0 : 2;
         }
     }
@@ -112,6 +115,11 @@ int main(int argc, char** argv) {
     if (!bench.platform) {
         std::fprintf(stderr, "speed_accuracy: %s\n", error);
         return 1;
+    }
+    if (print_renderer) {  // for bench/gpu_check.sh, which names its results folder by it
+        std::printf("%s\n", lc_platform_renderer(bench.platform));
+        lc_platform_destroy(bench.platform);
+        return 0;
     }
     const fs::path out(opt.out);
     fs::create_directories(out);

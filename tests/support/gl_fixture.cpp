@@ -1,5 +1,7 @@
 #include "support/gl_fixture.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -10,6 +12,28 @@ std::string backend_test_name(const testing::TestParamInfo<lc_platform_backend>&
     for (char& c : name)
         if (c == '-') c = '_';
     return name;
+}
+
+const std::vector<lc_platform_backend>& gl_test_backends() {
+    static const std::vector<lc_platform_backend> backends = [] {
+        const char* names = std::getenv("LC_TEST_BACKENDS");
+        if (!names || !*names) return std::vector<lc_platform_backend>{LC_PLATFORM_EGL_SURFACELESS, LC_PLATFORM_OSMESA};
+        std::vector<lc_platform_backend> chosen;
+        std::string list = names;
+        for (size_t start = 0; start <= list.size();) {
+            const size_t comma = std::min(list.find(',', start), list.size());
+            const std::string name = list.substr(start, comma - start);
+            lc_platform_backend backend;
+            if (!lc_platform_backend_from_name(name.c_str(), &backend) || backend == LC_PLATFORM_AUTO) {
+                std::fprintf(stderr, "LC_TEST_BACKENDS: unknown backend \"%s\"\n", name.c_str());
+                std::exit(2);
+            }
+            chosen.push_back(backend);
+            start = comma + 1;
+        }
+        return chosen;
+    }();
+    return backends;
 }
 
 bool running_in_ci() {

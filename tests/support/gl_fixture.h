@@ -15,11 +15,11 @@
 
 namespace lc_test {
 
-// Backends every GL test runs on.
-inline const std::vector<lc_platform_backend>& gl_test_backends() {
-    static const std::vector<lc_platform_backend> backends = {LC_PLATFORM_EGL_SURFACELESS, LC_PLATFORM_OSMESA};
-    return backends;
-}
+// Backends every GL test runs on: egl-surfaceless and osmesa, or the
+// comma-separated backend names in the environment variable LC_TEST_BACKENDS
+// (e.g. "egl-device" on a machine with a GPU, as bench/gpu_check.sh runs the
+// stability tests); an unknown name there exits with a message.
+const std::vector<lc_platform_backend>& gl_test_backends();
 
 // "egl_surfaceless" for LC_PLATFORM_EGL_SURFACELESS: a valid gtest name.
 std::string backend_test_name(const testing::TestParamInfo<lc_platform_backend>& info);
