@@ -36,6 +36,9 @@ in vec3 v_refraction_lookup;
 #ifdef LC_CUBEMAP_SHADOW
 uniform samplerCube u_shadow_cubemap;  // alpha: the static scene's opacity
 in vec3 v_shadow_position;
+#ifdef LC_SHADOW_LOD_PER_VERTEX
+in float v_shadow_lod;
+#endif
 #endif
 #ifdef LC_SHADOW_MAP
 uniform highp sampler2DShadow u_shadow_map;
@@ -101,19 +104,13 @@ float lc_cubemap_visibility() {
     float distance;
     vec3 direction =
         lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.box_min, b.box_max, distance);
-    // The area-light rule is a uniform branch, not a variant: the same for
-    // every fragment of a draw, and measured to cost nothing on its own
-    // (bench rows cubemap_soft, before and after).
-    float lod;
-    if (lc_cubemap_shadow.light_radius > 0.0) {
-        // The disc the light casts through the opening, R |P-Q| / |P-L|, seen
-        // from C (|Q - C| is |direction| in these units); blur by half its angle.
-        float to_light = length(lc_cubemap_shadow.light - v_shadow_position);
-        float angle = lc_cubemap_shadow.light_radius * distance / max(to_light * length(direction), 1e-6);
-        lod = clamp(log2(max(angle * lc_cubemap_shadow.lod_scale, 1e-6)), 0.0, lc_cubemap_shadow.max_lod);
-    } else {
-        lod = min(lc_cubemap_shadow.softness * distance, lc_cubemap_shadow.max_lod);
-    }
+#ifdef LC_SHADOW_LOD_PER_VERTEX
+    // The rule at the vertices, interpolated: the fragment skips its
+    // arithmetic (bench rows cubemap_soft "lod per vertex").
+    float lod = v_shadow_lod;
+#else
+    float lod = lc_cubemap_shadow_lod(v_shadow_position, direction, distance);
+#endif
     return 1.0 - lc_cubemap_shadow.weight * textureLod(u_shadow_cubemap, direction, lod).a;
 }
 #endif

@@ -32,6 +32,9 @@ out vec3 v_refraction_lookup;
 #ifdef LC_CUBEMAP_SHADOW
 out vec3 v_shadow_position;            // shadow probe space, inside the box
 #endif
+#ifdef LC_SHADOW_LOD_PER_VERTEX
+out float v_shadow_lod;                // the cubemap shadow's blur LOD (lc_cubemap_shadow.glsl)
+#endif
 #ifdef LC_SHADOW_MAP
 out vec4 v_light_clip;
 #endif
@@ -75,6 +78,15 @@ void main() {
 #ifdef LC_CUBEMAP_SHADOW
     v_shadow_position = lc_clamp_into_box((lc_cubemap_shadow.model_to_shadow_probe * vec4(a_position, 1.0)).xyz,
                                           lc_cubemap_shadow.proxy.clamp_min, lc_cubemap_shadow.proxy.clamp_max);
+#endif
+#ifdef LC_SHADOW_LOD_PER_VERTEX
+    {
+        lc_proxy b = lc_cubemap_shadow.proxy;
+        float distance;
+        vec3 direction =
+            lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.box_min, b.box_max, distance);
+        v_shadow_lod = lc_cubemap_shadow_lod(v_shadow_position, direction, distance);
+    }
 #endif
 #ifdef LC_SHADOW_MAP
     v_light_clip = lc_shadow_map.model_to_light_clip * vec4(a_position, 1.0);

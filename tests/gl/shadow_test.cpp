@@ -88,11 +88,13 @@ protected:
         return d;
     }
 
-    // The room drawn lit by `light` (white, no ambient), read back.
-    RgbaImage draw_room(lc_light light, uint32_t shadows = 0, const Camera& camera = kView) {
+    // The room drawn lit by `light` (white, no ambient), read back; `meshes`
+    // null: the room's own.
+    RgbaImage draw_room(lc_light light, uint32_t shadows = 0, const Camera& camera = kView,
+                        const std::vector<lc_mesh>* meshes = nullptr) {
         lc_platform_clear(platform_, 0, 0, 0, 1);
         lc_draw_desc d = room_draw(light, shadows, camera);
-        for (lc_mesh mesh : meshes_) {
+        for (lc_mesh mesh : meshes ? *meshes : meshes_) {
             d.mesh = mesh;
             EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
         }
@@ -271,6 +273,42 @@ TEST_P(Shadows, SoftShadowsWidenWithDistanceAndMatchAnAreaLight) {
     EXPECT_GT(far_area, 1.4 * near_area);
 }
 
+// The LOD per vertex (lc_light_desc.shadow_lod), against the area light: on
+// the room tessellated to 1 m cells as close as per fragment; on the room's
+// own 2-triangle walls and floor far off, the control that the LOD really
+// comes from the vertices.
+TEST_P(Shadows, PerVertexLodMatchesAnAreaLightOnTessellatedReceivers) {
+    constexpr float kLightRadius = 0.25f;
+    std::vector<lc_mesh> fine;
+    for (const lc_ref::Mesh& m : shadow_room_meshes(room_)) {
+        lc_mesh mesh;
+        ASSERT_EQ(create_module_mesh(ctx_, subdivided(m, 4), &mesh), LC_OK) << log_.errors();
+        fine.push_back(mesh);
+    }
+    const lc_probe probe = bake_probe(LC_MIPS_FILTERED);
+    lc_light_desc d = light_desc(kLights[0], probe, 0.0f);
+    d.radius = kLightRadius;
+    const lc_light per_fragment = make_light(d);
+    d.shadow_lod = LC_SHADOW_LOD_PER_VERTEX;
+    const lc_light per_vertex = make_light(d);
+    lc_draw_desc draw = room_draw(per_vertex, 0, kView);
+    draw.mesh = meshes_[0];
+    EXPECT_TRUE(lc::detail::variant_for(ctx_, draw) & lc::detail::kVariantShadowLodPerVertex);
+
+    const lc_ref::LightImage soft = truth(kLights[0], kLightRadius, false);
+    const RgbaImage expected = diffuse_image(soft);
+    const std::vector<uint8_t> mask = erode(soft.mask, soft.width, soft.height);
+    const ImageError fragment_error = compare_rgb(draw_room(per_fragment, 0, kView, &fine), expected, mask, 8.0);
+    const ImageError vertex_error = compare_rgb(draw_room(per_vertex, 0, kView, &fine), expected, mask, 8.0);
+    const ImageError coarse_error = compare_rgb(draw_room(per_vertex), expected, mask, 8.0);
+    std::printf(
+        "[ measured ] LOD per fragment %5.2f, per vertex %5.2f (1 m cells), per vertex %5.2f (2 triangles "
+        "a wall): mean error, 0-255\n",
+        fragment_error.mean, vertex_error.mean, coarse_error.mean);
+    EXPECT_LE(vertex_error.mean, 1.05 * fragment_error.mean) << "as close to the area light as per fragment";
+    EXPECT_GT(coarse_error.mean, 1.3 * fragment_error.mean) << "control: interpolated over large triangles";
+}
+
 // A dynamic sphere through the shadow map, at each PCF setting: its shadow
 // region matches the truth's, and the combined image holds both shadows.
 TEST_P(Shadows, ShadowMapCasterAndCubemapShadowsCombine) {
@@ -435,6 +473,9 @@ TEST_P(Shadows, LightsRejectBadInput) {
     d = lc_light_desc{};
     d.softness = -1.0f;
     expect_rejected(lc_light_create(ctx_, &d, &light), LC_ERROR_INVALID_ARGUMENT, "softness");
+    d = lc_light_desc{};
+    d.shadow_lod = 2;
+    expect_rejected(lc_light_create(ctx_, &d, &light), LC_ERROR_INVALID_ARGUMENT, "shadow_lod");
     d = lc_light_desc{};
     d.shadow_probe = lc_probe{12345};
     expect_rejected(lc_light_create(ctx_, &d, &light), LC_ERROR_INVALID_HANDLE, "probe");

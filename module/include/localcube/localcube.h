@@ -618,6 +618,20 @@ typedef enum lc_light_flags {
     LC_LIGHT_FLAGS_FORCE_32BIT = 0x7FFFFFFF
 } lc_light_flags;
 
+/* Where cubemap shadows evaluate their blur LOD (softness or area-light
+ * rule). Per vertex, interpolated, the fragment skips the rule's arithmetic:
+ * a little cheaper (llvmpipe: 0.90-0.96x the per-fragment frame of the
+ * bench's shadow room, rows cubemap_soft "lod per vertex"), and as close to
+ * the area light as per fragment on receivers tessellated to about a
+ * quarter of the box a side (1 m cells in a 4 m room: mean error 1.45
+ * against 1.52); over a few large triangles the penumbrae come out wrong
+ * (that room's 2-triangle floor and walls: 2.6). */
+typedef enum lc_shadow_lod {
+    LC_SHADOW_LOD_PER_FRAGMENT = 0, /* the rule at every fragment */
+    LC_SHADOW_LOD_PER_VERTEX = 1,   /* the rule at the vertices, interpolated */
+    LC_SHADOW_LOD_FORCE_32BIT = 0x7FFFFFFF
+} lc_shadow_lod;
+
 typedef struct lc_light_desc {
     float position[3];           /* world space */
     float color[3];              /* linear RGB in [0, 1]; all zero = white
@@ -629,6 +643,8 @@ typedef struct lc_light_desc {
     float radius;                /* >= 0, world units. > 0: the light is a sphere of this radius
                                       and cubemap shadows take their blur from it (see above),
                                       ignoring softness; 0 = the softness rule */
+    uint32_t shadow_lod;         /* lc_shadow_lod: where the cubemap shadow's LOD is computed;
+                                      0 = LC_SHADOW_LOD_PER_FRAGMENT */
     uint32_t shadow_map_size;    /* 0 = no shadow map; else 16..4096 texels a side */
     uint32_t shadow_map_taps;    /* PCF taps: 1, 4 or 16; 0 = 4 */
     float shadow_map_bias;       /* polygon-offset units; 0 = 4 (0 with LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS) */
@@ -642,7 +658,7 @@ typedef struct lc_light_desc {
  * and framebuffer; the map starts empty, i.e. nothing shadowed). Validation:
  * finite values, colour in [0, 1], intensity and softness >= 0, a box
  * shadow probe, a shadow_map_size of 0 or 16..4096, taps 0, 1, 4 or 16,
- * no flag outside lc_light_flags.
+ * a shadow_lod of lc_shadow_lod, no flag outside lc_light_flags.
  * Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_INVALID_HANDLE (shadow_probe),
  * LC_ERROR_UNSUPPORTED (no depth texture format), LC_ERROR_OUT_OF_MEMORY,
  * LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST. GL state touched: active

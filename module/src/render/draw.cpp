@@ -242,6 +242,7 @@ VariantKey variant_key(const ResolvedDraw& d) {
         key |= kVariantLit;
         if (d.shadow_probe) {
             key |= kVariantCubemapShadow;
+            if (d.light->shadow_lod == LC_SHADOW_LOD_PER_VERTEX) key |= kVariantShadowLodPerVertex;
         }
         if (d.shadow_map) {
             key |= kVariantShadowMap;

@@ -26,6 +26,7 @@ struct Light {
     uint32_t shadow_probe = 0;  // handle id; 0 = no cubemap shadows
     float softness = 0.0f;
     float radius = 0.0f;  // > 0: the area-light rule instead of softness
+    lc_shadow_lod shadow_lod = LC_SHADOW_LOD_PER_FRAGMENT;
     uint32_t shadow_map_size = 0, shadow_map_taps = 4;
     float shadow_map_bias = 4.0f, shadow_map_slope_bias = 2.0f;
 

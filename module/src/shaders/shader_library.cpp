@@ -26,6 +26,8 @@ const VariantFeature kVariantFeatures[] = {
     {kVariantShadowMap,     "LC_SHADOW_MAP",     "shadowmap",  kVariantLit,         0,             true,  true},
     {kVariantPcf4,          "LC_PCF4",           "pcf4",       kVariantShadowMap,   kVariantPcf16, false, true},
     {kVariantPcf16,         "LC_PCF16",          "pcf16",      kVariantShadowMap,   kVariantPcf4,  false, true},
+    {kVariantShadowLodPerVertex, "LC_SHADOW_LOD_PER_VERTEX", "lodpervertex", kVariantCubemapShadow, 0,
+                                                                                                   true,  true},
 };
 // clang-format on
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));
@@ -39,8 +41,10 @@ VariantKey known_bits() {
 }
 
 // The files each stage is made of, in order: shared functions, then the stage.
-const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_blocks.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_blocks.glsl", "surface.frag"};
+const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_blocks.glsl",
+                                    "lc_cubemap_shadow.glsl", "surface.vert"};
+const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_blocks.glsl",
+                                      "lc_cubemap_shadow.glsl", "surface.frag"};
 
 }  // namespace
 

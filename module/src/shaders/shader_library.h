@@ -25,19 +25,20 @@ const char* embedded_shader(const char* name);
 // exclusions.
 using VariantKey = uint32_t;
 enum VariantBit : VariantKey {
-    kVariantEnvironment = 1u << 0,    // sample a probe's cubemap (the reflection)
-    kVariantRefraction = 1u << 1,     // refract instead; reflection on total internal reflection
-    kVariantFresnel = 1u << 2,        // mix reflection into refraction by Schlick's term
-    kVariantLocalBox = 1u << 3,       // correct every lookup against the probe's box
-    kVariantRoughness = 1u << 4,      // read the cubemap at an explicit LOD
-    kVariantBaseTexture = 1u << 5,    // multiply the base colour by a 2D texture
-    kVariantDebugOutput = 1u << 6,    // tests only: write intermediate values as colour
-    kVariantLit = 1u << 7,            // diffuse light from one point light, plus ambient
-    kVariantCubemapShadow = 1u << 8,  // the light's visibility from a shadow probe's alpha
-    kVariantShadowMap = 1u << 9,      // the light's visibility from its shadow map (1 tap)
-    kVariantPcf4 = 1u << 10,          // ... from 4 taps
-    kVariantPcf16 = 1u << 11,         // ... from 16 taps
-    kVariantPerVertex = 1u << 12,     // correct the lookups per vertex and interpolate them
+    kVariantEnvironment = 1u << 0,          // sample a probe's cubemap (the reflection)
+    kVariantRefraction = 1u << 1,           // refract instead; reflection on total internal reflection
+    kVariantFresnel = 1u << 2,              // mix reflection into refraction by Schlick's term
+    kVariantLocalBox = 1u << 3,             // correct every lookup against the probe's box
+    kVariantRoughness = 1u << 4,            // read the cubemap at an explicit LOD
+    kVariantBaseTexture = 1u << 5,          // multiply the base colour by a 2D texture
+    kVariantDebugOutput = 1u << 6,          // tests only: write intermediate values as colour
+    kVariantLit = 1u << 7,                  // diffuse light from one point light, plus ambient
+    kVariantCubemapShadow = 1u << 8,        // the light's visibility from a shadow probe's alpha
+    kVariantShadowMap = 1u << 9,            // the light's visibility from its shadow map (1 tap)
+    kVariantPcf4 = 1u << 10,                // ... from 4 taps
+    kVariantPcf16 = 1u << 11,               // ... from 16 taps
+    kVariantPerVertex = 1u << 12,           // correct the lookups per vertex and interpolate them
+    kVariantShadowLodPerVertex = 1u << 13,  // the cubemap shadow's blur LOD per vertex, interpolated
 };
 
 struct VariantFeature {
