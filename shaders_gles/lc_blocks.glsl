@@ -52,6 +52,7 @@ layout(std140) uniform LcCubemapShadow {
     float lod_scale;             // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
     float max_lod;
     float weight;                // 1; 0 while the light is inside the box
+    float nearest_level;         // 1: the LOD rounded to a whole level; 0: as computed
 } lc_cubemap_shadow;
 #endif
 

@@ -111,6 +111,10 @@ float lc_cubemap_visibility() {
 #else
     float lod = lc_cubemap_shadow_lod(v_shadow_position, direction, distance);
 #endif
+    // LC_SHADOW_LOD_NEAREST_LEVEL: a uniform select, not a variant: a whole
+    // LOD reads one level, and a sampler that sees no fraction skips the
+    // second (bench rows cubemap_soft "nearest level").
+    lod = lc_cubemap_shadow.nearest_level > 0.0 ? floor(lod + 0.5) : lod;
     return 1.0 - lc_cubemap_shadow.weight * textureLod(u_shadow_cubemap, direction, lod).a;
 }
 #endif

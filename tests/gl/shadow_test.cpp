@@ -309,6 +309,31 @@ TEST_P(Shadows, PerVertexLodMatchesAnAreaLightOnTessellatedReceivers) {
     EXPECT_GT(coarse_error.mean, 1.3 * fragment_error.mean) << "control: interpolated over large triangles";
 }
 
+// LC_SHADOW_LOD_NEAREST_LEVEL: one mip level read, the blur widths stepping
+// by levels: still close to the area light, and really another image (the
+// control: were the flag ignored, the two images would be the same).
+TEST_P(Shadows, NearestLevelStaysCloseToAnAreaLight) {
+    constexpr float kLightRadius = 0.25f;
+    const lc_probe probe = bake_probe(LC_MIPS_FILTERED);
+    lc_light_desc d = light_desc(kLights[0], probe, 0.0f);
+    d.radius = kLightRadius;
+    const lc_light trilinear = make_light(d);
+    d.shadow_lod = LC_SHADOW_LOD_NEAREST_LEVEL;
+    const lc_light nearest = make_light(d);
+
+    const lc_ref::LightImage soft = truth(kLights[0], kLightRadius, false);
+    const RgbaImage expected = diffuse_image(soft);
+    const std::vector<uint8_t> mask = erode(soft.mask, soft.width, soft.height);
+    const RgbaImage trilinear_image = draw_room(trilinear), nearest_image = draw_room(nearest);
+    const ImageError trilinear_error = compare_rgb(trilinear_image, expected, mask, 8.0);
+    const ImageError nearest_error = compare_rgb(nearest_image, expected, mask, 8.0);
+    const ImageError difference = compare_rgb(nearest_image, trilinear_image, mask, 8.0);
+    std::printf("[ measured ] trilinear %5.2f, nearest level %5.2f: mean error, 0-255; %5.2f between the two\n",
+                trilinear_error.mean, nearest_error.mean, difference.mean);
+    EXPECT_LE(nearest_error.mean, 1.15 * trilinear_error.mean) << "close to the area light still";
+    EXPECT_GT(difference.mean, 0.1) << "control: the nearest level is another image";
+}
+
 // A dynamic sphere through the shadow map, at each PCF setting: its shadow
 // region matches the truth's, and the combined image holds both shadows.
 TEST_P(Shadows, ShadowMapCasterAndCubemapShadowsCombine) {
@@ -474,7 +499,7 @@ TEST_P(Shadows, LightsRejectBadInput) {
     d.softness = -1.0f;
     expect_rejected(lc_light_create(ctx_, &d, &light), LC_ERROR_INVALID_ARGUMENT, "softness");
     d = lc_light_desc{};
-    d.shadow_lod = 2;
+    d.shadow_lod = 4;
     expect_rejected(lc_light_create(ctx_, &d, &light), LC_ERROR_INVALID_ARGUMENT, "shadow_lod");
     d = lc_light_desc{};
     d.shadow_probe = lc_probe{12345};

@@ -618,17 +618,28 @@ typedef enum lc_light_flags {
     LC_LIGHT_FLAGS_FORCE_32BIT = 0x7FFFFFFF
 } lc_light_flags;
 
-/* Where cubemap shadows evaluate their blur LOD (softness or area-light
- * rule). Per vertex, interpolated, the fragment skips the rule's arithmetic:
- * a little cheaper (llvmpipe: 0.90-0.96x the per-fragment frame of the
- * bench's shadow room, rows cubemap_soft "lod per vertex"), and as close to
- * the area light as per fragment on receivers tessellated to about a
- * quarter of the box a side (1 m cells in a 4 m room: mean error 1.45
- * against 1.52); over a few large triangles the penumbrae come out wrong
- * (that room's 2-triangle floor and walls: 2.6). */
+/* How cubemap shadows evaluate and read their blur LOD (softness or
+ * area-light rule), as flags; 0 = the rule at every fragment, read between
+ * the two nearest mip levels (trilinear). Costs below are llvmpipe's, in
+ * the bench's shadow room (rows cubemap_soft "lod per vertex", "nearest
+ * level"; runs at load average 4-7, hence the spread), errors the mean
+ * against the area-light truth (0-255).
+ * - LC_SHADOW_LOD_PER_VERTEX: the rule at the vertices, interpolated; the
+ *   fragment skips its arithmetic. 0.85-0.96x the frame, as close to the
+ *   area light as per fragment on receivers tessellated to about a quarter
+ *   of the box a side (1 m cells in a 4 m room: 1.45 against 1.52); over
+ *   a few large triangles the penumbrae come out wrong (that room's
+ *   2-triangle floor and walls: 2.6).
+ * - LC_SHADOW_LOD_NEAREST_LEVEL: the LOD rounded to a whole level, one mip
+ *   level read instead of two; blur widths then step by levels (1.64
+ *   against 1.52), for 0.63-0.90x the frame where the sampler skips the
+ *   second level of a whole LOD (llvmpipe does; on a GPU the gain depends
+ *   on its trilinear rate, unmeasured).
+ * Both together on the 1 m cells: 0.67-0.83x the per-fragment frame, 1.58. */
 typedef enum lc_shadow_lod {
-    LC_SHADOW_LOD_PER_FRAGMENT = 0, /* the rule at every fragment */
-    LC_SHADOW_LOD_PER_VERTEX = 1,   /* the rule at the vertices, interpolated */
+    LC_SHADOW_LOD_PER_FRAGMENT = 0,        /* no flag: the rule at every fragment, trilinear */
+    LC_SHADOW_LOD_PER_VERTEX = 1u << 0,    /* the rule at the vertices, interpolated */
+    LC_SHADOW_LOD_NEAREST_LEVEL = 1u << 1, /* the nearest mip level only */
     LC_SHADOW_LOD_FORCE_32BIT = 0x7FFFFFFF
 } lc_shadow_lod;
 
@@ -643,8 +654,8 @@ typedef struct lc_light_desc {
     float radius;                /* >= 0, world units. > 0: the light is a sphere of this radius
                                       and cubemap shadows take their blur from it (see above),
                                       ignoring softness; 0 = the softness rule */
-    uint32_t shadow_lod;         /* lc_shadow_lod: where the cubemap shadow's LOD is computed;
-                                      0 = LC_SHADOW_LOD_PER_FRAGMENT */
+    uint32_t shadow_lod;         /* lc_shadow_lod flags: where the cubemap shadow's LOD is
+                                      computed and how it is read; 0 = per fragment, trilinear */
     uint32_t shadow_map_size;    /* 0 = no shadow map; else 16..4096 texels a side */
     uint32_t shadow_map_taps;    /* PCF taps: 1, 4 or 16; 0 = 4 */
     float shadow_map_bias;       /* polygon-offset units; 0 = 4 (0 with LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS) */
@@ -658,7 +669,7 @@ typedef struct lc_light_desc {
  * and framebuffer; the map starts empty, i.e. nothing shadowed). Validation:
  * finite values, colour in [0, 1], intensity and softness >= 0, a box
  * shadow probe, a shadow_map_size of 0 or 16..4096, taps 0, 1, 4 or 16,
- * a shadow_lod of lc_shadow_lod, no flag outside lc_light_flags.
+ * no bit of shadow_lod outside lc_shadow_lod, no flag outside lc_light_flags.
  * Errors: LC_ERROR_INVALID_ARGUMENT, LC_ERROR_INVALID_HANDLE (shadow_probe),
  * LC_ERROR_UNSUPPORTED (no depth texture format), LC_ERROR_OUT_OF_MEMORY,
  * LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST. GL state touched: active

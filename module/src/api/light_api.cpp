@@ -31,8 +31,8 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& desc, const char*
     if (!(d.intensity >= 0.0f) || !std::isfinite(d.intensity)) return fail("intensity is negative, NaN or inf");
     if (!(d.softness >= 0.0f) || !std::isfinite(d.softness)) return fail("softness is negative, NaN or inf");
     if (!(d.radius >= 0.0f) || !std::isfinite(d.radius)) return fail("radius is negative, NaN or inf");
-    if (d.shadow_lod != LC_SHADOW_LOD_PER_FRAGMENT && d.shadow_lod != LC_SHADOW_LOD_PER_VERTEX)
-        return fail("shadow_lod is no lc_shadow_lod");
+    if (d.shadow_lod & ~uint32_t(LC_SHADOW_LOD_PER_VERTEX | LC_SHADOW_LOD_NEAREST_LEVEL))
+        return fail("shadow_lod holds bits that are no lc_shadow_lod");
     if (d.shadow_map_size != 0 && (d.shadow_map_size < 16 || d.shadow_map_size > 4096))
         return fail("shadow_map_size is neither 0 nor in 16..4096");
     if (d.shadow_map_taps != 1 && d.shadow_map_taps != 4 && d.shadow_map_taps != 16)
@@ -51,7 +51,7 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& desc, const char*
     light->shadow_probe = d.shadow_probe.id;
     light->softness = d.softness;
     light->radius = d.radius;
-    light->shadow_lod = lc_shadow_lod(d.shadow_lod);
+    light->shadow_lod = d.shadow_lod;
     light->shadow_map_size = d.shadow_map_size;
     light->shadow_map_taps = d.shadow_map_taps;
     light->shadow_map_bias = d.shadow_map_bias;

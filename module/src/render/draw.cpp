@@ -153,6 +153,7 @@ LcCubemapShadowBlock cubemap_shadow_block(const ResolvedDraw& d, const DrawSpace
     // A light inside the box has no opening between it and the shaded
     // point for the cubemap to record: the technique does not apply.
     b.weight = inside(*d.shadow_probe, light.position) ? 0.0f : 1.0f;
+    b.nearest_level = (light.shadow_lod & LC_SHADOW_LOD_NEAREST_LEVEL) ? 1.0f : 0.0f;
     return b;
 }
 
@@ -242,7 +243,7 @@ VariantKey variant_key(const ResolvedDraw& d) {
         key |= kVariantLit;
         if (d.shadow_probe) {
             key |= kVariantCubemapShadow;
-            if (d.light->shadow_lod == LC_SHADOW_LOD_PER_VERTEX) key |= kVariantShadowLodPerVertex;
+            if (d.light->shadow_lod & LC_SHADOW_LOD_PER_VERTEX) key |= kVariantShadowLodPerVertex;
         }
         if (d.shadow_map) {
             key |= kVariantShadowMap;

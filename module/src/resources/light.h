@@ -25,8 +25,8 @@ struct Light {
     glm::vec3 radiance{1.0f};   // colour * intensity
     uint32_t shadow_probe = 0;  // handle id; 0 = no cubemap shadows
     float softness = 0.0f;
-    float radius = 0.0f;  // > 0: the area-light rule instead of softness
-    lc_shadow_lod shadow_lod = LC_SHADOW_LOD_PER_FRAGMENT;
+    float radius = 0.0f;      // > 0: the area-light rule instead of softness
+    uint32_t shadow_lod = 0;  // lc_shadow_lod flags
     uint32_t shadow_map_size = 0, shadow_map_taps = 4;
     float shadow_map_bias = 4.0f, shadow_map_slope_bias = 2.0f;
 

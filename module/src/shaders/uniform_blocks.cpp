@@ -45,6 +45,7 @@ const BlockMember kCubemapShadowMembers[] = {
     LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", lod_scale),
     LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", max_lod),
     LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", weight),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", nearest_level),
 };
 const BlockMember kShadowMapMembers[] = {
     LC_BLOCK_MEMBER(LcShadowMapBlock, "LcShadowMap", model_to_light_clip),

@@ -110,13 +110,15 @@ struct LcCubemapShadowBlock {
     float light_radius;  // the light's radius in largest half-extents
     float lod_scale;     // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
     float max_lod;
-    float weight;  // 1; 0 while the light is inside the box
+    float weight;         // 1; 0 while the light is inside the box
+    float nearest_level;  // 1: the LOD rounded to a whole level (LC_SHADOW_LOD_NEAREST_LEVEL); 0: as computed
+    float pad[3];
 };
 static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 128 &&
               offsetof(LcCubemapShadowBlock, softness) == 140 && offsetof(LcCubemapShadowBlock, light_radius) == 144 &&
               offsetof(LcCubemapShadowBlock, lod_scale) == 148 && offsetof(LcCubemapShadowBlock, max_lod) == 152 &&
-              offsetof(LcCubemapShadowBlock, weight) == 156);
-static_assert(sizeof(LcCubemapShadowBlock) == 160);
+              offsetof(LcCubemapShadowBlock, weight) == 156 && offsetof(LcCubemapShadowBlock, nearest_level) == 160);
+static_assert(sizeof(LcCubemapShadowBlock) == 176);
 
 struct LcShadowMapBlock {
     float model_to_light_clip[16];
