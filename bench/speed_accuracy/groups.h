@@ -29,6 +29,12 @@ struct TexturedRoom {
     void destroy(Bench& bench);
 };
 
+// What a shadow configuration draws and how its map is kept.
+struct ShadowDraws {
+    const std::vector<lc_mesh>* meshes = nullptr;  // null: the shadow room's own meshes
+    bool cached = false;                           // a static light: the map rendered once at setup, frames only draw
+};
+
 // The shadow room (two windows, light outside), its meshes registered, its
 // probe baked, the area-light truths traced; the lights made are destroyed
 // with it.
@@ -39,8 +45,10 @@ struct ShadowScene {
     glm::vec3 sphere_centre{0.457f, 0.5f, 0.843f};
     float sphere_radius = 0.22f;
     static constexpr float kLightRadius = 0.25f;
+    static constexpr int kFineCells = 4;  // the tessellated room's cells a side per wall
 
     std::vector<lc_mesh> meshes;
+    std::vector<lc_mesh> fine_meshes;  // the same surfaces, kFineCells^2 quads each (per-vertex LOD)
     std::vector<lc_shadow_caster> room_casters;
     lc_shadow_caster sphere_caster{};  // a unit sphere scaled to the dynamic one
     Truth room_truth, sphere_truth;    // without and with the sphere
@@ -55,11 +63,12 @@ struct ShadowScene {
     // A light at `position`; radius 0: the softness rule; > 0: the area-light
     // rule (softness ignored).
     lc_light make_light(Bench& bench, glm::vec3 position, lc_probe shadow_probe, uint32_t map_size, uint32_t taps,
-                        float radius = 0.0f);
+                        float radius = 0.0f, uint32_t lod = 0);  // lod: lc_shadow_lod flags
 
     // A shadow configuration: an optional shadow-map pass of `casters`, then the room lit by `light`.
     Config shadow_config(Bench& bench, const std::string& technique, const std::string& setting, lc_light light,
-                         uint32_t flags, std::vector<lc_shadow_caster> casters, const Truth* truth);
+                         uint32_t flags, std::vector<lc_shadow_caster> casters, const Truth* truth,
+                         ShadowDraws draws = {});
 };
 
 // reflection.cpp: the cubemap-size and roughness sweep, then per-vertex
@@ -75,8 +84,10 @@ void correction_rows(Bench& bench, const std::string& effect, const std::string&
 // refraction.cpp: the glass sphere (Fresnel, one interface, per vertex) and the water plane.
 void refraction(Bench& bench, TexturedRoom& scene);
 
-// shadows.cpp: cubemap soft shadows against runtime shadow maps, and combined.
+// shadows.cpp: cubemap soft shadows against runtime shadow maps, and combined;
+// then the room furnished with >= 50k triangles, map only against cubemap + map.
 void shadows(Bench& bench, ShadowScene& scene);
+void shadows_furnished(Bench& bench, ShadowScene& scene);
 
 // scaling.cpp: frame time against output resolution, lit passes and caster triangles.
 void scaling_resolution(Bench& bench, const TexturedRoom& scene);

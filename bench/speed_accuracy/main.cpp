@@ -147,6 +147,7 @@ int main(int argc, char** argv) {
         ShadowScene scene;
         scene.create(bench);
         shadows(bench, scene);
+        shadows_furnished(bench, scene);
         scaling_draws(bench, scene);
         scaling_casters(bench, scene);
         scene.destroy(bench);
