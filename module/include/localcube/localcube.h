@@ -622,7 +622,7 @@ typedef enum lc_light_flags {
  * area-light rule), as flags; 0 = the rule at every fragment, read between
  * the two nearest mip levels (trilinear). Costs below are llvmpipe's, in
  * the bench's shadow room (rows cubemap_soft "lod per vertex", "nearest
- * level"; runs at load average 4-7, hence the spread), errors the mean
+ * level"; runs at load average 1-7, hence the spread), errors the mean
  * against the area-light truth (0-255).
  * - LC_SHADOW_LOD_PER_VERTEX: the rule at the vertices, interpolated; the
  *   fragment skips its arithmetic. 0.85-0.96x the frame, as close to the
