@@ -654,8 +654,6 @@ typedef struct lc_light_desc {
     float radius;                /* >= 0, world units. > 0: the light is a sphere of this radius
                                       and cubemap shadows take their blur from it (see above),
                                       ignoring softness; 0 = the softness rule */
-    uint32_t shadow_lod;         /* lc_shadow_lod flags: where the cubemap shadow's LOD is
-                                      computed and how it is read; 0 = per fragment, trilinear */
     uint32_t shadow_map_size;    /* 0 = no shadow map; else 16..4096 texels a side */
     uint32_t shadow_map_taps;    /* PCF taps: 1, 4 or 16; 0 = 4 */
     float shadow_map_bias;       /* polygon-offset units; 0 = 4 (0 with LC_LIGHT_EXPLICIT_SHADOW_MAP_BIAS) */
@@ -663,6 +661,9 @@ typedef struct lc_light_desc {
                                       LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS) */
     const char* label;           /* 0 = "light" */
     uint32_t flags;              /* lc_light_flags; 0 = every zero above means its default */
+    /* Added in 0.4.0, at the end so older layouts keep their offsets. */
+    uint32_t shadow_lod;         /* lc_shadow_lod flags: where the cubemap shadow's LOD is
+                                      computed and how it is read; 0 = per fragment, trilinear */
 } lc_light_desc;
 
 /* Registers a light (and, with shadow_map_size, allocates its depth texture
