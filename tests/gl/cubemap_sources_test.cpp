@@ -49,13 +49,6 @@ void expect_mirror_sphere(const MirrorSphere& scene, const RgbaImage& actual) {
     EXPECT_GT(control.fraction_over, 0.5) << "control, unreflected ray: " << describe(control);
 }
 
-size_t differing_pixels(const RgbaImage& a, const RgbaImage& b) {
-    size_t n = 0;
-    for (size_t i = 0; i + 3 < a.pixels.size() && i + 3 < b.pixels.size(); i += 4)
-        n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
-    return n;
-}
-
 // Draws scene.draw with its environment replaced by a probe of `cubemap`.
 RgbaImage draw_reflecting(lc_context* ctx, lc_platform* platform, MirrorSphere scene, lc_cubemap cubemap,
                           const LogCapture& log) {

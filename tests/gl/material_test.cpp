@@ -23,21 +23,6 @@ bool within_thresholds(const ImageError& e) {
     return e.mean <= kMaxMean && e.p99 <= kMaxP99 && e.fraction_over <= kMaxFractionOver;
 }
 
-// The largest RGB difference between two images, in 0-255 units.
-int largest_difference(const RgbaImage& a, const RgbaImage& b) {
-    int worst = a.pixels.size() == b.pixels.size() ? 0 : 255;
-    for (size_t i = 0; i < std::min(a.pixels.size(), b.pixels.size()); ++i)
-        if (i % 4 != 3) worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
-    return worst;
-}
-
-size_t differing_pixels(const RgbaImage& a, const RgbaImage& b) {
-    size_t n = 0;
-    for (size_t i = 0; i + 3 < std::min(a.pixels.size(), b.pixels.size()); i += 4)
-        n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
-    return n;
-}
-
 class MaterialTest : public GlTest {
 protected:
     // Clears, draws `draw` (which must succeed) and reads the image back.

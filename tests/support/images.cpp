@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 namespace lc_test {
@@ -41,6 +42,20 @@ std::string describe(const ImageError& e) {
     std::snprintf(text, sizeof text, "mean %.2f, p99 %.1f, max %.0f, %.2f%% over threshold, %zu pixels", e.mean, e.p99,
                   e.max, 100.0 * e.fraction_over, e.pixels);
     return text;
+}
+
+int largest_difference(const RgbaImage& a, const RgbaImage& b) {
+    int worst = a.pixels.size() == b.pixels.size() ? 0 : 255;
+    for (size_t i = 0; i < std::min(a.pixels.size(), b.pixels.size()); ++i)
+        if (i % 4 != 3) worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+    return worst;
+}
+
+size_t differing_pixels(const RgbaImage& a, const RgbaImage& b) {
+    size_t n = 0;
+    for (size_t i = 0; i + 3 < std::min(a.pixels.size(), b.pixels.size()); i += 4)
+        n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
+    return n;
 }
 
 std::string write_failure_images(const std::string& test_name, const RgbaImage& actual, const RgbaImage& expected) {

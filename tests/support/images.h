@@ -27,6 +27,12 @@ ImageError compare_rgb(const RgbaImage& actual, const RgbaImage& expected, const
 
 std::string describe(const ImageError& e);
 
+// The largest RGB difference between two images, in 0-255 units (255 if their sizes differ).
+int largest_difference(const RgbaImage& a, const RgbaImage& b);
+
+// How many pixels differ in any of R, G and B.
+size_t differing_pixels(const RgbaImage& a, const RgbaImage& b);
+
 // Writes <test-output>/<name>.actual.png, .expected.png and .diff.png (x4 gain),
 // returns the folder, for a failing image test.
 std::string write_failure_images(const std::string& name, const RgbaImage& actual, const RgbaImage& expected);
