@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(localcube VERSION 0.3.0 LANGUAGES C CXX)
+project(localcube VERSION 0.4.0 LANGUAGES C CXX)
 
 # The module is C++17 behind a C99 header; everything here builds with the
 # compilers of Debian 12 and of the Android NDK.

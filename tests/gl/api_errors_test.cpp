@@ -69,6 +69,72 @@ TEST_P(ApiErrors, MeshDescriptionsAreValidated) {
     EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
 }
 
+TEST_P(ApiErrors, MeshIndexTypesAndLayoutsAreValidated) {
+    // One interleaved triangle: position, normal (24 bytes a vertex).
+    float vertices[18] = {0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1};
+    lc_mesh_desc d{};
+    d.positions = vertices;
+    d.normals = vertices;
+    d.vertex_count = 3;
+    d.layout.position = {24, 0};
+    d.layout.normal = {24, 12};
+    lc_mesh mesh{12345};
+
+    d.layout.position.stride = 8;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                    "layout.position.stride 8 is smaller than the value (12 bytes)");
+    EXPECT_EQ(mesh.id, 0u) << "out is cleared on failure";
+    d.layout.position.stride = LC_MAX_VERTEX_STRIDE + 4;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                    "layout.position.stride 2052 is over LC_MAX_VERTEX_STRIDE");
+    d.layout.position.stride = 24;
+    d.layout.normal.offset = 16;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                    "layout.normal.offset 16 puts the 12-byte value outside its 24-byte stride");
+    d.layout.normal.offset = 12;
+    float texcoords[6] = {0, 0, 1, 0, 0, 1};
+    d.texcoords = texcoords;
+    d.layout.texcoord.offset = 4;  // packed (stride 0): no room for an offset
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                    "layout.texcoord.offset 4 puts the 8-byte value outside its 8-byte stride");
+    d.layout.texcoord.offset = 0;
+    vertices[17] = kNaN;  // the last normal's z: only read where the layout puts it
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "a normal is NaN");
+    vertices[17] = 1;
+
+    const uint8_t index8[3] = {0, 1, 3};
+    const uint16_t index16[3] = {0, 1, 3};
+    const uint32_t index32[3] = {0, 1, 3};
+    d.index_count = 3;
+    d.index_data = index8;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                    "index_type 0 is not LC_INDEX_UINT8, _UINT16 or _UINT32");
+    d.index_type = lc_index_type(42);
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "index_type 42 is not");
+    const std::pair<lc_index_type, const void*> widths[] = {
+        {LC_INDEX_UINT8, index8}, {LC_INDEX_UINT16, index16}, {LC_INDEX_UINT32, index32}};
+    for (const auto& [type, data] : widths) {
+        d.index_type = type;
+        d.index_data = data;
+        expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                        "index 3 at position 2 is out of range (vertex_count 3)");
+    }
+    d.indices = index32;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT, "both indices and index_data are set");
+    d.indices = nullptr;
+    d.index_data = nullptr;
+    expect_rejected(lc_mesh_create(ctx_, &d, &mesh), LC_ERROR_INVALID_ARGUMENT,
+                    "index_type is set but index_data is NULL");
+
+    const uint16_t good[3] = {0, 1, 2};
+    d.index_data = good;
+    d.index_type = LC_INDEX_UINT16;
+    d.label = "interleaved";
+    EXPECT_EQ(lc_mesh_create(ctx_, &d, &mesh), LC_OK) << "the corrected desc is accepted: " << log_.errors();
+    EXPECT_TRUE(log_.lines.empty()) << "no warning either: every normal is fine";
+    EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+}
+
 TEST_P(ApiErrors, MalformedCubemapFacesAreRejectedNamingTheFace) {
     std::vector<uint8_t> texels(8 * 8 * 4, 255);
     lc_cubemap_desc d{};

@@ -136,7 +136,7 @@ extern "C" {
 #define LC_MAKE_VERSION(major, minor, patch) (((major) << 22) | ((minor) << 12) | (patch))
 /* The API this header describes. Compare with lc_api_version() at run time
  * to detect a header/library mismatch. */
-#define LC_API_VERSION LC_MAKE_VERSION(0, 3, 0)
+#define LC_API_VERSION LC_MAKE_VERSION(0, 4, 0)
 
 /* The LC_API_VERSION the library was built with. */
 LC_API uint32_t lc_api_version(void);
@@ -249,19 +249,77 @@ typedef struct lc_mesh {
     uint32_t id;
 } lc_mesh;
 
+/* The type of a mesh's or host geometry's indices (lc_mesh_desc.index_data,
+ * lc_host_geometry), drawn with glDrawElements of that GL type. */
+typedef enum lc_index_type {
+    LC_INDEX_NONE = 0, /* zero: no indices (glDrawArrays) */
+    LC_INDEX_UINT16,   /* uint16_t, GL_UNSIGNED_SHORT */
+    LC_INDEX_UINT32,   /* uint32_t, GL_UNSIGNED_INT */
+    LC_INDEX_UINT8,    /* uint8_t, GL_UNSIGNED_BYTE (since 0.4.0) */
+    LC_INDEX_FORCE_32BIT = 0x7FFFFFFF
+} lc_index_type;
+
+/* Where one attribute's value for each vertex lies in the array the mesh
+ * desc points at, in bytes. Values are floats, read byte by byte: no
+ * alignment is asked of the array. Vertex i's value starts at
+ * offset + i * stride, so the array holds at least
+ * offset + (vertex_count - 1) * stride + the value's size bytes. */
+typedef struct lc_attribute_layout {
+    uint32_t stride; /* from one vertex's value to the next: at least the value's size (12 bytes for
+                        a position or normal, 8 for a texcoord), at most LC_MAX_VERTEX_STRIDE;
+                        0 = the value's size (tightly packed) */
+    uint32_t offset; /* from the pointer to vertex 0's value: its place within one vertex, so
+                        offset + the value's size <= the stride (after its default); 0 = at the pointer */
+} lc_attribute_layout;
+
+/* The largest lc_attribute_layout.stride, in bytes. */
+#define LC_MAX_VERTEX_STRIDE 2048u
+
+/* How lc_mesh_desc's vertex arrays are laid out; all zero = each array
+ * tightly packed, as before 0.4.0. An interleaved buffer (position, normal,
+ * texcoord per vertex, 32 bytes) is described by pointing positions, normals
+ * and texcoords at the buffer's start with strides of 32 and offsets 0, 12
+ * and 24 (or at each attribute's first value, with offsets 0). */
+typedef struct lc_vertex_layout {
+    lc_attribute_layout position;
+    lc_attribute_layout normal;
+    lc_attribute_layout texcoord; /* with texcoords */
+} lc_vertex_layout;
+
 /* Triangle list geometry. Arrays are copied; the caller may free them after
- * the call. Attributes are tightly packed floats. */
+ * the call. Attributes are floats, tightly packed unless `layout` says
+ * otherwise. Indices are either uint32 in `indices` (the form before 0.4.0)
+ * or 8, 16 or 32-bit in `index_data`, never both; the mesh keeps and uploads
+ * them at the width given (GL_UNSIGNED_BYTE, _SHORT or _INT), widening
+ * nothing. Fields after `label` are new in 0.4.0; zero keeps the earlier
+ * meaning. */
 typedef struct lc_mesh_desc {
-    const float* positions;  /* required: 3 floats per vertex, object space */
-    const float* normals;    /* required: 3 floats per vertex, need not be unit length */
-    const float* texcoords;  /* 2 floats per vertex; 0 = none */
-    uint32_t vertex_count;   /* required, > 0 */
-    const uint32_t* indices; /* 0 = non-indexed, vertices taken three at a time */
-    uint32_t index_count;    /* with indices: > 0 and a multiple of 3; each index < vertex_count */
-    const char* label;       /* name used in log lines; 0 = "mesh" */
+    const float* positions;   /* required: 3 floats per vertex, object space */
+    const float* normals;     /* required: 3 floats per vertex, finite, need not be unit length; one
+                               shorter than 1e-6 (zero, say) is repaired: see lc_mesh_create */
+    const float* texcoords;   /* 2 floats per vertex; 0 = none */
+    uint32_t vertex_count;    /* required, > 0 */
+    const uint32_t* indices;  /* uint32 indices; 0 = none (then index_data, or non-indexed:
+                               vertices taken three at a time) */
+    uint32_t index_count;     /* with indices or index_data: > 0 and a multiple of 3; each index
+                               < vertex_count */
+    const char* label;        /* name used in log lines; 0 = "mesh" */
+    lc_vertex_layout layout;  /* strides and offsets of the three arrays; zero = tightly packed */
+    const void* index_data;   /* index_count indices of index_type; 0 = none (then `indices`) */
+    lc_index_type index_type; /* with index_data: LC_INDEX_UINT8, _UINT16 or _UINT32 (required);
+                                 without it: 0 */
 } lc_mesh_desc;
 
-/* Uploads a mesh. Validation: positions and normals finite, counts as above.
+/* Uploads a mesh. Validation: positions and normals finite, counts,
+ * indices and layout as above. Normals shorter than 1e-6 (zero-length ones,
+ * as some assets hold on a face) would normalise to NaN: each is replaced by
+ * the unit sum of the geometric normals of the triangles that use the
+ * vertex (weighted by area, counter-clockwise front), or, where those cancel,
+ * by the first such triangle's, and one warning names how many there were
+ * and the first vertex index; a vertex no triangle of non-zero area uses
+ * (never drawn) gets +z. Repairing serves a host better than refusing the
+ * whole asset for one bad face, and the warning still tells it. NaN or
+ * infinite normals are rejected like NaN positions.
  * The module stores the positions relative to the centre of their bounding
  * box and keeps that centre in double, adding it back (in double, with the
  * model matrix) wherever the mesh is drawn: vertices far from the origin
@@ -694,7 +752,8 @@ LC_API lc_result lc_light_destroy(lc_context* ctx, lc_light light);
 /* A dynamic object that casts shadow-map shadows this frame. */
 typedef struct lc_shadow_caster {
     lc_mesh mesh;    /* required */
-    float model[16]; /* object to world, column-major; all zero = identity */
+    float model[16]; /* object to world, column-major; all zero = identity; mirroring ones need
+                        nothing more: both faces cast */
 } lc_shadow_caster;
 
 /* Renders the casters' depth from the light into its shadow map (call after
@@ -770,7 +829,8 @@ typedef struct lc_material {
                                 refraction; otherwise 1/4..4. Front faces refract with
                                 eta = 1/ior, back faces (seen from inside) with eta = ior */
     lc_fresnel fresnel;       /* with ior: 0 = Schlick mixing */
-    int double_sided;         /* 0 = back faces culled (counter-clockwise front) */
+    int double_sided;         /* 0 = back faces culled (counter-clockwise front in object space,
+                                as lc_draw_desc.model says) */
     float transparency;       /* 0..1; alpha written = 1 - transparency (what a bake stores
                                 as the scene's transparency); zero = opaque, alpha 1 */
     lc_correction correction; /* with a box probe: 0 = per fragment */
@@ -781,16 +841,13 @@ typedef struct lc_material {
 #define LC_ATTRIB_NORMAL 1   /* vec3 */
 #define LC_ATTRIB_TEXCOORD 2 /* vec2, only read with a base texture */
 
-typedef enum lc_index_type {
-    LC_INDEX_NONE = 0, /* zero: glDrawArrays */
-    LC_INDEX_UINT16,   /* glDrawElements with GL_UNSIGNED_SHORT */
-    LC_INDEX_UINT32,   /* glDrawElements with GL_UNSIGNED_INT */
-    LC_INDEX_FORCE_32BIT = 0x7FFFFFFF
-} lc_index_type;
-
 /* The host's own geometry instead of a registered mesh: a vertex array
  * object whose attributes follow LC_ATTRIB_* (and, indexed, whose element
- * buffer is bound in it). Drawn as GL_TRIANGLES. */
+ * buffer is bound in it). Drawn as GL_TRIANGLES. The module cannot check
+ * the host's normals: where one is zero or too short to normalise (or
+ * opposite normals interpolate to zero inside a triangle), the shaders use
+ * the triangle's own normal instead (toward the camera in a per-vertex
+ * correction), so it gives no NaN. */
 typedef struct lc_host_geometry {
     uint32_t vertex_array;    /* 0 = not used: draw lc_draw_desc.mesh */
     uint32_t count;           /* vertices (or indices) to draw, a multiple of 3 */
@@ -812,7 +869,11 @@ typedef struct lc_draw_desc {
     lc_mesh mesh;                   /* a registered mesh, or {0} with host_geometry */
     lc_host_geometry host_geometry; /* zero = draw `mesh` */
     lc_material material;
-    float model[16];           /* object to world; all zero = identity */
+    float model[16];           /* object to world; all zero = identity. One that mirrors (a negative
+                                 determinant, e.g. a scale of -1 on x) turns the winding over, so
+                                 the draw takes clockwise on screen as front (glFrontFace(GL_CW)):
+                                 the faces counter-clockwise in object space stay the front ones,
+                                 as glTF asks of loaders */
     float view_projection[16]; /* world to clip; required (all zero is an error) */
     float camera_position[3];  /* world space; the eye the reflections are seen from */
     lc_light light;            /* {0} = unlit: the base colour as it is; else lit (see lc_light_desc) */
@@ -821,7 +882,10 @@ typedef struct lc_draw_desc {
 } lc_draw_desc;
 
 /* Draws into the currently bound draw framebuffer, with the host's viewport,
- * depth test on (GL_LEQUAL, writes on), no blending, culling per material.
+ * depth test on (GL_LEQUAL, writes on), no blending, culling per material,
+ * the front face counter-clockwise, or clockwise for a mirroring model matrix
+ * (see lc_draw_desc.model; gl_FrontFacing, which picks a refraction's side,
+ * follows the same rule).
  * With a box probe every lookup is locally corrected: the shaded point,
  * taken relative to the capture point and divided by the box's largest
  * half-extent (so the fragment stage sees values of order 1 whatever the
@@ -882,7 +946,8 @@ typedef struct lc_bake_item {
     lc_mesh mesh;         /* required */
     lc_material material; /* base_color, base_texture, transparency and double_sided are used
                               and checked as lc_draw checks them; the rest is ignored */
-    float model[16];      /* object to world, finite; all zero = identity */
+    float model[16];      /* object to world, finite; all zero = identity; a mirroring one flips
+                              the front face as in lc_draw_desc.model */
 } lc_bake_item;
 
 typedef struct lc_bake_desc {

@@ -19,4 +19,13 @@ const GlFormat kGlFormats[LC_FORMAT_COUNT] = {
 
 const GlFormat& gl_format(lc_pixel_format format) { return kGlFormats[format]; }
 
+GlIndexType gl_index_type(lc_index_type type) {
+    switch (type) {
+        case LC_INDEX_UINT8: return {GL_UNSIGNED_BYTE, 1};
+        case LC_INDEX_UINT16: return {GL_UNSIGNED_SHORT, 2};
+        case LC_INDEX_UINT32: return {GL_UNSIGNED_INT, 4};
+        default: return {0, 0};
+    }
+}
+
 }  // namespace lc::detail

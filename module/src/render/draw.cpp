@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/context.h"
+#include "gl/gl_formats.h"
 #include "math/finite.h"
 #include "math/probe_space.h"
 #include "render/proxy_shapes.h"
@@ -41,7 +42,8 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     if ((d.mesh.id != 0) == (g.vertex_array != 0)) return fail("give exactly one of mesh and host_geometry");
     if (g.vertex_array) {
         if (g.count == 0 || g.count % 3) return fail("host_geometry.count is not a positive multiple of 3");
-        if (unsigned(g.index_type) > LC_INDEX_UINT32) return fail("host_geometry.index_type is unknown");
+        if (g.index_type != LC_INDEX_NONE && !gl_index_type(g.index_type).size)
+            return fail("host_geometry.index_type is unknown");
     }
     for (float a : d.ambient)
         if (!(a >= 0.0f) || !std::isfinite(a)) return fail("ambient is negative, NaN or inf");
@@ -309,8 +311,11 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     } else {
         gl.Enable(GL_CULL_FACE);
         gl.CullFace(GL_BACK);
-        gl.FrontFace(GL_CCW);
     }
+    // A mirroring model matrix turns counter-clockwise faces clockwise on
+    // screen: the object's front faces stay front (for culling and for
+    // gl_FrontFacing, double-sided too) if the draw says clockwise is front.
+    gl.FrontFace(glm::determinant(glm::dmat3(spaces.model)) < 0.0 ? GL_CW : GL_CCW);
     // ES filters across cube faces always; desktop GL only when asked.
     if (!gl.is_gles) gl.Enable(kGlTextureCubeMapSeamless);
 
@@ -322,8 +327,7 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
         if (g.index_type == LC_INDEX_NONE)
             gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(g.count));
         else
-            gl.DrawElements(GL_TRIANGLES, GLsizei(g.count),
-                            g.index_type == LC_INDEX_UINT16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT, nullptr);
+            gl.DrawElements(GL_TRIANGLES, GLsizei(g.count), gl_index_type(g.index_type).type, nullptr);
     }
     return ctx->check_gl_errors("lc_draw") ? LC_OK : LC_ERROR_GL;
 }

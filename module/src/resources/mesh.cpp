@@ -3,29 +3,95 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gl/gl_formats.h"
 #include "gl/gl_texture.h"
 #include "math/finite.h"
 
 namespace lc::detail {
 
-void Mesh::assign(const lc_mesh_desc& desc) {
+namespace {
+
+// Normals shorter than this (in object space) are repaired: the shaders
+// normalise them, and a zero one, or one whose squared length underflows,
+// would give NaN.
+constexpr double kShortestNormal = 1e-6;
+
+bool too_short(const float* n) {
+    const glm::dvec3 v(n[0], n[1], n[2]);
+    return !(glm::dot(v, v) >= kShortestNormal * kShortestNormal);
+}
+
+}  // namespace
+
+DescAttribute desc_attribute(const float* data, const lc_attribute_layout& layout, uint32_t value_bytes) {
+    DescAttribute a;
+    if (!data) return a;
+    a.first = reinterpret_cast<const unsigned char*>(data) + layout.offset;
+    a.stride = layout.stride ? layout.stride : value_bytes;
+    return a;
+}
+
+uint32_t DescIndices::at(size_t i) const {
+    const unsigned char* p = data + i * size;
+    if (size == 1) return *p;
+    if (size == 2) {
+        uint16_t v;
+        std::memcpy(&v, p, sizeof v);
+        return v;
+    }
+    uint32_t v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+DescIndices desc_indices(const lc_mesh_desc& desc) {
+    DescIndices d;
+    if (desc.indices) {
+        d.data = reinterpret_cast<const unsigned char*>(desc.indices);
+        d.type = LC_INDEX_UINT32;
+    } else if (desc.index_data) {
+        d.data = static_cast<const unsigned char*>(desc.index_data);
+        d.type = desc.index_type;
+    }
+    d.size = gl_index_type(d.type).size;
+    return d;
+}
+
+Mesh::NormalRepair Mesh::assign(const lc_mesh_desc& desc) {
     vertex_count = desc.vertex_count;
+    const DescAttribute host_positions = desc_attribute(desc.positions, desc.layout.position, kVec3Bytes);
+    const DescAttribute host_normals = desc_attribute(desc.normals, desc.layout.normal, kVec3Bytes);
+    const DescAttribute host_texcoords = desc_attribute(desc.texcoords, desc.layout.texcoord, kVec2Bytes);
     // The bounding box's centre in double (exact for float corners); each
     // position minus it is exact in double and small, so its float loses
     // nothing that matters however far from the origin the mesh sits.
-    glm::dvec3 lo(desc.positions[0], desc.positions[1], desc.positions[2]), hi = lo;
+    glm::dvec3 lo(host_positions.vec3(0)), hi = lo;
     for (size_t i = 0; i < vertex_count; ++i) {
-        const glm::dvec3 p(desc.positions[i * 3], desc.positions[i * 3 + 1], desc.positions[i * 3 + 2]);
+        const glm::dvec3 p(host_positions.vec3(i));
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }
     centre = 0.5 * (lo + hi);
     positions.resize(size_t(vertex_count) * 3);
-    for (size_t i = 0; i < positions.size(); ++i) positions[i] = float(double(desc.positions[i]) - centre[int(i % 3)]);
-    normals.assign(desc.normals, desc.normals + size_t(desc.vertex_count) * 3);
-    if (desc.texcoords) texcoords.assign(desc.texcoords, desc.texcoords + size_t(desc.vertex_count) * 2);
-    if (desc.indices) indices.assign(desc.indices, desc.indices + desc.index_count);
+    normals.resize(size_t(vertex_count) * 3);
+    for (size_t i = 0; i < vertex_count; ++i) {
+        for (int c = 0; c < 3; ++c) {
+            positions[i * 3 + size_t(c)] = float(double(host_positions.get(i, c)) - centre[c]);
+            normals[i * 3 + size_t(c)] = host_normals.get(i, c);
+        }
+    }
+    texcoords.clear();
+    if (host_texcoords.first) {
+        texcoords.resize(size_t(vertex_count) * 2);
+        for (size_t i = 0; i < vertex_count; ++i)
+            for (int c = 0; c < 2; ++c) texcoords[i * 2 + size_t(c)] = host_texcoords.get(i, c);
+    }
+    const DescIndices host_indices = desc_indices(desc);
+    index_type = host_indices.data ? host_indices.type : LC_INDEX_NONE;
+    index_count = host_indices.data ? desc.index_count : 0;
+    indices.assign(host_indices.data, host_indices.data + size_t(index_count) * host_indices.size);
     compute_bounds();
+    return repair_normals();
 }
 
 bool Mesh::upload(const GlApi& gl) {
@@ -53,8 +119,7 @@ bool Mesh::upload(const GlApi& gl) {
     if (!indices.empty()) {
         gl.GenBuffers(1, &index_buffer);
         gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer);
-        gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(),
-                      GL_STATIC_DRAW);
+        gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size()), indices.data(), GL_STATIC_DRAW);
     }
     gl.BindVertexArray(0);
     if (drain_out_of_memory(gl)) {
@@ -80,7 +145,7 @@ void Mesh::draw(const GlApi& gl) const {
     if (indices.empty())
         gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(vertex_count));
     else
-        gl.DrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_INT, nullptr);
+        gl.DrawElements(GL_TRIANGLES, GLsizei(index_count), gl_index_type(index_type).type, nullptr);
 }
 
 void Mesh::compute_bounds() {
@@ -96,6 +161,57 @@ void Mesh::compute_bounds() {
         const glm::vec3 p(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2]);
         bound_radius = glm::max(bound_radius, glm::length(p - bound_centre));
     }
+}
+
+Mesh::NormalRepair Mesh::repair_normals() {
+    NormalRepair repair;
+    // Each short normal's slot in the sums below; most meshes have none, and pay one pass.
+    std::vector<int32_t> slot;
+    for (uint32_t v = 0; v < vertex_count; ++v) {
+        if (!too_short(&normals[size_t(v) * 3])) continue;
+        if (slot.empty()) slot.assign(vertex_count, -1);
+        if (repair.count++ == 0) repair.first_vertex = v;
+        slot[v] = int32_t(repair.count - 1);
+    }
+    if (!repair.count) return repair;
+
+    // Per short normal: the area-weighted sum of its triangles' normals, the
+    // sum of their lengths (to tell a cancelled sum), and the first non-zero one.
+    struct Faces {
+        glm::dvec3 sum{0.0}, first{0.0};
+        double total = 0.0;
+    };
+    std::vector<Faces> faces(repair.count);
+    const DescIndices stored{indices.data(), index_type, gl_index_type(index_type).size};
+    const size_t corners = indices.empty() ? vertex_count : index_count;
+    auto position = [&](uint32_t v) { return glm::dvec3(glm::make_vec3(&positions[size_t(v) * 3])); };
+    for (size_t t = 0; t + 2 < corners; t += 3) {
+        uint32_t v[3];
+        for (int k = 0; k < 3; ++k) v[k] = indices.empty() ? uint32_t(t + k) : stored.at(t + k);
+        if (slot[v[0]] < 0 && slot[v[1]] < 0 && slot[v[2]] < 0) continue;
+        // Twice the area along the counter-clockwise front's normal.
+        const glm::dvec3 n = glm::cross(position(v[1]) - position(v[0]), position(v[2]) - position(v[0]));
+        const double length = glm::length(n);
+        if (!(length > 0.0)) continue;  // a triangle of no area is never drawn
+        for (uint32_t corner : v) {
+            if (slot[corner] < 0) continue;
+            Faces& f = faces[size_t(slot[corner])];
+            if (f.total == 0.0) f.first = n / length;
+            f.sum += n;
+            f.total += length;
+        }
+    }
+    for (uint32_t v = 0; v < vertex_count; ++v) {
+        if (slot[v] < 0) continue;
+        const Faces& f = faces[size_t(slot[v])];
+        const double length = glm::length(f.sum);
+        // +z where no drawn triangle uses the vertex; a triangle's own normal where its faces cancel.
+        const glm::dvec3 n = f.total == 0.0            ? glm::dvec3(0.0, 0.0, 1.0)
+                             : length > 1e-6 * f.total ? f.sum / length
+                                                       : f.first;
+        for (int c = 0; c < 3; ++c) normals[size_t(v) * 3 + size_t(c)] = float(n[c]);
+    }
+    return repair;
 }
 
 }  // namespace lc::detail

@@ -1,8 +1,10 @@
 // The object behind an lc_mesh: the CPU copy it was created from (kept to
-// rebuild it after a context loss) and its vertex array.
+// rebuild it after a context loss) and its vertex array; and the readers of
+// a mesh desc's arrays, whatever their layout and index width.
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -15,12 +17,47 @@ namespace lc::detail {
 // Vertex attribute locations, as surface.vert declares them.
 enum VertexAttribute : GLuint { kAttribPosition = 0, kAttribNormal = 1, kAttribTexcoord = 2 };
 
+// Bytes of one vertex's value of a position or normal, and of a texcoord.
+constexpr uint32_t kVec3Bytes = 3 * sizeof(float), kVec2Bytes = 2 * sizeof(float);
+
+// One vertex array of a mesh desc as its lc_attribute_layout places it. Read
+// with memcpy: the API asks no alignment of the host's arrays.
+struct DescAttribute {
+    const unsigned char* first = nullptr;  // vertex 0's value; null: the attribute is absent
+    size_t stride = 0;                     // bytes, the packed default filled in
+
+    float get(size_t vertex, int component) const {
+        float v;
+        std::memcpy(&v, first + vertex * stride + size_t(component) * sizeof(float), sizeof v);
+        return v;
+    }
+    glm::vec3 vec3(size_t vertex) const { return {get(vertex, 0), get(vertex, 1), get(vertex, 2)}; }
+};
+
+// `data` (may be null) laid out as `layout` says, values of `value_bytes`.
+DescAttribute desc_attribute(const float* data, const lc_attribute_layout& layout, uint32_t value_bytes);
+
+// A mesh desc's indices, from `indices` (uint32) or `index_data`.
+struct DescIndices {
+    const unsigned char* data = nullptr;  // null: non-indexed
+    lc_index_type type = LC_INDEX_NONE;
+    size_t size = 0;  // bytes per index
+
+    uint32_t at(size_t i) const;
+};
+
+// The indices of a desc that gives at most one of `indices` and a valid `index_data`.
+DescIndices desc_indices(const lc_mesh_desc& desc);
+
 struct Mesh {
     std::string label;
     // Positions relative to `centre`, so they are small however far from
     // the origin the host's vertices are.
-    std::vector<float> positions, normals, texcoords;  // texcoords may be empty
-    std::vector<uint32_t> indices;                     // empty: non-indexed
+    std::vector<float> positions, normals, texcoords;  // tightly packed; texcoords may be empty
+    // The host's indices at the width it gave them (uploaded as they are).
+    std::vector<unsigned char> indices;  // empty: non-indexed
+    lc_index_type index_type = LC_INDEX_NONE;
+    uint32_t index_count = 0;
     uint32_t vertex_count = 0;
     // The centre of the host's vertices' bounding box, object space, in
     // double: added back by model_matrix(), never rounded to float.
@@ -31,9 +68,14 @@ struct Mesh {
 
     GLuint vertex_array = 0, vertex_buffer = 0, index_buffer = 0;
 
-    // Copies a valid desc's arrays (the API checked them), re-centres the
-    // positions on their bounding box's centre, and bounds them.
-    void assign(const lc_mesh_desc& desc);
+    // The normals assign() repaired: how many, and the first one's vertex.
+    struct NormalRepair {
+        uint32_t count = 0, first_vertex = 0;
+    };
+    // Copies a valid desc's arrays (the API checked them) into packed ones,
+    // re-centres the positions on their bounding box's centre, bounds them,
+    // and repairs the normals too short to normalise (see lc_mesh_create).
+    NormalRepair assign(const lc_mesh_desc& desc);
     // The matrix from the stored (re-centred) positions to world: the host's
     // model matrix (all zero = identity) with the centre folded back in, in
     // double, so world-space offsets cancel before anything is rounded.
@@ -47,7 +89,8 @@ struct Mesh {
     void forget_gl() { vertex_array = vertex_buffer = index_buffer = 0; }
 
 private:
-    void compute_bounds();  // from positions
+    void compute_bounds();          // from positions
+    NormalRepair repair_normals();  // from positions and indices
 };
 
 }  // namespace lc::detail
