@@ -22,12 +22,12 @@ enum class Form { kPacked32, kIndex16, kIndex8, kInterleaved, kInterleavedUnalig
 
 const char* form_name(Form f) {
     switch (f) {
-    case Form::kPacked32: return "packed, uint32 indices";
-    case Form::kIndex16: return "uint16 indices";
-    case Form::kIndex8: return "uint8 indices";
-    case Form::kInterleaved: return "interleaved, stride 32";
-    case Form::kInterleavedUnaligned: return "interleaved, stride 37, odd offsets";
-    case Form::kInterleavedAsPacked: return "interleaved, layout left zero (the control)";
+        case Form::kPacked32: return "packed, uint32 indices";
+        case Form::kIndex16: return "uint16 indices";
+        case Form::kIndex8: return "uint8 indices";
+        case Form::kInterleaved: return "interleaved, stride 32";
+        case Form::kInterleavedUnaligned: return "interleaved, stride 37, odd offsets";
+        case Form::kInterleavedAsPacked: return "interleaved, layout left zero (the control)";
     }
     return "?";
 }
@@ -59,28 +59,28 @@ lc_result create_in_form(lc_context* ctx, const lc_ref::Mesh& m, Form form, lc_m
         d.layout.texcoord = {stride, pad + 24};
     };
     switch (form) {
-    case Form::kPacked32: d.indices = m.indices.data(); break;
-    case Form::kIndex16:
-        d.index_data = index16.data();
-        d.index_type = LC_INDEX_UINT16;
-        break;
-    case Form::kIndex8:
-        d.index_data = index8.data();
-        d.index_type = LC_INDEX_UINT8;
-        break;
-    case Form::kInterleaved:
-        interleave(32, 0);
-        d.indices = m.indices.data();
-        break;
-    case Form::kInterleavedUnaligned:  // every float off its 4-byte alignment
-        interleave(37, 1);
-        d.indices = m.indices.data();
-        break;
-    case Form::kInterleavedAsPacked:
-        interleave(32, 0);
-        d.layout = lc_vertex_layout{};
-        d.indices = m.indices.data();
-        break;
+        case Form::kPacked32: d.indices = m.indices.data(); break;
+        case Form::kIndex16:
+            d.index_data = index16.data();
+            d.index_type = LC_INDEX_UINT16;
+            break;
+        case Form::kIndex8:
+            d.index_data = index8.data();
+            d.index_type = LC_INDEX_UINT8;
+            break;
+        case Form::kInterleaved:
+            interleave(32, 0);
+            d.indices = m.indices.data();
+            break;
+        case Form::kInterleavedUnaligned:  // every float off its 4-byte alignment
+            interleave(37, 1);
+            d.indices = m.indices.data();
+            break;
+        case Form::kInterleavedAsPacked:
+            interleave(32, 0);
+            d.layout = lc_vertex_layout{};
+            d.indices = m.indices.data();
+            break;
     }
     return lc_mesh_create(ctx, &d, out);
 }
@@ -204,7 +204,8 @@ TEST_P(MeshInput, MirroredNodeDrawsLikeTheTruthAndTheUnflippedDrawDoesNot) {
     // What the old code drew for that node: the same world triangles, clockwise outside, front taken as
     // counter-clockwise. The mirrored object under an unmirrored matrix gives exactly that.
     lc_ref::Mesh inside_out = ball;
-    for (size_t t = 0; t < inside_out.indices.size(); t += 3) std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
+    for (size_t t = 0; t < inside_out.indices.size(); t += 3)
+        std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
 
     lc_mesh world_mesh{0}, object_mesh{0}, inside_out_mesh{0};
     ASSERT_EQ(create_module_mesh(ctx_, ball, &world_mesh), LC_OK) << log_.errors();
