@@ -169,9 +169,9 @@ void main() {
     // Unit length only where a cosine needs it (lighting, refraction,
     // Fresnel): a reflection is the same for a normal of any length.
 #if defined(LC_LIT) || defined(LC_REFRACTION)
-    vec3 n = lc_normalize_or(v_normal, lc_face_normal(v_view_direction));
+    vec3 n = normalize(lc_usable_or(v_normal, -v_view_direction));  // no usable normal: face the camera
 #else
-    vec3 n = lc_usable_or(v_normal, lc_face_normal(v_view_direction));
+    vec3 n = lc_usable_or(v_normal, -v_view_direction);
 #endif
     bool front = gl_FrontFacing;
     if (!front) n = -n;  // seen from behind (double-sided, or from inside a refractor)

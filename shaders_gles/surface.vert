@@ -59,7 +59,7 @@ void main() {
     {
         vec3 p = lc_proxy_shaded_point((lc_object.model_to_probe * vec4(a_position, 1.0)).xyz, lc_environment.proxy);
         vec3 d = normalize(v_view_direction);
-        vec3 n = lc_normalize_or(v_normal, -d);  // no normal: face the camera
+        vec3 n = normalize(lc_usable_or(v_normal, -d));  // no usable normal: face the camera
         bool front = dot(d, n) <= 0.0;
         if (!front) n = -n;
         vec3 reflected = reflect(d, n);

@@ -9,8 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "gl/gl_api.h"
 #include "support/gl_fixture.h"
 #include "support/mirror_sphere.h"
@@ -321,60 +319,55 @@ protected:
     }
 };
 
-TEST_P(HostGeometryZeroNormals, LitMirrorDrawsTheTrianglesOwnNormalAndNoNaN) {
+// The shaders' fallback is a normal toward the camera: the mirror then shows
+// what lies behind the camera (the direction cubemap's colour of -view),
+// and a light beside the camera lights every pixel.
+TEST_P(HostGeometryZeroNormals, DrawsFacingTheCameraAndWritesNoNaN) {
     const SphereMesh sphere = make_sphere(48, 96);
-    std::vector<float> zero_normals = interleave(sphere.positions);
-    for (size_t i = 0; i < zero_normals.size(); i += 6) std::fill_n(&zero_normals[i + 3], 3, 0.0f);
-    // The expectation: the same triangles unrolled, each vertex with its triangle's normal.
-    std::vector<float> flat;
-    for (size_t t = 0; t < sphere.indices.size(); t += 3) {
-        glm::vec3 p[3];
-        for (int k = 0; k < 3; ++k) p[k] = glm::make_vec3(&sphere.positions[sphere.indices[t + k] * 3]);
-        const glm::vec3 c = glm::cross(p[1] - p[0], p[2] - p[0]);
-        const glm::vec3 n = glm::length(c) > 0.0f ? glm::normalize(c) : glm::vec3(0, 0, 1);
-        for (const glm::vec3& q : p) flat.insert(flat.end(), {q.x, q.y, q.z, n.x, n.y, n.z});
-    }
-    const uint32_t count = uint32_t(sphere.indices.size());
+    std::vector<float> vertices = interleave(sphere.positions);
+    for (size_t i = 0; i < vertices.size(); i += 6) std::fill_n(&vertices[i + 3], 3, 0.0f);
     const GLuint zero =
-        make_vertex_array(zero_normals, std::vector<uint16_t>(sphere.indices.begin(), sphere.indices.end()));
-    const GLuint faceted = make_vertex_array(flat, {});
+        make_vertex_array(vertices, std::vector<uint16_t>(sphere.indices.begin(), sphere.indices.end()));
+    const uint32_t count = uint32_t(sphere.indices.size());
+    std::vector<uint8_t> mask;
+    const RgbaImage view_ray = expected_mirror_sphere(scene_, kSize, false, &mask);
+    auto non_finite = [](const std::vector<float>& v) {
+        return size_t(std::count_if(v.begin(), v.end(), [](float x) { return !std::isfinite(x); }));
+    };
 
+    // Mirror (the variant that reflects about the normal as it is).
+    const std::vector<float> mirror = render_floats(host_draw(zero, count, LC_INDEX_UINT16));
+    EXPECT_EQ(non_finite(mirror), 0u) << "mirror: NaN or inf values written";
+    RgbaImage actual{kSize, kSize, std::vector<uint8_t>(mirror.size())}, expected = view_ray;
+    for (size_t i = 0; i < mirror.size(); ++i) {
+        actual.pixels[i] = uint8_t(std::lround(std::clamp(mirror[i], 0.0f, 1.0f) * 255.0f));
+        if (i % 4 != 3) expected.pixels[i] = uint8_t(255 - view_ray.pixels[i]);  // direction_color(-d)
+    }
+    const ImageError error = compare_rgb(actual, expected, mask, kPixelThreshold);
+    std::printf("[ measured ] zero host normals, mirror vs the lookup toward the camera: %s\n",
+                describe(error).c_str());
+    ASSERT_GT(error.pixels, size_t(kSize * kSize / 4)) << "the sphere should cover a good part of the view";
+    EXPECT_TRUE(within_thresholds(error))
+        << describe(error) << "; images in " << write_failure_images(current_test_file_name(), actual, expected);
+
+    // Lit (the variant that normalises it), light beside the camera: every covered pixel lit, none black.
     lc_light_desc in_front{};
     in_front.position[0] = 1.0f;  // beside the camera (0.4, 0.7, 3)
     in_front.position[1] = 2.0f;
     in_front.position[2] = 6.0f;
     lc_light light{0};
     ASSERT_EQ(lc_light_create(ctx_, &in_front, &light), LC_OK) << log_.errors();
-    lc_draw_desc draw = host_draw(zero, count, LC_INDEX_UINT16);
-    draw.light = light;
-    draw.material.reflectivity = 0.5f;  // half lit base, half mirror
-    draw.material.base_color[0] = 0.9f;
-    draw.material.base_color[1] = 0.6f;
-    draw.material.base_color[2] = 0.3f;
-    draw.ambient[0] = draw.ambient[1] = draw.ambient[2] = 0.1f;
-    // Against the faceted sphere: every value finite and close. `what` names the variant.
-    auto expect_faceted = [&](const lc_draw_desc& zero_draw, const char* what) {
-        const std::vector<float> actual = render_floats(zero_draw);
-        lc_draw_desc faceted_draw = zero_draw;
-        faceted_draw.host_geometry = lc_host_geometry{faceted, count, LC_INDEX_NONE};
-        const std::vector<float> expected = render_floats(faceted_draw);
-        size_t covered = 0, non_finite = 0;
-        float worst = 0.0f;
-        for (size_t i = 0; i < actual.size(); ++i) {
-            non_finite += !std::isfinite(actual[i]);
-            if (i % 4 == 3) continue;
-            const float difference = std::abs(actual[i] - expected[i]);
-            if (!(difference <= worst)) worst = difference;  // NaN too
-            covered += i % 4 == 0 && expected[i] > 0.0f;
-        }
-        std::printf("[ measured ] zero host normals vs faceted, %s: largest difference %.2g\n", what, double(worst));
-        ASSERT_GT(covered, size_t(kSize * kSize / 4)) << what << ": the sphere should cover a good part of the view";
-        EXPECT_EQ(non_finite, 0u) << what << ": NaN or inf values written";
-        EXPECT_LE(worst, 1e-3f) << what << ": zero normals should shade as the triangles' own normals";
-    };
-    expect_faceted(draw, "lit, half mirror");  // the variant that normalises the normal
-    lc_draw_desc mirror_only = host_draw(zero, count, LC_INDEX_UINT16);
-    expect_faceted(mirror_only, "mirror");  // the one that reflects about it as it is
+    lc_draw_desc lit = host_draw(zero, count, LC_INDEX_UINT16);
+    lit.light = light;
+    lit.material.reflectivity = 0.0f;
+    lit.material.base_color[0] = lit.material.base_color[1] = lit.material.base_color[2] = 0.8f;
+    lit.ambient[0] = lit.ambient[1] = lit.ambient[2] = 0.1f;
+    const std::vector<float> lit_floats = render_floats(lit);
+    EXPECT_EQ(non_finite(lit_floats), 0u) << "lit: NaN or inf values written";
+    size_t unlit = 0;
+    for (size_t p = 0; p < mask.size(); ++p)
+        unlit += mask[p] && !(lit_floats[p * 4] > 0.8f * 0.1f + 0.1f);  // more than ambient alone, NaN counted
+    EXPECT_EQ(unlit, 0u) << "lit: covered pixels no brighter than the ambient term";
 
     // Per-vertex correction judges the normal in the vertex stage: finite there too.
     lc_probe_desc box{};
@@ -386,10 +379,10 @@ TEST_P(HostGeometryZeroNormals, LitMirrorDrawsTheTrianglesOwnNormalAndNoNaN) {
     }
     lc_probe probe{0};
     ASSERT_EQ(lc_probe_create(ctx_, &box, &probe), LC_OK) << log_.errors();
-    draw.material.environment = probe;
-    draw.material.correction = LC_CORRECTION_PER_VERTEX;
-    const std::vector<float> per_vertex = render_floats(draw);
-    EXPECT_EQ(std::count_if(per_vertex.begin(), per_vertex.end(), [](float v) { return !std::isfinite(v); }), 0);
+    lit.material.environment = probe;
+    lit.material.reflectivity = 0.5f;
+    lit.material.correction = LC_CORRECTION_PER_VERTEX;
+    EXPECT_EQ(non_finite(render_floats(lit)), 0u) << "per vertex: NaN or inf values written";
     EXPECT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
     EXPECT_EQ(lc_light_destroy(ctx_, light), LC_OK);
 }

@@ -844,10 +844,11 @@ typedef struct lc_material {
 /* The host's own geometry instead of a registered mesh: a vertex array
  * object whose attributes follow LC_ATTRIB_* (and, indexed, whose element
  * buffer is bound in it). Drawn as GL_TRIANGLES. The module cannot check
- * the host's normals: where one is zero or too short to normalise (or
- * opposite normals interpolate to zero inside a triangle), the shaders use
- * the triangle's own normal instead (toward the camera in a per-vertex
- * correction), so it gives no NaN. */
+ * the host's normals: where one is zero or too short to normalise (squared
+ * length under 1e-30, or opposite normals interpolated to zero inside a
+ * triangle), the shaders take a normal toward the camera instead, so it
+ * gives no NaN (the face is lit as if it faced the camera and mirrors what
+ * lies behind the camera). */
 typedef struct lc_host_geometry {
     uint32_t vertex_array;    /* 0 = not used: draw lc_draw_desc.mesh */
     uint32_t count;           /* vertices (or indices) to draw, a multiple of 3 */
