@@ -41,10 +41,10 @@ VariantKey known_bits() {
 }
 
 // The files each stage is made of, in order: shared functions, then the stage.
-const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_normal.glsl",
-                                    "lc_blocks.glsl", "lc_cubemap_shadow.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl", "lc_normal.glsl",
-                                      "lc_blocks.glsl", "lc_cubemap_shadow.glsl", "surface.frag"};
+const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",          "lc_normal.glsl",
+                                    "lc_blocks.glsl",           "lc_cubemap_shadow.glsl", "surface.vert"};
+const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",          "lc_normal.glsl",
+                                      "lc_blocks.glsl",           "lc_cubemap_shadow.glsl", "surface.frag"};
 
 }  // namespace
 
