@@ -719,9 +719,9 @@ typedef struct lc_light_desc {
                                       LC_LIGHT_EXPLICIT_SHADOW_MAP_SLOPE_BIAS) */
     const char* label;           /* 0 = "light" */
     uint32_t flags;              /* lc_light_flags; 0 = every zero above means its default */
-    /* Added in 0.4.0, at the end so older layouts keep their offsets. */
-    uint32_t shadow_lod;         /* lc_shadow_lod flags: where the cubemap shadow's LOD is
-                                      computed and how it is read; 0 = per fragment, trilinear */
+    uint32_t shadow_lod;         /* (0.4.0, last so older fields keep their offsets) lc_shadow_lod
+                                      flags: where the cubemap shadow's LOD is computed and how it
+                                      is read; 0 = per fragment, trilinear */
 } lc_light_desc;
 
 /* Registers a light (and, with shadow_map_size, allocates its depth texture
