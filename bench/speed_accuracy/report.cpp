@@ -276,12 +276,14 @@ void targets(const std::vector<Row>& rows, int repeats, std::ostream& md) {
             md << "- **Cubemap soft shadows** (" << cand->id() << "): " << fmt(cand->ms_median, 2) << " ms, mean error "
                << fmt(cand->mean_err, 2) << " (p99 " << fmt(cand->p99_err, 1) << ").";
             const Row* best = nullptr;
+            // Only maps timed in the candidate's rounds (the same room): the
+            // furnished room's maps are another scene.
             for (const Row& m : rows)
                 if (m.effect == goal.effect && m.technique == goal.baseline.technique &&
-                    (!best || m.mean_err < best->mean_err))
+                    ratio_spread(*cand, m).repeats > 0 && (!best || m.mean_err < best->mean_err))
                     best = &m;
             if (best)
-                md << " The most accurate shadow map measured (" << best->setting << ") has mean error "
+                md << " The most accurate shadow map measured in the same room (" << best->setting << ") has mean error "
                    << fmt(best->mean_err, 2) << " at " << fmt(best->ms_median, 2) << " ms; the cubemap shadows cost "
                    << fmt(ratio_spread(*cand, *best).median, 3) << "x that.";
             if (const Row* area = find_row(rows, goal.effect, goal.candidate.technique, "bake=256 filtered radius=")) {
