@@ -37,8 +37,8 @@ void precision(Bench& bench) {
         r.setting = text;
         bench.rows.push_back(r);
     };
-    add("robust fp32", lc_stability::robust_direction<float>, lc_stability::inside_margin<float>());
-    add("robust fp16", lc_stability::robust_direction<Half>, lc_stability::inside_margin<Half>());
+    add("lean exit fp32", lc_stability::robust_direction<float>, lc_stability::inside_margin<float>());
+    add("lean exit fp16", lc_stability::robust_direction<Half>, lc_stability::inside_margin<Half>());
     add("naive fp32", lc_stability::naive_direction<float>, lc_stability::inside_margin<float>());
     add("naive fp16", lc_stability::naive_direction<Half>, lc_stability::inside_margin<Half>());
     progress("precision: %zu extreme-matrix cases at fp32 and fp16", matrix.size());

@@ -394,8 +394,8 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
         {"precision",
          "The corrected lookup direction computed on the CPU over the stability work's extreme matrix "
          "(tests/stability: zero and axial directions, points on and outside the box, boxes from 1 mm to 1:10000 "
-         "aspect, offsets to 1e5), at fp32 and at emulated fp16 (lc::detail::Half, the mediump epsilon and margin), by "
-         "the module's robust formulation and the seed's naive one. **mean err and p99 err are in texels of a 256^2 "
+         "aspect, offsets to 1e5), at fp32 and at emulated fp16 (lc::detail::Half, the mediump inside margin), by "
+         "the module's lean exit and the seed's naive formulation. **mean err and p99 err are in texels of a 256^2 "
          "face here, not 0-255**: the angle to the exact double-precision answer; the non-finite results are counted "
          "in the setting and left out of the mean and p99. No timing: CPU emulation says nothing of a GPU's speed."},
     };
@@ -483,7 +483,7 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
             md << "- " << goal.claim << ": no row " << pick_text(goal.candidate) << " (or its baseline "
                << pick_text(goal.baseline) << ") in " << goal.effect << " yet.\n";
     md << "- A mediump (fp16) shader variant on a GPU: the module builds highp variants only; the precision rows "
-          "emulate fp16 on the CPU (lc::detail::Half, the mediump epsilon and margin) over the extreme matrix "
+          "emulate fp16 on the CPU (lc::detail::Half, the mediump inside margin) over the extreme matrix "
           "instead, with no timing.\n"
        << "- Per-vertex correction on the chess-room demo's own meshes: the floor grid at the demo's cell size and the "
           "48x96 sphere (for the 64-segment lathe pieces) stand in for them, in the textured room.\n";
