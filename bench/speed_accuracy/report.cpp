@@ -283,9 +283,9 @@ void targets(const std::vector<Row>& rows, int repeats, std::ostream& md) {
                     ratio_spread(*cand, m).repeats > 0 && (!best || m.mean_err < best->mean_err))
                     best = &m;
             if (best)
-                md << " The most accurate shadow map measured in the same room (" << best->setting << ") has mean error "
-                   << fmt(best->mean_err, 2) << " at " << fmt(best->ms_median, 2) << " ms; the cubemap shadows cost "
-                   << fmt(ratio_spread(*cand, *best).median, 3) << "x that.";
+                md << " The most accurate shadow map measured in the same room (" << best->setting
+                   << ") has mean error " << fmt(best->mean_err, 2) << " at " << fmt(best->ms_median, 2)
+                   << " ms; the cubemap shadows cost " << fmt(ratio_spread(*cand, *best).median, 3) << "x that.";
             if (const Row* area = find_row(rows, goal.effect, goal.candidate.technique, "bake=256 filtered radius=")) {
                 md << " The area-light rule (lc_light_desc.radius = the truth's 0.25 m) is at mean error "
                    << fmt(area->mean_err, 2) << " (p99 " << fmt(area->p99_err, 1) << "), with no factor to tune";
