@@ -565,8 +565,9 @@ typedef struct lc_probe_desc {
 /* Registers a probe. Validation: every value finite, the box's too whatever
  * the proxy (an infinite probe ignores it, but NaN there is still a
  * mistake); with a box, min < max
- * on each axis, no extent below 1e-6 times the largest (the per-axis scale
- * of probe space would leave fp32's comfortable range), and the capture
+ * on each axis, no extent below 1e-6 times the largest (probe space divides
+ * by the largest half-extent, and a thinner axis would be lost in fp32's
+ * rounding of the other coordinates there), and the capture
  * point inside the box or on its faces:
  * a capture point outside is rejected, since the lookup direction from C to
  * the hit would then leave through the wrong face. Errors:
