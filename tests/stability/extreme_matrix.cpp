@@ -91,15 +91,81 @@ std::vector<std::pair<std::string, glm::dvec3>> points(glm::dvec3 lo, glm::dvec3
     return p;
 }
 
+// The rotations of the oriented-box matrix, as an lc_probe_desc holds them
+// (x, y, z, w in float) and the module normalises them.
+std::vector<std::pair<std::string, glm::dquat>> rotations() {
+    const float h = 0.70710678f;  // sin 45 degrees = cos 45 degrees
+    auto about = [](double angle, glm::dvec3 axis) {
+        const glm::dvec3 a = glm::normalize(axis) * std::sin(0.5 * angle);
+        const float q[4] = {float(a.x), float(a.y), float(a.z), float(std::cos(0.5 * angle))};
+        return lc::detail::obb_orientation(q);
+    };
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f}, y90[4] = {0.0f, h, 0.0f, h}, z180[4] = {0.0f, 0.0f, 1.0f, 0.0f};
+    return {{"0 degrees", lc::detail::obb_orientation(zero)},
+            {"90 degrees", lc::detail::obb_orientation(y90)},
+            {"180 degrees", lc::detail::obb_orientation(z180)},
+            {"1e-7 rad", about(1e-7, glm::dvec3(1.0, 1.0, 0.0))},
+            {"45 degrees", about(0.25 * 3.14159265358979323846, glm::dvec3(0.0, 1.0, 0.0))},
+            {"arbitrary", about(2.0, glm::dvec3(1.0, 2.0, 3.0))}};
+}
+
+// A box of `size` along x, y and z / aspect, off the origin by `offset`,
+// with its capture point off-centre on every axis.
+void box_of(const Geometry& g, glm::dvec3* lo, glm::dvec3* hi, glm::dvec3* capture) {
+    const glm::dvec3 extent(g.size, g.size / std::sqrt(g.aspect), g.size / g.aspect);
+    *lo = glm::dvec3(g.offset) - 0.5 * extent;
+    *hi = *lo + extent;
+    *capture = *lo + glm::dvec3(0.3, 0.45, 0.6) * extent;
+}
+
 }  // namespace
+
+std::vector<Case> obb_matrix() {
+    std::vector<Case> cases;
+    const std::vector<Geometry> boxes = {{"size", 1e-3, 1.0, 0.0},   {"size", 1.0, 1.0, 0.0}, {"size", 1e4, 1.0, 0.0},
+                                         {"size", 1e-3, 1.0, 1e5},   {"size", 1.0, 1.0, 1e5}, {"size", 1e4, 1.0, 1e5},
+                                         {"aspect", 4.0, 100.0, 1e3}};
+    for (const auto& [rotation_name, q] : rotations()) {
+        const glm::dmat3 r = glm::mat3_cast(q);
+        for (const Geometry& g : boxes) {
+            glm::dvec3 lo, hi, capture;
+            box_of(g, &lo, &hi, &capture);
+            for (const auto& [point_name, point] : points(lo, hi, capture)) {
+                for (const auto& [direction_name, direction] : directions()) {
+                    Case c;
+                    c.group = rotation_name + " / " + point_name + " / " + direction_name;
+                    c.box_min = lo;
+                    c.box_max = hi;
+                    c.capture = capture;
+                    c.point = capture + r * (point - capture);  // the point turned with the box
+                    c.direction = r * direction;
+                    c.aspect = g.aspect;
+                    c.offset = g.offset;
+                    c.orientation = q;
+                    c.rotation = rotation_name;
+                    cases.push_back(c);
+                }
+            }
+        }
+    }
+    return cases;
+}
+
+lc::detail::ProbeSpace obb_space(const Case& c, double inside_margin) {
+    return lc::detail::obb_probe_space(c.capture, c.box_min, c.box_max, c.orientation, inside_margin);
+}
+
+glm::dvec3 exact_obb_direction(const Case& c, double inside_margin) {
+    const lc::detail::ProbeSpace s = obb_space(c, inside_margin);
+    const glm::dvec3 p = glm::clamp(s.to_probe(c.point), s.clamp_min, s.clamp_max);
+    return s.probe_to_world * exact_exit(s, p, s.to_probe_direction(c.direction));
+}
 
 std::vector<Case> extreme_matrix() {
     std::vector<Case> cases;
     for (const Geometry& g : geometries()) {
-        // A box of `size` along x, y and z / aspect, off the origin by `offset`.
-        const glm::dvec3 extent(g.size, g.size / std::sqrt(g.aspect), g.size / g.aspect);
-        const glm::dvec3 lo = glm::dvec3(g.offset) - 0.5 * extent, hi = lo + extent;
-        const glm::dvec3 capture = lo + glm::dvec3(0.3, 0.45, 0.6) * extent;  // off-centre on every axis
+        glm::dvec3 lo, hi, capture;
+        box_of(g, &lo, &hi, &capture);
         for (const auto& [point_name, point] : points(lo, hi, capture)) {
             for (const auto& [direction_name, direction] : directions()) {
                 Case c;

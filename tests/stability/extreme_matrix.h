@@ -23,10 +23,29 @@ struct Case {
     glm::dvec3 direction;         // the ray leaving it (reflected or refracted), unit or exactly axial
     double aspect = 1.0;          // largest / smallest box extent
     double offset = 0.0;          // distance of the box from the world origin
+    // LC_PROXY_OBB cases (obb_matrix): the box [box_min, box_max] turned by
+    // this unit quaternion about the capture point; point and direction are
+    // then world space, as the module sees them. Identity for the box matrix.
+    glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+    std::string rotation;  // "0 degrees", "45 degrees", ...; empty for the box matrix
 };
 
 // Every case, in a fixed order.
 std::vector<Case> extreme_matrix();
+
+// The oriented-box cases: rotations of exactly 0, 90 and 180 degrees, 1e-7
+// rad, 45 degrees and an arbitrary one, each over boxes of 1 mm to 10 km (at
+// the origin and 1e5 away) and a 1:100 box 1e3 away, with the box matrix's
+// points and directions taken with the box (a direction "axial" here is
+// axial to the box's faces).
+std::vector<Case> obb_matrix();
+
+// The oriented box's probe space of a case, as the module builds it.
+lc::detail::ProbeSpace obb_space(const Case& c, double inside_margin);
+
+// The exact answer for an oriented-box case: exact_direction's policy in the
+// box's probe space, turned back into world orientation.
+glm::dvec3 exact_obb_direction(const Case& c, double inside_margin);
 
 // The exact answer of the module's policy, in double: the point clamped
 // `inside_margin` inside the box (as the module clamps it at a precision:

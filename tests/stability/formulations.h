@@ -83,6 +83,38 @@ glm::dvec3 robust_shadow_direction(const Case& c, double light_distance, double*
     return direction;
 }
 
+// The oriented box, the module's way: the shaded point and the ray both in
+// the box's probe space. The draw folds the rotation into the vertex stage's
+// transforms (highp), so the fragment receives the point and the ray in box
+// orientation, rounded to its precision, runs the box's lean exit, and turns
+// the lookup back with the block's rotation (floats, then its precision).
+template <typename T>
+lc::detail::ProbeSpace probe_obb(const Case& c) {
+    return obb_space(c, inside_margin<T>());
+}
+template <typename T>
+lc::detail::Rotation<T> to_world(const lc::detail::ProbeSpace& s) {
+    auto column = [&](int i) { return to<T>(glm::dvec3(glm::vec3(s.probe_to_world[i]))); };
+    return {column(0), column(1), column(2)};
+}
+template <typename T>
+glm::dvec3 robust_obb_direction(const Case& c) {
+    const lc::detail::ProbeSpace s = probe_obb<T>(c);
+    const Vec3<T> ray = to<T>(glm::dvec3(glm::vec3(s.to_probe_direction(c.direction))));
+    return from(lc::detail::obb_lookup_direction(shaded_point<T>(s, c.point), ray, to<T>(s.box_min), to<T>(s.box_max),
+                                                 to_world<T>(s)));
+}
+
+// The classic OBB bug: the shaded point taken into the box's frame, the ray
+// left in world orientation (everything else as robust_obb_direction).
+// Right only when the box is not turned.
+template <typename T>
+glm::dvec3 classic_bug_obb_direction(const Case& c) {
+    const lc::detail::ProbeSpace s = probe_obb<T>(c);
+    return from(lc::detail::obb_lookup_direction(shaded_point<T>(s, c.point), to<T>(c.direction), to<T>(s.box_min),
+                                                 to<T>(s.box_max), to_world<T>(s)));
+}
+
 // The seed's way: world space throughout, slab planes by division.
 template <typename T>
 glm::dvec3 naive_direction(const Case& c) {

@@ -9,6 +9,8 @@
 // order 1 whatever the box's size or distance from the world origin. The
 // scale is the same on every axis: a world direction is a probe-space
 // direction unchanged, and a probe-space point is the world direction C->P.
+// For the oriented box (LC_PROXY_OBB) probe space is also turned into the
+// box's frame: directions are then rotated, once, on the way in and out.
 //
 // The lean exit: the shaded point is clamped into the box once per vertex
 // (the box is convex, so interpolated points stay inside); per fragment the
@@ -69,6 +71,24 @@ template <typename T>
 Vec3<T> box_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> box_min, Vec3<T> box_max) {
     const BoxExit<T> exit = box_exit(p, ray, box_min, box_max);
     return p * exit.speed + ray * exit.ahead;
+}
+
+// The oriented box (LC_PROXY_OBB): in its probe space it is an axis-aligned
+// box, so the lookup is the box's, of a ray given in probe (box) orientation
+// -- the point and the ray both taken into the box's frame, which is what the
+// classic OBB bug forgets for the ray -- turned back into world orientation
+// by the rotation `to_world` (GLSL's mat3 probe_to_world).
+template <typename T>
+struct Rotation {
+    Vec3<T> x, y, z;  // the columns: the probe axes in world axes
+};
+template <typename T>
+Vec3<T> rotate_to_world(const Rotation<T>& to_world, Vec3<T> v) {
+    return to_world.x * v.x + to_world.y * v.y + to_world.z * v.z;
+}
+template <typename T>
+Vec3<T> obb_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> box_min, Vec3<T> box_max, const Rotation<T>& to_world) {
+    return rotate_to_world(to_world, box_lookup_direction(p, ray, box_min, box_max));
 }
 
 // The cubemap-shadow lookup for probe-space point p and a light (probe
