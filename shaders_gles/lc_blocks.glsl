@@ -9,9 +9,9 @@
 #ifdef LC_VERTEX_STAGE
 layout(std140) uniform LcObject {
     mat4 model_view_projection;
-    mat4 model_to_camera;        // world orientation, camera at the origin
+    mat4 model_to_camera;        // camera at the origin, the environment probe's orientation (world but for OBB)
     mat4 model_to_probe;         // the environment probe's space
-    mat3 normal_matrix;          // inverse transpose of the model's upper 3x3
+    mat3 normal_matrix;          // inverse transpose of the model's upper 3x3, oriented as model_to_camera
 } lc_object;
 #endif
 
@@ -36,7 +36,7 @@ layout(std140) uniform LcEnvironment {
 
 #if defined(LC_LIT) && defined(LC_FRAGMENT_STAGE)
 layout(std140) uniform LcLight {
-    vec3 light_from_camera;      // light - camera, world axes
+    vec3 light_from_camera;      // light - camera, oriented as LcObject.model_to_camera
     vec3 color;                  // colour * intensity
     vec3 ambient;
 } lc_light;

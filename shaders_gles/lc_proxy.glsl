@@ -6,7 +6,8 @@
 // module/src/render/proxy_shapes.cpp (which names the function below).
 
 // A proxy volume in its probe's space (capture point at the origin, divided
-// by the box's largest half-extent), as the LcEnvironment and
+// by the box's largest half-extent, turned into the box's frame for the
+// oriented box), as the LcEnvironment and
 // LcCubemapShadow blocks hold it (ProxyStd140 in uniform_blocks.h). Every
 // shape reads the fields it needs; the box reads them all.
 struct lc_proxy {
@@ -14,6 +15,7 @@ struct lc_proxy {
     vec3 box_max;
     vec3 clamp_min;    // the box shrunk a hair: the vertex stage clamps the shaded point into it
     vec3 clamp_max;
+    mat3 probe_to_world; // probe axes in world axes: the oriented box's way back (the identity for the box)
 };
 
 // LC_PROXY_INFINITE: the cubemap as if infinitely far; right only at the capture point.
@@ -32,12 +34,28 @@ vec3 lc_box_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max);
 }
 
+// LC_PROXY_OBB (LC_LOCAL_OBB): the box, in its own frame. The draw turns
+// the view direction, the normal and the light into the box's orientation
+// (LcObject, LcLight), so the ray arrives in probe orientation like the point
+// (turning the point alone is the classic OBB bug); reflection and refraction
+// commute with the turn. The lookup is turned back: one mat3 per lookup.
+vec3 lc_obb_proxy_shaded_point(vec3 p, lc_proxy proxy) {
+    return lc_clamp_into_box(p, proxy.clamp_min, proxy.clamp_max);
+}
+vec3 lc_obb_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
+    return lc_rounded(proxy.probe_to_world * lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max));
+}
+
 // The variant's shape. LC_LOCAL_PROXY: some shape corrects the lookups, so
 // the stages carry the probe-space shaded point.
 #if defined(LC_LOCAL_BOX)
 #define LC_LOCAL_PROXY 1
 #define lc_proxy_shaded_point lc_box_proxy_shaded_point
 #define lc_proxy_lookup_direction lc_box_proxy_lookup_direction
+#elif defined(LC_LOCAL_OBB)
+#define LC_LOCAL_PROXY 1
+#define lc_proxy_shaded_point lc_obb_proxy_shaded_point
+#define lc_proxy_lookup_direction lc_obb_proxy_lookup_direction
 #else
 #define lc_proxy_shaded_point lc_infinite_shaded_point
 #define lc_proxy_lookup_direction lc_infinite_lookup_direction

@@ -46,9 +46,10 @@ in vec4 v_light_clip;
 #endif
 
 // Tests only, under LC_DEBUG_OUTPUT: lc_environment.debug_output 0 writes the
-// corrected lookup direction of the first lookup (times a positive factor),
-// 1 the shaded point (inside the proxy), 2 the
-// unit view direction, 3 the unit normal, as floats.
+// corrected lookup direction of the first lookup (times a positive factor,
+// world orientation), 1 the shaded point (inside the proxy), 2 the
+// unit view direction, 3 the unit normal, as floats (2 and 3 in the box's
+// orientation under an oriented box, LC_LOCAL_OBB).
 
 out vec4 o_color;
 

@@ -3,9 +3,10 @@
 //
 // The CPU builds every transform below in double precision, so however far
 // from the origin the world is, the fragment stage only ever sees values of
-// order 1: view and light directions come from camera-relative world space,
-// the shaded point of a local proxy from probe space (capture point at the
-// origin, a box scaled to span 2 on each axis).
+// order 1: view and light directions come from camera-relative world space
+// (turned into the box's frame under an oriented box, LC_LOCAL_OBB), the
+// shaded point of a local proxy from probe space (capture point at the
+// origin, a box scaled to span 2 on its longest axis).
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;

@@ -232,6 +232,7 @@ TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
     const float lo[3] = {-1, 0, -2}, hi[3] = {1, 2, 2};
     auto reset = [&] {
         d.proxy = LC_PROXY_BOX;
+        for (float& q : d.orientation) q = 0.0f;
         for (int i = 0; i < 3; ++i) {
             d.box_min[i] = lo[i];
             d.box_max[i] = hi[i];
@@ -257,6 +258,14 @@ TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
     reset();
     d.proxy = lc_proxy(7);
     expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "unknown proxy type");
+    // The oriented box: the box's checks, and a finite orientation (any proxy).
+    reset();
+    d.proxy = LC_PROXY_OBB;
+    d.position[0] = 1.5f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "outside the box");
+    reset();
+    d.orientation[3] = kNaN;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "orientation holds NaN or inf");
     reset();
     d.cubemap = lc_cubemap{0};
     expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_HANDLE, "is not a live cubemap");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "render/proxy_shapes.h"
@@ -20,6 +21,8 @@ TEST(ProxyShapes, OneRowPerProxyValueInOrder) {
     EXPECT_FALSE(proxy_shape(LC_PROXY_INFINITE).casts_cubemap_shadows);
     EXPECT_EQ(proxy_shape(LC_PROXY_BOX).variant_bit, VariantKey(kVariantLocalBox));
     EXPECT_TRUE(proxy_shape(LC_PROXY_BOX).casts_cubemap_shadows) << "the shadow lookup is the box's";
+    EXPECT_EQ(proxy_shape(LC_PROXY_OBB).variant_bit, VariantKey(kVariantLocalObb));
+    EXPECT_FALSE(proxy_shape(LC_PROXY_OBB).casts_cubemap_shadows) << "the shadow lookup is axis-aligned";
 }
 
 TEST(ProxyShapes, EachRowsBitIsAVariantFeatureReadByBothStages) {
@@ -76,12 +79,18 @@ TEST(ProxyShapes, TheBoxRowValidatesItsFields) {
     EXPECT_NE(box.validate(outside).find("outside the box"), std::string::npos);
 }
 
-TEST(ProxyShapes, TheBoxRowsBlockIsItsProbeSpace) {
+// A probe of the box [-1, 3] x [-2, 2] x [-4, 4] captured at (1, 0, 0).
+Probe box_probe(lc_proxy proxy) {
     Probe probe;
-    probe.proxy = LC_PROXY_BOX;
+    probe.proxy = proxy;
     probe.position = glm::dvec3(1.0, 0.0, 0.0);
     probe.box_min = glm::dvec3(-1.0, -2.0, -4.0);
     probe.box_max = glm::dvec3(3.0, 2.0, 4.0);
+    return probe;
+}
+
+TEST(ProxyShapes, TheBoxRowsBlockIsItsProbeSpace) {
+    const Probe probe = box_probe(LC_PROXY_BOX);
     const ProxyShape& box = proxy_shape(LC_PROXY_BOX);
     const ProbeSpace space = box.space(probe);
     ProxyStd140 block;
@@ -92,6 +101,32 @@ TEST(ProxyShapes, TheBoxRowsBlockIsItsProbeSpace) {
     EXPECT_FLOAT_EQ(block.box_min[1], -0.5f);
     EXPECT_FLOAT_EQ(block.box_max[2], 1.0f);
     EXPECT_LT(block.clamp_max[0], block.box_max[0]) << "the shaded point is clamped a hair inside";
+}
+
+// The oriented box's block is the box's, in the turned frame: the same box
+// about the capture point, and the rotation back to world orientation.
+TEST(ProxyShapes, TheObbRowsBlockIsTheBoxTurned) {
+    Probe probe = box_probe(LC_PROXY_OBB);
+    const float quarter_turn_about_y[4] = {0.0f, 0.70710678f, 0.0f, 0.70710678f};
+    probe.orientation = obb_orientation(quarter_turn_about_y);
+    const ProxyShape& obb = proxy_shape(LC_PROXY_OBB);
+    const ProbeSpace space = obb.space(probe);
+    ProxyStd140 block;
+    obb.set_block(space, &block);
+    EXPECT_FLOAT_EQ(block.box_min[0], -0.5f);  // as the box's: (-1 - 1) / 4
+    EXPECT_FLOAT_EQ(block.box_max[2], 1.0f);
+    // A quarter turn about y takes the box's x axis to world -z.
+    EXPECT_NEAR(block.probe_to_world[0][2], -1.0f, 1e-6f);
+    EXPECT_NEAR(block.probe_to_world[1][1], 1.0f, 1e-6f);
+    // The world point at the box's +x face, turned: C + R (2, 0, 0) = (1, 0, -2).
+    EXPECT_NEAR(space.to_probe(glm::dvec3(1.0, 0.0, -2.0)).x, 0.5, 1e-12);
+    // A zero orientation is the identity: the oriented box is the box.
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    probe.orientation = obb_orientation(zero);
+    ProxyStd140 unturned, box;
+    obb.set_block(obb.space(probe), &unturned);
+    proxy_shape(LC_PROXY_BOX).set_block(proxy_shape(LC_PROXY_BOX).space(probe), &box);
+    EXPECT_EQ(std::memcmp(&unturned, &box, sizeof box), 0);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ class VariantKeyTest : public testing::Test {
 protected:
     VariantKeyTest() {
         box.proxy = LC_PROXY_BOX;
+        obb.proxy = LC_PROXY_OBB;
         infinite.proxy = LC_PROXY_INFINITE;
         draw.desc.material.reflectivity = 1.0f;
     }
@@ -33,7 +34,7 @@ protected:
     }
 
     ResolvedDraw draw;
-    Probe box, infinite;
+    Probe box, obb, infinite;
     Cubemap cubemap;
     Texture texture;
     Light light;
@@ -52,6 +53,15 @@ TEST_F(VariantKeyTest, EachFeatureSetsItsBit) {
     d = with_environment(box);
     d.desc.material.correction = LC_CORRECTION_PER_VERTEX;
     EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | kVariantLocalBox | kVariantPerVertex));
+
+    // The oriented box: its own bit, not the box's, and per vertex as any local proxy.
+    EXPECT_EQ(variant_key(with_environment(obb)), VariantKey(kVariantEnvironment | kVariantLocalObb));
+    d = with_environment(obb);
+    d.desc.material.correction = LC_CORRECTION_PER_VERTEX;
+    EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | kVariantLocalObb | kVariantPerVertex));
+    EXPECT_TRUE(is_valid_variant(variant_key(d)));
+    EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantPerVertex)) << "per vertex needs a local proxy";
+    EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantLocalBox | kVariantLocalObb)) << "one shape";
 
     d = with_environment(infinite);
     d.desc.material.roughness = 0.5f;

@@ -548,6 +548,12 @@ typedef enum lc_proxy {
      * the box and the direction from the capture point to the hit is looked
      * up ("local correction"). */
     LC_PROXY_BOX,
+    /* An oriented box: the box [box_min, box_max] turned by `orientation`
+     * about the capture point `position` (box_min and box_max are the box's
+     * world coordinates before the turn, so the capture point rule is the
+     * box's). Corrected as LC_PROXY_BOX, in the box's own frame. With a zero
+     * orientation it is LC_PROXY_BOX. It may not be a light's shadow_probe. */
+    LC_PROXY_OBB,
     LC_PROXY_COUNT,
     LC_PROXY_FORCE_32BIT = 0x7FFFFFFF
 } lc_proxy;
@@ -560,11 +566,16 @@ typedef struct lc_probe_desc {
     float box_min[3];   /* with LC_PROXY_BOX: the box, world space; min < max on every */
     float box_max[3];   /*   axis, extents at least 1e-6 of the largest one */
     const char* label;  /* 0 = "probe" */
+    /* With LC_PROXY_OBB: the box's rotation about `position`, a quaternion
+     * (x, y, z, w) of any non-zero length (normalised in double); all zero
+     * is the identity (no turn). Other proxies ignore it, but it must be
+     * finite. */
+    float orientation[4];
 } lc_probe_desc;
 
-/* Registers a probe. Validation: every value finite, the box's too whatever
- * the proxy (an infinite probe ignores it, but NaN there is still a
- * mistake); with a box, min < max
+/* Registers a probe. Validation: every value finite, the box's and the
+ * orientation's too whatever the proxy (an infinite probe ignores them, but
+ * NaN there is still a mistake); with a box or an oriented box, min < max
  * on each axis, no extent below 1e-6 times the largest (probe space divides
  * by the largest half-extent, and a thinner axis would be lost in fp32's
  * rounding of the other coordinates there), and the capture

@@ -3,6 +3,7 @@
 
 #include "core/context.h"
 #include "math/finite.h"
+#include "math/probe_space.h"
 #include "render/proxy_shapes.h"
 
 namespace lc::detail {
@@ -24,6 +25,7 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
     // Every value finite, as the header says, whatever the proxy: an
     // infinite probe ignores its box, but a NaN there is still a mistake.
     if (!finite3(d.box_min) || !finite3(d.box_max)) return fail("box holds NaN or inf");
+    if (!finite(d.orientation, 4)) return fail("orientation holds NaN or inf");
     // The shape's own fields, checked by its row of the proxy table.
     const ProxyShape& shape = proxy_shape(d.proxy);
     const std::string why = shape.validate(d);
@@ -37,6 +39,7 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
     probe->position = position;
     probe->box_min = box_min;
     probe->box_max = box_max;
+    probe->orientation = obb_orientation(d.orientation);  // all zero: the identity; read by LC_PROXY_OBB only
     return LC_OK;
 }
 

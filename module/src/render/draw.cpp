@@ -97,15 +97,20 @@ struct DrawSpaces {
     glm::dmat4 model{1.0};
     glm::dvec3 camera{0.0};
     ProbeSpace environment;  // the environment probe's (identity without one)
+    // World to the environment probe's orientation: the identity but for an
+    // oriented box, whose lookups take the view ray in the box's frame (the
+    // ray turned with the point; the lookup is turned back in the shader).
+    glm::dmat3 world_to_probe_orientation() const { return glm::transpose(environment.probe_to_world); }
 };
 
 // One function per uniform block: the block's values for a draw.
 LcObjectBlock object_block(const ResolvedDraw& d, const DrawSpaces& s) {
     LcObjectBlock b{};
     copy_mat4(b.model_view_projection, glm::dmat4(glm::make_mat4(d.desc.view_projection)) * s.model);
-    copy_mat4(b.model_to_camera, glm::translate(glm::dmat4(1.0), -s.camera) * s.model);
+    const glm::dmat3 orient = s.world_to_probe_orientation();
+    copy_mat4(b.model_to_camera, glm::dmat4(orient) * glm::translate(glm::dmat4(1.0), -s.camera) * s.model);
     copy_mat4(b.model_to_probe, s.environment.world_to_probe * s.model);
-    const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(s.model))));
+    const glm::mat3 normal_matrix(orient * glm::transpose(glm::inverse(glm::dmat3(s.model))));
     for (int column = 0; column < 3; ++column) copy3(b.normal_matrix[column], normal_matrix[column]);
     return b;
 }
@@ -130,7 +135,7 @@ LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s)
 
 LcLightBlock light_block(const ResolvedDraw& d, const DrawSpaces& s) {
     LcLightBlock b{};
-    copy3(b.light_from_camera, d.light->position - s.camera);
+    copy3(b.light_from_camera, s.world_to_probe_orientation() * (d.light->position - s.camera));
     copy3(b.color, d.light->radiance);
     copy3(b.ambient, glm::make_vec3(d.desc.ambient));
     return b;

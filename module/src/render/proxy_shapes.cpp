@@ -41,12 +41,24 @@ void copy3(float* out, glm::dvec3 v) {
     out[1] = float(v.y);
     out[2] = float(v.z);
 }
+// The box's and the oriented box's block: the box in probe space and the
+// rotation back to world orientation (the identity for the box, which does
+// not read it).
 void set_box_block(const ProbeSpace& s, ProxyStd140* block) {
     *block = ProxyStd140{};
     copy3(block->box_min, s.box_min);
     copy3(block->box_max, s.box_max);
     copy3(block->clamp_min, s.clamp_min);
     copy3(block->clamp_max, s.clamp_max);
+    for (int column = 0; column < 3; ++column) copy3(block->probe_to_world[column], s.probe_to_world[column]);
+}
+
+// LC_PROXY_OBB: the box's fields turned by the probe's orientation about the
+// capture point. The turn keeps the capture point where it is, so the box's
+// checks hold as they are; the orientation was checked finite and made unit
+// by the API.
+ProbeSpace obb_space(const Probe& probe) {
+    return obb_probe_space(probe.position, probe.box_min, probe.box_max, probe.orientation);
 }
 
 }  // namespace
@@ -57,6 +69,9 @@ const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
      validate_infinite, infinite_space, set_infinite_block},
     {LC_PROXY_BOX, "LC_PROXY_BOX", kVariantLocalBox, "lc_box_proxy_shaded_point", "lc_box_proxy_lookup_direction", true,
      validate_box, box_space, set_box_block},
+    // The shadow lookup is the axis-aligned box's: an oriented box casts none (yet).
+    {LC_PROXY_OBB, "LC_PROXY_OBB", kVariantLocalObb, "lc_obb_proxy_shaded_point", "lc_obb_proxy_lookup_direction",
+     false, validate_box, obb_space, set_box_block},
 };
 
 const ProxyShape& proxy_shape(lc_proxy proxy) { return kProxyShapes[proxy]; }

@@ -9,25 +9,30 @@ namespace lc::detail {
 // clang-format off
 const VariantFeature kVariantFeatures[] = {
     // bit                   define               name          requires             excludes       vertex fragment
-    {kVariantEnvironment,   "LC_ENVIRONMENT",    "env",        0,                   0,             true,  true},
-    {kVariantRefraction,    "LC_REFRACTION",     "refract",    kVariantEnvironment, 0,             true,  true},
-    {kVariantFresnel,       "LC_FRESNEL",        "fresnel",    kVariantRefraction,  0,             false, true},
-    {kVariantLocalBox,      "LC_LOCAL_BOX",      "box",        kVariantEnvironment, 0,             true,  true},
+    //                                                                                              requires any
+    {kVariantEnvironment,   "LC_ENVIRONMENT",    "env",        0,                   0,             true,  true,  0},
+    {kVariantRefraction,    "LC_REFRACTION",     "refract",    kVariantEnvironment, 0,             true,  true,  0},
+    {kVariantFresnel,       "LC_FRESNEL",        "fresnel",    kVariantRefraction,  0,             false, true,  0},
+    {kVariantLocalBox,      "LC_LOCAL_BOX",      "box",        kVariantEnvironment, kVariantLocalObb,
+                                                                                                   true,  true,  0},
+    {kVariantLocalObb,      "LC_LOCAL_OBB",      "obb",        kVariantEnvironment, kVariantLocalBox,
+                                                                                                   true,  true,  0},
     // Correct at the vertices: no debug output of the fragment's correction then.
-    {kVariantPerVertex,     "LC_PER_VERTEX",     "pervertex",  kVariantLocalBox,    kVariantDebugOutput,
-                                                                                                   true,  true},
-    {kVariantRoughness,     "LC_ROUGHNESS",      "rough",      kVariantEnvironment, 0,             false, true},
-    {kVariantBaseTexture,   "LC_BASE_TEXTURE",   "tex",        0,                   0,             true,  true},
+    {kVariantPerVertex,     "LC_PER_VERTEX",     "pervertex",  kVariantEnvironment, kVariantDebugOutput,
+                                                                                                   true,  true,
+                                                                                      kVariantLocalProxies},
+    {kVariantRoughness,     "LC_ROUGHNESS",      "rough",      kVariantEnvironment, 0,             false, true,  0},
+    {kVariantBaseTexture,   "LC_BASE_TEXTURE",   "tex",        0,                   0,             true,  true,  0},
     // The debug output replaces the colour, so lighting under it is dead code.
-    {kVariantDebugOutput,   "LC_DEBUG_OUTPUT",   "debug",      kVariantEnvironment | kVariantLocalBox,
-                                                                                    kVariantLit,   false, true},
-    {kVariantLit,           "LC_LIT",            "lit",        0,                   0,             true,  true},
-    {kVariantCubemapShadow, "LC_CUBEMAP_SHADOW", "cubeshadow", kVariantLit,         0,             true,  true},
-    {kVariantShadowMap,     "LC_SHADOW_MAP",     "shadowmap",  kVariantLit,         0,             true,  true},
-    {kVariantPcf4,          "LC_PCF4",           "pcf4",       kVariantShadowMap,   kVariantPcf16, false, true},
-    {kVariantPcf16,         "LC_PCF16",          "pcf16",      kVariantShadowMap,   kVariantPcf4,  false, true},
+    {kVariantDebugOutput,   "LC_DEBUG_OUTPUT",   "debug",      kVariantEnvironment, kVariantLit,   false, true,
+                                                                                      kVariantLocalProxies},
+    {kVariantLit,           "LC_LIT",            "lit",        0,                   0,             true,  true,  0},
+    {kVariantCubemapShadow, "LC_CUBEMAP_SHADOW", "cubeshadow", kVariantLit,         0,             true,  true,  0},
+    {kVariantShadowMap,     "LC_SHADOW_MAP",     "shadowmap",  kVariantLit,         0,             true,  true,  0},
+    {kVariantPcf4,          "LC_PCF4",           "pcf4",       kVariantShadowMap,   kVariantPcf16, false, true,  0},
+    {kVariantPcf16,         "LC_PCF16",          "pcf16",      kVariantShadowMap,   kVariantPcf4,  false, true,  0},
     {kVariantShadowLodPerVertex, "LC_SHADOW_LOD_PER_VERTEX", "lodpervertex", kVariantCubemapShadow, 0,
-                                                                                                   true,  true},
+                                                                                                   true,  true,  0},
 };
 // clang-format on
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));
@@ -57,7 +62,9 @@ const char* embedded_shader(const char* name) {
 bool is_valid_variant(VariantKey key) {
     if (key & ~known_bits()) return false;
     for (const VariantFeature& f : kVariantFeatures)
-        if ((key & f.bit) && ((key & f.requires) != f.requires || (key & f.excludes))) return false;
+        if ((key & f.bit) &&
+            ((key & f.requires) != f.requires || (key & f.excludes) || (f.requires_any && !(key & f.requires_any))))
+            return false;
     return true;
 }
 

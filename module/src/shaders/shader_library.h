@@ -21,8 +21,8 @@ const char* embedded_shader(const char* name);
 
 // A draw's features as a bit set. Each bit becomes one #define (the name in
 // kVariantFeatures) in the stages that read it; a key is valid when it only
-// holds known bits, every bit's requirements are set too and none of its
-// exclusions.
+// holds known bits, every bit's requirements are set too (all of `requires`,
+// at least one of `requires_any`) and none of its exclusions.
 using VariantKey = uint32_t;
 enum VariantBit : VariantKey {
     kVariantEnvironment = 1u << 0,          // sample a probe's cubemap (the reflection)
@@ -39,7 +39,12 @@ enum VariantBit : VariantKey {
     kVariantPcf16 = 1u << 11,               // ... from 16 taps
     kVariantPerVertex = 1u << 12,           // correct the lookups per vertex and interpolate them
     kVariantShadowLodPerVertex = 1u << 13,  // the cubemap shadow's blur LOD per vertex, interpolated
+    kVariantLocalObb = 1u << 14,            // correct every lookup against the probe's oriented box
 };
+
+// The proxy shapes' bits: a variant holds at most one, and "some local
+// proxy" is a requirement of any of them.
+constexpr VariantKey kVariantLocalProxies = kVariantLocalBox | kVariantLocalObb;
 
 struct VariantFeature {
     VariantKey bit;
@@ -49,6 +54,7 @@ struct VariantFeature {
     VariantKey excludes;     // bits that must not be
     bool vertex_stage;       // whether the vertex shader reads it
     bool fragment_stage;
+    VariantKey requires_any;  // 0, or bits of which at least one must be set with this one
 };
 extern const VariantFeature kVariantFeatures[];
 extern const int kVariantFeatureCount;

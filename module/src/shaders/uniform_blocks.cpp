@@ -10,9 +10,10 @@ namespace {
 // looks up and the offset the draw writes come from the same spelling.
 #define LC_BLOCK_MEMBER(block, glsl_block, member) \
     { glsl_block "." #member, offsetof(block, member) }
-#define LC_PROXY_MEMBERS(block, glsl_block, proxy)                                                        \
-    LC_BLOCK_MEMBER(block, glsl_block, proxy.box_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.box_max), \
-        LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_max)
+#define LC_PROXY_MEMBERS(block, glsl_block, proxy)                                                                \
+    LC_BLOCK_MEMBER(block, glsl_block, proxy.box_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.box_max),         \
+        LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_max), \
+        LC_BLOCK_MEMBER(block, glsl_block, proxy.probe_to_world)
 
 const BlockMember kObjectMembers[] = {
     LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_view_projection),

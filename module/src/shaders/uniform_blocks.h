@@ -61,16 +61,21 @@ struct ProxyStd140 {
     float box_max[3], pad1;
     float clamp_min[3], pad2;  // the box shrunk a hair: the vertex stage clamps the shaded point into it
     float clamp_max[3], pad3;
+    // mat3, columns padded: probe axes in world axes, the lookup's way back
+    // to world orientation (LC_PROXY_OBB; the identity for the box).
+    float probe_to_world[3][4];
 };
 static_assert(offsetof(ProxyStd140, box_max) == 16 && offsetof(ProxyStd140, clamp_min) == 32 &&
-              offsetof(ProxyStd140, clamp_max) == 48);
-static_assert(sizeof(ProxyStd140) == 64);
+              offsetof(ProxyStd140, clamp_max) == 48 && offsetof(ProxyStd140, probe_to_world) == 64);
+static_assert(sizeof(ProxyStd140) == 112);
 
 struct LcObjectBlock {
     float model_view_projection[16];
-    float model_to_camera[16];  // world orientation, camera at the origin
-    float model_to_probe[16];   // the environment probe's space (box proxies)
-    float normal_matrix[3][4];  // mat3: inverse transpose of the model's upper 3x3, columns padded
+    float
+        model_to_camera[16];   // camera at the origin, the environment probe's orientation (world but for LC_PROXY_OBB)
+    float model_to_probe[16];  // the environment probe's space (box proxies)
+    float normal_matrix[3][4];  // mat3: inverse transpose of the model's upper 3x3, columns padded, in the
+                                // environment probe's orientation (as model_to_camera)
 };
 static_assert(offsetof(LcObjectBlock, model_to_camera) == 64 && offsetof(LcObjectBlock, model_to_probe) == 128 &&
               offsetof(LcObjectBlock, normal_matrix) == 192);
@@ -90,12 +95,12 @@ struct LcEnvironmentBlock {
     float ior;
     int32_t debug_output;  // tests only, with kVariantDebugOutput (see surface.frag)
 };
-static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 64 && offsetof(LcEnvironmentBlock, lod) == 68 &&
-              offsetof(LcEnvironmentBlock, ior) == 72 && offsetof(LcEnvironmentBlock, debug_output) == 76);
-static_assert(sizeof(LcEnvironmentBlock) == 80);
+static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 112 && offsetof(LcEnvironmentBlock, lod) == 116 &&
+              offsetof(LcEnvironmentBlock, ior) == 120 && offsetof(LcEnvironmentBlock, debug_output) == 124);
+static_assert(sizeof(LcEnvironmentBlock) == 128);
 
 struct LcLightBlock {
-    float light_from_camera[3], pad0;  // light - camera, world axes
+    float light_from_camera[3], pad0;  // light - camera, the environment probe's axes (as model_to_camera)
     float color[3], pad1;              // colour * intensity
     float ambient[3], pad2;
 };
@@ -114,11 +119,11 @@ struct LcCubemapShadowBlock {
     float nearest_level;  // 1: the LOD rounded to a whole level (LC_SHADOW_LOD_NEAREST_LEVEL); 0: as computed
     float pad[3];
 };
-static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 128 &&
-              offsetof(LcCubemapShadowBlock, softness) == 140 && offsetof(LcCubemapShadowBlock, light_radius) == 144 &&
-              offsetof(LcCubemapShadowBlock, lod_scale) == 148 && offsetof(LcCubemapShadowBlock, max_lod) == 152 &&
-              offsetof(LcCubemapShadowBlock, weight) == 156 && offsetof(LcCubemapShadowBlock, nearest_level) == 160);
-static_assert(sizeof(LcCubemapShadowBlock) == 176);
+static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 176 &&
+              offsetof(LcCubemapShadowBlock, softness) == 188 && offsetof(LcCubemapShadowBlock, light_radius) == 192 &&
+              offsetof(LcCubemapShadowBlock, lod_scale) == 196 && offsetof(LcCubemapShadowBlock, max_lod) == 200 &&
+              offsetof(LcCubemapShadowBlock, weight) == 204 && offsetof(LcCubemapShadowBlock, nearest_level) == 208);
+static_assert(sizeof(LcCubemapShadowBlock) == 224);
 
 struct LcShadowMapBlock {
     float model_to_light_clip[16];
