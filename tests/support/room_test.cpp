@@ -45,12 +45,16 @@ void RoomTest::use_cubemap(lc_cubemap cubemap) {
 }
 
 RgbaImage RoomTest::draw(const lc_ref::Mesh& surface, lc_material material, bool local, const Camera& camera) {
+    return draw_with(surface, material, local ? box_probe_ : infinite_probe_, camera);
+}
+
+RgbaImage RoomTest::draw_with(const lc_ref::Mesh& surface, lc_material material, lc_probe probe, const Camera& camera) {
     lc_mesh mesh{0};
     EXPECT_EQ(create_module_mesh(ctx_, surface, &mesh), LC_OK) << log_.errors();
     lc_draw_desc d{};
     d.mesh = mesh;
     d.material = material;
-    d.material.environment = local ? box_probe_ : infinite_probe_;
+    d.material.environment = probe;
     const glm::mat4 vp = camera.view_projection();
     std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
     std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);

@@ -27,6 +27,8 @@ protected:
     // Draws `surface` with `material` (its environment set to the box or the
     // infinite probe) from `camera`; the image read back.
     RgbaImage draw(const lc_ref::Mesh& surface, lc_material material, bool local, const Camera& camera);
+    // The same with `material`'s environment set to `probe`.
+    RgbaImage draw_with(const lc_ref::Mesh& surface, lc_material material, lc_probe probe, const Camera& camera);
 
     // Points both probes at another cubemap (e.g. one the module baked).
     void use_cubemap(lc_cubemap cubemap);
