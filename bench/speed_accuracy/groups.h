@@ -24,6 +24,10 @@ struct TexturedRoom {
     lc_mesh floor_mesh{0}, ball_mesh{0};
     std::unique_ptr<Target> target;
     lc_probe main_infinite{0}, main_box{0};  // of the kMainCubemap cubemap; set by reflection()
+    // The same room as an LC_PROXY_OBB probe with a zero orientation: the
+    // oriented box's code at the box's answer (its cost does not depend on
+    // the turn). Set by reflection().
+    lc_probe main_obb{0};
 
     void create(Bench& bench);
     void destroy(Bench& bench);

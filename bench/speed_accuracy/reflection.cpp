@@ -1,5 +1,6 @@
 // Reflection rows (the textured room): the mirrors by cubemap size, sharp and
 // rough, infinite against box; then per-vertex correction mesh by mesh.
+#include <algorithm>
 #include <chrono>
 
 #include "groups.h"
@@ -121,7 +122,17 @@ void reflection(Bench& bench, TexturedRoom& scene) {
             for (int local = 0; local < 2; ++local)
                 check(lc_test::create_room_probe(ctx, scene.room, f ? filtered : sharp, local != 0, &probes[f][local]),
                       "probe");
-        if (cube == kMainCubemap) scene.main_infinite = probes[0][0], scene.main_box = probes[0][1];
+        if (cube == kMainCubemap) {
+            scene.main_infinite = probes[0][0], scene.main_box = probes[0][1];
+            lc_probe_desc obb{};
+            obb.cubemap = sharp;
+            obb.proxy = LC_PROXY_OBB;  // orientation zero: the identity
+            std::copy_n(&scene.room.capture.x, 3, obb.position);
+            std::copy_n(&scene.room.box_min.x, 3, obb.box_min);
+            std::copy_n(&scene.room.box_max.x, 3, obb.box_max);
+            obb.label = "room (oriented box)";
+            check(lc_probe_create(ctx, &obb, &scene.main_obb), "probe");
+        }
 
         std::vector<Config> group;
         for (int rough = 0; rough < 2; ++rough)

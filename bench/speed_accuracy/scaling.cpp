@@ -5,7 +5,8 @@
 
 namespace lc_bench {
 
-// The mirrors at growing output resolution, infinite and box.
+// The mirrors at growing output resolution: infinite, box and oriented box
+// (the room's box as an LC_PROXY_OBB with no turn, for the OBB code's cost).
 void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
     lc_context* ctx = bench.ctx;
     lc_mesh floor_mesh{0}, ball_mesh{0};
@@ -18,15 +19,19 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
     for (uint32_t s : sizes) {
         targets.push_back(std::make_unique<Target>(s));
         const Target* t = targets.back().get();
-        for (int local = 0; local < 2; ++local) {
+        const lc_probe probes[3] = {scene.main_infinite, scene.main_box, scene.main_obb};
+        const char* const names[3] = {"infinite", "local_box", "local_obb"};
+        for (int local = 0; local < 3; ++local) {
             lc_draw_desc d = camera_draw(scene.reflection_camera);
             d.material.reflectivity = 1.0f;
-            d.material.environment = local ? scene.main_box : scene.main_infinite;
+            d.material.environment = probes[local];
             Config c;
             c.effect = "scaling_resolution";
-            c.technique = local ? "local_box" : "infinite";
+            c.technique = names[local];
             c.setting = "output=" + std::to_string(s) + " cube=" + std::to_string(kMainCubemap);
             c.baseline = int(group.size()) - local;  // the infinite cubemap at the same resolution
+            d.mesh = floor_mesh;
+            c.variants.push_back(lc::detail::variant_for(ctx, d));  // its static cost in the report
             c.frame = [ctx, d, t, floor_mesh, ball_mesh]() mutable {
                 t->begin();
                 d.mesh = floor_mesh;
