@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "math/probe_space.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -25,9 +26,7 @@ const Room kRoom{};
 // holds it (x, y, z, w) and as the scene is turned with it.
 const float kOrientation[4] = {0.0f, float(std::sin(0.5 * glm::radians(kTurnDegrees))), 0.0f,
                                float(std::cos(0.5 * glm::radians(kTurnDegrees)))};
-glm::dmat3 turn() {
-    return glm::mat3_cast(glm::dquat(kOrientation[3], kOrientation[0], kOrientation[1], kOrientation[2]));
-}
+glm::dmat3 turn() { return glm::mat3_cast(lc::detail::obb_orientation(kOrientation)); }
 glm::vec3 turned_point(glm::vec3 p) {
     const glm::dvec3 c(kRoom.capture);
     return glm::vec3(c + turn() * (glm::dvec3(p) - c));
@@ -165,6 +164,33 @@ TEST_P(ObbReflection, SphereInATurnedRoomMatchesGroundTruth) {
 }
 
 LC_INSTANTIATE_GL_TEST(ObbReflection);
+
+// The shader's OBB lookup (debug output, floats) against the C++ mirror's
+// obb_lookup_direction on every fragment of the turned sphere, as the box's
+// ReflectionMirror test holds the box's.
+class ObbShaderMirror : public ObbReflection {
+protected:
+    ObbShaderMirror() { color_format_ = LC_PLATFORM_COLOR_RGBA32F; }
+};
+
+TEST_P(ObbShaderMirror, ShaderDirectionEqualsCppMirror) {
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    lc_mesh mesh{0};
+    ASSERT_EQ(create_module_mesh(ctx_, turned(sphere(centre, 0.55f)), &mesh), LC_OK) << log_.errors();
+    const Camera camera{turned_point({-1.5f, 1.5f, 1.6f}), turned_point(centre), 45.0f};
+    lc_draw_desc d{};
+    d.mesh = mesh;
+    d.material.reflectivity = 1.0f;
+    d.material.environment = probes_[int(Proxy::kObb)];
+    const glm::mat4 vp = camera.view_projection();
+    std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
+    std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
+    const glm::dquat orientation = lc::detail::obb_orientation(kOrientation);  // as the module makes it
+    expect_draw_equals_mirror(d, &orientation);                                // the box's bounds
+    EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+}
+
+LC_INSTANTIATE_GL_TEST(ObbShaderMirror);
 
 }  // namespace
 }  // namespace lc_test

@@ -8,7 +8,8 @@
 
 namespace lc_test {
 
-MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const lc_draw_desc& draw, const Room& room) {
+MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const lc_draw_desc& draw, const Room& room,
+                                 const glm::dquat* obb_orientation) {
     MirrorCheck check;
     const uint32_t w = lc_platform_width(platform), h = lc_platform_height(platform);
     std::vector<float> outputs[4];
@@ -36,6 +37,9 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
     glm::vec3 clamp_min, clamp_max;
     lc::detail::box_clamp_bounds(box_min, box_max, lc::detail::kInsideMargin, &clamp_min, &clamp_max);
     const float ior = draw.material.ior;
+    // The oriented box's way back to world orientation, as floats (the block's).
+    const glm::mat3 to_world(obb_orientation ? glm::mat3_cast(*obb_orientation) : glm::dmat3(1.0));
+    const lc::detail::Rotation<float> rotation{to_world[0], to_world[1], to_world[2]};
 
     for (size_t i = 0; i < size_t(w) * h; ++i) {
         if (outputs[0][i * 4 + 3] != 1.0f) continue;  // not covered
@@ -54,7 +58,8 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
         // The GPU's p is already inside (the vertex stage clamps it); it
         // must be, or the exit below is not the box's.
         if (p != lc::detail::clamp_into_box(p, clamp_min, clamp_max)) ++check.outside;
-        const glm::vec3 mirror = lc::detail::box_lookup_direction(p, ray, box_min, box_max);
+        const glm::vec3 mirror = obb_orientation ? lc::detail::obb_lookup_direction(p, ray, box_min, box_max, rotation)
+                                                 : lc::detail::box_lookup_direction(p, ray, box_min, box_max);
         // Both are the exit times a positive factor, not the same factor (the
         // GPU reflects about a normal it has not normalized): compare directions.
         const double relative = double(glm::length(glm::normalize(gpu) - glm::normalize(mirror)));

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "localcube/localcube.h"
 #include "localcube/platform.h"
 #include "support/room_scene.h"
@@ -22,7 +24,10 @@ struct MirrorCheck {
 
 // Draws `draw` (whose material's probe is the room's box probe) four times
 // with the debug output variant into `platform` (an RGBA32F one) and
-// compares every covered pixel.
-MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const lc_draw_desc& draw, const Room& room);
+// compares every covered pixel. With `obb_orientation`, the probe is instead
+// the room's box as an LC_PROXY_OBB turned by it (unit), and the mirror is
+// obb_lookup_direction (view direction and normal come in box orientation).
+MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const lc_draw_desc& draw, const Room& room,
+                                 const glm::dquat* obb_orientation = nullptr);
 
 }  // namespace lc_test

@@ -241,7 +241,12 @@ void RoomTest::expect_shader_equals_mirror(lc_material material) {
     const glm::mat4 vp = camera.view_projection();
     std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
     std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
-    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_);
+    expect_draw_equals_mirror(d, nullptr);
+    EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+}
+
+void RoomTest::expect_draw_equals_mirror(const lc_draw_desc& d, const glm::dquat* obb_orientation) {
+    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_, obb_orientation);
     ASSERT_EQ(check.error, "") << log_.errors();
     std::printf("[ measured ] %zu fragments, largest relative difference %.3g\n", check.fragments, check.max_relative);
     EXPECT_GT(check.fragments, 500u);

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "support/gl_fixture.h"
 #include "support/images.h"
 #include "support/room_scene.h"
@@ -55,6 +57,9 @@ protected:
     // direction equals the C++ mirror's within 1e-5 relative on every
     // fragment. Needs an RGBA32F platform (color_format_).
     void expect_shader_equals_mirror(lc_material material);
+    // The same check of any draw in the room (see check_against_mirror for
+    // `obb_orientation`).
+    void expect_draw_equals_mirror(const lc_draw_desc& draw, const glm::dquat* obb_orientation);
 
     static constexpr double kMaxMean = 1.0, kMaxP99 = 16.0, kPixelThreshold = 24.0, kControlRatio = 5.0;
 
