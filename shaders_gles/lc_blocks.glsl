@@ -9,6 +9,7 @@
 #ifdef LC_VERTEX_STAGE
 layout(std140) uniform LcObject {
     mat4 model_view_projection;
+    mat4 model_to_blend;         // the draw's blend space (LC_BLEND): world - origin, over a scale
     mat4 model_to_camera;        // camera at the origin, the environment probe's orientation (world but for OBB)
     mat4 model_to_probe;         // the environment probe's space
     mat3 normal_matrix;          // inverse transpose of the model's upper 3x3, oriented as model_to_camera
@@ -61,4 +62,27 @@ layout(std140) uniform LcShadowMap {
     mat4 model_to_light_clip;    // the shadow map's clip space
     vec2 texel;                  // 1 / size
 } lc_shadow_map;
+#endif
+
+#if defined(LC_BLEND) && defined(LC_FRAGMENT_STAGE)
+// One blended probe: its proxy in its own probe space, and its influence
+// volume, both reached from the blend-space point by a scale and an offset
+// (lc_blend.glsl; BlendSlotStd140 in uniform_blocks.h).
+struct lc_blend_slot {
+    lc_proxy proxy;
+    vec3 probe_offset;           // probe-space point = blend point * probe_scale + probe_offset
+    float probe_scale;
+    vec3 influence_offset;       // influence point = blend point * influence_scale + influence_offset
+    float influence_scale;
+    vec3 half_extent;            // the influence box's faces, in influence units
+    float sphere;                // 1: the influence is the sphere of radius 1
+    vec3 inv_blend_low;          // 1 / blend distance of the -x, -y, -z faces (a sphere: .x)
+    float interior;              // 1: its share of the leftover weight goes back to the probes
+    vec3 inv_blend_high;         // ... of the +x, +y, +z faces
+    float lod;                   // this probe's LOD for the material's roughness
+};
+layout(std140) uniform LcBlend {
+    lc_blend_slot slot[4];       // in blend order (priority); the variant reads LC_BLEND_COUNT of them
+    float fallback;              // 1: u_environment holds the fallback; 0: the base colour takes the leftover
+} lc_blend;
 #endif

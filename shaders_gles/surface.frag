@@ -5,7 +5,8 @@
 // refraction (mixed with the reflection by Fresnel under LC_FRESNEL; the
 // reflection alone on total internal reflection). Under a local proxy
 // (LC_LOCAL_PROXY, lc_proxy.glsl) every environment lookup is corrected
-// against the probe's proxy shape; the
+// against the probe's proxy shape; under LC_BLEND several probes are, each
+// against its own box, and blended by their influences (lc_blend.glsl); the
 // visibility is the darker of the cubemap shadow (LC_CUBEMAP_SHADOW) and the
 // shadow map (LC_SHADOW_MAP), 1 without either.
 
@@ -31,6 +32,22 @@ in vec3 v_reflection_lookup;         // corrected at the vertices, interpolated
 #ifdef LC_REFRACTION
 in vec3 v_refraction_lookup;
 #endif
+#endif
+
+#ifdef LC_BLEND
+// The blended probes' cubemaps, in blend order (lc_blend.glsl); u_environment
+// is the fallback.
+uniform samplerCube u_blend_probe_0;
+#if LC_BLEND_COUNT > 1
+uniform samplerCube u_blend_probe_1;
+#endif
+#if LC_BLEND_COUNT > 2
+uniform samplerCube u_blend_probe_2;
+#endif
+#if LC_BLEND_COUNT > 3
+uniform samplerCube u_blend_probe_3;
+#endif
+in vec3 v_blend_position;
 #endif
 
 #ifdef LC_CUBEMAP_SHADOW
@@ -88,13 +105,65 @@ vec3 lc_transmission_lookup(vec3 leaving, bool refracts) {
 }
 #endif
 
-vec3 lc_sample_environment(vec3 lookup) {
+vec3 lc_sample(samplerCube cubemap, vec3 lookup, float lod) {
 #ifdef LC_ROUGHNESS
-    return textureLod(u_environment, lookup, lc_environment.lod).rgb;
+    return textureLod(cubemap, lookup, lod).rgb;
 #else
-    return texture(u_environment, lookup).rgb;
+    return texture(cubemap, lookup).rgb;
 #endif
 }
+
+vec3 lc_sample_environment(vec3 lookup) {
+    return lc_sample(u_environment, lookup, lc_environment.lod);
+}
+
+#ifdef LC_BLEND
+// The pixel's blend, found once in main(): the probes' weights, the
+// fallback's, and what the fallback shows (its cubemap, or the base colour).
+vec4 lc_probe_weights;
+float lc_fallback_weight;
+vec3 lc_fallback_color;
+
+vec3 lc_blend_sample(samplerCube cubemap, lc_blend_slot s, vec3 ray) {
+    return lc_sample(cubemap, lc_blend_lookup(s, v_blend_position, ray), s.lod);
+}
+
+// What the blended probes show along a ray: each corrected against its own
+// box and weighted; the fallback is looked up uncorrected.
+vec3 lc_blended_environment(vec3 ray) {
+    vec3 sum = lc_probe_weights[0] * lc_blend_sample(u_blend_probe_0, lc_blend.slot[0], ray);
+#if LC_BLEND_COUNT > 1
+    sum += lc_probe_weights[1] * lc_blend_sample(u_blend_probe_1, lc_blend.slot[1], ray);
+#endif
+#if LC_BLEND_COUNT > 2
+    sum += lc_probe_weights[2] * lc_blend_sample(u_blend_probe_2, lc_blend.slot[2], ray);
+#endif
+#if LC_BLEND_COUNT > 3
+    sum += lc_probe_weights[3] * lc_blend_sample(u_blend_probe_3, lc_blend.slot[3], ray);
+#endif
+    vec3 fallback = lc_blend.fallback > 0.5 ? lc_sample_environment(ray) : lc_fallback_color;
+    return sum + lc_fallback_weight * fallback;
+}
+#endif
+
+// The environment along the reflected ray, and along the ray that leaves
+// into the probe (refracted, or reflected on total internal reflection).
+vec3 lc_reflection_color(vec3 reflected) {
+#ifdef LC_BLEND
+    return lc_blended_environment(reflected);
+#else
+    return lc_sample_environment(lc_reflection_lookup(reflected));
+#endif
+}
+#ifdef LC_REFRACTION
+vec3 lc_transmission_color(vec3 leaving, bool refracts) {
+#ifdef LC_BLEND
+    return lc_blended_environment(leaving);
+#else
+    return lc_sample_environment(lc_transmission_lookup(leaving, refracts));
+#endif
+}
+#endif
 #endif
 
 #ifdef LC_CUBEMAP_SHADOW
@@ -182,6 +251,10 @@ void main() {
 #endif
     vec3 color = base;
 #ifdef LC_ENVIRONMENT
+#ifdef LC_BLEND
+    lc_fallback_weight = lc_blend_weights(v_blend_position, lc_probe_weights);
+    lc_fallback_color = base;
+#endif
 #ifdef LC_REFRACTION
     vec3 d = normalize(v_view_direction);  // refract() and Fresnel take unit vectors
 #else
@@ -193,15 +266,15 @@ void main() {
     vec3 refracted;
     bool refracts = lc_refract(d, n, front ? 1.0 / lc_environment.ior : lc_environment.ior, refracted);
     if (refracts) first_ray = refracted;  // else total internal reflection: the reflection
-    vec3 environment = lc_sample_environment(lc_transmission_lookup(first_ray, refracts));
+    vec3 environment = lc_transmission_color(first_ray, refracts);
 #ifdef LC_FRESNEL
     if (refracts) {
         float f = lc_schlick_fresnel(dot(-d, n), lc_environment.ior);
-        environment = mix(environment, lc_sample_environment(lc_reflection_lookup(reflected)), f);
+        environment = mix(environment, lc_reflection_color(reflected), f);
     }
 #endif
 #else
-    vec3 environment = lc_sample_environment(lc_reflection_lookup(reflected));
+    vec3 environment = lc_reflection_color(reflected);
 #endif
     color = mix(base, environment, lc_environment.reflectivity);
 #ifdef LC_DEBUG_OUTPUT

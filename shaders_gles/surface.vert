@@ -21,6 +21,9 @@ out vec3 v_normal;
 #if defined(LC_LOCAL_PROXY) && !defined(LC_PER_VERTEX)
 out vec3 v_shading_position;           // environment probe space, inside the proxy
 #endif
+#ifdef LC_BLEND
+out vec3 v_blend_position;             // the draw's blend space (every blended probe is reached from it)
+#endif
 #ifdef LC_PER_VERTEX
 // The correction done here, once per vertex, and interpolated: the fragment
 // stage then only samples. Whether the camera sees a vertex's front is
@@ -55,6 +58,9 @@ void main() {
     // interpolated from its clamped corners, not at its own clamped points.)
     v_shading_position =
         lc_proxy_shaded_point((lc_object.model_to_probe * vec4(a_position, 1.0)).xyz, lc_environment.proxy);
+#endif
+#ifdef LC_BLEND
+    v_blend_position = (lc_object.model_to_blend * vec4(a_position, 1.0)).xyz;
 #endif
 #ifdef LC_PER_VERTEX
     {

@@ -558,6 +558,47 @@ typedef enum lc_proxy {
     LC_PROXY_FORCE_32BIT = 0x7FFFFFFF
 } lc_proxy;
 
+/* Where a probe's reflections apply, for blending several probes per pixel
+ * (lc_material.blending). Its shape is separate from the proxy: the proxy
+ * says where the captured surfaces are, the influence where the probe should
+ * be used, with a fall-off inside its boundary so that neighbouring probes
+ * hand over smoothly. */
+typedef enum lc_influence_shape {
+    LC_INFLUENCE_NONE = 0, /* zero: the probe takes no part in blending */
+    /* The box [box_min, box_max] of lc_influence, axis-aligned, world space. */
+    LC_INFLUENCE_BOX,
+    /* The sphere (sphere_center, sphere_radius) of lc_influence, world space. */
+    LC_INFLUENCE_SPHERE,
+    LC_INFLUENCE_COUNT,
+    LC_INFLUENCE_FORCE_32BIT = 0x7FFFFFFF
+} lc_influence_shape;
+
+/* Most probes one draw blends (LC_BLENDING_INFLUENCES). */
+#define LC_MAX_BLENDED_PROBES 4
+
+typedef struct lc_influence {
+    lc_influence_shape shape; /* 0 = LC_INFLUENCE_NONE */
+    float box_min[3];         /* with LC_INFLUENCE_BOX: world space; min < max on every axis */
+    float box_max[3];
+    float sphere_center[3]; /* with LC_INFLUENCE_SPHERE: world space */
+    float sphere_radius;    /*   > 0 */
+    /* World units >= 0, measured inward from each face of the box, in the
+     * order -x, +x, -y, +y, -z, +z (the sphere uses [0], inward from its
+     * surface): across that distance the probe's weight rises smoothly
+     * (smoothstep) from 0 on the face to 1. 0 = a hard edge. Blend distances
+     * of opposite faces may not add up to more than the box's extent. */
+    float blend_distance[6];
+    /* Where influences overlap, probes take their weight in order of
+     * priority, highest first (equal priorities: the smaller volume first):
+     * probe k gets w_k * (1 - the weight taken before it). Any integer. */
+    int priority;
+    /* Zero: the weight no probe takes at a pixel goes to the draw's fallback
+     * (lc_material.environment, e.g. the sky). Non-zero: this probe is inside
+     * a closed space, and its share of that leftover goes back to the probes
+     * instead, so no sky leaks into the room. */
+    int interior;
+} lc_influence;
+
 /* A probe: a cubemap, where it was captured, and what it shows. */
 typedef struct lc_probe_desc {
     lc_cubemap cubemap; /* required */
@@ -571,6 +612,10 @@ typedef struct lc_probe_desc {
      * is the identity (no turn). Other proxies ignore it, but it must be
      * finite. */
     float orientation[4];
+    /* Where the probe applies when draws blend probes; zero = nowhere (it is
+     * read only by draws that name it as their environment). Only an
+     * LC_PROXY_BOX probe may have one (for now). */
+    lc_influence influence;
 } lc_probe_desc;
 
 /* Registers a probe. Validation: every value finite, the box's and the
@@ -791,7 +836,7 @@ LC_API lc_result lc_light_shadow_map_texture(lc_context* ctx, lc_light light, ui
 /* ------------------------------------------------------------------------ */
 
 /* Most texture units one draw binds (units 0 .. LC_MAX_TEXTURE_UNITS-1). */
-#define LC_MAX_TEXTURE_UNITS 4
+#define LC_MAX_TEXTURE_UNITS 8
 
 /* Whether reflection is mixed into refraction by the Fresnel term. */
 typedef enum lc_fresnel {
@@ -806,6 +851,27 @@ typedef enum lc_fresnel {
 
 /* Where a box probe's lookups are corrected: the speed/accuracy knob of
  * local correction. */
+/* Which probes a draw's environment term reads. */
+typedef enum lc_blending {
+    /* Zero: lc_material.environment alone, wherever the draw is. */
+    LC_BLENDING_NONE = 0,
+    /* Up to LC_MAX_BLENDED_PROBES probes blended per pixel by their
+     * influence volumes (lc_influence), with lc_material.environment as the
+     * fallback that takes the weight they leave (an LC_PROXY_INFINITE probe,
+     * e.g. the sky, or {0}: the base colour takes it). Which probes: those
+     * of lc_draw_desc.blend_probes, or if that is all zero, the registered
+     * probes whose influence the draw's world bounds (the mesh's bounding
+     * sphere under the model matrix) touch, by priority; past
+     * LC_MAX_BLENDED_PROBES the lowest are left out (a warning names them,
+     * once per draw that drops one). A draw that touches no influence reads
+     * the fallback alone; one that lies where a single probe has full weight
+     * reads that probe alone, with no blending code. Per-fragment correction
+     * only; host geometry needs blend_probes (it has no bounds). */
+    LC_BLENDING_INFLUENCES,
+    LC_BLENDING_COUNT,
+    LC_BLENDING_FORCE_32BIT = 0x7FFFFFFF
+} lc_blending;
+
 typedef enum lc_correction {
     /* Zero: every fragment intersects its own ray with the box. Exact up to
      * the cubemap's resolution. */
@@ -846,6 +912,8 @@ typedef struct lc_material {
     float transparency;       /* 0..1; alpha written = 1 - transparency (what a bake stores
                                 as the scene's transparency); zero = opaque, alpha 1 */
     lc_correction correction; /* with a box probe: 0 = per fragment */
+    lc_blending blending;     /* 0 = environment alone; LC_BLENDING_INFLUENCES: blended probes,
+                                environment the fallback */
 } lc_material;
 
 /* Vertex attribute locations of a host's own vertex array (see lc_draw_desc). */
@@ -892,6 +960,10 @@ typedef struct lc_draw_desc {
     lc_light light;            /* {0} = unlit: the base colour as it is; else lit (see lc_light_desc) */
     float ambient[3];          /* with a light: ambient light, linear RGB >= 0 */
     uint32_t shadows;          /* lc_shadow_flags; 0 = every shadow the light casts */
+    /* With LC_BLENDING_INFLUENCES: the probes to blend, instead of those the
+     * draw's bounds find; each must have an influence, none twice; unused
+     * entries {0}. All {0} = found from the bounds. */
+    lc_probe blend_probes[LC_MAX_BLENDED_PROBES];
 } lc_draw_desc;
 
 /* Draws into the currently bound draw framebuffer, with the host's viewport,
@@ -911,14 +983,20 @@ typedef struct lc_draw_desc {
  * leaves the box is shaded, inside the box too, at points interpolated from
  * its clamped corners (a floor larger than the box, as 2 triangles, looks
  * squeezed into it): cut such geometry at the box's faces, or into cells.
+ * A blending draw (LC_BLENDING_INFLUENCES) clamps per fragment instead, into
+ * each blended probe's box, so its triangles may be of any size.
  * Errors: LC_ERROR_INVALID_ARGUMENT (desc NULL, NaN in a matrix or colour,
  * a material value out of its range, zero view_projection, both or neither
- * of mesh and host geometry), LC_ERROR_INVALID_HANDLE (mesh, light, probe or its
- * cubemap, texture), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST (also for an
- * imported cubemap not yet set again after a loss).
- * GL state touched: program, vertex array, textures (units 0 environment,
- * 1 base texture, 2 shadow probe's cubemap, 3 shadow map), raster, uniform
- * buffers; none of it restored between lc_begin() and lc_end(). */
+ * of mesh and host geometry; blending: a fallback that is not
+ * LC_PROXY_INFINITE, a blend_probes entry without an influence or named
+ * twice, host geometry without blend_probes), LC_ERROR_INVALID_HANDLE (mesh,
+ * light, probe or its cubemap, texture, a blend_probes entry), LC_ERROR_SHADER,
+ * LC_ERROR_CONTEXT_LOST (also for an imported cubemap not yet set again after
+ * a loss).
+ * GL state touched: program, vertex array, textures (units 0 environment or
+ * fallback, 1 base texture, 2 shadow probe's cubemap, 3 shadow map, 4-7 the
+ * blended probes), raster, uniform buffers; none of it restored between
+ * lc_begin() and lc_end(). */
 LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
 
 /* One save and restore of the host's state for many draws. lc_begin() saves

@@ -1,5 +1,6 @@
 // lc_probe_*: a cubemap, its capture point and its proxy volume, checked.
 #include <cmath>
+#include <string>
 
 #include "core/context.h"
 #include "math/finite.h"
@@ -10,6 +11,46 @@ namespace lc::detail {
 namespace {
 
 bool finite3(const float* v) { return finite(v, 3); }
+
+// Checks the influence of `d` (a probe whose proxy is sound) and writes it
+// into `out`; an empty string when sound, else why not.
+std::string read_influence(const lc_probe_desc& d, Influence* out) {
+    const lc_influence& in = d.influence;
+    if (unsigned(in.shape) >= LC_INFLUENCE_COUNT) return "influence.shape is unknown";
+    // Every value finite, whatever the shape, as for the proxy's fields.
+    if (!finite3(in.box_min) || !finite3(in.box_max) || !finite3(in.sphere_center) || !std::isfinite(in.sphere_radius))
+        return "influence holds NaN or inf";
+    for (float b : in.blend_distance)
+        if (!(b >= 0.0f) || !std::isfinite(b)) return "influence.blend_distance is negative, NaN or inf";
+    Influence r;
+    r.shape = in.shape;
+    r.box_min = glm::dvec3(in.box_min[0], in.box_min[1], in.box_min[2]);
+    r.box_max = glm::dvec3(in.box_max[0], in.box_max[1], in.box_max[2]);
+    r.sphere_center = glm::dvec3(in.sphere_center[0], in.sphere_center[1], in.sphere_center[2]);
+    r.sphere_radius = in.sphere_radius;
+    for (int face = 0; face < 6; ++face) r.blend_distance[face] = in.blend_distance[face];
+    r.priority = in.priority;
+    r.interior = in.interior != 0;
+    if (r.shape == LC_INFLUENCE_NONE) {
+        *out = Influence{};
+        return {};
+    }
+    if (d.proxy != LC_PROXY_BOX) return "an influence needs an LC_PROXY_BOX probe (other proxies cannot blend yet)";
+    if (r.shape == LC_INFLUENCE_BOX) {
+        const glm::dvec3 extent = r.box_max - r.box_min;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (!(extent[axis] > 0.0)) return "influence.box_min is not below influence.box_max on every axis";
+            if (r.blend_distance[2 * axis] + r.blend_distance[2 * axis + 1] > extent[axis])
+                return "influence.blend_distance of two opposite faces add up to more than the box";
+        }
+    } else if (!(r.sphere_radius > 0.0)) {
+        return "influence.sphere_radius is not above 0";
+    } else if (r.blend_distance[0] > r.sphere_radius) {
+        return "influence.blend_distance[0] is larger than the sphere";
+    }
+    *out = r;
+    return {};
+}
 
 // Checks `d` and, if it is sound, writes it into `probe`.
 lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* call, Probe* probe) {
@@ -40,6 +81,8 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
     probe->box_min = box_min;
     probe->box_max = box_max;
     probe->orientation = obb_orientation(d.orientation);  // all zero: the identity; read by LC_PROXY_OBB only
+    const std::string influence_why = read_influence(d, &probe->influence);
+    if (!influence_why.empty()) return fail(influence_why.c_str());
     return LC_OK;
 }
 

@@ -28,6 +28,8 @@ struct lc_context {
     lc::detail::HandlePool<lc::detail::Probe> probes;
     lc::detail::HandlePool<lc::detail::Light> lights;
     lc::detail::ProgramCache programs;
+    // A blending draw that had to leave probes out warns once per context.
+    mutable bool warned_dropped_blend_probes = false;
 
     // Each pool's generations start at their own seed (see handle_pool.h).
     explicit lc_context(uint16_t (*seed)(const void* context, uint32_t type_tag))

@@ -67,6 +67,12 @@ public:
             if (slot.object) fn(*slot.object);
     }
 
+    template <typename Fn>
+    void for_each(Fn&& fn) const {
+        for (const Slot& slot : slots_)
+            if (slot.object) fn(*slot.object);
+    }
+
     uint32_t live_count() const { return uint32_t(slots_.size() - free_.size()); }
 
 private:

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,6 +15,7 @@
 #include "gl/gl_formats.h"
 #include "math/finite.h"
 #include "math/probe_space.h"
+#include "render/probe_blending.h"
 #include "render/proxy_shapes.h"
 #include "shaders/uniform_blocks.h"
 
@@ -38,6 +41,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
         return fail("material.ior is neither 0 nor in [0.25, 4]");
     if (unsigned(m.fresnel) >= LC_FRESNEL_COUNT) return fail("material.fresnel is unknown");
     if (unsigned(m.correction) >= LC_CORRECTION_COUNT) return fail("material.correction is unknown");
+    if (unsigned(m.blending) >= LC_BLENDING_COUNT) return fail("material.blending is unknown");
     const lc_host_geometry& g = d.host_geometry;
     if ((d.mesh.id != 0) == (g.vertex_array != 0)) return fail("give exactly one of mesh and host_geometry");
     if (g.vertex_array) {
@@ -97,6 +101,7 @@ struct DrawSpaces {
     glm::dmat4 model{1.0};
     glm::dvec3 camera{0.0};
     ProbeSpace environment;  // the environment probe's (identity without one)
+    BlendSpace blend;        // the blended probes' (LC_BLEND)
     // World to the environment probe's orientation: the identity but for an
     // oriented box, whose lookups take the view ray in the box's frame (the
     // ray turned with the point; the lookup is turned back in the shader).
@@ -107,6 +112,8 @@ struct DrawSpaces {
 LcObjectBlock object_block(const ResolvedDraw& d, const DrawSpaces& s) {
     LcObjectBlock b{};
     copy_mat4(b.model_view_projection, glm::dmat4(glm::make_mat4(d.desc.view_projection)) * s.model);
+    copy_mat4(b.model_to_blend, glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / s.blend.scale)) *
+                                    glm::translate(glm::dmat4(1.0), -s.blend.origin) * s.model);
     const glm::dmat3 orient = s.world_to_probe_orientation();
     copy_mat4(b.model_to_camera, glm::dmat4(orient) * glm::translate(glm::dmat4(1.0), -s.camera) * s.model);
     copy_mat4(b.model_to_probe, s.environment.world_to_probe * s.model);
@@ -122,14 +129,45 @@ LcMaterialBlock material_block(const ResolvedDraw& d) {
     return b;
 }
 
+// The LOD the material's roughness reads a cubemap at.
+float roughness_lod(const lc_material& m, const Cubemap& cubemap) {
+    return m.roughness * float(cubemap.mip_levels - 1);
+}
+
 LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s) {
     const lc_material& m = d.desc.material;
     LcEnvironmentBlock b{};
-    proxy_shape(d.probe->proxy).set_block(s.environment, &b.proxy);
+    // A blending draw without a fallback has no probe here: the zero block.
+    if (d.probe) proxy_shape(d.probe->proxy).set_block(s.environment, &b.proxy);
     b.reflectivity = m.reflectivity;
-    b.lod = m.roughness * float(d.cubemap->mip_levels - 1);
+    b.lod = d.cubemap ? roughness_lod(m, *d.cubemap) : 0.0f;
     b.ior = m.ior;
     b.debug_output = d.options.debug_output;
+    return b;
+}
+
+LcBlendBlock blend_block(const ResolvedDraw& d, const DrawSpaces& s) {
+    LcBlendBlock b{};
+    for (int k = 0; k < d.blend_count; ++k) {
+        const Probe& probe = *d.blend_probes[k];
+        const ProxyShape& shape = proxy_shape(probe.proxy);
+        const ProbeSpace space = shape.space(probe);
+        BlendSlotStd140& slot = b.slot[k];
+        shape.set_block(space, &slot.proxy);
+        // probe point = (world - capture) / extent, world = blend * scale + origin.
+        copy3(slot.probe_offset, (s.blend.origin - space.capture) / space.largest_half_extent);
+        slot.probe_scale = float(s.blend.scale / space.largest_half_extent);
+        const InfluenceFrame f = influence_frame(probe.influence, s.blend);
+        copy3(slot.influence_offset, f.offset);
+        slot.influence_scale = float(f.scale);
+        copy3(slot.half_extent, f.half_extent);
+        slot.sphere = f.sphere ? 1.0f : 0.0f;
+        copy3(slot.inv_blend_low, f.inv_blend_low);
+        slot.interior = f.interior ? 1.0f : 0.0f;
+        copy3(slot.inv_blend_high, f.inv_blend_high);
+        slot.lod = roughness_lod(d.desc.material, *d.blend_cubemaps[k]);
+    }
+    b.fallback = d.probe ? 1.0f : 0.0f;
     return b;
 }
 
@@ -190,6 +228,79 @@ lc_draw_desc draw_desc_defaults(const lc_draw_desc& desc) {
 
 namespace {
 
+// The world-space bounding sphere of a mesh draw.
+WorldSphere draw_bounds(const ResolvedDraw& d) {
+    const glm::dmat4 model = model_matrix(d);
+    WorldSphere s;
+    s.centre = glm::dvec3(model * glm::dvec4(glm::dvec3(d.mesh->bound_centre), 1.0));
+    double stretch = 0.0;  // the model's largest scale, so the sphere stays around every vertex
+    for (int column = 0; column < 3; ++column) stretch = glm::max(stretch, glm::length(glm::dvec3(model[column])));
+    s.radius = double(d.mesh->bound_radius) * stretch;
+    return s;
+}
+
+// LC_BLENDING_INFLUENCES: which probes the draw reads, into `r` (whose
+// `probe` is the material's environment, the fallback, on entry).
+lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out) {
+    ResolvedDraw& r = *out;
+    const lc_draw_desc& d = r.desc;
+    auto fail = [&](lc_result error, const char* why) {
+        if (!quiet) ctx->log.error("lc_draw: %s", why);
+        return error;
+    };
+    if (r.probe && r.probe->proxy != LC_PROXY_INFINITE)
+        return fail(LC_ERROR_INVALID_ARGUMENT,
+                    "material.environment, the fallback of a blending draw, is not an LC_PROXY_INFINITE probe");
+    std::vector<const Probe*> candidates;
+    for (int k = 0; k < LC_MAX_BLENDED_PROBES; ++k) {
+        if (!d.blend_probes[k].id) continue;
+        const Probe* p = find(ctx, ctx->probes, d.blend_probes[k].id, quiet, "lc_draw (blend_probes)", "probe");
+        if (!p) return LC_ERROR_INVALID_HANDLE;
+        if (p->influence.shape == LC_INFLUENCE_NONE)
+            return fail(LC_ERROR_INVALID_ARGUMENT, "a probe of blend_probes has no influence");
+        for (const Probe* earlier : candidates)
+            if (earlier == p) return fail(LC_ERROR_INVALID_ARGUMENT, "blend_probes names a probe twice");
+        candidates.push_back(p);
+    }
+    const bool listed = !candidates.empty();
+    if (!listed) {
+        if (!r.mesh) return fail(LC_ERROR_INVALID_ARGUMENT, "blending host_geometry needs blend_probes (no bounds)");
+        ctx->probes.for_each([&](const Probe& p) {
+            if (p.influence.shape != LC_INFLUENCE_NONE) candidates.push_back(&p);
+        });
+    }
+    WorldSphere bounds;
+    if (r.mesh) bounds = draw_bounds(r);
+    const BlendSelection selection = select_blend_probes(candidates, r.mesh ? &bounds : nullptr);
+    if (!selection.dropped.empty() && !quiet && !ctx->warned_dropped_blend_probes) {
+        ctx->warned_dropped_blend_probes = true;
+        std::string names;
+        for (const Probe* p : selection.dropped) names += (names.empty() ? "'" : ", '") + p->label + "'";
+        ctx->log.warning(
+            "lc_draw: more than %d probes reach the draw; left out (lowest priority): %s "
+            "(logged once per context)",
+            LC_MAX_BLENDED_PROBES, names.c_str());
+    }
+    lc_result error = LC_OK;
+    if (selection.single || selection.probes.empty()) {
+        // One probe with full weight wherever the draw is, or none: no blending.
+        if (selection.single) {
+            r.probe = selection.probes[0];
+            if (!(r.cubemap = probe_cubemap(ctx, *r.probe, quiet, "lc_draw (a blended probe's cubemap)", &error)))
+                return error;
+        }
+        return LC_OK;
+    }
+    r.blend_count = int(selection.probes.size());
+    for (int k = 0; k < r.blend_count; ++k) {
+        r.blend_probes[k] = selection.probes[k];
+        if (!(r.blend_cubemaps[k] =
+                  probe_cubemap(ctx, *r.blend_probes[k], quiet, "lc_draw (a blended probe's cubemap)", &error)))
+            return error;
+    }
+    return LC_OK;
+}
+
 // The objects a checked desc names that its draw uses, into `r`. `quiet`
 // (variant_for) logs nothing.
 lc_result resolve_objects(const lc_context* ctx, bool quiet, ResolvedDraw* out) {
@@ -211,6 +322,8 @@ lc_result resolve_objects(const lc_context* ctx, bool quiet, ResolvedDraw* out) 
         if (!(r.cubemap = probe_cubemap(ctx, *r.probe, quiet, "lc_draw (the environment probe's cubemap)", &error)))
             return error;
     }
+    if (m.blending == LC_BLENDING_INFLUENCES && m.reflectivity != 0.0f)
+        if (lc_result e = resolve_blending(ctx, quiet, &r)) return e;
     const Light* light = r.light;
     if (light && light->shadow_probe && !(d.shadows & LC_SHADOWS_NO_CUBEMAP)) {
         r.shadow_probe =
@@ -258,11 +371,16 @@ VariantKey variant_key(const ResolvedDraw& d) {
             if (d.light->shadow_map_taps == 16) key |= kVariantPcf16;
         }
     }
-    if (!d.probe) return key;
+    if (!d.probe && !d.blend_count) return key;
     key |= kVariantEnvironment;
     if (m.ior != 0.0f) key |= kVariantRefraction;
     if (m.ior != 0.0f && m.fresnel == LC_FRESNEL_SCHLICK) key |= kVariantFresnel;
     if (m.roughness > 0.0f) key |= kVariantRoughness;
+    if (d.blend_count) {
+        constexpr VariantKey kCountBits[LC_MAX_BLENDED_PROBES] = {0, kVariantBlendTwo, kVariantBlendThree,
+                                                                  kVariantBlendFour};
+        return key | kVariantBlend | kCountBits[d.blend_count - 1];  // each probe corrected per fragment
+    }
     if (const VariantKey proxy_bit = proxy_shape(d.probe->proxy).variant_bit) {
         key |= proxy_bit;
         if (m.correction == LC_CORRECTION_PER_VERTEX) key |= kVariantPerVertex;
@@ -272,7 +390,8 @@ VariantKey variant_key(const ResolvedDraw& d) {
 
 lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     const GlApi& gl = ctx->gl;
-    const int units = (key & kVariantShadowMap)       ? kShadowMapUnit + 1
+    const int units = d.blend_count                   ? kBlendUnit0 + d.blend_count
+                      : (key & kVariantShadowMap)     ? kShadowMapUnit + 1
                       : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
                                                       : kBaseTextureUnit + 1;
     auto saved = ctx->guard("lc_draw", kPassStateGroups, units, lc_context::kGuardSkippedInPass);
@@ -283,15 +402,20 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     spaces.model = model_matrix(d);
     spaces.camera = glm::dvec3(d.desc.camera_position[0], d.desc.camera_position[1], d.desc.camera_position[2]);
     if (d.probe) spaces.environment = proxy_shape(d.probe->proxy).space(*d.probe);
+    if (d.blend_count)
+        spaces.blend = blend_space(std::vector<const Probe*>(d.blend_probes, d.blend_probes + d.blend_count));
 
     gl.UseProgram(program->program);
     UniformBuffers& blocks = ctx->programs.uniform_buffers;
     blocks.upload(gl, kBlockObject, object_block(d, spaces));
     blocks.upload(gl, kBlockMaterial, material_block(d));
     if (d.base_texture) bind_texture(gl, kBaseTextureUnit, GL_TEXTURE_2D, d.base_texture->texture);
-    if (d.probe) {
-        bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, d.cubemap->texture);
-        blocks.upload(gl, kBlockEnvironment, environment_block(d, spaces));
+    if (d.probe) bind_texture(gl, kEnvironmentUnit, GL_TEXTURE_CUBE_MAP, d.cubemap->texture);
+    if (d.probe || d.blend_count) blocks.upload(gl, kBlockEnvironment, environment_block(d, spaces));
+    if (d.blend_count) {
+        for (int k = 0; k < d.blend_count; ++k)
+            bind_texture(gl, kBlendUnit0 + k, GL_TEXTURE_CUBE_MAP, d.blend_cubemaps[k]->texture);
+        blocks.upload(gl, kBlockBlend, blend_block(d, spaces));
     }
     if (d.light) blocks.upload(gl, kBlockLight, light_block(d, spaces));
     if (d.shadow_probe) {

@@ -35,9 +35,15 @@ struct ResolvedDraw {
     const Mesh* mesh = nullptr;  // null: desc.host_geometry
     const Texture* base_texture = nullptr;
     const Light* light = nullptr;  // null: unlit
-    // The environment term (an environment probe and reflectivity > 0).
+    // The environment term (an environment probe and reflectivity > 0). A
+    // blending draw that reads one probe alone has it here; one that blends
+    // has its fallback here (null: none).
     const Probe* probe = nullptr;
     const Cubemap* cubemap = nullptr;
+    // LC_BLENDING_INFLUENCES with blending: the probes in blend order.
+    int blend_count = 0;
+    const Probe* blend_probes[LC_MAX_BLENDED_PROBES] = {};
+    const Cubemap* blend_cubemaps[LC_MAX_BLENDED_PROBES] = {};
     // The light's shadows the draw uses (desc.shadows may leave them out).
     const Probe* shadow_probe = nullptr;  // cubemap shadows
     const Cubemap* shadow_cubemap = nullptr;

@@ -10,6 +10,18 @@
 
 namespace lc::detail {
 
+// Where a probe applies when draws blend probes (lc_influence), world
+// space, in double.
+struct Influence {
+    lc_influence_shape shape = LC_INFLUENCE_NONE;
+    glm::dvec3 box_min{0.0}, box_max{0.0};  // LC_INFLUENCE_BOX
+    glm::dvec3 sphere_center{0.0};          // LC_INFLUENCE_SPHERE
+    double sphere_radius = 0.0;
+    double blend_distance[6] = {};  // -x, +x, -y, +y, -z, +z (the sphere: [0])
+    int priority = 0;
+    bool interior = false;
+};
+
 // A probe holds no GL object: its cubemap does. Positions are kept in
 // double so probe-space transforms stay exact far from the origin.
 struct Probe {
@@ -18,6 +30,7 @@ struct Probe {
     lc_proxy proxy = LC_PROXY_INFINITE;
     glm::dvec3 position{0.0}, box_min{0.0}, box_max{0.0};
     glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // unit; what LC_PROXY_OBB turns the box by
+    Influence influence;
 
     void destroy_gl(const GlApi&) {}  // nothing of its own in GL
 };

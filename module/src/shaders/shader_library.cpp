@@ -33,6 +33,16 @@ const VariantFeature kVariantFeatures[] = {
     {kVariantPcf16,         "LC_PCF16",          "pcf16",      kVariantShadowMap,   kVariantPcf4,  false, true,  0},
     {kVariantShadowLodPerVertex, "LC_SHADOW_LOD_PER_VERTEX", "lodpervertex", kVariantCubemapShadow, 0,
                                                                                                    true,  true,  0},
+    // Blending corrects each probe's lookups itself (per fragment): no proxy
+    // bit of the single-probe path with it, so no per-vertex or debug output.
+    {kVariantBlend,         "LC_BLEND",          "blend",      kVariantEnvironment, kVariantLocalProxies,
+                                                                                                   true,  true,  0},
+    {kVariantBlendTwo,      "LC_BLEND_TWO",      "x2",         kVariantBlend,       kVariantBlendThree | kVariantBlendFour,
+                                                                                                   false, true,  0},
+    {kVariantBlendThree,    "LC_BLEND_THREE",    "x3",         kVariantBlend,       kVariantBlendTwo | kVariantBlendFour,
+                                                                                                   false, true,  0},
+    {kVariantBlendFour,     "LC_BLEND_FOUR",     "x4",         kVariantBlend,       kVariantBlendTwo | kVariantBlendThree,
+                                                                                                   false, true,  0},
 };
 // clang-format on
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));
@@ -48,8 +58,9 @@ VariantKey known_bits() {
 // The files each stage is made of, in order: shared functions, then the stage.
 const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",          "lc_normal.glsl",
                                     "lc_blocks.glsl",           "lc_cubemap_shadow.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",          "lc_normal.glsl",
-                                      "lc_blocks.glsl",           "lc_cubemap_shadow.glsl", "surface.frag"};
+const char* const kFragmentFiles[] = {
+    "lc_local_correction.glsl", "lc_proxy.glsl", "lc_normal.glsl", "lc_blocks.glsl", "lc_blend.glsl",
+    "lc_cubemap_shadow.glsl",   "surface.frag"};
 
 }  // namespace
 

@@ -40,11 +40,18 @@ enum VariantBit : VariantKey {
     kVariantPerVertex = 1u << 12,           // correct the lookups per vertex and interpolate them
     kVariantShadowLodPerVertex = 1u << 13,  // the cubemap shadow's blur LOD per vertex, interpolated
     kVariantLocalObb = 1u << 14,            // correct every lookup against the probe's oriented box
+    kVariantBlend = 1u << 16,               // blend probes by their influences (one alone: with the fallback)
+    kVariantBlendTwo = 1u << 17,            // ... two of them
+    kVariantBlendThree = 1u << 18,          // ... three
+    kVariantBlendFour = 1u << 19,           // ... four
 };
 
 // The proxy shapes' bits: a variant holds at most one, and "some local
 // proxy" is a requirement of any of them.
 constexpr VariantKey kVariantLocalProxies = kVariantLocalBox | kVariantLocalObb;
+
+// How many probes a blending variant reads: kVariantBlend with at most one of these.
+constexpr VariantKey kVariantBlendCounts = kVariantBlendTwo | kVariantBlendThree | kVariantBlendFour;
 
 struct VariantFeature {
     VariantKey bit;

@@ -17,6 +17,7 @@ namespace {
 
 const BlockMember kObjectMembers[] = {
     LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_view_projection),
+    LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_to_blend),
     LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_to_camera),
     LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_to_probe),
     LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", normal_matrix),
@@ -53,6 +54,27 @@ const BlockMember kShadowMapMembers[] = {
     LC_BLOCK_MEMBER(LcShadowMapBlock, "LcShadowMap", texel),
 };
 
+#define LC_BLEND_SLOT_MEMBERS(k)                                            \
+    LC_PROXY_MEMBERS(LcBlendBlock, "LcBlend", slot[k].proxy),               \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].probe_offset),     \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].probe_scale),      \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].influence_offset), \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].influence_scale),  \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].half_extent),      \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].sphere),           \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].inv_blend_low),    \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].interior),         \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].inv_blend_high),   \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].lod)
+const BlockMember kBlendMembers[] = {
+    LC_BLEND_SLOT_MEMBERS(0),
+    LC_BLEND_SLOT_MEMBERS(1),
+    LC_BLEND_SLOT_MEMBERS(2),
+    LC_BLEND_SLOT_MEMBERS(3),
+    LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", fallback),
+};
+#undef LC_BLEND_SLOT_MEMBERS
+
 #undef LC_PROXY_MEMBERS
 #undef LC_BLOCK_MEMBER
 
@@ -73,6 +95,7 @@ const UniformBlockInfo kUniformBlocks[kBlockCount] = {
      count(kCubemapShadowMembers)},
     {"LcShadowMap", kBlockShadowMap, sizeof(LcShadowMapBlock), kVariantShadowMap, kShadowMapMembers,
      count(kShadowMapMembers)},
+    {"LcBlend", kBlockBlend, sizeof(LcBlendBlock), kVariantBlend, kBlendMembers, count(kBlendMembers)},
 };
 
 void UniformBuffers::upload(const GlApi& gl, UniformBlockBinding binding, const void* data, size_t size) {

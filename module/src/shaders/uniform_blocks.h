@@ -29,7 +29,8 @@ enum UniformBlockBinding : GLuint {
     kBlockLight = 3,          // LcLight
     kBlockCubemapShadow = 4,  // LcCubemapShadow: the light's shadow probe
     kBlockShadowMap = 5,      // LcShadowMap
-    kBlockCount = 6,
+    kBlockBlend = 6,          // LcBlend: the blended probes (LC_BLENDING_INFLUENCES)
+    kBlockCount = 7,
 };
 // The bindings the module may change are the ones the state guard saves.
 static_assert(kBlockCount <= kModuleUniformBindings,
@@ -42,7 +43,9 @@ enum TextureUnit : int {
     kBaseTextureUnit = 1,
     kShadowCubemapUnit = 2,
     kShadowMapUnit = 3,
+    kBlendUnit0 = 4,  // the blended probes' cubemaps, slot k on unit kBlendUnit0 + k
 };
+static_assert(kBlendUnit0 + LC_MAX_BLENDED_PROBES <= LC_MAX_TEXTURE_UNITS);
 struct SamplerUniform {
     const char* name;  // in surface.frag
     TextureUnit unit;
@@ -52,6 +55,10 @@ inline constexpr SamplerUniform kSamplerUniforms[] = {
     {"u_base_texture", kBaseTextureUnit},
     {"u_shadow_cubemap", kShadowCubemapUnit},
     {"u_shadow_map", kShadowMapUnit},
+    {"u_blend_probe_0", TextureUnit(kBlendUnit0 + 0)},
+    {"u_blend_probe_1", TextureUnit(kBlendUnit0 + 1)},
+    {"u_blend_probe_2", TextureUnit(kBlendUnit0 + 2)},
+    {"u_blend_probe_3", TextureUnit(kBlendUnit0 + 3)},
 };
 
 // A proxy volume in its probe's space (GLSL struct lc_proxy). Every proxy
@@ -71,15 +78,16 @@ static_assert(sizeof(ProxyStd140) == 112);
 
 struct LcObjectBlock {
     float model_view_projection[16];
+    float model_to_blend[16];  // the draw's blend space (LC_BLENDING_INFLUENCES; see probe_blending.h)
     float
         model_to_camera[16];   // camera at the origin, the environment probe's orientation (world but for LC_PROXY_OBB)
     float model_to_probe[16];  // the environment probe's space (box proxies)
     float normal_matrix[3][4];  // mat3: inverse transpose of the model's upper 3x3, columns padded, in the
                                 // environment probe's orientation (as model_to_camera)
 };
-static_assert(offsetof(LcObjectBlock, model_to_camera) == 64 && offsetof(LcObjectBlock, model_to_probe) == 128 &&
-              offsetof(LcObjectBlock, normal_matrix) == 192);
-static_assert(sizeof(LcObjectBlock) == 240);
+static_assert(offsetof(LcObjectBlock, model_to_blend) == 64 && offsetof(LcObjectBlock, model_to_camera) == 128 &&
+              offsetof(LcObjectBlock, model_to_probe) == 192 && offsetof(LcObjectBlock, normal_matrix) == 256);
+static_assert(sizeof(LcObjectBlock) == 304);
 
 struct LcMaterialBlock {
     float base_color[3];
@@ -132,6 +140,34 @@ struct LcShadowMapBlock {
 static_assert(offsetof(LcShadowMapBlock, texel) == 64);
 static_assert(sizeof(LcShadowMapBlock) == 80);
 
+// One blended probe (GLSL struct lc_blend_slot): its proxy and its
+// influence (math/blend_weights.h's InfluenceFrame), from the draw's blend space.
+struct BlendSlotStd140 {
+    ProxyStd140 proxy;      // the probe's box in its probe space
+    float probe_offset[3];  // probe-space point = blend point * probe_scale + probe_offset
+    float probe_scale;
+    float influence_offset[3];  // influence point = blend point * influence_scale + influence_offset
+    float influence_scale;
+    float half_extent[3];     // the influence box's, in influence units
+    float sphere;             // 1: the influence is a sphere of radius 1
+    float inv_blend_low[3];   // 1 / blend distance of the -x, -y, -z faces (a sphere: .x)
+    float interior;           // 1: lc_influence.interior
+    float inv_blend_high[3];  // ... of the +x, +y, +z faces
+    float lod;                // the probe's LOD for the material's roughness
+};
+static_assert(offsetof(BlendSlotStd140, probe_offset) == 112 && offsetof(BlendSlotStd140, probe_scale) == 124 &&
+              offsetof(BlendSlotStd140, influence_offset) == 128 && offsetof(BlendSlotStd140, half_extent) == 144 &&
+              offsetof(BlendSlotStd140, inv_blend_low) == 160 && offsetof(BlendSlotStd140, inv_blend_high) == 176);
+static_assert(sizeof(BlendSlotStd140) == 192);
+
+struct LcBlendBlock {
+    BlendSlotStd140 slot[LC_MAX_BLENDED_PROBES];  // in blend order; the variant reads the first LC_BLEND_COUNT
+    float fallback;  // 1: u_environment is the fallback; 0: none, the base colour takes the leftover
+    float pad[3];
+};
+static_assert(offsetof(LcBlendBlock, fallback) == 768);
+static_assert(sizeof(LcBlendBlock) == 784);
+
 // What the uniform block test compares with the driver: each block's GLSL
 // name, binding, size and members ("LcEnvironment.proxy.box_min" -> offset).
 struct BlockMember {
@@ -149,7 +185,7 @@ struct UniformBlockInfo {
 extern const UniformBlockInfo kUniformBlocks[kBlockCount];  // indexed by binding
 
 // The largest block, for the copy of each block's last upload.
-constexpr size_t kMaxBlockSize = 256;
+constexpr size_t kMaxBlockSize = 784;
 
 // The GL buffers behind the blocks, owned by the context (through its
 // program cache) and made on first use: per block, a ring of kRing buffers

@@ -1,0 +1,108 @@
+#include "render/probe_blending.h"
+
+#include <algorithm>
+
+namespace lc::detail {
+namespace {
+
+// The box shrunk by its blend distances: where the weight is 1.
+void full_weight_box(const Influence& in, glm::dvec3* lo, glm::dvec3* hi) {
+    for (int axis = 0; axis < 3; ++axis) {
+        (*lo)[axis] = in.box_min[axis] + in.blend_distance[2 * axis];
+        (*hi)[axis] = in.box_max[axis] - in.blend_distance[2 * axis + 1];
+    }
+}
+
+bool sphere_in_box(const WorldSphere& s, glm::dvec3 lo, glm::dvec3 hi) {
+    return glm::all(glm::greaterThanEqual(s.centre - s.radius, lo)) &&
+           glm::all(glm::lessThanEqual(s.centre + s.radius, hi));
+}
+
+double volume(const Influence& in) {
+    if (in.shape == LC_INFLUENCE_SPHERE) return 4.18879020478639 * in.sphere_radius * in.sphere_radius * in.sphere_radius;
+    const glm::dvec3 e = in.box_max - in.box_min;
+    return e.x * e.y * e.z;
+}
+
+}  // namespace
+
+bool influence_touches(const Influence& in, const WorldSphere& s) {
+    if (in.shape == LC_INFLUENCE_SPHERE) return glm::length(s.centre - in.sphere_center) <= s.radius + in.sphere_radius;
+    if (in.shape != LC_INFLUENCE_BOX) return false;
+    const glm::dvec3 nearest = glm::clamp(s.centre, in.box_min, in.box_max);
+    return glm::length(s.centre - nearest) <= s.radius;
+}
+
+bool influence_covers(const Influence& in, const WorldSphere& s) {
+    if (in.shape == LC_INFLUENCE_SPHERE) {
+        const double full = in.interior ? in.sphere_radius : in.sphere_radius - in.blend_distance[0];
+        return glm::length(s.centre - in.sphere_center) + s.radius <= full;
+    }
+    if (in.shape != LC_INFLUENCE_BOX) return false;
+    if (in.interior) return sphere_in_box(s, in.box_min, in.box_max);
+    glm::dvec3 lo, hi;
+    full_weight_box(in, &lo, &hi);
+    return sphere_in_box(s, lo, hi);
+}
+
+BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds) {
+    BlendSelection r;
+    for (const Probe* p : candidates)
+        if (p->influence.shape != LC_INFLUENCE_NONE && (!bounds || influence_touches(p->influence, *bounds)))
+            r.probes.push_back(p);
+    std::stable_sort(r.probes.begin(), r.probes.end(), [](const Probe* a, const Probe* b) {
+        if (a->influence.priority != b->influence.priority) return a->influence.priority > b->influence.priority;
+        return volume(a->influence) < volume(b->influence);
+    });
+    if (r.probes.size() > LC_MAX_BLENDED_PROBES) {
+        r.dropped.assign(r.probes.begin() + LC_MAX_BLENDED_PROBES, r.probes.end());
+        r.probes.resize(LC_MAX_BLENDED_PROBES);
+    }
+    r.single = bounds && r.probes.size() == 1 && influence_covers(r.probes[0]->influence, *bounds);
+    return r;
+}
+
+BlendSpace blend_space(const std::vector<const Probe*>& probes) {
+    // The first probe's capture point, and the largest half-extent of any
+    // probe's box: probe and influence points are then of order 1.
+    BlendSpace s;
+    if (probes.empty()) return s;
+    s.origin = probes[0]->position;
+    double largest = 0.0;
+    for (const Probe* p : probes) {
+        const glm::dvec3 h = 0.5 * (p->box_max - p->box_min);
+        largest = std::max(largest, std::max(h.x, std::max(h.y, h.z)));
+    }
+    s.scale = largest > 0.0 ? largest : 1.0;
+    return s;
+}
+
+InfluenceFrame influence_frame(const Influence& in, const BlendSpace& space) {
+    InfluenceFrame f;
+    glm::dvec3 centre, half_extent;
+    double unit;  // world units per influence unit
+    if (in.shape == LC_INFLUENCE_SPHERE) {
+        f.sphere = true;
+        centre = in.sphere_center;
+        unit = in.sphere_radius;
+        half_extent = glm::dvec3(1.0);
+    } else {
+        centre = 0.5 * (in.box_min + in.box_max);
+        const glm::dvec3 h = 0.5 * (in.box_max - in.box_min);
+        unit = std::max(h.x, std::max(h.y, h.z));
+        half_extent = h / unit;
+    }
+    // influence point = (world - centre) / unit, world = blend * scale + origin.
+    f.scale = space.scale / unit;
+    f.offset = (space.origin - centre) / unit;
+    f.half_extent = half_extent;
+    auto inverse = [&](double blend) { return blend > 0.0 ? std::min(unit / blend, kHardEdge) : kHardEdge; };
+    for (int axis = 0; axis < 3; ++axis) {
+        f.inv_blend_low[axis] = inverse(in.blend_distance[2 * axis]);
+        f.inv_blend_high[axis] = inverse(in.blend_distance[2 * axis + 1]);
+    }
+    f.interior = in.interior;
+    return f;
+}
+
+}  // namespace lc::detail

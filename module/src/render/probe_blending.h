@@ -1,0 +1,58 @@
+// Which probes a draw blends (LC_BLENDING_INFLUENCES), found on the CPU from
+// the draw's world bounds and the registered influences, and the values of
+// each probe's slot in the LcBlend block. GL-free, so the unit tests drive
+// it directly.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "localcube/localcube.h"
+#include "math/blend_weights.h"
+#include "math/probe_space.h"
+#include "resources/probe.h"
+
+namespace lc::detail {
+
+// A draw's world-space bounds: a sphere (a mesh's bounding sphere under its model matrix).
+struct WorldSphere {
+    glm::dvec3 centre{0.0};
+    double radius = 0.0;
+};
+
+// Whether the influence's volume reaches the sphere at all.
+bool influence_touches(const Influence& influence, const WorldSphere& bounds);
+
+// Whether the probe has full weight everywhere in the sphere (before
+// priorities): inside the volume shrunk by its blend distances, or, for an
+// interior probe, inside the volume (its leftover goes back to it).
+bool influence_covers(const Influence& influence, const WorldSphere& bounds);
+
+// The probes a draw blends, in blend order (priority, highest first; then
+// the smaller volume; then the order given).
+struct BlendSelection {
+    std::vector<const Probe*> probes;   // at most LC_MAX_BLENDED_PROBES
+    std::vector<const Probe*> dropped;  // touched, but past LC_MAX_BLENDED_PROBES
+    // Exactly one probe, with full weight wherever the draw is: the draw
+    // reads it alone, as an environment probe, and compiles no blending.
+    bool single = false;
+};
+
+// From `candidates` (every probe with an influence; or the draw's explicit
+// list, `bounds` null for host geometry), those the draw reads.
+BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds);
+
+// The blend space of a draw (world minus `origin`, divided by `scale`),
+// chosen from its probes so that every value the fragment sees is of order 1.
+struct BlendSpace {
+    glm::dvec3 origin{0.0};
+    double scale = 1.0;
+    glm::dvec3 to_blend(glm::dvec3 world) const { return (world - origin) / scale; }
+};
+BlendSpace blend_space(const std::vector<const Probe*>& probes);
+
+// A probe's influence in `space`'s terms, as its slot in LcBlend holds it.
+InfluenceFrame influence_frame(const Influence& influence, const BlendSpace& space);
+
+}  // namespace lc::detail
