@@ -284,6 +284,76 @@ TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
     expect_rejected(lc_probe_destroy(ctx_, probe), LC_ERROR_INVALID_HANDLE, "is not a live probe");
 }
 
+TEST_P(ApiErrors, InfluencesAndBlendingDrawsAreValidated) {
+    lc_probe_desc d{};
+    d.cubemap = scene_.cubemap;
+    d.proxy = LC_PROXY_BOX;
+    d.label = "hall";
+    auto reset = [&] {
+        d.proxy = LC_PROXY_BOX;
+        d.influence = lc_influence{};
+        d.influence.shape = LC_INFLUENCE_BOX;
+        for (int i = 0; i < 3; ++i) {
+            d.box_min[i] = d.influence.box_min[i] = -2.0f;
+            d.box_max[i] = d.influence.box_max[i] = 2.0f;
+            d.position[i] = 0.0f;
+        }
+    };
+    lc_probe probe{99};
+    reset();
+    d.influence.shape = lc_influence_shape(9);
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT,
+                    "lc_probe_create(hall): influence.shape is unknown");
+    EXPECT_EQ(probe.id, 0u);
+    reset();
+    d.influence.sphere_center[1] = kNaN;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "influence holds NaN or inf");
+    reset();
+    d.influence.blend_distance[3] = -1.0f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "blend_distance is negative");
+    reset();
+    d.influence.blend_distance[0] = d.influence.blend_distance[1] = 2.5f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "add up to more than the box");
+    reset();
+    d.influence.box_max[2] = -2.0f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "influence.box_min is not below");
+    reset();
+    d.influence.shape = LC_INFLUENCE_SPHERE;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "sphere_radius is not above 0");
+    reset();
+    d.proxy = LC_PROXY_INFINITE;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "needs an LC_PROXY_BOX probe");
+
+    // Two good ones; a failed update keeps the influence, so blending still finds the probe.
+    reset();
+    lc_probe hall{0}, plain{0};
+    ASSERT_EQ(lc_probe_create(ctx_, &d, &hall), LC_OK) << log_.errors();
+    d.influence.blend_distance[0] = -1.0f;
+    expect_rejected(lc_probe_update(ctx_, hall, &d), LC_ERROR_INVALID_ARGUMENT, "lc_probe_update(hall)");
+    reset();
+    d.influence.shape = LC_INFLUENCE_NONE;
+    ASSERT_EQ(lc_probe_create(ctx_, &d, &plain), LC_OK) << log_.errors();
+
+    lc_draw_desc draw = scene_.draw;  // its environment: an infinite probe, a valid fallback
+    draw.material.blending = LC_BLENDING_INFLUENCES;
+    draw.blend_probes[0] = hall;
+    EXPECT_EQ(lc_draw(ctx_, &draw), LC_OK) << log_.errors();
+    draw.blend_probes[1] = hall;
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_ARGUMENT, "blend_probes names a probe twice");
+    draw.blend_probes[1] = plain;
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_ARGUMENT, "a probe of blend_probes has no influence");
+    draw.blend_probes[1] = lc_probe{12345};
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_HANDLE, "lc_draw (blend_probes)");
+    draw.blend_probes[1] = lc_probe{0};
+    draw.material.environment = hall;
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_ARGUMENT, "is not an LC_PROXY_INFINITE probe");
+    draw = scene_.draw;
+    draw.material.blending = lc_blending(5);
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_ARGUMENT, "material.blending is unknown");
+    EXPECT_EQ(lc_probe_destroy(ctx_, hall), LC_OK);
+    EXPECT_EQ(lc_probe_destroy(ctx_, plain), LC_OK);
+}
+
 // The header says "every value finite" whatever the proxy: an infinite
 // probe does not use its box, but a NaN there is still a host's mistake.
 TEST_P(ApiErrors, InfiniteProbeBoxMustBeFiniteToo) {

@@ -736,6 +736,18 @@ void HostGlState::call_every_gl_entry_point() {
         box.box_max[1] = 5.0f;
         ASSERT_EQ(lc_probe_update(ctx_, box_probe, &box), LC_OK) << log_.errors();
     });
+    // Four probes with influences, for a draw that blends them (units 4-7).
+    lc_probe blended[LC_MAX_BLENDED_PROBES] = {};
+    kept("lc_probe_create (four with influences)", [&] {
+        lc_probe_desc d = box;
+        d.influence.shape = LC_INFLUENCE_BOX;
+        for (int i = 0; i < 3; ++i) {
+            d.influence.box_min[i] = -4.0f;
+            d.influence.box_max[i] = 4.0f;
+        }
+        d.influence.blend_distance[0] = 1.0f;
+        for (lc_probe& p : blended) ASSERT_EQ(lc_probe_create(ctx_, &d, &p), LC_OK) << log_.errors();
+    });
     kept("lc_probe_create (imported cubemap)", [&] {
         lc_probe_desc desc{};
         desc.cubemap = imported;
@@ -807,6 +819,11 @@ void HostGlState::call_every_gl_entry_point() {
     lit.light = light;
     lit.ambient[0] = lit.ambient[1] = lit.ambient[2] = 0.2f;
     draw("lit, both shadows, every unit", lit);
+    lc_draw_desc lit_blended = lit;
+    lit_blended.material.environment = scene.draw.material.environment;  // the fallback: an infinite probe
+    lit_blended.material.blending = LC_BLENDING_INFLUENCES;
+    std::copy_n(blended, LC_MAX_BLENDED_PROBES, lit_blended.blend_probes);
+    draw("lit, both shadows, four blended probes, every unit", lit_blended);
     lit.shadows = LC_SHADOWS_NO_CUBEMAP;
     draw("lit, shadow map only", lit);
     lit.shadows = LC_SHADOWS_NO_SHADOW_MAP;
@@ -830,7 +847,8 @@ void HostGlState::call_every_gl_entry_point() {
         ASSERT_EQ(lc_begin(ctx_), LC_OK) << log_.errors();
         for (const lc_draw_desc& d : {base, textured, boxed, lit}) ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
         ASSERT_EQ(lc_light_render_shadow_map(ctx_, light, casters, 2), LC_OK) << log_.errors();
-        for (const lc_draw_desc& d : {lit, hosts, refraction}) ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+        for (const lc_draw_desc& d : {lit, hosts, refraction, lit_blended})
+            ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
         ASSERT_EQ(lc_end(ctx_), LC_OK) << log_.errors();
     });
 

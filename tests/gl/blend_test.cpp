@@ -1,0 +1,312 @@
+// Several probes blended per pixel (LC_BLENDING_INFLUENCES) against the
+// Embree ground truth: an L-shaped room of two boxes joined by a wide
+// opening, one box probe per wing, their influences overlapping across the
+// opening. Thresholds (0-255 units): the blended probes meet mean <= 2 and
+// p99 <= 24 in both wings (the figures; RoomTest's box room is
+// tighter because one box is its exact proxy, which no box is for an L);
+// the control, one box probe around the whole L, is at least 5x worse in
+// the far wing; and across the blend band the error is at most twice the
+// error outside it (no seam).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "support/gl_fixture.h"
+#include "support/images.h"
+#include "support/room_scene.h"
+
+namespace lc_test {
+namespace {
+
+// The two wings: A is RoomTest's room; B, a corridor 1.2 m wide, leaves A's
+// +x wall, its whole end open into A (the plane x = 3, z in [-2.1, -0.9]):
+// a doorway's width, the full height.
+constexpr glm::vec3 kWingAMin{-2.0f, 0.0f, -3.0f}, kWingAMax{3.0f, 2.5f, 2.0f};
+constexpr glm::vec3 kWingBMin{3.0f, 0.0f, -2.1f}, kWingBMax{8.0f, 2.5f, -0.9f};
+constexpr glm::vec3 kCaptureA{0.7f, 1.1f, -0.6f}, kCaptureB{5.6f, 1.2f, -1.6f};
+// The blend band: 0.15 m either side of the opening. Each probe is read
+// a little outside its own box there (its point clamped back onto the
+// opening), so the band is kept narrow: wide, it mixes in a probe read far
+// from where its proxy is right.
+constexpr float kBandStart = 2.85f, kBandEnd = 3.15f;
+constexpr float kMirrorHeight = 0.02f;
+
+constexpr int kCubemapSize = 512;
+constexpr double kMaxMean = 2.0, kMaxP99 = 24.0, kPixelThreshold = 24.0, kControlRatio = 5.0, kSeamRatio = 2.0;
+
+// An axis-aligned rectangle [lo, hi] (lo[axis] == hi[axis]) facing +axis (facing > 0) or -axis.
+lc_ref::Mesh rectangle(glm::vec3 lo, glm::vec3 hi, int axis, float facing) {
+    const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+    glm::vec3 u(0.0f), v(0.0f);
+    u[b] = hi[b] - lo[b];
+    v[c] = hi[c] - lo[c];
+    return facing > 0.0f ? quad(lo, u, v) : quad(lo, v, u);  // cross(e_b, e_c) = e_axis
+}
+
+// The wall texture of a surface facing along (axis, facing), as the box room's walls are numbered.
+int texture_for(int axis, float facing) {
+    const int facing_minus[3] = {0, 2, 4}, facing_plus[3] = {1, 3, 5};  // +X wall faces -x, ...
+    return facing > 0.0f ? facing_plus[axis] : facing_minus[axis];
+}
+
+const lc_ref::Scene& l_room() {
+    static const lc_ref::Scene* scene = [] {
+        struct Piece {
+            glm::vec3 lo, hi;
+            int axis;
+            float facing;
+        };
+        const Piece pieces[] = {
+            {{-2, 0, -3}, {3, 0, 2}, 1, +1},          {{3, 0, -2.1f}, {8, 0, -0.9f}, 1, +1},      // floors
+            {{-2, 2.5, -3}, {3, 2.5, 2}, 1, -1},      {{3, 2.5, -2.1f}, {8, 2.5, -0.9f}, 1, -1},  // ceilings
+            {{-2, 0, -3}, {3, 2.5, -3}, 2, +1},       {{-2, 0, -3}, {-2, 2.5, 2}, 0, +1},       // A's walls
+            {{-2, 0, 2}, {3, 2.5, 2}, 2, -1},         {{3, 0, -3}, {3, 2.5, -2.1f}, 0, -1},
+            {{3, 0, -0.9f}, {3, 2.5, 2}, 0, -1},                                                 // A's +x wall, beside the opening
+            {{3, 0, -2.1f}, {8, 2.5, -2.1f}, 2, +1},  {{3, 0, -0.9f}, {8, 2.5, -0.9f}, 2, -1},    // the corridor's
+            {{8, 0, -2.1f}, {8, 2.5, -0.9f}, 0, -1},
+        };
+        auto* s = new lc_ref::Scene();
+        int textures[6];
+        for (int w = 0; w < 6; ++w) textures[w] = s->add_texture(wall_texture(w));
+        for (const Piece& p : pieces) {
+            lc_ref::Mesh m = rectangle(p.lo, p.hi, p.axis, p.facing);
+            m.texture = textures[texture_for(p.axis, p.facing)];
+            m.wrap = lc_ref::Wrap::kClampToEdge;
+            s->add_mesh(m);
+        }
+        s->commit();
+        return s;
+    }();
+    return *scene;
+}
+
+// The floor mirror of both wings, one mesh (one draw), finely cut.
+lc_ref::Mesh floor_mirror() {
+    lc_ref::Mesh a = subdivided(rectangle({-2, kMirrorHeight, -3}, {3, kMirrorHeight, 2}, 1, +1), 8);
+    const lc_ref::Mesh b = subdivided(rectangle({3, kMirrorHeight, -2.1f}, {8, kMirrorHeight, -0.9f}, 1, +1), 8);
+    const uint32_t base = uint32_t(a.positions.size());
+    a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+    a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
+    a.texcoords.insert(a.texcoords.end(), b.texcoords.begin(), b.texcoords.end());
+    for (uint32_t i : b.indices) a.indices.push_back(base + i);
+    return a;
+}
+
+// Which part of the floor a pixel's primary ray meets: 0 none, else wing and band.
+struct FloorRegions {
+    std::vector<uint8_t> wing_a, wing_b, band, outside_band;
+};
+FloorRegions floor_regions(const Camera& camera, uint32_t size, const std::vector<uint8_t>& mask) {
+    FloorRegions r;
+    for (auto* m : {&r.wing_a, &r.wing_b, &r.band, &r.outside_band}) m->assign(size_t(size) * size, 0);
+    const glm::mat4 inverse = glm::inverse(camera.view_projection());
+    for (uint32_t y = 0; y < size; ++y)
+        for (uint32_t x = 0; x < size; ++x) {
+            const size_t i = size_t(y) * size + x;
+            if (!mask[i]) continue;
+            const glm::vec4 far = inverse * glm::vec4((x + 0.5f) / size * 2.0f - 1.0f, 1.0f - (y + 0.5f) / size * 2.0f,
+                                                      1.0f, 1.0f);
+            const glm::vec3 d = glm::vec3(far) / far.w - camera.eye;
+            const glm::vec3 hit = camera.eye + d * ((kMirrorHeight - camera.eye.y) / d.y);
+            (hit.x < kWingAMax.x ? r.wing_a : r.wing_b)[i] = 1;
+            const bool in_band = hit.x > kBandStart && hit.x < kBandEnd;
+            (in_band ? r.band : r.outside_band)[i] = 1;
+        }
+    return r;
+}
+
+class BlendTest : public GlTest {
+protected:
+    BlendTest() { size_ = 128; }
+
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped() || HasFailure()) return;
+        ASSERT_TRUE(make_context());
+        ASSERT_EQ(cubemap_at(kCaptureA, &cubemap_a_), LC_OK) << log_.errors();
+        ASSERT_EQ(cubemap_at(kCaptureB, &cubemap_b_), LC_OK) << log_.errors();
+
+        // A's influence: its room and the band, hard-edged; B's: the corridor
+        // and the band, rising from 0 to 1 across it. Both interior: no sky.
+        // B, the smaller, takes its weight first.
+        lc_probe_desc a = box_probe(cubemap_a_, kCaptureA, kWingAMin, kWingAMax, "wing A");
+        a.influence.shape = LC_INFLUENCE_BOX;
+        std::copy_n(&kWingAMin.x, 3, a.influence.box_min);
+        const glm::vec3 a_reach{kBandEnd, kWingAMax.y, kWingAMax.z};
+        std::copy_n(&a_reach.x, 3, a.influence.box_max);
+        a.influence.interior = 1;
+        ASSERT_EQ(lc_probe_create(ctx_, &a, &wing_a_), LC_OK) << log_.errors();
+
+        lc_probe_desc b = box_probe(cubemap_b_, kCaptureB, kWingBMin, kWingBMax, "wing B");
+        b.influence.shape = LC_INFLUENCE_BOX;
+        const glm::vec3 b_reach{kBandStart, kWingBMin.y, kWingBMin.z};
+        std::copy_n(&b_reach.x, 3, b.influence.box_min);
+        std::copy_n(&kWingBMax.x, 3, b.influence.box_max);
+        b.influence.blend_distance[0] = kBandEnd - kBandStart;  // its -x face: rises across the band
+        b.influence.interior = 1;
+        ASSERT_EQ(lc_probe_create(ctx_, &b, &wing_b_), LC_OK) << log_.errors();
+
+        // The control: one box around the whole L, captured in wing A.
+        const lc_probe_desc whole = box_probe(cubemap_a_, kCaptureA, kWingAMin, {kWingBMax.x, kWingAMax.y, kWingAMax.z}, "L");
+        ASSERT_EQ(lc_probe_create(ctx_, &whole, &whole_l_), LC_OK) << log_.errors();
+    }
+
+    static lc_probe_desc box_probe(lc_cubemap cubemap, glm::vec3 capture, glm::vec3 lo, glm::vec3 hi,
+                                   const char* label) {
+        lc_probe_desc d{};
+        d.cubemap = cubemap;
+        d.proxy = LC_PROXY_BOX;
+        std::copy_n(&capture.x, 3, d.position);
+        std::copy_n(&lo.x, 3, d.box_min);
+        std::copy_n(&hi.x, 3, d.box_max);
+        d.label = label;
+        return d;
+    }
+
+    lc_result cubemap_at(glm::vec3 capture, lc_cubemap* out) {
+        return create_module_cubemap(ctx_, lc_ref::render_cubemap(l_room(), capture, kCubemapSize, 2), kCubemapSize,
+                                     out);
+    }
+
+    // The floor drawn from `camera`, blending (environment {0}: no fallback,
+    // both probes interior) or with `probe` alone.
+    RgbaImage draw(const Camera& camera, bool blend, lc_probe probe = {0}) { return draw(floor_mirror(), camera, blend, probe); }
+    RgbaImage draw(const lc_ref::Mesh& surface, const Camera& camera, bool blend, lc_probe probe) {
+        lc_mesh mesh{0};
+        EXPECT_EQ(create_module_mesh(ctx_, surface, &mesh), LC_OK) << log_.errors();
+        lc_draw_desc d{};
+        d.mesh = mesh;
+        d.material.reflectivity = 1.0f;
+        d.material.environment = probe;
+        d.material.blending = blend ? LC_BLENDING_INFLUENCES : LC_BLENDING_NONE;
+        const glm::mat4 vp = camera.view_projection();
+        std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
+        std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
+        lc_platform_clear(platform_, 0, 0, 0, 1);
+        EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+        EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+        return RgbaImage{size_, size_, read_rgba8()};
+    }
+
+    struct Truth {
+        RgbaImage image;
+        std::vector<uint8_t> mask;
+    };
+    Truth trace(const Camera& camera) {
+        lc_ref::Scene surfaces;
+        surfaces.add_mesh(floor_mirror());
+        surfaces.commit();
+        const lc_ref::Image image = lc_ref::trace(surfaces, l_room(), reference_view(camera, size_),
+                                                  {lc_ref::SecondaryRay::Kind::kReflection});
+        return Truth{RgbaImage{size_, size_, image.rgba8()}, erode(image.mask, size_, size_)};
+    }
+
+    ImageError measure(const RgbaImage& image, const Truth& truth, const std::vector<uint8_t>& region) {
+        std::vector<uint8_t> mask(truth.mask.size());
+        for (size_t i = 0; i < mask.size(); ++i) mask[i] = truth.mask[i] && region[i];
+        return compare_rgb(image, truth.image, mask, kPixelThreshold);
+    }
+
+    void write_images(const std::string& view, const RgbaImage& image, const Truth& truth) {
+        if (std::getenv("LC_TEST_WRITE_IMAGES")) write_failure_images(current_test_file_name() + "." + view, image,
+                                                                      truth.image);
+    }
+
+    lc_cubemap cubemap_a_{0}, cubemap_b_{0};
+    lc_probe wing_a_{0}, wing_b_{0}, whole_l_{0};
+};
+
+const Camera kWingAView{{2.6f, 2.0f, 1.6f}, {-0.5f, 0.0f, -1.5f}};
+const Camera kWingBView{{3.4f, 1.9f, -1.5f}, {6.5f, 0.0f, -1.5f}};
+const Camera kDoorwayView{{1.2f, 1.6f, -1.5f}, {3.2f, 0.0f, -1.5f}};
+
+TEST_P(BlendTest, TwoBlendedProbesMeetTheThresholdsInBothWingsWhereOneBoxForTheWholeLFails) {
+    struct View {
+        const char* name;
+        Camera camera;
+    };
+    for (const View& v : {View{"wing A", kWingAView}, View{"wing B", kWingBView}}) {
+        const Truth truth = trace(v.camera);
+        const FloorRegions regions = floor_regions(v.camera, size_, truth.mask);
+        const RgbaImage blended = draw(v.camera, true);
+        const RgbaImage whole = draw(v.camera, false, whole_l_);
+        write_images(std::string(v.name) + ".blended", blended, truth);
+        write_images(std::string(v.name) + ".one_box", whole, truth);
+        const bool in_a = std::string(v.name) == "wing A";
+        const std::vector<uint8_t>& wing = in_a ? regions.wing_a : regions.wing_b;
+        const ImageError e_blend = measure(blended, truth, wing), e_whole = measure(whole, truth, wing);
+        std::printf("[ measured ] %-8s blended  %s\n[ measured ] %-8s one box  %s\n", v.name,
+                    describe(e_blend).c_str(), v.name, describe(e_whole).c_str());
+        ASSERT_GT(e_blend.pixels, size_t(size_) * size_ / 10) << v.name << ": the wing's floor should fill the view";
+        EXPECT_LE(e_blend.mean, kMaxMean) << v.name << ": " << describe(e_blend);
+        EXPECT_LE(e_blend.p99, kMaxP99) << v.name << ": " << describe(e_blend);
+        if (!in_a) EXPECT_GE(e_whole.mean, kControlRatio * e_blend.mean) << "one box for the whole L, far wing";
+    }
+}
+
+TEST_P(BlendTest, AcrossTheBlendBandTheErrorStaysWithinTwiceTheErrorOutsideIt) {
+    const Truth truth = trace(kDoorwayView);
+    const FloorRegions regions = floor_regions(kDoorwayView, size_, truth.mask);
+    const RgbaImage blended = draw(kDoorwayView, true);
+    write_images("doorway.blended", blended, truth);
+    const ImageError band = measure(blended, truth, regions.band), outside = measure(blended, truth, regions.outside_band);
+    std::printf("[ measured ] band     %s\n[ measured ] outside  %s\n", describe(band).c_str(), describe(outside).c_str());
+    ASSERT_GT(band.pixels, size_t(size_) * size_ / 50) << "the band should fill a good part of the view";
+    ASSERT_GT(outside.pixels, size_t(size_) * size_ / 20);
+    EXPECT_LE(band.mean, kSeamRatio * outside.mean) << "a seam across the band";
+    // The control: wing A's probe alone, read on the far side of the opening, is clearly worse in the band.
+    const RgbaImage a_alone = draw(kDoorwayView, false, wing_a_);
+    const ImageError a_band = measure(a_alone, truth, regions.band);
+    std::printf("[ measured ] band, wing A alone  %s\n", describe(a_band).c_str());
+    EXPECT_GE(a_band.mean, kSeamRatio * band.mean) << "blending should beat the near wing's probe alone in the band";
+}
+
+// The mean RGB change between two frames, over the pixels both cover.
+double frame_change(const RgbaImage& a, const RgbaImage& b) {
+    double sum = 0.0;
+    size_t n = 0;
+    for (size_t i = 0; i + 3 < a.pixels.size(); i += 4) {
+        const bool covered_a = a.pixels[i] || a.pixels[i + 1] || a.pixels[i + 2];
+        const bool covered_b = b.pixels[i] || b.pixels[i + 1] || b.pixels[i + 2];
+        if (!covered_a || !covered_b) continue;
+        for (int c = 0; c < 3; ++c) sum += std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c]));
+        n += 3;
+    }
+    return n ? sum / double(n) : 0.0;
+}
+
+// A mirror ball carried through the opening, the camera following it (so
+// it covers the same pixels in every frame and what changes is its
+// reflection): the largest change from one frame to the next, blended,
+// against wing A's probe alone (one probe: no switch at all) and the
+// control, a hard switch from A's probe to B's at the opening, which jumps.
+TEST_P(BlendTest, ABallCarriedThroughTheOpeningShowsNoJump) {
+    constexpr int kFrames = 31;
+    constexpr float kFrom = 1.8f, kTo = 4.2f, kRadius = 0.3f;
+    double largest[3] = {0, 0, 0};  // blended, A alone, hard switch
+    RgbaImage previous[3];
+    for (int f = 0; f < kFrames; ++f) {
+        const glm::vec3 centre{kFrom + (kTo - kFrom) * f / (kFrames - 1), 1.0f, -1.5f};
+        const lc_ref::Mesh ball = sphere(centre, kRadius, 24, 48);
+        const Camera camera{centre + glm::vec3(-0.9f, 0.35f, 0.25f), centre, 40.0f};
+        const RgbaImage frames[3] = {draw(ball, camera, true, {0}), draw(ball, camera, false, wing_a_),
+                                     draw(ball, camera, false, centre.x < kWingAMax.x ? wing_a_ : wing_b_)};
+        for (int k = 0; k < 3; ++k) {
+            if (f > 0) largest[k] = std::max(largest[k], frame_change(previous[k], frames[k]));
+            previous[k] = frames[k];
+        }
+    }
+    std::printf("[ measured ] largest frame-to-frame change: blended %.2f, wing A alone %.2f, hard switch %.2f\n",
+                largest[0], largest[1], largest[2]);
+    EXPECT_LE(largest[0], 1.5 * largest[1]) << "blending adds a jump that one probe does not have";
+    EXPECT_GE(largest[2], 2.0 * largest[0]) << "the control: a hard switch at the opening must jump";
+}
+
+LC_INSTANTIATE_GL_TEST(BlendTest);
+
+}  // namespace
+}  // namespace lc_test
