@@ -58,7 +58,52 @@ void per_vertex_reflection(Bench& bench, const TexturedRoom& scene) {
     }
 }
 
+// Blending 1 to 4 probes (LC_BLENDING_INFLUENCES) in the main view: each the
+// room's box probe, so the error is the box's and the cost is the blending's.
+// Appended to the main cubemap's group, whose row 1 is the sharp box.
+void blend_rows(lc_context* ctx, const TexturedRoom& scene, std::vector<Config>* group) {
+    const Config box = (*group)[1];
+    const lc_mesh floor_mesh = scene.floor_mesh, ball_mesh = scene.ball_mesh;
+    for (int count = 1; count <= LC_MAX_BLENDED_PROBES; ++count) {
+        lc_draw_desc d = camera_draw(scene.reflection_camera);
+        d.material.reflectivity = 1.0f;
+        blend_first(scene, count, &d);
+        Config c;
+        c.effect = box.effect;
+        c.technique = "blend_" + std::to_string(count) + (count == 1 ? "probe" : "probes");
+        c.setting = "cube=" + std::to_string(kMainCubemap) + " interior";
+        c.label = "blend " + std::to_string(count);
+        c.note = "the room's box probe in every slot: the box's error at the blending's cost";
+        c.target = box.target;
+        c.truth = box.truth;
+        c.baseline = 0;  // the infinite cubemap
+        d.mesh = floor_mesh;
+        c.variants.push_back(lc::detail::variant_for(ctx, d));
+        const Target* target = box.target;
+        c.frame = mirrors_frame(ctx, d, target, floor_mesh, ball_mesh);
+        group->push_back(c);
+    }
+}
+
 }  // namespace
+
+std::function<void()> mirrors_frame(lc_context* ctx, const lc_draw_desc& desc, const Target* target, lc_mesh floor,
+                                    lc_mesh ball) {
+    return [ctx, d = desc, target, floor, ball]() mutable {
+        target->begin();
+        d.mesh = floor;
+        check(lc_draw(ctx, &d), "lc_draw");
+        d.mesh = ball;
+        check(lc_draw(ctx, &d), "lc_draw");
+    };
+}
+
+void blend_first(const TexturedRoom& scene, int count, lc_draw_desc* d) {
+    d->material.blending = LC_BLENDING_INFLUENCES;
+    d->material.environment = lc_probe{0};  // interior probes: no fallback
+    for (int k = 0; k < LC_MAX_BLENDED_PROBES; ++k)
+        d->blend_probes[k] = k < count ? scene.blend_probes[k] : lc_probe{0};
+}
 
 // Only the per-vertex row is plotted, as a point off the front: its view is
 // not the plot's main one. Per fragment's ratio is to infinite; per vertex's
@@ -132,6 +177,19 @@ void reflection(Bench& bench, TexturedRoom& scene) {
             std::copy_n(&scene.room.box_max.x, 3, obb.box_max);
             obb.label = "room (oriented box)";
             check(lc_probe_create(ctx, &obb, &scene.main_obb), "probe");
+            lc_probe_desc blended{};
+            blended.cubemap = sharp;
+            blended.proxy = LC_PROXY_BOX;
+            std::copy_n(&scene.room.capture.x, 3, blended.position);
+            std::copy_n(&scene.room.box_min.x, 3, blended.box_min);
+            std::copy_n(&scene.room.box_max.x, 3, blended.box_max);
+            blended.influence.shape = LC_INFLUENCE_BOX;
+            std::copy_n(&scene.room.box_min.x, 3, blended.influence.box_min);
+            std::copy_n(&scene.room.box_max.x, 3, blended.influence.box_max);
+            std::fill_n(blended.influence.blend_distance, 6, 0.5f);
+            blended.influence.interior = 1;
+            blended.label = "room (blended)";
+            for (lc_probe& p : scene.blend_probes) check(lc_probe_create(ctx, &blended, &p), "probe");
         }
 
         std::vector<Config> group;
@@ -152,15 +210,10 @@ void reflection(Bench& bench, TexturedRoom& scene) {
                 c.baseline = rough ? 2 : 0;  // the infinite cubemap of the same mips and roughness
                 d.mesh = floor_mesh;
                 c.variants.push_back(lc::detail::variant_for(ctx, d));
-                c.frame = [ctx, d, &target, floor_mesh, ball_mesh]() mutable {
-                    target.begin();
-                    d.mesh = floor_mesh;
-                    check(lc_draw(ctx, &d), "lc_draw");
-                    d.mesh = ball_mesh;
-                    check(lc_draw(ctx, &d), "lc_draw");
-                };
+                c.frame = mirrors_frame(ctx, d, &target, floor_mesh, ball_mesh);
                 group.push_back(c);
             }
+        if (cube == kMainCubemap) blend_rows(ctx, scene, &group);
         bench.measure("reflection cube " + std::to_string(cube), group);
     }
     per_vertex_reflection(bench, scene);

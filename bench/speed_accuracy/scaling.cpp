@@ -32,13 +32,24 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
             c.baseline = int(group.size()) - local;  // the infinite cubemap at the same resolution
             d.mesh = floor_mesh;
             c.variants.push_back(lc::detail::variant_for(ctx, d));  // its static cost in the report
-            c.frame = [ctx, d, t, floor_mesh, ball_mesh]() mutable {
-                t->begin();
-                d.mesh = floor_mesh;
-                check(lc_draw(ctx, &d), "lc_draw");
-                d.mesh = ball_mesh;
-                check(lc_draw(ctx, &d), "lc_draw");
-            };
+            c.frame = mirrors_frame(ctx, d, t, floor_mesh, ball_mesh);
+            group.push_back(c);
+        }
+        if (s != 1024) continue;
+        // Blending 1 to 4 probes at 1024^2 (the targets table's row is 4).
+        const int infinite = int(group.size()) - 3;
+        for (int count = 1; count <= LC_MAX_BLENDED_PROBES; ++count) {
+            lc_draw_desc d = camera_draw(scene.reflection_camera);
+            d.material.reflectivity = 1.0f;
+            blend_first(scene, count, &d);
+            Config c;
+            c.effect = "scaling_resolution";
+            c.technique = "blend_" + std::to_string(count) + (count == 1 ? "probe" : "probes");
+            c.setting = "output=" + std::to_string(s) + " cube=" + std::to_string(kMainCubemap);
+            c.baseline = infinite;
+            d.mesh = floor_mesh;
+            c.variants.push_back(lc::detail::variant_for(ctx, d));
+            c.frame = mirrors_frame(ctx, d, t, floor_mesh, ball_mesh);
             group.push_back(c);
         }
     }
