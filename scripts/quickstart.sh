@@ -90,8 +90,10 @@ else
   untraceable='HostGlState.SkipRestoreFlagLeavesTheModulesState/osmesa'
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -R "$untraceable"
+  # Less the glslangValidator runs, as for clang: they check the shader
+  # text, which the sanitizers do not change, and are most of the tests.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "$traced" -E "$untraceable"
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "$traced" -E "$untraceable|EveryVariant/"
   # The module alone, as an Android build would take it: no platform
   # library, no astcenc (saving as ASTC then says it is unsupported), and
   # nothing linked but the C and C++ runtimes.
