@@ -30,11 +30,12 @@ struct TexturedRoom {
     // oriented box's code at the box's answer (its cost does not depend on
     // the turn). Set by reflection().
     lc_probe main_obb{0};
-    // The room's box probe four times over, each with the room as its
-    // interior influence (blend distance 0.5 m): blending 1 to 4 of them
-    // costs what blending that many probes costs, at the box's accuracy
-    // (the weights add up to the same probe). Set by reflection().
-    lc_probe blend_probes[LC_MAX_BLENDED_PROBES] = {};
+    // For blending N = 1..4 probes: the room split into N interior
+    // influences (N cells along x, or 2 x 2 for four) overlapping by 1 m,
+    // each the room's box probe, so a pixel reads one probe in a cell's
+    // core and two (four at the 2 x 2 centre) in the bands, at the box's
+    // accuracy (the weights add up to the same probe). Set by reflection().
+    std::vector<lc_probe> blend_sets[LC_MAX_BLENDED_PROBES];
 
     void create(Bench& bench);
     void destroy(Bench& bench);
@@ -105,7 +106,7 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene);
 // One frame of the room's two mirrors: `d` drawn with the floor, then the sphere, into `target`.
 std::function<void()> mirrors_frame(lc_context* ctx, const lc_draw_desc& d, const Target* target, lc_mesh floor,
                                     lc_mesh ball);
-// lc_draw_desc's blending of the first `count` of scene.blend_probes (no fallback).
+// lc_draw_desc's blending of scene.blend_sets[count - 1] (no fallback).
 void blend_first(const TexturedRoom& scene, int count, lc_draw_desc* d);
 void scaling_draws(Bench& bench, ShadowScene& scene);
 void scaling_casters(Bench& bench, ShadowScene& scene);

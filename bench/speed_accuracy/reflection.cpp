@@ -58,8 +58,48 @@ void per_vertex_reflection(Bench& bench, const TexturedRoom& scene) {
     }
 }
 
-// Blending 1 to 4 probes (LC_BLENDING_INFLUENCES) in the main view: each the
-// room's box probe, so the error is the box's and the cost is the blending's.
+// The room split into `nx` x `nz` cells along x and z, each the influence
+// of a copy of the room's box probe: overlapping their neighbours by
+// kOverlap, across which they blend.
+void create_blend_set(lc_context* ctx, lc_cubemap cubemap, int nx, int nz, TexturedRoom* scene,
+                      std::vector<lc_probe>* out) {
+    constexpr float kOverlap = 1.0f;
+    const glm::vec3 lo = scene->room.box_min, hi = scene->room.box_max;
+    for (int i = 0; i < nx; ++i)
+        for (int k = 0; k < nz; ++k) {
+            lc_probe_desc d{};
+            d.cubemap = cubemap;
+            d.proxy = LC_PROXY_BOX;
+            std::copy_n(&scene->room.capture.x, 3, d.position);
+            std::copy_n(&lo.x, 3, d.box_min);
+            std::copy_n(&hi.x, 3, d.box_max);
+            d.influence.shape = LC_INFLUENCE_BOX;
+            d.influence.interior = 1;
+            const int cell[3] = {i, 0, k}, cells[3] = {nx, 1, nz};
+            for (int axis = 0; axis < 3; ++axis) {
+                const float width = (hi[axis] - lo[axis]) / float(cells[axis]);
+                const bool inner_low = cell[axis] > 0, inner_high = cell[axis] < cells[axis] - 1;
+                d.influence.box_min[axis] = lo[axis] + width * float(cell[axis]) - (inner_low ? 0.5f * kOverlap : 0.0f);
+                d.influence.box_max[axis] =
+                    lo[axis] + width * float(cell[axis] + 1) + (inner_high ? 0.5f * kOverlap : 0.0f);
+                d.influence.blend_distance[2 * axis] = inner_low ? kOverlap : 0.0f;
+                d.influence.blend_distance[2 * axis + 1] = inner_high ? kOverlap : 0.0f;
+            }
+            d.label = "room cell";
+            lc_probe probe{0};
+            check(lc_probe_create(ctx, &d, &probe), "probe");
+            out->push_back(probe);
+        }
+}
+
+void create_blend_sets(lc_context* ctx, lc_cubemap cubemap, TexturedRoom* scene) {
+    for (int n = 1; n <= 3; ++n) create_blend_set(ctx, cubemap, n, 1, scene, &scene->blend_sets[n - 1]);
+    create_blend_set(ctx, cubemap, 2, 2, scene, &scene->blend_sets[3]);
+}
+
+// Blending 1 to 4 probes (LC_BLENDING_INFLUENCES) in the main view: copies
+// of the room's box probe, so the error is the box's and the cost is the
+// blending's.
 // Appended to the main cubemap's group, whose row 1 is the sharp box.
 void blend_rows(lc_context* ctx, const TexturedRoom& scene, std::vector<Config>* group) {
     const Config box = (*group)[1];
@@ -71,9 +111,11 @@ void blend_rows(lc_context* ctx, const TexturedRoom& scene, std::vector<Config>*
         Config c;
         c.effect = box.effect;
         c.technique = "blend_" + std::to_string(count) + (count == 1 ? "probe" : "probes");
-        c.setting = "cube=" + std::to_string(kMainCubemap) + " interior";
+        c.setting = "cube=" + std::to_string(kMainCubemap) +
+                    (count == 4 ? " 2x2 cells" : " " + std::to_string(count) + " cells");
         c.label = "blend " + std::to_string(count);
-        c.note = "the room's box probe in every slot: the box's error at the blending's cost";
+        c.note =
+            "the room in cells overlapping by 1 m, a copy of its box probe each: the box's error, the blending's cost";
         c.target = box.target;
         c.truth = box.truth;
         c.baseline = 0;  // the infinite cubemap
@@ -101,8 +143,9 @@ std::function<void()> mirrors_frame(lc_context* ctx, const lc_draw_desc& desc, c
 void blend_first(const TexturedRoom& scene, int count, lc_draw_desc* d) {
     d->material.blending = LC_BLENDING_INFLUENCES;
     d->material.environment = lc_probe{0};  // interior probes: no fallback
+    const std::vector<lc_probe>& set = scene.blend_sets[count - 1];
     for (int k = 0; k < LC_MAX_BLENDED_PROBES; ++k)
-        d->blend_probes[k] = k < count ? scene.blend_probes[k] : lc_probe{0};
+        d->blend_probes[k] = k < int(set.size()) ? set[size_t(k)] : lc_probe{0};
 }
 
 // Only the per-vertex row is plotted, as a point off the front: its view is
@@ -177,19 +220,7 @@ void reflection(Bench& bench, TexturedRoom& scene) {
             std::copy_n(&scene.room.box_max.x, 3, obb.box_max);
             obb.label = "room (oriented box)";
             check(lc_probe_create(ctx, &obb, &scene.main_obb), "probe");
-            lc_probe_desc blended{};
-            blended.cubemap = sharp;
-            blended.proxy = LC_PROXY_BOX;
-            std::copy_n(&scene.room.capture.x, 3, blended.position);
-            std::copy_n(&scene.room.box_min.x, 3, blended.box_min);
-            std::copy_n(&scene.room.box_max.x, 3, blended.box_max);
-            blended.influence.shape = LC_INFLUENCE_BOX;
-            std::copy_n(&scene.room.box_min.x, 3, blended.influence.box_min);
-            std::copy_n(&scene.room.box_max.x, 3, blended.influence.box_max);
-            std::fill_n(blended.influence.blend_distance, 6, 0.5f);
-            blended.influence.interior = 1;
-            blended.label = "room (blended)";
-            for (lc_probe& p : scene.blend_probes) check(lc_probe_create(ctx, &blended, &p), "probe");
+            create_blend_sets(ctx, sharp, &scene);
         }
 
         std::vector<Config> group;

@@ -61,12 +61,12 @@ const lc_ref::Scene& l_room() {
             float facing;
         };
         const Piece pieces[] = {
-            {{-2, 0, -3}, {3, 0, 2}, 1, +1},          {{3, 0, -2.1f}, {8, 0, -0.9f}, 1, +1},      // floors
-            {{-2, 2.5, -3}, {3, 2.5, 2}, 1, -1},      {{3, 2.5, -2.1f}, {8, 2.5, -0.9f}, 1, -1},  // ceilings
-            {{-2, 0, -3}, {3, 2.5, -3}, 2, +1},       {{-2, 0, -3}, {-2, 2.5, 2}, 0, +1},       // A's walls
-            {{-2, 0, 2}, {3, 2.5, 2}, 2, -1},         {{3, 0, -3}, {3, 2.5, -2.1f}, 0, -1},
-            {{3, 0, -0.9f}, {3, 2.5, 2}, 0, -1},                                                 // A's +x wall, beside the opening
-            {{3, 0, -2.1f}, {8, 2.5, -2.1f}, 2, +1},  {{3, 0, -0.9f}, {8, 2.5, -0.9f}, 2, -1},    // the corridor's
+            {{-2, 0, -3}, {3, 0, 2}, 1, +1},         {{3, 0, -2.1f}, {8, 0, -0.9f}, 1, +1},      // floors
+            {{-2, 2.5, -3}, {3, 2.5, 2}, 1, -1},     {{3, 2.5, -2.1f}, {8, 2.5, -0.9f}, 1, -1},  // ceilings
+            {{-2, 0, -3}, {3, 2.5, -3}, 2, +1},      {{-2, 0, -3}, {-2, 2.5, 2}, 0, +1},         // A's walls
+            {{-2, 0, 2}, {3, 2.5, 2}, 2, -1},        {{3, 0, -3}, {3, 2.5, -2.1f}, 0, -1},
+            {{3, 0, -0.9f}, {3, 2.5, 2}, 0, -1},  // A's +x wall, beside the opening
+            {{3, 0, -2.1f}, {8, 2.5, -2.1f}, 2, +1}, {{3, 0, -0.9f}, {8, 2.5, -0.9f}, 2, -1},  // the corridor's
             {{8, 0, -2.1f}, {8, 2.5, -0.9f}, 0, -1},
         };
         auto* s = new lc_ref::Scene();
@@ -108,8 +108,8 @@ FloorRegions floor_regions(const Camera& camera, uint32_t size, const std::vecto
         for (uint32_t x = 0; x < size; ++x) {
             const size_t i = size_t(y) * size + x;
             if (!mask[i]) continue;
-            const glm::vec4 far = inverse * glm::vec4((x + 0.5f) / size * 2.0f - 1.0f, 1.0f - (y + 0.5f) / size * 2.0f,
-                                                      1.0f, 1.0f);
+            const glm::vec4 far =
+                inverse * glm::vec4((x + 0.5f) / size * 2.0f - 1.0f, 1.0f - (y + 0.5f) / size * 2.0f, 1.0f, 1.0f);
             const glm::vec3 d = glm::vec3(far) / far.w - camera.eye;
             const glm::vec3 hit = camera.eye + d * ((kMirrorHeight - camera.eye.y) / d.y);
             (hit.x < kWingAMax.x ? r.wing_a : r.wing_b)[i] = 1;
@@ -151,7 +151,8 @@ protected:
         ASSERT_EQ(lc_probe_create(ctx_, &b, &wing_b_), LC_OK) << log_.errors();
 
         // The control: one box around the whole L, captured in wing A.
-        const lc_probe_desc whole = box_probe(cubemap_a_, kCaptureA, kWingAMin, {kWingBMax.x, kWingAMax.y, kWingAMax.z}, "L");
+        const lc_probe_desc whole =
+            box_probe(cubemap_a_, kCaptureA, kWingAMin, {kWingBMax.x, kWingAMax.y, kWingAMax.z}, "L");
         ASSERT_EQ(lc_probe_create(ctx_, &whole, &whole_l_), LC_OK) << log_.errors();
     }
 
@@ -174,7 +175,9 @@ protected:
 
     // The floor drawn from `camera`, blending (environment {0}: no fallback,
     // both probes interior) or with `probe` alone.
-    RgbaImage draw(const Camera& camera, bool blend, lc_probe probe = {0}) { return draw(floor_mirror(), camera, blend, probe); }
+    RgbaImage draw(const Camera& camera, bool blend, lc_probe probe = {0}) {
+        return draw(floor_mirror(), camera, blend, probe);
+    }
     RgbaImage draw(const lc_ref::Mesh& surface, const Camera& camera, bool blend, lc_probe probe) {
         lc_mesh mesh{0};
         EXPECT_EQ(create_module_mesh(ctx_, surface, &mesh), LC_OK) << log_.errors();
@@ -200,8 +203,8 @@ protected:
         lc_ref::Scene surfaces;
         surfaces.add_mesh(floor_mirror());
         surfaces.commit();
-        const lc_ref::Image image = lc_ref::trace(surfaces, l_room(), reference_view(camera, size_),
-                                                  {lc_ref::SecondaryRay::Kind::kReflection});
+        const lc_ref::Image image =
+            lc_ref::trace(surfaces, l_room(), reference_view(camera, size_), {lc_ref::SecondaryRay::Kind::kReflection});
         return Truth{RgbaImage{size_, size_, image.rgba8()}, erode(image.mask, size_, size_)};
     }
 
@@ -212,8 +215,8 @@ protected:
     }
 
     void write_images(const std::string& view, const RgbaImage& image, const Truth& truth) {
-        if (std::getenv("LC_TEST_WRITE_IMAGES")) write_failure_images(current_test_file_name() + "." + view, image,
-                                                                      truth.image);
+        if (std::getenv("LC_TEST_WRITE_IMAGES"))
+            write_failure_images(current_test_file_name() + "." + view, image, truth.image);
     }
 
     lc_cubemap cubemap_a_{0}, cubemap_b_{0};
@@ -239,8 +242,8 @@ TEST_P(BlendTest, TwoBlendedProbesMeetTheThresholdsInBothWingsWhereOneBoxForTheW
         const bool in_a = std::string(v.name) == "wing A";
         const std::vector<uint8_t>& wing = in_a ? regions.wing_a : regions.wing_b;
         const ImageError e_blend = measure(blended, truth, wing), e_whole = measure(whole, truth, wing);
-        std::printf("[ measured ] %-8s blended  %s\n[ measured ] %-8s one box  %s\n", v.name,
-                    describe(e_blend).c_str(), v.name, describe(e_whole).c_str());
+        std::printf("[ measured ] %-8s blended  %s\n[ measured ] %-8s one box  %s\n", v.name, describe(e_blend).c_str(),
+                    v.name, describe(e_whole).c_str());
         ASSERT_GT(e_blend.pixels, size_t(size_) * size_ / 10) << v.name << ": the wing's floor should fill the view";
         EXPECT_LE(e_blend.mean, kMaxMean) << v.name << ": " << describe(e_blend);
         EXPECT_LE(e_blend.p99, kMaxP99) << v.name << ": " << describe(e_blend);
@@ -253,8 +256,10 @@ TEST_P(BlendTest, AcrossTheBlendBandTheErrorStaysWithinTwiceTheErrorOutsideIt) {
     const FloorRegions regions = floor_regions(kDoorwayView, size_, truth.mask);
     const RgbaImage blended = draw(kDoorwayView, true);
     write_images("doorway.blended", blended, truth);
-    const ImageError band = measure(blended, truth, regions.band), outside = measure(blended, truth, regions.outside_band);
-    std::printf("[ measured ] band     %s\n[ measured ] outside  %s\n", describe(band).c_str(), describe(outside).c_str());
+    const ImageError band = measure(blended, truth, regions.band),
+                     outside = measure(blended, truth, regions.outside_band);
+    std::printf("[ measured ] band     %s\n[ measured ] outside  %s\n", describe(band).c_str(),
+                describe(outside).c_str());
     ASSERT_GT(band.pixels, size_t(size_) * size_ / 50) << "the band should fill a good part of the view";
     ASSERT_GT(outside.pixels, size_t(size_) * size_ / 20);
     EXPECT_LE(band.mean, kSeamRatio * outside.mean) << "a seam across the band";

@@ -19,7 +19,8 @@ bool sphere_in_box(const WorldSphere& s, glm::dvec3 lo, glm::dvec3 hi) {
 }
 
 double volume(const Influence& in) {
-    if (in.shape == LC_INFLUENCE_SPHERE) return 4.18879020478639 * in.sphere_radius * in.sphere_radius * in.sphere_radius;
+    if (in.shape == LC_INFLUENCE_SPHERE)
+        return 4.18879020478639 * in.sphere_radius * in.sphere_radius * in.sphere_radius;
     const glm::dvec3 e = in.box_max - in.box_min;
     return e.x * e.y * e.z;
 }
