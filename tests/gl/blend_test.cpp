@@ -186,9 +186,7 @@ protected:
         d.material.reflectivity = 1.0f;
         d.material.environment = probe;
         d.material.blending = blend ? LC_BLENDING_INFLUENCES : LC_BLENDING_NONE;
-        const glm::mat4 vp = camera.view_projection();
-        std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
-        std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
+        aim(camera, &d);
         lc_platform_clear(platform_, 0, 0, 0, 1);
         EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
         EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);

@@ -22,12 +22,16 @@ struct StageOf {
 // Each distinct stage source once: variants that differ only in bits a
 // stage ignores share that stage's text (a fragment-only bit leaves the
 // vertex stage as it was), so validating it again would prove nothing new.
+// The text depends on the stage key alone (variant_source's contract, which
+// Variants.StageKeysKeepOnlyTheBitsAStageReads checks), so the keys are compared,
+// not the texts: every test process builds this list, and building every
+// source for it took most of each test's time.
 std::vector<StageOf> every_stage_of_every_variant() {
     std::vector<StageOf> all;
-    std::set<std::string> seen;
+    std::set<std::pair<int, VariantKey>> seen;
     for (VariantKey key : all_variants())
         for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment})
-            if (seen.insert(variant_source(key, stage)).second) all.push_back({key, stage});
+            if (seen.insert({int(stage), stage_key(key, stage)}).second) all.push_back({key, stage});
     return all;
 }
 

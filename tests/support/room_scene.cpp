@@ -1,8 +1,10 @@
 #include "support/room_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 namespace lc_test {
 
@@ -157,6 +159,12 @@ lc_result create_room_probe(lc_context* ctx, const Room& room, lc_cubemap cubema
 glm::mat4 Camera::view_projection() const {
     return glm::perspective(glm::radians(fov_degrees), 1.0f, 0.05f, 50.0f) *
            glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+}
+
+void aim(const Camera& camera, lc_draw_desc* draw) {
+    const glm::mat4 vp = camera.view_projection();
+    std::copy_n(glm::value_ptr(vp), 16, draw->view_projection);
+    std::copy_n(glm::value_ptr(camera.eye), 3, draw->camera_position);
 }
 
 lc_ref::View reference_view(const Camera& camera, uint32_t size) {

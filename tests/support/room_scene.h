@@ -62,6 +62,9 @@ struct Camera {
 
 lc_ref::View reference_view(const Camera& camera, uint32_t size);
 
+// Points a draw at `camera`: its view_projection and camera_position.
+void aim(const Camera& camera, lc_draw_desc* draw);
+
 // Shrinks a mask by one pixel (a pixel stays only if its 4 neighbours are
 // set), so silhouette pixels, where rasterization and ray casting may
 // disagree about coverage, are not compared.

@@ -55,9 +55,7 @@ RgbaImage RoomTest::draw_with(const lc_ref::Mesh& surface, lc_material material,
     d.mesh = mesh;
     d.material = material;
     d.material.environment = probe;
-    const glm::mat4 vp = camera.view_projection();
-    std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
-    std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
+    aim(camera, &d);
     lc_platform_clear(platform_, 0, 0, 0, 1);
     EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
     EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
@@ -238,9 +236,7 @@ void RoomTest::expect_shader_equals_mirror(lc_material material) {
     d.mesh = mesh;
     d.material = material;
     d.material.environment = box_probe_;
-    const glm::mat4 vp = camera.view_projection();
-    std::copy_n(glm::value_ptr(vp), 16, d.view_projection);
-    std::copy_n(glm::value_ptr(camera.eye), 3, d.camera_position);
+    aim(camera, &d);
     expect_draw_equals_mirror(d, nullptr);
     EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
 }
