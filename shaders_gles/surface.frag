@@ -141,7 +141,9 @@ vec3 lc_blended_environment(vec3 ray) {
 #if LC_BLEND_COUNT > 3
     sum += lc_probe_weights[3] * lc_blend_sample(u_blend_probe_3, lc_blend.slot[3], ray);
 #endif
-    vec3 fallback = lc_blend.fallback > 0.5 ? lc_sample_environment(ray) : lc_fallback_color;
+    // A uniform branch: a draw without a fallback samples nothing for it.
+    vec3 fallback = lc_fallback_color;
+    if (lc_blend.fallback > 0.5) fallback = lc_sample_environment(ray);
     return sum + lc_fallback_weight * fallback;
 }
 #endif
