@@ -14,8 +14,11 @@
 #define LC_BLEND_COUNT 1
 #endif
 
-// Below this total weight a pixel takes the fallback alone (kNothingTaken).
+// Below this total weight a pixel takes the fallback alone (kNothingTaken);
+// an interior probe weighs at least twice that inside its volume
+// (kInteriorFloor), so no sky shows where its floor meets its walls.
 const float lc_nothing_taken = 1.0e-4;
+const float lc_interior_floor = 2.0e-4;
 
 // 0 on the influence's boundary, 1 past its blend distance, smooth between.
 float lc_blend_fall_off(float t) {
@@ -26,10 +29,15 @@ float lc_blend_fall_off(float t) {
 // One influence's weight at blend-space point x, before priorities.
 float lc_influence_weight(lc_blend_slot s, vec3 x) {
     vec3 u = x * s.influence_scale + s.influence_offset;
-    if (s.sphere > 0.5) return lc_blend_fall_off((1.0 - length(u)) * s.inv_blend_low.x);
-    // How far inside each face, in blend distances; the nearest face decides.
-    vec3 inside = min((u + s.half_extent) * s.inv_blend_low, (s.half_extent - u) * s.inv_blend_high);
-    return lc_blend_fall_off(min(inside.x, min(inside.y, inside.z)));
+    float t;  // how far inside, in blend distances; the nearest face decides
+    if (s.sphere > 0.5) {
+        t = (1.0 - length(u)) * s.inv_blend_low.x;
+    } else {
+        vec3 inside = min((u + s.half_extent) * s.inv_blend_low, (s.half_extent - u) * s.inv_blend_high);
+        t = min(inside.x, min(inside.y, inside.z));
+    }
+    float w = lc_blend_fall_off(t);
+    return s.interior > 0.5 && t >= 0.0 ? max(w, lc_interior_floor) : w;
 }
 
 // The final weights of the LC_BLEND_COUNT probes at x (priority order), in

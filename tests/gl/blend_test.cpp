@@ -19,6 +19,8 @@
 #include "support/images.h"
 #include "support/room_scene.h"
 
+#include "render/draw.h"
+
 namespace lc_test {
 namespace {
 
@@ -307,6 +309,103 @@ TEST_P(BlendTest, ABallCarriedThroughTheOpeningShowsNoJump) {
                 largest[0], largest[1], largest[2]);
     EXPECT_LE(largest[0], 1.5 * largest[1]) << "blending adds a jump that one probe does not have";
     EXPECT_GE(largest[2], 2.0 * largest[0]) << "the control: a hard switch at the opening must jump";
+}
+
+// The fallback: a uniform magenta sky. With wing A's probe given a blend
+// distance at its walls, an exterior probe lets the sky in across that band
+// and an interior one does not; a surface outside every influence reflects
+// the sky alone. Measured as the difference between the draw with the sky
+// and the same draw with no fallback (where the base colour, black, takes
+// the leftover): exactly the sky's share.
+TEST_P(BlendTest, InteriorProbesLetNoSkyInAndOutsideEveryInfluenceTheSkyAlone) {
+    constexpr int kSkySize = 8;
+    const std::vector<std::vector<uint8_t>> faces(6, [] {
+        std::vector<uint8_t> face(kSkySize * kSkySize * 4);
+        for (size_t i = 0; i < face.size(); i += 4)
+            face[i] = 255, face[i + 1] = 0, face[i + 2] = 255, face[i + 3] = 255;
+        return face;
+    }());
+    lc_cubemap sky_cubemap{0};
+    ASSERT_EQ(create_module_cubemap(ctx_, faces, kSkySize, &sky_cubemap), LC_OK) << log_.errors();
+    lc_probe_desc sky_desc{};
+    sky_desc.cubemap = sky_cubemap;
+    sky_desc.label = "sky";
+    lc_probe sky{0};
+    ASSERT_EQ(lc_probe_create(ctx_, &sky_desc, &sky), LC_OK) << log_.errors();
+
+    auto room_probe = [&](bool interior) {
+        lc_probe_desc a = box_probe(cubemap_a_, kCaptureA, kWingAMin, kWingAMax, interior ? "A interior" : "A open");
+        a.influence.shape = LC_INFLUENCE_BOX;
+        std::copy_n(&kWingAMin.x, 3, a.influence.box_min);
+        std::copy_n(&kWingAMax.x, 3, a.influence.box_max);
+        std::fill_n(a.influence.blend_distance, 6, 0.5f);
+        a.influence.blend_distance[2] = a.influence.blend_distance[3] = 0.0f;  // floor and ceiling: hard
+        a.influence.interior = interior ? 1 : 0;
+        lc_probe p{0};
+        EXPECT_EQ(lc_probe_create(ctx_, &a, &p), LC_OK) << log_.errors();
+        return p;
+    };
+    // The sky's share of a draw: `probe` blended, with the sky as fallback and with none.
+    auto sky_share = [&](const lc_ref::Mesh& surface, const Camera& camera, lc_probe probe, int* largest) {
+        lc_mesh mesh{0};
+        EXPECT_EQ(create_module_mesh(ctx_, surface, &mesh), LC_OK) << log_.errors();
+        RgbaImage images[2];
+        for (int with_sky = 0; with_sky < 2; ++with_sky) {
+            lc_draw_desc d{};
+            d.mesh = mesh;
+            d.material.reflectivity = 1.0f;
+            d.material.blending = LC_BLENDING_INFLUENCES;
+            d.material.environment = with_sky ? sky : lc_probe{0};
+            d.blend_probes[0] = probe;
+            aim(camera, &d);
+            lc_platform_clear(platform_, 0, 0, 0, 1);
+            EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+            images[with_sky] = RgbaImage{size_, size_, read_rgba8()};
+        }
+        EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+        size_t leaking = 0;
+        *largest = 0;
+        for (size_t i = 0; i < images[0].pixels.size(); i += 4) {
+            const int red = int(images[1].pixels[i]) - int(images[0].pixels[i]);
+            *largest = std::max(*largest, red);
+            leaking += red > 8;
+        }
+        return leaking;
+    };
+    const lc_ref::Mesh floor_a = subdivided(rectangle({-2, kMirrorHeight, -3}, {3, kMirrorHeight, 2}, 1, +1), 8);
+    int largest_open = 0, largest_interior = 0;
+    const size_t open = sky_share(floor_a, kWingAView, room_probe(false), &largest_open);
+    const size_t interior = sky_share(floor_a, kWingAView, room_probe(true), &largest_interior);
+    std::printf(
+        "[ measured ] sky in the room: exterior probe %zu pixels (up to %d/255 of red), interior %zu (up to %d)\n",
+        open, largest_open, interior, largest_interior);
+    EXPECT_GT(open, size_t(size_) * size_ / 50) << "the control: an exterior probe's band lets the sky in";
+    EXPECT_GT(largest_open, 100);
+    EXPECT_LE(largest_interior, 1) << "an interior probe lets no sky in";
+
+    // A floor far outside every influence, its probes found from its bounds: the sky alone.
+    lc_mesh far_floor{0};
+    ASSERT_EQ(create_module_mesh(ctx_, rectangle({20, 0, -1}, {22, 0, 1}, 1, +1), &far_floor), LC_OK);
+    lc_draw_desc d{};
+    d.mesh = far_floor;
+    d.material.reflectivity = 1.0f;
+    d.material.blending = LC_BLENDING_INFLUENCES;
+    d.material.environment = sky;
+    aim(Camera{{21.0f, 1.5f, 2.5f}, {21.0f, 0.0f, 0.0f}}, &d);
+    lc_platform_clear(platform_, 0, 0, 0, 1);
+    ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+    EXPECT_EQ(lc::detail::variant_for(ctx_, d), lc::detail::VariantKey(lc::detail::kVariantEnvironment))
+        << "no influence reached: the fallback's plain variant, no blending code";
+    const std::vector<uint8_t> image = read_rgba8();
+    size_t covered = 0, sky_coloured = 0;
+    for (size_t i = 0; i < image.size(); i += 4) {
+        if (!(image[i] || image[i + 1] || image[i + 2])) continue;
+        ++covered;
+        sky_coloured += image[i] == 255 && image[i + 1] == 0 && image[i + 2] == 255;
+    }
+    EXPECT_GT(covered, size_t(size_) * size_ / 10);
+    EXPECT_EQ(sky_coloured, covered) << "outside every influence: the sky, and nothing else";
+    EXPECT_EQ(lc_mesh_destroy(ctx_, far_floor), LC_OK);
 }
 
 LC_INSTANTIATE_GL_TEST(BlendTest);

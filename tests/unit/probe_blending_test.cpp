@@ -138,6 +138,10 @@ TEST(ProbeBlending, AHigherPriorityProbeTakesItsWeightFirstAndAnInteriorOneLetsN
     fallback = weights_at({&closed}, {0.1, 1.5, 1.5}, w);
     EXPECT_NEAR(fallback, 0.0, 1e-12) << "interior: no sky";
     EXPECT_NEAR(w[0], 1.0, 1e-12);
+    fallback = weights_at({&closed}, {0.0, 1.5, 1.5}, w);
+    EXPECT_NEAR(fallback, 0.0, 1e-12) << "interior: no sky on its very face either (where a floor meets a wall)";
+    EXPECT_NEAR(w[0], 1.0, 1e-12);
+    EXPECT_DOUBLE_EQ(weights_at({&closed}, {-1e-3, 1.5, 1.5}, w), 1.0) << "outside it: the fallback";
     // Interior and exterior overlapping: the interior's share of the leftover goes back to the probes.
     const Probe exterior = box_probe({0, 0, 0}, {10, 3, 3}, 0.5);
     const Probe inner = box_probe({0, 0, 0}, {0.5, 3, 3}, 0.25, 1, true);

@@ -40,15 +40,24 @@ inline double blend_fall_off(double t) {
     return t * t * (3.0 - 2.0 * t);
 }
 
+// An interior probe's least weight inside its volume, faces included:
+// above kNothingTaken, so a point there is never given to the fallback (no
+// line of sky where a floor meets the wall), and too small to see.
+constexpr double kInteriorFloor = 2.0 * kNothingTaken;
+
 // The weight of one influence at a blend-space point, before priorities.
 inline double influence_weight(const InfluenceFrame& f, glm::dvec3 x) {
     const glm::dvec3 u = x * f.scale + f.offset;
-    if (f.sphere) return blend_fall_off((1.0 - glm::length(u)) * f.inv_blend_low.x);
-    // How far inside each face, in blend distances; the nearest face decides.
-    const glm::dvec3 low = (u + f.half_extent) * f.inv_blend_low;
-    const glm::dvec3 high = (f.half_extent - u) * f.inv_blend_high;
-    const glm::dvec3 inside = glm::min(low, high);
-    return blend_fall_off(glm::min(inside.x, glm::min(inside.y, inside.z)));
+    double t;  // how far inside, in blend distances; the nearest face decides
+    if (f.sphere) {
+        t = (1.0 - glm::length(u)) * f.inv_blend_low.x;
+    } else {
+        const glm::dvec3 inside =
+            glm::min((u + f.half_extent) * f.inv_blend_low, (f.half_extent - u) * f.inv_blend_high);
+        t = glm::min(inside.x, glm::min(inside.y, inside.z));
+    }
+    const double w = blend_fall_off(t);
+    return f.interior && t >= 0.0 ? glm::max(w, kInteriorFloor) : w;
 }
 
 // The final weights of `count` influences in priority order at `x`, into
