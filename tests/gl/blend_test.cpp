@@ -19,7 +19,9 @@
 #include "support/images.h"
 #include "support/room_scene.h"
 
+#include "core/context.h"
 #include "render/draw.h"
+#include "render/probe_blending.h"
 
 namespace lc_test {
 namespace {
@@ -406,6 +408,95 @@ TEST_P(BlendTest, InteriorProbesLetNoSkyInAndOutsideEveryInfluenceTheSkyAlone) {
     EXPECT_GT(covered, size_t(size_) * size_ / 10);
     EXPECT_EQ(sky_coloured, covered) << "outside every influence: the sky, and nothing else";
     EXPECT_EQ(lc_mesh_destroy(ctx_, far_floor), LC_OK);
+}
+
+// The shader's weights against their C++ mirror (math/blend_weights.h):
+// three probes whose cubemaps are pure red, green and blue, no fallback, so
+// a mirror floor's colour is 255 times the weights. Two boxes overlapping
+// across a 1 m band and a sphere of higher priority over both, with a
+// 0.7 m band; every pixel compared with the mirror at its floor point.
+TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) {
+    const uint8_t colours[3][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+    lc_probe probes[3] = {};
+    for (int k = 0; k < 3; ++k) {
+        std::vector<std::vector<uint8_t>> faces(6, std::vector<uint8_t>(4 * 4 * 4, 255));
+        for (auto& face : faces)
+            for (size_t i = 0; i < face.size(); i += 4) std::copy_n(colours[k], 3, &face[i]);
+        lc_cubemap cubemap{0};
+        ASSERT_EQ(create_module_cubemap(ctx_, faces, 4, &cubemap), LC_OK) << log_.errors();
+        const glm::vec3 lo{k == 1 ? 3.0f : 0.0f, 0.0f, 0.0f}, hi{k == 1 ? 7.0f : 4.0f, 3.0f, 4.0f};
+        lc_probe_desc d = box_probe(cubemap, 0.5f * (lo + hi), lo, hi, "coloured");
+        d.influence.shape = k == 2 ? LC_INFLUENCE_SPHERE : LC_INFLUENCE_BOX;
+        std::copy_n(&lo.x, 3, d.influence.box_min);
+        std::copy_n(&hi.x, 3, d.influence.box_max);
+        d.influence.blend_distance[k == 1 ? 0 : 1] = 1.0f;  // the boxes' facing sides
+        if (k == 2) {
+            const float centre[3] = {2.5f, 0.0f, 2.0f};
+            std::copy_n(centre, 3, d.influence.sphere_center);
+            d.influence.sphere_radius = 1.5f;
+            d.influence.blend_distance[0] = 0.7f;
+            d.influence.priority = 1;
+        }
+        ASSERT_EQ(lc_probe_create(ctx_, &d, &probes[k]), LC_OK) << log_.errors();
+    }
+    constexpr float kHeight = 0.01f;
+    lc_mesh floor{0};
+    ASSERT_EQ(create_module_mesh(ctx_, subdivided(rectangle({0, kHeight, 0}, {7, kHeight, 4}, 1, +1), 4), &floor),
+              LC_OK);
+    const Camera camera{{3.5f, 5.0f, 5.5f}, {3.5f, 0.0f, 2.0f}};
+    lc_draw_desc d{};
+    d.mesh = floor;
+    d.material.reflectivity = 1.0f;
+    d.material.blending = LC_BLENDING_INFLUENCES;
+    std::copy_n(probes, 3, d.blend_probes);  // the fixture's wings have influences too
+    aim(camera, &d);
+    EXPECT_EQ(lc::detail::variant_for(ctx_, d),
+              lc::detail::VariantKey(lc::detail::kVariantEnvironment | lc::detail::kVariantBlend |
+                                     lc::detail::kVariantBlendThree));
+    lc_platform_clear(platform_, 0, 0, 0, 1);
+    ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+    const std::vector<uint8_t> image = read_rgba8();
+
+    // The mirror: the same selection and frames the draw makes.
+    std::vector<const lc::detail::Probe*> registered;
+    for (const lc_probe& p : probes) registered.push_back(ctx_->probes.get(p.id));
+    const lc::detail::BlendSelection selection = lc::detail::select_blend_probes(registered, nullptr);
+    ASSERT_EQ(selection.probes.size(), 3u);
+    const lc::detail::BlendSpace space = lc::detail::blend_space(selection.probes);
+    std::vector<lc::detail::InfluenceFrame> frames;
+    for (const lc::detail::Probe* p : selection.probes)
+        frames.push_back(lc::detail::influence_frame(p->influence, space));
+    const glm::mat4 inverse = glm::inverse(camera.view_projection());
+    double largest = 0.0;
+    size_t compared = 0, in_bands = 0;
+    for (uint32_t y = 0; y < size_; ++y)
+        for (uint32_t x = 0; x < size_; ++x) {
+            const uint8_t* px = &image[(size_t(y) * size_ + x) * 4];
+            const glm::vec4 far =
+                inverse * glm::vec4((x + 0.5f) / size_ * 2.0f - 1.0f, 1.0f - (y + 0.5f) / size_ * 2.0f, 1.0f, 1.0f);
+            const glm::vec3 ray = glm::vec3(far) / far.w - camera.eye;
+            const glm::vec3 hit = camera.eye + ray * ((kHeight - camera.eye.y) / ray.y);
+            if (hit.x < 0.02f || hit.x > 6.98f || hit.z < 0.02f || hit.z > 3.98f) continue;  // edges: coverage
+            double w[4];
+            lc::detail::blend_weights(frames.data(), 3, space.to_blend(glm::dvec3(hit)), w);
+            double expected[3] = {0, 0, 0};
+            for (size_t k = 0; k < 3; ++k) {
+                const int colour =
+                    int(std::find(registered.begin(), registered.end(), selection.probes[k]) - registered.begin());
+                for (int c = 0; c < 3; ++c) expected[c] += w[k] * colours[colour][c];
+            }
+            for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(double(px[c]) - expected[c]));
+            ++compared;
+            in_bands += w[0] > 0.01 && w[0] < 0.99;
+        }
+    std::printf("[ measured ] weights, shader against mirror: largest %.2f/255 over %zu pixels (%zu in a band)\n",
+                largest, compared, in_bands);
+    EXPECT_GT(compared, size_t(size_) * size_ / 4);
+    EXPECT_GT(in_bands, size_t(size_) * size_ / 50) << "the bands should be seen";
+    // RGBA8 rounding (0.5) and a pixel centre's hit point against the
+    // rasterized one's: 2 units.
+    EXPECT_LE(largest, 2.0);
+    EXPECT_EQ(lc_mesh_destroy(ctx_, floor), LC_OK);
 }
 
 LC_INSTANTIATE_GL_TEST(BlendTest);
