@@ -863,10 +863,13 @@ typedef enum lc_blending {
      * probes whose influence the draw's world bounds (the mesh's bounding
      * sphere under the model matrix) touch, by priority; past
      * LC_MAX_BLENDED_PROBES the lowest are left out (a warning names them,
-     * once per draw that drops one). A draw that touches no influence reads
-     * the fallback alone; one that lies where a single probe has full weight
-     * reads that probe alone, with no blending code. Per-fragment correction
-     * only; host geometry needs blend_probes (it has no bounds). */
+     * the first time a context's draw drops any). A draw that touches no
+     * influence reads the fallback alone; one that lies where a single
+     * probe has full weight reads that probe alone, with no blending code.
+     * Blended probes are corrected per fragment (material.correction then
+     * applies only to a probe read alone), and read at the LOD of
+     * material.roughness; host geometry needs blend_probes (it has no
+     * bounds). */
     LC_BLENDING_INFLUENCES,
     LC_BLENDING_COUNT,
     LC_BLENDING_FORCE_32BIT = 0x7FFFFFFF
