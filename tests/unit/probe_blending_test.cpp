@@ -172,12 +172,18 @@ TEST(ProbeBlending, ASphereInfluenceFallsOffInsideItsSurface) {
     EXPECT_TRUE(influence_touches(p.influence, reaching));
 }
 
-TEST(ProbeBlending, AHardEdgeStaysFiniteAndSteep) {
+TEST(ProbeBlending, AHardEdgeIsFullUpToAndOnItsFaceAndSteep) {
     const Probe room = box_probe({0, 0, 0}, {4, 4, 4}, 0.0);
     double w[4];
     weights_at({&room}, {1e-3, 2, 2}, w);
     EXPECT_DOUBLE_EQ(w[0], 1.0) << "a millimetre inside a 4 m room is past a hard edge's ramp";
-    weights_at({&room}, {0.0, 2, 2}, w);
+    weights_at({&room}, {2, 0.0, 2}, w);
+    EXPECT_DOUBLE_EQ(w[0], 1.0) << "a floor on the box's bottom face is inside";
+    weights_at({&room}, {2, -1e-3, 2}, w);
+    EXPECT_DOUBLE_EQ(w[0], 0.0) << "a millimetre below it is not";
+    // A blended face, by contrast, starts its ramp at 0 on the face.
+    const Probe soft = box_probe({0, 0, 0}, {4, 4, 4}, 1.0);
+    weights_at({&soft}, {2, 0.0, 2}, w);
     EXPECT_DOUBLE_EQ(w[0], 0.0);
 }
 

@@ -585,7 +585,8 @@ typedef struct lc_influence {
     /* World units >= 0, measured inward from each face of the box, in the
      * order -x, +x, -y, +y, -z, +z (the sphere uses [0], inward from its
      * surface): across that distance the probe's weight rises smoothly
-     * (smoothstep) from 0 on the face to 1. 0 = a hard edge. Blend distances
+     * (smoothstep) from 0 on the face to 1. 0 = a hard edge: full weight up
+     * to and on the face (a floor on the box's bottom face is inside). Blend distances
      * of opposite faces may not add up to more than the box's extent. */
     float blend_distance[6];
     /* Where influences overlap, probes take their weight in order of

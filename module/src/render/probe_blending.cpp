@@ -82,14 +82,26 @@ InfluenceFrame influence_frame(const Influence& in, const BlendSpace& space) {
     InfluenceFrame f;
     glm::dvec3 centre, half_extent;
     double unit;  // world units per influence unit
+    // A hard face (blend distance 0) is pushed out by twice its ramp's
+    // width (1 / kHardEdge of the influence; twice, so rounding cannot leave
+    // the face on the ramp), so the weight is full up to and on the face
+    // itself: a floor lying on the box's bottom face is inside.
+    const double pad = 2.0 / kHardEdge;
     if (in.shape == LC_INFLUENCE_SPHERE) {
         f.sphere = true;
         centre = in.sphere_center;
-        unit = in.sphere_radius;
+        unit = in.sphere_radius * (in.blend_distance[0] > 0.0 ? 1.0 : 1.0 + pad);
         half_extent = glm::dvec3(1.0);
     } else {
-        centre = 0.5 * (in.box_min + in.box_max);
-        const glm::dvec3 h = 0.5 * (in.box_max - in.box_min);
+        const double largest =
+            0.5 * std::max({in.box_max.x - in.box_min.x, in.box_max.y - in.box_min.y, in.box_max.z - in.box_min.z});
+        glm::dvec3 lo = in.box_min, hi = in.box_max;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (in.blend_distance[2 * axis] == 0.0) lo[axis] -= pad * largest;
+            if (in.blend_distance[2 * axis + 1] == 0.0) hi[axis] += pad * largest;
+        }
+        centre = 0.5 * (lo + hi);
+        const glm::dvec3 h = 0.5 * (hi - lo);
         unit = std::max(h.x, std::max(h.y, h.z));
         half_extent = h / unit;
     }
