@@ -4,9 +4,10 @@
  * Bakes the room's probe once, then renders an animation in which the light
  * moves outside the windows (no re-bake: the cubemap shadows follow it) and
  * the pawn crosses the floor casting a shadow-map shadow. Writes every frame,
- * a contact sheet of some of them, and two side-by-side comparisons (infinite
- * cubemap vs local correction; no shadows vs cubemap shadows vs both) as PNG
- * files, and prints what it ran on and how long things took.
+ * a contact sheet of some of them, and three side-by-side comparisons
+ * (infinite cubemap vs local correction; no shadows vs cubemap shadows vs
+ * both; the room's probe alone vs the room's and the alcove's blended) as
+ * PNG files, and prints what it ran on and how long things took.
  *
  *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
  *              [--cubemap N] [--quality low|medium|high] [--effects LIST]
@@ -163,9 +164,9 @@ int main(int argc, char** argv) {
     double* frame_ms = malloc(o.frames * sizeof(double));
     cr_scene_settings settings;
     cr_options_scene_settings(&o, &settings);
-    printf("baking the probe: %u^2 faces, %s mips; shadow map %u^2, %u PCF taps\n", settings.cubemap_size,
-           settings.mips == LC_MIPS_FILTERED ? "filtered" : "box-filtered", settings.shadow_map_size,
-           settings.shadow_map_taps);
+    printf("baking the probes: %u^2 faces (the alcove's half that), %s mips; shadow map %u^2, %u PCF taps\n",
+           settings.cubemap_size, settings.mips == LC_MIPS_FILTERED ? "filtered" : "box-filtered",
+           settings.shadow_map_size, settings.shadow_map_taps);
     fflush(stdout);
     if (!frame_ms || !cr_image_create(&frame, o.width, o.height, 0, 0, 0) ||
         cr_scene_create(ctx, &settings, &scene) != LC_OK) {
@@ -175,7 +176,7 @@ int main(int argc, char** argv) {
         lc_platform_destroy(platform);
         return 1;
     }
-    printf("  baked in %.3f s\n", scene.bake_seconds);
+    printf("  baked in %.3f s (room) + %.3f s (alcove)\n", scene.bake_seconds, scene.alcove_bake_seconds);
     printf("rendering %u frames into %s/\n", o.frames, o.out_dir);
     fflush(stdout);
 
@@ -188,8 +189,8 @@ int main(int argc, char** argv) {
         printf("  %s/contact_sheet.png: %u of its frames\n", o.out_dir, o.frames < 9 ? o.frames : 9);
         if (render_comparisons(&renderer, &o, &frame)) {
             printf("summary: backend %s, renderer %s\n", backend, lc_platform_renderer(platform));
-            printf("  bake %.3f s, median frame %.1f ms (to glFinish, %ux%u), total %.1f s\n", scene.bake_seconds,
-                   median, o.width, o.height, now_seconds() - start);
+            printf("  bake %.3f s + alcove %.3f s, median frame %.1f ms (to glFinish, %ux%u), total %.1f s\n",
+                   scene.bake_seconds, scene.alcove_bake_seconds, median, o.width, o.height, now_seconds() - start);
             status = 0;
         }
     }

@@ -3,7 +3,7 @@
  *
  * The same scene and the same frame function as chess_room; only the
  * window, the input and the title bar are its own. Arrow keys or WASD move
- * the light, a mouse drag on the floor moves the pawn, 1-5 toggle the
+ * the light, a mouse drag on the floor moves the pawn, 1-6 toggle the
  * effects, space pauses the animation, Esc or Q quits.
  *
  *   chess_viewer [--size WxH] [--frames N] [--screenshot FILE] [--cubemap N]
@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
     if (r != LC_OK) {
         fprintf(stderr, "chess_viewer: lc_context_create: %s\n", lc_result_string(r));
     } else if (cr_scene_create(ctx, &settings, &scene) == LC_OK) {
-        printf("  probe baked in %.3f s\n", scene.bake_seconds);
+        printf("  probes baked in %.3f s (room) + %.3f s (alcove)\n", scene.bake_seconds, scene.alcove_bake_seconds);
         cr_state state;
         cr_state_animate(&state, 0.0f);
         state.effects = o.effects;

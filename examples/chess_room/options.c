@@ -10,8 +10,8 @@
 #include <string.h>
 #include <unistd.h>
 
-static const char* const effect_names[CR_EFFECT_COUNT] = {"reflections", "refraction", "cubemap-shadows", "shadow-map",
-                                                          "local-correction"};
+static const char* const effect_names[CR_EFFECT_COUNT] = {"reflections", "refraction",       "cubemap-shadows",
+                                                          "shadow-map",  "local-correction", "blending"};
 
 const char* cr_effect_name(uint32_t effect_index) {
     return effect_index < CR_EFFECT_COUNT ? effect_names[effect_index] : "?";
@@ -24,14 +24,14 @@ static void print_usage(cr_program program, const char* name, FILE* to) {
         fprintf(to,
                 "Bakes the chess room's probe, renders an animation offscreen (the light moving\n"
                 "outside the windows, the pawn crossing the floor) and writes the frames, a\n"
-                "contact sheet and two comparisons as PNG files.\n\n");
+                "contact sheet and three comparisons as PNG files.\n\n");
     else
         fprintf(to,
                 "Opens a window on the chess room. Arrow keys or WASD move the light (left/right\n"
                 "around the room, up/down in height), a mouse drag on the floor moves the pawn,\n"
-                "1-5 toggle reflections, refraction, cubemap shadows, shadow map and local\n"
-                "correction, space pauses or resumes the animation, Esc or Q quits. The window\n"
-                "title shows the frame time and the effects that are on.\n\n");
+                "1-6 toggle reflections, refraction, cubemap shadows, shadow map, local\n"
+                "correction and blending, space pauses or resumes the animation, Esc or Q quits.\n"
+                "The window title shows the frame time and the effects that are on.\n\n");
     fprintf(to, "  --size WxH          frame size (default 640x480)\n");
     if (offscreen) {
         fprintf(to, "  --frames N          frames of animation to render (default 36)\n");
@@ -52,7 +52,8 @@ static void print_usage(cr_program program, const char* name, FILE* to) {
             "                                1024^2 shadow map, 4 PCF taps, corrected per fragment\n"
             "                        high:   512^2 probe, filtered mips, 2048^2 shadow map, 16 PCF taps\n"
             "  --effects LIST      comma-separated effects to draw: reflections, refraction,\n"
-            "                      cubemap-shadows, shadow-map, local-correction, or all, none;\n"
+            "                      cubemap-shadows, shadow-map, local-correction, blending\n"
+            "                      (of the room's and the alcove's probes), or all, none;\n"
             "                      a name prefixed no- turns that one off (a list of only no-\n"
             "                      names starts from all), e.g. --effects no-shadow-map\n"
             "  --help              this text\n");

@@ -18,11 +18,12 @@ enum {
     CR_CUBEMAP_SHADOWS = 1u << 2,  /* the room's soft shadows from the probe's alpha */
     CR_SHADOW_MAP = 1u << 3,       /* the moving piece's shadow-map shadow */
     CR_LOCAL_CORRECTION = 1u << 4, /* box probe; off: the same cubemap as if infinitely far */
-    CR_EFFECT_COUNT = 5,
+    CR_BLENDING = 1u << 5,         /* the floors blend the room's and the alcove's probes; off: the room's alone */
+    CR_EFFECT_COUNT = 6,
     CR_ALL_EFFECTS = (1u << CR_EFFECT_COUNT) - 1
 };
 
-/* "reflections", "refraction", "cubemap-shadows", "shadow-map", "local-correction". */
+/* "reflections", "refraction", "cubemap-shadows", "shadow-map", "local-correction", "blending". */
 const char* cr_effect_name(uint32_t effect_index);
 
 typedef enum cr_quality { CR_QUALITY_LOW, CR_QUALITY_MEDIUM, CR_QUALITY_HIGH } cr_quality;

@@ -32,6 +32,11 @@ const cr_comparison cr_comparisons[] = {
      {{"NO SHADOWS", 0, CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP},
       {"CUBEMAP SHADOWS", CR_CUBEMAP_SHADOWS, CR_SHADOW_MAP},
       {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0}}},
+    {"one_probe_vs_blended.png",
+     "the room's probe alone on both floors (left) and the room's and the alcove's blended (right)",
+     2,
+     {{"ONE PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_BLENDING},
+      {"BLENDED", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_BLENDING, 0}}},
 };
 const uint32_t cr_comparison_count = sizeof cr_comparisons / sizeof cr_comparisons[0];
 
@@ -184,18 +189,27 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
     base.shadows =
         (fx & CR_CUBEMAP_SHADOWS ? 0u : LC_SHADOWS_NO_CUBEMAP) | (fx & CR_SHADOW_MAP ? 0u : LC_SHADOWS_NO_SHADOW_MAP);
     const lc_probe environment = fx & CR_LOCAL_CORRECTION ? s->probe_box : s->probe_infinite;
+    /* The floors blend the room's and the alcove's probes by their
+     * influences (found from each floor's bounds). No fallback: both probes
+     * are interior and cover both floors, so no weight is left over, and a
+     * sky would be wrong indoors anyway. */
+    const int blend = (fx & CR_LOCAL_CORRECTION) && (fx & CR_BLENDING);
 
-    /* The room, lit; the floor is polished and reflects the room. */
+    /* The room, lit; the floors are polished and reflect the room. The
+     * alcove is unlit: its tints hold the bounce light it gets, and the
+     * room's cubemap shadows do not reach outside the room's box. */
     for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
         lc_draw_desc d = base;
         d.mesh = s->room[i].mesh;
+        if (!s->room[i].lit) d.light.id = 0;
         d.material.base_texture = s->room[i].texture;
         memcpy(d.material.base_color, s->room[i].tint, sizeof d.material.base_color);
-        if (i == CR_FLOOR && (fx & CR_REFLECTIONS)) {
-            d.material.environment = environment;
+        if ((i == CR_FLOOR || i == CR_ALCOVE_FLOOR) && (fx & CR_REFLECTIONS)) {
+            d.material.environment = blend ? (lc_probe){0} : environment;
+            d.material.blending = blend ? LC_BLENDING_INFLUENCES : LC_BLENDING_NONE;
             d.material.reflectivity = 0.3f;
             d.material.roughness = 0.04f;
-            d.material.correction = s->correction;
+            d.material.correction = s->correction; /* a blending draw corrects per fragment whatever this says */
         }
         r = draw(ctx, &d, "room");
     }

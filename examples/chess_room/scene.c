@@ -16,30 +16,56 @@
 
 const float cr_room_min[3] = {-4.0f, 0.0f, -4.0f};
 const float cr_room_max[3] = {4.0f, 3.0f, 4.0f};
-const float cr_camera_eye[3] = {-3.3f, 2.05f, 3.3f};
-const float cr_camera_target[3] = {1.2f, 0.55f, -1.1f};
+/* The alcove's extents, also as constants for the tables below: 1.3 m wide,
+ * 2.2 m high and deep, its open end the room's -Z wall. */
+#define AX0 -2.2f
+#define AX1 -0.9f
+#define AY1 2.2f
+#define AZ0 -6.2f
+#define AZ1 -4.0f
+const float cr_alcove_min[3] = {AX0, 0.0f, AZ0};
+const float cr_alcove_max[3] = {AX1, AY1, AZ1};
+/* Back in the corner opposite the windows, far enough left that the doorway
+ * shows clear of the queen. */
+const float cr_camera_eye[3] = {-3.6f, 2.05f, 3.5f};
+const float cr_camera_target[3] = {0.85f, 0.55f, -0.95f};
 const float cr_camera_fov_y = 1.0f;
 const float cr_queen_position[3] = {-1.0f, 0.0f, -1.5f};
 
 /* The capture point: the room's middle, at eye height, where nothing of the
  * static scene stands (the technique's one requirement on it). */
 static const float capture[3] = {0.0f, 1.5f, 0.0f};
+/* The alcove's: its middle, a little toward the back, so it sees the room
+ * through the doorway as well as the alcove's own walls. */
+static const float alcove_capture[3] = {-1.55f, 1.2f, -5.3f};
+
+/* The blend band: the alcove probe's weight rises from 0 to 1 across it,
+ * 0.15 m either side of the doorway's plane (z = -4). Narrow, since each
+ * probe is read a little outside its own box there. */
+static const float band_room_side = -3.85f, band_alcove_side = -4.15f;
+/* How far the influences reach below the floor: a point on an influence's
+ * face has weight 0 there, so the floors must lie inside. */
+static const float influence_below = 0.1f;
 
 /* The light circles the room's axis well outside it (the room's half
  * diagonal is 5.7 m), so it is always outside the box, as the cubemap
  * shadows want. */
 static const float light_orbit = 10.0f;
 
-/* Windows as rectangles on their wall, in the wall's own (u, v) metres (see
- * room_parts below), each split into 2x2 panes by mullions. */
+/* Holes in the walls as rectangles on their wall, in the wall's own (u, v)
+ * metres (see room_parts below): windows, each split into 2x2 panes by
+ * mullions, and the doorway into the alcove (u from x = -4: the alcove's
+ * width; v: its height), one open rectangle. */
 typedef struct window {
     int part;
     float u0, u1, v0, v1;
+    int mullions;
 } window;
 static const window windows[] = {
-    {CR_WALL_POS_X, 1.3f, 2.9f, 0.9f, 2.4f},
-    {CR_WALL_POS_X, 4.3f, 5.9f, 0.9f, 2.4f},
-    {CR_WALL_NEG_Z, 5.2f, 6.8f, 0.9f, 2.4f},
+    {CR_WALL_POS_X, 1.3f, 2.9f, 0.9f, 2.4f, 1},
+    {CR_WALL_POS_X, 4.3f, 5.9f, 0.9f, 2.4f, 1},
+    {CR_WALL_NEG_Z, 5.2f, 6.8f, 0.9f, 2.4f, 1},
+    {CR_WALL_NEG_Z, AX0 + 4.0f, AX1 + 4.0f, 0.0f, AY1, 0}, /* the -Z wall's u runs from x = -4 */
 };
 #define WINDOW_COUNT (sizeof windows / sizeof windows[0])
 #define MULLION 0.08f
@@ -142,29 +168,56 @@ static lc_result upload(lc_context* ctx, geometry* g, const char* label, lc_mesh
 /* ------------------------------------------------------------------------ */
 
 /* Each part is a rectangle from `origin` along unit axes u and v (u x v is
- * the inward normal), `size` metres long on each; texcoords are metres
- * times `texture_scale`, so a texture tile spans 1 / texture_scale metres. */
+ * the inward normal), `size` metres long on each; texcoords are
+ * `texture_origin` plus metres times `texture_scale`, so a texture tile
+ * spans 1 / texture_scale metres (the alcove's floor carries the room's
+ * chessboard on through the doorway). */
 typedef struct room_part {
     const char* label;
     float origin[3], u[3], v[3];
     float size[2];
     float texture_scale;
+    float texture_origin[2];
 } room_part;
 
 static const room_part room_parts[CR_ROOM_PARTS] = {
-    [CR_FLOOR] = {"floor", {-4, 0, -4}, {0, 0, 1}, {1, 0, 0}, {8, 8}, 1.0f / 8.0f},
-    [CR_CEILING] = {"ceiling", {-4, 3, -4}, {1, 0, 0}, {0, 0, 1}, {8, 8}, 1.0f},
-    [CR_WALL_POS_X] = {"wall +X", {4, 0, -4}, {0, 0, 1}, {0, 1, 0}, {8, 3}, 1.0f},
-    [CR_WALL_NEG_X] = {"wall -X", {-4, 0, 4}, {0, 0, -1}, {0, 1, 0}, {8, 3}, 1.0f},
-    [CR_WALL_POS_Z] = {"wall +Z", {4, 0, 4}, {-1, 0, 0}, {0, 1, 0}, {8, 3}, 1.0f},
-    [CR_WALL_NEG_Z] = {"wall -Z", {-4, 0, -4}, {1, 0, 0}, {0, 1, 0}, {8, 3}, 1.0f},
+    [CR_FLOOR] = {"floor", {-4, 0, -4}, {0, 0, 1}, {1, 0, 0}, {8, 8}, 1.0f / 8.0f, {0, 0}},
+    [CR_CEILING] = {"ceiling", {-4, 3, -4}, {1, 0, 0}, {0, 0, 1}, {8, 8}, 1.0f, {0, 0}},
+    [CR_WALL_POS_X] = {"wall +X", {4, 0, -4}, {0, 0, 1}, {0, 1, 0}, {8, 3}, 1.0f, {0, 0}},
+    [CR_WALL_NEG_X] = {"wall -X", {-4, 0, 4}, {0, 0, -1}, {0, 1, 0}, {8, 3}, 1.0f, {0, 0}},
+    [CR_WALL_POS_Z] = {"wall +Z", {4, 0, 4}, {-1, 0, 0}, {0, 1, 0}, {8, 3}, 1.0f, {0, 0}},
+    [CR_WALL_NEG_Z] = {"wall -Z", {-4, 0, -4}, {1, 0, 0}, {0, 1, 0}, {8, 3}, 1.0f, {0, 0}},
+    [CR_ALCOVE_FLOOR] = {"alcove floor",
+                         {AX0, 0, AZ0},
+                         {0, 0, 1},
+                         {1, 0, 0},
+                         {AZ1 - AZ0, AX1 - AX0},
+                         1.0f / 8.0f,
+                         {(AZ0 + 4) / 8, (AX0 + 4) / 8}},
+    [CR_ALCOVE_CEILING] =
+        {"alcove ceiling", {AX0, AY1, AZ0}, {1, 0, 0}, {0, 0, 1}, {AX1 - AX0, AZ1 - AZ0}, 1.0f, {0, 0}},
+    [CR_ALCOVE_BACK] = {"alcove back", {AX0, 0, AZ0}, {1, 0, 0}, {0, 1, 0}, {AX1 - AX0, AY1}, 1.0f, {0, 0}},
+    [CR_ALCOVE_WALL_NEG_X] = {"alcove -X", {AX0, 0, AZ1}, {0, 0, -1}, {0, 1, 0}, {AZ1 - AZ0, AY1}, 1.0f, {0, 0}},
+    [CR_ALCOVE_WALL_POS_X] = {"alcove +X", {AX1, 0, AZ0}, {0, 0, 1}, {0, 1, 0}, {AZ1 - AZ0, AY1}, 1.0f, {0, 0}},
 };
 
-/* A hue per part, so each wall's reflection can be told from the others. */
+/* A hue per part, so each wall's reflection can be told from the others.
+ * The alcove has no window: it gets only the bounce light the room's shaded
+ * places get (render.c's ambient), so it is drawn unlit with that light
+ * folded into its tints, and baked as it is drawn. */
+#define ALCOVE_LIGHT 0.36f
 static const float room_tints[CR_ROOM_PARTS][3] = {
-    [CR_FLOOR] = {1.0f, 1.0f, 1.0f},        [CR_CEILING] = {0.95f, 0.95f, 0.92f},
-    [CR_WALL_POS_X] = {0.95f, 0.85f, 0.7f}, [CR_WALL_NEG_X] = {0.6f, 0.75f, 0.95f},
-    [CR_WALL_POS_Z] = {0.7f, 0.9f, 0.7f},   [CR_WALL_NEG_Z] = {0.95f, 0.7f, 0.65f},
+    [CR_FLOOR] = {1.0f, 1.0f, 1.0f},
+    [CR_CEILING] = {0.95f, 0.95f, 0.92f},
+    [CR_WALL_POS_X] = {0.95f, 0.85f, 0.7f},
+    [CR_WALL_NEG_X] = {0.6f, 0.75f, 0.95f},
+    [CR_WALL_POS_Z] = {0.7f, 0.9f, 0.7f},
+    [CR_WALL_NEG_Z] = {0.95f, 0.7f, 0.65f},
+    [CR_ALCOVE_FLOOR] = {ALCOVE_LIGHT, ALCOVE_LIGHT, ALCOVE_LIGHT},
+    [CR_ALCOVE_CEILING] = {0.95f * ALCOVE_LIGHT, 0.95f * ALCOVE_LIGHT, 0.92f * ALCOVE_LIGHT},
+    [CR_ALCOVE_BACK] = {0.8f * ALCOVE_LIGHT, 0.65f * ALCOVE_LIGHT, 0.95f * ALCOVE_LIGHT},
+    [CR_ALCOVE_WALL_NEG_X] = {0.95f * ALCOVE_LIGHT, 0.9f * ALCOVE_LIGHT, 0.5f * ALCOVE_LIGHT},
+    [CR_ALCOVE_WALL_POS_X] = {0.95f * ALCOVE_LIGHT, 0.9f * ALCOVE_LIGHT, 0.5f * ALCOVE_LIGHT},
 };
 
 static int sort_floats(const void* a, const void* b) {
@@ -177,6 +230,7 @@ static int in_pane(int part, float u, float v) {
     for (size_t w = 0; w < WINDOW_COUNT; ++w) {
         const window* win = &windows[w];
         if (win->part != part || u < win->u0 || u > win->u1 || v < win->v0 || v > win->v1) continue;
+        if (!win->mullions) return 1;
         const float mid_u = 0.5f * (win->u0 + win->u1), mid_v = 0.5f * (win->v0 + win->v1);
         if (fabsf(u - mid_u) > 0.5f * MULLION && fabsf(v - mid_v) > 0.5f * MULLION) return 1;
     }
@@ -205,12 +259,14 @@ static void make_room_part(int part, geometry* g) {
             const float mid = 0.5f * (lo[axis] + hi[axis]);
             cuts[axis][counts[axis]++] = lo[axis];
             cuts[axis][counts[axis]++] = hi[axis];
+            if (!win->mullions) continue;
             cuts[axis][counts[axis]++] = mid - 0.5f * MULLION;
             cuts[axis][counts[axis]++] = mid + 0.5f * MULLION;
         }
     }
     /* The floor in a fine grid, so a per-vertex correction has vertices to
-     * work with: across one large quad it would be plainly wrong. */
+     * work with: across one large quad it would be plainly wrong. (The
+     * alcove's floor blends probes, which corrects per fragment anyway.) */
     if (part == CR_FLOOR)
         for (int axis = 0; axis < 2; ++axis)
             for (int k = 1; k < FLOOR_CELLS; ++k) cuts[axis][counts[axis]++] = rp->size[axis] * (float)k / FLOOR_CELLS;
@@ -226,7 +282,8 @@ static void make_room_part(int part, geometry* g) {
             for (int c = 0; c < 4; ++c) {
                 float p[3];
                 for (int a = 0; a < 3; ++a) p[a] = rp->origin[a] + corners[c][0] * rp->u[a] + corners[c][1] * rp->v[a];
-                k[c] = add_vertex(g, p, n, corners[c][0] * rp->texture_scale, corners[c][1] * rp->texture_scale);
+                k[c] = add_vertex(g, p, n, rp->texture_origin[0] + corners[c][0] * rp->texture_scale,
+                                  rp->texture_origin[1] + corners[c][1] * rp->texture_scale);
             }
             add_triangle(g, k[0], k[1], k[2]);
             add_triangle(g, k[0], k[2], k[3]);
@@ -441,17 +498,21 @@ static lc_result make_texture(lc_context* ctx, int size, void (*texel)(int, int,
  * it is baked at roughly the brightness the lit room shows on average. */
 static const float bake_exposure = 0.5f;
 
-static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
+/* Bakes the static scene, room and alcove both, from `at` (each probe sees
+ * the other space through the doorway). */
+static lc_result bake_from(cr_scene* s, const cr_scene_settings* settings, const float at[3], uint32_t size,
+                           const char* label, lc_cubemap* out, double* seconds) {
     lc_bake_item items[CR_ROOM_PARTS];
     memset(items, 0, sizeof items);
     for (int i = 0; i < CR_ROOM_PARTS; ++i) {
+        const float exposure = s->room[i].lit ? bake_exposure : 1.0f; /* unlit parts: as they are drawn */
         items[i].mesh = s->room[i].mesh;
         items[i].material.base_texture = s->room[i].texture;
-        for (int c = 0; c < 3; ++c) items[i].material.base_color[c] = s->room[i].tint[c] * bake_exposure;
+        for (int c = 0; c < 3; ++c) items[i].material.base_color[c] = s->room[i].tint[c] * exposure;
     }
     lc_bake_desc d = {0};
-    memcpy(d.position, capture, sizeof capture);
-    d.size = settings->cubemap_size;
+    memcpy(d.position, at, sizeof d.position);
+    d.size = size;
     d.mips = settings->mips;
     d.items = items;
     d.item_count = CR_ROOM_PARTS;
@@ -463,24 +524,63 @@ static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
     d.far_plane = 50.0f;
     d.progress = settings->progress;
     d.progress_user = settings->progress_user;
-    d.label = "chess room";
+    d.label = label;
     const double t0 = now_seconds();
-    lc_result r = check(lc_cubemap_bake(s->ctx, &d, &s->cubemap), "lc_cubemap_bake");
-    s->bake_seconds = now_seconds() - t0;
+    const lc_result r = check(lc_cubemap_bake(s->ctx, &d, out), "lc_cubemap_bake");
+    *seconds = now_seconds() - t0;
+    return r;
+}
+
+/* A box probe of `cubemap` captured at `at`, its proxy [lo, hi]. */
+static lc_probe_desc box_probe(lc_cubemap cubemap, const float at[3], const float lo[3], const float hi[3],
+                               const char* label) {
+    lc_probe_desc p = {0};
+    p.cubemap = cubemap;
+    p.proxy = LC_PROXY_BOX;
+    memcpy(p.position, at, sizeof p.position);
+    memcpy(p.box_min, lo, sizeof p.box_min);
+    memcpy(p.box_max, hi, sizeof p.box_max);
+    p.label = label;
+    return p;
+}
+
+static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
+    lc_result r = bake_from(s, settings, capture, settings->cubemap_size, "chess room", &s->cubemap, &s->bake_seconds);
+    /* The alcove is small and seen from afar: half the room's face size. */
+    const uint32_t alcove_size = settings->cubemap_size / 2 < 16 ? 16 : settings->cubemap_size / 2;
+    if (r == LC_OK)
+        r = bake_from(s, settings, alcove_capture, alcove_size, "alcove", &s->alcove_cubemap, &s->alcove_bake_seconds);
     if (r != LC_OK) return r;
 
-    for (int local = 0; local < 2; ++local) {
-        lc_probe_desc p = {0};
-        p.cubemap = s->cubemap;
-        p.proxy = local ? LC_PROXY_BOX : LC_PROXY_INFINITE;
-        memcpy(p.position, capture, sizeof capture);
-        memcpy(p.box_min, cr_room_min, sizeof p.box_min);
-        memcpy(p.box_max, cr_room_max, sizeof p.box_max);
-        p.label = local ? "room (box)" : "room (infinite)";
-        r = check(lc_probe_create(s->ctx, &p, local ? &s->probe_box : &s->probe_infinite), "lc_probe_create");
-        if (r != LC_OK) return r;
-    }
-    return LC_OK;
+    /* The room's influence is its box reaching across the band, hard-edged;
+     * the alcove's is its box reaching back across the band, its weight
+     * rising over it (the smaller volume takes its weight first). Both are
+     * interior: what the two leave goes back to them, never to a sky. */
+    lc_probe_desc room = box_probe(s->cubemap, capture, cr_room_min, cr_room_max, "room (box)");
+    room.influence.shape = LC_INFLUENCE_BOX;
+    memcpy(room.influence.box_min, cr_room_min, sizeof room.influence.box_min);
+    memcpy(room.influence.box_max, cr_room_max, sizeof room.influence.box_max);
+    room.influence.box_min[2] = band_alcove_side;
+    room.influence.box_min[1] = -influence_below; /* the floor lies inside it, not on its hard edge */
+    room.influence.interior = 1;
+    r = check(lc_probe_create(s->ctx, &room, &s->probe_box), "lc_probe_create");
+    if (r != LC_OK) return r;
+
+    lc_probe_desc alcove = box_probe(s->alcove_cubemap, alcove_capture, cr_alcove_min, cr_alcove_max, "alcove (box)");
+    alcove.influence.shape = LC_INFLUENCE_BOX;
+    memcpy(alcove.influence.box_min, cr_alcove_min, sizeof alcove.influence.box_min);
+    memcpy(alcove.influence.box_max, cr_alcove_max, sizeof alcove.influence.box_max);
+    alcove.influence.box_max[2] = band_room_side;
+    alcove.influence.box_min[1] = -influence_below;
+    alcove.influence.blend_distance[5] = band_room_side - band_alcove_side; /* its +z face: rises across the band */
+    alcove.influence.interior = 1;
+    r = check(lc_probe_create(s->ctx, &alcove, &s->probe_alcove), "lc_probe_create");
+    if (r != LC_OK) return r;
+
+    /* The comparison's infinite probe: the room's cubemap, no box. */
+    lc_probe_desc infinite = box_probe(s->cubemap, capture, cr_room_min, cr_room_max, "room (infinite)");
+    infinite.proxy = LC_PROXY_INFINITE;
+    return check(lc_probe_create(s->ctx, &infinite, &s->probe_infinite), "lc_probe_create");
 }
 
 static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
@@ -512,8 +612,10 @@ lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr
     if (r == LC_OK) r = make_texture(ctx, WALL_TEXTURE, wall_texel, "wallpaper", &wall_texture);
     if (r == LC_OK) r = make_texture(ctx, CEILING_TEXTURE, ceiling_texel, "ceiling", &ceiling_texture);
     for (int i = 0; i < CR_ROOM_PARTS; ++i) { /* before anything can fail, so destroy finds them */
-        out->room[i].texture = i == CR_FLOOR ? floor_texture : i == CR_CEILING ? ceiling_texture : wall_texture;
+        const int floor = i == CR_FLOOR || i == CR_ALCOVE_FLOOR, ceiling = i == CR_CEILING || i == CR_ALCOVE_CEILING;
+        out->room[i].texture = floor ? floor_texture : ceiling ? ceiling_texture : wall_texture;
         memcpy(out->room[i].tint, room_tints[i], sizeof out->room[i].tint);
+        out->room[i].lit = i < CR_ALCOVE_FLOOR;
     }
     for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
         geometry g = {0};
@@ -545,7 +647,9 @@ void cr_scene_destroy(cr_scene* s) {
     DESTROY(lc_light_destroy, s->light);
     DESTROY(lc_probe_destroy, s->probe_box);
     DESTROY(lc_probe_destroy, s->probe_infinite);
+    DESTROY(lc_probe_destroy, s->probe_alcove);
     DESTROY(lc_cubemap_destroy, s->cubemap);
+    DESTROY(lc_cubemap_destroy, s->alcove_cubemap);
     DESTROY(lc_mesh_destroy, s->queen);
     DESTROY(lc_mesh_destroy, s->pawn);
     DESTROY(lc_mesh_destroy, s->sun);

@@ -1,13 +1,15 @@
 /*
  * scene.h — the chess room, described once for the offscreen demo and the
  * viewer: a box room with windows (real holes), a chessboard floor, patterned
- * walls, a glass queen and a lacquered pawn that moves, and a light outside.
+ * walls, an alcove through a doorway in the -Z wall, a glass queen and a
+ * lacquered pawn that moves, and a light outside.
  *
  * The static room is baked into one probe (colour, and transparency in
  * alpha: 0 in the windows), which serves three things at once: the floor's
  * and the pawn's reflections, the queen's refraction and, through the light,
- * the room's soft shadows. The pawn is dynamic, so it is not in the probe; it
- * casts through the light's shadow map instead.
+ * the room's soft shadows. The alcove has a second, smaller probe of its own;
+ * the floors blend the two across the doorway. The pawn is dynamic, so it is
+ * not in the probes; it casts through the light's shadow map instead.
  *
  * World units are metres, y up, the floor at y = 0.
  */
@@ -21,6 +23,11 @@
 /* The room's box: the probe's proxy volume, and the walls themselves. */
 extern const float cr_room_min[3];
 extern const float cr_room_max[3];
+
+/* The alcove's box, behind the doorway in the room's -Z wall (its whole +z
+ * end is the doorway): the alcove probe's proxy, and its walls. */
+extern const float cr_alcove_min[3];
+extern const float cr_alcove_max[3];
 
 /* Speed/accuracy knobs (see cr_options_scene_settings). */
 typedef struct cr_scene_settings {
@@ -38,20 +45,38 @@ typedef struct cr_surface {
     lc_mesh mesh;
     lc_texture texture;
     float tint[3]; /* multiplies the texture */
+    int lit;       /* lit by the light; 0: drawn unlit, its tint already the light it gets */
 } cr_surface;
 
-enum { CR_FLOOR, CR_CEILING, CR_WALL_POS_X, CR_WALL_NEG_X, CR_WALL_POS_Z, CR_WALL_NEG_Z, CR_ROOM_PARTS };
+/* The room's six parts, then the alcove's five (its open end is the doorway). */
+enum {
+    CR_FLOOR,
+    CR_CEILING,
+    CR_WALL_POS_X,
+    CR_WALL_NEG_X,
+    CR_WALL_POS_Z,
+    CR_WALL_NEG_Z,
+    CR_ALCOVE_FLOOR,
+    CR_ALCOVE_CEILING,
+    CR_ALCOVE_BACK,
+    CR_ALCOVE_WALL_NEG_X,
+    CR_ALCOVE_WALL_POS_X,
+    CR_ROOM_PARTS
+};
 
 typedef struct cr_scene {
     lc_context* ctx;
     cr_surface room[CR_ROOM_PARTS];
-    lc_mesh queen, pawn, sun; /* the glass piece, the moving piece, the light's marker */
-    lc_cubemap cubemap;       /* baked from the room */
-    lc_probe probe_box;       /* the cubemap corrected against the room's box */
-    lc_correction correction; /* how the reflective and refractive draws correct */
-    lc_probe probe_infinite;  /* the same cubemap, uncorrected (for comparison) */
-    lc_light light;           /* cubemap shadows from probe_box, a shadow map for the pawn */
-    double bake_seconds;
+    lc_mesh queen, pawn, sun;   /* the glass piece, the moving piece, the light's marker */
+    lc_cubemap cubemap;         /* baked from the room */
+    lc_probe probe_box;         /* the cubemap corrected against the room's box; its influence: the room */
+    lc_correction correction;   /* how the reflective and refractive draws correct */
+    lc_probe probe_infinite;    /* the same cubemap, uncorrected (for comparison) */
+    lc_cubemap alcove_cubemap;  /* baked from inside the alcove, at half the room's face size */
+    lc_probe probe_alcove;      /* corrected against the alcove's box; its influence rises across the doorway */
+    lc_light light;             /* cubemap shadows from probe_box, a shadow map for the pawn */
+    double bake_seconds;        /* the room's probe */
+    double alcove_bake_seconds; /* the alcove's */
 } cr_scene;
 
 /* Builds the room, the pieces and their textures, bakes the probe and

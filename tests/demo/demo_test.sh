@@ -30,6 +30,7 @@ offscreen)
   check "$out/contact_sheet.png" 500
   check "$out/local_vs_infinite.png" 500 324 120   # two panels, a 4-pixel gap
   check "$out/shadows.png" 500 488 120             # three panels
+  check "$out/one_probe_vs_blended.png" 500 324 120  # two panels: the room's probe alone, then blended
   ;;
 bad-option)
   chess_room=$2
