@@ -113,6 +113,14 @@ static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_ima
             cr_render_read(renderer, o->width, o->height, frame->pixels);
             const uint32_t x = p * (o->width + gap), scale = label_scale(o->height);
             cr_image_blit(&image, x, 0, frame, 1);
+            if (cmp->detail[2] > 0.0f) {
+                const uint32_t zoom = 2, border = scale;
+                const uint32_t sx = (uint32_t)(cmp->detail[0] * (float)o->width),
+                               sy = (uint32_t)(cmp->detail[1] * (float)o->height),
+                               sw = (uint32_t)(cmp->detail[2] * (float)o->width),
+                               sh = (uint32_t)(cmp->detail[3] * (float)o->height);
+                cr_image_zoom(&image, x, o->height - sh * zoom - 2 * border, frame, sx, sy, sw, sh, zoom, border);
+            }
             cr_image_label(&image, x + 4 * scale, 4 * scale, cmp->panels[p].label, scale);
         }
         char path[1100];

@@ -50,6 +50,22 @@ void cr_image_blit(cr_image* dst, uint32_t x, uint32_t y, const cr_image* src, u
     }
 }
 
+void cr_image_zoom(cr_image* dst, uint32_t x, uint32_t y, const cr_image* src, uint32_t sx, uint32_t sy, uint32_t w,
+                   uint32_t h, uint32_t factor, uint32_t border) {
+    const uint32_t out_w = w * factor + 2 * border, out_h = h * factor + 2 * border;
+    for (uint32_t j = 0; j < out_h && y + j < dst->height; ++j) {
+        for (uint32_t i = 0; i < out_w && x + i < dst->width; ++i) {
+            uint8_t* q = dst->pixels + 4 * ((size_t)(y + j) * dst->width + x + i);
+            const int frame = i < border || j < border || i >= out_w - border || j >= out_h - border;
+            const uint32_t u = sx + (i - border) / factor, v = sy + (j - border) / factor;
+            if (frame || u >= src->width || v >= src->height)
+                memset(q, 255, 4);
+            else
+                memcpy(q, src->pixels + 4 * ((size_t)v * src->width + u), 4);
+        }
+    }
+}
+
 /* 5x7 glyphs, a row of five pixels per character group, top row first. */
 static const char glyph_chars[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789+-/.=:";
 static const char* const glyphs[] = {

@@ -20,6 +20,12 @@ void cr_image_destroy(cr_image* image);
  * left at (x, y) of `dst`; whatever falls outside is clipped. */
 void cr_image_blit(cr_image* dst, uint32_t x, uint32_t y, const cr_image* src, uint32_t factor);
 
+/* Copies the w x h region of `src` at (sx, sy), enlarged by an integer
+ * `factor` (each pixel a factor x factor block), inside a `border` pixels
+ * wide white frame whose top left is at (x, y) of `dst`; clipped. */
+void cr_image_zoom(cr_image* dst, uint32_t x, uint32_t y, const cr_image* src, uint32_t sx, uint32_t sy, uint32_t w,
+                   uint32_t h, uint32_t factor, uint32_t border);
+
 /* Writes `text` (capitals, digits, space and + - / . = :) in white with a
  * dark shadow, 5x7 pixel glyphs scaled by `scale`, top left at (x, y). */
 void cr_image_label(cr_image* image, uint32_t x, uint32_t y, const char* text, uint32_t scale);

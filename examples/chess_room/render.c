@@ -25,18 +25,21 @@ const cr_comparison cr_comparisons[] = {
     {"local_vs_infinite.png",
      "the same frame with an infinite cubemap (left) and local correction (right)",
      2,
-     {{"INFINITE CUBEMAP", 0, CR_LOCAL_CORRECTION}, {"LOCAL CORRECTION", CR_LOCAL_CORRECTION, 0}}},
+     {{"INFINITE CUBEMAP", 0, CR_LOCAL_CORRECTION}, {"LOCAL CORRECTION", CR_LOCAL_CORRECTION, 0}},
+     {0}},
     {"shadows.png",
      "no shadows, cubemap shadows only, cubemap + shadow-map shadows",
      3,
      {{"NO SHADOWS", 0, CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP},
       {"CUBEMAP SHADOWS", CR_CUBEMAP_SHADOWS, CR_SHADOW_MAP},
-      {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0}}},
+      {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0}},
+     {0}},
     {"one_probe_vs_blended.png",
      "the room's probe alone on both floors (left) and the room's and the alcove's blended (right)",
      2,
      {{"ONE PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_BLENDING},
-      {"BLENDED", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_BLENDING, 0}}},
+      {"BLENDED", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_BLENDING, 0}},
+     {0.0f, 0.46f, 0.18f, 0.14f}}, /* the doorway's floor, the alcove's and the room's */
 };
 const uint32_t cr_comparison_count = sizeof cr_comparisons / sizeof cr_comparisons[0];
 

@@ -52,6 +52,10 @@ typedef struct cr_comparison {
         const char* label; /* drawn on the panel (capitals, digits, + - /) */
         uint32_t on, off;  /* CR_* effects forced on and off */
     } panels[CR_MAX_PANELS];
+    /* A region of the frame (x, y, width, height, as fractions of its size)
+     * shown enlarged 2x in each panel's bottom left corner, where the
+     * difference is small on screen; all zero = none. */
+    float detail[4];
 } cr_comparison;
 extern const cr_comparison cr_comparisons[];
 extern const uint32_t cr_comparison_count;
