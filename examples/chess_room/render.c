@@ -203,7 +203,6 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
      * room's cubemap shadows do not reach outside the room's box. */
     for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
         lc_draw_desc d = base;
-        d.mesh = s->room[i].mesh;
         if (!s->room[i].lit) d.light.id = 0;
         d.material.base_texture = s->room[i].texture;
         memcpy(d.material.base_color, s->room[i].tint, sizeof d.material.base_color);
@@ -214,7 +213,10 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
             d.material.roughness = 0.04f;
             d.material.correction = s->correction; /* a blending draw corrects per fragment whatever this says */
         }
-        r = draw(ctx, &d, "room");
+        for (uint32_t m = 0; m < s->room[i].mesh_count && r == LC_OK; ++m) {
+            d.mesh = s->room[i].mesh[m];
+            r = draw(ctx, &d, "room");
+        }
     }
 
     /* The glass queen: refraction through the front face (one interface),

@@ -46,6 +46,9 @@ static const float band_room_side = -3.85f, band_alcove_side = -4.15f;
 /* How far the influences reach below the floor: a point on an influence's
  * face has weight 0 there, so the floors must lie inside. */
 static const float influence_below = 0.1f;
+/* How far the room's influence reaches past its walls, floor and ceiling
+ * (but not the doorway's wall): more than a floor tile's bounding radius. */
+static const float influence_margin = 2.0f;
 
 /* The light circles the room's axis well outside it (the room's half
  * diagonal is 5.7 m), so it is always outside the box, as the cubemap
@@ -242,8 +245,9 @@ static int in_pane(int part, float u, float v) {
 
 /* A room part as a grid of cells cut at every window and mullion edge, the
  * panes left out: real holes, so the bake stores alpha 0 there and light
- * reaches the room through them. */
-static void make_room_part(int part, geometry* g) {
+ * reaches the room through them. Only the cells of one tile of a
+ * tiles x tiles split of the part go into `g`. */
+static void make_room_part(int part, int tile, int tiles, geometry* g) {
     const room_part* rp = &room_parts[part];
     float cuts[2][2 + 4 * WINDOW_COUNT + FLOOR_CELLS];
     int counts[2] = {0, 0};
@@ -277,6 +281,9 @@ static void make_room_part(int part, geometry* g) {
         for (int j = 0; j + 1 < counts[1]; ++j) {
             const float u0 = cuts[0][i], u1 = cuts[0][i + 1], v0 = cuts[1][j], v1 = cuts[1][j + 1];
             if (u1 - u0 < 1e-5f || v1 - v0 < 1e-5f || in_pane(part, 0.5f * (u0 + u1), 0.5f * (v0 + v1))) continue;
+            const int tile_u = (int)(0.5f * (u0 + u1) / rp->size[0] * (float)tiles),
+                      tile_v = (int)(0.5f * (v0 + v1) / rp->size[1] * (float)tiles);
+            if (tile_v * tiles + tile_u != tile) continue;
             const float corners[4][2] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
             uint32_t k[4];
             for (int c = 0; c < 4; ++c) {
@@ -502,20 +509,23 @@ static const float bake_exposure = 0.5f;
  * the other space through the doorway). */
 static lc_result bake_from(cr_scene* s, const cr_scene_settings* settings, const float at[3], uint32_t size,
                            const char* label, lc_cubemap* out, double* seconds) {
-    lc_bake_item items[CR_ROOM_PARTS];
+    lc_bake_item items[CR_ROOM_PARTS - 1 + CR_FLOOR_TILES];
     memset(items, 0, sizeof items);
+    uint32_t count = 0;
     for (int i = 0; i < CR_ROOM_PARTS; ++i) {
         const float exposure = s->room[i].lit ? bake_exposure : 1.0f; /* unlit parts: as they are drawn */
-        items[i].mesh = s->room[i].mesh;
-        items[i].material.base_texture = s->room[i].texture;
-        for (int c = 0; c < 3; ++c) items[i].material.base_color[c] = s->room[i].tint[c] * exposure;
+        for (uint32_t m = 0; m < s->room[i].mesh_count; ++m, ++count) {
+            items[count].mesh = s->room[i].mesh[m];
+            items[count].material.base_texture = s->room[i].texture;
+            for (int c = 0; c < 3; ++c) items[count].material.base_color[c] = s->room[i].tint[c] * exposure;
+        }
     }
     lc_bake_desc d = {0};
     memcpy(d.position, at, sizeof d.position);
     d.size = size;
     d.mips = settings->mips;
     d.items = items;
-    d.item_count = CR_ROOM_PARTS;
+    d.item_count = count;
     /* The sky seen through the windows (alpha 0 there: the light gets in). */
     d.background[0] = 0.62f;
     d.background[1] = 0.76f;
@@ -552,16 +562,20 @@ static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
         r = bake_from(s, settings, alcove_capture, alcove_size, "alcove", &s->alcove_cubemap, &s->alcove_bake_seconds);
     if (r != LC_OK) return r;
 
-    /* The room's influence is its box reaching across the band, hard-edged;
-     * the alcove's is its box reaching back across the band, its weight
-     * rising over it (the smaller volume takes its weight first). Both are
-     * interior: what the two leave goes back to them, never to a sky. */
+    /* The room's influence is its box reaching across the band, hard-edged,
+     * and out past its other walls (nothing is drawn there) far enough that
+     * the floor tiles away from the doorway lie wholly inside it and read
+     * the room's probe alone; the alcove's is its box reaching back across
+     * the band, its weight rising over it (the smaller volume takes its
+     * weight first). Both are interior: what the two leave goes back to
+     * them, never to a sky. */
     lc_probe_desc room = box_probe(s->cubemap, capture, cr_room_min, cr_room_max, "room (box)");
     room.influence.shape = LC_INFLUENCE_BOX;
-    memcpy(room.influence.box_min, cr_room_min, sizeof room.influence.box_min);
-    memcpy(room.influence.box_max, cr_room_max, sizeof room.influence.box_max);
+    for (int a = 0; a < 3; ++a) {
+        room.influence.box_min[a] = cr_room_min[a] - influence_margin;
+        room.influence.box_max[a] = cr_room_max[a] + influence_margin;
+    }
     room.influence.box_min[2] = band_alcove_side;
-    room.influence.box_min[1] = -influence_below; /* the floor lies inside it, not on its hard edge */
     room.influence.interior = 1;
     r = check(lc_probe_create(s->ctx, &room, &s->probe_box), "lc_probe_create");
     if (r != LC_OK) return r;
@@ -616,11 +630,15 @@ lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr
         out->room[i].texture = floor ? floor_texture : ceiling ? ceiling_texture : wall_texture;
         memcpy(out->room[i].tint, room_tints[i], sizeof out->room[i].tint);
         out->room[i].lit = i < CR_ALCOVE_FLOOR;
+        out->room[i].mesh_count = i == CR_FLOOR ? CR_FLOOR_TILES : 1;
     }
     for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
-        geometry g = {0};
-        make_room_part(i, &g);
-        r = upload(ctx, &g, room_parts[i].label, &out->room[i].mesh);
+        const int tiles = i == CR_FLOOR ? CR_FLOOR_TILES_A_SIDE : 1;
+        for (uint32_t m = 0; m < out->room[i].mesh_count && r == LC_OK; ++m) {
+            geometry g = {0};
+            make_room_part(i, (int)m, tiles, &g);
+            r = upload(ctx, &g, room_parts[i].label, &out->room[i].mesh[m]);
+        }
     }
     static void (*const profiles[3])(profile*) = {queen_profile, pawn_profile, sun_profile};
     lc_mesh* const meshes[3] = {&out->queen, &out->pawn, &out->sun};
@@ -653,7 +671,8 @@ void cr_scene_destroy(cr_scene* s) {
     DESTROY(lc_mesh_destroy, s->queen);
     DESTROY(lc_mesh_destroy, s->pawn);
     DESTROY(lc_mesh_destroy, s->sun);
-    for (int i = 0; i < CR_ROOM_PARTS; ++i) DESTROY(lc_mesh_destroy, s->room[i].mesh);
+    for (int i = 0; i < CR_ROOM_PARTS; ++i)
+        for (uint32_t m = 0; m < s->room[i].mesh_count; ++m) DESTROY(lc_mesh_destroy, s->room[i].mesh[m]);
     /* Three textures, shared by the parts. */
     DESTROY(lc_texture_destroy, s->room[CR_FLOOR].texture);
     DESTROY(lc_texture_destroy, s->room[CR_CEILING].texture);

@@ -40,9 +40,16 @@ typedef struct cr_scene_settings {
     void* progress_user;
 } cr_scene_settings;
 
+/* The room's floor is drawn as 4x4 meshes of 2 m, so that only those near
+ * the doorway blend probes: a draw is found to lie in one probe's influence
+ * from its bounding sphere, which one 8 m floor would never fit in. */
+#define CR_FLOOR_TILES_A_SIDE 4
+#define CR_FLOOR_TILES (CR_FLOOR_TILES_A_SIDE * CR_FLOOR_TILES_A_SIDE)
+
 /* One room part as it is drawn: walls, floor and ceiling. */
 typedef struct cr_surface {
-    lc_mesh mesh;
+    lc_mesh mesh[CR_FLOOR_TILES];
+    uint32_t mesh_count; /* CR_FLOOR_TILES for the room's floor, else 1 */
     lc_texture texture;
     float tint[3]; /* multiplies the texture */
     int lit;       /* lit by the light; 0: drawn unlit, its tint already the light it gets */
