@@ -43,8 +43,10 @@ static const float alcove_capture[3] = {-1.55f, 1.2f, -5.3f};
  * 0.15 m either side of the doorway's plane (z = -4). Narrow, since each
  * probe is read a little outside its own box there. */
 static const float band_room_side = -3.85f, band_alcove_side = -4.15f;
-/* How far the influences reach below the floor: a point on an influence's
- * face has weight 0 there, so the floors must lie inside. */
+/* How far the influences reach below the floor, so that the floors lie
+ * clear of their faces: on a face an influence gives its probe only a token
+ * weight, so in the band the alcove's probe would take nearly all of the
+ * floor's, a switch at the band's edge instead of a blend across it. */
 static const float influence_below = 0.1f;
 /* How far the room's influence reaches past its walls, floor and ceiling
  * (but not the doorway's wall): more than a floor tile's bounding radius. */
