@@ -1,13 +1,14 @@
 /*
  * chess_room — the main job: the chess room, offscreen.
  *
- * Bakes the room's probe once, then renders an animation in which the light
- * moves outside the windows (no re-bake: the cubemap shadows follow it) and
- * the pawn crosses the floor casting a shadow-map shadow. Writes every frame,
- * a contact sheet of some of them, and three side-by-side comparisons
- * (infinite cubemap vs local correction; no shadows vs cubemap shadows vs
- * both; the room's probe alone vs the room's and the alcove's blended) as
- * PNG files, and prints what it ran on and how long things took.
+ * Bakes the room's and the alcove's probes once, then renders an animation
+ * in which the light moves outside the windows (no re-bake: the cubemap
+ * shadows follow it) and the pawn crosses the floor casting a shadow-map
+ * shadow. Writes every frame, a contact sheet of some of them, and three
+ * side-by-side comparisons (infinite cubemap vs local correction; no shadows
+ * vs cubemap shadows vs both; the room's probe alone vs the room's and the
+ * alcove's blended) as PNG files, and prints what it ran on and how long
+ * things took.
  *
  *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
  *              [--cubemap N] [--quality low|medium|high] [--effects LIST]

@@ -22,7 +22,7 @@ static void print_usage(cr_program program, const char* name, FILE* to) {
     fprintf(to, "usage: %s [options]\n\n", name);
     if (offscreen)
         fprintf(to,
-                "Bakes the chess room's probe, renders an animation offscreen (the light moving\n"
+                "Bakes the chess room's probes, renders an animation offscreen (the light moving\n"
                 "outside the windows, the pawn crossing the floor) and writes the frames, a\n"
                 "contact sheet and three comparisons as PNG files.\n\n");
     else

@@ -86,7 +86,7 @@ typedef struct cr_scene {
     double alcove_bake_seconds; /* the alcove's */
 } cr_scene;
 
-/* Builds the room, the pieces and their textures, bakes the probe and
+/* Builds the room, the pieces and their textures, bakes the probes and
  * registers the light. On failure everything made so far is destroyed and
  * the failing call's result is returned (already printed, with its name). */
 lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr_scene* out);
