@@ -43,11 +43,6 @@ static const float alcove_capture[3] = {-1.55f, 1.2f, -5.3f};
  * 0.15 m either side of the doorway's plane (z = -4). Narrow, since each
  * probe is read a little outside its own box there. */
 static const float band_room_side = -3.85f, band_alcove_side = -4.15f;
-/* How far the influences reach below the floor, so that the floors lie
- * clear of their faces: on a face an influence gives its probe only a token
- * weight, so in the band the alcove's probe would take nearly all of the
- * floor's, a switch at the band's edge instead of a blend across it. */
-static const float influence_below = 0.1f;
 /* How far the room's influence reaches past its walls, floor and ceiling
  * (but not the doorway's wall): more than a floor tile's bounding radius. */
 static const float influence_margin = 2.0f;
@@ -587,7 +582,6 @@ static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
     memcpy(alcove.influence.box_min, cr_alcove_min, sizeof alcove.influence.box_min);
     memcpy(alcove.influence.box_max, cr_alcove_max, sizeof alcove.influence.box_max);
     alcove.influence.box_max[2] = band_room_side;
-    alcove.influence.box_min[1] = -influence_below;
     alcove.influence.blend_distance[5] = band_room_side - band_alcove_side; /* its +z face: rises across the band */
     alcove.influence.interior = 1;
     r = check(lc_probe_create(s->ctx, &alcove, &s->probe_alcove), "lc_probe_create");
