@@ -1,6 +1,8 @@
 // Local correction against an axis-aligned box, in probe space (capture
 // point at the origin, divided by the box's largest half-extent, so the box
-// lies within [-2, 2]^3 and directions are world directions). Mirrored line
+// lies within [-2, 2]^3 and directions are world directions), and against a
+// sphere (divided by its radius: the unit sphere about a centre within 1 of
+// the origin). Mirrored line
 // for line by module/src/math/local_correction.h, which says why this form
 // (the lean exit) needs no division and no epsilon; change both together.
 
@@ -14,9 +16,14 @@ vec3 lc_rounded(vec3 v) {
     return vec3(unpackHalf2x16(packHalf2x16(v.xy)), unpackHalf2x16(packHalf2x16(vec2(v.z, 0.0))).x);
 }
 float lc_rounded(float v) { return unpackHalf2x16(packHalf2x16(vec2(v, 0.0))).x; }
+// dot() with every product and sum rounded, in GLM's order ((x + y) + z).
+float lc_dot(vec3 a, vec3 b) {
+    return lc_rounded(lc_rounded(lc_rounded(a.x * b.x) + lc_rounded(a.y * b.y)) + lc_rounded(a.z * b.z));
+}
 #else
 vec3 lc_rounded(vec3 v) { return v; }
 float lc_rounded(float v) { return v; }
+float lc_dot(vec3 a, vec3 b) { return dot(a, b); }
 #endif
 
 // The vertex stage's clamp: the shaded point brought a hair inside the box.
@@ -45,6 +52,33 @@ vec2 lc_box_exit(vec3 p, vec3 d, vec3 box_min, vec3 box_max) {
 vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 box_min, vec3 box_max) {
     vec2 exit = lc_box_exit(p, ray, box_min, box_max);
     return lc_rounded(lc_rounded(p * exit.y) + lc_rounded(ray * exit.x));
+}
+
+// The sphere, radius 1 about `center` in probe space. The vertex stage's
+// clamp: a point farther than clamp_radius (1 less the inside margin) from
+// the centre is brought onto that radius. A division per vertex only; the
+// sphere is convex, so interpolated points stay inside.
+vec3 lc_clamp_into_sphere(vec3 p, vec3 center, float clamp_radius) {
+    vec3 q = p - center;
+    float q2 = dot(q, q);
+    return q2 <= clamp_radius * clamp_radius ? p : center + q * (clamp_radius / sqrt(q2));
+}
+
+// The ray's exit from the sphere times a positive factor, no division, no
+// epsilon. q = p - c, b = d.q, e = 1 - |q|^2, A = |d|^2, D = b^2 + A e: the
+// exit t = (-b + sqrt D) / A = e / (b + sqrt D), so
+//   b <= 0:  A (p + t d) = A p + (sqrt D - b) d
+//   b > 0:   (b + sqrt D)(p + t d) = (b + sqrt D) p + e d
+// each free of cancellation on its side. e >= 0 (max) keeps the root real
+// for a point rounded onto the surface.
+vec3 lc_sphere_lookup_direction(vec3 p, vec3 ray, vec3 center) {
+    vec3 q = lc_rounded(p - center);
+    float b = lc_dot(ray, q);
+    float e = max(lc_rounded(1.0 - lc_dot(q, q)), 0.0);
+    float a = lc_dot(ray, ray);
+    float root = lc_rounded(sqrt(lc_rounded(lc_rounded(b * b) + lc_rounded(a * e))));
+    return b <= 0.0 ? lc_rounded(lc_rounded(p * a) + lc_rounded(ray * lc_rounded(root - b)))
+                    : lc_rounded(lc_rounded(p * lc_rounded(b + root)) + lc_rounded(ray * e));
 }
 
 // The cubemap-shadow lookup for probe-space point p and light: the ray

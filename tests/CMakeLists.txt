@@ -42,7 +42,7 @@ add_library(lc_stability STATIC stability/extreme_matrix.cpp)
 target_include_directories(lc_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lc_stability PUBLIC localcube_internal)
 lc_add_test_suite(stability_tests stability stability/stability_test.cpp stability/obb_stability_test.cpp
-                  stability/gpu_stability_test.cpp)
+                  stability/sphere_stability_test.cpp stability/gpu_stability_test.cpp)
 target_link_libraries(stability_tests PRIVATE lc_stability)
 lc_add_test_suite(bake_tests bake gl/bake_test.cpp)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp

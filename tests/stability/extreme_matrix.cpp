@@ -1,5 +1,6 @@
 #include "stability/extreme_matrix.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -118,7 +119,96 @@ void box_of(const Geometry& g, glm::dvec3* lo, glm::dvec3* hi, glm::dvec3* captu
     *capture = *lo + glm::dvec3(0.3, 0.45, 0.6) * extent;
 }
 
+// Two unit vectors orthogonal to the unit vector u, and to each other.
+void tangents_of(glm::dvec3 u, glm::dvec3* t1, glm::dvec3* t2) {
+    const glm::dvec3 other = std::abs(u.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    *t1 = glm::normalize(glm::cross(u, other));
+    *t2 = glm::cross(u, *t1);
+}
+
 }  // namespace
+
+std::vector<Case> sphere_matrix() {
+    std::vector<Case> cases;
+    // Where on the sphere the surface points lie: the axes (one component
+    // exactly 1, signed zeros elsewhere), a diagonal and a random one.
+    std::vector<glm::dvec3> on_sphere;
+    for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {1.0, -1.0}) {
+            glm::dvec3 u(-kZero);
+            u[axis] = sign;
+            on_sphere.push_back(u);
+        }
+    on_sphere.push_back(glm::normalize(glm::dvec3(1.0, -1.0, 1.0)));
+    on_sphere.push_back(glm::normalize(glm::dvec3(-0.37, 0.81, 0.23)));
+    for (double offset : {0.0, 1e3, 1e5}) {
+        for (double radius : {1e-3, 1.0, 1e4}) {
+            const glm::dvec3 center(offset);
+            const std::pair<std::string, glm::dvec3> captures[] = {
+                {"capture at the centre", center},
+                {"capture off-centre", center + radius * glm::dvec3(0.3, -0.45, 0.6)},
+                {"capture halfway out", center + radius * glm::dvec3(0.0, 0.0, -0.5)}};
+            // Shaded points, each with the rays particular to it (tangent, straight out and in).
+            struct Point {
+                std::string kind;
+                glm::dvec3 position;
+                std::vector<glm::dvec3> own_rays;
+            };
+            std::vector<Point> points = {{"from the centre", center, {}}};
+            for (const glm::dvec3& u : on_sphere) {
+                glm::dvec3 t1, t2;
+                tangents_of(u, &t1, &t2);
+                const std::vector<glm::dvec3> rays = {t1, -t1, t2, glm::normalize(t1 + t2), u, -u};
+                points.push_back({"on the surface", center + radius * u, rays});
+                for (double inside : {1e-4, 1e-5, 1e-6, 1e-7})
+                    points.push_back({"near the surface", center + radius * (1.0 - inside) * u, rays});
+                points.push_back({"from outside", center + radius * (1.0 + 1e-7) * u, rays});
+                points.push_back({"from outside", center + 10.0 * radius * u, rays});
+            }
+            for (const auto& [capture_name, capture] : captures) {
+                std::vector<Point> all = points;
+                all.push_back({"capture point", capture, {}});
+                for (const Point& point : all) {
+                    auto add = [&](const std::string& direction_name, glm::dvec3 direction) {
+                        Case c;
+                        c.group = capture_name + " / " + point.kind + " / " + direction_name;
+                        c.capture = capture;
+                        c.point = point.position;
+                        c.direction = direction;
+                        c.offset = offset;
+                        c.sphere_center = center;
+                        c.sphere_radius = radius;
+                        c.point_kind = point.kind;
+                        cases.push_back(c);
+                    };
+                    for (const auto& [direction_name, direction] : directions()) add(direction_name, direction);
+                    for (size_t i = 0; i < point.own_rays.size(); ++i)
+                        add(i < 4 ? "tangent" : i == 4 ? "straight out" : "straight in", point.own_rays[i]);
+                }
+            }
+        }
+    }
+    return cases;
+}
+
+lc::detail::ProbeSpace sphere_space(const Case& c, double inside_margin) {
+    return lc::detail::sphere_probe_space(c.capture, c.sphere_center, c.sphere_radius, inside_margin);
+}
+
+glm::dvec3 exact_sphere_direction(const Case& c, double inside_margin) {
+    const lc::detail::ProbeSpace s = sphere_space(c, inside_margin);
+    const glm::dvec3 p = lc::detail::clamp_into_sphere(s.to_probe(c.point), s.sphere_center, s.sphere_clamp_radius);
+    // The textbook root in long double, independent of the module's forms:
+    // its cancellation costs digits that long double has to spare.
+    using L = long double;
+    const L q[3] = {L(p.x) - L(s.sphere_center.x), L(p.y) - L(s.sphere_center.y), L(p.z) - L(s.sphere_center.z)};
+    const L d[3] = {L(c.direction.x), L(c.direction.y), L(c.direction.z)};
+    const L a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const L b = d[0] * q[0] + d[1] * q[1] + d[2] * q[2];
+    const L qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+    const L t = (-b + std::sqrt(std::max(b * b - a * (qq - 1.0L), 0.0L))) / a;
+    return glm::dvec3(double(L(p.x) + t * d[0]), double(L(p.y) + t * d[1]), double(L(p.z) + t * d[2]));
+}
 
 std::vector<Case> obb_matrix() {
     std::vector<Case> cases;

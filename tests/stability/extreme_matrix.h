@@ -28,6 +28,11 @@ struct Case {
     // then world space, as the module sees them. Identity for the box matrix.
     glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
     std::string rotation;  // "0 degrees", "45 degrees", ...; empty for the box matrix
+    // LC_PROXY_SPHERE cases (sphere_matrix): the sphere, world space; the box
+    // fields are unused then. A radius of zero for the box matrices.
+    glm::dvec3 sphere_center{0.0};
+    double sphere_radius = 0.0;
+    std::string point_kind;  // sphere_matrix: "from the centre", "near the surface", "tangent", "from outside", ...
 };
 
 // Every case, in a fixed order.
@@ -39,6 +44,22 @@ std::vector<Case> extreme_matrix();
 // points and directions taken with the box (a direction "axial" here is
 // axial to the box's faces).
 std::vector<Case> obb_matrix();
+
+// The sphere cases: radii of 1 mm to 10 km, at the origin and 1e3 and 1e5
+// away; the capture point at the centre and off it; shaded points at the
+// centre, on the surface, inside it by 1e-4 to 1e-7 of the radius, a hair
+// outside and far outside (clamped in per vertex); the box matrix's
+// directions plus, at each point, the tangent rays and the rays straight out
+// and in.
+std::vector<Case> sphere_matrix();
+
+// The sphere's probe space of a case, as the module builds it.
+lc::detail::ProbeSpace sphere_space(const Case& c, double inside_margin);
+
+// The exact answer for a sphere case, in probe units: the point clamped
+// `inside_margin` inside the sphere (in double), and its ray's exit from the
+// unit sphere by the textbook quadratic in long double.
+glm::dvec3 exact_sphere_direction(const Case& c, double inside_margin);
 
 // The oriented box's probe space of a case, as the module builds it.
 lc::detail::ProbeSpace obb_space(const Case& c, double inside_margin);

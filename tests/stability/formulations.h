@@ -115,6 +115,38 @@ glm::dvec3 classic_bug_obb_direction(const Case& c) {
                                                  to<T>(s.box_max), to_world<T>(s)));
 }
 
+// The sphere, the module's way: the point clamped into the sphere by the
+// vertex stage (highp), then the lean exit on what the fragment receives.
+template <typename T>
+lc::detail::ProbeSpace probe_sphere(const Case& c) {
+    return sphere_space(c, inside_margin<T>());
+}
+template <typename T>
+Vec3<T> sphere_shaded_point(const lc::detail::ProbeSpace& s, glm::dvec3 world_point) {
+    const glm::vec3 p = lc::detail::clamp_into_sphere(glm::vec3(s.to_probe(world_point)), glm::vec3(s.sphere_center),
+                                                      float(s.sphere_clamp_radius));
+    return to<T>(glm::dvec3(p));
+}
+template <typename T>
+glm::dvec3 robust_sphere_direction(const Case& c) {
+    const lc::detail::ProbeSpace s = probe_sphere<T>(c);
+    return from(lc::detail::sphere_lookup_direction(sphere_shaded_point<T>(s, c.point), to<T>(c.direction),
+                                                    to<T>(s.sphere_center)));
+}
+
+// The textbook sphere: world space throughout, no clamp,
+// t = (-b + sqrt(b^2 - A (|q|^2 - r^2))) / A with q = p - centre.
+template <typename T>
+glm::dvec3 naive_sphere_direction(const Case& c) {
+    const Vec3<T> p = to<T>(c.point), d = to<T>(c.direction);
+    const Vec3<T> q = p - to<T>(c.sphere_center);
+    const T r = T(c.sphere_radius);
+    using std::sqrt;
+    const T b = glm::dot(d, q), a = glm::dot(d, d);
+    const T t = (sqrt(b * b - a * (glm::dot(q, q) - r * r)) - b) / a;
+    return from(p + d * t - to<T>(c.capture));
+}
+
 // The seed's way: world space throughout, slab planes by division.
 template <typename T>
 glm::dvec3 naive_direction(const Case& c) {

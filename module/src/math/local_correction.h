@@ -11,6 +11,8 @@
 // direction unchanged, and a probe-space point is the world direction C->P.
 // For the oriented box (LC_PROXY_OBB) probe space is also turned into the
 // box's frame: directions are then rotated, once, on the way in and out.
+// For the sphere (LC_PROXY_SPHERE) the scale is the radius instead: the
+// sphere is the unit sphere about a centre within 1 of the origin.
 //
 // The lean exit: the shaded point is clamped into the box once per vertex
 // (the box is convex, so interpolated points stay inside); per fragment the
@@ -89,6 +91,42 @@ Vec3<T> rotate_to_world(const Rotation<T>& to_world, Vec3<T> v) {
 template <typename T>
 Vec3<T> obb_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> box_min, Vec3<T> box_max, const Rotation<T>& to_world) {
     return rotate_to_world(to_world, box_lookup_direction(p, ray, box_min, box_max));
+}
+
+// The sphere (LC_PROXY_SPHERE), radius 1 about `center` in probe space. The
+// vertex stage's clamp: a point farther than `clamp_radius` (1 less the
+// inside margin) from the centre is brought onto that radius, toward the
+// centre. Its division is per vertex, where a root is cheap and q2 is far
+// from zero; the sphere is convex, so interpolated points stay inside.
+template <typename T>
+Vec3<T> clamp_into_sphere(Vec3<T> p, Vec3<T> center, T clamp_radius) {
+    const Vec3<T> q = p - center;
+    const T q2 = glm::dot(q, q);
+    using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
+    return q2 <= clamp_radius * clamp_radius ? p : center + q * (clamp_radius / sqrt(q2));
+}
+
+// The corrected lookup for a ray leaving the probe-space point p (inside the
+// sphere): the exit p + t d times a positive factor, with no division and no
+// epsilon. With q = p - c, b = d.q, e = 1 - |q|^2 (>= 0 inside), A = |d|^2
+// and D = b^2 + A e, the exit is at t = (-b + sqrt D) / A = e / (b + sqrt D).
+// Each form cancels for one sign of b, so the sign picks the other:
+//   b <= 0:  A (p + t d) = A p + (sqrt D - b) d     (a sum of non-negatives)
+//   b > 0:   (b + sqrt D)(p + t d) = (b + sqrt D) p + e d
+// Both factors are positive for a ray of any non-zero length. e is kept
+// from going below zero, so a point rounded onto the surface still gives a
+// real root (D >= b^2): without that max, mediump could take a sqrt of a
+// tiny negative number on a tangent ray.
+template <typename T>
+Vec3<T> sphere_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
+    using std::max;
+    using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
+    const Vec3<T> q = p - center;
+    const T b = glm::dot(ray, q);
+    const T e = max(T(1) - glm::dot(q, q), T(0));
+    const T a = glm::dot(ray, ray);
+    const T root = sqrt(b * b + a * e);
+    return b <= T(0) ? p * a + ray * (root - b) : p * (b + root) + ray * e;
 }
 
 // The cubemap-shadow lookup for probe-space point p and a light (probe
