@@ -6,8 +6,8 @@
 // module/src/render/proxy_shapes.cpp (which names the function below).
 
 // A proxy volume in its probe's space (capture point at the origin, divided
-// by the box's largest half-extent, turned into the box's frame for the
-// oriented box), as the LcEnvironment and
+// by the box's largest half-extent or the sphere's radius, turned into the
+// box's frame for the oriented box), as the LcEnvironment and
 // LcCubemapShadow blocks hold it (ProxyStd140 in uniform_blocks.h). Every
 // shape reads the fields it needs; the box reads them all.
 struct lc_proxy {
@@ -16,6 +16,8 @@ struct lc_proxy {
     vec3 clamp_min;    // the box shrunk a hair: the vertex stage clamps the shaded point into it
     vec3 clamp_max;
     mat3 probe_to_world; // probe axes in world axes: the oriented box's way back (the identity for the box)
+    vec3 sphere_center;  // the sphere's: its centre (the radius is 1 in its probe space)
+    float sphere_clamp_radius; // 1 less the inside margin: the vertex stage clamps the shaded point into it
 };
 
 // LC_PROXY_INFINITE: the cubemap as if infinitely far; right only at the capture point.
@@ -46,6 +48,15 @@ vec3 lc_obb_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_rounded(proxy.probe_to_world * lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max));
 }
 
+// LC_PROXY_SPHERE (LC_LOCAL_SPHERE): the ray's exit from the sphere, seen
+// from the capture point (which need not be the centre).
+vec3 lc_sphere_shaded_point(vec3 p, lc_proxy proxy) {
+    return lc_clamp_into_sphere(p, proxy.sphere_center, proxy.sphere_clamp_radius);
+}
+vec3 lc_sphere_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
+    return lc_sphere_lookup_direction(p, ray, proxy.sphere_center);
+}
+
 // The variant's shape. LC_LOCAL_PROXY: some shape corrects the lookups, so
 // the stages carry the probe-space shaded point.
 #if defined(LC_LOCAL_BOX)
@@ -56,6 +67,10 @@ vec3 lc_obb_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
 #define LC_LOCAL_PROXY 1
 #define lc_proxy_shaded_point lc_obb_proxy_shaded_point
 #define lc_proxy_lookup_direction lc_obb_proxy_lookup_direction
+#elif defined(LC_LOCAL_SPHERE)
+#define LC_LOCAL_PROXY 1
+#define lc_proxy_shaded_point lc_sphere_shaded_point
+#define lc_proxy_lookup_direction lc_sphere_proxy_lookup_direction
 #else
 #define lc_proxy_shaded_point lc_infinite_shaded_point
 #define lc_proxy_lookup_direction lc_infinite_lookup_direction

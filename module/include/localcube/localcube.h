@@ -554,6 +554,14 @@ typedef enum lc_proxy {
      * box's). Corrected as LC_PROXY_BOX, in the box's own frame. With a zero
      * orientation it is LC_PROXY_BOX. It may not be a light's shadow_probe. */
     LC_PROXY_OBB,
+    /* A sphere: the ball of `sphere_radius` about `sphere_center`, with the
+     * capture point `position` inside it or on it (anywhere there, not
+     * necessarily at the centre). Corrected as the box is: the ray from the
+     * shaded point is intersected with the sphere and the direction from the
+     * capture point to the hit is looked up. Suits round rooms, domes and
+     * halls whose walls are far from flat. It may not be a light's
+     * shadow_probe (cubemap shadows are the box's alone). */
+    LC_PROXY_SPHERE,
     LC_PROXY_COUNT,
     LC_PROXY_FORCE_32BIT = 0x7FFFFFFF
 } lc_proxy;
@@ -617,11 +625,19 @@ typedef struct lc_probe_desc {
      * read only by draws that name it as their environment). Only an
      * LC_PROXY_BOX probe may have one (for now). */
     lc_influence influence;
+    /* With LC_PROXY_SPHERE: the sphere's centre (world space) and radius
+     * (world units, > 0; the capture point must be no farther than this from
+     * the centre). Zero (both) is no sphere, which LC_PROXY_SPHERE rejects;
+     * other proxies ignore them, but they must be finite. */
+    float sphere_center[3];
+    float sphere_radius;
 } lc_probe_desc;
 
-/* Registers a probe. Validation: every value finite, the box's and the
- * orientation's too whatever the proxy (an infinite probe ignores them, but
- * NaN there is still a mistake); with a box or an oriented box, min < max
+/* Registers a probe. Validation: every value finite, the box's, the
+ * orientation's and the sphere's too whatever the proxy (an infinite probe
+ * ignores them, but NaN there is still a mistake); with a sphere, a radius
+ * above zero and the capture point inside the sphere or on it; with a box or
+ * an oriented box, min < max
  * on each axis, no extent below 1e-6 times the largest (probe space divides
  * by the largest half-extent, and a thinner axis would be lost in fp32's
  * rounding of the other coordinates there), and the capture
@@ -915,7 +931,7 @@ typedef struct lc_material {
                                 as lc_draw_desc.model says) */
     float transparency;       /* 0..1; alpha written = 1 - transparency (what a bake stores
                                 as the scene's transparency); zero = opaque, alpha 1 */
-    lc_correction correction; /* with a box probe: 0 = per fragment */
+    lc_correction correction; /* with a box, oriented-box or sphere probe: 0 = per fragment */
     lc_blending blending;     /* 0 = environment alone; LC_BLENDING_INFLUENCES: blended probes,
                                 environment the fallback */
 } lc_material;
@@ -987,6 +1003,9 @@ typedef struct lc_draw_desc {
  * leaves the box is shaded, inside the box too, at points interpolated from
  * its clamped corners (a floor larger than the box, as 2 triangles, looks
  * squeezed into it): cut such geometry at the box's faces, or into cells.
+ * A sphere probe is the same with the sphere for the box (probe space is
+ * then divided by its radius, and the shaded point is brought a hair inside
+ * the sphere at each vertex; the sphere is convex too).
  * A blending draw (LC_BLENDING_INFLUENCES) clamps per fragment instead, into
  * each blended probe's box, so its triangles may be of any size.
  * Errors: LC_ERROR_INVALID_ARGUMENT (desc NULL, NaN in a matrix or colour,

@@ -67,11 +67,12 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
     // infinite probe ignores its box, but a NaN there is still a mistake.
     if (!finite3(d.box_min) || !finite3(d.box_max)) return fail("box holds NaN or inf");
     if (!finite(d.orientation, 4)) return fail("orientation holds NaN or inf");
+    if (!finite3(d.sphere_center) || !std::isfinite(d.sphere_radius)) return fail("sphere holds NaN or inf");
     // The shape's own fields, checked by its row of the proxy table.
     const ProxyShape& shape = proxy_shape(d.proxy);
     const std::string why = shape.validate(d);
     if (!why.empty()) return fail(why.c_str());
-    const bool has_box = shape.variant_bit != 0;  // the fields every local shape reads
+    const bool has_box = shape.variant_bit != 0;  // a local shape: its box is kept (the sphere ignores it)
     const glm::dvec3 box_min = has_box ? glm::dvec3(d.box_min[0], d.box_min[1], d.box_min[2]) : glm::dvec3(0.0);
     const glm::dvec3 box_max = has_box ? glm::dvec3(d.box_max[0], d.box_max[1], d.box_max[2]) : glm::dvec3(0.0);
     probe->label = label;
@@ -81,6 +82,8 @@ lc_result validate(const lc_context* ctx, const lc_probe_desc& d, const char* ca
     probe->box_min = box_min;
     probe->box_max = box_max;
     probe->orientation = obb_orientation(d.orientation);  // all zero: the identity; read by LC_PROXY_OBB only
+    probe->sphere_center = glm::dvec3(d.sphere_center[0], d.sphere_center[1], d.sphere_center[2]);
+    probe->sphere_radius = d.sphere_radius;  // read by LC_PROXY_SPHERE only
     const std::string influence_why = read_influence(d, &probe->influence);
     if (!influence_why.empty()) return fail(influence_why.c_str());
     return LC_OK;

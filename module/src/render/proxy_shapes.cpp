@@ -61,6 +61,35 @@ ProbeSpace obb_space(const Probe& probe) {
     return obb_probe_space(probe.position, probe.box_min, probe.box_max, probe.orientation);
 }
 
+// LC_PROXY_SPHERE: a sphere holding the capture point. The one log line
+// gives the distance and radius, since "outside" alone says not by how much.
+std::string validate_sphere(const lc_probe_desc& d) {
+    if (!(d.sphere_radius > 0.0f)) {
+        char why[96];
+        std::snprintf(why, sizeof why, "sphere_radius %g is not above zero", double(d.sphere_radius));
+        return why;
+    }
+    const glm::dvec3 center(d.sphere_center[0], d.sphere_center[1], d.sphere_center[2]);
+    const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
+    const double distance = glm::length(position - center);
+    if (distance > double(d.sphere_radius)) {
+        char why[128];
+        std::snprintf(why, sizeof why,
+                      "position (the capture point) is outside the sphere (%g from its centre, radius %g)", distance,
+                      double(d.sphere_radius));
+        return why;
+    }
+    return {};
+}
+ProbeSpace sphere_space(const Probe& probe) {
+    return sphere_probe_space(probe.position, probe.sphere_center, probe.sphere_radius);
+}
+void set_sphere_block(const ProbeSpace& s, ProxyStd140* block) {
+    *block = ProxyStd140{};
+    copy3(block->sphere_center, s.sphere_center);
+    block->sphere_clamp_radius = float(s.sphere_clamp_radius);
+}
+
 }  // namespace
 
 const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
@@ -72,6 +101,9 @@ const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
     // The shadow lookup is the axis-aligned box's: an oriented box casts none (yet).
     {LC_PROXY_OBB, "LC_PROXY_OBB", kVariantLocalObb, "lc_obb_proxy_shaded_point", "lc_obb_proxy_lookup_direction",
      false, validate_box, obb_space, set_box_block},
+    // Cubemap shadows are the box's alone: a sphere cannot be a light's shadow_probe.
+    {LC_PROXY_SPHERE, "LC_PROXY_SPHERE", kVariantLocalSphere, "lc_sphere_shaded_point",
+     "lc_sphere_proxy_lookup_direction", false, validate_sphere, sphere_space, set_sphere_block},
 };
 
 const ProxyShape& proxy_shape(lc_proxy proxy) { return kProxyShapes[proxy]; }

@@ -30,6 +30,8 @@ struct Probe {
     lc_proxy proxy = LC_PROXY_INFINITE;
     glm::dvec3 position{0.0}, box_min{0.0}, box_max{0.0};
     glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // unit; what LC_PROXY_OBB turns the box by
+    glm::dvec3 sphere_center{0.0};               // LC_PROXY_SPHERE's, world space
+    double sphere_radius = 0.0;                  // world units, > 0 for LC_PROXY_SPHERE
     Influence influence;
 
     void destroy_gl(const GlApi&) {}  // nothing of its own in GL

@@ -13,9 +13,15 @@ const VariantFeature kVariantFeatures[] = {
     {kVariantEnvironment,   "LC_ENVIRONMENT",    "env",        0,                   0,             true,  true,  0},
     {kVariantRefraction,    "LC_REFRACTION",     "refract",    kVariantEnvironment, 0,             true,  true,  0},
     {kVariantFresnel,       "LC_FRESNEL",        "fresnel",    kVariantRefraction,  0,             false, true,  0},
-    {kVariantLocalBox,      "LC_LOCAL_BOX",      "box",        kVariantEnvironment, kVariantLocalObb,
+    // One proxy shape at most: each excludes the others.
+    {kVariantLocalBox,      "LC_LOCAL_BOX",      "box",        kVariantEnvironment,
+                                                               kVariantLocalProxies & ~kVariantLocalBox,
                                                                                                    true,  true,  0},
-    {kVariantLocalObb,      "LC_LOCAL_OBB",      "obb",        kVariantEnvironment, kVariantLocalBox,
+    {kVariantLocalObb,      "LC_LOCAL_OBB",      "obb",        kVariantEnvironment,
+                                                               kVariantLocalProxies & ~kVariantLocalObb,
+                                                                                                   true,  true,  0},
+    {kVariantLocalSphere,   "LC_LOCAL_SPHERE",   "sphere",     kVariantEnvironment,
+                                                               kVariantLocalProxies & ~kVariantLocalSphere,
                                                                                                    true,  true,  0},
     // Correct at the vertices: no debug output of the fragment's correction then.
     {kVariantPerVertex,     "LC_PER_VERTEX",     "pervertex",  kVariantEnvironment, kVariantDebugOutput,

@@ -40,6 +40,7 @@ enum VariantBit : VariantKey {
     kVariantPerVertex = 1u << 12,           // correct the lookups per vertex and interpolate them
     kVariantShadowLodPerVertex = 1u << 13,  // the cubemap shadow's blur LOD per vertex, interpolated
     kVariantLocalObb = 1u << 14,            // correct every lookup against the probe's oriented box
+    kVariantLocalSphere = 1u << 15,         // correct every lookup against the probe's sphere
     kVariantBlend = 1u << 16,               // blend probes by their influences (one alone: with the fallback)
     kVariantBlendTwo = 1u << 17,            // ... two of them
     kVariantBlendThree = 1u << 18,          // ... three
@@ -48,7 +49,7 @@ enum VariantBit : VariantKey {
 
 // The proxy shapes' bits: a variant holds at most one, and "some local
 // proxy" is a requirement of any of them.
-constexpr VariantKey kVariantLocalProxies = kVariantLocalBox | kVariantLocalObb;
+constexpr VariantKey kVariantLocalProxies = kVariantLocalBox | kVariantLocalObb | kVariantLocalSphere;
 
 // How many probes a blending variant reads: kVariantBlend with at most one of these.
 constexpr VariantKey kVariantBlendCounts = kVariantBlendTwo | kVariantBlendThree | kVariantBlendFour;

@@ -13,7 +13,9 @@ namespace {
 #define LC_PROXY_MEMBERS(block, glsl_block, proxy)                                                                \
     LC_BLOCK_MEMBER(block, glsl_block, proxy.box_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.box_max),         \
         LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_min), LC_BLOCK_MEMBER(block, glsl_block, proxy.clamp_max), \
-        LC_BLOCK_MEMBER(block, glsl_block, proxy.probe_to_world)
+        LC_BLOCK_MEMBER(block, glsl_block, proxy.probe_to_world),                                                 \
+        LC_BLOCK_MEMBER(block, glsl_block, proxy.sphere_center),                                                  \
+        LC_BLOCK_MEMBER(block, glsl_block, proxy.sphere_clamp_radius)
 
 const BlockMember kObjectMembers[] = {
     LC_BLOCK_MEMBER(LcObjectBlock, "LcObject", model_view_projection),

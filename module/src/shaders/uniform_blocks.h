@@ -71,10 +71,15 @@ struct ProxyStd140 {
     // mat3, columns padded: probe axes in world axes, the lookup's way back
     // to world orientation (LC_PROXY_OBB; the identity for the box).
     float probe_to_world[3][4];
+    // LC_PROXY_SPHERE: the centre of the unit sphere in probe space, and the
+    // radius the vertex stage clamps the shaded point to (1 less the margin).
+    float sphere_center[3];
+    float sphere_clamp_radius;
 };
 static_assert(offsetof(ProxyStd140, box_max) == 16 && offsetof(ProxyStd140, clamp_min) == 32 &&
-              offsetof(ProxyStd140, clamp_max) == 48 && offsetof(ProxyStd140, probe_to_world) == 64);
-static_assert(sizeof(ProxyStd140) == 112);
+              offsetof(ProxyStd140, clamp_max) == 48 && offsetof(ProxyStd140, probe_to_world) == 64 &&
+              offsetof(ProxyStd140, sphere_center) == 112 && offsetof(ProxyStd140, sphere_clamp_radius) == 124);
+static_assert(sizeof(ProxyStd140) == 128);
 
 struct LcObjectBlock {
     float model_view_projection[16];
@@ -103,9 +108,9 @@ struct LcEnvironmentBlock {
     float ior;
     int32_t debug_output;  // tests only, with kVariantDebugOutput (see surface.frag)
 };
-static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 112 && offsetof(LcEnvironmentBlock, lod) == 116 &&
-              offsetof(LcEnvironmentBlock, ior) == 120 && offsetof(LcEnvironmentBlock, debug_output) == 124);
-static_assert(sizeof(LcEnvironmentBlock) == 128);
+static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 128 && offsetof(LcEnvironmentBlock, lod) == 132 &&
+              offsetof(LcEnvironmentBlock, ior) == 136 && offsetof(LcEnvironmentBlock, debug_output) == 140);
+static_assert(sizeof(LcEnvironmentBlock) == 144);
 
 struct LcLightBlock {
     float light_from_camera[3], pad0;  // light - camera, the environment probe's axes (as model_to_camera)
@@ -127,11 +132,11 @@ struct LcCubemapShadowBlock {
     float nearest_level;  // 1: the LOD rounded to a whole level (LC_SHADOW_LOD_NEAREST_LEVEL); 0: as computed
     float pad[3];
 };
-static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 176 &&
-              offsetof(LcCubemapShadowBlock, softness) == 188 && offsetof(LcCubemapShadowBlock, light_radius) == 192 &&
-              offsetof(LcCubemapShadowBlock, lod_scale) == 196 && offsetof(LcCubemapShadowBlock, max_lod) == 200 &&
-              offsetof(LcCubemapShadowBlock, weight) == 204 && offsetof(LcCubemapShadowBlock, nearest_level) == 208);
-static_assert(sizeof(LcCubemapShadowBlock) == 224);
+static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 192 &&
+              offsetof(LcCubemapShadowBlock, softness) == 204 && offsetof(LcCubemapShadowBlock, light_radius) == 208 &&
+              offsetof(LcCubemapShadowBlock, lod_scale) == 212 && offsetof(LcCubemapShadowBlock, max_lod) == 216 &&
+              offsetof(LcCubemapShadowBlock, weight) == 220 && offsetof(LcCubemapShadowBlock, nearest_level) == 224);
+static_assert(sizeof(LcCubemapShadowBlock) == 240);
 
 struct LcShadowMapBlock {
     float model_to_light_clip[16];
@@ -155,18 +160,18 @@ struct BlendSlotStd140 {
     float inv_blend_high[3];  // ... of the +x, +y, +z faces
     float lod;                // the probe's LOD for the material's roughness
 };
-static_assert(offsetof(BlendSlotStd140, probe_offset) == 112 && offsetof(BlendSlotStd140, probe_scale) == 124 &&
-              offsetof(BlendSlotStd140, influence_offset) == 128 && offsetof(BlendSlotStd140, half_extent) == 144 &&
-              offsetof(BlendSlotStd140, inv_blend_low) == 160 && offsetof(BlendSlotStd140, inv_blend_high) == 176);
-static_assert(sizeof(BlendSlotStd140) == 192);
+static_assert(offsetof(BlendSlotStd140, probe_offset) == 128 && offsetof(BlendSlotStd140, probe_scale) == 140 &&
+              offsetof(BlendSlotStd140, influence_offset) == 144 && offsetof(BlendSlotStd140, half_extent) == 160 &&
+              offsetof(BlendSlotStd140, inv_blend_low) == 176 && offsetof(BlendSlotStd140, inv_blend_high) == 192);
+static_assert(sizeof(BlendSlotStd140) == 208);
 
 struct LcBlendBlock {
     BlendSlotStd140 slot[LC_MAX_BLENDED_PROBES];  // in blend order; the variant reads the first LC_BLEND_COUNT
     float fallback;  // 1: u_environment is the fallback; 0: none, the base colour takes the leftover
     float pad[3];
 };
-static_assert(offsetof(LcBlendBlock, fallback) == 768);
-static_assert(sizeof(LcBlendBlock) == 784);
+static_assert(offsetof(LcBlendBlock, fallback) == 832);
+static_assert(sizeof(LcBlendBlock) == 848);
 
 // What the uniform block test compares with the driver: each block's GLSL
 // name, binding, size and members ("LcEnvironment.proxy.box_min" -> offset).
@@ -185,7 +190,7 @@ struct UniformBlockInfo {
 extern const UniformBlockInfo kUniformBlocks[kBlockCount];  // indexed by binding
 
 // The largest block, for the copy of each block's last upload.
-constexpr size_t kMaxBlockSize = 784;
+constexpr size_t kMaxBlockSize = 848;  // LcBlendBlock
 
 // The GL buffers behind the blocks, owned by the context (through its
 // program cache) and made on first use: per block, a ring of kRing buffers
