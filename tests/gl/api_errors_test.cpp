@@ -233,7 +233,9 @@ TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
     auto reset = [&] {
         d.proxy = LC_PROXY_BOX;
         for (float& q : d.orientation) q = 0.0f;
+        d.sphere_radius = 0.0f;
         for (int i = 0; i < 3; ++i) {
+            d.sphere_center[i] = 0.0f;
             d.box_min[i] = lo[i];
             d.box_max[i] = hi[i];
             d.position[i] = 0.5f * (lo[i] + hi[i]);
@@ -266,6 +268,18 @@ TEST_P(ApiErrors, ProbeDescriptionsAreValidated) {
     reset();
     d.orientation[3] = kNaN;
     expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "orientation holds NaN or inf");
+    // The sphere: finite fields (any proxy), a radius above zero, the capture point inside.
+    reset();
+    d.sphere_center[2] = kNaN;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "sphere holds NaN or inf");
+    reset();
+    d.proxy = LC_PROXY_SPHERE;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT,
+                    "lc_probe_create(room): sphere_radius 0 is not above zero");
+    reset();
+    d.proxy = LC_PROXY_SPHERE;
+    d.sphere_radius = 0.5f;  // the capture point (0, 1, 0) is 1 from the centre
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "outside the sphere");
     reset();
     d.cubemap = lc_cubemap{0};
     expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_HANDLE, "is not a live cubemap");
@@ -374,6 +388,57 @@ TEST_P(ApiErrors, InfiniteProbeBoxMustBeFiniteToo) {
     d.box_min[1] = -kNaN;
     expect_rejected(lc_probe_update(ctx_, probe, &d), LC_ERROR_INVALID_ARGUMENT, {"lc_probe_update(sky)", why});
     EXPECT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
+}
+
+// Cubemap shadows are the axis-aligned box's alone (the header's
+// LC_PROXY_OBB and LC_PROXY_SPHERE): a light names neither as its shadow
+// probe, and a box shadow probe changed into a sphere fails the draw, once,
+// while the light and the probe stay registered.
+TEST_P(ApiErrors, OnlyABoxProbeCastsCubemapShadows) {
+    lc_probe_desc pd{};
+    pd.cubemap = scene_.cubemap;
+    pd.proxy = LC_PROXY_SPHERE;
+    pd.label = "dome";
+    pd.sphere_radius = 2.0f;
+    lc_probe dome{}, hall{}, room{};
+    ASSERT_EQ(lc_probe_create(ctx_, &pd, &dome), LC_OK) << log_.errors();
+    pd.proxy = LC_PROXY_OBB;
+    pd.label = "hall";
+    for (int i = 0; i < 3; ++i) {
+        pd.box_min[i] = -1.0f;
+        pd.box_max[i] = 1.0f;
+    }
+    ASSERT_EQ(lc_probe_create(ctx_, &pd, &hall), LC_OK) << log_.errors();
+    pd.proxy = LC_PROXY_BOX;
+    pd.label = "room";
+    ASSERT_EQ(lc_probe_create(ctx_, &pd, &room), LC_OK) << log_.errors();
+
+    lc_light_desc d{};
+    d.label = "sun";
+    d.position[1] = 5.0f;
+    lc_light light{3};
+    for (lc_probe probe : {dome, hall}) {
+        d.shadow_probe = probe;
+        expect_rejected(lc_light_create(ctx_, &d, &light), LC_ERROR_INVALID_ARGUMENT,
+                        {"lc_light_create(sun)", "shadow_probe is not an LC_PROXY_BOX probe"});
+        EXPECT_EQ(light.id, 0u);
+    }
+    d.shadow_probe = room;
+    ASSERT_EQ(lc_light_create(ctx_, &d, &light), LC_OK) << log_.errors();
+    d.shadow_probe = dome;
+    expect_rejected(lc_light_update(ctx_, light, &d), LC_ERROR_INVALID_ARGUMENT, "lc_light_update(sun)");
+
+    // The box probe turned into a sphere after the light took it.
+    pd.proxy = LC_PROXY_SPHERE;
+    pd.label = "room";
+    ASSERT_EQ(lc_probe_update(ctx_, room, &pd), LC_OK) << log_.errors();
+    lc_draw_desc draw = scene_.draw;
+    draw.light = light;
+    expect_rejected(lc_draw(ctx_, &draw), LC_ERROR_INVALID_ARGUMENT, "no longer an LC_PROXY_BOX probe");
+    draw.shadows = LC_SHADOWS_NO_CUBEMAP;
+    EXPECT_EQ(lc_draw(ctx_, &draw), LC_OK) << "the light itself is still there: " << log_.errors();
+    EXPECT_EQ(lc_light_destroy(ctx_, light), LC_OK);
+    for (lc_probe probe : {dome, hall, room}) EXPECT_EQ(lc_probe_destroy(ctx_, probe), LC_OK);
 }
 
 TEST_P(ApiErrors, LightFlagsOutsideTheEnumAreRejected) {

@@ -90,8 +90,7 @@ TEST(SphereStability, ExactAnswerLiesOnTheSphereAlongTheRay) {
     for (const Case& c : matrix()) {
         const lc::detail::ProbeSpace s = sphere_space(c, lc::detail::kInsideMargin);
         const glm::dvec3 hit = exact_sphere_direction(c, lc::detail::kInsideMargin);
-        const glm::dvec3 p =
-            lc::detail::clamp_into_sphere(s.to_probe(c.point), s.sphere_center, s.sphere_clamp_radius);
+        const glm::dvec3 p = lc::detail::clamp_into_sphere(s.to_probe(c.point), s.sphere_center, s.sphere_clamp_radius);
         worst_radius = std::max(worst_radius, std::abs(glm::length(hit - s.sphere_center) - 1.0));
         const glm::dvec3 along = hit - p;
         worst_off_ray = std::max(worst_off_ray, glm::length(glm::cross(along, glm::normalize(c.direction))));
@@ -133,9 +132,7 @@ TEST(SphereStability, RobustFp16IsFiniteAndWithinOneTexelForEveryKindOfPoint) {
 TEST(SphereStability, NaiveWorldSpaceQuadraticFailsFarFromTheOrigin) {
     const SphereTally near_origin = tally<float>(
         naive_sphere_direction<float>,
-        [](const Case& c) {
-            return c.offset == 0.0 && c.sphere_radius == 1.0 && c.point_kind == "from the centre";
-        },
+        [](const Case& c) { return c.offset == 0.0 && c.sphere_radius == 1.0 && c.point_kind == "from the centre"; },
         "naive, 1 m at 0, centre");
     EXPECT_EQ(near_origin.non_finite, 0u);
     EXPECT_LE(near_origin.worst, 0.5);

@@ -23,6 +23,8 @@ TEST(ProxyShapes, OneRowPerProxyValueInOrder) {
     EXPECT_TRUE(proxy_shape(LC_PROXY_BOX).casts_cubemap_shadows) << "the shadow lookup is the box's";
     EXPECT_EQ(proxy_shape(LC_PROXY_OBB).variant_bit, VariantKey(kVariantLocalObb));
     EXPECT_FALSE(proxy_shape(LC_PROXY_OBB).casts_cubemap_shadows) << "the shadow lookup is axis-aligned";
+    EXPECT_EQ(proxy_shape(LC_PROXY_SPHERE).variant_bit, VariantKey(kVariantLocalSphere));
+    EXPECT_FALSE(proxy_shape(LC_PROXY_SPHERE).casts_cubemap_shadows) << "cubemap shadows are the box's";
 }
 
 TEST(ProxyShapes, EachRowsBitIsAVariantFeatureReadByBothStages) {
@@ -127,6 +129,48 @@ TEST(ProxyShapes, TheObbRowsBlockIsTheBoxTurned) {
     obb.set_block(obb.space(probe), &unturned);
     proxy_shape(LC_PROXY_BOX).set_block(proxy_shape(LC_PROXY_BOX).space(probe), &box);
     EXPECT_EQ(std::memcmp(&unturned, &box, sizeof box), 0);
+}
+
+TEST(ProxyShapes, TheSphereRowValidatesItsFields) {
+    lc_probe_desc d{};
+    d.proxy = LC_PROXY_SPHERE;
+    d.sphere_center[1] = 2.0f;
+    d.sphere_radius = 3.0f;
+    const ProxyShape& sphere = proxy_shape(LC_PROXY_SPHERE);
+    EXPECT_EQ(sphere.validate(d), "") << "the capture point at the origin, 2 from the centre";
+    lc_probe_desc on = d;
+    on.position[1] = 5.0f;  // on the sphere's top
+    EXPECT_EQ(sphere.validate(on), "");
+    lc_probe_desc outside = d;
+    outside.position[1] = -1.5f;
+    EXPECT_NE(sphere.validate(outside).find("outside the sphere (3.5 from its centre, radius 3)"), std::string::npos);
+    for (float radius : {0.0f, -1.0f}) {
+        lc_probe_desc flat = d;
+        flat.sphere_radius = radius;
+        EXPECT_NE(sphere.validate(flat).find("is not above zero"), std::string::npos) << radius;
+    }
+}
+
+// The sphere's block: the unit sphere of its probe space, seen from the
+// capture point (not the centre), and the clamp radius a hair inside it.
+TEST(ProxyShapes, TheSphereRowsBlockIsTheUnitSphereAboutTheCapturePoint) {
+    Probe probe;
+    probe.proxy = LC_PROXY_SPHERE;
+    probe.position = glm::dvec3(1e5 + 1.0, 0.0, 0.0);
+    probe.sphere_center = glm::dvec3(1e5, 0.0, 2.0);
+    probe.sphere_radius = 4.0;
+    const ProxyShape& sphere = proxy_shape(LC_PROXY_SPHERE);
+    const ProbeSpace space = sphere.space(probe);
+    ProxyStd140 block;
+    sphere.set_block(space, &block);
+    EXPECT_FLOAT_EQ(block.sphere_center[0], -0.25f);  // (centre - capture) / radius
+    EXPECT_FLOAT_EQ(block.sphere_center[1], 0.0f);
+    EXPECT_FLOAT_EQ(block.sphere_center[2], 0.5f);
+    EXPECT_FLOAT_EQ(block.sphere_clamp_radius, 1.0f - kInsideMargin);
+    EXPECT_DOUBLE_EQ(space.largest_half_extent, 4.0);
+    // The world point on the sphere's far side along x maps to the unit sphere.
+    const glm::dvec3 far_side = space.to_probe(glm::dvec3(1e5 + 4.0, 0.0, 2.0));
+    EXPECT_NEAR(glm::length(far_side - space.sphere_center), 1.0, 1e-12);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ protected:
     VariantKeyTest() {
         box.proxy = LC_PROXY_BOX;
         obb.proxy = LC_PROXY_OBB;
+        sphere.proxy = LC_PROXY_SPHERE;
         infinite.proxy = LC_PROXY_INFINITE;
         draw.desc.material.reflectivity = 1.0f;
     }
@@ -34,7 +35,7 @@ protected:
     }
 
     ResolvedDraw draw;
-    Probe box, obb, infinite;
+    Probe box, obb, sphere, infinite;
     Cubemap cubemap;
     Texture texture;
     Light light;
@@ -62,6 +63,17 @@ TEST_F(VariantKeyTest, EachFeatureSetsItsBit) {
     EXPECT_TRUE(is_valid_variant(variant_key(d)));
     EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantPerVertex)) << "per vertex needs a local proxy";
     EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantLocalBox | kVariantLocalObb)) << "one shape";
+
+    // The sphere: its own bit, excluding the boxes', and per vertex as any local proxy.
+    EXPECT_EQ(variant_key(with_environment(sphere)), VariantKey(kVariantEnvironment | kVariantLocalSphere));
+    d = with_environment(sphere);
+    d.desc.material.correction = LC_CORRECTION_PER_VERTEX;
+    EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | kVariantLocalSphere | kVariantPerVertex));
+    EXPECT_TRUE(is_valid_variant(variant_key(d)));
+    EXPECT_TRUE(is_valid_variant(kVariantEnvironment | kVariantLocalSphere | kVariantDebugOutput));
+    EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantLocalBox | kVariantLocalSphere)) << "one shape";
+    EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantLocalObb | kVariantLocalSphere)) << "one shape";
+    EXPECT_EQ(variant_name(kVariantEnvironment | kVariantLocalSphere), "env+sphere");
 
     d = with_environment(infinite);
     d.desc.material.roughness = 0.5f;
