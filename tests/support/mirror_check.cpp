@@ -9,7 +9,7 @@
 namespace lc_test {
 
 MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const lc_draw_desc& draw, const Room& room,
-                                 const glm::dquat* obb_orientation) {
+                                 const glm::dquat* obb_orientation, const Dome* dome) {
     MirrorCheck check;
     const uint32_t w = lc_platform_width(platform), h = lc_platform_height(platform);
     std::vector<float> outputs[4];
@@ -40,6 +40,12 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
     // The oriented box's way back to world orientation, as floats (the block's).
     const glm::mat3 to_world(obb_orientation ? glm::mat3_cast(*obb_orientation) : glm::dmat3(1.0));
     const lc::detail::Rotation<float> rotation{to_world[0], to_world[1], to_world[2]};
+    // The dome's probe-space sphere, likewise from the dome: the unit sphere
+    // about (centre - capture) / radius.
+    const glm::vec3 sphere_center =
+        dome ? glm::vec3((glm::dvec3(dome->centre) - glm::dvec3(dome->capture)) / double(dome->radius))
+             : glm::vec3(0.0f);
+    const float sphere_clamp_radius = 1.0f - lc::detail::kInsideMargin;
 
     for (size_t i = 0; i < size_t(w) * h; ++i) {
         if (outputs[0][i * 4 + 3] != 1.0f) continue;  // not covered
@@ -57,9 +63,13 @@ MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const l
         }
         // The GPU's p is already inside (the vertex stage clamps it); it
         // must be, or the exit below is not the box's.
-        if (p != lc::detail::clamp_into_box(p, clamp_min, clamp_max)) ++check.outside;
-        const glm::vec3 mirror = obb_orientation ? lc::detail::obb_lookup_direction(p, ray, box_min, box_max, rotation)
-                                                 : lc::detail::box_lookup_direction(p, ray, box_min, box_max);
+        const bool inside = dome ? glm::length(glm::dvec3(p) - glm::dvec3(sphere_center)) <= sphere_clamp_radius + 1e-6
+                                 : p == lc::detail::clamp_into_box(p, clamp_min, clamp_max);
+        if (!inside) ++check.outside;
+        const glm::vec3 mirror = dome ? lc::detail::sphere_lookup_direction(p, ray, sphere_center)
+                                 : obb_orientation
+                                     ? lc::detail::obb_lookup_direction(p, ray, box_min, box_max, rotation)
+                                     : lc::detail::box_lookup_direction(p, ray, box_min, box_max);
         // Both are the exit times a positive factor, not the same factor (the
         // GPU reflects about a normal it has not normalized): compare directions.
         const double relative = double(glm::length(glm::normalize(gpu) - glm::normalize(mirror)));

@@ -27,7 +27,9 @@ struct MirrorCheck {
 // compares every covered pixel. With `obb_orientation`, the probe is instead
 // the room's box as an LC_PROXY_OBB turned by it (unit), and the mirror is
 // obb_lookup_direction (view direction and normal come in box orientation).
+// With `dome`, the probe is instead the dome's LC_PROXY_SPHERE probe, and
+// the mirror is sphere_lookup_direction (room and obb_orientation unused).
 MirrorCheck check_against_mirror(lc_context* ctx, lc_platform* platform, const lc_draw_desc& draw, const Room& room,
-                                 const glm::dquat* obb_orientation = nullptr);
+                                 const glm::dquat* obb_orientation = nullptr, const Dome* dome = nullptr);
 
 }  // namespace lc_test

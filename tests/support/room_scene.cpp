@@ -65,6 +65,41 @@ void add_room_walls(const Room& room, lc_ref::Scene* environment) {
     environment->commit();
 }
 
+void add_dome_walls(const Dome& dome, lc_ref::Scene* environment) {
+    const float pi = 3.14159265358979f;
+    const int rings = 32, segments = 96;  // per patch: 96 x 192 over the whole sphere
+    for (int patch = 0; patch < 6; ++patch) {
+        const int band = patch / 2, half = patch % 2;
+        lc_ref::Mesh m;
+        for (int r = 0; r <= rings; ++r) {
+            const float theta = pi * (float(band) + float(r) / float(rings)) / 3.0f;
+            for (int s = 0; s <= segments; ++s) {
+                const float phi = pi * (float(half) + float(s) / float(segments));
+                const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+                const glm::vec3 arm = dome.radius * n;
+                m.positions.push_back(dome.centre + arm);
+                m.normals.push_back(-n);  // facing in
+                // About the box room's texel density (128 texels per 5 m):
+                // the caps mapped from above, the middle band around its
+                // circumference, so no texture bunches up at the poles.
+                m.texcoords.push_back(band == 1 ? glm::vec2(phi * dome.radius, arm.y) / 5.0f
+                                                : glm::vec2(arm.x, arm.z) / 5.0f);
+            }
+        }
+        // Counter-clockwise seen from inside (the sphere mesh's winding reversed).
+        for (int r = 0; r < rings; ++r) {
+            for (int s = 0; s < segments; ++s) {
+                const uint32_t a = uint32_t(r * (segments + 1) + s), b = a + uint32_t(segments) + 1;
+                m.indices.insert(m.indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+            }
+        }
+        m.texture = environment->add_texture(wall_texture(patch));
+        m.wrap = lc_ref::Wrap::kRepeat;
+        environment->add_mesh(m);
+    }
+    environment->commit();
+}
+
 lc_ref::Mesh floor_mirror(const Room& room) {
     const glm::vec3 lo = room.box_min, e = room.box_max - room.box_min;
     return quad({lo.x + 0.1f * e.x, lo.y + 0.02f, lo.z + 0.9f * e.z}, {0.8f * e.x, 0, 0}, {0, 0, -0.8f * e.z});

@@ -19,6 +19,21 @@ struct Room {
     glm::vec3 capture{0.7f, 1.1f, -0.6f};  // off-centre on every axis
 };
 
+// The round room of the sphere proxy's tests: the inside of a sphere and
+// nothing else, so the sphere is an exact proxy (up to the tessellation's
+// sag, about 0.4 mm here) as the box room is the box's.
+struct Dome {
+    glm::vec3 centre{0.0f, 1.5f, 0.0f};
+    float radius = 3.0f;
+    glm::vec3 capture{0.7f, 1.1f, -0.6f};  // off the centre on every axis, 1.0 from it
+};
+
+// Fills `environment` with the dome's inward-facing sphere in six textured
+// patches (three bands of latitude by two halves of longitude, patch p
+// with wall_texture(p) repeating every 5 m, as dense as the box room's
+// walls), and commits it.
+void add_dome_walls(const Dome& dome, lc_ref::Scene* environment);
+
 // The room's six inward-facing walls (face order +X, -X, +Y, -Y, +Z, -Z),
 // each with its texture index w (see wall_texture) not yet set.
 std::vector<lc_ref::Mesh> room_walls(const Room& room);

@@ -241,8 +241,8 @@ void RoomTest::expect_shader_equals_mirror(lc_material material) {
     EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
 }
 
-void RoomTest::expect_draw_equals_mirror(const lc_draw_desc& d, const glm::dquat* obb_orientation) {
-    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_, obb_orientation);
+void RoomTest::expect_draw_equals_mirror(const lc_draw_desc& d, const glm::dquat* obb_orientation, const Dome* dome) {
+    const MirrorCheck check = check_against_mirror(ctx_, platform_, d, room_, obb_orientation, dome);
     ASSERT_EQ(check.error, "") << log_.errors();
     std::printf("[ measured ] %zu fragments, largest relative difference %.3g\n", check.fragments, check.max_relative);
     EXPECT_GT(check.fragments, 500u);

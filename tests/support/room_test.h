@@ -58,8 +58,9 @@ protected:
     // fragment. Needs an RGBA32F platform (color_format_).
     void expect_shader_equals_mirror(lc_material material);
     // The same check of any draw in the room (see check_against_mirror for
-    // `obb_orientation`).
-    void expect_draw_equals_mirror(const lc_draw_desc& draw, const glm::dquat* obb_orientation);
+    // `obb_orientation` and `dome`).
+    void expect_draw_equals_mirror(const lc_draw_desc& draw, const glm::dquat* obb_orientation,
+                                   const Dome* dome = nullptr);
 
     static constexpr double kMaxMean = 1.0, kMaxP99 = 16.0, kPixelThreshold = 24.0, kControlRatio = 5.0;
 
