@@ -36,6 +36,10 @@ struct TexturedRoom {
     // core and two (four at the 2 x 2 centre) in the bands, at the box's
     // accuracy (the weights add up to the same probe). Set by reflection().
     std::vector<lc_probe> blend_sets[LC_MAX_BLENDED_PROBES];
+    // The room's cubemap as an LC_PROXY_SPHERE probe: the sphere through the
+    // room's corners. Its lookups are wrong for a box room (the point is the
+    // sphere code's cost, not its error here). Set by reflection().
+    lc_probe main_sphere{0};
 
     void create(Bench& bench);
     void destroy(Bench& bench);

@@ -1,5 +1,6 @@
 // Reflection rows (the textured room): the mirrors by cubemap size, sharp and
-// rough, infinite against box; then per-vertex correction mesh by mesh.
+// rough, infinite against box; then per-vertex correction mesh by mesh; then
+// the round room, sphere probe against boxes.
 #include <algorithm>
 #include <chrono>
 
@@ -127,6 +128,83 @@ void blend_rows(lc_context* ctx, const TexturedRoom& scene, std::vector<Config>*
     }
 }
 
+// The round room of tests/gl/sphere_reflection_test (the inside of a
+// textured sphere, seen from off its centre): its mirror floor and a mirror
+// sphere with the sphere probe, the boxes one would try instead (the one
+// enclosing the sphere, the cube inscribed in it) and the infinite cubemap.
+// Another view than the room's: points on the plot, not the front.
+void round_room_reflection(Bench& bench, const Target& target) {
+    lc_context* ctx = bench.ctx;
+    const uint32_t size = bench.size;
+    const lc_test::Dome dome;
+    lc_ref::Scene environment;
+    lc_test::add_dome_walls(dome, &environment);
+    progress("tracing the round room into a %d^2 cubemap, and its truth at %u^2", kMainCubemap, size);
+    const lc_cubemap cubemap = cubemap_from_faces(
+        ctx, lc_ref::render_cubemap(environment, dome.capture, kMainCubemap, 2), kMainCubemap, LC_MIPS_NONE);
+    const lc_ref::Mesh floor = lc_test::dome_floor_mirror(dome);
+    const lc_ref::Mesh ball = lc_test::sphere({-0.6f, 1.3f, 0.5f}, 0.55f);
+    const lc_test::Camera camera{{0.4f, 2.2f, 1.9f}, {-0.2f, 0.7f, -0.3f}, 60.0f};
+    lc_ref::Scene mirrors;
+    mirrors.add_mesh(floor);
+    mirrors.add_mesh(ball);
+    mirrors.commit();
+    const Truth truth = make_truth(lc_ref::trace(mirrors, environment, lc_test::reference_view(camera, size),
+                                                 {lc_ref::SecondaryRay::Kind::kReflection}),
+                                   size);
+    lc_mesh floor_mesh{0}, ball_mesh{0};
+    check(lc_test::create_module_mesh(ctx, floor, &floor_mesh), "floor mesh");
+    check(lc_test::create_module_mesh(ctx, ball, &ball_mesh), "sphere mesh");
+
+    struct Kind {
+        const char *technique, *setting, *label;
+        lc_proxy proxy;
+        float half;  // the box's half-extent
+    };
+    const Kind kinds[] = {
+        {"infinite", "round room cube=256", "dome inf", LC_PROXY_INFINITE, 0.0f},
+        {"local_box", "round room cube=256 enclosing box", "dome box", LC_PROXY_BOX, dome.radius},
+        {"local_box", "round room cube=256 inscribed cube", "dome cube", LC_PROXY_BOX, dome.radius / std::sqrt(3.0f)},
+        {"local_sphere", "round room cube=256", "dome sph", LC_PROXY_SPHERE, 0.0f}};
+    std::vector<lc_probe> probes;
+    std::vector<Config> group;
+    for (const Kind& kind : kinds) {
+        lc_probe_desc p{};
+        p.cubemap = cubemap;
+        p.proxy = kind.proxy;
+        p.label = kind.label;
+        std::copy_n(&dome.capture.x, 3, p.position);
+        const glm::vec3 lo = dome.centre - glm::vec3(kind.half), hi = dome.centre + glm::vec3(kind.half);
+        std::copy_n(&lo.x, 3, p.box_min);
+        std::copy_n(&hi.x, 3, p.box_max);
+        std::copy_n(&dome.centre.x, 3, p.sphere_center);
+        p.sphere_radius = dome.radius;
+        probes.push_back({});
+        check(lc_probe_create(ctx, &p, &probes.back()), "probe");
+        lc_draw_desc d = camera_draw(camera);
+        d.material.reflectivity = 1.0f;
+        d.material.environment = probes.back();
+        Config c;
+        c.effect = "reflection";
+        c.technique = kind.technique;
+        c.setting = kind.setting;
+        c.label = kind.label;
+        c.plot = OnPlot::kPoint;
+        c.target = &target;
+        c.truth = &truth;
+        c.baseline = 0;  // the infinite cubemap
+        d.mesh = floor_mesh;
+        c.variants.push_back(lc::detail::variant_for(ctx, d));
+        c.frame = mirrors_frame(ctx, d, &target, floor_mesh, ball_mesh);
+        group.push_back(c);
+    }
+    bench.measure("round room", group);
+    for (lc_probe probe : probes) check(lc_probe_destroy(ctx, probe), "probe destroy");
+    check(lc_mesh_destroy(ctx, floor_mesh), "mesh destroy");
+    check(lc_mesh_destroy(ctx, ball_mesh), "mesh destroy");
+    check(lc_cubemap_destroy(ctx, cubemap), "cubemap destroy");
+}
+
 }  // namespace
 
 std::function<void()> mirrors_frame(lc_context* ctx, const lc_draw_desc& desc, const Target* target, lc_mesh floor,
@@ -221,6 +299,15 @@ void reflection(Bench& bench, TexturedRoom& scene) {
             obb.label = "room (oriented box)";
             check(lc_probe_create(ctx, &obb, &scene.main_obb), "probe");
             create_blend_sets(ctx, sharp, &scene);
+            lc_probe_desc sphere{};
+            sphere.cubemap = sharp;
+            sphere.proxy = LC_PROXY_SPHERE;
+            std::copy_n(&scene.room.capture.x, 3, sphere.position);
+            const glm::vec3 centre = 0.5f * (scene.room.box_min + scene.room.box_max);
+            std::copy_n(&centre.x, 3, sphere.sphere_center);
+            sphere.sphere_radius = 0.5f * glm::length(scene.room.box_max - scene.room.box_min);
+            sphere.label = "room (sphere through its corners)";
+            check(lc_probe_create(ctx, &sphere, &scene.main_sphere), "probe");
         }
 
         std::vector<Config> group;
@@ -248,6 +335,7 @@ void reflection(Bench& bench, TexturedRoom& scene) {
         bench.measure("reflection cube " + std::to_string(cube), group);
     }
     per_vertex_reflection(bench, scene);
+    round_room_reflection(bench, *scene.target);
 }
 
 }  // namespace lc_bench

@@ -5,8 +5,9 @@
 
 namespace lc_bench {
 
-// The mirrors at growing output resolution: infinite, box and oriented box
-// (the room's box as an LC_PROXY_OBB with no turn, for the OBB code's cost).
+// The mirrors at growing output resolution: infinite, box, oriented box
+// (the room's box as an LC_PROXY_OBB with no turn, for the OBB code's cost)
+// and sphere (the sphere through the room's corners, for the sphere code's).
 void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
     lc_context* ctx = bench.ctx;
     lc_mesh floor_mesh{0}, ball_mesh{0};
@@ -19,9 +20,10 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
     for (uint32_t s : sizes) {
         targets.push_back(std::make_unique<Target>(s));
         const Target* t = targets.back().get();
-        const lc_probe probes[3] = {scene.main_infinite, scene.main_box, scene.main_obb};
-        const char* const names[3] = {"infinite", "local_box", "local_obb"};
-        for (int local = 0; local < 3; ++local) {
+        const lc_probe probes[4] = {scene.main_infinite, scene.main_box, scene.main_obb, scene.main_sphere};
+        const char* const names[4] = {"infinite", "local_box", "local_obb", "local_sphere"};
+        const int infinite = int(group.size());  // this size's infinite row, every row's baseline
+        for (int local = 0; local < 4; ++local) {
             lc_draw_desc d = camera_draw(scene.reflection_camera);
             d.material.reflectivity = 1.0f;
             d.material.environment = probes[local];
@@ -29,7 +31,8 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
             c.effect = "scaling_resolution";
             c.technique = names[local];
             c.setting = "output=" + std::to_string(s) + " cube=" + std::to_string(kMainCubemap);
-            c.baseline = int(group.size()) - local;  // the infinite cubemap at the same resolution
+            c.baseline = infinite;  // the infinite cubemap at the same resolution
+            if (local == 3) c.note = "cost only: a sphere is the wrong proxy for this box room";
             d.mesh = floor_mesh;
             c.variants.push_back(lc::detail::variant_for(ctx, d));  // its static cost in the report
             c.frame = mirrors_frame(ctx, d, t, floor_mesh, ball_mesh);
@@ -37,7 +40,6 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
         }
         if (s != 1024) continue;
         // Blending 1 to 4 probes at 1024^2 (the targets table's row is 4).
-        const int infinite = int(group.size()) - 3;
         for (int count = 1; count <= LC_MAX_BLENDED_PROBES; ++count) {
             lc_draw_desc d = camera_draw(scene.reflection_camera);
             d.material.reflectivity = 1.0f;

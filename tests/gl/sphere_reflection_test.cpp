@@ -32,9 +32,9 @@ enum class Proxy { kSphere, kEnclosingBox, kInscribedBox, kInfinite };
 constexpr int kProxies = 4;
 const char* const kProxyNames[] = {"sphere", "enclosing box", "inscribed box", "infinite"};
 
-// Surfaces inside the dome, each cut into a grid so a box probe's per-vertex
-// clamp follows its box closely (the header's advice), for every probe alike.
-lc_ref::Mesh dome_floor() { return subdivided(quad({-1.8f, 0.2f, 1.8f}, {3.6f, 0, 0}, {0, 0, -3.6f}), 16); }
+// A wall mirror inside the dome, cut into a grid as dome_floor_mirror is, so
+// a box probe's per-vertex clamp follows its box closely (the header's
+// advice), for every probe alike.
 lc_ref::Mesh dome_wall() { return subdivided(quad({2.2f, 0.5f, -1.2f}, {0, 0, 2.4f}, {0, 1.8f, 0}), 16); }
 
 // RoomTest's fixture (its thresholds and drawing) with the dome's cubemap
@@ -92,7 +92,8 @@ protected:
             mirror.correction = correction;
             image[proxy] = draw_with(surface, mirror, probes_[proxy], camera);
             error[proxy] = compare_rgb(image[proxy], expected, mask, kPixelThreshold);
-            std::printf("[ measured ] %-16s %-13s %s\n", view.c_str(), kProxyNames[proxy], describe(error[proxy]).c_str());
+            std::printf("[ measured ] %-16s %-13s %s\n", view.c_str(), kProxyNames[proxy],
+                        describe(error[proxy]).c_str());
             if (std::getenv("LC_TEST_WRITE_IMAGES"))  // to look at passing comparisons too
                 write_failure_images(current_test_file_name() + "." + view + "." + kProxyNames[proxy], image[proxy],
                                      expected);
@@ -114,8 +115,8 @@ protected:
 };
 
 TEST_P(SphereReflection, FloorMirrorInARoundRoomMatchesGroundTruth) {
-    expect_sphere_beats_controls("floor/front", dome_floor(), {{0.4f, 2.2f, 1.9f}, {0.0f, 0.2f, -0.8f}});
-    expect_sphere_beats_controls("floor/low", dome_floor(), {{-1.6f, 0.9f, -0.4f}, {1.0f, 0.2f, 0.3f}});
+    expect_sphere_beats_controls("floor/front", dome_floor_mirror(kDome), {{0.4f, 2.2f, 1.9f}, {0.0f, 0.2f, -0.8f}});
+    expect_sphere_beats_controls("floor/low", dome_floor_mirror(kDome), {{-1.6f, 0.9f, -0.4f}, {1.0f, 0.2f, 0.3f}});
 }
 
 TEST_P(SphereReflection, WallMirrorInARoundRoomMatchesGroundTruth) {

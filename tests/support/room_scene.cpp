@@ -100,6 +100,11 @@ void add_dome_walls(const Dome& dome, lc_ref::Scene* environment) {
     environment->commit();
 }
 
+lc_ref::Mesh dome_floor_mirror(const Dome& dome) {
+    const glm::vec3 corner = dome.centre + glm::vec3(-1.8f, -1.3f, 1.8f);
+    return subdivided(quad(corner, {3.6f, 0, 0}, {0, 0, -3.6f}), 16);
+}
+
 lc_ref::Mesh floor_mirror(const Room& room) {
     const glm::vec3 lo = room.box_min, e = room.box_max - room.box_min;
     return quad({lo.x + 0.1f * e.x, lo.y + 0.02f, lo.z + 0.9f * e.z}, {0.8f * e.x, 0, 0}, {0, 0, -0.8f * e.z});

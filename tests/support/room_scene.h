@@ -34,6 +34,10 @@ struct Dome {
 // walls), and commits it.
 void add_dome_walls(const Dome& dome, lc_ref::Scene* environment);
 
+// A mirror floor in the dome, 1.3 below its centre, 3.6 m square and cut
+// into 16 x 16 quads (so a box probe's per-vertex clamp follows its box).
+lc_ref::Mesh dome_floor_mirror(const Dome& dome);
+
 // The room's six inward-facing walls (face order +X, -X, +Y, -Y, +Z, -Z),
 // each with its texture index w (see wall_texture) not yet set.
 std::vector<lc_ref::Mesh> room_walls(const Room& room);
