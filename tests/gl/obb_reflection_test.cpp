@@ -6,8 +6,6 @@
 // infinite probe, must be at least kControlRatio (5) times worse.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -108,39 +106,12 @@ protected:
     // One view of a surface of the axis-aligned room, turned with the room:
     // the OBB meets the thresholds, both controls are kControlRatio worse.
     void expect_obb_beats_controls(const std::string& view, const lc_ref::Mesh& room_surface, Camera camera) {
-        const lc_ref::Mesh surface = turned(room_surface);
         camera.eye = turned_point(camera.eye);
         camera.target = turned_point(camera.target);
-        lc_ref::Scene surfaces;
-        surfaces.add_mesh(surface);
-        surfaces.commit();
-        const lc_ref::Image truth = lc_ref::trace(surfaces, turned_environment(), reference_view(camera, size_),
-                                                  lc_ref::SecondaryRay{lc_ref::SecondaryRay::Kind::kReflection});
-        const RgbaImage expected{size_, size_, truth.rgba8()};
-        const std::vector<uint8_t> mask = erode(truth.mask, size_, size_);
-        ImageError error[3];
-        RgbaImage image[3];
-        for (Proxy proxy : {Proxy::kObb, Proxy::kEnclosingBox, Proxy::kInfinite}) {
-            lc_material mirror{};
-            mirror.reflectivity = 1.0f;  // what the reflected ray sees
-            image[int(proxy)] = draw_with(surface, mirror, probes_[int(proxy)], camera);
-            error[int(proxy)] = compare_rgb(image[int(proxy)], expected, mask, kPixelThreshold);
-            std::printf("[ measured ] %-14s %-13s %s\n", view.c_str(), kProxyNames[int(proxy)],
-                        describe(error[int(proxy)]).c_str());
-            if (std::getenv("LC_TEST_WRITE_IMAGES"))  // to look at passing comparisons too
-                write_failure_images(current_test_file_name() + "." + view + "." + kProxyNames[int(proxy)],
-                                     image[int(proxy)], expected);
-        }
-        const ImageError& obb = error[int(Proxy::kObb)];
-        ASSERT_GT(obb.pixels, size_t(size_) * size_ / 20)
-            << view << ": the surface should fill a good part of the view";
-        EXPECT_TRUE(obb.mean <= kMaxMean && obb.p99 <= kMaxP99)
-            << view << ": OBB vs ground truth: " << describe(obb) << "; images in "
-            << write_failure_images(current_test_file_name() + "." + view, image[int(Proxy::kObb)], expected);
-        for (Proxy control : {Proxy::kEnclosingBox, Proxy::kInfinite})
-            EXPECT_GE(error[int(control)].mean, kControlRatio * obb.mean)
-                << view << ": " << kProxyNames[int(control)] << " " << describe(error[int(control)]) << " vs OBB "
-                << describe(obb);
+        std::vector<NamedProbe> probes;
+        for (Proxy proxy : {Proxy::kObb, Proxy::kEnclosingBox, Proxy::kInfinite})
+            probes.push_back({kProxyNames[int(proxy)], probes_[int(proxy)]});
+        expect_candidate_beats_controls(view, turned_environment(), turned(room_surface), camera, probes);
     }
 
     lc_cubemap turned_cubemap_{0};

@@ -7,8 +7,6 @@
 // least kControlRatio (5) times worse.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -77,37 +75,9 @@ protected:
     // One view: the sphere meets the thresholds, every control is kControlRatio worse.
     void expect_sphere_beats_controls(const std::string& view, const lc_ref::Mesh& surface, const Camera& camera,
                                       lc_correction correction = LC_CORRECTION_PER_FRAGMENT) {
-        lc_ref::Scene surfaces;
-        surfaces.add_mesh(surface);
-        surfaces.commit();
-        const lc_ref::Image truth = lc_ref::trace(surfaces, dome_environment(), reference_view(camera, size_),
-                                                  lc_ref::SecondaryRay{lc_ref::SecondaryRay::Kind::kReflection});
-        const RgbaImage expected{size_, size_, truth.rgba8()};
-        const std::vector<uint8_t> mask = erode(truth.mask, size_, size_);
-        ImageError error[kProxies];
-        RgbaImage image[kProxies];
-        for (int proxy = 0; proxy < kProxies; ++proxy) {
-            lc_material mirror{};
-            mirror.reflectivity = 1.0f;  // what the reflected ray sees
-            mirror.correction = correction;
-            image[proxy] = draw_with(surface, mirror, probes_[proxy], camera);
-            error[proxy] = compare_rgb(image[proxy], expected, mask, kPixelThreshold);
-            std::printf("[ measured ] %-16s %-13s %s\n", view.c_str(), kProxyNames[proxy],
-                        describe(error[proxy]).c_str());
-            if (std::getenv("LC_TEST_WRITE_IMAGES"))  // to look at passing comparisons too
-                write_failure_images(current_test_file_name() + "." + view + "." + kProxyNames[proxy], image[proxy],
-                                     expected);
-        }
-        const ImageError& sphere = error[int(Proxy::kSphere)];
-        ASSERT_GT(sphere.pixels, size_t(size_) * size_ / 20)
-            << view << ": the surface should fill a good part of the view";
-        EXPECT_TRUE(sphere.mean <= kMaxMean && sphere.p99 <= kMaxP99)
-            << view << ": sphere vs ground truth: " << describe(sphere) << "; images in "
-            << write_failure_images(current_test_file_name() + "." + view, image[int(Proxy::kSphere)], expected);
-        for (Proxy control : {Proxy::kEnclosingBox, Proxy::kInscribedBox, Proxy::kInfinite})
-            EXPECT_GE(error[int(control)].mean, kControlRatio * sphere.mean)
-                << view << ": " << kProxyNames[int(control)] << " " << describe(error[int(control)]) << " vs sphere "
-                << describe(sphere);
+        std::vector<NamedProbe> probes;
+        for (int proxy = 0; proxy < kProxies; ++proxy) probes.push_back({kProxyNames[proxy], probes_[proxy]});
+        expect_candidate_beats_controls(view, dome_environment(), surface, camera, probes, correction);
     }
 
     lc_cubemap dome_cubemap_{0};

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 
 #include "math/half.h"
 #include "math/local_correction.h"
@@ -156,6 +158,35 @@ glm::dvec3 naive_direction(const Case& c) {
     const Vec3<T> exits = glm::max(to_max, to_min);
     const T t = glm::min(glm::min(exits.x, exits.y), exits.z);
     return from(p + d * t - to<T>(c.capture));
+}
+
+// The errors of `formulation` at precision T over the cases `in` selects,
+// in texels against `exact` at T's inside margin: what the shape tests
+// (obb_stability_test, sphere_stability_test) tally and print.
+struct MatrixTally {
+    size_t cases = 0, non_finite = 0, over_a_texel = 0;
+    double worst = 0;                  // texels, over finite results
+    const Case* worst_case = nullptr;  // where `worst` is
+};
+template <typename T>
+MatrixTally tally_matrix(const std::vector<Case>& matrix, glm::dvec3 (*formulation)(const Case&),
+                         glm::dvec3 (*exact)(const Case&, double), const std::function<bool(const Case&)>& in) {
+    MatrixTally t;
+    for (const Case& c : matrix) {
+        if (!in(c)) continue;
+        ++t.cases;
+        const double e = angle_in_texels(formulation(c), exact(c, inside_margin<T>()));
+        if (!std::isfinite(e)) {
+            ++t.non_finite;
+            continue;
+        }
+        t.over_a_texel += e > 1.0;
+        if (e > t.worst) {
+            t.worst = e;
+            t.worst_case = &c;
+        }
+    }
+    return t;
 }
 
 }  // namespace lc_stability

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "gl/gl_api.h"
 #include "shaders/program_cache.h"
@@ -191,60 +192,48 @@ protected:
         }
         return out;
     }
+
+    // Every shape's matrix on the GPU at T's precision: no non-finite
+    // result, and the worst distances from the C++ mirror and from the exact
+    // answer (texels) within the bounds.
+    template <typename T>
+    void expect_every_shape(double mirror_bound, double exact_bound) {
+        for (Shape shape : {Shape::kBox, Shape::kObb, Shape::kSphere}) {
+            const std::vector<Case>& cases = cases_of(shape);
+            ASSERT_LE(cases.size(), size_t(kImage) * kImage) << name_of(shape);
+            const std::vector<glm::dvec3> gpu = run_on_gpu<T>(shape, cases);
+            ASSERT_EQ(gpu.size(), cases.size());
+            size_t non_finite = 0;
+            double worst_vs_mirror = 0, worst_vs_exact = 0;
+            for (size_t i = 0; i < cases.size(); ++i) {
+                const double e = angle_in_texels(gpu[i], mirror_direction<T>(shape, cases[i]));
+                if (!std::isfinite(e)) {
+                    ++non_finite;
+                    continue;
+                }
+                worst_vs_mirror = std::max(worst_vs_mirror, e);
+                worst_vs_exact = std::max(worst_vs_exact, angle_in_texels(gpu[i], exact_answer<T>(shape, cases[i])));
+            }
+            std::printf(
+                "[ measured ] GPU %s %-6s: %zu cases, %zu non-finite, worst %.3g texels from the mirror, %.3g "
+                "from exact\n",
+                is_mediump<T> ? "fp16 emulation" : "fp32", name_of(shape), cases.size(), non_finite, worst_vs_mirror,
+                worst_vs_exact);
+            EXPECT_EQ(non_finite, 0u) << name_of(shape);
+            EXPECT_LE(worst_vs_mirror, mirror_bound) << name_of(shape);
+            EXPECT_LE(worst_vs_exact, exact_bound) << name_of(shape);
+        }
+    }
 };
 
 // fp32: finite, equal to the C++ mirror, within half a texel of exact.
-TEST_P(GpuStability, Fp32IsFiniteAndEqualsTheMirrorForEveryShape) {
-    for (Shape shape : {Shape::kBox, Shape::kObb, Shape::kSphere}) {
-        const std::vector<Case>& cases = cases_of(shape);
-        ASSERT_LE(cases.size(), size_t(kImage) * kImage) << name_of(shape);
-        const std::vector<glm::dvec3> gpu = run_on_gpu<float>(shape, cases);
-        ASSERT_EQ(gpu.size(), cases.size());
-        size_t non_finite = 0;
-        double worst_vs_mirror = 0, worst_vs_exact = 0;
-        for (size_t i = 0; i < cases.size(); ++i) {
-            const double e = angle_in_texels(gpu[i], mirror_direction<float>(shape, cases[i]));
-            if (!std::isfinite(e)) {
-                ++non_finite;
-                continue;
-            }
-            worst_vs_mirror = std::max(worst_vs_mirror, e);
-            worst_vs_exact = std::max(worst_vs_exact, angle_in_texels(gpu[i], exact_answer<float>(shape, cases[i])));
-        }
-        std::printf(
-            "[ measured ] GPU fp32 %-6s: %zu cases, %zu non-finite, worst %.3g texels from the mirror, %.3g from "
-            "exact\n",
-            name_of(shape), cases.size(), non_finite, worst_vs_mirror, worst_vs_exact);
-        EXPECT_EQ(non_finite, 0u) << name_of(shape);
-        EXPECT_LE(worst_vs_mirror, 0.01) << name_of(shape);
-        EXPECT_LE(worst_vs_exact, 0.5) << name_of(shape);
-    }
-}
+TEST_P(GpuStability, Fp32IsFiniteAndEqualsTheMirrorForEveryShape) { expect_every_shape<float>(0.01, 0.5); }
 
-// The fp16 emulation: finite and within a texel of exact.
+// The fp16 emulation: finite and within a texel of exact (its distance from
+// the Half mirror is printed, not bounded: the GPU rounds the OBB's mat3
+// product once, the mirror each of its terms).
 TEST_P(GpuStability, Fp16EmulationIsFiniteAndWithinOneTexelForEveryShape) {
-    for (Shape shape : {Shape::kBox, Shape::kObb, Shape::kSphere}) {
-        const std::vector<Case>& cases = cases_of(shape);
-        const std::vector<glm::dvec3> gpu = run_on_gpu<Half>(shape, cases);
-        ASSERT_EQ(gpu.size(), cases.size());
-        size_t non_finite = 0;
-        double worst_vs_mirror = 0, worst_vs_exact = 0;
-        for (size_t i = 0; i < cases.size(); ++i) {
-            const double e = angle_in_texels(gpu[i], mirror_direction<Half>(shape, cases[i]));
-            if (!std::isfinite(e)) {
-                ++non_finite;
-                continue;
-            }
-            worst_vs_mirror = std::max(worst_vs_mirror, e);
-            worst_vs_exact = std::max(worst_vs_exact, angle_in_texels(gpu[i], exact_answer<Half>(shape, cases[i])));
-        }
-        std::printf(
-            "[ measured ] GPU fp16 emulation %-6s: %zu cases, %zu non-finite, worst %.3g texels from the Half mirror, "
-            "%.3g from exact\n",
-            name_of(shape), cases.size(), non_finite, worst_vs_mirror, worst_vs_exact);
-        EXPECT_EQ(non_finite, 0u) << name_of(shape);
-        EXPECT_LE(worst_vs_exact, 1.0) << name_of(shape);
-    }
+    expect_every_shape<Half>(std::numeric_limits<double>::infinity(), 1.0);
 }
 
 LC_INSTANTIATE_GL_TEST(GpuStability);

@@ -19,9 +19,7 @@ const std::vector<Case>& matrix() {
     return cases;
 }
 
-struct ObbTally {
-    size_t cases = 0, non_finite = 0, over_a_texel = 0;
-    double worst = 0;  // texels, over finite results
+struct ObbTally : MatrixTally {
     std::string worst_group;
 };
 
@@ -30,21 +28,12 @@ struct ObbTally {
 template <typename T>
 ObbTally tally(glm::dvec3 (*formulation)(const Case&), const std::string& rotation) {
     ObbTally t;
-    for (const Case& c : matrix()) {
-        if (!rotation.empty() && c.rotation != rotation) continue;
-        ++t.cases;
-        const double e = angle_in_texels(formulation(c), exact_obb_direction(c, inside_margin<T>()));
-        if (!std::isfinite(e)) {
-            ++t.non_finite;
-            continue;
-        }
-        t.over_a_texel += e > 1.0;
-        if (e > t.worst) {
-            t.worst = e;
-            t.worst_group = c.group + " (size " + std::to_string(c.box_max.x - c.box_min.x) + ", offset " +
-                            std::to_string(int(c.offset)) + ")";
-        }
-    }
+    static_cast<MatrixTally&>(t) = tally_matrix<T>(matrix(), formulation, exact_obb_direction, [&](const Case& c) {
+        return rotation.empty() || c.rotation == rotation;
+    });
+    if (const Case* c = t.worst_case)
+        t.worst_group = c->group + " (size " + std::to_string(c->box_max.x - c->box_min.x) + ", offset " +
+                        std::to_string(int(c->offset)) + ")";
     std::printf("[ measured ] %-12s %-12s %6zu cases, %5zu non-finite, %5zu over a texel, worst %.3g texels at %s\n",
                 is_mediump<T> ? "fp16" : "fp32", rotation.empty() ? "every" : rotation.c_str(), t.cases, t.non_finite,
                 t.over_a_texel, t.worst, t.worst_group.c_str());

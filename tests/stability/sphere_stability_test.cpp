@@ -24,9 +24,7 @@ const std::vector<Case>& matrix() {
     return cases;
 }
 
-struct SphereTally {
-    size_t cases = 0, non_finite = 0, over_a_texel = 0;
-    double worst = 0;  // texels, over finite results
+struct SphereTally : MatrixTally {
     std::string worst_group;
 };
 
@@ -36,21 +34,11 @@ template <typename T>
 SphereTally tally(glm::dvec3 (*formulation)(const Case&), const std::function<bool(const Case&)>& in,
                   const std::string& name) {
     SphereTally t;
-    for (const Case& c : matrix()) {
-        if (!in(c)) continue;
-        ++t.cases;
-        const double e = angle_in_texels(formulation(c), exact_sphere_direction(c, inside_margin<T>()));
-        if (!std::isfinite(e)) {
-            ++t.non_finite;
-            continue;
-        }
-        t.over_a_texel += e > 1.0;
-        if (e > t.worst) {
-            t.worst = e;
-            char where[64];
-            std::snprintf(where, sizeof where, " (radius %g, offset %g)", c.sphere_radius, c.offset);
-            t.worst_group = c.group + where;
-        }
+    static_cast<MatrixTally&>(t) = tally_matrix<T>(matrix(), formulation, exact_sphere_direction, in);
+    if (const Case* c = t.worst_case) {
+        char where[64];
+        std::snprintf(where, sizeof where, " (radius %g, offset %g)", c->sphere_radius, c->offset);
+        t.worst_group = c->group + where;
     }
     std::printf("[ measured ] %-4s %-28s %6zu cases, %5zu non-finite, %5zu over a texel, worst %.3g texels at %s\n",
                 is_mediump<T> ? "fp16" : "fp32", name.c_str(), t.cases, t.non_finite, t.over_a_texel, t.worst,

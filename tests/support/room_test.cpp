@@ -94,6 +94,40 @@ void RoomTest::expect_local_beats_infinite(const std::string& view, const lc_ref
         << view << ": infinite " << describe(e_infinite) << " vs local " << describe(e_local);
 }
 
+void RoomTest::expect_candidate_beats_controls(const std::string& view, const lc_ref::Scene& environment,
+                                               const lc_ref::Mesh& surface, const Camera& camera,
+                                               const std::vector<NamedProbe>& probes, lc_correction correction) {
+    lc_ref::Scene surfaces;
+    surfaces.add_mesh(surface);
+    surfaces.commit();
+    const lc_ref::Image truth = lc_ref::trace(surfaces, environment, reference_view(camera, size_),
+                                              lc_ref::SecondaryRay{lc_ref::SecondaryRay::Kind::kReflection});
+    const RgbaImage expected{size_, size_, truth.rgba8()};
+    const std::vector<uint8_t> mask = erode(truth.mask, size_, size_);
+    std::vector<ImageError> error;
+    std::vector<RgbaImage> image;
+    for (const NamedProbe& p : probes) {
+        lc_material mirror{};
+        mirror.reflectivity = 1.0f;  // what the reflected ray sees
+        mirror.correction = correction;
+        image.push_back(draw_with(surface, mirror, p.probe, camera));
+        error.push_back(compare_rgb(image.back(), expected, mask, kPixelThreshold));
+        std::printf("[ measured ] %-16s %-13s %s\n", view.c_str(), p.name, describe(error.back()).c_str());
+        if (std::getenv("LC_TEST_WRITE_IMAGES"))  // to look at passing comparisons too
+            write_failure_images(current_test_file_name() + "." + view + "." + p.name, image.back(), expected);
+    }
+    const ImageError& candidate = error[0];
+    ASSERT_GT(candidate.pixels, size_t(size_) * size_ / 20)
+        << view << ": the surface should fill a good part of the view";
+    EXPECT_TRUE(candidate.mean <= kMaxMean && candidate.p99 <= kMaxP99)
+        << view << ": " << probes[0].name << " vs ground truth: " << describe(candidate) << "; images in "
+        << write_failure_images(current_test_file_name() + "." + view, image[0], expected);
+    for (size_t k = 1; k < probes.size(); ++k)
+        EXPECT_GE(error[k].mean, kControlRatio * candidate.mean)
+            << view << ": " << probes[k].name << " " << describe(error[k]) << " vs " << probes[0].name << " "
+            << describe(candidate);
+}
+
 namespace {
 
 // `v` rounded to float. Through a volatile, since GCC 12 at -O2 was seen to

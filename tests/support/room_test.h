@@ -48,6 +48,20 @@ protected:
     void expect_local_beats_infinite(const std::string& view, const lc_ref::Mesh& surface, lc_material material,
                                      const lc_ref::SecondaryRay& ray, const Camera& camera);
 
+    // One mirror view of `surface` in `environment` (a scene other than the
+    // box room, e.g. the turned room or the dome), drawn once per probe of
+    // `probes` (a label each, the candidate first) with `correction`, each
+    // compared with the reference's trace: the candidate meets kMaxMean and
+    // kMaxP99, every other probe (a control) is kControlRatio times worse.
+    struct NamedProbe {
+        const char* name;
+        lc_probe probe;
+    };
+    void expect_candidate_beats_controls(const std::string& view, const lc_ref::Scene& environment,
+                                         const lc_ref::Mesh& surface, const Camera& camera,
+                                         const std::vector<NamedProbe>& probes,
+                                         lc_correction correction = LC_CORRECTION_PER_FRAGMENT);
+
     // Thresholds in 0-255 units, tighter than the 2 / 24 first asked for.
     // What is left is the cubemap's resolution: with 512^2 faces the worst
     // view measures mean 0.61, p99 11; with 256^2 faces the same views
