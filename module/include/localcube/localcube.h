@@ -612,7 +612,7 @@ typedef struct lc_influence {
 typedef struct lc_probe_desc {
     lc_cubemap cubemap; /* required */
     lc_proxy proxy;     /* 0 = LC_PROXY_INFINITE */
-    float position[3];  /* capture point C, world space; with a box it must lie inside or on it */
+    float position[3];  /* capture point C, world space; inside or on the box (or sphere) of a local proxy */
     float box_min[3];   /* with LC_PROXY_BOX: the box, world space; min < max on every */
     float box_max[3];   /*   axis, extents at least 1e-6 of the largest one */
     const char* label;  /* 0 = "probe" */
