@@ -70,7 +70,7 @@ vec3 lc_clamp_into_sphere(vec3 p, vec3 center, float clamp_radius) {
 //   b <= 0:  A (p + t d) = A p + (sqrt D - b) d
 //   b > 0:   (b + sqrt D)(p + t d) = (b + sqrt D) p + e d
 // each free of cancellation on its side. e >= 0 (max) keeps the root real
-// for a point rounded onto the surface.
+// for a point that rounding puts on or past the surface (see the C++ mirror).
 vec3 lc_sphere_lookup_direction(vec3 p, vec3 ray, vec3 center) {
     vec3 q = lc_rounded(p - center);
     float b = lc_dot(ray, q);

@@ -113,6 +113,20 @@ TEST(SphereStability, RobustFp16IsFiniteAndWithinOneTexelForEveryKindOfPoint) {
     EXPECT_LE(t.worst, 1.0) << t.worst_group;
 }
 
+// A point a hair past the unit sphere (as mediump rounding could leave one
+// if the margin were smaller) with a tangent ray: e < 0 and b = 0, so
+// without the max on e the root is of a negative number. The lookup stays
+// finite, the exit taken at the point itself.
+TEST(SphereStability, PointRoundedPastTheSurfaceStaysFinite) {
+    using V = lc::detail::Vec3<Half>;
+    const V center(Half(0.25f), Half(0.0f), Half(0.0f));
+    const V p(Half(0.25f), Half(1.0f + 1.0f / 512.0f), Half(0.0f));  // 1 + 2^-9 from the centre, exact in fp16
+    const V tangent(Half(1.0f), Half(0.0f), Half(0.0f));
+    const glm::dvec3 lookup = from(lc::detail::sphere_lookup_direction(p, tangent, center));
+    EXPECT_TRUE(std::isfinite(lookup.x) && std::isfinite(lookup.y) && std::isfinite(lookup.z));
+    EXPECT_LE(angle_in_texels(lookup, from(p)), 1e-6) << "the exit at the point itself";
+}
+
 // The textbook quadratic in world units: right for a 1 m sphere at the
 // origin, wrong far from it, where the world coordinates' rounding is
 // larger than the sphere's detail, and non-finite for points outside (no

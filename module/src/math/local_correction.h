@@ -114,9 +114,12 @@ Vec3<T> clamp_into_sphere(Vec3<T> p, Vec3<T> center, T clamp_radius) {
 //   b <= 0:  A (p + t d) = A p + (sqrt D - b) d     (a sum of non-negatives)
 //   b > 0:   (b + sqrt D)(p + t d) = (b + sqrt D) p + e d
 // Both factors are positive for a ray of any non-zero length. e is kept
-// from going below zero, so a point rounded onto the surface still gives a
-// real root (D >= b^2): without that max, mediump could take a sqrt of a
-// tiny negative number on a tangent ray.
+// from going below zero, so a point that rounding puts on or past the
+// surface still gives a real root (D >= b^2): the clamp's margin keeps e
+// positive over the whole extreme matrix, but without the max a tangent ray
+// from such a point would take the root of a negative number (NaN); the
+// stability test SphereStability.PointRoundedPastTheSurfaceStaysFinite
+// holds that case.
 template <typename T>
 Vec3<T> sphere_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
     using std::max;
