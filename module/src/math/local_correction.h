@@ -96,8 +96,9 @@ Vec3<T> obb_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> box_min, Vec3<T> bo
 // The sphere (LC_PROXY_SPHERE), radius 1 about `center` in probe space. The
 // vertex stage's clamp: a point farther than `clamp_radius` (1 less the
 // inside margin) from the centre is brought onto that radius, toward the
-// centre. Its division is per vertex, where a root is cheap and q2 is far
-// from zero; the sphere is convex, so interpolated points stay inside.
+// centre. Its division is per vertex only, and by a root of q2 >
+// clamp_radius^2, never zero; the sphere is convex, so interpolated points
+// stay inside.
 template <typename T>
 Vec3<T> clamp_into_sphere(Vec3<T> p, Vec3<T> center, T clamp_radius) {
     const Vec3<T> q = p - center;
