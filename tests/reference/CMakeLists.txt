@@ -7,7 +7,7 @@ find_path(LC_REF_GLM glm/glm.hpp REQUIRED)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(lc_reference STATIC texture_sampling.cpp scene.cpp tracing.cpp cubemap_render.cpp
+add_library(lc_reference STATIC texture_sampling.cpp scene.cpp tracing.cpp glossy_tracing.cpp cubemap_render.cpp
             light_visibility.cpp)
 target_include_directories(lc_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${LC_REF_GLM})
 target_compile_options(lc_reference PRIVATE -Wall -Wextra)

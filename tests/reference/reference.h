@@ -135,6 +135,39 @@ Image trace(const Scene& surfaces, const Scene& environment, const View& view, c
 // The colour the primary rays see directly (no secondary ray); for checks.
 Image trace_primary(const Scene& scene, const View& view);
 
+// The truth of a glossy reflection. A glossy pixel here is the mean colour
+// seen along the reflected directions of GGX microfacet normals with
+// alpha = roughness^2: half vectors h importance-sampled from D(h) (h.n),
+// each reflecting the view ray into reflect(D, h) and weighted equally, as a
+// filter of the cubemap over that lobe weighs it. Directions that reflect
+// below the surface (r.n <= 0) are left out (no light from inside); no
+// Fresnel or Smith factor (the module's reflectivity and roughness are
+// those of this lobe alone). The samples are a Fibonacci lattice of
+// `samples` points on [0, 1)^2 (so noise falls faster than 1/sqrt(n)),
+// shifted per pixel by a hash of (seed, pixel): images of different seeds are
+// independent estimates of the same mean, and two of them measure its noise.
+struct GlossyRay {
+    float roughness = 0.0f;  // GGX alpha = roughness^2; 0 = the mirror direction only
+    int samples = 256;       // reflected directions per pixel, >= 1
+    uint32_t seed = 1;
+};
+
+// An axis-aligned box proxy and the capture point inside it.
+struct BoxProxy {
+    glm::vec3 box_min{0.0f}, box_max{0.0f}, capture{0.0f};
+};
+
+// The glossy truth of every pixel whose primary ray hits `surfaces`, each
+// sampled direction traced in `environment` (the real scene). With `proxy`,
+// each sampled ray is instead intersected with the proxy's box at Q and
+// `environment` is read from the capture point along C->Q: what a perfect
+// filter of an ideal (unlimited resolution) cubemap gives through that
+// proxy, so the proxy's error and the filtering's error can be told apart.
+// Throws std::invalid_argument for samples < 1 or roughness outside [0, 1].
+// Runs on all hardware threads.
+Image trace_glossy(const Scene& surfaces, const Scene& environment, const View& view, const GlossyRay& ray,
+                   const BoxProxy* proxy = nullptr);
+
 // A light for visibility queries: a point, or a sphere of `radius` sampled
 // over the disc it presents to the shaded point.
 struct Light {

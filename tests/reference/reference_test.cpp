@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -757,6 +758,106 @@ Mesh tessellated_square(glm::vec3 centre, glm::vec3 normal, float half, int n) {
         }
     }
     return mesh;
+}
+
+// trace_glossy against the GGX lobe worked out analytically: a floor seen
+// straight down reflects into a lobe around the normal, and the fraction of
+// it that a white disc of angular radius beta overhead takes is
+// P(2 theta_h < beta) = t^2 / (alpha^2 + t^2) with t = tan(beta / 2) (GGX's
+// half-vector law, the view along the normal), over the fraction that stays
+// above the floor, 1 / (1 + alpha^2).
+struct DiscOverFloor {
+    Scene floor, disc;
+    static constexpr float kHeight = 2.0f, kRadius = 0.5f;
+    DiscOverFloor() {
+        floor.add_mesh(square_facing({0, 0, 0}, {0, 1, 0}, 1.0f, glm::vec3(0.5f)));
+        floor.commit();
+        Mesh fan;  // 512 segments facing down
+        fan.positions.push_back({0, kHeight, 0});
+        const int n = 512;
+        for (int i = 0; i < n; ++i) {
+            const float a = 2.0f * 3.14159265f * float(i) / float(n);
+            fan.positions.push_back({kRadius * std::cos(a), kHeight, kRadius * std::sin(a)});
+        }
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = 1 + uint32_t(i), b = 1 + uint32_t((i + 1) % n);
+            fan.indices.insert(fan.indices.end(), {0, a, b});  // counter-clockwise seen from below
+        }
+        fan.color = glm::vec3(1.0f);
+        disc.add_mesh(fan);
+        disc.commit();
+    }
+    // 33^2 from straight above the floor's centre (the eye is off the disc's
+    // plane, so it does not block): the centre pixel looks straight down.
+    static View view() {
+        View v;
+        v.eye = {0, 1.0f, 0};
+        v.width = v.height = 33;
+        v.view_projection = glm::perspective(glm::radians(20.0f), 1.0f, 0.1f, 20.0f) *
+                            glm::lookAt(v.eye, glm::vec3(0.0f), glm::vec3(0, 0, -1));
+        return v;
+    }
+};
+
+TEST(TraceGlossy, CentrePixelSeesTheGgxFractionOfADiscOverhead) {
+    const DiscOverFloor scene;
+    const View view = DiscOverFloor::view();
+    const size_t centre = 16 * 33 + 16;
+    const float beta = std::atan(DiscOverFloor::kRadius / DiscOverFloor::kHeight);
+    for (float roughness : {0.2f, 0.3f, 0.5f, 0.7f}) {
+        lc_ref::GlossyRay ray{roughness, 4096, 1};
+        const Image image = lc_ref::trace_glossy(scene.floor, scene.disc, view, ray);
+        ASSERT_EQ(image.mask[centre], 1);
+        const float alpha = roughness * roughness, t = std::tan(0.5f * beta);
+        // Half vectors past 45 degrees reflect below the floor and are left out: divide by P(tan theta_h < 1).
+        const float expected = t * t / (alpha * alpha + t * t) * (alpha * alpha + 1.0f);
+        EXPECT_NEAR(image.rgb[centre].x, expected, 0.005f) << "roughness " << roughness;
+    }
+    // Roughness 0 is the mirror: the disc is seen whole.
+    const Image mirror = lc_ref::trace_glossy(scene.floor, scene.disc, view, lc_ref::GlossyRay{0.0f, 16, 1});
+    EXPECT_EQ(mirror.rgb[centre], glm::vec3(1.0f));
+    EXPECT_THROW(lc_ref::trace_glossy(scene.floor, scene.disc, view, lc_ref::GlossyRay{0.3f, 0, 1}),
+                 std::invalid_argument);
+}
+
+TEST(TraceGlossy, SeedsAreIndependentAndTheSameSeedRepeats) {
+    const MirrorFloor scene;
+    const View view = MirrorFloor::view(48);
+    const lc_ref::GlossyRay a{0.4f, 64, 1}, b{0.4f, 64, 2};
+    const Image first = lc_ref::trace_glossy(scene.mirror, scene.room, view, a);
+    EXPECT_EQ(lc_ref::trace_glossy(scene.mirror, scene.room, view, a).rgb, first.rgb) << "deterministic";
+    const Image other = lc_ref::trace_glossy(scene.mirror, scene.room, view, b);
+    double differ = 0.0, count = 0.0;
+    for (size_t i = 0; i < first.rgb.size(); ++i)
+        if (first.mask[i]) differ += first.rgb[i] != other.rgb[i], ++count;
+    EXPECT_GT(differ / count, 0.2) << "another seed shifts the samples";
+}
+
+// Through a proxy that is exactly the room, the proxy-only truth is the real one.
+TEST(TraceGlossy, ThroughAnExactProxyEqualsTheRealScene) {
+    const MirrorFloor scene;  // the mirror is a little inside the room's floor (y = -1 > -2)
+    const View view = MirrorFloor::view(48);
+    const lc_ref::BoxProxy box{glm::vec3(-kRoomHalf), glm::vec3(kRoomHalf), {0.3f, 0.2f, -0.4f}};
+    const lc_ref::GlossyRay ray{0.4f, 64, 1};
+    const Image real = lc_ref::trace_glossy(scene.mirror, scene.room, view, ray);
+    const Image proxy = lc_ref::trace_glossy(scene.mirror, scene.room, view, ray, &box);
+    double sum = 0.0;
+    size_t count = 0;
+    for (size_t i = 0; i < real.rgb.size(); ++i) {
+        if (!real.mask[i]) continue;
+        const glm::vec3 d = glm::abs(real.rgb[i] - proxy.rgb[i]);
+        sum += d.x + d.y + d.z;
+        ++count;
+    }
+    ASSERT_GT(count, 500u);
+    EXPECT_LT(sum / (3.0 * count), 2e-3) << "only rays that meet a wall seam may differ";
+    // A proxy that is not the room (half its height) reads the wrong places.
+    const lc_ref::BoxProxy low{glm::vec3(-kRoomHalf), {kRoomHalf, 0.0f, kRoomHalf}, {0.3f, -0.5f, -0.4f}};
+    const Image wrong = lc_ref::trace_glossy(scene.mirror, scene.room, view, ray, &low);
+    double wrong_sum = 0.0;
+    for (size_t i = 0; i < real.rgb.size(); ++i)
+        if (real.mask[i]) wrong_sum += glm::dot(glm::abs(real.rgb[i] - wrong.rgb[i]), glm::vec3(1.0f));
+    EXPECT_GT(wrong_sum / (3.0 * count), 0.05);
 }
 
 TEST(Performance, PrintsTimings) {
