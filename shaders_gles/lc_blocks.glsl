@@ -29,9 +29,11 @@ layout(std140) uniform LcMaterial {
 layout(std140) uniform LcEnvironment {
     lc_proxy proxy;
     float reflectivity;
-    float lod;                   // roughness * (levels - 1)
+    float lod;                   // the roughness's LC_MIPS_FILTERED level, clamped to the chain
     float ior;
     int debug_output;            // tests only, under LC_DEBUG_OUTPUT (see surface.frag)
+    float base_lod;              // the same level unclamped: LC_DISTANCE_ROUGHNESS adds to it
+    float max_lod;               // levels - 1
 } lc_environment;
 #endif
 

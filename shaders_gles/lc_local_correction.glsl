@@ -81,16 +81,23 @@ vec3 lc_sphere_lookup_direction(vec3 p, vec3 ray, vec3 center) {
                     : lc_rounded(lc_rounded(p * lc_rounded(b + root)) + lc_rounded(ray * e));
 }
 
-// The cubemap-shadow lookup for probe-space point p and light: the ray
-// p -> light leaves the box at q; returns q (the direction C->q) and, in
-// `distance`, |p - q| in units of the box's largest half-extent (what the
-// softness factor multiplies). One division, by a speed that is not zero.
-vec3 lc_shadow_lookup_direction(vec3 p, vec3 light, vec3 box_min, vec3 box_max, out float distance) {
-    vec3 to_light = lc_rounded(light - p);
-    vec2 exit = lc_box_exit(p, to_light, box_min, box_max);
-    vec3 travelled = lc_rounded(to_light * lc_rounded(exit.x / exit.y));
+// The exact point q where the ray p + t d (d not zero) leaves the box:
+// returns q (the direction C->q) and, in `distance`, |p - q| in units of the
+// box's largest half-extent. One division, by a speed that is not zero (a
+// moving axis beats a still one). The lookups that need the hit itself, not
+// just its direction, use this: cubemap shadows and distance-based roughness.
+vec3 lc_box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max, out float distance) {
+    vec2 exit = lc_box_exit(p, d, box_min, box_max);
+    vec3 travelled = lc_rounded(d * lc_rounded(exit.x / exit.y));
     distance = lc_rounded(length(travelled));
     return lc_rounded(p + travelled);
+}
+
+// The cubemap-shadow lookup for probe-space point p and light: the ray
+// p -> light leaves the box at q; returns q and |p - q| (what the softness
+// factor multiplies), as lc_box_exit_point.
+vec3 lc_shadow_lookup_direction(vec3 p, vec3 light, vec3 box_min, vec3 box_max, out float distance) {
+    return lc_box_exit_point(p, lc_rounded(light - p), box_min, box_max, distance);
 }
 
 // The reflection of d about a normal n of any length, neither normalized:

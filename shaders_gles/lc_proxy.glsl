@@ -1,9 +1,11 @@
-// The proxy shapes, two functions each, each with one signature: the
-// shaded point brought inside the shape (once per vertex), and the direction
+// The proxy shapes, three functions each, each with one signature: the
+// shaded point brought inside the shape (once per vertex), the direction
 // to look the cubemap up along for a ray (world orientation) leaving the
-// probe-space point p, which that first function has brought inside. The variant's proxy bit picks which one
-// lc_proxy_lookup_direction is; the C++ side of each shape is its row in
-// module/src/render/proxy_shapes.cpp (which names the function below).
+// probe-space point p, which that first function has brought inside, and
+// the exact hit of that ray (only distance-based roughness asks for it). The
+// variant's proxy bit picks which ones lc_proxy_lookup_direction and
+// lc_proxy_hit are; the C++ side of each shape is its row in
+// module/src/render/proxy_shapes.cpp (which names the functions below).
 
 // A proxy volume in its probe's space (capture point at the origin, divided
 // by the box's largest half-extent or the sphere's radius, turned into the
@@ -35,6 +37,12 @@ vec3 lc_box_proxy_shaded_point(vec3 p, lc_proxy proxy) {
 vec3 lc_box_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max);
 }
+// The hit Q itself: returns C->Q (world orientation, not up to a factor)
+// and, in `distance`, |P - Q|, both in probe units. Every shape's _hit has
+// this contract; the distance-based LOD (surface.frag) reads nothing else.
+vec3 lc_box_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
+    return lc_box_exit_point(p, ray, proxy.box_min, proxy.box_max, distance);
+}
 
 // LC_PROXY_OBB (LC_LOCAL_OBB): the box, in its own frame. The draw turns
 // the view direction, the normal and the light into the box's orientation
@@ -47,6 +55,9 @@ vec3 lc_obb_proxy_shaded_point(vec3 p, lc_proxy proxy) {
 vec3 lc_obb_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_rounded(proxy.probe_to_world * lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max));
 }
+vec3 lc_obb_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
+    return lc_rounded(proxy.probe_to_world * lc_box_exit_point(p, ray, proxy.box_min, proxy.box_max, distance));
+}
 
 // LC_PROXY_SPHERE (LC_LOCAL_SPHERE): the ray's exit from the sphere, seen
 // from the capture point (which need not be the centre).
@@ -56,6 +67,18 @@ vec3 lc_sphere_shaded_point(vec3 p, lc_proxy proxy) {
 vec3 lc_sphere_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_sphere_lookup_direction(p, ray, proxy.sphere_center);
 }
+// The exact hit, for distance-based roughness: the exit t of the lookup's
+// two forms, (sqrt D - b) / A or e / (b + sqrt D), each divided out once.
+vec3 lc_sphere_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
+    vec3 q = p - proxy.sphere_center;
+    float b = dot(ray, q);
+    float e = max(1.0 - dot(q, q), 0.0);
+    float a = dot(ray, ray);
+    float root = sqrt(b * b + a * e);
+    vec3 travelled = ray * (b <= 0.0 ? (root - b) / a : e / (b + root));
+    distance = length(travelled);
+    return p + travelled;
+}
 
 // The variant's shape. LC_LOCAL_PROXY: some shape corrects the lookups, so
 // the stages carry the probe-space shaded point.
@@ -63,14 +86,17 @@ vec3 lc_sphere_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
 #define LC_LOCAL_PROXY 1
 #define lc_proxy_shaded_point lc_box_proxy_shaded_point
 #define lc_proxy_lookup_direction lc_box_proxy_lookup_direction
+#define lc_proxy_hit lc_box_proxy_hit
 #elif defined(LC_LOCAL_OBB)
 #define LC_LOCAL_PROXY 1
 #define lc_proxy_shaded_point lc_obb_proxy_shaded_point
 #define lc_proxy_lookup_direction lc_obb_proxy_lookup_direction
+#define lc_proxy_hit lc_obb_proxy_hit
 #elif defined(LC_LOCAL_SPHERE)
 #define LC_LOCAL_PROXY 1
 #define lc_proxy_shaded_point lc_sphere_shaded_point
 #define lc_proxy_lookup_direction lc_sphere_proxy_lookup_direction
+#define lc_proxy_hit lc_sphere_proxy_hit
 #else
 #define lc_proxy_shaded_point lc_infinite_shaded_point
 #define lc_proxy_lookup_direction lc_infinite_lookup_direction

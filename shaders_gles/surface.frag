@@ -148,11 +148,29 @@ vec3 lc_blended_environment(vec3 ray) {
 }
 #endif
 
+#ifdef LC_DISTANCE_ROUGHNESS
+// Distance-based roughness (lc_material.glossy = LC_GLOSSY_DISTANCE): the
+// lobe leaving the shaded point P meets the proxy at Q in a patch the
+// capture point C sees |P - Q| / |Q - C| times as wide, so that ratio
+// (capped at 1: the lobe only narrows) scales the draw's blur, one LOD per
+// fragment (mirrored, with why, by distance_lod in
+// module/src/math/local_correction.h). Only the shape's exact hit is read.
+vec3 lc_sample_environment_along(vec3 ray) {
+    float distance;
+    vec3 hit = lc_proxy_hit(v_shading_position, ray, lc_environment.proxy, distance);
+    float ratio = distance / length(hit);  // |Q - C| > 0: C is strictly inside the proxy
+    float lod = clamp(lc_environment.base_lod + log2(clamp(ratio, 1e-6, 1.0)), 0.0, lc_environment.max_lod);
+    return textureLod(u_environment, hit, lod).rgb;
+}
+#endif
+
 // The environment along the reflected ray, and along the ray that leaves
 // into the probe (refracted, or reflected on total internal reflection).
 vec3 lc_reflection_color(vec3 reflected) {
 #ifdef LC_BLEND
     return lc_blended_environment(reflected);
+#elif defined(LC_DISTANCE_ROUGHNESS)
+    return lc_sample_environment_along(reflected);
 #else
     return lc_sample_environment(lc_reflection_lookup(reflected));
 #endif
@@ -161,6 +179,8 @@ vec3 lc_reflection_color(vec3 reflected) {
 vec3 lc_transmission_color(vec3 leaving, bool refracts) {
 #ifdef LC_BLEND
     return lc_blended_environment(leaving);
+#elif defined(LC_DISTANCE_ROUGHNESS)
+    return lc_sample_environment_along(leaving);
 #else
     return lc_sample_environment(lc_transmission_lookup(leaving, refracts));
 #endif

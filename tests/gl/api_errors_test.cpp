@@ -472,6 +472,9 @@ TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
     d = scene_.draw;
     d.material.correction = lc_correction(7);
     expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.correction is unknown");
+    d = scene_.draw;
+    d.material.glossy = lc_glossy(5);
+    expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.glossy is unknown");
 }
 
 // Destroying the zero handle is a no-op, like free(NULL): OK, no log line.

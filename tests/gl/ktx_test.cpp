@@ -202,7 +202,7 @@ protected:
         return *c;
     }
 
-    // The mirror sphere reflecting `cubemap`, read at LOD roughness * (levels - 1).
+    // The mirror sphere reflecting `cubemap`, read at the LOD its roughness maps to.
     RgbaImage draw_with(lc_cubemap cubemap, float roughness) {
         lc_probe_desc probe_desc{};
         probe_desc.cubemap = cubemap;

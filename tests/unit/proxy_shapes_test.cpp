@@ -54,6 +54,16 @@ TEST(ProxyShapes, EachRowsGlslFunctionIsDefinedAndSelected) {
             << shape.name;
         EXPECT_NE(glsl.find(std::string("#define lc_proxy_shaded_point ") + shape.glsl_shaded_point), std::string::npos)
             << shape.name;
+        // Every local shape supplies its exact hit, all that distance-based roughness reads.
+        if (shape.variant_bit) {
+            ASSERT_NE(shape.glsl_hit, nullptr) << shape.name;
+            EXPECT_NE(glsl.find(std::string("vec3 ") + shape.glsl_hit +
+                                "(vec3 p, vec3 ray, lc_proxy proxy, out float distance)"),
+                      std::string::npos)
+                << shape.name;
+            EXPECT_NE(glsl.find(std::string("#define lc_proxy_hit ") + shape.glsl_hit), std::string::npos)
+                << shape.name;
+        }
         // The assembled stages of a variant with the row's bit carry the selection file.
         const VariantKey key = kVariantEnvironment | shape.variant_bit;
         for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment})

@@ -79,6 +79,23 @@ TEST_F(VariantKeyTest, EachFeatureSetsItsBit) {
     d.desc.material.roughness = 0.5f;
     EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | kVariantRoughness));
 
+    // Distance-based roughness: its bit with a local proxy, roughness and per-fragment correction only.
+    for (const Probe* probe : {&box, &obb}) {
+        d = with_environment(*probe);
+        d.desc.material.roughness = 0.3f;
+        d.desc.material.glossy = LC_GLOSSY_DISTANCE;
+        const VariantKey shape = probe == &box ? kVariantLocalBox : kVariantLocalObb;
+        EXPECT_EQ(variant_key(d),
+                  VariantKey(kVariantEnvironment | shape | kVariantRoughness | kVariantDistanceRoughness));
+        EXPECT_TRUE(is_valid_variant(variant_key(d)));
+        d.desc.material.glossy = LC_GLOSSY_FILTERED_LEVEL;
+        EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | shape | kVariantRoughness));
+    }
+    EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantRoughness | kVariantDistanceRoughness))
+        << "distance-based roughness needs a local proxy";
+    EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantLocalBox | kVariantDistanceRoughness))
+        << "... and roughness";
+
     d = with_environment(infinite);
     d.desc.material.ior = 1.5f;
     d.desc.material.fresnel = LC_FRESNEL_SCHLICK;
@@ -126,6 +143,19 @@ TEST_F(VariantKeyTest, FeaturesADrawDoesNotUseAreNotInItsKey) {
     d = with_environment(infinite);
     d.desc.material.fresnel = LC_FRESNEL_SCHLICK;  // Fresnel mixes refraction: none without an ior
     EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment));
+
+    // Distance-based roughness without what it needs: no bit (the plain level, or the mirror).
+    d = with_environment(infinite);
+    d.desc.material.roughness = 0.3f;
+    d.desc.material.glossy = LC_GLOSSY_DISTANCE;  // no proxy hit to measure
+    EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | kVariantRoughness));
+    d = with_environment(box);
+    d.desc.material.glossy = LC_GLOSSY_DISTANCE;  // roughness 0: a mirror
+    EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | kVariantLocalBox));
+    d.desc.material.roughness = 0.3f;
+    d.desc.material.correction = LC_CORRECTION_PER_VERTEX;  // the lookups come from the vertices
+    EXPECT_EQ(variant_key(d),
+              VariantKey(kVariantEnvironment | kVariantLocalBox | kVariantRoughness | kVariantPerVertex));
 
     light.radius = 0.5f;         // the area-light rule without a shadow probe ...
     light.shadow_map_taps = 16;  // ... PCF taps without a rendered shadow map

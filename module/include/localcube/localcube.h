@@ -907,6 +907,29 @@ typedef enum lc_correction {
     LC_CORRECTION_FORCE_32BIT = 0x7FFFFFFF
 } lc_correction;
 
+/* How a rough material's blur is chosen (lc_material.glossy). */
+typedef enum lc_glossy {
+    /* Zero: one LOD for the whole draw, the LC_MIPS_FILTERED level of the
+     * roughness's GGX lobe (see lc_material.roughness). Right where the
+     * reflected ray's hit on the proxy is as far from the shaded point as
+     * from the capture point. */
+    LC_GLOSSY_FILTERED_LEVEL = 0,
+    /* Distance-based roughness (the Frostbite / HDRP form): per fragment,
+     * the lobe leaving the shaded point P meets the proxy at Q, and the
+     * capture point C sees that patch |P - Q| / |Q - C| times as wide, so the
+     * LOD is the level above plus log2(min(|P - Q| / |Q - C|, 1)), clamped to
+     * [0, levels - 1]: sharper where the reflected surface is close. As in
+     * Frostbite's form, the lobe only narrows (uncapped, a wide lobe came out
+     * worse than the plain level: the README's glossy table). Only with a
+     * local proxy (box or oriented box), a
+     * roughness above 0 and LC_CORRECTION_PER_FRAGMENT; otherwise the draw
+     * is the same as with 0. One more variant bit: only such draws compile
+     * it. */
+    LC_GLOSSY_DISTANCE,
+    LC_GLOSSY_COUNT,
+    LC_GLOSSY_FORCE_32BIT = 0x7FFFFFFF
+} lc_glossy;
+
 /* What a surface looks like. The features used choose the shader variant:
  * a material with no environment compiles no cubemap code, one without ior
  * no refraction code, a probe without a box no correction code.
@@ -920,8 +943,19 @@ typedef struct lc_material {
     lc_probe environment;     /* {0} = no environment term */
     float reflectivity;       /* 0..1 weight of the environment term over the base; with
                                 an environment only; zero = base only (no cubemap code) */
-    float roughness;          /* 0..1; the cubemap is read at LOD roughness * (levels - 1),
-                                so it needs a mip chain to blur; zero = mirror (LOD 0) */
+    float roughness;          /* 0..1, the GGX roughness: the microfacet normals follow GGX with
+                                alpha = roughness^2. The cubemap is read at the LC_MIPS_FILTERED
+                                level whose Gaussian lobe (see LC_FILTERED_LOD_ANGLE) has the
+                                median angle of GGX's reflected lobe seen along the normal
+                                (directions below the surface left out): sigma =
+                                2 atan(alpha / sqrt(1 + 2 alpha^2)) / sqrt(2 ln 2) radians
+                                (about 1.7 alpha),
+                                LOD = log2(sigma * size / LC_FILTERED_LOD_ANGLE), clamped to
+                                [0, levels - 1] (0.3 on a 256^2 chain: LOD 5.3). An
+                                LC_MIPS_GENERATE chain is read at the same LOD, but its box-
+                                filtered levels are not calibrated to an angle; a cubemap without
+                                mips reads level 0. Zero = mirror (level 0, no LOD code).
+                                See `glossy` for the per-fragment form */
     float ior;                /* index of refraction of the surface's inside relative to the
                                 camera's side (1.33 water, 1.5 glass); 0 = opaque, no
                                 refraction; otherwise 1/4..4. Front faces refract with
@@ -934,6 +968,8 @@ typedef struct lc_material {
     lc_correction correction; /* with a box, oriented-box or sphere probe: 0 = per fragment */
     lc_blending blending;     /* 0 = environment alone; LC_BLENDING_INFLUENCES: blended probes,
                                 environment the fallback */
+    lc_glossy glossy;         /* (0.4.0, last in the struct) with roughness > 0:
+                                0 = LC_GLOSSY_FILTERED_LEVEL, one LOD per draw */
 } lc_material;
 
 /* Vertex attribute locations of a host's own vertex array (see lc_draw_desc). */

@@ -133,19 +133,45 @@ Vec3<T> sphere_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
     return b <= T(0) ? p * a + ray * (root - b) : p * (b + root) + ray * e;
 }
 
-// The cubemap-shadow lookup for probe-space point p and a light (probe
-// space): the ray p -> light leaves the box at q; returns q (the direction
-// C->q) and, in *distance, |p - q| in units of the box's largest
-// half-extent. Its one division is by the exit axis's speed, which is not
-// zero: the light is away from p, and a moving axis beats a still one.
+// The exact point q where the ray p + t d (d not zero) leaves the box:
+// returns q (the direction C->q) and, in *distance, |p - q| in units of the
+// box's largest half-extent. Its one division is by the exit axis's speed,
+// which is not zero: a moving axis beats a still one.
 template <typename T>
-Vec3<T> shadow_lookup_direction(Vec3<T> p, Vec3<T> light, Vec3<T> box_min, Vec3<T> box_max, T* distance) {
-    const Vec3<T> to_light = light - p;
-    const BoxExit<T> exit = box_exit(p, to_light, box_min, box_max);
-    const Vec3<T> travelled = to_light * (exit.ahead / exit.speed);
+Vec3<T> box_exit_point(Vec3<T> p, Vec3<T> d, Vec3<T> box_min, Vec3<T> box_max, T* distance) {
+    const BoxExit<T> exit = box_exit(p, d, box_min, box_max);
+    const Vec3<T> travelled = d * (exit.ahead / exit.speed);
     using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
     *distance = sqrt(glm::dot(travelled, travelled));
     return p + travelled;
+}
+
+// The cubemap-shadow lookup for probe-space point p and a light (probe
+// space): the ray p -> light leaves the box at q; returns q and |p - q|, as
+// box_exit_point (the light is away from p, so the ray moves).
+template <typename T>
+Vec3<T> shadow_lookup_direction(Vec3<T> p, Vec3<T> light, Vec3<T> box_min, Vec3<T> box_max, T* distance) {
+    return box_exit_point(p, light - p, box_min, box_max, distance);
+}
+
+// Distance-based roughness (LC_GLOSSY_DISTANCE): a lobe of angle a seen from
+// the shaded point P covers, where it meets the proxy at Q, a patch that the
+// capture point C sees under a |P - Q| / |Q - C|. So the LOD is the draw's
+// base LOD (unclamped: the lobe's filtered level, glossy_lobe.h) plus log2
+// of that ratio, clamped to the chain. As in Frostbite's form the ratio is
+// capped at 1 (the lobe only narrows, never widens past the plain level):
+// measured on the glossy floor (tests/gl/glossy_test.cpp), the uncapped
+// ratio loses to the plain level at roughness 0.5 (mean 10.6 vs 8.8), where
+// a wide lobe's patch is no longer a scaled copy of the capture point's.
+// `hit` is C->Q and `distance` |P - Q|, as a shape's hit function returns
+// them (box_exit_point for the box). The ratio is floored at 1e-6 (P on the
+// proxy: the sharpest level).
+template <typename T>
+T distance_lod(T base_lod, Vec3<T> hit, T distance, T max_lod) {
+    using std::log2;
+    using std::sqrt;
+    const T ratio = distance / sqrt(glm::dot(hit, hit));
+    return glm::clamp(base_lod + log2(glm::clamp(ratio, T(1e-6), T(1))), T(0), max_lod);
 }
 
 // The box shrunk by `inside_margin` (or a quarter of each extent, whichever

@@ -14,6 +14,7 @@
 #include "core/context.h"
 #include "gl/gl_formats.h"
 #include "math/finite.h"
+#include "math/glossy_lobe.h"
 #include "math/probe_space.h"
 #include "render/probe_blending.h"
 #include "render/proxy_shapes.h"
@@ -42,6 +43,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     if (unsigned(m.fresnel) >= LC_FRESNEL_COUNT) return fail("material.fresnel is unknown");
     if (unsigned(m.correction) >= LC_CORRECTION_COUNT) return fail("material.correction is unknown");
     if (unsigned(m.blending) >= LC_BLENDING_COUNT) return fail("material.blending is unknown");
+    if (unsigned(m.glossy) >= LC_GLOSSY_COUNT) return fail("material.glossy is unknown");
     const lc_host_geometry& g = d.host_geometry;
     if ((d.mesh.id != 0) == (g.vertex_array != 0)) return fail("give exactly one of mesh and host_geometry");
     if (g.vertex_array) {
@@ -129,9 +131,10 @@ LcMaterialBlock material_block(const ResolvedDraw& d) {
     return b;
 }
 
-// The LOD the material's roughness reads a cubemap at.
-float roughness_lod(const lc_material& m, const Cubemap& cubemap) {
-    return m.roughness * float(cubemap.mip_levels - 1);
+// The LOD the material's roughness reads a cubemap at (GGX's lobe, glossy_lobe.h); *unclamped, if given, the
+// same before the clamp to the chain.
+float material_lod(const lc_material& m, const Cubemap& cubemap, float* unclamped = nullptr) {
+    return roughness_lod(m.roughness, cubemap.size, cubemap.mip_levels, unclamped);
 }
 
 LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s) {
@@ -140,7 +143,10 @@ LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s)
     // A blending draw without a fallback has no probe here: the zero block.
     if (d.probe) proxy_shape(d.probe->proxy).set_block(s.environment, &b.proxy);
     b.reflectivity = m.reflectivity;
-    b.lod = d.cubemap ? roughness_lod(m, *d.cubemap) : 0.0f;
+    if (d.cubemap) {
+        b.lod = material_lod(m, *d.cubemap, &b.base_lod);
+        b.max_lod = float(d.cubemap->mip_levels - 1);
+    }
     b.ior = m.ior;
     b.debug_output = d.options.debug_output;
     return b;
@@ -165,7 +171,7 @@ LcBlendBlock blend_block(const ResolvedDraw& d, const DrawSpaces& s) {
         copy3(slot.inv_blend_low, f.inv_blend_low);
         slot.interior = f.interior ? 1.0f : 0.0f;
         copy3(slot.inv_blend_high, f.inv_blend_high);
-        slot.lod = roughness_lod(d.desc.material, *d.blend_cubemaps[k]);
+        slot.lod = material_lod(d.desc.material, *d.blend_cubemaps[k]);
     }
     b.fallback = d.probe ? 1.0f : 0.0f;
     return b;
@@ -383,7 +389,10 @@ VariantKey variant_key(const ResolvedDraw& d) {
     }
     if (const VariantKey proxy_bit = proxy_shape(d.probe->proxy).variant_bit) {
         key |= proxy_bit;
-        if (m.correction == LC_CORRECTION_PER_VERTEX) key |= kVariantPerVertex;
+        if (m.correction == LC_CORRECTION_PER_VERTEX)
+            key |= kVariantPerVertex;
+        else if (m.roughness > 0.0f && m.glossy == LC_GLOSSY_DISTANCE)
+            key |= kVariantDistanceRoughness;  // needs the fragment's own hit
     }
     return key;
 }

@@ -93,17 +93,17 @@ void set_sphere_block(const ProbeSpace& s, ProxyStd140* block) {
 }  // namespace
 
 const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
-    // proxy, name, variant bit, GLSL shaded point and lookup, casts cubemap shadows
+    // proxy, name, variant bit, GLSL shaded point and lookup, casts cubemap shadows, ..., GLSL hit
     {LC_PROXY_INFINITE, "LC_PROXY_INFINITE", 0, "lc_infinite_shaded_point", "lc_infinite_lookup_direction", false,
      validate_infinite, infinite_space, set_infinite_block},
     {LC_PROXY_BOX, "LC_PROXY_BOX", kVariantLocalBox, "lc_box_proxy_shaded_point", "lc_box_proxy_lookup_direction", true,
-     validate_box, box_space, set_box_block},
+     validate_box, box_space, set_box_block, "lc_box_proxy_hit"},
     // The shadow lookup is the axis-aligned box's: an oriented box casts none (yet).
     {LC_PROXY_OBB, "LC_PROXY_OBB", kVariantLocalObb, "lc_obb_proxy_shaded_point", "lc_obb_proxy_lookup_direction",
-     false, validate_box, obb_space, set_box_block},
+     false, validate_box, obb_space, set_box_block, "lc_obb_proxy_hit"},
     // Cubemap shadows are the box's alone: a sphere cannot be a light's shadow_probe.
     {LC_PROXY_SPHERE, "LC_PROXY_SPHERE", kVariantLocalSphere, "lc_sphere_shaded_point",
-     "lc_sphere_proxy_lookup_direction", false, validate_sphere, sphere_space, set_sphere_block},
+     "lc_sphere_proxy_lookup_direction", false, validate_sphere, sphere_space, set_sphere_block, "lc_sphere_proxy_hit"},
 };
 
 const ProxyShape& proxy_shape(lc_proxy proxy) { return kProxyShapes[proxy]; }

@@ -2,7 +2,7 @@
 // everything the module knows about a shape outside its GLSL and its C++
 // mirror. A new shape is a new lc_proxy value, a row here, a variant bit
 // (shaders/shader_library.cpp), its fields in lc_proxy (uniform_blocks.h and
-// shaders_gles/lc_proxy.glsl) and its lookup function in lc_proxy.glsl.
+// shaders_gles/lc_proxy.glsl) and its functions in lc_proxy.glsl.
 #pragma once
 
 #include <string>
@@ -29,6 +29,9 @@ struct ProxyShape {
     // order 1) and the block fields of lc_proxy in it.
     ProbeSpace (*space)(const Probe& probe);
     void (*set_block)(const ProbeSpace& space, ProxyStd140* block);
+    // What lc_proxy_hit is under the bit: the exact hit C->Q and |P - Q| that
+    // distance-based roughness reads (lc_proxy.glsl). Every local shape has one.
+    const char* glsl_hit = nullptr;
 };
 
 // The row of `proxy`, which must be below LC_PROXY_COUNT (the API checks it).

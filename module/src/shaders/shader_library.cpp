@@ -28,6 +28,11 @@ const VariantFeature kVariantFeatures[] = {
                                                                                                    true,  true,
                                                                                       kVariantLocalProxies},
     {kVariantRoughness,     "LC_ROUGHNESS",      "rough",      kVariantEnvironment, 0,             false, true,  0},
+    // Distance-based roughness: a per-fragment LOD from the proxy's exact hit,
+    // so a local proxy corrected per fragment.
+    {kVariantDistanceRoughness, "LC_DISTANCE_ROUGHNESS", "distance", kVariantRoughness, kVariantPerVertex,
+                                                                                                   false, true,
+                                                                                      kVariantLocalProxies},
     {kVariantBaseTexture,   "LC_BASE_TEXTURE",   "tex",        0,                   0,             true,  true,  0},
     // The debug output replaces the colour, so lighting under it is dead code.
     {kVariantDebugOutput,   "LC_DEBUG_OUTPUT",   "debug",      kVariantEnvironment, kVariantLit,   false, true,

@@ -45,6 +45,7 @@ enum VariantBit : VariantKey {
     kVariantBlendTwo = 1u << 17,            // ... two of them
     kVariantBlendThree = 1u << 18,          // ... three
     kVariantBlendFour = 1u << 19,           // ... four
+    kVariantDistanceRoughness = 1u << 20,   // the LOD per fragment from the proxy hit's distances
 };
 
 // The proxy shapes' bits: a variant holds at most one, and "some local

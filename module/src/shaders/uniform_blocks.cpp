@@ -34,6 +34,8 @@ const BlockMember kEnvironmentMembers[] = {
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", lod),
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", ior),
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", debug_output),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", base_lod),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", max_lod),
 };
 const BlockMember kLightMembers[] = {
     LC_BLOCK_MEMBER(LcLightBlock, "LcLight", light_from_camera),

@@ -104,13 +104,17 @@ static_assert(sizeof(LcMaterialBlock) == 16);
 struct LcEnvironmentBlock {
     ProxyStd140 proxy;
     float reflectivity;
-    float lod;  // roughness * (levels - 1)
+    float lod;  // the roughness's LC_MIPS_FILTERED level, clamped to the chain (glossy_lobe.h)
     float ior;
     int32_t debug_output;  // tests only, with kVariantDebugOutput (see surface.frag)
+    float base_lod;        // the same level unclamped (may be < 0): distance-based roughness adds to it
+    float max_lod;         // levels - 1
+    float pad[2];
 };
 static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 128 && offsetof(LcEnvironmentBlock, lod) == 132 &&
-              offsetof(LcEnvironmentBlock, ior) == 136 && offsetof(LcEnvironmentBlock, debug_output) == 140);
-static_assert(sizeof(LcEnvironmentBlock) == 144);
+              offsetof(LcEnvironmentBlock, ior) == 136 && offsetof(LcEnvironmentBlock, debug_output) == 140 &&
+              offsetof(LcEnvironmentBlock, base_lod) == 144 && offsetof(LcEnvironmentBlock, max_lod) == 148);
+static_assert(sizeof(LcEnvironmentBlock) == 160);
 
 struct LcLightBlock {
     float light_from_camera[3], pad0;  // light - camera, the environment probe's axes (as model_to_camera)
