@@ -27,7 +27,8 @@ function(lc_add_test_suite name label)
 endfunction()
 
 lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp unit/ktx_gl_names_test.cpp
-                  unit/proxy_shapes_test.cpp unit/variant_key_test.cpp unit/probe_blending_test.cpp)
+                  unit/proxy_shapes_test.cpp unit/variant_key_test.cpp unit/probe_blending_test.cpp
+                  unit/glossy_lobe_test.cpp)
 # The bench's static op counter (lc_spirv_cost, defined in bench/).
 lc_add_test_suite(spirv_cost_tests core unit/spirv_cost_test.cpp)
 target_link_libraries(spirv_cost_tests PRIVATE lc_spirv_cost)
@@ -36,8 +37,8 @@ lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_va
                   shaders/program_build_test.cpp shaders/uniform_block_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
 lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp gl/obb_reflection_test.cpp gl/blend_test.cpp
-                  gl/sphere_reflection_test.cpp unit/local_correction_test.cpp gl/cubemap_sources_test.cpp
-                  gl/material_test.cpp)
+                  gl/sphere_reflection_test.cpp gl/glossy_test.cpp unit/local_correction_test.cpp
+                  gl/cubemap_sources_test.cpp gl/material_test.cpp)
 lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
 add_library(lc_stability STATIC stability/extreme_matrix.cpp)
 target_include_directories(lc_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
