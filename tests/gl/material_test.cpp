@@ -473,8 +473,10 @@ TEST_P(Roughness, ZeroIsTheMirrorOneIsTheLastMipLevelHalfIsBetween) {
     EXPECT_GT(half_error.mean, mirror_error.mean) << "roughness 0.5 should blur more than 0";
     EXPECT_LT(half_error.mean, full_error.mean) << "roughness 0.5 should blur less than 1";
 
-    // Roughness 1 reads the 1x1 level of each face: that face's average
-    // colour, blended across edges by the seamless filter.
+    // Roughness 1 reads LOD 5.83 of this 7-level chain (GGX's lobe, sigma
+    // 0.889 rad): mostly the 1x1 level of each face, that face's average
+    // colour blended across edges by the seamless filter (measured largest
+    // error 8 with the 17% of the 2x2 level mixed in).
     std::array<glm::vec3, 6> averages{};
     for (int f = 0; f < 6; ++f) {
         for (size_t i = 0; i < faces_[f].size(); i += 4)
