@@ -1,6 +1,7 @@
 // Reflection rows (the textured room): the mirrors by cubemap size, sharp and
-// rough, infinite against box; then per-vertex correction mesh by mesh; then
-// the round room, sphere probe against boxes.
+// rough (the plain level and distance-based), infinite against box; then
+// per-vertex correction mesh by mesh; then the round room, sphere probe
+// against boxes.
 #include <algorithm>
 #include <chrono>
 
@@ -271,6 +272,34 @@ void reflection(Bench& bench, TexturedRoom& scene) {
                                  {lc_ref::SecondaryRay::Kind::kReflection}),
                    size);
 
+    // The rough rows' truth: the GGX lobe of roughness 0.3 (trace_glossy), two
+    // independent halves of kGlossySamples / 2 directions, averaged; their
+    // difference measures its noise, which the rows' note states.
+    constexpr float kRoughness = 0.3f;
+    constexpr int kGlossySamples = 128;
+    progress("tracing the roughness-%.1f GGX truth at %u^2, %d samples", double(kRoughness), size, kGlossySamples);
+    const lc_test::Camera& camera = scene.reflection_camera;
+    const lc_ref::Image half_a = lc_ref::trace_glossy(mirrors, scene.environment, lc_test::reference_view(camera, size),
+                                                      {kRoughness, kGlossySamples / 2, 1});
+    const lc_ref::Image half_b = lc_ref::trace_glossy(mirrors, scene.environment, lc_test::reference_view(camera, size),
+                                                      {kRoughness, kGlossySamples / 2, 2});
+    lc_ref::Image glossy = half_a;
+    double noise_sum = 0.0;
+    size_t noise_count = 0;
+    for (size_t i = 0; i < glossy.rgb.size(); ++i) {
+        glossy.rgb[i] = 0.5f * (half_a.rgb[i] + half_b.rgb[i]);
+        if (!glossy.mask[i]) continue;
+        const glm::vec3 d = glm::abs(half_a.rgb[i] - half_b.rgb[i]);
+        noise_sum += double(d.x + d.y + d.z);
+        noise_count += 3;
+    }
+    const double truth_noise = 255.0 * noise_sum / double(std::max<size_t>(noise_count, 1)) / 2.0;
+    const Truth glossy_truth = make_truth(glossy, size);
+    char glossy_note[160];
+    std::snprintf(glossy_note, sizeof glossy_note,
+                  "error vs the GGX truth (alpha 0.09, %d samples, its noise mean %.2f)", kGlossySamples, truth_noise);
+    progress("  GGX truth noise (mean |A - B| / 2): %.2f", truth_noise);
+
     const Target& target = *scene.target;
     const lc_mesh floor_mesh = scene.floor_mesh, ball_mesh = scene.ball_mesh;
     const std::vector<int> sizes =
@@ -311,26 +340,33 @@ void reflection(Bench& bench, TexturedRoom& scene) {
         }
 
         std::vector<Config> group;
-        for (int rough = 0; rough < 2; ++rough)
-            for (int local = 0; local < 2; ++local) {
-                lc_draw_desc d = camera_draw(scene.reflection_camera);
-                d.material.reflectivity = 1.0f;
-                d.material.roughness = rough ? 0.3f : 0.0f;
-                d.material.environment = probes[rough][local];
-                Config c;
-                c.effect = "reflection";
-                c.technique = local ? "local_box" : "infinite";
-                c.setting = "cube=" + std::to_string(cube) + (rough ? " roughness=0.3 filtered" : "");
-                c.label = std::string(local ? "box " : "inf ") + std::to_string(cube) + (rough ? " r.3" : "");
-                if (rough) c.note = "error vs a sharp mirror truth: includes the intended blur";
-                c.target = &target;
-                c.truth = &reflection_truth;
-                c.baseline = rough ? 2 : 0;  // the infinite cubemap of the same mips and roughness
-                d.mesh = floor_mesh;
-                c.variants.push_back(lc::detail::variant_for(ctx, d));
-                c.frame = mirrors_frame(ctx, d, &target, floor_mesh, ball_mesh);
-                group.push_back(c);
-            }
+        // Sharp infinite, sharp box, rough infinite, rough box (the plain
+        // level), rough box with distance-based roughness.
+        for (int k = 0; k < 5; ++k) {
+            const int rough = k >= 2, local = k % 2 || k == 4;
+            const bool distance = k == 4;
+            lc_draw_desc d = camera_draw(scene.reflection_camera);
+            d.material.reflectivity = 1.0f;
+            d.material.roughness = rough ? kRoughness : 0.0f;
+            d.material.glossy = distance ? LC_GLOSSY_DISTANCE : LC_GLOSSY_FILTERED_LEVEL;
+            d.material.environment = probes[rough][local];
+            Config c;
+            c.effect = "reflection";
+            c.technique = local ? "local_box" : "infinite";
+            c.setting = "cube=" + std::to_string(cube) + (rough ? " roughness=0.3 filtered" : "") +
+                        (distance ? " distance" : "");
+            c.label = std::string(local ? "box " : "inf ") + std::to_string(cube) + (rough ? " r.3" : "") +
+                      (distance ? " dist" : "");
+            if (rough) c.note = glossy_note;
+            c.target = &target;
+            c.truth = rough ? &glossy_truth : &reflection_truth;
+            c.baseline = rough ? 2 : 0;   // the infinite cubemap of the same mips and roughness
+            if (distance) c.also_vs = 3;  // and the plain level's ratio in the note
+            d.mesh = floor_mesh;
+            c.variants.push_back(lc::detail::variant_for(ctx, d));
+            c.frame = mirrors_frame(ctx, d, &target, floor_mesh, ball_mesh);
+            group.push_back(c);
+        }
         if (cube == kMainCubemap) blend_rows(ctx, scene, &group);
         bench.measure("reflection cube " + std::to_string(cube), group);
     }

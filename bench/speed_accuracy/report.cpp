@@ -370,7 +370,9 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
     const std::pair<const char*, const char*> sections[] = {
         {"reflection",
          "Mirror floor and mirror sphere in the textured room. Rows with roughness 0.3 read a LC_MIPS_FILTERED chain "
-         "and are compared with the sharp mirror truth, so their error is mostly the intended blur, not a defect."},
+         "and are compared with the GGX truth of that roughness (trace_glossy: alpha = roughness^2, importance-"
+         "sampled reflected directions through the room; its own noise is in the note); `distance` rows use "
+         "distance-based roughness (LC_GLOSSY_DISTANCE), their note giving the ratio to the plain level."},
         {"refraction",
          "Glass sphere, ior 1.5. With Fresnel the truth mixes the single-interface refraction and the reflection by "
          "Schlick's F of the hit's normal. The `single_interface` row compares the module's one interface with the "
