@@ -5,6 +5,7 @@
 // roughness * (levels - 1) as the control.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "support/room_test.h"
@@ -138,22 +139,24 @@ TEST_P(GlossyFloor, DistanceBasedRoughnessBeatsThePlainLevelAgainstTheGgxTruth) 
     const double max_distance_mean[kCount] = {3.2, 5.9, 7.0, 5.8, 8.2};
     const double max_distance_p99[kCount] = {24, 32, 33, 27, 38};
     constexpr double kOldMappingRatio = 1.4;  // old mapping mean >= this x the plain level's, from 0.1 up
-    std::printf("[ measured ] roughness | plain mean p99 | distance mean p99 | old mapping mean | plain/dist vs "
-                "proxy-only truth | proxy-only vs real | truth noise (half)\n");
+    std::printf(
+        "[ measured ] roughness | plain mean p99 | distance mean p99 | old mapping mean | plain/dist vs "
+        "proxy-only truth | proxy-only vs real | truth noise (half)\n");
     for (int k = 0; k < kCount; ++k) {
         const float r = kRoughness[k];
         const GlossyTruth t = truth(r, kHalfSamples[k], camera);
         const RgbaImage plain = draw_glossy(r, LC_GLOSSY_FILTERED_LEVEL, camera);
         const RgbaImage distance = draw_glossy(r, LC_GLOSSY_DISTANCE, camera);
-        const RgbaImage old = draw_glossy(roughness_for_lod(r * float(kProbeLevels - 1)), LC_GLOSSY_FILTERED_LEVEL,
-                                          camera);
+        const RgbaImage old =
+            draw_glossy(roughness_for_lod(r * float(kProbeLevels - 1)), LC_GLOSSY_FILTERED_LEVEL, camera);
         const ImageError e_plain = error(plain, t.real), e_distance = error(distance, t.real);
         const ImageError e_old = error(old, t.real);
         const ImageError p_plain = error(plain, t.proxy_only), p_distance = error(distance, t.proxy_only);
-        std::printf("[ measured ] %.2f      | %5.2f %5.1f    | %5.2f %5.1f       | %6.2f           | %5.2f %5.2f"
-                    "                   | %5.3f              | %5.3f (%5.3f)\n",
-                    double(r), e_plain.mean, e_plain.p99, e_distance.mean, e_distance.p99, e_old.mean, p_plain.mean,
-                    p_distance.mean, t.proxy_vs_real, t.noise, t.half_noise);
+        std::printf(
+            "[ measured ] %.2f      | %5.2f %5.1f    | %5.2f %5.1f       | %6.2f           | %5.2f %5.2f"
+            "                   | %5.3f              | %5.3f (%5.3f)\n",
+            double(r), e_plain.mean, e_plain.p99, e_distance.mean, e_distance.p99, e_old.mean, p_plain.mean,
+            p_distance.mean, t.proxy_vs_real, t.noise, t.half_noise);
         if (std::getenv("LC_TEST_WRITE_IMAGES")) {
             char name[64];
             std::snprintf(name, sizeof name, ".r%.2f", double(r));
@@ -166,7 +169,8 @@ TEST_P(GlossyFloor, DistanceBasedRoughnessBeatsThePlainLevelAgainstTheGgxTruth) 
         EXPECT_LE(e_distance.mean, max_distance_mean[k]) << "roughness " << r << ": " << describe(e_distance);
         EXPECT_LE(e_distance.p99, max_distance_p99[k]) << "roughness " << r << ": " << describe(e_distance);
         if (r >= 0.1f) {
-            EXPECT_LT(e_distance.mean, e_plain.mean) << "roughness " << r << ": distance-based must beat the plain level";
+            EXPECT_LT(e_distance.mean, e_plain.mean)
+                << "roughness " << r << ": distance-based must beat the plain level";
             EXPECT_GE(e_old.mean, kOldMappingRatio * e_plain.mean)
                 << "roughness " << r << ": the old mapping " << describe(e_old) << " should be clearly worse";
         }

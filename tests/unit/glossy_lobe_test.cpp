@@ -54,9 +54,10 @@ TEST(GlossyLobe, GaussianFitHasTheMedianAngleOfSampledGgx) {
         const double alpha = roughness * roughness, sigma = ggx_reflected_sigma(roughness);
         const double sampled = median(ggx_reflected_angles(alpha, 0.0, 200000));
         const double oblique = median(ggx_reflected_angles(alpha, M_PI / 3.0, 200000));
-        std::printf("[ measured ] roughness %.2f alpha %.4f: sigma %.5f rad (%.3f alpha), median %.5f sampled "
-                    "%.5f, at 60 deg %.5f\n",
-                    roughness, alpha, sigma, sigma / alpha, sigma * gaussian_median, sampled, oblique);
+        std::printf(
+            "[ measured ] roughness %.2f alpha %.4f: sigma %.5f rad (%.3f alpha), median %.5f sampled "
+            "%.5f, at 60 deg %.5f\n",
+            roughness, alpha, sigma, sigma / alpha, sigma * gaussian_median, sampled, oblique);
         EXPECT_NEAR(sigma * gaussian_median, sampled, 0.01 * sampled) << "roughness " << roughness;
     }
     // The control: the spread a plain "sigma = alpha" would give is far off.
