@@ -276,7 +276,7 @@ void reflection(Bench& bench, TexturedRoom& scene) {
     // independent halves of kGlossySamples / 2 directions, averaged; their
     // difference measures its noise, which the rows' note states.
     constexpr float kRoughness = 0.3f;
-    constexpr int kGlossySamples = 128;
+    constexpr int kGlossySamples = 256;
     progress("tracing the roughness-%.1f GGX truth at %u^2, %d samples", double(kRoughness), size, kGlossySamples);
     const lc_test::Camera& camera = scene.reflection_camera;
     const lc_ref::Image half_a = lc_ref::trace_glossy(mirrors, scene.environment, lc_test::reference_view(camera, size),
