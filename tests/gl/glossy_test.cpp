@@ -168,6 +168,28 @@ TEST_P(GlossyFloor, DistanceBasedRoughnessBeatsThePlainLevelAgainstTheGgxTruth) 
         EXPECT_LE(e_plain.p99, max_plain_p99[k]) << "roughness " << r << " plain: " << describe(e_plain);
         EXPECT_LE(e_distance.mean, max_distance_mean[k]) << "roughness " << r << ": " << describe(e_distance);
         EXPECT_LE(e_distance.p99, max_distance_p99[k]) << "roughness " << r << ": " << describe(e_distance);
+        if (k == 3) {
+            // The oriented box supplies its hit through its own function: with a
+            // zero orientation it is the box, and so is its distance-based image.
+            lc_probe_desc o{};
+            o.cubemap = filtered_;
+            o.proxy = LC_PROXY_OBB;
+            for (int i = 0; i < 3; ++i) {
+                o.position[i] = room_.capture[i];
+                o.box_min[i] = room_.box_min[i];
+                o.box_max[i] = room_.box_max[i];
+            }
+            lc_probe obb{0};
+            ASSERT_EQ(lc_probe_create(ctx_, &o, &obb), LC_OK) << log_.errors();
+            lc_material m{};
+            m.reflectivity = 1.0f;
+            m.roughness = r;
+            m.glossy = LC_GLOSSY_DISTANCE;
+            const int worst = largest_difference(draw_with(floor_mirror(room_), m, obb, camera), distance);
+            std::printf("[ measured ] roughness %.2f distance-based, oriented box vs box: largest difference %d\n",
+                        double(r), worst);
+            EXPECT_LE(worst, 1) << "the oriented box's hit at a zero turn is the box's";
+        }
         if (r >= 0.1f) {
             EXPECT_LT(e_distance.mean, e_plain.mean)
                 << "roughness " << r << ": distance-based must beat the plain level";
