@@ -156,6 +156,13 @@ TEST_F(VariantKeyTest, FeaturesADrawDoesNotUseAreNotInItsKey) {
     d.desc.material.correction = LC_CORRECTION_PER_VERTEX;  // the lookups come from the vertices
     EXPECT_EQ(variant_key(d),
               VariantKey(kVariantEnvironment | kVariantLocalBox | kVariantRoughness | kVariantPerVertex));
+    d = draw;  // blended probes are read at the plain level
+    d.blend_count = 1;
+    d.blend_probes[0] = &box;
+    d.blend_cubemaps[0] = &cubemap;
+    d.desc.material.roughness = 0.3f;
+    d.desc.material.glossy = LC_GLOSSY_DISTANCE;
+    EXPECT_EQ(variant_key(d), VariantKey(kVariantEnvironment | kVariantRoughness | kVariantBlend));
 
     light.radius = 0.5f;         // the area-light rule without a shadow probe ...
     light.shadow_map_taps = 16;  // ... PCF taps without a rendered shadow map

@@ -922,8 +922,9 @@ typedef enum lc_glossy {
      * Frostbite's form, the lobe only narrows (uncapped, a wide lobe came out
      * worse than the plain level: the README's glossy table). Only with a
      * local proxy (box or oriented box), a
-     * roughness above 0 and LC_CORRECTION_PER_FRAGMENT; otherwise the draw
-     * is the same as with 0. One more variant bit: only such draws compile
+     * roughness above 0, LC_CORRECTION_PER_FRAGMENT and no blending
+     * (LC_BLENDING_INFLUENCES reads each probe at the level above);
+     * otherwise the draw is the same as with 0. One more variant bit: only such draws compile
      * it. */
     LC_GLOSSY_DISTANCE,
     LC_GLOSSY_COUNT,
