@@ -462,7 +462,7 @@ TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) {
     for (const lc_probe& p : probes) registered.push_back(ctx_->probes.get(p.id));
     const lc::detail::BlendSelection selection = lc::detail::select_blend_probes(registered, nullptr);
     ASSERT_EQ(selection.probes.size(), 3u);
-    const lc::detail::BlendSpace space = lc::detail::blend_space(selection.probes);
+    const lc::detail::BlendSpace space = lc::detail::blend_space(selection.probes.data(), int(selection.probes.size()));
     std::vector<lc::detail::InfluenceFrame> frames;
     for (const lc::detail::Probe* p : selection.probes)
         frames.push_back(lc::detail::influence_frame(p->influence, space));

@@ -30,7 +30,7 @@ WorldSphere ball(glm::dvec3 centre, double radius) { return WorldSphere{centre, 
 
 // The weights of `probes` (in the order given) at world point x.
 double weights_at(const std::vector<const Probe*>& probes, glm::dvec3 x, double* weights) {
-    const BlendSpace space = blend_space(probes);
+    const BlendSpace space = blend_space(probes.data(), int(probes.size()));
     std::vector<InfluenceFrame> frames;
     for (const Probe* p : probes) frames.push_back(influence_frame(p->influence, space));
     return blend_weights(frames.data(), int(frames.size()), space.to_blend(x), weights);

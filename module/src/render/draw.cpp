@@ -234,17 +234,6 @@ lc_draw_desc draw_desc_defaults(const lc_draw_desc& desc) {
 
 namespace {
 
-// The world-space bounding sphere of a mesh draw.
-WorldSphere draw_bounds(const ResolvedDraw& d) {
-    const glm::dmat4 model = model_matrix(d);
-    WorldSphere s;
-    s.centre = glm::dvec3(model * glm::dvec4(glm::dvec3(d.mesh->bound_centre), 1.0));
-    double stretch = 0.0;  // the model's largest scale, so the sphere stays around every vertex
-    for (int column = 0; column < 3; ++column) stretch = glm::max(stretch, glm::length(glm::dvec3(model[column])));
-    s.radius = double(d.mesh->bound_radius) * stretch;
-    return s;
-}
-
 // LC_BLENDING_INFLUENCES: which probes the draw reads, into `r` (whose
 // `probe` is the material's environment, the fallback, on entry).
 lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out) {
@@ -276,7 +265,7 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
         });
     }
     WorldSphere bounds;
-    if (r.mesh) bounds = draw_bounds(r);
+    if (r.mesh) bounds = r.mesh->world_bounds(model_matrix(r));
     const BlendSelection selection = select_blend_probes(candidates, r.mesh ? &bounds : nullptr);
     if (!selection.dropped.empty() && !quiet && !ctx->warned_dropped_blend_probes) {
         ctx->warned_dropped_blend_probes = true;
@@ -411,8 +400,7 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     spaces.model = model_matrix(d);
     spaces.camera = glm::dvec3(d.desc.camera_position[0], d.desc.camera_position[1], d.desc.camera_position[2]);
     if (d.probe) spaces.environment = proxy_shape(d.probe->proxy).space(*d.probe);
-    if (d.blend_count)
-        spaces.blend = blend_space(std::vector<const Probe*>(d.blend_probes, d.blend_probes + d.blend_count));
+    if (d.blend_count) spaces.blend = blend_space(d.blend_probes, d.blend_count);
 
     gl.UseProgram(program->program);
     UniformBuffers& blocks = ctx->programs.uniform_buffers;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <glm/gtc/constants.hpp>
+
 namespace lc::detail {
 namespace {
 
@@ -20,7 +22,7 @@ bool sphere_in_box(const WorldSphere& s, glm::dvec3 lo, glm::dvec3 hi) {
 
 double volume(const Influence& in) {
     if (in.shape == LC_INFLUENCE_SPHERE)
-        return 4.18879020478639 * in.sphere_radius * in.sphere_radius * in.sphere_radius;
+        return 4.0 / 3.0 * glm::pi<double>() * in.sphere_radius * in.sphere_radius * in.sphere_radius;
     const glm::dvec3 e = in.box_max - in.box_min;
     return e.x * e.y * e.z;
 }
@@ -63,15 +65,15 @@ BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, 
     return r;
 }
 
-BlendSpace blend_space(const std::vector<const Probe*>& probes) {
+BlendSpace blend_space(const Probe* const* probes, int count) {
     // The first probe's capture point, and the largest half-extent of any
     // probe's box: probe and influence points are then of order 1.
     BlendSpace s;
-    if (probes.empty()) return s;
+    if (count == 0) return s;
     s.origin = probes[0]->position;
     double largest = 0.0;
-    for (const Probe* p : probes) {
-        const glm::dvec3 h = 0.5 * (p->box_max - p->box_min);
+    for (int k = 0; k < count; ++k) {
+        const glm::dvec3 h = 0.5 * (probes[k]->box_max - probes[k]->box_min);
         largest = std::max(largest, std::max(h.x, std::max(h.y, h.z)));
     }
     s.scale = largest > 0.0 ? largest : 1.0;

@@ -11,15 +11,10 @@
 #include "localcube/localcube.h"
 #include "math/blend_weights.h"
 #include "math/probe_space.h"
+#include "resources/mesh.h"
 #include "resources/probe.h"
 
 namespace lc::detail {
-
-// A draw's world-space bounds: a sphere (a mesh's bounding sphere under its model matrix).
-struct WorldSphere {
-    glm::dvec3 centre{0.0};
-    double radius = 0.0;
-};
 
 // Whether the influence's volume reaches the sphere at all.
 bool influence_touches(const Influence& influence, const WorldSphere& bounds);
@@ -50,7 +45,8 @@ struct BlendSpace {
     double scale = 1.0;
     glm::dvec3 to_blend(glm::dvec3 world) const { return (world - origin) / scale; }
 };
-BlendSpace blend_space(const std::vector<const Probe*>& probes);
+// (An array and its length: the draw keeps its probes in one, and builds no vector per draw.)
+BlendSpace blend_space(const Probe* const* probes, int count);
 
 // A probe's influence in `space`'s terms, as its slot in LcBlend holds it.
 InfluenceFrame influence_frame(const Influence& influence, const BlendSpace& space);

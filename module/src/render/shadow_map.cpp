@@ -50,12 +50,8 @@ lc_result render_shadow_map(lc_context* ctx, Light* l, const lc_shadow_caster* c
     Sphere bounds;
     for (uint32_t i = 0; i < caster_count; ++i) {
         const Mesh* mesh = ctx->meshes.get(casters[i].mesh.id);
-        const glm::dmat4 model = mesh->model_matrix(casters[i].model);
-        const double scale = glm::sqrt(glm::max(glm::dot(glm::dvec3(model[0]), glm::dvec3(model[0])),
-                                                glm::max(glm::dot(glm::dvec3(model[1]), glm::dvec3(model[1])),
-                                                         glm::dot(glm::dvec3(model[2]), glm::dvec3(model[2])))));
-        bounds = enclose(bounds, {glm::dvec3(model * glm::dvec4(glm::dvec3(mesh->bound_centre), 1.0)),
-                                  double(mesh->bound_radius) * scale});
+        const WorldSphere caster = mesh->world_bounds(mesh->model_matrix(casters[i].model));
+        bounds = enclose(bounds, {caster.centre, caster.radius});
     }
     l->shadow_map_filled = false;
     if (caster_count == 0) return LC_OK;

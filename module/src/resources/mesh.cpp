@@ -133,6 +133,12 @@ glm::dmat4 Mesh::model_matrix(const float host_model[16]) const {
     return model_or_identity(host_model) * glm::translate(glm::dmat4(1.0), centre);
 }
 
+WorldSphere Mesh::world_bounds(const glm::dmat4& model) const {
+    double stretch = 0.0;
+    for (int column = 0; column < 3; ++column) stretch = glm::max(stretch, glm::length(glm::dvec3(model[column])));
+    return {glm::dvec3(model * glm::dvec4(glm::dvec3(bound_centre), 1.0)), double(bound_radius) * stretch};
+}
+
 void Mesh::destroy_gl(const GlApi& gl) {
     if (vertex_array) gl.DeleteVertexArrays(1, &vertex_array);
     if (vertex_buffer) gl.DeleteBuffers(1, &vertex_buffer);

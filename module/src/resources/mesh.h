@@ -49,6 +49,12 @@ struct DescIndices {
 // The indices of a desc that gives at most one of `indices` and a valid `index_data`.
 DescIndices desc_indices(const lc_mesh_desc& desc);
 
+// A sphere in world space, in double: a draw's or a caster's bounds.
+struct WorldSphere {
+    glm::dvec3 centre{0.0};
+    double radius = 0.0;
+};
+
 struct Mesh {
     std::string label;
     // Positions relative to `centre`, so they are small however far from
@@ -81,6 +87,10 @@ struct Mesh {
     // double, so world-space offsets cancel before anything is rounded.
     // Every draw of the mesh uses it.
     glm::dmat4 model_matrix(const float host_model[16]) const;
+    // The bounding sphere under `model` (a matrix model_matrix() made):
+    // its radius grown by the model's largest scale, so it stays around
+    // every vertex. What blending selects probes by and shadow maps fit to.
+    WorldSphere world_bounds(const glm::dmat4& model) const;
     // Binds the vertex array and draws every triangle (the caller saves the VAO binding).
     void draw(const GlApi& gl) const;
     // Creates the GL objects from the CPU copy. Returns false on GL_OUT_OF_MEMORY.
