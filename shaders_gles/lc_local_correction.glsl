@@ -46,12 +46,23 @@ vec2 lc_box_exit(vec3 p, vec3 d, vec3 box_min, vec3 box_max) {
     return nearest;
 }
 
-// The corrected lookup direction for a ray (world orientation) leaving the
-// probe-space point p: the exit p + ray a / s, times s (a cubemap lookup
-// ignores the positive factor).
-vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 box_min, vec3 box_max) {
-    vec2 exit = lc_box_exit(p, ray, box_min, box_max);
+// Every shape's exit is a vec2 (a, s), t = a / s with s > 0, and these two
+// turn it into what the lookups need. The lookup direction for a ray (world
+// orientation) leaving the probe-space point p: the exit p + ray a / s,
+// times s (a cubemap lookup ignores the positive factor), no division.
+vec3 lc_exit_lookup(vec3 p, vec3 ray, vec2 exit) {
     return lc_rounded(lc_rounded(p * exit.y) + lc_rounded(ray * exit.x));
+}
+// The exit point q itself (the direction C->q) and, in `distance`, |p - q|
+// in probe units: one division, by the speed, which is not zero.
+vec3 lc_exit_point(vec3 p, vec3 d, vec2 exit, out float distance) {
+    vec3 travelled = lc_rounded(d * lc_rounded(exit.x / exit.y));
+    distance = lc_rounded(length(travelled));
+    return lc_rounded(p + travelled);
+}
+
+vec3 lc_box_lookup_direction(vec3 p, vec3 ray, vec3 box_min, vec3 box_max) {
+    return lc_exit_lookup(p, ray, lc_box_exit(p, ray, box_min, box_max));
 }
 
 // The sphere, radius 1 about `center` in probe space. The vertex stage's
@@ -71,14 +82,17 @@ vec3 lc_clamp_into_sphere(vec3 p, vec3 center, float clamp_radius) {
 //   b > 0:   (b + sqrt D)(p + t d) = (b + sqrt D) p + e d
 // each free of cancellation on its side. e >= 0 (max) keeps the root real
 // for a point that rounding puts on or past the surface (see the C++ mirror).
-vec3 lc_sphere_lookup_direction(vec3 p, vec3 ray, vec3 center) {
+// As an exit (a, s): (sqrt D - b, A) or (e, b + sqrt D), s > 0 either way.
+vec2 lc_sphere_exit(vec3 p, vec3 ray, vec3 center) {
     vec3 q = lc_rounded(p - center);
     float b = lc_dot(ray, q);
     float e = max(lc_rounded(1.0 - lc_dot(q, q)), 0.0);
     float a = lc_dot(ray, ray);
     float root = lc_rounded(sqrt(lc_rounded(lc_rounded(b * b) + lc_rounded(a * e))));
-    return b <= 0.0 ? lc_rounded(lc_rounded(p * a) + lc_rounded(ray * lc_rounded(root - b)))
-                    : lc_rounded(lc_rounded(p * lc_rounded(b + root)) + lc_rounded(ray * e));
+    return b <= 0.0 ? vec2(lc_rounded(root - b), a) : vec2(e, lc_rounded(b + root));
+}
+vec3 lc_sphere_lookup_direction(vec3 p, vec3 ray, vec3 center) {
+    return lc_exit_lookup(p, ray, lc_sphere_exit(p, ray, center));
 }
 
 // The exact point q where the ray p + t d (d not zero) leaves the box:
@@ -87,10 +101,7 @@ vec3 lc_sphere_lookup_direction(vec3 p, vec3 ray, vec3 center) {
 // moving axis beats a still one). The lookups that need the hit itself, not
 // just its direction, use this: cubemap shadows and distance-based roughness.
 vec3 lc_box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max, out float distance) {
-    vec2 exit = lc_box_exit(p, d, box_min, box_max);
-    vec3 travelled = lc_rounded(d * lc_rounded(exit.x / exit.y));
-    distance = lc_rounded(length(travelled));
-    return lc_rounded(p + travelled);
+    return lc_exit_point(p, d, lc_box_exit(p, d, box_min, box_max), distance);
 }
 
 // The cubemap-shadow lookup for probe-space point p and light: the ray

@@ -61,23 +61,15 @@ vec3 lc_obb_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
 
 // LC_PROXY_SPHERE (LC_LOCAL_SPHERE): the ray's exit from the sphere, seen
 // from the capture point (which need not be the centre).
-vec3 lc_sphere_shaded_point(vec3 p, lc_proxy proxy) {
+vec3 lc_sphere_proxy_shaded_point(vec3 p, lc_proxy proxy) {
     return lc_clamp_into_sphere(p, proxy.sphere_center, proxy.sphere_clamp_radius);
 }
 vec3 lc_sphere_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_sphere_lookup_direction(p, ray, proxy.sphere_center);
 }
-// The exact hit, for distance-based roughness: the exit t of the lookup's
-// two forms, (sqrt D - b) / A or e / (b + sqrt D), each divided out once.
+// The exact hit, for distance-based roughness: the lookup's own exit.
 vec3 lc_sphere_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
-    vec3 q = p - proxy.sphere_center;
-    float b = dot(ray, q);
-    float e = max(1.0 - dot(q, q), 0.0);
-    float a = dot(ray, ray);
-    float root = sqrt(b * b + a * e);
-    vec3 travelled = ray * (b <= 0.0 ? (root - b) / a : e / (b + root));
-    distance = length(travelled);
-    return p + travelled;
+    return lc_exit_point(p, ray, lc_sphere_exit(p, ray, proxy.sphere_center), distance);
 }
 
 // The variant's shape. LC_LOCAL_PROXY: some shape corrects the lookups, so
@@ -94,7 +86,7 @@ vec3 lc_sphere_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
 #define lc_proxy_hit lc_obb_proxy_hit
 #elif defined(LC_LOCAL_SPHERE)
 #define LC_LOCAL_PROXY 1
-#define lc_proxy_shaded_point lc_sphere_shaded_point
+#define lc_proxy_shaded_point lc_sphere_proxy_shaded_point
 #define lc_proxy_lookup_direction lc_sphere_proxy_lookup_direction
 #define lc_proxy_hit lc_sphere_proxy_hit
 #else

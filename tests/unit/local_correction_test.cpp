@@ -21,7 +21,7 @@ dvec3 clamped(dvec3 p, dvec3 lo, dvec3 hi) {
 }
 dvec3 exit_point(dvec3 p, dvec3 d, dvec3 lo = dvec3(-1), dvec3 hi = dvec3(1)) {
     p = clamped(p, lo, hi);
-    const BoxExit<double> exit = box_exit(p, d, lo, hi);
+    const Exit<double> exit = box_exit(p, d, lo, hi);
     return p + d * (exit.ahead / exit.speed);
 }
 dvec3 lookup(dvec3 p, dvec3 d, dvec3 lo = dvec3(-1), dvec3 hi = dvec3(1)) {

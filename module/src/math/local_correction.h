@@ -46,33 +46,48 @@ Vec3<T> clamp_into_box(Vec3<T> p, Vec3<T> clamp_min, Vec3<T> clamp_max) {
     return glm::clamp(p, clamp_min, clamp_max);
 }
 
-// Where the ray p + t d (t >= 0) leaves the box, as t = ahead / speed: the
-// distance to the plane ahead on the exit axis and the ray's speed along it,
-// both >= 0. p must be within the clamp bounds; d need not be unit length.
+// Where a ray p + t d (t >= 0) leaves a proxy, as t = ahead / speed, both
+// >= 0 (speed > 0 for a moving ray). For the box: the distance to the plane
+// ahead on the exit axis and the ray's speed along it; p must be within the
+// clamp bounds; d need not be unit length.
 template <typename T>
-struct BoxExit {
+struct Exit {
     T ahead, speed;
 };
 
 template <typename T>
-BoxExit<T> box_exit(Vec3<T> p, Vec3<T> d, Vec3<T> box_min, Vec3<T> box_max) {
+Exit<T> box_exit(Vec3<T> p, Vec3<T> d, Vec3<T> box_min, Vec3<T> box_max) {
     using std::abs;  // and lc::detail::abs(Half), found by argument
-    BoxExit<T> axis[3];
+    Exit<T> axis[3];
     for (int i = 0; i < 3; ++i) axis[i] = {abs((d[i] >= T(0) ? box_max[i] : box_min[i]) - p[i]), abs(d[i])};
     // The smallest ahead / speed, compared as a_i s_k < a_k s_i (all >= 0):
     // an axis with zero speed never wins against one that moves.
-    BoxExit<T> nearest = axis[0];
+    Exit<T> nearest = axis[0];
     for (int i = 1; i < 3; ++i)
         if (axis[i].ahead * nearest.speed < nearest.ahead * axis[i].speed) nearest = axis[i];
     return nearest;
 }
 
-// The corrected lookup direction for a ray (world orientation) leaving the
-// probe-space point p: the exit p + d a / s, times s.
+// What the lookups make of any shape's exit. The corrected lookup direction
+// for a ray (world orientation) leaving the probe-space point p: the exit
+// p + d a / s, times s, no division.
+template <typename T>
+Vec3<T> exit_lookup(Vec3<T> p, Vec3<T> ray, Exit<T> exit) {
+    return p * exit.speed + ray * exit.ahead;
+}
+// The exit point q itself (the direction C->q) and, in *distance, |p - q| in
+// probe units. Its one division is by the speed, which is not zero.
+template <typename T>
+Vec3<T> exit_point(Vec3<T> p, Vec3<T> d, Exit<T> exit, T* distance) {
+    const Vec3<T> travelled = d * (exit.ahead / exit.speed);
+    using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
+    *distance = sqrt(glm::dot(travelled, travelled));
+    return p + travelled;
+}
+
 template <typename T>
 Vec3<T> box_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> box_min, Vec3<T> box_max) {
-    const BoxExit<T> exit = box_exit(p, ray, box_min, box_max);
-    return p * exit.speed + ray * exit.ahead;
+    return exit_lookup(p, ray, box_exit(p, ray, box_min, box_max));
 }
 
 // The oriented box (LC_PROXY_OBB): in its probe space it is an axis-aligned
@@ -121,8 +136,9 @@ Vec3<T> clamp_into_sphere(Vec3<T> p, Vec3<T> center, T clamp_radius) {
 // from such a point would take the root of a negative number (NaN); the
 // stability test SphereStability.PointRoundedPastTheSurfaceStaysFinite
 // holds that case.
+// As an Exit: ahead sqrt D - b over speed A, or e over b + sqrt D.
 template <typename T>
-Vec3<T> sphere_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
+Exit<T> sphere_exit(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
     using std::max;
     using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
     const Vec3<T> q = p - center;
@@ -130,7 +146,11 @@ Vec3<T> sphere_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
     const T e = max(T(1) - glm::dot(q, q), T(0));
     const T a = glm::dot(ray, ray);
     const T root = sqrt(b * b + a * e);
-    return b <= T(0) ? p * a + ray * (root - b) : p * (b + root) + ray * e;
+    return b <= T(0) ? Exit<T>{root - b, a} : Exit<T>{e, b + root};
+}
+template <typename T>
+Vec3<T> sphere_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
+    return exit_lookup(p, ray, sphere_exit(p, ray, center));
 }
 
 // The exact point q where the ray p + t d (d not zero) leaves the box:
@@ -139,11 +159,7 @@ Vec3<T> sphere_lookup_direction(Vec3<T> p, Vec3<T> ray, Vec3<T> center) {
 // which is not zero: a moving axis beats a still one.
 template <typename T>
 Vec3<T> box_exit_point(Vec3<T> p, Vec3<T> d, Vec3<T> box_min, Vec3<T> box_max, T* distance) {
-    const BoxExit<T> exit = box_exit(p, d, box_min, box_max);
-    const Vec3<T> travelled = d * (exit.ahead / exit.speed);
-    using std::sqrt;  // and lc::detail::sqrt(Half), found by argument
-    *distance = sqrt(glm::dot(travelled, travelled));
-    return p + travelled;
+    return exit_point(p, d, box_exit(p, d, box_min, box_max), distance);
 }
 
 // The cubemap-shadow lookup for probe-space point p and a light (probe

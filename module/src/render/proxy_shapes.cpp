@@ -102,7 +102,7 @@ const ProxyShape kProxyShapes[LC_PROXY_COUNT] = {
     {LC_PROXY_OBB, "LC_PROXY_OBB", kVariantLocalObb, "lc_obb_proxy_shaded_point", "lc_obb_proxy_lookup_direction",
      false, validate_box, obb_space, set_box_block, "lc_obb_proxy_hit"},
     // Cubemap shadows are the box's alone: a sphere cannot be a light's shadow_probe.
-    {LC_PROXY_SPHERE, "LC_PROXY_SPHERE", kVariantLocalSphere, "lc_sphere_shaded_point",
+    {LC_PROXY_SPHERE, "LC_PROXY_SPHERE", kVariantLocalSphere, "lc_sphere_proxy_shaded_point",
      "lc_sphere_proxy_lookup_direction", false, validate_sphere, sphere_space, set_sphere_block, "lc_sphere_proxy_hit"},
 };
 
