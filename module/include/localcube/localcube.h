@@ -1017,9 +1017,11 @@ typedef struct lc_draw_desc {
     lc_light light;            /* {0} = unlit: the base colour as it is; else lit (see lc_light_desc) */
     float ambient[3];          /* with a light: ambient light, linear RGB >= 0 */
     uint32_t shadows;          /* lc_shadow_flags; 0 = every shadow the light casts */
-    /* With LC_BLENDING_INFLUENCES: the probes to blend, instead of those the
-     * draw's bounds find; each must have an influence, none twice; unused
-     * entries {0}. All {0} = found from the bounds. */
+    /* With LC_BLENDING_INFLUENCES: the probes to consider, instead of every
+     * registered one; each must have an influence, none twice; unused
+     * entries {0}. A mesh draw still leaves out those whose influence its
+     * bounds do not touch (they would weigh 0 there); host geometry blends
+     * them all. All {0} = every registered probe with an influence. */
     lc_probe blend_probes[LC_MAX_BLENDED_PROBES];
 } lc_draw_desc;
 
