@@ -26,9 +26,19 @@ float lc_blend_fall_off(float t) {
     return t * t * (3.0 - 2.0 * t);
 }
 
+// Blend-space point x in an influence's own frame. Only LC_BLEND_SHAPES
+// turns it (an oriented box); axis-aligned influences skip the product.
+vec3 lc_influence_point(lc_blend_slot s, vec3 x) {
+#ifdef LC_BLEND_SHAPES
+    return s.influence_rotation * (x * s.influence_scale) + s.influence_offset;
+#else
+    return x * s.influence_scale + s.influence_offset;
+#endif
+}
+
 // One influence's weight at blend-space point x, before priorities.
 float lc_influence_weight(lc_blend_slot s, vec3 x) {
-    vec3 u = x * s.influence_scale + s.influence_offset;
+    vec3 u = lc_influence_point(s, x);
     float t;  // how far inside, in blend distances; the nearest face decides
     if (s.sphere > 0.5) {
         t = (1.0 - length(u)) * s.inv_blend_low.x;
@@ -62,10 +72,25 @@ float lc_blend_weights(vec3 x, out vec4 weights) {
 }
 
 // Probe k's corrected lookup for a ray leaving blend-space point x: its own
-// probe space, the point clamped into its box here (per fragment, so a
+// probe space, the point clamped into its proxy here (per fragment, so a
 // triangle reaching across probes is right in each).
+#ifdef LC_BLEND_SHAPES
+// Any shape: the point and the ray turned into the probe's frame (v * M is
+// M's transpose times v: the oriented box's way in; the identity for the
+// others), the slot's shape chosen by a uniform, the lookup turned back.
 vec3 lc_blend_lookup(lc_blend_slot s, vec3 x, vec3 ray) {
-    vec3 p = lc_clamp_into_box(x * s.probe_scale + s.probe_offset, s.proxy.clamp_min, s.proxy.clamp_max);
-    return lc_box_lookup_direction(p, ray, s.proxy.box_min, s.proxy.box_max);
+    vec3 p = (x * s.probe_scale) * s.proxy.probe_to_world + s.probe_offset;
+    if (s.sphere_proxy > 0.5) {
+        p = lc_sphere_proxy_shaded_point(p, s.proxy);
+        return lc_sphere_proxy_lookup_direction(p, ray, s.proxy);
+    }
+    p = lc_obb_proxy_shaded_point(p, s.proxy);
+    return lc_obb_proxy_lookup_direction(p, ray * s.proxy.probe_to_world, s.proxy);
 }
+#else
+vec3 lc_blend_lookup(lc_blend_slot s, vec3 x, vec3 ray) {
+    vec3 p = lc_box_proxy_shaded_point(x * s.probe_scale + s.probe_offset, s.proxy);
+    return lc_box_proxy_lookup_direction(p, ray, s.proxy);
+}
+#endif
 #endif

@@ -68,8 +68,8 @@ layout(std140) uniform LcShadowMap {
 
 #if defined(LC_BLEND) && defined(LC_FRAGMENT_STAGE)
 // One blended probe: its proxy in its own probe space, and its influence
-// volume, both reached from the blend-space point by a scale and an offset
-// (lc_blend.glsl; BlendSlotStd140 in uniform_blocks.h).
+// volume, both reached from the blend-space point by a scale, an offset and,
+// under LC_BLEND_SHAPES, a turn (lc_blend.glsl; BlendSlotStd140 in uniform_blocks.h).
 struct lc_blend_slot {
     lc_proxy proxy;
     vec3 probe_offset;           // probe-space point = blend point * probe_scale + probe_offset
@@ -82,6 +82,9 @@ struct lc_blend_slot {
     float interior;              // 1: its share of the leftover weight goes back to the probes
     vec3 inv_blend_high;         // ... of the +x, +y, +z faces
     float lod;                   // this probe's LOD for the material's roughness
+    // Read under LC_BLEND_SHAPES only:
+    mat3 influence_rotation;     // world axes into an oriented influence box's (else the identity)
+    float sphere_proxy;          // 1: the probe's proxy is a sphere; 0: a box, oriented or not
 };
 layout(std140) uniform LcBlend {
     lc_blend_slot slot[4];       // in blend order (priority); the variant reads LC_BLEND_COUNT of them

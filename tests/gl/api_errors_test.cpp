@@ -335,8 +335,29 @@ TEST_P(ApiErrors, InfluencesAndBlendingDrawsAreValidated) {
     d.influence.shape = LC_INFLUENCE_SPHERE;
     expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "sphere_radius is not above 0");
     reset();
+    d.influence.shape = LC_INFLUENCE_OBB;
+    d.influence.orientation[3] = kNaN;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "influence holds NaN or inf");
+    reset();
+    d.influence.shape = LC_INFLUENCE_OBB;
+    d.influence.blend_distance[4] = d.influence.blend_distance[5] = 2.5f;
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "add up to more than the box");
+    reset();
     d.proxy = LC_PROXY_INFINITE;
-    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT, "needs an LC_PROXY_BOX probe");
+    expect_rejected(lc_probe_create(ctx_, &d, &probe), LC_ERROR_INVALID_ARGUMENT,
+                    "an LC_PROXY_INFINITE probe cannot have an influence");
+    // Every local proxy may blend, with an influence of any shape.
+    for (lc_proxy proxy : {LC_PROXY_OBB, LC_PROXY_SPHERE}) {
+        reset();
+        d.proxy = proxy;
+        d.sphere_radius = 2.0f;
+        d.influence.shape = LC_INFLUENCE_OBB;
+        d.influence.orientation[1] = 1.0f;  // half a turn about y: any non-zero length
+        lc_probe shaped{0};
+        ASSERT_EQ(lc_probe_create(ctx_, &d, &shaped), LC_OK) << log_.errors();
+        EXPECT_EQ(lc_probe_destroy(ctx_, shaped), LC_OK);
+    }
+    d.sphere_radius = 0.0f;
 
     // Two good ones; a failed update keeps the influence, so blending still finds the probe.
     reset();

@@ -221,6 +221,8 @@ protected:
             write_failure_images(current_test_file_name() + "." + view, image, truth.image);
     }
 
+    void expect_weights_equal_mirror(bool shapes);
+
     lc_cubemap cubemap_a_{0}, cubemap_b_{0};
     lc_probe wing_a_{0}, wing_b_{0}, whole_l_{0};
 };
@@ -410,12 +412,50 @@ TEST_P(BlendTest, InteriorProbesLetNoSkyInAndOutsideEveryInfluenceTheSkyAlone) {
     EXPECT_EQ(lc_mesh_destroy(ctx_, far_floor), LC_OK);
 }
 
+// A draw that lies where one probe has full weight reads it alone: the
+// registered influences are found from the draw's bounds (no list), the
+// variant is the plain box probe's, with no blending code, and the image is
+// the plain draw's, byte for byte. The floor patch's bounding sphere pokes
+// through the floor, so its box's corners are what show it is inside. The
+// control: a patch reaching into the band blends the two wings.
+TEST_P(BlendTest, ADrawInsideOneInfluenceReadsThatProbeAloneWithNoBlendingCode) {
+    const lc_ref::Mesh inside = subdivided(rectangle({-1.5, kMirrorHeight, -2.5}, {1.5, kMirrorHeight, 1.5}, 1, +1), 4);
+    const lc_ref::Mesh reaching =
+        subdivided(rectangle({-1.5, kMirrorHeight, -2.5}, {3.0, kMirrorHeight, 1.5}, 1, +1), 4);
+    auto variant = [&](const lc_ref::Mesh& surface) {
+        lc_mesh mesh{0};
+        EXPECT_EQ(create_module_mesh(ctx_, surface, &mesh), LC_OK) << log_.errors();
+        lc_draw_desc d{};
+        d.mesh = mesh;
+        d.material.reflectivity = 1.0f;
+        d.material.blending = LC_BLENDING_INFLUENCES;
+        aim(kWingAView, &d);
+        const lc::detail::VariantKey key = lc::detail::variant_for(ctx_, d);
+        EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
+        return key;
+    };
+    EXPECT_EQ(variant(inside), lc::detail::VariantKey(lc::detail::kVariantEnvironment | lc::detail::kVariantLocalBox))
+        << "inside wing A's influence: its probe alone";
+    EXPECT_EQ(variant(reaching), lc::detail::VariantKey(lc::detail::kVariantEnvironment | lc::detail::kVariantBlend |
+                                                        lc::detail::kVariantBlendTwo))
+        << "the control: into the band, both wings";
+    const RgbaImage alone = draw(inside, kWingAView, true, lc_probe{0});
+    const RgbaImage plain = draw(inside, kWingAView, false, wing_a_);
+    EXPECT_EQ(alone.pixels, plain.pixels) << "read alone, the blending draw is the plain draw";
+}
+
 // The shader's weights against their C++ mirror (math/blend_weights.h):
 // three probes whose cubemaps are pure red, green and blue, no fallback, so
 // a mirror floor's colour is 255 times the weights. Two boxes overlapping
 // across a 1 m band and a sphere of higher priority over both, with a
 // 0.7 m band; every pixel compared with the mirror at its floor point.
-TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) {
+// The shader's weights against their C++ mirror on a floor under three
+// probes of one colour each: two boxes side by side and a sphere over
+// their facing sides. `shapes`: the second box's proxy and influence turned
+// 25 degrees about the vertical through its capture point and the sphere's
+// proxy a sphere (LC_BLEND_SHAPES), so the turned influence's weights are
+// held to the mirror too.
+void BlendTest::expect_weights_equal_mirror(bool shapes) {
     const uint8_t colours[3][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
     lc_probe probes[3] = {};
     for (int k = 0; k < 3; ++k) {
@@ -437,6 +477,18 @@ TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) {
             d.influence.blend_distance[0] = 0.7f;
             d.influence.priority = 1;
         }
+        if (shapes && k == 1) {
+            const float turn[4] = {0.0f, std::sin(glm::radians(12.5f)), 0.0f, std::cos(glm::radians(12.5f))};
+            d.proxy = LC_PROXY_OBB;
+            std::copy_n(turn, 4, d.orientation);
+            d.influence.shape = LC_INFLUENCE_OBB;
+            std::copy_n(turn, 4, d.influence.orientation);
+        }
+        if (shapes && k == 2) {
+            d.proxy = LC_PROXY_SPHERE;
+            std::copy_n(d.position, 3, d.sphere_center);
+            d.sphere_radius = 2.0f;
+        }
         ASSERT_EQ(lc_probe_create(ctx_, &d, &probes[k]), LC_OK) << log_.errors();
     }
     constexpr float kHeight = 0.01f;
@@ -452,7 +504,7 @@ TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) {
     aim(camera, &d);
     EXPECT_EQ(lc::detail::variant_for(ctx_, d),
               lc::detail::VariantKey(lc::detail::kVariantEnvironment | lc::detail::kVariantBlend |
-                                     lc::detail::kVariantBlendThree));
+                                     lc::detail::kVariantBlendThree | (shapes ? lc::detail::kVariantBlendShapes : 0)));
     lc_platform_clear(platform_, 0, 0, 0, 1);
     ASSERT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
     const std::vector<uint8_t> image = read_rgba8();
@@ -489,8 +541,8 @@ TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) {
             ++compared;
             in_bands += w[0] > 0.01 && w[0] < 0.99;
         }
-    std::printf("[ measured ] weights, shader against mirror: largest %.2f/255 over %zu pixels (%zu in a band)\n",
-                largest, compared, in_bands);
+    std::printf("[ measured ] weights%s, shader against mirror: largest %.2f/255 over %zu pixels (%zu in a band)\n",
+                shapes ? " (turned, sphere)" : "", largest, compared, in_bands);
     EXPECT_GT(compared, size_t(size_) * size_ / 4);
     EXPECT_GT(in_bands, size_t(size_) * size_ / 50) << "the bands should be seen";
     // RGBA8 rounding (0.5) and a pixel centre's hit point against the
@@ -498,6 +550,9 @@ TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) {
     EXPECT_LE(largest, 2.0);
     EXPECT_EQ(lc_mesh_destroy(ctx_, floor), LC_OK);
 }
+
+TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) { expect_weights_equal_mirror(false); }
+TEST_P(BlendTest, TurnedInfluenceWeightsEqualTheirCppMirror) { expect_weights_equal_mirror(true); }
 
 LC_INSTANTIATE_GL_TEST(BlendTest);
 

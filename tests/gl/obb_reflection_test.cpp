@@ -134,6 +134,33 @@ TEST_P(ObbReflection, SphereInATurnedRoomMatchesGroundTruth) {
     expect_obb_beats_controls("sphere/side", sphere(centre, 0.55f), {{-1.5f, 1.5f, 1.6f}, centre, 45.0f});
 }
 
+// The same probes blended (LC_BLENDING_INFLUENCES, LC_BLEND_SHAPES): each
+// with an interior influence of its own proxy's box (the OBB's turned with
+// it), so a blend that loses the turn anywhere (the influence's, the point's
+// or the ray's) misses the thresholds the probe meets alone. Beside the
+// blend partner (RoomTest), below the floor, so the draw really blends.
+TEST_P(ObbReflection, BlendedObbProbeInATurnedRoomMatchesGroundTruth) {
+    make_blend_partner(turned_point({0.5f, -1.0f, -0.5f}));
+    lc_probe blended[2] = {};
+    for (Proxy proxy : {Proxy::kObb, Proxy::kEnclosingBox}) {
+        lc_probe_desc& d = probe_desc(proxy);
+        d.influence.shape = proxy == Proxy::kObb ? LC_INFLUENCE_OBB : LC_INFLUENCE_BOX;
+        std::copy_n(d.box_min, 3, d.influence.box_min);
+        std::copy_n(d.box_max, 3, d.influence.box_max);
+        std::copy_n(d.orientation, 4, d.influence.orientation);
+        d.influence.interior = 1;
+        ASSERT_EQ(lc_probe_create(ctx_, &d, &blended[int(proxy)]), LC_OK) << log_.errors();
+    }
+    const lc_ref::Mesh floor = floor_mirror(kRoom);
+    for (const auto& [view, camera] :
+         {std::pair<const char*, Camera>{"blended floor/front", {{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}}},
+          {"blended floor/corner", {{-1.5f, 2.0f, -2.5f}, {1.0f, 0.0f, 0.5f}}}}) {
+        const Camera turned_camera{turned_point(camera.eye), turned_point(camera.target)};
+        expect_candidate_beats_controls(view, turned_environment(), turned(floor), turned_camera,
+                                        {{"obb", blended[0], true}, {"enclosing box", blended[1], true}});
+    }
+}
+
 LC_INSTANTIATE_GL_TEST(ObbReflection);
 
 // The shader's OBB lookup (debug output, floats) against the C++ mirror's

@@ -106,6 +106,33 @@ TEST_P(SphereReflection, PerVertexSphereInARoundRoomMatchesGroundTruth) {
                                  LC_CORRECTION_PER_VERTEX);
 }
 
+// The sphere probe blended (LC_BLENDING_INFLUENCES, LC_BLEND_SHAPES) with an
+// interior influence of its own sphere, against the enclosing box blended
+// with its box: the blend's sphere lookup meets the thresholds the probe
+// meets alone. Beside the blend partner (RoomTest), below the floor, so the
+// draw really blends.
+TEST_P(SphereReflection, BlendedSphereProbeInARoundRoomMatchesGroundTruth) {
+    make_blend_partner({0.0f, -1.0f, 0.0f});
+    lc_probe blended[2] = {};
+    for (Proxy proxy : {Proxy::kSphere, Proxy::kEnclosingBox}) {
+        lc_probe_desc& d = probe_desc(proxy);
+        if (proxy == Proxy::kSphere) {
+            d.influence.shape = LC_INFLUENCE_SPHERE;
+            std::copy_n(d.sphere_center, 3, d.influence.sphere_center);
+            d.influence.sphere_radius = d.sphere_radius;
+        } else {
+            d.influence.shape = LC_INFLUENCE_BOX;
+            std::copy_n(d.box_min, 3, d.influence.box_min);
+            std::copy_n(d.box_max, 3, d.influence.box_max);
+        }
+        d.influence.interior = 1;
+        ASSERT_EQ(lc_probe_create(ctx_, &d, &blended[proxy == Proxy::kSphere ? 0 : 1]), LC_OK) << log_.errors();
+    }
+    expect_candidate_beats_controls("blended floor/front", dome_environment(), dome_floor_mirror(kDome),
+                                    {{0.4f, 2.2f, 1.9f}, {0.0f, 0.2f, -0.8f}},
+                                    {{"sphere", blended[0], true}, {"enclosing box", blended[1], true}});
+}
+
 LC_INSTANTIATE_GL_TEST(SphereReflection);
 
 // The shader's sphere lookup (debug output, floats) against the C++ mirror's

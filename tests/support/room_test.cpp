@@ -3,6 +3,7 @@
 #include "support/mirror_check.h"
 
 #include "core/context.h"
+#include "render/draw.h"
 
 #include <cmath>
 #include <cstdio>
@@ -48,18 +49,44 @@ RgbaImage RoomTest::draw(const lc_ref::Mesh& surface, lc_material material, bool
     return draw_with(surface, material, local ? box_probe_ : infinite_probe_, camera);
 }
 
-RgbaImage RoomTest::draw_with(const lc_ref::Mesh& surface, lc_material material, lc_probe probe, const Camera& camera) {
+RgbaImage RoomTest::draw_with(const lc_ref::Mesh& surface, lc_material material, lc_probe probe, const Camera& camera,
+                              bool blended) {
     lc_mesh mesh{0};
     EXPECT_EQ(create_module_mesh(ctx_, surface, &mesh), LC_OK) << log_.errors();
     lc_draw_desc d{};
     d.mesh = mesh;
     d.material = material;
-    d.material.environment = probe;
+    if (blended) {
+        d.material.blending = LC_BLENDING_INFLUENCES;
+        d.blend_probes[0] = probe;
+        d.blend_probes[1] = blend_partner_;
+    } else {
+        d.material.environment = probe;
+    }
     aim(camera, &d);
+    if (blended)  // not the probe read alone: the partner's influence reaches the draw
+        EXPECT_TRUE(lc::detail::variant_for(ctx_, d) & lc::detail::kVariantBlendTwo) << "the draw should blend two";
     lc_platform_clear(platform_, 0, 0, 0, 1);
     EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
     EXPECT_EQ(lc_mesh_destroy(ctx_, mesh), LC_OK);
     return RgbaImage{size_, size_, read_rgba8()};
+}
+
+void RoomTest::make_blend_partner(glm::vec3 centre) {
+    lc_probe_desc d{};
+    d.cubemap = cubemap_;
+    d.proxy = LC_PROXY_BOX;
+    d.label = "blend partner";
+    for (int axis = 0; axis < 3; ++axis) {
+        d.position[axis] = centre[axis];
+        d.box_min[axis] = centre[axis] - 0.5f;
+        d.box_max[axis] = centre[axis] + 0.5f;
+        d.influence.sphere_center[axis] = centre[axis];
+    }
+    d.influence.shape = LC_INFLUENCE_SPHERE;
+    d.influence.sphere_radius = 0.5f;
+    d.influence.priority = -1;
+    ASSERT_EQ(lc_probe_create(ctx_, &d, &blend_partner_), LC_OK) << log_.errors();
 }
 
 RoomTest::Expected RoomTest::trace(const lc_ref::Mesh& surface, const lc_ref::SecondaryRay& ray, const Camera& camera) {
@@ -110,7 +137,7 @@ void RoomTest::expect_candidate_beats_controls(const std::string& view, const lc
         lc_material mirror{};
         mirror.reflectivity = 1.0f;  // what the reflected ray sees
         mirror.correction = correction;
-        image.push_back(draw_with(surface, mirror, p.probe, camera));
+        image.push_back(draw_with(surface, mirror, p.probe, camera, p.blended));
         error.push_back(compare_rgb(image.back(), expected, mask, kPixelThreshold));
         std::printf("[ measured ] %-16s %-13s %s\n", view.c_str(), p.name, describe(error.back()).c_str());
         if (std::getenv("LC_TEST_WRITE_IMAGES"))  // to look at passing comparisons too

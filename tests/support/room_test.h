@@ -29,8 +29,19 @@ protected:
     // Draws `surface` with `material` (its environment set to the box or the
     // infinite probe) from `camera`; the image read back.
     RgbaImage draw(const lc_ref::Mesh& surface, lc_material material, bool local, const Camera& camera);
-    // The same with `material`'s environment set to `probe`.
-    RgbaImage draw_with(const lc_ref::Mesh& surface, lc_material material, lc_probe probe, const Camera& camera);
+    // The same with `material`'s environment set to `probe`; or, `blended`,
+    // with `probe` blended by its influence (LC_BLENDING_INFLUENCES, no
+    // fallback) beside the blend partner, which must then take the blending
+    // path (asserted).
+    RgbaImage draw_with(const lc_ref::Mesh& surface, lc_material material, lc_probe probe, const Camera& camera,
+                        bool blended = false);
+    // Makes the blend partner: a probe whose influence, a 0.5 m sphere about
+    // `centre` (put it below the surface), reaches the surface's bounding
+    // sphere but none of its pixels. A probe whose influence holds the whole
+    // surface is read alone, with no blending code; beside the partner
+    // (lower priority, weight 0 on the surface) the draw blends two, so
+    // what a blended draw shows of that probe can be held to the truth.
+    void make_blend_partner(glm::vec3 centre);
 
     // Points both probes at another cubemap (e.g. one the module baked).
     void use_cubemap(lc_cubemap cubemap);
@@ -56,6 +67,7 @@ protected:
     struct NamedProbe {
         const char* name;
         lc_probe probe;
+        bool blended = false;  // drawn through blending (draw_with's `blended`)
     };
     void expect_candidate_beats_controls(const std::string& view, const lc_ref::Scene& environment,
                                          const lc_ref::Mesh& surface, const Camera& camera,
@@ -123,6 +135,7 @@ protected:
     Room room_;
     lc_cubemap cubemap_{0};
     lc_probe box_probe_{0}, infinite_probe_{0};
+    lc_probe blend_partner_{0};
 };
 
 }  // namespace lc_test

@@ -1,7 +1,11 @@
 // Blending several probes (LC_BLENDING_INFLUENCES) without GL: which probes a
 // draw's bounds find, in which order, when a draw reads one probe alone, and
 // the per-pixel weights (math/blend_weights.h, the shader's mirror).
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include "render/draw.h"
 #include "render/probe_blending.h"
@@ -70,6 +74,27 @@ TEST(ProbeBlending, ADrawWhereOneProbeHasFullWeightReadsItAlone) {
     s = select_blend_probes({&room}, &outside);
     EXPECT_TRUE(s.probes.empty());
     EXPECT_FALSE(s.single);
+}
+
+// A floor lying on a room's floor: its bounding sphere pokes through the
+// floor, its box's corners do not, so the corners find that the room's
+// influence covers it (hard floor face, or interior).
+TEST(ProbeBlending, AFloorsBoxCornersShowItIsInsideWhereItsSphereCannot) {
+    Probe room = box_probe({0, 0, 0}, {4, 3, 4}, 0.5);
+    room.influence.blend_distance[2] = 0.0;  // the floor face: hard
+    const WorldSphere sphere = ball({2, 0.01, 2}, std::sqrt(2.0));
+    const glm::dvec3 floor[8] = {{1, 0.01, 1}, {3, 0.01, 1}, {1, 0.01, 3}, {3, 0.01, 3},
+                                 {1, 0.01, 1}, {3, 0.01, 1}, {1, 0.01, 3}, {3, 0.01, 3}};
+    EXPECT_FALSE(select_blend_probes({&room}, &sphere).single) << "the sphere alone cannot tell";
+    EXPECT_TRUE(select_blend_probes({&room}, &sphere, floor).single);
+    glm::dvec3 into_band[8];
+    std::copy_n(floor, 8, into_band);
+    into_band[1].x = into_band[3].x = 3.7;  // 0.3 from the +x face: on its ramp
+    EXPECT_FALSE(select_blend_probes({&room}, &sphere, into_band).single);
+    room.influence.interior = true;  // interior: the whole volume is full weight
+    EXPECT_TRUE(select_blend_probes({&room}, &sphere, into_band).single);
+    into_band[3].x = 4.2;
+    EXPECT_FALSE(select_blend_probes({&room}, &sphere, into_band).single) << "a corner outside the room";
 }
 
 TEST(ProbeBlending, PastFourProbesTheLowestPrioritiesAreDropped) {
@@ -187,6 +212,48 @@ TEST(ProbeBlending, AHardEdgeIsFullUpToAndOnItsFaceAndSteep) {
     EXPECT_DOUBLE_EQ(w[0], 0.0);
 }
 
+// An oriented influence box is the axis-aligned one seen in its own frame:
+// its weight at a point is the unturned box's weight at that point turned
+// back about the capture point, and its bounds tests are the same.
+TEST(ProbeBlending, AnOrientedInfluenceIsItsBoxTurnedAboutTheCapturePoint) {
+    const glm::dvec3 lo{10, 0, -3}, hi{16, 3, 1}, capture{12, 1.5, -1};
+    Probe straight = box_probe(lo, hi, 0.0);
+    straight.position = capture;
+    const double blend[6] = {0.5, 1.0, 0.0, 0.3, 0.8, 0.2};  // every face its own
+    std::copy_n(blend, 6, straight.influence.blend_distance);
+    Probe turned = straight;
+    turned.influence.shape = LC_INFLUENCE_OBB;
+    turned.influence.orientation = glm::angleAxis(glm::radians(37.0), glm::normalize(glm::dvec3(0.2, 1.0, -0.1)));
+    turned.influence.pivot = capture;
+    const glm::dmat3 turn = glm::mat3_cast(turned.influence.orientation);
+    auto turned_point = [&](glm::dvec3 p) { return capture + turn * (p - capture); };
+    double largest = 0.0;
+    int ramps = 0;
+    for (int i = 0; i < 2000; ++i) {
+        // Points on a lattice through and around the box, before the turn.
+        const glm::dvec3 p =
+            lo - 1.0 + glm::dvec3(i % 10, (i / 10) % 10, i / 100) * (hi - lo + 2.0) / glm::dvec3(9.0, 9.0, 19.0);
+        double w_straight[4], w_turned[4];
+        weights_at({&straight}, p, w_straight);
+        weights_at({&turned}, turned_point(p), w_turned);
+        largest = std::max(largest, std::abs(w_straight[0] - w_turned[0]));
+        ramps += w_straight[0] > 0.0 && w_straight[0] < 1.0;
+        for (double r : {0.1, 0.7}) {
+            EXPECT_EQ(influence_touches(straight.influence, ball(p, r)),
+                      influence_touches(turned.influence, ball(turned_point(p), r)));
+            EXPECT_EQ(influence_covers(straight.influence, ball(p, r)),
+                      influence_covers(turned.influence, ball(turned_point(p), r)));
+        }
+    }
+    EXPECT_LT(largest, 1e-9);
+    EXPECT_GT(ramps, 100) << "the lattice should cross the ramps";
+    // Control: the same point not turned back is another weight.
+    double w_straight[4], w_turned[4];
+    weights_at({&straight}, {lo.x + 0.25, 1.5, -1}, w_straight);
+    weights_at({&turned}, {lo.x + 0.25, 1.5, -1}, w_turned);
+    EXPECT_GT(std::abs(w_straight[0] - w_turned[0]), 0.1);
+}
+
 // The variant: a blending draw's bits name how many probes it reads, and a
 // draw that reads one probe alone has none of them.
 TEST(ProbeBlending, OnlyABlendingDrawCompilesBlendingCode) {
@@ -216,6 +283,18 @@ TEST(ProbeBlending, OnlyABlendingDrawCompilesBlendingCode) {
     EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantBlend | kVariantLocalBox));
     EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantBlendTwo)) << "a count needs the blend bit";
     EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantBlend | kVariantBlendTwo | kVariantBlendFour));
+    // Only a probe that is not an axis-aligned box, or a turned influence, brings the shapes' code.
+    const VariantKey boxes = variant_key(d);
+    b.proxy = LC_PROXY_SPHERE;
+    EXPECT_EQ(variant_key(d), boxes | kVariantBlendShapes);
+    b.proxy = LC_PROXY_OBB;
+    EXPECT_EQ(variant_key(d), boxes | kVariantBlendShapes);
+    b.proxy = LC_PROXY_BOX;
+    b.influence.shape = LC_INFLUENCE_SPHERE;
+    EXPECT_EQ(variant_key(d), boxes) << "a sphere influence needs no turn";
+    a.influence.shape = LC_INFLUENCE_OBB;
+    EXPECT_EQ(variant_key(d), boxes | kVariantBlendShapes);
+    EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantBlendShapes)) << "shapes need the blend bit";
 }
 
 }  // namespace

@@ -577,6 +577,11 @@ typedef enum lc_influence_shape {
     LC_INFLUENCE_BOX,
     /* The sphere (sphere_center, sphere_radius) of lc_influence, world space. */
     LC_INFLUENCE_SPHERE,
+    /* An oriented box: [box_min, box_max] of lc_influence turned by its
+     * `orientation` about the probe's capture point `position`, as
+     * LC_PROXY_OBB turns its box (so an oriented room's influence can be its
+     * proxy's numbers). Its blend distances are along the box's own axes. */
+    LC_INFLUENCE_OBB,
     LC_INFLUENCE_COUNT,
     LC_INFLUENCE_FORCE_32BIT = 0x7FFFFFFF
 } lc_influence_shape;
@@ -586,7 +591,7 @@ typedef enum lc_influence_shape {
 
 typedef struct lc_influence {
     lc_influence_shape shape; /* 0 = LC_INFLUENCE_NONE */
-    float box_min[3];         /* with LC_INFLUENCE_BOX: world space; min < max on every axis */
+    float box_min[3]; /* with LC_INFLUENCE_BOX or _OBB: world space (before the turn); min < max on every axis */
     float box_max[3];
     float sphere_center[3]; /* with LC_INFLUENCE_SPHERE: world space */
     float sphere_radius;    /*   > 0 */
@@ -606,6 +611,10 @@ typedef struct lc_influence {
      * a closed space, and its share of that leftover goes back to the probes
      * instead, so no sky leaks into the room. */
     int interior;
+    /* With LC_INFLUENCE_OBB: the box's rotation about the probe's capture
+     * point, a quaternion (x, y, z, w) of any non-zero length; all zero is
+     * the identity. Other shapes ignore it, but it must be finite. */
+    float orientation[4];
 } lc_influence;
 
 /* A probe: a cubemap, where it was captured, and what it shows. */
@@ -622,8 +631,9 @@ typedef struct lc_probe_desc {
      * finite. */
     float orientation[4];
     /* Where the probe applies when draws blend probes; zero = nowhere (it is
-     * read only by draws that name it as their environment). Only an
-     * LC_PROXY_BOX probe may have one (for now). */
+     * read only by draws that name it as their environment). A probe of any
+     * local proxy (box, oriented box, sphere) may have one, of any shape; an
+     * LC_PROXY_INFINITE probe may not (it is a blend's fallback instead). */
     lc_influence influence;
     /* With LC_PROXY_SPHERE: the sphere's centre (world space) and radius
      * (world units, > 0; the capture point must be no farther than this from
@@ -883,10 +893,12 @@ typedef enum lc_blending {
      * the first time a context's draw drops any). A draw that touches no
      * influence reads the fallback alone; one that lies where a single
      * probe has full weight reads that probe alone, with no blending code.
-     * Blended probes are corrected per fragment (material.correction then
-     * applies only to a probe read alone), and read at the LOD of
-     * material.roughness; host geometry needs blend_probes (it has no
-     * bounds). */
+     * Blended probes are corrected per fragment, each against its own proxy:
+     * boxes, oriented boxes and spheres mix in one draw (one whose probes
+     * are all LC_PROXY_BOX with no LC_INFLUENCE_OBB compiles no turn and no
+     * sphere lookup). material.correction then applies only to a probe read
+     * alone; blended probes are read at the LOD of material.roughness. Host
+     * geometry needs blend_probes (it has no bounds). */
     LC_BLENDING_INFLUENCES,
     LC_BLENDING_COUNT,
     LC_BLENDING_FORCE_32BIT = 0x7FFFFFFF

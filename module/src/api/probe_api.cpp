@@ -18,7 +18,8 @@ std::string read_influence(const lc_probe_desc& d, Influence* out) {
     const lc_influence& in = d.influence;
     if (unsigned(in.shape) >= LC_INFLUENCE_COUNT) return "influence.shape is unknown";
     // Every value finite, whatever the shape, as for the proxy's fields.
-    if (!finite3(in.box_min) || !finite3(in.box_max) || !finite3(in.sphere_center) || !std::isfinite(in.sphere_radius))
+    if (!finite3(in.box_min) || !finite3(in.box_max) || !finite3(in.sphere_center) ||
+        !std::isfinite(in.sphere_radius) || !finite(in.orientation, 4))
         return "influence holds NaN or inf";
     for (float b : in.blend_distance)
         if (!(b >= 0.0f) || !std::isfinite(b)) return "influence.blend_distance is negative, NaN or inf";
@@ -31,12 +32,17 @@ std::string read_influence(const lc_probe_desc& d, Influence* out) {
     for (int face = 0; face < 6; ++face) r.blend_distance[face] = in.blend_distance[face];
     r.priority = in.priority;
     r.interior = in.interior != 0;
+    if (r.shape == LC_INFLUENCE_OBB) {
+        r.orientation = obb_orientation(in.orientation);
+        r.pivot = glm::dvec3(d.position[0], d.position[1], d.position[2]);
+    }
     if (r.shape == LC_INFLUENCE_NONE) {
         *out = Influence{};
         return {};
     }
-    if (d.proxy != LC_PROXY_BOX) return "an influence needs an LC_PROXY_BOX probe (other proxies cannot blend yet)";
-    if (r.shape == LC_INFLUENCE_BOX) {
+    if (d.proxy == LC_PROXY_INFINITE)
+        return "an LC_PROXY_INFINITE probe cannot have an influence (a blend's fallback is one instead)";
+    if (r.is_box()) {
         const glm::dvec3 extent = r.box_max - r.box_min;
         for (int axis = 0; axis < 3; ++axis) {
             if (!(extent[axis] > 0.0)) return "influence.box_min is not below influence.box_max on every axis";

@@ -5,8 +5,9 @@
 //
 // Everything is in the draw's blend space (world minus an origin, divided by
 // a scale, both chosen per draw so values stay of order 1), and each
-// influence in its own frame: its centre at the origin, divided by its
-// largest half-extent (a box) or its radius (a sphere).
+// influence in its own frame: its centre at the origin, along its own axes
+// (an oriented box's), divided by its largest half-extent (a box) or its
+// radius (a sphere).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -14,8 +15,11 @@
 namespace lc::detail {
 
 struct InfluenceFrame {
-    glm::dvec3 offset{0.0};  // influence point = blend point * scale + offset
+    // influence point = rotation (blend point * scale) + offset; the rotation
+    // turns world axes into an oriented box's (the identity otherwise).
+    glm::dvec3 offset{0.0};
     double scale = 1.0;
+    glm::dmat3 rotation{1.0};
     glm::dvec3 half_extent{1.0};  // a box: its faces at +-half_extent; a sphere: radius 1
     bool sphere = false;
     // 1 / blend distance of the -x, -y, -z faces and of the +x, +y, +z faces
@@ -47,7 +51,7 @@ constexpr double kInteriorFloor = 2.0 * kNothingTaken;
 
 // The weight of one influence at a blend-space point, before priorities.
 inline double influence_weight(const InfluenceFrame& f, glm::dvec3 x) {
-    const glm::dvec3 u = x * f.scale + f.offset;
+    const glm::dvec3 u = f.rotation * (x * f.scale) + f.offset;
     double t;  // how far inside, in blend distances; the nearest face decides
     if (f.sphere) {
         t = (1.0 - glm::length(u)) * f.inv_blend_low.x;

@@ -160,10 +160,13 @@ LcBlendBlock blend_block(const ResolvedDraw& d, const DrawSpaces& s) {
         const ProbeSpace space = shape.space(probe);
         BlendSlotStd140& slot = b.slot[k];
         shape.set_block(space, &slot.proxy);
-        // probe point = (world - capture) / extent, world = blend * scale + origin.
-        copy3(slot.probe_offset, (s.blend.origin - space.capture) / space.largest_half_extent);
+        // probe point = turn^T (world - capture) / extent, world = blend * scale + origin:
+        // turn^T (blend * probe_scale) + the origin's probe point (the turn, the proxy's probe_to_world).
+        copy3(slot.probe_offset, space.to_probe(s.blend.origin));
         slot.probe_scale = float(s.blend.scale / space.largest_half_extent);
         const InfluenceFrame f = influence_frame(probe.influence, s.blend);
+        for (int column = 0; column < 3; ++column) copy3(slot.influence_rotation[column], f.rotation[column]);
+        slot.sphere_proxy = probe.proxy == LC_PROXY_SPHERE ? 1.0f : 0.0f;
         copy3(slot.influence_offset, f.offset);
         slot.influence_scale = float(f.scale);
         copy3(slot.half_extent, f.half_extent);
@@ -265,8 +268,14 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
         });
     }
     WorldSphere bounds;
-    if (r.mesh) bounds = r.mesh->world_bounds(model_matrix(r));
-    const BlendSelection selection = select_blend_probes(candidates, r.mesh ? &bounds : nullptr);
+    glm::dvec3 corners[8];
+    if (r.mesh) {
+        const glm::dmat4 model = model_matrix(r);
+        bounds = r.mesh->world_bounds(model);
+        r.mesh->world_box_corners(model, corners);
+    }
+    const BlendSelection selection =
+        r.mesh ? select_blend_probes(candidates, &bounds, corners) : select_blend_probes(candidates, nullptr);
     if (!selection.dropped.empty() && !quiet && !ctx->warned_dropped_blend_probes) {
         ctx->warned_dropped_blend_probes = true;
         std::string names;
@@ -374,7 +383,11 @@ VariantKey variant_key(const ResolvedDraw& d) {
     if (d.blend_count) {
         constexpr VariantKey kCountBits[LC_MAX_BLENDED_PROBES] = {0, kVariantBlendTwo, kVariantBlendThree,
                                                                   kVariantBlendFour};
-        return key | kVariantBlend | kCountBits[d.blend_count - 1];  // each probe corrected per fragment
+        key |= kVariantBlend | kCountBits[d.blend_count - 1];  // each probe corrected per fragment
+        for (int k = 0; k < d.blend_count; ++k)
+            if (d.blend_probes[k]->proxy != LC_PROXY_BOX || d.blend_probes[k]->influence.shape == LC_INFLUENCE_OBB)
+                key |= kVariantBlendShapes;
+        return key;
     }
     if (const VariantKey proxy_bit = proxy_shape(d.probe->proxy).variant_bit) {
         key |= proxy_bit;

@@ -4,6 +4,8 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "render/proxy_shapes.h"
+
 namespace lc::detail {
 namespace {
 
@@ -31,9 +33,11 @@ double volume(const Influence& in) {
 
 bool influence_touches(const Influence& in, const WorldSphere& s) {
     if (in.shape == LC_INFLUENCE_SPHERE) return glm::length(s.centre - in.sphere_center) <= s.radius + in.sphere_radius;
-    if (in.shape != LC_INFLUENCE_BOX) return false;
-    const glm::dvec3 nearest = glm::clamp(s.centre, in.box_min, in.box_max);
-    return glm::length(s.centre - nearest) <= s.radius;
+    if (!in.is_box()) return false;
+    // In the box's own frame the sphere is the same sphere about a turned centre.
+    const glm::dvec3 centre = in.box_frame(s.centre);
+    const glm::dvec3 nearest = glm::clamp(centre, in.box_min, in.box_max);
+    return glm::length(centre - nearest) <= s.radius;
 }
 
 bool influence_covers(const Influence& in, const WorldSphere& s) {
@@ -41,14 +45,32 @@ bool influence_covers(const Influence& in, const WorldSphere& s) {
         const double full = in.interior ? in.sphere_radius : in.sphere_radius - in.blend_distance[0];
         return glm::length(s.centre - in.sphere_center) + s.radius <= full;
     }
-    if (in.shape != LC_INFLUENCE_BOX) return false;
-    if (in.interior) return sphere_in_box(s, in.box_min, in.box_max);
+    if (!in.is_box()) return false;
+    const WorldSphere turned{in.box_frame(s.centre), s.radius};
+    if (in.interior) return sphere_in_box(turned, in.box_min, in.box_max);
     glm::dvec3 lo, hi;
     full_weight_box(in, &lo, &hi);
-    return sphere_in_box(s, lo, hi);
+    return sphere_in_box(turned, lo, hi);
 }
 
-BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds) {
+bool influence_covers(const Influence& in, const glm::dvec3* points, int count) {
+    for (int k = 0; k < count; ++k) {
+        if (in.shape == LC_INFLUENCE_SPHERE) {
+            const double full = in.interior ? in.sphere_radius : in.sphere_radius - in.blend_distance[0];
+            if (glm::length(points[k] - in.sphere_center) > full) return false;
+            continue;
+        }
+        if (!in.is_box()) return false;
+        glm::dvec3 lo = in.box_min, hi = in.box_max;
+        if (!in.interior) full_weight_box(in, &lo, &hi);
+        const glm::dvec3 p = in.box_frame(points[k]);
+        if (glm::any(glm::lessThan(p, lo)) || glm::any(glm::greaterThan(p, hi))) return false;
+    }
+    return true;
+}
+
+BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds,
+                                   const glm::dvec3* corners) {
     BlendSelection r;
     for (const Probe* p : candidates)
         if (p->influence.shape != LC_INFLUENCE_NONE && (!bounds || influence_touches(p->influence, *bounds)))
@@ -61,21 +83,22 @@ BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, 
         r.dropped.assign(r.probes.begin() + LC_MAX_BLENDED_PROBES, r.probes.end());
         r.probes.resize(LC_MAX_BLENDED_PROBES);
     }
-    r.single = bounds && r.probes.size() == 1 && influence_covers(r.probes[0]->influence, *bounds);
+    r.single = bounds && r.probes.size() == 1 &&
+               (influence_covers(r.probes[0]->influence, *bounds) ||
+                (corners && influence_covers(r.probes[0]->influence, corners, 8)));
     return r;
 }
 
 BlendSpace blend_space(const Probe* const* probes, int count) {
-    // The first probe's capture point, and the largest half-extent of any
-    // probe's box: probe and influence points are then of order 1.
+    // The first probe's capture point, and the largest probe-space unit of
+    // any probe (a box's half-extent, a sphere's radius): probe and
+    // influence points are then of order 1.
     BlendSpace s;
     if (count == 0) return s;
     s.origin = probes[0]->position;
     double largest = 0.0;
-    for (int k = 0; k < count; ++k) {
-        const glm::dvec3 h = 0.5 * (probes[k]->box_max - probes[k]->box_min);
-        largest = std::max(largest, std::max(h.x, std::max(h.y, h.z)));
-    }
+    for (int k = 0; k < count; ++k)
+        largest = std::max(largest, proxy_shape(probes[k]->proxy).space(*probes[k]).largest_half_extent);
     s.scale = largest > 0.0 ? largest : 1.0;
     return s;
 }
@@ -102,14 +125,17 @@ InfluenceFrame influence_frame(const Influence& in, const BlendSpace& space) {
             if (in.blend_distance[2 * axis] == 0.0) lo[axis] -= pad * largest;
             if (in.blend_distance[2 * axis + 1] == 0.0) hi[axis] += pad * largest;
         }
-        centre = 0.5 * (lo + hi);
+        centre = 0.5 * (lo + hi);  // in the box's own frame
         const glm::dvec3 h = 0.5 * (hi - lo);
         unit = std::max(h.x, std::max(h.y, h.z));
         half_extent = h / unit;
     }
-    // influence point = (world - centre) / unit, world = blend * scale + origin.
+    // influence point = (box_frame(world) - centre) / unit, where box_frame(w)
+    // = pivot + R (w - pivot) (w itself but for an oriented box) and world =
+    // blend * scale + origin: R (blend * scale / unit) + (box_frame(origin) - centre) / unit.
+    f.rotation = in.world_to_box();
     f.scale = space.scale / unit;
-    f.offset = (space.origin - centre) / unit;
+    f.offset = (in.box_frame(space.origin) - centre) / unit;
     f.half_extent = half_extent;
     auto inverse = [&](double blend) { return blend > 0.0 ? std::min(unit / blend, kHardEdge) : kHardEdge; };
     for (int axis = 0; axis < 3; ++axis) {

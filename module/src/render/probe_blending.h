@@ -23,6 +23,9 @@ bool influence_touches(const Influence& influence, const WorldSphere& bounds);
 // priorities): inside the volume shrunk by its blend distances, or, for an
 // interior probe, inside the volume (its leftover goes back to it).
 bool influence_covers(const Influence& influence, const WorldSphere& bounds);
+// The same for the convex hull of `count` points (a mesh's box corners):
+// that region is convex, so holding every point is holding the hull.
+bool influence_covers(const Influence& influence, const glm::dvec3* points, int count);
 
 // The probes a draw blends, in blend order (priority, highest first; then
 // the smaller volume; then the order given).
@@ -35,8 +38,11 @@ struct BlendSelection {
 };
 
 // From `candidates` (every probe with an influence; or the draw's explicit
-// list, `bounds` null for host geometry), those the draw reads.
-BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds);
+// list, `bounds` null for host geometry), those the draw reads. `corners`
+// (8, or null): the mesh's world box corners, a second, tighter way to find
+// that one probe covers the draw (a floor's sphere pokes through the floor).
+BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds,
+                                   const glm::dvec3* corners = nullptr);
 
 // The blend space of a draw (world minus `origin`, divided by `scale`),
 // chosen from its probes so that every value the fragment sees is of order 1.

@@ -41,16 +41,22 @@ void copy3(float* out, glm::dvec3 v) {
     out[1] = float(v.y);
     out[2] = float(v.z);
 }
+// The rotation back to world orientation, which every local shape's block
+// holds (the identity but for the oriented box): a blend of several shapes
+// turns every slot by it (lc_blend.glsl), whatever the slot's shape.
+void set_probe_to_world(const ProbeSpace& s, ProxyStd140* block) {
+    for (int column = 0; column < 3; ++column) copy3(block->probe_to_world[column], s.probe_to_world[column]);
+}
+
 // The box's and the oriented box's block: the box in probe space and the
-// rotation back to world orientation (the identity for the box, which does
-// not read it).
+// rotation back to world orientation.
 void set_box_block(const ProbeSpace& s, ProxyStd140* block) {
     *block = ProxyStd140{};
     copy3(block->box_min, s.box_min);
     copy3(block->box_max, s.box_max);
     copy3(block->clamp_min, s.clamp_min);
     copy3(block->clamp_max, s.clamp_max);
-    for (int column = 0; column < 3; ++column) copy3(block->probe_to_world[column], s.probe_to_world[column]);
+    set_probe_to_world(s, block);
 }
 
 // LC_PROXY_OBB: the box's fields turned by the probe's orientation about the
@@ -88,6 +94,7 @@ void set_sphere_block(const ProbeSpace& s, ProxyStd140* block) {
     *block = ProxyStd140{};
     copy3(block->sphere_center, s.sphere_center);
     block->sphere_clamp_radius = float(s.sphere_clamp_radius);
+    set_probe_to_world(s, block);
 }
 
 }  // namespace

@@ -139,6 +139,14 @@ WorldSphere Mesh::world_bounds(const glm::dmat4& model) const {
     return {glm::dvec3(model * glm::dvec4(glm::dvec3(bound_centre), 1.0)), double(bound_radius) * stretch};
 }
 
+void Mesh::world_box_corners(const glm::dmat4& model, glm::dvec3 corners[8]) const {
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec3 local(k & 1 ? box_max.x : box_min.x, k & 2 ? box_max.y : box_min.y,
+                               k & 4 ? box_max.z : box_min.z);
+        corners[k] = glm::dvec3(model * glm::dvec4(local, 1.0));
+    }
+}
+
 void Mesh::destroy_gl(const GlApi& gl) {
     if (vertex_array) gl.DeleteVertexArrays(1, &vertex_array);
     if (vertex_buffer) gl.DeleteBuffers(1, &vertex_buffer);
@@ -161,6 +169,8 @@ void Mesh::compute_bounds() {
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }
+    box_min = lo;
+    box_max = hi;
     bound_centre = 0.5f * (lo + hi);
     bound_radius = 0.0f;
     for (size_t i = 0; i < vertex_count; ++i) {

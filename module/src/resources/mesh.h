@@ -71,6 +71,8 @@ struct Mesh {
     // A sphere around every (re-centred) vertex (shadow-map frustums are fitted to it).
     glm::vec3 bound_centre{0.0f};
     float bound_radius = 0.0f;
+    // The (re-centred) vertices' bounding box: flat for a floor, where the sphere is not.
+    glm::vec3 box_min{0.0f}, box_max{0.0f};
 
     GLuint vertex_array = 0, vertex_buffer = 0, index_buffer = 0;
 
@@ -91,6 +93,10 @@ struct Mesh {
     // its radius grown by the model's largest scale, so it stays around
     // every vertex. What blending selects probes by and shadow maps fit to.
     WorldSphere world_bounds(const glm::dmat4& model) const;
+    // The bounding box's eight corners under `model`, world space: every
+    // vertex lies in their convex hull, so a convex volume holding all eight
+    // holds the whole mesh (blending's "one probe covers the draw").
+    void world_box_corners(const glm::dmat4& model, glm::dvec3 corners[8]) const;
     // Binds the vertex array and draws every triangle (the caller saves the VAO binding).
     void draw(const GlApi& gl) const;
     // Creates the GL objects from the CPU copy. Returns false on GL_OUT_OF_MEMORY.

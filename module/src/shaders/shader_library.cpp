@@ -54,6 +54,9 @@ const VariantFeature kVariantFeatures[] = {
                                                                                                    false, true,  0},
     {kVariantBlendFour,     "LC_BLEND_FOUR",     "x4",         kVariantBlend,       kVariantBlendTwo | kVariantBlendThree,
                                                                                                    false, true,  0},
+    // Only where some blended probe is not an axis-aligned box or some
+    // influence is turned: the turn per slot and the sphere lookup.
+    {kVariantBlendShapes,   "LC_BLEND_SHAPES",   "shapes",     kVariantBlend,       0,             false, true,  0},
 };
 // clang-format on
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));

@@ -46,6 +46,7 @@ enum VariantBit : VariantKey {
     kVariantBlendThree = 1u << 18,          // ... three
     kVariantBlendFour = 1u << 19,           // ... four
     kVariantDistanceRoughness = 1u << 20,   // the LOD per fragment from the proxy hit's distances
+    kVariantBlendShapes = 1u << 21,         // blended probes of any shape: oriented boxes, spheres, turned influences
 };
 
 // The proxy shapes' bits: a variant holds at most one, and "some local

@@ -58,18 +58,20 @@ const BlockMember kShadowMapMembers[] = {
     LC_BLOCK_MEMBER(LcShadowMapBlock, "LcShadowMap", texel),
 };
 
-#define LC_BLEND_SLOT_MEMBERS(k)                                            \
-    LC_PROXY_MEMBERS(LcBlendBlock, "LcBlend", slot[k].proxy),               \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].probe_offset),     \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].probe_scale),      \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].influence_offset), \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].influence_scale),  \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].half_extent),      \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].sphere),           \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].inv_blend_low),    \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].interior),         \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].inv_blend_high),   \
-        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].lod)
+#define LC_BLEND_SLOT_MEMBERS(k)                                              \
+    LC_PROXY_MEMBERS(LcBlendBlock, "LcBlend", slot[k].proxy),                 \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].probe_offset),       \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].probe_scale),        \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].influence_offset),   \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].influence_scale),    \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].half_extent),        \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].sphere),             \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].inv_blend_low),      \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].interior),           \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].inv_blend_high),     \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].lod),                \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].influence_rotation), \
+        LC_BLOCK_MEMBER(LcBlendBlock, "LcBlend", slot[k].sphere_proxy)
 const BlockMember kBlendMembers[] = {
     LC_BLEND_SLOT_MEMBERS(0),
     LC_BLEND_SLOT_MEMBERS(1),

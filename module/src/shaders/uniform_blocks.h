@@ -163,19 +163,26 @@ struct BlendSlotStd140 {
     float interior;           // 1: lc_influence.interior
     float inv_blend_high[3];  // ... of the +x, +y, +z faces
     float lod;                // the probe's LOD for the material's roughness
+    // LC_BLEND_SHAPES only (the plain blend reads neither): world axes into
+    // an oriented influence box's (mat3, columns padded; else the identity),
+    // and 1 where the probe's proxy is a sphere.
+    float influence_rotation[3][4];
+    float sphere_proxy;
+    float pad[3];
 };
 static_assert(offsetof(BlendSlotStd140, probe_offset) == 128 && offsetof(BlendSlotStd140, probe_scale) == 140 &&
               offsetof(BlendSlotStd140, influence_offset) == 144 && offsetof(BlendSlotStd140, half_extent) == 160 &&
-              offsetof(BlendSlotStd140, inv_blend_low) == 176 && offsetof(BlendSlotStd140, inv_blend_high) == 192);
-static_assert(sizeof(BlendSlotStd140) == 208);
+              offsetof(BlendSlotStd140, inv_blend_low) == 176 && offsetof(BlendSlotStd140, inv_blend_high) == 192 &&
+              offsetof(BlendSlotStd140, influence_rotation) == 208 && offsetof(BlendSlotStd140, sphere_proxy) == 256);
+static_assert(sizeof(BlendSlotStd140) == 272);
 
 struct LcBlendBlock {
     BlendSlotStd140 slot[LC_MAX_BLENDED_PROBES];  // in blend order; the variant reads the first LC_BLEND_COUNT
     float fallback;  // 1: u_environment is the fallback; 0: none, the base colour takes the leftover
     float pad[3];
 };
-static_assert(offsetof(LcBlendBlock, fallback) == 832);
-static_assert(sizeof(LcBlendBlock) == 848);
+static_assert(offsetof(LcBlendBlock, fallback) == 1088);
+static_assert(sizeof(LcBlendBlock) == 1104);
 
 // What the uniform block test compares with the driver: each block's GLSL
 // name, binding, size and members ("LcEnvironment.proxy.box_min" -> offset).
@@ -194,7 +201,7 @@ struct UniformBlockInfo {
 extern const UniformBlockInfo kUniformBlocks[kBlockCount];  // indexed by binding
 
 // The largest block, for the copy of each block's last upload.
-constexpr size_t kMaxBlockSize = 848;  // LcBlendBlock
+constexpr size_t kMaxBlockSize = 1104;  // LcBlendBlock
 
 // The GL buffers behind the blocks, owned by the context (through its
 // program cache) and made on first use: per block, a ring of kRing buffers
