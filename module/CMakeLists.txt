@@ -1,5 +1,6 @@
 # The module: C++17 behind the C99 header, GLES3 entry points through the
 # host's loader, so it links no GL, EGL or platform library.
+include(GNUInstallDirs)
 file(GLOB LC_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders_gles/*.glsl
      ${PROJECT_SOURCE_DIR}/shaders_gles/*.vert ${PROJECT_SOURCE_DIR}/shaders_gles/*.frag)
 set(LC_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
@@ -33,6 +34,7 @@ if(LC_WITH_ASTCENC)
     target_compile_definitions(lc_astcenc INTERFACE ASTCENC_DYNAMIC_LIBRARY)
   endif()
   set(LC_ASTC_ENCODER_SOURCE src/image/astc_encoder.cpp)
+  set(LC_ASTCENC_INSTALLED_LINK ${LC_ASTCENC_LIBRARY})  # by path in the exported static target
 else()
   set(LC_ASTC_ENCODER_SOURCE src/image/astc_encoder_none.cpp)
 endif()
@@ -59,24 +61,39 @@ target_include_directories(localcube_objects
 target_compile_definitions(localcube_objects PRIVATE LC_BUILDING_MODULE GL_GLES_PROTOTYPES=0)
 target_link_libraries(localcube_objects PRIVATE lc_astcenc)
 target_compile_options(localcube_objects PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Wshadow)
+target_compile_features(localcube_objects PRIVATE cxx_std_17)
 set_target_properties(localcube_objects PROPERTIES
-  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(localcube_static STATIC $<TARGET_OBJECTS:localcube_objects>)
 add_library(localcube SHARED $<TARGET_OBJECTS:localcube_objects>)
+# The names a host uses, the same through add_subdirectory and find_package.
+add_library(localcube::localcube ALIAS localcube)
+add_library(localcube::localcube_static ALIAS localcube_static)
 foreach(lib localcube_static localcube)
-  target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endforeach()
-target_link_libraries(localcube_static PUBLIC lc_astcenc)
+# liblocalcube.a beside liblocalcube.so, as C libraries are installed.
+set_target_properties(localcube_static PROPERTIES OUTPUT_NAME localcube)
+# The static library's objects need astcenc (when on) and the C++ runtime at
+# the host's link; the exported target names both, so a C-only host links it.
+target_link_libraries(localcube_static PRIVATE $<BUILD_INTERFACE:lc_astcenc>
+                      INTERFACE $<INSTALL_INTERFACE:${LC_ASTCENC_INSTALLED_LINK}> ${LC_CXX_RUNTIME_LIBRARIES})
 target_link_libraries(localcube PRIVATE lc_astcenc)
 set_target_properties(localcube PROPERTIES VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)
 target_link_options(localcube PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/localcube.map)
+# A parent builds only the library it links (unless it installs ours).
+if(NOT PROJECT_IS_TOP_LEVEL AND NOT LC_INSTALL)
+  set_target_properties(localcube_objects localcube_static localcube PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
-# Private headers for the module's own tests (pools, variants, the mirror).
+# Private headers for the module's own tests (pools, variants, the mirror);
+# the KTX test decodes ASTC with astcenc itself.
 add_library(localcube_internal INTERFACE)
 target_include_directories(localcube_internal INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/src ${LC_GLES3_INCLUDE_DIR} ${LC_GLM_INCLUDE_DIR})
 target_compile_definitions(localcube_internal INTERFACE GL_GLES_PROTOTYPES=0)
-target_link_libraries(localcube_internal INTERFACE localcube_static)
+target_link_libraries(localcube_internal INTERFACE localcube_static lc_astcenc)
