@@ -3,7 +3,8 @@
 #   scripts/quickstart.sh demo   install what is missing, build, run the main job
 #                                (the chess room, offscreen, into out/chess_room/)
 #   scripts/quickstart.sh test   install what is missing, check the format,
-#                                build with -Werror, run every test, then a
+#                                build with -Werror, run every test, build and
+#                                run tests/consumer three ways, then a
 #                                clang build of the core, one under ASan + UBSan,
 #                                the module alone, and the KTX fuzzer
 # Packages already installed are left alone, so running it again costs only
@@ -60,6 +61,9 @@ else
   # The main build treats every warning in the project's own code as an error.
   build build all -DLC_WERROR=ON
   ctest --test-dir build --output-on-failure -j "$jobs"
+  # The package as a C-only host takes it: installed + find_package,
+  # installed + pkg-config (and the README's snippet), add_subdirectory.
+  tests/consumer/run.sh build
   # The core again with clang, warnings as errors: the module, the platform
   # library, the C99 consumer, unit_tests and variant_tests (a minute or two
   # on 2 cores). Debug: the point is clang's diagnostics, not its optimiser.
