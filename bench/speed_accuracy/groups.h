@@ -36,6 +36,10 @@ struct TexturedRoom {
     // core and two (four at the 2 x 2 centre) in the bands, at the box's
     // accuracy (the weights add up to the same probe). Set by reflection().
     std::vector<lc_probe> blend_sets[LC_MAX_BLENDED_PROBES];
+    // The same cells with LC_INFLUENCE_OBB influences at no turn: the same
+    // weights and image, through the LC_BLEND_SHAPES variant, so its rows
+    // price the per-slot turn and shape choice alone.
+    std::vector<lc_probe> turned_blend_sets[LC_MAX_BLENDED_PROBES];
     // The room's cubemap as an LC_PROXY_SPHERE probe: the sphere through the
     // room's corners. Its lookups are wrong for a box room (the point is the
     // sphere code's cost, not its error here). Set by reflection().
@@ -110,8 +114,9 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene);
 // One frame of the room's two mirrors: `d` drawn with the floor, then the sphere, into `target`.
 std::function<void()> mirrors_frame(lc_context* ctx, const lc_draw_desc& d, const Target* target, lc_mesh floor,
                                     lc_mesh ball);
-// lc_draw_desc's blending of scene.blend_sets[count - 1] (no fallback).
-void blend_first(const TexturedRoom& scene, int count, lc_draw_desc* d);
+// lc_draw_desc's blending of scene.blend_sets[count - 1] (no fallback), or
+// `turned`, of turned_blend_sets[count - 1].
+void blend_first(const TexturedRoom& scene, int count, lc_draw_desc* d, bool turned = false);
 void scaling_draws(Bench& bench, ShadowScene& scene);
 void scaling_casters(Bench& bench, ShadowScene& scene);
 

@@ -63,8 +63,8 @@ void per_vertex_reflection(Bench& bench, const TexturedRoom& scene) {
 // The room split into `nx` x `nz` cells along x and z, each the influence
 // of a copy of the room's box probe: overlapping their neighbours by
 // kOverlap, across which they blend.
-void create_blend_set(lc_context* ctx, lc_cubemap cubemap, int nx, int nz, TexturedRoom* scene,
-                      std::vector<lc_probe>* out) {
+void create_blend_set(lc_context* ctx, lc_cubemap cubemap, int nx, int nz, lc_influence_shape shape,
+                      TexturedRoom* scene, std::vector<lc_probe>* out) {
     constexpr float kOverlap = 1.0f;
     const glm::vec3 lo = scene->room.box_min, hi = scene->room.box_max;
     for (int i = 0; i < nx; ++i)
@@ -75,7 +75,7 @@ void create_blend_set(lc_context* ctx, lc_cubemap cubemap, int nx, int nz, Textu
             std::copy_n(&scene->room.capture.x, 3, d.position);
             std::copy_n(&lo.x, 3, d.box_min);
             std::copy_n(&hi.x, 3, d.box_max);
-            d.influence.shape = LC_INFLUENCE_BOX;
+            d.influence.shape = shape;
             d.influence.interior = 1;
             const int cell[3] = {i, 0, k}, cells[3] = {nx, 1, nz};
             for (int axis = 0; axis < 3; ++axis) {
@@ -95,8 +95,11 @@ void create_blend_set(lc_context* ctx, lc_cubemap cubemap, int nx, int nz, Textu
 }
 
 void create_blend_sets(lc_context* ctx, lc_cubemap cubemap, TexturedRoom* scene) {
-    for (int n = 1; n <= 3; ++n) create_blend_set(ctx, cubemap, n, 1, scene, &scene->blend_sets[n - 1]);
-    create_blend_set(ctx, cubemap, 2, 2, scene, &scene->blend_sets[3]);
+    for (lc_influence_shape shape : {LC_INFLUENCE_BOX, LC_INFLUENCE_OBB}) {
+        std::vector<lc_probe>* sets = shape == LC_INFLUENCE_BOX ? scene->blend_sets : scene->turned_blend_sets;
+        for (int n = 1; n <= 3; ++n) create_blend_set(ctx, cubemap, n, 1, shape, scene, &sets[n - 1]);
+        create_blend_set(ctx, cubemap, 2, 2, shape, scene, &sets[3]);
+    }
 }
 
 // Blending 1 to 4 probes (LC_BLENDING_INFLUENCES) in the main view: copies
@@ -106,18 +109,25 @@ void create_blend_sets(lc_context* ctx, lc_cubemap cubemap, TexturedRoom* scene)
 void blend_rows(lc_context* ctx, const TexturedRoom& scene, std::vector<Config>* group) {
     const Config box = (*group)[1];
     const lc_mesh floor_mesh = scene.floor_mesh, ball_mesh = scene.ball_mesh;
-    for (int count = 1; count <= LC_MAX_BLENDED_PROBES; ++count) {
+    for (int row = 0; row < LC_MAX_BLENDED_PROBES + 2; ++row) {
+        // Rows 0-3: 1 to 4 box cells; then 2 and 4 of the turned cells (LC_BLEND_SHAPES).
+        const bool turned = row >= LC_MAX_BLENDED_PROBES;
+        const int count = turned ? 2 * (row - LC_MAX_BLENDED_PROBES + 1) : row + 1;
         lc_draw_desc d = camera_draw(scene.reflection_camera);
         d.material.reflectivity = 1.0f;
-        blend_first(scene, count, &d);
+        blend_first(scene, count, &d, turned);
         Config c;
         c.effect = box.effect;
-        c.technique = "blend_" + std::to_string(count) + (count == 1 ? "probe" : "probes");
+        c.technique = "blend_" + std::to_string(count) + (count == 1 ? "probe" : "probes") + (turned ? "_shapes" : "");
         c.setting = "cube=" + std::to_string(kMainCubemap) +
                     (count == 4 ? " 2x2 cells" : " " + std::to_string(count) + " cells");
-        c.label = "blend " + std::to_string(count);
-        c.note =
-            "the room in cells overlapping by 1 m, a copy of its box probe each: the box's error, the blending's cost";
+        c.label = "blend " + std::to_string(count) + (turned ? " shapes" : "");
+        c.note = count == 1 ? "one cell, the whole room: the floor lies inside it, so the draw reads the probe alone "
+                              "(the plain box variant, no blending code)"
+                 : turned   ? "the cells' influences as LC_INFLUENCE_OBB at no turn: the same image through the "
+                              "LC_BLEND_SHAPES variant (per-slot turn and shape choice)"
+                            : "the room in cells overlapping by 1 m, a copy of its box probe each: the box's error, "
+                              "the blending's cost";
         c.target = box.target;
         c.truth = box.truth;
         c.baseline = 0;  // the infinite cubemap
@@ -219,10 +229,10 @@ std::function<void()> mirrors_frame(lc_context* ctx, const lc_draw_desc& desc, c
     };
 }
 
-void blend_first(const TexturedRoom& scene, int count, lc_draw_desc* d) {
+void blend_first(const TexturedRoom& scene, int count, lc_draw_desc* d, bool turned) {
     d->material.blending = LC_BLENDING_INFLUENCES;
     d->material.environment = lc_probe{0};  // interior probes: no fallback
-    const std::vector<lc_probe>& set = scene.blend_sets[count - 1];
+    const std::vector<lc_probe>& set = (turned ? scene.turned_blend_sets : scene.blend_sets)[count - 1];
     for (int k = 0; k < LC_MAX_BLENDED_PROBES; ++k)
         d->blend_probes[k] = k < int(set.size()) ? set[size_t(k)] : lc_probe{0};
 }

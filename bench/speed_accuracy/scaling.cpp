@@ -39,14 +39,18 @@ void scaling_resolution(Bench& bench, const TexturedRoom& scene) {
             group.push_back(c);
         }
         if (s != 1024) continue;
-        // Blending 1 to 4 probes at 1024^2 (the targets table's row is 4).
-        for (int count = 1; count <= LC_MAX_BLENDED_PROBES; ++count) {
+        // Blending 1 to 4 probes at 1024^2 (the targets table's row is 4),
+        // then 2 and 4 through LC_BLEND_SHAPES (blend_rows says what they are).
+        for (int row = 0; row < LC_MAX_BLENDED_PROBES + 2; ++row) {
+            const bool turned = row >= LC_MAX_BLENDED_PROBES;
+            const int count = turned ? 2 * (row - LC_MAX_BLENDED_PROBES + 1) : row + 1;
             lc_draw_desc d = camera_draw(scene.reflection_camera);
             d.material.reflectivity = 1.0f;
-            blend_first(scene, count, &d);
+            blend_first(scene, count, &d, turned);
             Config c;
             c.effect = "scaling_resolution";
-            c.technique = "blend_" + std::to_string(count) + (count == 1 ? "probe" : "probes");
+            c.technique =
+                "blend_" + std::to_string(count) + (count == 1 ? "probe" : "probes") + (turned ? "_shapes" : "");
             c.setting = "output=" + std::to_string(s) + " cube=" + std::to_string(kMainCubemap);
             c.baseline = infinite;
             d.mesh = floor_mesh;
