@@ -444,6 +444,31 @@ TEST_P(BlendTest, ADrawInsideOneInfluenceReadsThatProbeAloneWithNoBlendingCode) 
     EXPECT_EQ(alone.pixels, plain.pixels) << "read alone, the blending draw is the plain draw";
 }
 
+// Past LC_MAX_BLENDED_PROBES, the lowest in blend order are left out with
+// one warning per context that names them, and the draw still succeeds.
+TEST_P(BlendTest, PastFourProbesTheLowestAreLeftOutWithOneWarningNamingThem) {
+    const char* const labels[3] = {"extra 1", "extra 2", "extra 3"};
+    for (int k = 0; k < 3; ++k) {  // three more over wing A, priorities below the fixture's wings (0)
+        lc_probe_desc d = box_probe(cubemap_a_, kCaptureA, kWingAMin, kWingAMax, labels[k]);
+        d.influence.shape = LC_INFLUENCE_BOX;
+        std::copy_n(&kWingAMin.x, 3, d.influence.box_min);
+        std::copy_n(&kWingAMax.x, 3, d.influence.box_max);
+        d.influence.priority = -1 - k;
+        lc_probe p{0};
+        ASSERT_EQ(lc_probe_create(ctx_, &d, &p), LC_OK) << log_.errors();
+    }
+    log_.clear();
+    draw(kDoorwayView, true);  // each draw asserts LC_OK
+    draw(kDoorwayView, true);
+    std::vector<std::string> warnings;
+    for (const auto& [level, line] : log_.lines)
+        if (level == LC_LOG_WARNING) warnings.push_back(line);
+    ASSERT_EQ(warnings.size(), 1u) << "one warning per context";
+    EXPECT_NE(warnings[0].find("'extra 3'"), std::string::npos) << warnings[0];
+    EXPECT_EQ(warnings[0].find("'extra 2'"), std::string::npos) << "the fourth probe is kept: " << warnings[0];
+    EXPECT_EQ(log_.errors(), "");
+}
+
 // The shader's weights against their C++ mirror (math/blend_weights.h):
 // three probes whose cubemaps are pure red, green and blue, no fallback, so
 // a mirror floor's colour is 255 times the weights. Two boxes overlapping
@@ -513,11 +538,11 @@ void BlendTest::expect_weights_equal_mirror(bool shapes) {
     std::vector<const lc::detail::Probe*> registered;
     for (const lc_probe& p : probes) registered.push_back(ctx_->probes.get(p.id));
     const lc::detail::BlendSelection selection = lc::detail::select_blend_probes(registered, nullptr);
-    ASSERT_EQ(selection.probes.size(), 3u);
-    const lc::detail::BlendSpace space = lc::detail::blend_space(selection.probes.data(), int(selection.probes.size()));
+    ASSERT_EQ(selection.count, 3);
+    const lc::detail::BlendSpace space = lc::detail::blend_space(selection.probes, selection.count);
     std::vector<lc::detail::InfluenceFrame> frames;
-    for (const lc::detail::Probe* p : selection.probes)
-        frames.push_back(lc::detail::influence_frame(p->influence, space));
+    for (int k = 0; k < selection.count; ++k)
+        frames.push_back(lc::detail::influence_frame(selection.probes[k]->influence, space));
     const glm::mat4 inverse = glm::inverse(camera.view_projection());
     double largest = 0.0;
     size_t compared = 0, in_bands = 0;

@@ -47,12 +47,12 @@ TEST(ProbeBlending, TheBoundsFindTheInfluencesTheyTouchByPriorityThenSize) {
     const Probe far_away = box_probe({100, 100, 100}, {101, 101, 101}, 0.1);
     const WorldSphere bounds = ball({1, 1, 1}, 0.5);
     const BlendSelection s = select_blend_probes({&big, &small, &far_away, &urgent}, &bounds);
-    ASSERT_EQ(s.probes.size(), 3u) << "the far probe's influence is not touched";
+    ASSERT_EQ(s.count, 3) << "the far probe's influence is not touched";
     EXPECT_EQ(s.probes[0], &urgent) << "higher priority first";
     EXPECT_EQ(s.probes[1], &small) << "then the smaller volume";
     EXPECT_EQ(s.probes[2], &big);
     EXPECT_FALSE(s.single);
-    EXPECT_TRUE(s.dropped.empty());
+    EXPECT_EQ(s.dropped, 0);
 }
 
 TEST(ProbeBlending, ADrawWhereOneProbeHasFullWeightReadsItAlone) {
@@ -63,7 +63,7 @@ TEST(ProbeBlending, ADrawWhereOneProbeHasFullWeightReadsItAlone) {
     // Reaching into the blend band: the weight falls toward the fallback there.
     WorldSphere edge = ball({0.6, 1.5, 2}, 0.5);  // x in [0.1, 1.1]: into the band, not out of the box
     s = select_blend_probes({&room}, &edge);
-    ASSERT_EQ(s.probes.size(), 1u);
+    ASSERT_EQ(s.count, 1);
     EXPECT_FALSE(s.single) << "an exterior probe's band hands over to the fallback";
     // An interior probe keeps full weight up to its boundary.
     const Probe closed = box_probe({0, 0, 0}, {4, 3, 4}, 0.5, 0, true);
@@ -72,7 +72,7 @@ TEST(ProbeBlending, ADrawWhereOneProbeHasFullWeightReadsItAlone) {
     // Nothing touched: the fallback alone.
     WorldSphere outside = ball({20, 0, 0}, 1.0);
     s = select_blend_probes({&room}, &outside);
-    EXPECT_TRUE(s.probes.empty());
+    EXPECT_EQ(s.count, 0);
     EXPECT_FALSE(s.single);
 }
 
@@ -104,18 +104,27 @@ TEST(ProbeBlending, PastFourProbesTheLowestPrioritiesAreDropped) {
     for (const Probe& p : probes) candidates.push_back(&p);
     const WorldSphere bounds = ball({0, 0, 0}, 0.1);
     const BlendSelection s = select_blend_probes(candidates, &bounds);
-    ASSERT_EQ(s.probes.size(), size_t(LC_MAX_BLENDED_PROBES));
-    ASSERT_EQ(s.dropped.size(), 2u);
+    ASSERT_EQ(s.count, LC_MAX_BLENDED_PROBES);
+    ASSERT_EQ(s.dropped, 2);
     EXPECT_EQ(s.probes[0], &probes[5]);
-    EXPECT_EQ(s.dropped[0], &probes[1]);
-    EXPECT_EQ(s.dropped[1], &probes[0]);
+    EXPECT_FALSE(s.holds(&probes[1])) << "the lowest priorities are the ones left out";
+    EXPECT_FALSE(s.holds(&probes[0]));
+    // Offered in any order, the same four in the same blend order.
+    for (const std::vector<int>& order : {std::vector<int>{5, 4, 3, 2, 1, 0}, std::vector<int>{1, 4, 0, 5, 2, 3}}) {
+        std::vector<const Probe*> shuffled;
+        for (int k : order) shuffled.push_back(&probes[size_t(k)]);
+        const BlendSelection t = select_blend_probes(shuffled, &bounds);
+        ASSERT_EQ(t.count, LC_MAX_BLENDED_PROBES);
+        EXPECT_EQ(t.dropped, 2);
+        for (int k = 0; k < LC_MAX_BLENDED_PROBES; ++k) EXPECT_EQ(t.probes[k], &probes[size_t(5 - k)]);
+    }
 }
 
 TEST(ProbeBlending, HostGeometryWithoutBoundsBlendsItsListAsGiven) {
     const Probe a = box_probe({0, 0, 0}, {1, 1, 1}, 0.1);
     const Probe b = box_probe({5, 5, 5}, {6, 6, 6}, 0.1);
     const BlendSelection s = select_blend_probes({&a, &b}, nullptr);
-    EXPECT_EQ(s.probes.size(), 2u) << "no bounds: every listed probe";
+    EXPECT_EQ(s.count, 2) << "no bounds: every listed probe";
     EXPECT_FALSE(s.single) << "no bounds: never known to have full weight";
 }
 

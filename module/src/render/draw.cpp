@@ -249,44 +249,52 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
     if (r.probe && r.probe->proxy != LC_PROXY_INFINITE)
         return fail(LC_ERROR_INVALID_ARGUMENT,
                     "material.environment, the fallback of a blending draw, is not an LC_PROXY_INFINITE probe");
-    std::vector<const Probe*> candidates;
+    const Probe* listed[LC_MAX_BLENDED_PROBES];
+    int listed_count = 0;
     for (int k = 0; k < LC_MAX_BLENDED_PROBES; ++k) {
         if (!d.blend_probes[k].id) continue;
         const Probe* p = find(ctx, ctx->probes, d.blend_probes[k].id, quiet, "lc_draw (blend_probes)", "probe");
         if (!p) return LC_ERROR_INVALID_HANDLE;
         if (p->influence.shape == LC_INFLUENCE_NONE)
             return fail(LC_ERROR_INVALID_ARGUMENT, "a probe of blend_probes has no influence");
-        for (const Probe* earlier : candidates)
-            if (earlier == p) return fail(LC_ERROR_INVALID_ARGUMENT, "blend_probes names a probe twice");
-        candidates.push_back(p);
+        if (std::find(listed, listed + listed_count, p) != listed + listed_count)
+            return fail(LC_ERROR_INVALID_ARGUMENT, "blend_probes names a probe twice");
+        listed[listed_count++] = p;
     }
-    const bool listed = !candidates.empty();
-    if (!listed) {
-        if (!r.mesh) return fail(LC_ERROR_INVALID_ARGUMENT, "blending host_geometry needs blend_probes (no bounds)");
-        ctx->probes.for_each([&](const Probe& p) {
-            if (p.influence.shape != LC_INFLUENCE_NONE) candidates.push_back(&p);
-        });
-    }
-    WorldSphere bounds;
+    if (!listed_count && !r.mesh)
+        return fail(LC_ERROR_INVALID_ARGUMENT, "blending host_geometry needs blend_probes (no bounds)");
+    // The candidates: the list, or every registered probe (those without an influence are passed over).
+    auto for_each_candidate = [&](auto&& visit) {
+        if (listed_count)
+            std::for_each(listed, listed + listed_count, visit);
+        else
+            ctx->probes.for_each([&](const Probe& p) { visit(&p); });
+    };
+    WorldSphere sphere;
     glm::dvec3 corners[8];
     if (r.mesh) {
         const glm::dmat4 model = model_matrix(r);
-        bounds = r.mesh->world_bounds(model);
+        sphere = r.mesh->world_bounds(model);
         r.mesh->world_box_corners(model, corners);
     }
-    const BlendSelection selection =
-        r.mesh ? select_blend_probes(candidates, &bounds, corners) : select_blend_probes(candidates, nullptr);
-    if (!selection.dropped.empty() && !quiet && !ctx->warned_dropped_blend_probes) {
+    const WorldSphere* bounds = r.mesh ? &sphere : nullptr;
+    BlendSelection selection;
+    for_each_candidate([&](const Probe* p) { offer_blend_probe(p, bounds, &selection); });
+    finish_blend_selection(bounds, r.mesh ? corners : nullptr, &selection);
+    if (selection.dropped && !quiet && !ctx->warned_dropped_blend_probes) {
         ctx->warned_dropped_blend_probes = true;
-        std::string names;
-        for (const Probe* p : selection.dropped) names += (names.empty() ? "'" : ", '") + p->label + "'";
+        std::string names;  // once per context: the only allocation on this path
+        for_each_candidate([&](const Probe* p) {
+            if (reaches_draw(*p, bounds) && !selection.holds(p))
+                names += (names.empty() ? "'" : ", '") + p->label + "'";
+        });
         ctx->log.warning(
             "lc_draw: more than %d probes reach the draw; left out (lowest priority): %s "
             "(logged once per context)",
             LC_MAX_BLENDED_PROBES, names.c_str());
     }
     lc_result error = LC_OK;
-    if (selection.single || selection.probes.empty()) {
+    if (selection.single || !selection.count) {
         // One probe with full weight wherever the draw is, or none: no blending.
         if (selection.single) {
             r.probe = selection.probes[0];
@@ -295,7 +303,7 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
         }
         return LC_OK;
     }
-    r.blend_count = int(selection.probes.size());
+    r.blend_count = selection.count;
     for (int k = 0; k < r.blend_count; ++k) {
         r.blend_probes[k] = selection.probes[k];
         if (!(r.blend_cubemaps[k] =

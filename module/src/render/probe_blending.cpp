@@ -69,24 +69,50 @@ bool influence_covers(const Influence& in, const glm::dvec3* points, int count) 
     return true;
 }
 
+namespace {
+
+// Blend order: higher priority first, then the smaller volume.
+bool blends_before(const Probe* a, const Probe* b) {
+    if (a->influence.priority != b->influence.priority) return a->influence.priority > b->influence.priority;
+    return volume(a->influence) < volume(b->influence);
+}
+
+}  // namespace
+
+bool reaches_draw(const Probe& p, const WorldSphere* bounds) {
+    return p.influence.shape != LC_INFLUENCE_NONE && (!bounds || influence_touches(p.influence, *bounds));
+}
+
+void offer_blend_probe(const Probe* p, const WorldSphere* bounds, BlendSelection* s) {
+    if (!reaches_draw(*p, bounds)) return;
+    // Its place: after every probe it does not blend before (so ties keep the order offered).
+    int at = s->count;
+    while (at > 0 && blends_before(p, s->probes[at - 1])) --at;
+    if (at == LC_MAX_BLENDED_PROBES) {
+        ++s->dropped;
+        return;
+    }
+    if (s->count == LC_MAX_BLENDED_PROBES) {
+        ++s->dropped;  // the last one makes room
+        --s->count;
+    }
+    std::copy_backward(s->probes + at, s->probes + s->count, s->probes + s->count + 1);
+    s->probes[at] = p;
+    ++s->count;
+}
+
+void finish_blend_selection(const WorldSphere* bounds, const glm::dvec3* corners, BlendSelection* s) {
+    s->single = bounds && s->count == 1 &&
+                (influence_covers(s->probes[0]->influence, *bounds) ||
+                 (corners && influence_covers(s->probes[0]->influence, corners, 8)));
+}
+
 BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds,
                                    const glm::dvec3* corners) {
-    BlendSelection r;
-    for (const Probe* p : candidates)
-        if (p->influence.shape != LC_INFLUENCE_NONE && (!bounds || influence_touches(p->influence, *bounds)))
-            r.probes.push_back(p);
-    std::stable_sort(r.probes.begin(), r.probes.end(), [](const Probe* a, const Probe* b) {
-        if (a->influence.priority != b->influence.priority) return a->influence.priority > b->influence.priority;
-        return volume(a->influence) < volume(b->influence);
-    });
-    if (r.probes.size() > LC_MAX_BLENDED_PROBES) {
-        r.dropped.assign(r.probes.begin() + LC_MAX_BLENDED_PROBES, r.probes.end());
-        r.probes.resize(LC_MAX_BLENDED_PROBES);
-    }
-    r.single = bounds && r.probes.size() == 1 &&
-               (influence_covers(r.probes[0]->influence, *bounds) ||
-                (corners && influence_covers(r.probes[0]->influence, corners, 8)));
-    return r;
+    BlendSelection s;
+    for (const Probe* p : candidates) offer_blend_probe(p, bounds, &s);
+    finish_blend_selection(bounds, corners, &s);
+    return s;
 }
 
 BlendSpace blend_space(const Probe* const* probes, int count) {

@@ -4,6 +4,7 @@
 // it directly.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -28,19 +29,34 @@ bool influence_covers(const Influence& influence, const WorldSphere& bounds);
 bool influence_covers(const Influence& influence, const glm::dvec3* points, int count);
 
 // The probes a draw blends, in blend order (priority, highest first; then
-// the smaller volume; then the order given).
+// the smaller volume; then the order offered). Fixed-size, so a draw
+// allocates nothing to find them.
 struct BlendSelection {
-    std::vector<const Probe*> probes;   // at most LC_MAX_BLENDED_PROBES
-    std::vector<const Probe*> dropped;  // touched, but past LC_MAX_BLENDED_PROBES
+    const Probe* probes[LC_MAX_BLENDED_PROBES] = {};
+    int count = 0;
+    int dropped = 0;  // touched, but past LC_MAX_BLENDED_PROBES in blend order
     // Exactly one probe, with full weight wherever the draw is: the draw
     // reads it alone, as an environment probe, and compiles no blending.
     bool single = false;
+
+    bool holds(const Probe* p) const { return std::find(probes, probes + count, p) != probes + count; }
 };
 
-// From `candidates` (every probe with an influence; or the draw's explicit
-// list, `bounds` null for host geometry), those the draw reads. `corners`
+// Whether a probe takes part in a draw of these bounds: it has an influence
+// and, where there are bounds (not for host geometry), they touch it.
+bool reaches_draw(const Probe& probe, const WorldSphere* bounds);
+
+// Candidates are offered one by one (every probe with an influence, or the
+// draw's explicit list); `bounds` is null for host geometry (no bounds:
+// every candidate is taken). A candidate whose influence the bounds do not
+// touch is passed over.
+void offer_blend_probe(const Probe* candidate, const WorldSphere* bounds, BlendSelection* selection);
+// After the last offer: whether the one probe covers the draw. `corners`
 // (8, or null): the mesh's world box corners, a second, tighter way to find
-// that one probe covers the draw (a floor's sphere pokes through the floor).
+// that (a floor's sphere pokes through the floor).
+void finish_blend_selection(const WorldSphere* bounds, const glm::dvec3* corners, BlendSelection* selection);
+
+// Both, over a list (the tests' way in).
 BlendSelection select_blend_probes(const std::vector<const Probe*>& candidates, const WorldSphere* bounds,
                                    const glm::dvec3* corners = nullptr);
 
