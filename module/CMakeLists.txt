@@ -49,11 +49,12 @@ add_library(localcube_objects OBJECT
   src/gl/gl_api.cpp src/gl/gl_state.cpp src/gl/gl_formats.cpp src/gl/gl_texture.cpp
   src/core/log.cpp src/core/context.cpp
   src/resources/mesh.cpp src/resources/texture.cpp src/resources/cubemap.cpp src/resources/light.cpp
-  src/shaders/shader_library.cpp src/shaders/program_cache.cpp src/shaders/uniform_blocks.cpp
+  src/shaders/shader_library.cpp src/shaders/program_cache.cpp src/shaders/program_blob.cpp src/shaders/uniform_blocks.cpp
   src/io/image_files.cpp src/io/png_faces.cpp src/io/ktx_files.cpp
   src/render/draw.cpp src/render/probe_blending.cpp src/render/proxy_shapes.cpp src/render/shadow_map.cpp src/render/bake.cpp
+  src/render/prepare.cpp
   src/api/context_api.cpp src/api/mesh_api.cpp src/api/texture_api.cpp src/api/cubemap_api.cpp
-  src/api/probe_api.cpp src/api/light_api.cpp src/api/draw_api.cpp
+  src/api/probe_api.cpp src/api/light_api.cpp src/api/draw_api.cpp src/api/prepare_api.cpp
   ${LC_EMBEDDED_SHADERS})
 target_include_directories(localcube_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

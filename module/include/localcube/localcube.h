@@ -1092,6 +1092,85 @@ LC_API lc_result lc_begin(lc_context* ctx);
 LC_API lc_result lc_end(lc_context* ctx);
 
 /* ------------------------------------------------------------------------ */
+/* Programs ahead of time: lc_prepare and the program-binary cache          */
+/* ------------------------------------------------------------------------ */
+
+/* The first lc_draw of each shader variant (a combination of the features a
+ * draw uses) compiles and links its program inside the call: tens to
+ * hundreds of milliseconds each on a software or mobile driver, a hitch in
+ * the first frame. These calls move that work to a time the host picks, and
+ * let the host keep the driver's compiled programs from one run to the next.
+ *
+ * lc_prepare builds now every program the draws draws[0..count-1] will
+ * need, so that drawing them compiles nothing. Each desc is checked, its
+ * objects looked up and its variant chosen exactly as lc_draw does for it
+ * (the same code), with one difference: a light's shadow map counts as
+ * rendered, as it will be when a frame renders it before its draws (a light
+ * with a shadow map also gets the shadow depth pass built). Nothing is
+ * drawn; programs already built are kept; count 0 does nothing (draws may
+ * then be NULL). Every desc is checked before anything is built: a bad one
+ * fails the call with lc_draw's error for it and one log line,
+ * "lc_prepare: draws[<index>]: " followed by the line lc_draw would log, and
+ * nothing is built. Errors: LC_ERROR_INVALID_ARGUMENT (ctx NULL; draws NULL
+ * with count > 0; a desc lc_draw rejects so), LC_ERROR_INVALID_HANDLE (a
+ * desc's), LC_ERROR_SHADER (a variant failed to build; its info log is
+ * logged), LC_ERROR_CONTEXT_LOST. GL state touched: program (restored, in a
+ * pass too). */
+LC_API lc_result lc_prepare(lc_context* ctx, const lc_draw_desc* draws, uint32_t count);
+
+/* The program-binary cache. Where the GL driver lists a program binary
+ * format (GL_NUM_PROGRAM_BINARY_FORMATS > 0; Mesa lists one only while its
+ * own shader cache is on), lc_program_cache_save writes every program the
+ * context has built into one blob of bytes that is the host's to store (a
+ * file, an Android app's files directory), and lc_program_cache_load gives
+ * them to a later context, which then draws them without compiling. The
+ * blob starts with a header (magic, layout version, LC_API_VERSION, a hash
+ * of the driver's vendor, renderer and version strings) and holds, per
+ * program, its variant key, the hash of the GLSL it was built from, its
+ * length and a checksum.
+ *
+ * lc_program_cache_save: with data NULL, sets *out_size to the bytes the
+ * blob needs and writes nothing; else writes the blob into data (capacity
+ * bytes) and sets *out_size to its size. The size stays right as long as no
+ * program is built between the two calls. A program the driver does not
+ * give out is left out (it is compiled again next time). Errors:
+ * LC_ERROR_INVALID_ARGUMENT (ctx or out_size NULL; capacity less than the
+ * blob: *out_size is the size it needs, nothing is written),
+ * LC_ERROR_UNSUPPORTED (the driver lists no binary format: *out_size is 0),
+ * LC_ERROR_CONTEXT_LOST. One log line with each error. GL state touched:
+ * none. */
+LC_API lc_result lc_program_cache_save(lc_context* ctx, void* data, size_t capacity, size_t* out_size);
+
+/* lc_program_cache_load: takes the programs of a blob lc_program_cache_save
+ * wrote; *out_loaded (if not NULL) is how many it took. The blob is checked
+ * whole before the driver sees any of it: one from another module version
+ * or driver, built from other shader sources (another variant set), cut
+ * short, with bytes after its end or with any byte corrupted is rejected
+ * with one warning line and nothing is taken; a program the driver itself
+ * refuses is skipped (one warning line for all of them). Either way the
+ * result is LC_OK and every program not taken is compiled when a draw
+ * needs it, as without a cache: a bad blob costs time, never a draw. Where
+ * the driver lists no binary format it takes nothing (one warning line).
+ * Programs already built are kept. Call it once the context is made,
+ * before lc_prepare and the first draws. Errors: LC_ERROR_INVALID_ARGUMENT
+ * (ctx or data NULL, size 0), LC_ERROR_CONTEXT_LOST. GL state touched:
+ * program (restored). */
+LC_API lc_result lc_program_cache_load(lc_context* ctx, const void* data, size_t size, uint32_t* out_loaded);
+
+/* What the context has built. Counts since lc_context_create; a context
+ * loss keeps the counts (lc_context_restored's rebuilds add to them). */
+typedef struct lc_context_stats {
+    uint32_t programs;         /* programs held now: shader variants and the shadow depth pass */
+    uint32_t programs_linked;  /* programs linked from compiled shaders (glLinkProgram calls) */
+    uint32_t programs_loaded;  /* programs taken from a blob (lc_program_cache_load) */
+    uint32_t shaders_compiled; /* shader stages compiled (glCompileShader calls); variants share stages */
+} lc_context_stats;
+
+/* Fills *out. Works on a lost context too. Errors: LC_ERROR_INVALID_ARGUMENT
+ * (ctx or out NULL). GL state touched: none. */
+LC_API lc_result lc_context_get_stats(const lc_context* ctx, lc_context_stats* out);
+
+/* ------------------------------------------------------------------------ */
 /* Baking: the generation stage                                             */
 /* ------------------------------------------------------------------------ */
 

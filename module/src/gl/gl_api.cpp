@@ -27,6 +27,9 @@ bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const ch
     }
 #include "gl/gl_functions.h"
 #undef LC_GL_FUNCTION
+    loaded.GetProgramBinary = reinterpret_cast<PFNGLGETPROGRAMBINARYPROC>(loader(user, "glGetProgramBinary"));
+    loaded.ProgramBinary = reinterpret_cast<PFNGLPROGRAMBINARYPROC>(loader(user, "glProgramBinary"));
+    loaded.ProgramParameteri = reinterpret_cast<PFNGLPROGRAMPARAMETERIPROC>(loader(user, "glProgramParameteri"));
 
     const char* version = reinterpret_cast<const char*>(loaded.GetString(GL_VERSION));
     if (!version) {
@@ -51,6 +54,13 @@ bool has_gl_extension(const GlApi& gl, const char* name) {
         if (e && std::strcmp(e, name) == 0) return true;
     }
     return false;
+}
+
+bool has_program_binaries(const GlApi& gl) {
+    if (!gl.GetProgramBinary || !gl.ProgramBinary || !gl.ProgramParameteri) return false;
+    GLint formats = 0;
+    gl.GetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &formats);
+    return formats > 0;
 }
 
 }  // namespace lc::detail

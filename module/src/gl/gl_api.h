@@ -15,6 +15,13 @@ struct GlApi {
 #include "gl/gl_functions.h"
 #undef LC_GL_FUNCTION
 
+    // Optional: program binaries (core in ES 3.0 and desktop 4.1, an extension
+    // before that); null where the loader has none. has_program_binaries()
+    // says whether they can be used.
+    PFNGLGETPROGRAMBINARYPROC GetProgramBinary = nullptr;
+    PFNGLPROGRAMBINARYPROC ProgramBinary = nullptr;
+    PFNGLPROGRAMPARAMETERIPROC ProgramParameteri = nullptr;
+
     bool is_gles = true;  // false on a desktop core profile (OSMesa, desktop hosts)
     int major = 0;
     int minor = 0;
@@ -27,5 +34,9 @@ bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const ch
 
 // Whether the current context lists the extension (glGetStringi).
 bool has_gl_extension(const GlApi& gl, const char* name);
+
+// Whether program binaries can be got and given back: the entry points are
+// there and the driver lists at least one format (GL_NUM_PROGRAM_BINARY_FORMATS).
+bool has_program_binaries(const GlApi& gl);
 
 }  // namespace lc::detail

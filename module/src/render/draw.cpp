@@ -351,7 +351,9 @@ lc_result resolve_objects(const lc_context* ctx, bool quiet, ResolvedDraw* out) 
                   probe_cubemap(ctx, *r.shadow_probe, quiet, "lc_draw (the shadow probe's cubemap)", &error)))
             return error;
     }
-    r.shadow_map = light && light->shadow_map_filled && !(d.shadows & LC_SHADOWS_NO_SHADOW_MAP);
+    r.shadow_map = light &&
+                   (light->shadow_map_filled || (r.options.shadow_map_as_rendered && light->shadow_map_size)) &&
+                   !(d.shadows & LC_SHADOWS_NO_SHADOW_MAP);
     return LC_OK;
 }
 
@@ -479,14 +481,21 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     return ctx->check_gl_errors("lc_draw") ? LC_OK : LC_ERROR_GL;
 }
 
-lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options) {
-    ResolvedDraw draw;
-    if (lc_result r = resolve(ctx, desc, options, &draw)) return r;
-    const VariantKey key = variant_key(draw);
-    if (!is_valid_variant(key)) {
-        ctx->log.error("lc_draw: no shader variant '%s'", variant_name(key).c_str());
+lc_result resolve_variant(const lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options,
+                          ResolvedDraw* out, VariantKey* key) {
+    if (lc_result r = resolve(ctx, desc, options, out)) return r;
+    *key = variant_key(*out);
+    if (!is_valid_variant(*key)) {
+        ctx->log.error("lc_draw: no shader variant '%s'", variant_name(*key).c_str());
         return LC_ERROR_INVALID_ARGUMENT;
     }
+    return LC_OK;
+}
+
+lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options) {
+    ResolvedDraw draw;
+    VariantKey key = 0;
+    if (lc_result r = resolve_variant(ctx, desc, options, &draw, &key)) return r;
     return apply(ctx, draw, key);
 }
 

@@ -20,6 +20,9 @@ struct Texture;
 struct DrawOptions {
     VariantKey extra_bits = 0;  // e.g. kVariantDebugOutput, added to the material's key
     int debug_output = 0;       // with kVariantDebugOutput: which value to write (see surface.frag)
+    // lc_prepare: a light's shadow map counts as rendered, as it will be by
+    // the time the frame draws (the host renders it first).
+    bool shadow_map_as_rendered = false;
 };
 
 // `desc` with every zero that stands for a default replaced by it: the one
@@ -58,10 +61,16 @@ lc_result resolve(const lc_context* ctx, const lc_draw_desc& desc, const DrawOpt
 // nothing else. No GL, no context.
 VariantKey variant_key(const ResolvedDraw& draw);
 
+// resolve, then variant_key into *key: a valid variant, or
+// LC_ERROR_INVALID_ARGUMENT after one log line. The one place a desc
+// becomes the variant it draws with (lc_draw, bakes, lc_prepare).
+lc_result resolve_variant(const lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options,
+                          ResolvedDraw* out, VariantKey* key);
+
 // Draws a resolved draw with the program of `key` (a valid variant).
 lc_result apply(lc_context* ctx, const ResolvedDraw& draw, VariantKey key);
 
-// resolve, variant_key, apply.
+// resolve_variant, apply.
 lc_result draw_surface(lc_context* ctx, const lc_draw_desc& desc, const DrawOptions& options);
 
 // The variant `desc` would draw with: its objects resolved as resolve does

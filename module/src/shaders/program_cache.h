@@ -7,6 +7,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "core/log.h"
 #include "gl/gl_api.h"
@@ -39,6 +40,17 @@ public:
 
     // Deletes every program and uniform buffer (the context must be current).
     void destroy(const GlApi& gl);
+    // The blob of every program built so far (lc_program_cache_save), for the
+    // driver of `driver_hash`; programs the driver will not give out are left
+    // out. Empty, with no GL call, if the driver lists no binary format.
+    std::vector<uint8_t> save_binaries(const GlApi& gl, uint64_t driver_hash) const;
+    // Takes the programs of a blob save_binaries wrote (lc_program_cache_load),
+    // each one a program no draw needs to build; a blob that is not whole, of
+    // this version and driver and these sources is rejected before the driver
+    // sees any of it. Logs one warning if the blob, or a program of it, is
+    // refused, else one info line; returns how many programs it took.
+    uint32_t load_binaries(const GlApi& gl, const Logger& log, uint64_t driver_hash, const void* data, size_t size);
+
     // Forgets every program and uniform buffer without GL calls (context lost).
     void forget() {
         programs_.clear();
@@ -56,6 +68,16 @@ public:
     // Distinct surface stages compiled (or failed) so far.
     size_t compiled_stage_count(ShaderStage stage) const;
 
+    // What was built since the context was made: lc_context_get_stats.
+    struct Counters {
+        uint32_t shaders_compiled = 0;  // glCompileShader calls
+        uint32_t programs_linked = 0;   // programs linked from compiled stages
+        uint32_t programs_loaded = 0;   // programs taken from a blob (glProgramBinary)
+    };
+    const Counters& counters() const { return counters_; }
+    // Programs held now: surface variants and the depth pass, however they were made.
+    uint32_t program_count() const;
+
 private:
     struct Entry {
         SurfaceProgram surface;
@@ -67,13 +89,28 @@ private:
         return uint64_t(stage_key(key, stage)) | (uint64_t(stage == ShaderStage::kFragment) << 32);
     }
 
+    // A linked (or loaded) surface program's fixed block points and sampler units.
+    static void bind_blocks_and_samplers(const GlApi& gl, GLuint program);
+    // Takes one checked blob entry's binary; false if the driver refuses it.
+    bool adopt_binary(const GlApi& gl, uint32_t kind, VariantKey key, GLenum format, const void* binary,
+                      GLsizei length);
+
     std::unordered_map<VariantKey, Entry> programs_;
+    Counters counters_;
     std::unordered_map<uint64_t, GLuint> stages_;
     struct {
         DepthProgram program;
         bool tried = false;
     } depth_;
 };
+
+// The hash of the GL driver's vendor, renderer and version strings: a blob
+// written under another driver (or another version of it) is stale.
+uint64_t driver_hash(const GlApi& gl);
+
+// The hash of the GLSL a program is built from (both stages; the depth pass's
+// when `depth`): a blob entry built from other sources is stale.
+uint64_t program_source_hash(bool depth, VariantKey key);
 
 // Compiles and links a program of two stages' sources. Returns 0 and logs
 // `name` (what the log calls the variant) and the driver's info log on failure.
