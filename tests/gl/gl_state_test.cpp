@@ -788,6 +788,12 @@ void HostGlState::call_every_gl_entry_point() {
     base.material.environment = lc_probe{0};
     base.material.reflectivity = 0.0f;
     base.material.base_color[0] = 0.5f;
+    // lc_prepare builds programs no draw has built yet (it binds each once).
+    kept("lc_prepare (base colour; lit, both shadows)", [&] {
+        lc_draw_desc prepared[2] = {base, base};
+        prepared[1].light = light;
+        ASSERT_EQ(lc_prepare(ctx_, prepared, 2), LC_OK) << log_.errors();
+    });
     draw("base colour", base);
     lc_draw_desc textured = base;
     textured.mesh = square;
@@ -840,6 +846,23 @@ void HostGlState::call_every_gl_entry_point() {
     draw("host geometry, uint16 indices", hosts);
     hosts.host_geometry.index_type = LC_INDEX_NONE;
     draw("host geometry, no indices", hosts);
+
+    // The program-binary cache: every program built so far, out and (below,
+    // into a second context) back in; where the driver lists no binary
+    // format, save's refusal and load's no-op.
+    std::vector<uint8_t> blob;
+    kept("lc_program_cache_save", [&] {
+        size_t size = 0;
+        const lc_result r = lc_program_cache_save(ctx_, nullptr, 0, &size);
+        ASSERT_TRUE(r == LC_OK || r == LC_ERROR_UNSUPPORTED) << log_.errors();
+        blob.resize(r == LC_OK ? size : 64, 0x5A);
+        if (r == LC_OK) ASSERT_EQ(lc_program_cache_save(ctx_, blob.data(), blob.size(), &size), LC_OK);
+        log_.clear();
+    });
+    kept("lc_context_get_stats", [&] {
+        lc_context_stats stats{};
+        ASSERT_EQ(lc_context_get_stats(ctx_, &stats), LC_OK);
+    });
 
     // A pass: one save at lc_begin, one restore at lc_end, a shadow map and
     // draws of every unit count in between.
@@ -927,6 +950,11 @@ void HostGlState::call_every_gl_entry_point() {
         desc.log = LogCapture::callback;
         desc.log_user = &log_;
         ASSERT_EQ(lc_context_create(&desc, &second), LC_OK) << log_.errors();
+    });
+    kept("lc_program_cache_load (second context)", [&] {
+        uint32_t loaded = 0;
+        ASSERT_EQ(lc_program_cache_load(second, blob.data(), blob.size(), &loaded), LC_OK) << log_.errors();
+        log_.clear();
     });
     kept("lc_mesh_create (second context)", [&] {
         std::swap(ctx_, second);
