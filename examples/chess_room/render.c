@@ -147,41 +147,11 @@ static void place(const float at[3], float scale, float out[16]) {
 /* One frame                                                                */
 /* ------------------------------------------------------------------------ */
 
-static lc_result draw(lc_context* ctx, const lc_draw_desc* d, const char* what) {
-    const lc_result r = lc_draw(ctx, d);
-    if (r != LC_OK) fprintf(stderr, "chess_room: lc_draw(%s): %s\n", what, lc_result_string(r));
-    return r;
-}
-
-lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t width, uint32_t height) {
-    cr_scene* s = renderer->scene;
-    lc_context* ctx = s->ctx;
+uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width, uint32_t height,
+                        lc_draw_desc out[CR_MAX_FRAME_DRAWS], const char* what[CR_MAX_FRAME_DRAWS]) {
     const uint32_t fx = state->effects;
-
-    /* Moving the light is a uniform change: the cubemap shadows follow with
-     * no re-bake. The shadow map is re-rendered for the pawn's new place. */
-    float light[3];
-    cr_state_light_position(state, light);
-    lc_result r = lc_light_set_position(ctx, s->light, light);
-    if (r != LC_OK) {
-        fprintf(stderr, "chess_room: lc_light_set_position: %s\n", lc_result_string(r));
-        return r;
-    }
-    const float pawn_at[3] = {state->pawn[0], 0.0f, state->pawn[1]};
-    lc_shadow_caster caster = {0};
-    caster.mesh = s->pawn;
-    place(pawn_at, 1.0f, caster.model);
-    if (fx & CR_SHADOW_MAP) {
-        r = lc_light_render_shadow_map(ctx, s->light, &caster, 1);
-        if (r != LC_OK) {
-            fprintf(stderr, "chess_room: lc_light_render_shadow_map: %s\n", lc_result_string(r));
-            return r;
-        }
-    }
-
-    renderer->viewport(0, 0, (int32_t)width, (int32_t)height);
-    renderer->clear_color(sky[0], sky[1], sky[2], 1.0f);
-    renderer->clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    uint32_t n = 0;
+#define CR_ADD(desc, name) (what ? (void)(what[n] = (name)) : (void)0, out[n++] = (desc))
 
     /* What every draw shares: the camera, the light, the shadows on. */
     lc_draw_desc base = {0};
@@ -201,7 +171,7 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
     /* The room, lit; the floors are polished and reflect the room. The
      * alcove is unlit: its tints hold the bounce light it gets, and the
      * room's cubemap shadows do not reach outside the room's box. */
-    for (int i = 0; i < CR_ROOM_PARTS && r == LC_OK; ++i) {
+    for (int i = 0; i < CR_ROOM_PARTS; ++i) {
         lc_draw_desc d = base;
         if (!s->room[i].lit) d.light.id = 0;
         d.material.base_texture = s->room[i].texture;
@@ -213,16 +183,16 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
             d.material.roughness = 0.04f;
             d.material.correction = s->correction; /* a blending draw corrects per fragment whatever this says */
         }
-        for (uint32_t m = 0; m < s->room[i].mesh_count && r == LC_OK; ++m) {
+        for (uint32_t m = 0; m < s->room[i].mesh_count; ++m) {
             d.mesh = s->room[i].mesh[m];
-            r = draw(ctx, &d, "room");
+            CR_ADD(d, "room");
         }
     }
 
     /* The glass queen: refraction through the front face (one interface),
      * mixed with the reflection by Fresnel; glass has no diffuse term, so
      * it is drawn unlit. Without refraction: frosted, lit. */
-    if (r == LC_OK) {
+    {
         lc_draw_desc d = base;
         d.mesh = s->queen;
         place(cr_queen_position, 1.0f, d.model);
@@ -239,16 +209,17 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
             d.material.base_color[0] = d.material.base_color[1] = 0.8f;
             d.material.base_color[2] = 0.85f;
         }
-        r = draw(ctx, &d, "queen");
+        CR_ADD(d, "queen");
     }
 
     /* The pawn: lacquered, lit, in the room's shadows; it casts into the
      * shadow map but leaves itself out of it, where its own depth would
      * speckle it (acne) and N.L already darkens its far side. */
-    if (r == LC_OK) {
+    {
         lc_draw_desc d = base;
         d.mesh = s->pawn;
-        memcpy(d.model, caster.model, sizeof d.model);
+        const float pawn_at[3] = {state->pawn[0], 0.0f, state->pawn[1]};
+        place(pawn_at, 1.0f, d.model);
         d.shadows |= LC_SHADOWS_NO_SHADOW_MAP;
         d.material.base_color[0] = 0.62f;
         d.material.base_color[1] = 0.1f;
@@ -259,20 +230,62 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
             d.material.roughness = 0.1f;
             d.material.correction = s->correction;
         }
-        r = draw(ctx, &d, "pawn");
+        CR_ADD(d, "pawn");
     }
 
     /* The light itself, a small bright ball outside, seen through windows. */
-    if (r == LC_OK) {
+    {
         lc_draw_desc d = base;
         d.light.id = 0;
         d.shadows = 0;
         d.mesh = s->sun;
+        float light[3];
+        cr_state_light_position(state, light);
         place(light, 1.0f, d.model);
         d.material.base_color[0] = 1.0f;
         d.material.base_color[1] = 0.95f;
         d.material.base_color[2] = 0.8f;
-        r = draw(ctx, &d, "sun");
+        CR_ADD(d, "sun");
+    }
+#undef CR_ADD
+    return n;
+}
+
+lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t width, uint32_t height) {
+    cr_scene* s = renderer->scene;
+    lc_context* ctx = s->ctx;
+
+    /* Moving the light is a uniform change: the cubemap shadows follow with
+     * no re-bake. The shadow map is re-rendered for the pawn's new place. */
+    float light[3];
+    cr_state_light_position(state, light);
+    lc_result r = lc_light_set_position(ctx, s->light, light);
+    if (r != LC_OK) {
+        fprintf(stderr, "chess_room: lc_light_set_position: %s\n", lc_result_string(r));
+        return r;
+    }
+    const float pawn_at[3] = {state->pawn[0], 0.0f, state->pawn[1]};
+    lc_shadow_caster caster = {0};
+    caster.mesh = s->pawn;
+    place(pawn_at, 1.0f, caster.model);
+    if (state->effects & CR_SHADOW_MAP) {
+        r = lc_light_render_shadow_map(ctx, s->light, &caster, 1);
+        if (r != LC_OK) {
+            fprintf(stderr, "chess_room: lc_light_render_shadow_map: %s\n", lc_result_string(r));
+            return r;
+        }
+    }
+
+    renderer->viewport(0, 0, (int32_t)width, (int32_t)height);
+    renderer->clear_color(sky[0], sky[1], sky[2], 1.0f);
+    renderer->clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    lc_draw_desc draws[CR_MAX_FRAME_DRAWS];
+    const char* what[CR_MAX_FRAME_DRAWS];
+    const uint32_t count = cr_frame_draws(s, state, width, height, draws, what);
+    for (uint32_t i = 0; i < count && r == LC_OK; ++i) {
+        r = lc_draw(ctx, &draws[i]);
+        if (r != LC_OK) fprintf(stderr, "chess_room: lc_draw(%s): %s\n", what[i], lc_result_string(r));
     }
     return r;
 }

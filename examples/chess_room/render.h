@@ -31,6 +31,16 @@ int cr_renderer_init(cr_renderer* renderer, cr_scene* scene, lc_get_proc_address
  * Returns the first failing call's result (printed with its name). */
 lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t width, uint32_t height);
 
+/* The most draws a frame makes: every room part's meshes, the queen, the
+ * pawn and the sun. */
+#define CR_MAX_FRAME_DRAWS (CR_ROOM_PARTS * CR_FLOOR_TILES + 3)
+
+/* The draws cr_render_frame makes for `state` at width x height, in order,
+ * into out[] (and what[], if not NULL: "room", "queen", ...); returns how
+ * many. For lc_prepare: the same list, drawn later. */
+uint32_t cr_frame_draws(const cr_scene* scene, const cr_state* state, uint32_t width, uint32_t height,
+                        lc_draw_desc out[CR_MAX_FRAME_DRAWS], const char* what[CR_MAX_FRAME_DRAWS]);
+
 /* glFinish: frame times are measured up to the GPU's end of the frame. */
 void cr_render_finish(cr_renderer* renderer);
 
