@@ -176,8 +176,7 @@ TEST_P(ProgramsAhead, ABadDescIsOneLineNamingItsIndexAndNothingIsBuilt) {
                     {"lc_prepare: draws[2]: ", "model matrix"});
     bad = draws_;
     bad[3].light = lc_light{light_.id ^ 0x10000u};
-    expect_rejected(lc_prepare(ctx_, bad.data(), uint32_t(bad.size())), LC_ERROR_INVALID_HANDLE,
-                    {"draws[3]", "light"});
+    expect_rejected(lc_prepare(ctx_, bad.data(), uint32_t(bad.size())), LC_ERROR_INVALID_HANDLE, {"draws[3]", "light"});
     expect_rejected(lc_prepare(ctx_, nullptr, 2), LC_ERROR_INVALID_ARGUMENT, {"lc_prepare", "draws is NULL"});
     EXPECT_EQ(lc_prepare(nullptr, draws_.data(), 1), LC_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(stats().programs_linked, 0u) << "draws[0] and [1] were good, yet nothing was built";
@@ -203,8 +202,8 @@ TEST_P(ProgramsAhead, ABinaryCacheRoundTripDrawsTheSamePixelsWithoutCompiling) {
     EXPECT_EQ(s.programs_loaded, programs);
     EXPECT_EQ(s.programs_linked, 0u) << "every draw's program came from the blob";
     EXPECT_EQ(s.shaders_compiled, 0u);
-    EXPECT_EQ(differing_pixels(from_cache, compiled), 0u) << "largest difference "
-                                                          << largest_difference(from_cache, compiled);
+    EXPECT_EQ(differing_pixels(from_cache, compiled), 0u)
+        << "largest difference " << largest_difference(from_cache, compiled);
     expect_right(from_cache);
 }
 

@@ -84,8 +84,7 @@ bool read_program_blob(const void* data, size_t size, uint64_t driver_hash, std:
         if (size - at < e.length) return fail("it is truncated (entry " + std::to_string(i) + "'s binary)");
         if (e.length == 0 || entry_checksum(e, bytes + at) != e.checksum)
             return fail("entry " + std::to_string(i) + " is corrupt (checksum)");
-        entries->push_back(
-            BlobEntry{BlobProgramKind(e.kind), e.key, e.format, e.source_hash, bytes + at, e.length});
+        entries->push_back(BlobEntry{BlobProgramKind(e.kind), e.key, e.format, e.source_hash, bytes + at, e.length});
         at += e.length;
     }
     if (at != size) return fail("it has " + std::to_string(size - at) + " bytes after its last entry");

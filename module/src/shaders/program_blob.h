@@ -29,9 +29,9 @@ enum class BlobProgramKind : uint32_t { kSurface = 0, kDepth = 1 };
 
 struct BlobEntry {
     BlobProgramKind kind = BlobProgramKind::kSurface;
-    uint32_t key = 0;       // the surface variant's key; 0 for the depth pass
-    uint32_t format = 0;    // GL's binary format, as glGetProgramBinary gave it
-    uint64_t source_hash = 0;  // of the GLSL it was built from (program_source_hash)
+    uint32_t key = 0;                 // the surface variant's key; 0 for the depth pass
+    uint32_t format = 0;              // GL's binary format, as glGetProgramBinary gave it
+    uint64_t source_hash = 0;         // of the GLSL it was built from (program_source_hash)
     const uint8_t* binary = nullptr;  // into the blob (reading) or the writer's program (writing)
     uint32_t length = 0;
 };
