@@ -46,3 +46,13 @@ add_test(NAME bench_links_no_gtest
          COMMAND ${CMAKE_COMMAND} "-DFILES=$<TARGET_FILE:speed_accuracy>;$<TARGET_FILE:lc_test_kit>"
                  -P ${PROJECT_SOURCE_DIR}/tests/check_no_gtest.cmake)
 set_tests_properties(bench_links_no_gtest PROPERTIES LABELS core)
+
+# The chess room's first frame against its steady frame: cold, after
+# lc_prepare, and with a warm program-binary cache. Drives the room through
+# the demo's own scene and frame code (examples/chess_room).
+if(TARGET chess_room_common)
+  add_executable(frame_hitch frame_hitch.cpp)
+  target_include_directories(frame_hitch PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_compile_options(frame_hitch PRIVATE -Wall -Wextra)
+  target_link_libraries(frame_hitch PRIVATE chess_room_common)
+endif()

@@ -1,6 +1,7 @@
-// Linked programs, one per variant key, built the first time a draw needs
-// them, from compiled stages cached per stage key: variants that differ only
-// in bits one stage ignores share that stage (all_variants() needs far fewer
+// Linked programs, one per variant key: linked the first time a draw (or
+// lc_prepare) needs them, or taken from a program-binary blob. Compiled
+// stages are cached per stage key: variants that differ only in bits one
+// stage ignores share that stage (all_variants() needs far fewer
 // vertex stages than programs). A variant that failed is remembered, so a
 // broken shader is reported once instead of being recompiled every frame.
 #pragma once
