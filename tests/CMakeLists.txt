@@ -48,7 +48,8 @@ lc_add_test_suite(stability_tests stability stability/stability_test.cpp stabili
 target_link_libraries(stability_tests PRIVATE lc_stability)
 lc_add_test_suite(bake_tests bake gl/bake_test.cpp)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
-                  gl/context_loss_test.cpp gl/draw_pipeline_test.cpp gl/mesh_input_test.cpp gl/prepare_test.cpp)
+                  gl/context_loss_test.cpp gl/draw_pipeline_test.cpp gl/mesh_input_test.cpp gl/prepare_test.cpp
+                  gl/debug_labels_test.cpp)
 
 lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp)
 lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)

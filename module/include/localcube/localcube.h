@@ -87,6 +87,13 @@
  * before the call; not localcube's"); they never fail the call. A call that
  * reads no errors leaves them pending for the host's own glGetError.
  *
+ * Frame captures: where the context has KHR_debug (core in ES 3.2 and
+ * desktop 4.3, or the extension), the module's GL objects carry labels,
+ * "localcube cubemap 'room'", "localcube program 'env+box'" and so on, and
+ * each call's GL work is a debug group "localcube lc_draw" (balanced, and
+ * none pushed when the host's group stack is full; lc_begin/lc_end open no
+ * group of their own, since the host's may interleave with the pass).
+ *
  * ---------------------------------------------------------------------------
  * Context loss (Android)
  * ---------------------------------------------------------------------------

@@ -19,7 +19,7 @@ bool lc_context::checks_gl_errors() const {
 GlStateGuard lc_context::guard(const char* call, uint32_t groups, int texture_units, uint32_t flags) const {
     take_host_errors(call, "before the call", (flags & kGuardWatchesOutOfMemory) != 0);
     const bool covered_by_pass = (flags & kGuardSkippedInPass) && pass && pass->saves_anything();
-    return GlStateGuard(gl, groups, texture_units, restores_state() && !covered_by_pass);
+    return GlStateGuard(gl, groups, texture_units, restores_state() && !covered_by_pass, call);
 }
 
 void lc_context::take_host_errors(const char* call, const char* when, bool always) const {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 namespace lc::detail {
 
@@ -13,6 +14,21 @@ void parse_version(const char* text, GlApi* api) {
     api->is_gles = std::strncmp(text, es_prefix, std::strlen(es_prefix)) == 0;
     if (api->is_gles) text += std::strlen(es_prefix);
     if (std::sscanf(text, "%d.%d", &api->major, &api->minor) != 2) api->major = api->minor = 0;
+}
+
+// KHR_debug's labels and groups, where the context has them: core in ES 3.2
+// and desktop 4.3 (no suffix), else the extension (a KHR suffix on ES only).
+void load_debug_functions(lc_get_proc_address_fn loader, void* user, GlApi* api) {
+    const int version = api->major * 10 + api->minor;
+    const bool core = api->is_gles ? version >= 32 : version >= 43;
+    if (!core && !has_gl_extension(*api, "GL_KHR_debug")) return;
+    const char* suffix = core || !api->is_gles ? "" : "KHR";
+    auto get = [&](const char* name) { return loader(user, (std::string(name) + suffix).c_str()); };
+    api->ObjectLabel = reinterpret_cast<GlApi::ObjectLabelFn>(get("glObjectLabel"));
+    api->PushDebugGroup = reinterpret_cast<GlApi::PushDebugGroupFn>(get("glPushDebugGroup"));
+    api->PopDebugGroup = reinterpret_cast<GlApi::PopDebugGroupFn>(get("glPopDebugGroup"));
+    if (!api->PushDebugGroup || !api->PopDebugGroup) api->PushDebugGroup = nullptr, api->PopDebugGroup = nullptr;
+    if (api->PushDebugGroup) api->GetIntegerv(kGlMaxDebugGroupStackDepth, &api->max_debug_group_depth);
 }
 
 }  // namespace
@@ -42,6 +58,7 @@ bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const ch
         *missing = loaded.is_gles ? "GL version (need OpenGL ES 3.0)" : "GL version (need desktop core 3.3)";
         return false;
     }
+    load_debug_functions(loader, user, &loaded);
     *api = loaded;
     return true;
 }
@@ -54,6 +71,12 @@ bool has_gl_extension(const GlApi& gl, const char* name) {
         if (e && std::strcmp(e, name) == 0) return true;
     }
     return false;
+}
+
+void label_gl_object(const GlApi& gl, GLenum identifier, GLuint name, const char* what, const char* label) {
+    if (!gl.ObjectLabel || !name) return;
+    const std::string text = std::string("localcube ") + what + (label ? std::string(" '") + label + "'" : "");
+    gl.ObjectLabel(identifier, name, GLsizei(text.size()), text.c_str());
 }
 
 bool has_program_binaries(const GlApi& gl) {

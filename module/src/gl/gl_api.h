@@ -22,6 +22,17 @@ struct GlApi {
     PFNGLPROGRAMBINARYPROC ProgramBinary = nullptr;
     PFNGLPROGRAMPARAMETERIPROC ProgramParameteri = nullptr;
 
+    // Optional: KHR_debug's object labels and debug groups (core in ES 3.2
+    // and desktop 4.3, GL_KHR_debug before); null where the context has
+    // neither. A frame capture then shows the module's objects and calls by name.
+    using ObjectLabelFn = void(GL_APIENTRYP)(GLenum identifier, GLuint name, GLsizei length, const GLchar* label);
+    using PushDebugGroupFn = void(GL_APIENTRYP)(GLenum source, GLuint id, GLsizei length, const GLchar* message);
+    using PopDebugGroupFn = void(GL_APIENTRYP)();
+    ObjectLabelFn ObjectLabel = nullptr;
+    PushDebugGroupFn PushDebugGroup = nullptr;
+    PopDebugGroupFn PopDebugGroup = nullptr;
+    GLint max_debug_group_depth = 0;
+
     bool is_gles = true;  // false on a desktop core profile (OSMesa, desktop hosts)
     int major = 0;
     int minor = 0;
@@ -34,6 +45,16 @@ bool load_gl_api(lc_get_proc_address_fn loader, void* user, GlApi* api, const ch
 
 // Whether the current context lists the extension (glGetStringi).
 bool has_gl_extension(const GlApi& gl, const char* name);
+
+// KHR_debug's enums (the same values in ES 3.2, desktop 4.3 and the extension).
+constexpr GLenum kGlDebugLabelBuffer = 0x82E0, kGlDebugLabelShader = 0x82E1, kGlDebugLabelProgram = 0x82E2,
+                 kGlDebugLabelVertexArray = 0x8074, kGlDebugSourceApplication = 0x824A,
+                 kGlDebugGroupStackDepth = 0x826D, kGlMaxDebugGroupStackDepth = 0x826C;
+
+// Names an existing GL object "localcube <what>" for frame captures and
+// debug messages, where KHR_debug is there; nothing otherwise. `identifier`:
+// GL_TEXTURE, GL_FRAMEBUFFER, GL_RENDERBUFFER or a kGlDebugLabel* value.
+void label_gl_object(const GlApi& gl, GLenum identifier, GLuint name, const char* what, const char* label = nullptr);
 
 // Whether program binaries can be got and given back: the entry points are
 // there and the driver lists at least one format (GL_NUM_PROGRAM_BINARY_FORMATS).

@@ -1,5 +1,8 @@
 #include "gl/gl_state.h"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace lc::detail {
 
 const PixelStoreParameter kPixelStoreParameters[10] = {
@@ -25,8 +28,19 @@ void set_enabled(const GlApi& gl, GLenum cap, GLboolean on) {
 
 }  // namespace
 
-GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, bool enabled)
+GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, bool enabled, const char* debug_group)
     : gl_(gl), groups_(enabled ? groups : 0), units_(texture_units < kMaxUnits ? texture_units : kMaxUnits) {
+    if (debug_group && gl.PushDebugGroup) {
+        GLint depth = 0;
+        gl.GetIntegerv(kGlDebugGroupStackDepth, &depth);
+        if (depth < gl.max_debug_group_depth) {
+            char message[64];  // no allocation per draw
+            const int length = std::snprintf(message, sizeof message, "localcube %s", debug_group);
+            gl.PushDebugGroup(kGlDebugSourceApplication, 0, GLsizei(std::min<int>(length, sizeof message - 1)),
+                              message);
+            grouped_ = true;
+        }
+    }
     if (groups_ & kStateProgram) {
         gl.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
         if (program_) {
@@ -92,6 +106,7 @@ GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, 
 
 GlStateGuard::~GlStateGuard() {
     const GlApi& gl = gl_;
+    if (grouped_) gl.PopDebugGroup();
     if (groups_ & kStateProgram) {
         if (program_pending_deletion_) {
             // Deleted while current, it lived only while it stayed current:

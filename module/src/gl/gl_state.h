@@ -33,12 +33,18 @@ class GlStateGuard {
 public:
     // Saves `groups` (none at all when `enabled` is false). `texture_units`
     // is how many units from 0 up the call binds textures on.
-    GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, bool enabled);
+    // `debug_group` (a public call's name): its GL work is a KHR_debug group
+    // "localcube <name>" in frame captures, where the context has KHR_debug
+    // and the host's group stack has room (a full one is left alone).
+    GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, bool enabled, const char* debug_group = nullptr);
     ~GlStateGuard();
 
     // Drops what was saved without a GL call (the GL context is lost): the
     // destructor then restores nothing.
-    void forget() { groups_ = 0; }
+    void forget() {
+        groups_ = 0;
+        grouped_ = false;
+    }
     bool saves_anything() const { return groups_ != 0; }
 
     GlStateGuard(const GlStateGuard&) = delete;
@@ -50,6 +56,7 @@ private:
     const GlApi& gl_;
     uint32_t groups_;
     int units_;
+    bool grouped_ = false;  // pushed a debug group, popped last
 
     GLint program_ = 0;
     bool program_pending_deletion_ = false;  // glDeleteProgram'd while current: gone once unbound

@@ -35,6 +35,9 @@ struct FaceTarget {
         gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
         gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
         gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+        label_gl_object(gl, GL_FRAMEBUFFER, framebuffer, "bake face target");
+        label_gl_object(gl, GL_RENDERBUFFER, color, "bake face colour");
+        label_gl_object(gl, GL_RENDERBUFFER, depth, "bake face depth");
         return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     }
     void destroy(const GlApi& gl) {

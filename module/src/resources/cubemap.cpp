@@ -28,6 +28,7 @@ bool Cubemap::upload(const GlApi& gl) {
                                     // A chain shorter than full is still complete up to its last level.
                                     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(mip_levels - 1));
                                 });
+    label_gl_object(gl, GL_TEXTURE, texture, "cubemap", label.c_str());
     return texture != 0;
 }
 

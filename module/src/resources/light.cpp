@@ -45,6 +45,8 @@ bool Light::upload(const GlApi& gl) {
         destroy_gl(gl);
         return false;
     }
+    label_gl_object(gl, GL_TEXTURE, depth_texture, "shadow map of light", label.c_str());
+    label_gl_object(gl, GL_FRAMEBUFFER, framebuffer, "shadow map pass of light", label.c_str());
     shadow_map_filled = false;
     return true;
 }

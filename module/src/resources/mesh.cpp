@@ -126,6 +126,9 @@ bool Mesh::upload(const GlApi& gl) {
         destroy_gl(gl);
         return false;
     }
+    label_gl_object(gl, kGlDebugLabelVertexArray, vertex_array, "mesh", label.c_str());
+    label_gl_object(gl, kGlDebugLabelBuffer, vertex_buffer, "mesh vertices", label.c_str());
+    label_gl_object(gl, kGlDebugLabelBuffer, index_buffer, "mesh indices", label.c_str());
     return true;
 }
 

@@ -11,6 +11,7 @@ bool Texture::upload(const GlApi& gl) {
                                     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(width), GLsizei(height), 0,
                                                   GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
                                 });
+    label_gl_object(gl, GL_TEXTURE, texture, "texture", label.c_str());
     return texture != 0;
 }
 

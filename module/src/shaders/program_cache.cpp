@@ -32,6 +32,8 @@ GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage
         gl.DeleteShader(shader);
         return 0;
     }
+    label_gl_object(gl, kGlDebugLabelShader, shader,
+                    stage == ShaderStage::kVertex ? "vertex stage of" : "fragment stage of", name);
     return shader;
 }
 
@@ -51,6 +53,7 @@ GLuint link(const GlApi& gl, const Logger& log, const char* name, GLuint vertex,
         gl.DeleteProgram(program);
         return 0;
     }
+    label_gl_object(gl, kGlDebugLabelProgram, program, "program", name);
     return program;
 }
 
@@ -206,6 +209,8 @@ bool ProgramCache::adopt_binary(const GlApi& gl, uint32_t kind, VariantKey key, 
         return false;
     }
     ++counters_.programs_loaded;
+    label_gl_object(gl, kGlDebugLabelProgram, program, "program (from a binary)",
+                    kind == uint32_t(BlobProgramKind::kDepth) ? "shadow depth" : variant_name(key).c_str());
     if (kind == uint32_t(BlobProgramKind::kDepth)) {
         depth_.tried = true;
         depth_.program.program = program;

@@ -113,6 +113,7 @@ void UniformBuffers::upload(const GlApi& gl, UniformBlockBinding binding, const 
         for (GLuint buffer : ring.buffers) {
             gl.BindBuffer(GL_UNIFORM_BUFFER, buffer);
             gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(size), nullptr, GL_DYNAMIC_DRAW);
+            label_gl_object(gl, kGlDebugLabelBuffer, buffer, "uniform block", kUniformBlocks[binding].glsl_name);
         }
     }
     const bool same = ring.current >= 0 && std::memcmp(ring.last, data, size) == 0;
