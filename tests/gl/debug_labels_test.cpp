@@ -104,7 +104,8 @@ TEST_P(DebugLabels, EachCallIsADebugGroupAndTheStackIsLeftAsItWas) {
 
     // A host whose group stack is full: the module pushes nothing, and pops none of the host's.
     const std::vector<std::string> full = groups_during([&] {
-        for (GLint k = 1; k < gl.max_debug_group_depth; ++k) gl.PushDebugGroup(lc::detail::kGlDebugSourceApplication, 0, -1, "host");
+        for (GLint k = 1; k < gl.max_debug_group_depth; ++k)
+            gl.PushDebugGroup(lc::detail::kGlDebugSourceApplication, 0, -1, "host");
         ASSERT_EQ(lc_draw(ctx_, &scene_.draw), LC_OK) << log_.errors();
         gl.GetIntegerv(kDebugGroupStackDepth, &depth);
         for (GLint k = 1; k < gl.max_debug_group_depth; ++k) gl.PopDebugGroup();

@@ -110,7 +110,7 @@ extern "C" LC_API lc_result lc_light_update(lc_context* ctx, lc_light light, con
         updated.world_to_light_clip = l->world_to_light_clip;
     }
     updated.warned_no_frustum = l->warned_no_frustum;
-    *l = updated;
+    *l = std::move(updated);  // no allocation: an update lands whole or not at all
     return LC_OK;
 }
 

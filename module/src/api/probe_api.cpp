@@ -120,7 +120,7 @@ extern "C" LC_API lc_result lc_probe_update(lc_context* ctx, lc_probe probe, con
     }
     Probe updated;
     if (lc_result r = validate(ctx, *desc, "lc_probe_update", &updated)) return r;
-    *p = updated;
+    *p = std::move(updated);  // no allocation: an update lands whole or not at all
     return LC_OK;
 }
 
