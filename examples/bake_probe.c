@@ -149,12 +149,14 @@ static long file_size(const char* path) {
     return stat(path, &s) == 0 ? (long)s.st_size : -1;
 }
 
-static int usage(const char* program) {
-    fprintf(stderr,
+/* The usage line: to stdout with exit status 0 when asked for (--help),
+ * to stderr with 2 after a bad option. */
+static int usage(const char* program, FILE* to) {
+    fprintf(to,
             "usage: %s [--size N] [--mips none|box|filtered] [--out DIR] [--load PX NX PY NY PZ NZ]"
-            " [--backend auto|egl-surfaceless|egl-device|osmesa]\n",
+            " [--backend auto|egl-surfaceless|egl-device|osmesa] [--help]\n",
             program);
-    return 2;
+    return to == stdout ? 0 : 2;
 }
 
 int main(int argc, char** argv) {
@@ -165,9 +167,10 @@ int main(int argc, char** argv) {
     lc_platform_desc platform_desc = {0};
     platform_desc.width = platform_desc.height = 16;
     for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return usage(argv[0], stdout);
         if (!strcmp(argv[i], "--size") && i + 1 < argc) {
             const int s = atoi(argv[++i]);
-            if (s < 1 || s > 4096) return usage(argv[0]);
+            if (s < 1 || s > 4096) return usage(argv[0], stderr);
             size = (uint32_t)s;
         } else if (!strcmp(argv[i], "--mips") && i + 1 < argc) {
             const char* m = argv[++i];
@@ -178,15 +181,15 @@ int main(int argc, char** argv) {
             else if (!strcmp(m, "filtered"))
                 mips = LC_MIPS_FILTERED;
             else
-                return usage(argv[0]);
+                return usage(argv[0], stderr);
         } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
             out_dir = argv[++i];
         } else if (!strcmp(argv[i], "--load") && i + 6 < argc) {
             for (int f = 0; f < 6; ++f) load[f] = argv[++i];
         } else if (!strcmp(argv[i], "--backend") && i + 1 < argc) {
-            if (!lc_platform_backend_from_name(argv[++i], &platform_desc.backend)) return usage(argv[0]);
+            if (!lc_platform_backend_from_name(argv[++i], &platform_desc.backend)) return usage(argv[0], stderr);
         } else {
-            return usage(argv[0]);
+            return usage(argv[0], stderr);
         }
     }
 

@@ -165,9 +165,12 @@ static void make_walls(float* positions, float* normals, uint32_t* indices) {
     }
 }
 
-static int usage(const char* program) {
-    fprintf(stderr, "usage: %s [--backend auto|egl-surfaceless|egl-device|osmesa] [--size N] [--out PATH]\n", program);
-    return 2;
+/* The usage line: to stdout with exit status 0 when asked for (--help),
+ * to stderr with 2 after a bad option. */
+static int usage(const char* program, FILE* to) {
+    fprintf(to, "usage: %s [--backend auto|egl-surfaceless|egl-device|osmesa] [--size N] [--out PATH] [--help]\n",
+            program);
+    return to == stdout ? 0 : 2;
 }
 
 static int fail(const char* what, lc_result result) {
@@ -290,16 +293,17 @@ int main(int argc, char** argv) {
     const char* out_path = "out/first_frame.png";
     platform_desc.width = platform_desc.height = 480;
     for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return usage(argv[0], stdout);
         if (!strcmp(argv[i], "--backend") && i + 1 < argc) {
-            if (!lc_platform_backend_from_name(argv[++i], &platform_desc.backend)) return usage(argv[0]);
+            if (!lc_platform_backend_from_name(argv[++i], &platform_desc.backend)) return usage(argv[0], stderr);
         } else if (!strcmp(argv[i], "--size") && i + 1 < argc) {
             const int size = atoi(argv[++i]);
-            if (size < 16 || size > 4096) return usage(argv[0]);
+            if (size < 16 || size > 4096) return usage(argv[0], stderr);
             platform_desc.width = platform_desc.height = (uint32_t)size;
         } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
             out_path = argv[++i];
         } else {
-            return usage(argv[0]);
+            return usage(argv[0], stderr);
         }
     }
 

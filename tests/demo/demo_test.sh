@@ -2,6 +2,7 @@
 # The chess-room demo's tests (label demo), one per mode:
 #   demo_test.sh offscreen  CHESS_ROOM PNG_CHECK OUT_DIR
 #   demo_test.sh bad-option CHESS_ROOM
+#   demo_test.sh help       PROGRAM...   (every example: --help exits 0 with its usage)
 #   demo_test.sh viewer     CHESS_VIEWER|"" PNG_CHECK OUT_DIR
 # Exit 77 is a skip (ctest SKIP_RETURN_CODE), with the reason printed;
 # under CI=true a missing SDL2 or xvfb-run fails instead, since the quick
@@ -31,6 +32,19 @@ offscreen)
   check "$out/local_vs_infinite.png" 500 324 120   # two panels, a 4-pixel gap
   check "$out/shadows.png" 500 488 120             # three panels
   check "$out/one_probe_vs_blended.png" 500 324 120  # two panels: the room's probe alone, then blended
+  ;;
+help)
+  # Every example answers --help with its usage on stdout and exit status 0.
+  shift
+  for program in "$@"; do
+    out=$("$program" --help 2>/dev/null)
+    rc=$?
+    if ((rc != 0)) || ! grep -q "^usage:" <<<"$out"; then
+      echo "FAIL: $program --help exited $rc; stdout: $out"
+      exit 1
+    fi
+    echo "ok: $(basename "$program") --help -> exit 0, $(head -1 <<<"$out")"
+  done
   ;;
 bad-option)
   chess_room=$2
