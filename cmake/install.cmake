@@ -12,14 +12,18 @@ if(LC_BUILD_PLATFORM)
   list(APPEND LC_INSTALLED_TARGETS localcube_platform)
   list(APPEND LC_INSTALLED_HEADERS ${PROJECT_SOURCE_DIR}/platform/include/localcube/platform.h)
 endif()
-# The public GLSL library (issue 15, item 1) is not there yet: shaders_gles/
-# is the module's own, embedded, and is not installed.
+# The GLSL library hosts' own shaders take (localcube.h, "The correction in
+# the host's own shaders"): the same files the module embeds, in the order
+# lc_shader_library_source() joins them (kHostLibraryFiles).
+set(LC_INSTALLED_GLSL ${PROJECT_SOURCE_DIR}/shaders_gles/lc_local_correction.glsl
+                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_proxy.glsl)
 
 install(TARGETS ${LC_INSTALLED_TARGETS} EXPORT localcubeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${LC_INSTALLED_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/localcube)
+install(FILES ${LC_INSTALLED_GLSL} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/localcube/glsl)
 install(EXPORT localcubeTargets NAMESPACE localcube:: DESTINATION ${LC_CMAKE_DIR})
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/localcubeConfig.cmake.in

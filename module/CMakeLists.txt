@@ -54,7 +54,7 @@ add_library(localcube_objects OBJECT
   src/render/draw.cpp src/render/probe_blending.cpp src/render/proxy_shapes.cpp src/render/shadow_map.cpp src/render/bake.cpp
   src/render/prepare.cpp
   src/api/context_api.cpp src/api/mesh_api.cpp src/api/texture_api.cpp src/api/cubemap_api.cpp
-  src/api/probe_api.cpp src/api/light_api.cpp src/api/draw_api.cpp src/api/prepare_api.cpp
+  src/api/probe_api.cpp src/api/light_api.cpp src/api/draw_api.cpp src/api/prepare_api.cpp src/api/shader_api.cpp
   ${LC_EMBEDDED_SHADERS})
 target_include_directories(localcube_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

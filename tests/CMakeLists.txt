@@ -37,7 +37,7 @@ lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_va
                   shaders/program_build_test.cpp shaders/uniform_block_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
 lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp gl/obb_reflection_test.cpp gl/blend_test.cpp
-                  gl/sphere_reflection_test.cpp gl/glossy_test.cpp unit/local_correction_test.cpp
+                  gl/sphere_reflection_test.cpp gl/glossy_test.cpp gl/host_shader_test.cpp unit/local_correction_test.cpp
                   gl/cubemap_sources_test.cpp gl/material_test.cpp)
 lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
 add_library(lc_stability STATIC stability/extreme_matrix.cpp)

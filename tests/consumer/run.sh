@@ -25,6 +25,10 @@ way="(a) cmake --install into a prefix"
 echo "== consumer $way"
 rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+# The GLSL library a host's own shaders take, installed beside the header.
+for glsl in lc_local_correction.glsl lc_proxy.glsl; do
+  cmp "$prefix/include/localcube/glsl/$glsl" "shaders_gles/$glsl"
+done
 
 for linkage in shared static; do
   way="(a) find_package, $linkage"

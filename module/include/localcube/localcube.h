@@ -673,6 +673,60 @@ LC_API lc_result lc_probe_update(lc_context* ctx, lc_probe probe, const lc_probe
 LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
 
 /* ------------------------------------------------------------------------ */
+/* The correction in the host's own shaders                                 */
+/* ------------------------------------------------------------------------ */
+/* An engine with its own materials calls the module's GLSL from its own
+ * shaders: lc_shader_library_source() is the GLSL ES 3.00 text of the
+ * functions the module's surface shaders run (the same files, installed
+ * beside this header as localcube/glsl/), and lc_probe_get_shader_params()
+ * fills, in host memory, the values they take, with the probe-space set-up
+ * computed in double as the module's own draws compute it. The library
+ * declares no uniform, no block and no precision: the host puts the values
+ * where it likes (a std140 block laid out as lc_probe_shader_params is the
+ * simplest) and sets its own precision before the text. Per probe shape:
+ *   vec3 lc_<shape>_proxy_shaded_point(vec3 p, lc_proxy proxy)
+ *     the probe-space point brought inside the shape (per vertex is enough)
+ *   vec3 lc_<shape>_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy)
+ *     the corrected cubemap direction (world orientation) for a ray leaving
+ *     p (the ray in probe orientation, i.e. world but for LC_PROXY_OBB)
+ * with <shape> box, obb or sphere (lc_infinite_lookup_direction returns the
+ * ray). tests/gl/host_shader_test.cpp is a host that draws with it. */
+
+/* GLSL struct lc_proxy, std140: a probe's proxy in its probe space. */
+typedef struct lc_shader_proxy {
+    float box_min[3], pad0;
+    float box_max[3], pad1;
+    float clamp_min[3], pad2; /* the box shrunk a hair: the shaded point is clamped into it */
+    float clamp_max[3], pad3;
+    float probe_to_world[3][4]; /* mat3, columns padded: the lookup's way back to world axes */
+    float sphere_center[3];     /* LC_PROXY_SPHERE: its centre (the radius is 1 in probe space) */
+    float sphere_clamp_radius;  /* 1 less the inside margin */
+} lc_shader_proxy;
+
+/* What a host's shader needs for one probe and one object, laid out as the
+ * std140 block
+ *   { mat4 model_to_probe; vec4 camera; lc_proxy proxy; }
+ * so it may be copied into a uniform buffer as it is (208 bytes). */
+typedef struct lc_probe_shader_params {
+    float model_to_probe[16]; /* column-major: object space to the probe's space (capture point at the
+                                 origin, over the proxy's size, turned into an OBB's axes), in double */
+    float camera[4];          /* xyz: the camera position in the probe's space; w = 1 */
+    lc_shader_proxy proxy;
+} lc_probe_shader_params;
+
+/* The GLSL ES 3.00 library, NUL-terminated, static (never freed). */
+LC_API const char* lc_shader_library_source(void);
+
+/* Fills *out for drawing an object with `model` (column-major, all zero =
+ * identity; the host's model matrix) seen from `camera_position` (world)
+ * against `probe`. Values of order 1 however far from the origin the world
+ * is: the translation cancels in double before anything is rounded to
+ * float. Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (NULL
+ * out, NaN or inf). GL state touched: none. */
+LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe probe, const float model[16],
+                                            const float camera_position[3], lc_probe_shader_params* out);
+
+/* ------------------------------------------------------------------------ */
 /* Textures                                                                 */
 /* ------------------------------------------------------------------------ */
 

@@ -126,6 +126,18 @@ std::vector<const char*> stage_files(ShaderStage stage) {
     return {std::begin(kFragmentFiles), std::end(kFragmentFiles)};
 }
 
+const char* const kHostLibraryFiles[2] = {"lc_local_correction.glsl", "lc_proxy.glsl"};
+
+const std::string& host_library_source() {
+    static const std::string text = [] {
+        std::string s =
+            "// localcube's GLSL ES 3.00 library (localcube.h: \"The correction in the host's own shaders\")\n";
+        for (const char* file : kHostLibraryFiles) s += std::string("// ---- ") + file + "\n" + embedded_shader(file);
+        return s;
+    }();
+    return text;
+}
+
 std::string variant_source(VariantKey key, ShaderStage stage) {
     std::string source = "#version 300 es\n";
     // The module's own surface shaders run highp; mediump behaviour is held

@@ -90,4 +90,12 @@ std::vector<const char*> stage_files(ShaderStage stage);
 // Depends on stage_key(key, stage) only.
 std::string variant_source(VariantKey key, ShaderStage stage);
 
+// The files of shaders_gles/ that hosts' own shaders take
+// (lc_shader_library_source, installed as localcube/glsl/): the correction
+// and the proxy shapes, the same text the surface stages include.
+extern const char* const kHostLibraryFiles[2];
+// Their text, one after the other, behind a comment naming them: no
+// #version, precision, uniform or block (the host's own).
+const std::string& host_library_source();
+
 }  // namespace lc::detail

@@ -61,21 +61,10 @@ inline constexpr SamplerUniform kSamplerUniforms[] = {
     {"u_blend_probe_3", TextureUnit(kBlendUnit0 + 3)},
 };
 
-// A proxy volume in its probe's space (GLSL struct lc_proxy). Every proxy
-// shape reads the fields it needs; the box reads them all.
-struct ProxyStd140 {
-    float box_min[3], pad0;
-    float box_max[3], pad1;
-    float clamp_min[3], pad2;  // the box shrunk a hair: the vertex stage clamps the shaded point into it
-    float clamp_max[3], pad3;
-    // mat3, columns padded: probe axes in world axes, the lookup's way back
-    // to world orientation (LC_PROXY_OBB; the identity for the box).
-    float probe_to_world[3][4];
-    // LC_PROXY_SPHERE: the centre of the unit sphere in probe space, and the
-    // radius the vertex stage clamps the shaded point to (1 less the margin).
-    float sphere_center[3];
-    float sphere_clamp_radius;
-};
+// A proxy volume in its probe's space (GLSL struct lc_proxy): the public
+// lc_shader_proxy, which hosts' own shaders read too. Every proxy shape
+// reads the fields it needs; the box reads them all.
+using ProxyStd140 = lc_shader_proxy;
 static_assert(offsetof(ProxyStd140, box_max) == 16 && offsetof(ProxyStd140, clamp_min) == 32 &&
               offsetof(ProxyStd140, clamp_max) == 48 && offsetof(ProxyStd140, probe_to_world) == 64 &&
               offsetof(ProxyStd140, sphere_center) == 112 && offsetof(ProxyStd140, sphere_clamp_radius) == 124);
