@@ -50,8 +50,8 @@ class HostShader : public RoomTest {
 protected:
     GLuint stage(GLenum type, const char* body) {
         const lc::detail::GlApi& gl = ctx_->gl;
-        const std::string text = std::string("#version 300 es\nprecision highp float;\n") +
-                                 lc_shader_library_source() + "\n" + body;
+        const std::string text =
+            std::string("#version 300 es\nprecision highp float;\n") + lc_shader_library_source() + "\n" + body;
         const char* source = text.c_str();
         const GLuint shader = gl.CreateShader(type);
         gl.ShaderSource(shader, 1, &source, nullptr);
@@ -90,7 +90,8 @@ protected:
         gl.BindVertexArray(vertex_array);
         std::vector<float> vertices;  // interleaved position, normal: the host's own layout
         for (size_t i = 0; i < surface.positions.size(); ++i)
-            for (const glm::vec3& v : {surface.positions[i], surface.normals[i]}) vertices.insert(vertices.end(), {v.x, v.y, v.z});
+            for (const glm::vec3& v : {surface.positions[i], surface.normals[i]})
+                vertices.insert(vertices.end(), {v.x, v.y, v.z});
         gl.BindBuffer(GL_ARRAY_BUFFER, buffers[1]);
         gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
         gl.EnableVertexAttribArray(0);
@@ -130,14 +131,15 @@ protected:
 
 TEST_P(HostShader, AHostsOwnShaderCorrectsAsLcDrawDoes) {
     const lc_ref::Mesh floor = subdivided(floor_mirror(room_), 8);
-    for (const Camera& camera : {Camera{{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}},
-                                 Camera{{-1.5f, 2.0f, -2.5f}, {1.0f, 0.0f, 0.5f}}}) {
+    for (const Camera& camera :
+         {Camera{{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}}, Camera{{-1.5f, 2.0f, -2.5f}, {1.0f, 0.0f, 0.5f}}}) {
         const Expected truth = trace(floor, {lc_ref::SecondaryRay::Kind::kReflection}, camera);
         const ImageError host = compare_rgb(host_draw(floor, camera, true), truth.image, truth.mask, kPixelThreshold);
         const ImageError plain = compare_rgb(host_draw(floor, camera, false), truth.image, truth.mask, kPixelThreshold);
         lc_material mirror{};
         mirror.reflectivity = 1.0f;
-        const ImageError module = compare_rgb(draw(floor, mirror, true, camera), truth.image, truth.mask, kPixelThreshold);
+        const ImageError module =
+            compare_rgb(draw(floor, mirror, true, camera), truth.image, truth.mask, kPixelThreshold);
         std::printf("[ measured ] host shader %s\n[ measured ] uncorrected %s\n[ measured ] lc_draw     %s\n",
                     describe(host).c_str(), describe(plain).c_str(), describe(module).c_str());
         ASSERT_GT(host.pixels, size_t(size_) * size_ / 20);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 
+#include "localcube/localcube.h"
 #include "shaders/shader_library.h"
 
 namespace lc::detail {
@@ -79,6 +80,19 @@ TEST(GlslangValidatorExtras, Fp16EmulationBuildIsGlslEs300) {
                      embedded_shader("lc_local_correction.glsl") +
                      "out vec4 o;\nvoid main() { o = vec4(lc_box_lookup_direction(vec3(0.1), vec3(1.0), vec3(-1.0),"
                      " vec3(1.0)), 1.0); }\n");
+}
+
+// The host library as a host takes it (lc_shader_library_source), in a
+// mediump fragment shader calling every shape's two functions: the text
+// must stand alone at the precision a mobile host would choose.
+TEST(GlslangValidatorExtras, HostLibraryIsGlslEs300AtMediump) {
+    std::string body = "out vec4 o;\nuniform lc_proxy u_proxy;\nin vec3 v_p;\nin vec3 v_ray;\nvoid main() {\n";
+    for (const char* shape : {"box", "obb", "sphere"})
+        body += std::string("    o.xyz += lc_") + shape + "_proxy_lookup_direction(lc_" + shape +
+                "_proxy_shaded_point(v_p, u_proxy), v_ray, u_proxy);\n";
+    body += "}\n";
+    expect_valid("host_library.frag",
+                 std::string("#version 300 es\nprecision mediump float;\n") + lc_shader_library_source() + body);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryVariant, GlslangValidator, testing::ValuesIn(every_stage_of_every_variant()), test_name);

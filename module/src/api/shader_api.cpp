@@ -20,7 +20,7 @@ static_assert(sizeof(lc_probe_shader_params) == 208 && offsetof(lc_probe_shader_
 extern "C" LC_API const char* lc_shader_library_source(void) { return host_library_source().c_str(); }
 
 extern "C" LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe probe, const float model[16],
-                                                   const float camera_position[3], lc_probe_shader_params* out) {
+                                                       const float camera_position[3], lc_probe_shader_params* out) {
     const char* call = "lc_probe_get_shader_params";
     if (lc_result r = require_context(ctx, call)) return r;
     if (!out || !camera_position) {
