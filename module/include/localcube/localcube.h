@@ -446,23 +446,37 @@ typedef enum lc_cubemap_layout {
     LC_LAYOUT_FORCE_32BIT = 0x7FFFFFFF
 } lc_cubemap_layout;
 
+/* Each image comes from a file (its path) or from the host's memory (its
+ * data and size: the bytes of a whole file, e.g. an Android asset): exactly
+ * one of the two. Memory is read during lc_cubemap_load only, never kept. */
 typedef struct lc_cubemap_file_desc {
     lc_cubemap_layout layout;              /* 0 = LC_LAYOUT_SIX_FILES */
-    const char* face_paths[LC_FACE_COUNT]; /* six files, with LC_LAYOUT_SIX_FILES */
-    const char* cross_path;                /* one file, with a cross layout */
+    const char* face_paths[LC_FACE_COUNT]; /* six files, with LC_LAYOUT_SIX_FILES; 0 = that face from face_data */
+    const char* cross_path;                /* one file, with a cross layout; 0 = from cross_data */
     lc_mip_mode mips;                      /* 0 = LC_MIPS_NONE */
-    const char* label;                     /* 0 = the first path */
+    const char* label;                     /* 0 = the first path, or "cubemap" */
+    /* With LC_LAYOUT_SIX_FILES: face f's file bytes, face_sizes[f] of them
+     * (bytes, not 0), in lc_cube_face order; 0 = that face from face_paths[f]. */
+    const void* face_data[LC_FACE_COUNT];
+    size_t face_sizes[LC_FACE_COUNT]; /* bytes at face_data[f]; 0 with face_data[f] 0 */
+    const void* cross_data;           /* with a cross layout: the image file's bytes; 0 = from cross_path */
+    size_t cross_size;                /* bytes at cross_data; 0 with cross_data 0 */
 } lc_cubemap_file_desc;
 
 /* Loads a cubemap from PNG, JPEG (any stb_image format) or Radiance HDR
- * files. 8-bit files give LC_FORMAT_RGBA8; HDR files LC_FORMAT_RGBA16F
+ * images, each a file or a file's bytes in memory (decoded the same way).
+ * 8-bit images give LC_FORMAT_RGBA8; HDR ones LC_FORMAT_RGBA16F
  * (values beyond the half-float range are clamped to 65504). All six faces
- * must come from files of one kind. Errors: LC_ERROR_IO (a file missing or not
- * an image: the log names the file and stb_image's reason),
- * LC_ERROR_INVALID_ARGUMENT (a path missing for the layout, faces not square
- * or of unequal size, a cross whose size is not 4:3 or 3:4 of square cells,
- * mixed 8-bit and HDR files), then as lc_cubemap_create. Nothing is created
- * on failure. GL state touched: as lc_cubemap_create. */
+ * must be images of one kind. Errors: LC_ERROR_IO (a file missing, or a file
+ * or buffer not an image: the log names the file or the data field and
+ * stb_image's reason), LC_ERROR_INVALID_ARGUMENT (for an image the layout
+ * needs, both or neither of its path and data, a size of 0 with data or a
+ * size without data: the log names the field; faces not square or of
+ * unequal size, a cross whose size is not 4:3 or 3:4 of square cells, an
+ * image wider or higher than the layout allows with LC_MAX_IMAGE_SIZE faces
+ * (refused before it is decoded), mixed 8-bit and HDR images), then as
+ * lc_cubemap_create. Nothing is created on failure. GL state touched: as
+ * lc_cubemap_create. */
 LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_file_desc* desc, lc_cubemap* out);
 
 typedef struct lc_cubemap_import_desc {
@@ -516,18 +530,24 @@ typedef struct lc_ktx_save_desc {
  * file cannot be written; the log names it). GL state touched: none. */
 LC_API lc_result lc_cubemap_save_ktx(lc_context* ctx, lc_cubemap cubemap, const lc_ktx_save_desc* desc);
 
+/* The file comes from a path or from the host's memory: exactly one of
+ * path and data. Memory is read during lc_cubemap_load_ktx only, never kept. */
 typedef struct lc_ktx_load_desc {
-    const char* path;  /* required */
-    const char* label; /* 0 = the path */
+    const char* path;  /* the file; 0 = from data */
+    const char* label; /* 0 = the path, or "KTX data" */
+    const void* data;  /* the whole file's bytes (e.g. an Android asset); 0 = from path */
+    size_t size;       /* bytes at data, not 0; 0 with data 0 */
 } lc_ktx_load_desc;
 
 /* Loads a KTX 1.1 cubemap (6 faces, any number of levels) in RGBA8,
  * RGBA16F or ASTC LDR 4x4/8x8. The header is validated before anything is
  * trusted or allocated: magic, endianness, format, dimensions (square,
  * 1..LC_MAX_IMAGE_SIZE), face and level counts, and every size field against the file's
- * length. Errors: LC_ERROR_IO (missing, unreadable or truncated file),
- * LC_ERROR_INVALID_ARGUMENT (a malformed or unsupported file: the log says
- * which field), LC_ERROR_UNSUPPORTED (ASTC without
+ * length (the buffer's size, from memory). A file is read whole into memory
+ * and parsed as data is. Errors: LC_ERROR_IO (missing, unreadable or
+ * truncated file or data), LC_ERROR_INVALID_ARGUMENT (both or neither of
+ * path and data, size 0 with data or a size without data; a malformed or
+ * unsupported file: the log says which field), LC_ERROR_UNSUPPORTED (ASTC without
  * GL_KHR_texture_compression_astc_ldr), then as lc_cubemap_create.
  * GL state touched: as lc_cubemap_create. */
 LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_load_desc* desc, lc_cubemap* out);

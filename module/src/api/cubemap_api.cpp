@@ -232,14 +232,27 @@ extern "C" LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_fi
 extern "C" LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_load_desc* desc, lc_cubemap* out) {
     const char* const call = "lc_cubemap_load_ktx";
     if (lc_result r = begin_create(ctx, desc, out, call, true)) return r;
-    if (!desc->path) {
-        ctx->log.error("%s: desc->path is NULL", call);
+    if (!desc->path == !desc->data) {
+        ctx->log.error("%s: %s", call,
+                       desc->path ? "desc->path and desc->data are both set; give one"
+                                  : "desc->path is NULL and so is desc->data; give one");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (desc->data && desc->size == 0) {
+        ctx->log.error("%s: desc->data is set but desc->size is 0", call);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (!desc->data && desc->size != 0) {
+        ctx->log.error("%s: desc->size is %zu but desc->data is NULL", call, desc->size);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     auto cubemap = std::make_unique<Cubemap>();
-    cubemap->label = desc->label ? desc->label : desc->path;
+    cubemap->label = desc->label ? desc->label : desc->path ? desc->path : "KTX data";
+    const char* label = cubemap->label.c_str();
     bool generate_mips = false;
-    if (lc_result r = read_ktx_file(ctx->log, desc->path, cubemap->label.c_str(), cubemap.get(), &generate_mips))
+    if (lc_result r = desc->path ? read_ktx_file(ctx->log, desc->path, label, cubemap.get(), &generate_mips)
+                                 : read_ktx_data(ctx->log, static_cast<const uint8_t*>(desc->data), desc->size, label,
+                                                 cubemap.get(), &generate_mips))
         return r;
     if (generate_mips) generate_box_mips(cubemap.get());
     return register_cubemap(ctx, std::move(cubemap), call, out);

@@ -4,13 +4,39 @@
 // write temporary files and rename them, so a failure leaves nothing behind.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "core/log.h"
 #include "image/cubemap_image.h"
 
 namespace lc::detail {
 
-// lc_cubemap_load: level 0 of six face files or one cross image (an RGBA8
-// image, or RGBA16F if the files are HDR). `desc.layout` is valid.
+// A whole file's bytes, read in pieces until its end (a length from fseek
+// is not trusted: a directory's is huge). False with `why` ("cannot open: ...").
+bool read_whole_file(const char* path, std::vector<uint8_t>* out, std::string* why);
+
+// One image file's bytes decoded by stb_image.
+struct DecodedImage {
+    int width = 0, height = 0;
+    bool hdr = false;
+    std::vector<uint8_t> bytes;  // rgba8, or rgba16f as little-endian uint16
+};
+
+// Decodes a PNG, JPEG, Radiance HDR (any stb_image format) file held in
+// memory: what lc_cubemap_load does with every image, from a path or not.
+// An image wider than `max_width` or higher than `max_height` is refused
+// from its header, before its pixels are allocated. Returns LC_ERROR_IO
+// (not an image: `why` holds stb_image's reason) or LC_ERROR_INVALID_ARGUMENT
+// (too large, or over 2 GiB of bytes), with `why` set and `out` empty.
+lc_result decode_image(const uint8_t* bytes, size_t size, uint32_t max_width, uint32_t max_height, DecodedImage* out,
+                       std::string* why);
+
+// lc_cubemap_load: level 0 of six face images or one cross image, each from
+// a file or from memory (an RGBA8 image, or RGBA16F if they are HDR), after
+// the desc's path/data fields are checked. `desc.layout` is valid.
 lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& desc, const char* label, CubemapImage* out);
 
 // lc_cubemap_save_png_faces: level 0 of an RGBA8 image as
@@ -21,8 +47,13 @@ lc_result write_png_faces(const Logger& log, const CubemapImage& image, const ch
 // `desc.encoding` asks (`desc.path` is set and the encoding valid).
 lc_result write_ktx_file(const Logger& log, const CubemapImage& image, const char* label, const lc_ktx_save_desc& desc);
 
-// lc_cubemap_load_ktx: a KTX 1.1 cubemap file. `generate_mips` says the file
-// asks the reader to build the chain (numberOfMipmapLevels 0).
+// lc_cubemap_load_ktx: a KTX 1.1 cubemap file, read whole and parsed as
+// read_ktx_data parses. `generate_mips` says the file asks the reader to
+// build the chain (numberOfMipmapLevels 0).
 lc_result read_ktx_file(const Logger& log, const char* path, const char* label, CubemapImage* out, bool* generate_mips);
+
+// lc_cubemap_load_ktx from memory: `size` bytes of a KTX 1.1 file (size > 0).
+lc_result read_ktx_data(const Logger& log, const uint8_t* data, size_t size, const char* label, CubemapImage* out,
+                        bool* generate_mips);
 
 }  // namespace lc::detail

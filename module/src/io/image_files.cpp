@@ -1,6 +1,8 @@
-// lc_cubemap_load's files: six face files or one cross image, decoded by stb_image
-// (compiled here, static, so the module needs no image library of its own).
+// lc_cubemap_load's images: six faces or one cross, each a file or a file's
+// bytes in memory, decoded by stb_image from memory either way (compiled
+// here, static, so the module needs no image library of its own).
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -30,51 +32,9 @@ uint16_t float_to_half(float value) {
     return half_bits(value);
 }
 
-// One decoded file: RGBA, 8-bit or (HDR) half float.
-struct Decoded {
-    int width = 0, height = 0;
-    bool hdr = false;
-    std::vector<uint8_t> bytes;  // rgba8, or rgba16f as little-endian uint16
-};
-
-bool decode(const char* path, Decoded* out, std::string* why) {
-    FILE* file = std::fopen(path, "rb");
-    if (!file) {
-        *why = std::string("cannot open: ") + std::strerror(errno);
-        return false;
-    }
-    out->hdr = stbi_is_hdr_from_file(file) != 0;
-    int channels = 0;
-    if (out->hdr) {
-        float* pixels = stbi_loadf_from_file(file, &out->width, &out->height, &channels, 4);
-        if (pixels) {
-            const size_t count = size_t(out->width) * size_t(out->height) * 4;
-            out->bytes.resize(count * 2);
-            for (size_t i = 0; i < count; ++i) {
-                const uint16_t h = float_to_half(pixels[i]);
-                std::memcpy(&out->bytes[2 * i], &h, 2);
-            }
-            stbi_image_free(pixels);
-        }
-    } else {
-        stbi_uc* pixels = stbi_load_from_file(file, &out->width, &out->height, &channels, 4);
-        if (pixels) {
-            out->bytes.assign(pixels, pixels + size_t(out->width) * size_t(out->height) * 4);
-            stbi_image_free(pixels);
-        }
-    }
-    std::fclose(file);
-    if (out->bytes.empty()) {
-        const char* reason = stbi_failure_reason();
-        *why = std::string("not a readable image (") + (reason ? reason : "unknown reason") + ")";
-        return false;
-    }
-    return true;
-}
-
 // Copies the square cell (col, row) of size `cell` out of a cross image,
 // turned 180 degrees when `rotated`.
-std::vector<uint8_t> cut_cell(const Decoded& image, int cell, int col, int row, bool rotated) {
+std::vector<uint8_t> cut_cell(const DecodedImage& image, int cell, int col, int row, bool rotated) {
     const size_t pixel = image.hdr ? 8 : 4;
     std::vector<uint8_t> face(size_t(cell) * cell * pixel);
     for (int y = 0; y < cell; ++y) {
@@ -98,31 +58,184 @@ const CrossCell kHorizontalCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, fals
 const CrossCell kVerticalCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false},
                                      {1, 2, false}, {1, 1, false}, {1, 3, true}};
 
+// One image of the desc: a path or data (the checks made sure of exactly
+// one), and how log lines name it.
+struct ImageSource {
+    const char* path = nullptr;
+    const uint8_t* data = nullptr;
+    size_t size = 0;
+    std::string name;  // "file 'a.png'" or "face_data[2] (1234 bytes)"
+};
+
+// Checks one image's path, data and size fields: face `index`'s, or (-1)
+// the cross's; the log line names the fields as the header spells them.
+lc_result check_source(const Logger& log, const char* label, const char* path, const void* data, size_t size, int index,
+                       ImageSource* out) {
+    const bool face = index >= 0;
+    const char* path_field = face ? "face_paths" : "cross_path";
+    const char* data_field = face ? "face_data" : "cross_data";
+    const char* size_field = face ? "face_sizes" : "cross_size";
+    const std::string at = face ? "[" + std::to_string(index) + "]" : "";
+    const char* which = face ? kCubeFaces[index].name : "the cross";
+    if (path && data) {
+        log.error("lc_cubemap_load(%s): %s%s and %s%s are both set for %s; give one", label, path_field, at.c_str(),
+                  data_field, at.c_str(), which);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (!path && !data) {
+        log.error("lc_cubemap_load(%s): %s%s (%s) is NULL and so is %s%s; %s needs a path or data", label, path_field,
+                  at.c_str(), which, data_field, at.c_str(), face ? "each face" : "a cross layout");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (data && size == 0) {
+        log.error("lc_cubemap_load(%s): %s%s is set but %s%s is 0", label, data_field, at.c_str(), size_field,
+                  at.c_str());
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (!data && size != 0) {
+        log.error("lc_cubemap_load(%s): %s%s is %zu but %s%s is NULL", label, size_field, at.c_str(), size, data_field,
+                  at.c_str());
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    out->path = path;
+    out->data = static_cast<const uint8_t*>(data);
+    out->size = size;
+    out->name = path ? "file '" + std::string(path) + "'"
+                     : std::string(data_field) + at + " (" + std::to_string(size) + " bytes)";
+    return LC_OK;
+}
+
+// Reads (a path) and decodes one image; `what` starts its log line ("face +X ").
+lc_result load_source(const Logger& log, const char* label, const ImageSource& source, const char* what,
+                      uint32_t max_width, uint32_t max_height, DecodedImage* out) {
+    std::vector<uint8_t> file;
+    std::string why;
+    const uint8_t* bytes = source.data;
+    size_t size = source.size;
+    if (source.path) {
+        if (!read_whole_file(source.path, &file, &why)) {
+            log.error("lc_cubemap_load(%s): %s%s: %s", label, what, source.name.c_str(), why.c_str());
+            return LC_ERROR_IO;
+        }
+        bytes = file.data();
+        size = file.size();
+    }
+    if (lc_result r = decode_image(bytes, size, max_width, max_height, out, &why)) {
+        log.error("lc_cubemap_load(%s): %s%s: %s", label, what, source.name.c_str(), why.c_str());
+        return r;
+    }
+    return LC_OK;
+}
+
 }  // namespace
+
+bool read_whole_file(const char* path, std::vector<uint8_t>* out, std::string* why) {
+    FILE* file = std::fopen(path, "rb");
+    if (!file) {
+        *why = std::string("cannot open: ") + std::strerror(errno);
+        return false;
+    }
+    out->clear();
+    uint8_t chunk[64 * 1024];
+    size_t got = 0;
+    while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) out->insert(out->end(), chunk, chunk + got);
+    const bool failed = std::ferror(file) != 0;
+    const int error = errno;
+    std::fclose(file);
+    if (failed) {
+        *why = std::string("cannot read: ") + std::strerror(error);
+        out->clear();
+        return false;
+    }
+    return true;
+}
+
+lc_result decode_image(const uint8_t* bytes, size_t size, uint32_t max_width, uint32_t max_height, DecodedImage* out,
+                       std::string* why) {
+    *out = DecodedImage{};
+    if (size > size_t(INT_MAX)) {
+        *why = std::to_string(size) + " bytes, more than stb_image reads (2 GiB)";
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    auto not_an_image = [&] {
+        const char* reason = stbi_failure_reason();
+        *why = std::string("not a readable image (") + (reason ? reason : "unknown reason") + ")";
+        return LC_ERROR_IO;
+    };
+    // The header first: a few bytes can claim a huge image, and stb_image
+    // would allocate (and fill) all of it before finding the data short.
+    int width = 0, height = 0, channels = 0;
+    if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels)) return not_an_image();
+    auto too_large = [&](int w, int h) {
+        *why = "the image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the " +
+               std::to_string(max_width) + "x" + std::to_string(max_height) +
+               " this layout allows (LC_MAX_IMAGE_SIZE faces)";
+        return LC_ERROR_INVALID_ARGUMENT;
+    };
+    if (uint32_t(width) > max_width || uint32_t(height) > max_height) return too_large(width, height);
+
+    out->hdr = stbi_is_hdr_from_memory(bytes, int(size)) != 0;
+    if (out->hdr) {
+        float* pixels = stbi_loadf_from_memory(bytes, int(size), &out->width, &out->height, &channels, 4);
+        if (pixels) {
+            const size_t count = size_t(out->width) * size_t(out->height) * 4;
+            out->bytes.resize(count * 2);
+            for (size_t i = 0; i < count; ++i) {
+                const uint16_t h = float_to_half(pixels[i]);
+                std::memcpy(&out->bytes[2 * i], &h, 2);
+            }
+            stbi_image_free(pixels);
+        }
+    } else {
+        stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &out->width, &out->height, &channels, 4);
+        if (pixels) {
+            out->bytes.assign(pixels, pixels + size_t(out->width) * size_t(out->height) * 4);
+            stbi_image_free(pixels);
+        }
+    }
+    if (out->bytes.empty()) {
+        *out = DecodedImage{};
+        return not_an_image();
+    }
+    // The decode must agree with the header it was allowed by.
+    if (out->width != width || out->height != height) {
+        const int w = out->width, h = out->height;
+        *out = DecodedImage{};
+        if (uint32_t(w) > max_width || uint32_t(h) > max_height) return too_large(w, h);
+        *why = "not a readable image (its header says " + std::to_string(width) + "x" + std::to_string(height) +
+               ", its pixels " + std::to_string(w) + "x" + std::to_string(h) + ")";
+        return LC_ERROR_IO;
+    }
+    return LC_OK;
+}
 
 lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, const char* name, CubemapImage* out) {
     const lc_cubemap_file_desc* desc = &d;
     const bool six = desc->layout == LC_LAYOUT_SIX_FILES;
+    const bool horizontal = desc->layout == LC_LAYOUT_HORIZONTAL_CROSS;
+
+    // Every field is checked before anything is read, so a bad desc gets one
+    // line and no work.
+    ImageSource sources[6];
+    for (int f = 0; f < (six ? 6 : 1); ++f) {
+        const lc_result r =
+            six ? check_source(log, name, desc->face_paths[f], desc->face_data[f], desc->face_sizes[f], f, &sources[f])
+                : check_source(log, name, desc->cross_path, desc->cross_data, desc->cross_size, -1, &sources[0]);
+        if (r) return r;
+    }
 
     std::vector<uint8_t> faces[6];
     bool hdr = false;
     uint32_t size = 0;
     if (six) {
         for (int f = 0; f < 6; ++f) {
-            const char* path = desc->face_paths[f];
-            if (!path) {
-                log.error("lc_cubemap_load(%s): face_paths[%d] (%s) is NULL; six files are needed", name, f,
-                          kCubeFaces[f].name);
-                return LC_ERROR_INVALID_ARGUMENT;
-            }
-            Decoded image;
-            std::string why;
-            if (!decode(path, &image, &why)) {
-                log.error("lc_cubemap_load(%s): face %s file '%s': %s", name, kCubeFaces[f].name, path, why.c_str());
-                return LC_ERROR_IO;
-            }
+            const std::string what = std::string("face ") + kCubeFaces[f].name + " ";
+            DecodedImage image;
+            if (lc_result r =
+                    load_source(log, name, sources[f], what.c_str(), LC_MAX_IMAGE_SIZE, LC_MAX_IMAGE_SIZE, &image))
+                return r;
             if (image.width != image.height || (f > 0 && (uint32_t(image.width) != size || image.hdr != hdr))) {
-                log.error("lc_cubemap_load(%s): face %s file '%s' is %dx%d%s, but %s", name, kCubeFaces[f].name, path,
+                log.error("lc_cubemap_load(%s): %s%s is %dx%d%s, but %s", name, what.c_str(), sources[f].name.c_str(),
                           image.width, image.height, image.hdr ? " HDR" : "",
                           image.width != image.height ? "faces must be square"
                                                       : "every face must match the first in size and kind");
@@ -133,22 +246,16 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
             faces[f] = std::move(image.bytes);
         }
     } else {
-        if (!desc->cross_path) {
-            log.error("lc_cubemap_load(%s): cross_path is NULL for a cross layout", name);
-            return LC_ERROR_INVALID_ARGUMENT;
-        }
-        Decoded image;
-        std::string why;
-        if (!decode(desc->cross_path, &image, &why)) {
-            log.error("lc_cubemap_load(%s): file '%s': %s", name, desc->cross_path, why.c_str());
-            return LC_ERROR_IO;
-        }
-        const bool horizontal = desc->layout == LC_LAYOUT_HORIZONTAL_CROSS;
         const int cols = horizontal ? 4 : 3, rows = horizontal ? 3 : 4;
+        DecodedImage image;
+        if (lc_result r =
+                load_source(log, name, sources[0], "", cols * LC_MAX_IMAGE_SIZE, rows * LC_MAX_IMAGE_SIZE, &image))
+            return r;
         const int cell = image.width / cols;
         if (cell == 0 || image.width != cell * cols || image.height != cell * rows) {
-            log.error("lc_cubemap_load(%s): file '%s' is %dx%d; a %s cross is %d by %d square cells", name,
-                      desc->cross_path, image.width, image.height, horizontal ? "horizontal" : "vertical", cols, rows);
+            log.error("lc_cubemap_load(%s): %s is %dx%d; a %s cross is %d by %d square cells", name,
+                      sources[0].name.c_str(), image.width, image.height, horizontal ? "horizontal" : "vertical", cols,
+                      rows);
             return LC_ERROR_INVALID_ARGUMENT;
         }
         const CrossCell* cells = horizontal ? kHorizontalCross : kVerticalCross;

@@ -1,8 +1,8 @@
-// lc_cubemap_save_ktx and lc_cubemap_load_ktx: KTX 1.1 files around the
-// in-memory reader and writer of image/ktx_format.cpp, with ASTC compression on
-// save. A save writes "<path>.tmp" and renames it over the path, so a failed
-// save leaves neither half a file nor a changed old one.
-#include <algorithm>
+// lc_cubemap_save_ktx and lc_cubemap_load_ktx: KTX 1.1 files and buffers
+// around the in-memory reader and writer of image/ktx_format.cpp, with ASTC
+// compression on save. A load reads the file whole and parses it as a host's
+// buffer is parsed. A save writes "<path>.tmp" and renames it over the
+// path, so a failed save leaves neither half a file nor a changed old one.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -63,33 +63,17 @@ bool write_to_file(const void* bytes, size_t count, void* user) {
     return false;
 }
 
-// Reads a KTX file: the header first, checked against the file's length,
-// and only then the whole file, whose length is now one the header accounts
-// for exactly.
-KtxStatus read_file(const char* path, KtxLayout* layout, CubemapImage* out) {
-    FILE* file = std::fopen(path, "rb");
-    if (!file) return {LC_ERROR_IO, std::string("cannot open: ") + std::strerror(errno)};
-    KtxStatus status;
-    uint8_t header[kKtxHeaderBytes];
-    long length = -1;
-    size_t got = 0;
-    if (std::fseek(file, 0, SEEK_END) == 0) length = std::ftell(file);
-    if (length >= 0 && std::fseek(file, 0, SEEK_SET) == 0)
-        got = std::fread(header, 1, std::min(sizeof header, size_t(length)), file);
-    if (length < 0 || std::ferror(file)) {
-        status = {LC_ERROR_IO, std::string("cannot read: ") + std::strerror(errno)};
-    } else if (KtxStatus s = read_ktx_header(header, got, uint64_t(length), layout); !s.ok()) {
-        status = s;
-    } else {
-        std::vector<uint8_t> bytes(size_t(layout->file_bytes));
-        if (std::fseek(file, 0, SEEK_SET) != 0 || std::fread(bytes.data(), 1, bytes.size(), file) != bytes.size())
-            status = {LC_ERROR_IO, std::string("cannot read: ") +
-                                       (std::ferror(file) ? std::strerror(errno) : "it shrank while being read")};
-        else
-            status = parse_ktx(bytes.data(), bytes.size(), layout, out);
+// The one parse of a KTX file, from a path's bytes or the host's: `source`
+// names them in the log line.
+lc_result parse_ktx_bytes(const Logger& log, const uint8_t* bytes, size_t size, const char* label,
+                          const std::string& source, CubemapImage* out, bool* generate_mips) {
+    KtxLayout layout;
+    if (KtxStatus s = parse_ktx(bytes, size, &layout, out); !s.ok()) {
+        log.error("%s(%s): %s: %s", kLoad, label, source.c_str(), s.message.c_str());
+        return s.result;
     }
-    std::fclose(file);
-    return status;
+    *generate_mips = layout.generate_mips;
+    return LC_OK;
 }
 
 }  // namespace
@@ -145,13 +129,19 @@ lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const ch
 
 lc_result read_ktx_file(const Logger& log, const char* path, const char* label, CubemapImage* out,
                         bool* generate_mips) {
-    KtxLayout layout;
-    if (KtxStatus s = read_file(path, &layout, out); !s.ok()) {
-        log.error("%s(%s): file '%s': %s", kLoad, label, path, s.message.c_str());
-        return s.result;
+    std::vector<uint8_t> bytes;
+    std::string why;
+    if (!read_whole_file(path, &bytes, &why)) {
+        log.error("%s(%s): file '%s': %s", kLoad, label, path, why.c_str());
+        return LC_ERROR_IO;
     }
-    *generate_mips = layout.generate_mips;
-    return LC_OK;
+    return parse_ktx_bytes(log, bytes.data(), bytes.size(), label, "file '" + std::string(path) + "'", out,
+                           generate_mips);
+}
+
+lc_result read_ktx_data(const Logger& log, const uint8_t* data, size_t size, const char* label, CubemapImage* out,
+                        bool* generate_mips) {
+    return parse_ktx_bytes(log, data, size, label, "data (" + std::to_string(size) + " bytes)", out, generate_mips);
 }
 
 }  // namespace lc::detail
