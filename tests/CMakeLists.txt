@@ -51,7 +51,7 @@ lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/
                   gl/context_loss_test.cpp gl/draw_pipeline_test.cpp gl/mesh_input_test.cpp gl/prepare_test.cpp
                   gl/debug_labels_test.cpp)
 
-lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp)
+lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp gl/memory_load_test.cpp)
 lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)
 
 # The header is C99: a C program built with every warning as an error, then run.
