@@ -5,6 +5,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -30,6 +31,118 @@ uint16_t float_to_half(float value) {
     const float largest = 65504.0f;
     if (!(std::fabs(value) <= largest)) value = std::signbit(value) ? -largest : largest;
     return half_bits(value);
+}
+
+// stb_image 2.27 (Debian 12's; fixed upstream in 2.28) writes past its
+// 257-entry Huffman table when a JPEG's DHT segment declares more than 256
+// codes: the image fuzzer found it. Returns such a table's code count (0
+// if none), walking the segments as stb_image does: a length-prefixed
+// segment is skipped whole, entropy-coded data after a scan byte by byte
+// (a 0xFF in it is followed by 0, a restart or the next marker), and a DHT
+// is read table by table while its length lasts, as zeros past the end.
+size_t oversized_jpeg_huffman_table(const uint8_t* bytes, size_t size) {
+    auto at = [&](size_t i) -> size_t { return i < size ? bytes[i] : 0; };
+    size_t i = 0;
+    while (at(i) == 0xFF) ++i;              // stb_image takes fill bytes before a marker, SOI too
+    if (i == 0 || at(i) != 0xD8) return 0;  // not a JPEG
+    ++i;
+    while (i + 1 < size) {
+        const uint8_t marker = bytes[i + 1];
+        if (bytes[i] != 0xFF || marker == 0xFF || marker == 0x00) {
+            ++i;  // entropy-coded data, stuffing or fill
+            continue;
+        }
+        if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD9)) {
+            i += 2;  // TEM, RSTn, SOI, EOI: no length
+            continue;
+        }
+        const size_t end = i + 2 + (at(i + 2) << 8 | at(i + 3));
+        if (marker == 0xC4) {
+            for (size_t table = i + 4; table < end;) {
+                size_t codes = 0;
+                for (size_t k = 1; k <= 16; ++k) codes += at(table + k);
+                if (codes > 256) return codes;
+                table += 17 + codes;
+            }
+        }
+        i = end;
+    }
+    return 0;
+}
+
+// stb_image 2.27 also loops forever on a Radiance HDR file whose
+// run-length data holds a count of 0, or ends early (it reads zeros past the
+// end; fixed upstream in 2.28): 150 bytes hung the image fuzzer. Returns
+// whether one would, following stb_image's reading order: the header lines
+// up to an empty one, "-Y <height> +X <width>", then per scanline a
+// 2, 2, width-high, width-low prefix and four channels of runs (count > 128)
+// and dumps (count <= 128). A file it cannot follow is left to stb_image,
+// which refuses it at the same place.
+bool hdr_run_length_hangs(const uint8_t* bytes, size_t size) {
+    auto at = [&](size_t i) -> int { return i < size ? bytes[i] : 0; };
+    const char* text = reinterpret_cast<const char*>(bytes);
+    if (!(size >= 11 && std::memcmp(text, "#?RADIANCE\n", 11) == 0) &&
+        !(size >= 7 && std::memcmp(text, "#?RGBE\n", 7) == 0))
+        return false;
+    // Lines up to the first empty one, then the resolution line.
+    size_t i = 0, line = 0;
+    for (bool empty = false; !empty;) {
+        line = i;
+        while (i < size && bytes[i] != '\n') ++i;
+        if (i >= size) return false;
+        empty = i == line;
+        ++i;
+    }
+    line = i;
+    while (i < size && bytes[i] != '\n') ++i;
+    if (i >= size) return false;
+    const std::string resolution(text + line, i - line);
+    ++i;
+    // Parsed as stb_image parses it.
+    char* token = const_cast<char*>(resolution.c_str());
+    if (std::strncmp(token, "-Y ", 3) != 0) return false;
+    const int height = int(std::strtol(token + 3, &token, 10));
+    while (*token == ' ') ++token;
+    if (std::strncmp(token, "+X ", 3) != 0) return false;
+    const int width = int(std::strtol(token + 3, nullptr, 10));
+    if (width < 8 || width >= 32768) return false;  // stb_image reads flat pixels
+    for (int y = 0; y < height; ++y) {
+        if (at(i) != 2 || at(i + 1) != 2 || (at(i + 2) & 0x80)) return false;  // flat from here on
+        if ((at(i + 2) << 8 | at(i + 3)) != width) return false;               // refused by stb_image
+        i += 4;
+        for (int channel = 0; channel < 4; ++channel) {
+            for (int x = 0; x < width;) {
+                int count = at(i++);
+                if (count > 128) {
+                    count -= 128;
+                    ++i;
+                } else {
+                    if (count == 0) return true;
+                    i += size_t(count);
+                }
+                if (count > width - x) return false;  // refused by stb_image
+                x += count;
+            }
+        }
+    }
+    return false;
+}
+
+// stb_image allocates an IDAT chunk's claimed length (up to 2 GiB) before
+// finding the data short: the image fuzzer's out-of-memory. Returns the
+// first PNG chunk (but IEND, whose data stb_image never reads) that runs
+// past the end of the buffer, which stb_image would refuse anyway, or 0.
+uint32_t png_chunk_past_end(const uint8_t* bytes, size_t size) {
+    static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (size < 8 || std::memcmp(bytes, kSignature, 8) != 0) return 0;
+    for (size_t i = 8; i + 8 <= size;) {
+        const uint32_t length =
+            uint32_t(bytes[i]) << 24 | uint32_t(bytes[i + 1]) << 16 | uint32_t(bytes[i + 2]) << 8 | bytes[i + 3];
+        if (std::memcmp(bytes + i + 4, "IEND", 4) == 0) return 0;
+        if (length > size - i - 8) return length;
+        i += 8 + size_t(length) + 4;  // header, data, CRC
+    }
+    return 0;
 }
 
 // Copies the square cell (col, row) of size `cell` out of a cross image,
@@ -162,6 +275,18 @@ lc_result decode_image(const uint8_t* bytes, size_t size, uint32_t max_width, ui
         *why = std::string("not a readable image (") + (reason ? reason : "unknown reason") + ")";
         return LC_ERROR_IO;
     };
+    if (size_t codes = oversized_jpeg_huffman_table(bytes, size)) {
+        *why = "not a readable image (a JPEG Huffman table of " + std::to_string(codes) + " codes; at most 256)";
+        return LC_ERROR_IO;
+    }
+    if (uint32_t length = png_chunk_past_end(bytes, size)) {
+        *why = "not a readable image (a PNG chunk of " + std::to_string(length) + " bytes runs past the end)";
+        return LC_ERROR_IO;
+    }
+    if (hdr_run_length_hangs(bytes, size)) {
+        *why = "not a readable image (HDR run-length data with a count of 0, or cut short)";
+        return LC_ERROR_IO;
+    }
     // The header first: a few bytes can claim a huge image, and stb_image
     // would allocate (and fill) all of it before finding the data short.
     int width = 0, height = 0, channels = 0;
