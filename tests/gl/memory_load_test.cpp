@@ -375,6 +375,39 @@ TEST_P(MemoryLoad, ImagePathAndDataFieldsAreChecked) {
     ASSERT_EQ(lc_cubemap_load(ctx_, &good, &out), LC_OK) << log_.errors();
 }
 
+// Three faults of stb_image 2.27 (Debian 12's) the image fuzzer found, each
+// refused before stb_image runs: on the old code the JPEG wrote past its
+// Huffman table, the HDR file hung, the PNG allocated 2 GiB.
+TEST_P(MemoryLoad, FilesThatBreakStbImageAreRefusedFirst) {
+    // A DHT segment of one table whose 16 code counts add up to 257.
+    const Bytes jpeg = {0xFF, 0xD8, 0xFF, 0xC4, 0x00, 0x13, 0x00, 0xFF, 0x02, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+    // Run-length scanlines of width 8 whose first count is 0.
+    const std::string hdr_text = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 8\n";
+    Bytes hdr(hdr_text.begin(), hdr_text.end());
+    hdr.insert(hdr.end(), {0x02, 0x02, 0x00, 0x08, 0x00});
+    // A 4x4 PNG whose IDAT claims 0x7FFFFFF0 bytes and holds 4.
+    const std::vector<Bytes> faces = direction_cubemap_faces(4);
+    Bytes png = png_bytes(4, 4, faces[0].data());
+    png.resize(33);  // signature and IHDR
+    png.insert(png.end(), {0x7F, 0xFF, 0xFF, 0xF0, 'I', 'D', 'A', 'T', 1, 2, 3, 4});
+    const struct {
+        const Bytes& bytes;
+        const char* why;
+    } cases[] = {{jpeg, "a JPEG Huffman table of 257 codes"},
+                 {hdr, "HDR run-length data with a count of 0"},
+                 {png, "a PNG chunk of 2147483632 bytes runs past the end"}};
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.why);
+        lc_cubemap_file_desc desc{};
+        desc.layout = LC_LAYOUT_HORIZONTAL_CROSS;
+        desc.cross_data = c.bytes.data();
+        desc.cross_size = c.bytes.size();
+        lc_cubemap out{777};
+        expect_refused(lc_cubemap_load(ctx_, &desc, &out), LC_ERROR_IO, out,
+                       {"cross_data", "not a readable image", c.why});
+    }
+}
+
 LC_INSTANTIATE_GL_TEST(MemoryLoad);
 
 }  // namespace
