@@ -28,8 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (why.empty() || !image.bytes.empty() || image.width != 0 || image.height != 0) std::abort();
         return 0;
     }
-    if (image.width < 1 || uint32_t(image.width) > kMaxWidth || image.height < 1 ||
-        uint32_t(image.height) > kMaxHeight)
+    if (image.width < 1 || uint32_t(image.width) > kMaxWidth || image.height < 1 || uint32_t(image.height) > kMaxHeight)
         std::abort();
     const size_t texels = size_t(image.width) * size_t(image.height);
     if (image.bytes.size() != texels * (image.hdr ? 8 : 4)) std::abort();

@@ -33,14 +33,13 @@ int main(int argc, char** argv) {
     }
     const std::string folder = argv[1];
     auto path = [&](const char* name) { return (folder + "/" + name); };
-    const bool ok =
-        stbi_write_png(path("rgba_8x8.png").c_str(), 8, 8, 4, pattern(8, 8, 4).data(), 8 * 4) &&
-        stbi_write_png(path("grey_5x3.png").c_str(), 5, 3, 1, pattern(5, 3, 1).data(), 5) &&
-        stbi_write_png(path("cross_4x3.png").c_str(), 4, 3, 3, pattern(4, 3, 3).data(), 4 * 3) &&
-        stbi_write_jpg(path("rgb_16x16.jpg").c_str(), 16, 16, 3, pattern(16, 16, 3).data(), 80) &&
-        stbi_write_jpg(path("grey_8x8.jpg").c_str(), 8, 8, 1, pattern(8, 8, 1).data(), 50) &&
-        stbi_write_hdr(path("rgb_8x8.hdr").c_str(), 8, 8, 3, hdr_pattern(8, 8).data()) &&
-        stbi_write_hdr(path("rgb_3x4.hdr").c_str(), 3, 4, 3, hdr_pattern(3, 4).data());
+    const bool ok = stbi_write_png(path("rgba_8x8.png").c_str(), 8, 8, 4, pattern(8, 8, 4).data(), 8 * 4) &&
+                    stbi_write_png(path("grey_5x3.png").c_str(), 5, 3, 1, pattern(5, 3, 1).data(), 5) &&
+                    stbi_write_png(path("cross_4x3.png").c_str(), 4, 3, 3, pattern(4, 3, 3).data(), 4 * 3) &&
+                    stbi_write_jpg(path("rgb_16x16.jpg").c_str(), 16, 16, 3, pattern(16, 16, 3).data(), 80) &&
+                    stbi_write_jpg(path("grey_8x8.jpg").c_str(), 8, 8, 1, pattern(8, 8, 1).data(), 50) &&
+                    stbi_write_hdr(path("rgb_8x8.hdr").c_str(), 8, 8, 3, hdr_pattern(8, 8).data()) &&
+                    stbi_write_hdr(path("rgb_3x4.hdr").c_str(), 3, 4, 3, hdr_pattern(3, 4).data());
     if (!ok) std::perror(folder.c_str());
     return ok ? 0 : 1;
 }
