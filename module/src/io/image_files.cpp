@@ -35,17 +35,22 @@ uint16_t float_to_half(float value) {
 
 // stb_image 2.27 (Debian 12's; fixed upstream in 2.28) writes past its
 // 257-entry Huffman table when a JPEG's DHT segment declares more than 256
-// codes: the image fuzzer found it. Returns such a table's code count (0
-// if none), walking the segments as stb_image does: a length-prefixed
-// segment is skipped whole, entropy-coded data after a scan byte by byte
-// (a 0xFF in it is followed by 0, a restart or the next marker), and a DHT
-// is read table by table while its length lasts, as zeros past the end.
-size_t oversized_jpeg_huffman_table(const uint8_t* bytes, size_t size) {
+// codes, and decodes a scan with a table no DHT defined, reading its
+// uninitialized memory as indexes: the image fuzzer found both. Returns
+// why a JPEG would do either ("" if it would not), walking the segments
+// as stb_image does: a length-prefixed segment is skipped whole,
+// entropy-coded data after a scan byte by byte (a 0xFF in it is followed
+// by 0, a restart or the next marker), a DHT is read table by table while
+// its length lasts (as zeros past the end), and a scan (SOS) uses its
+// components' DC tables if it starts at coefficient 0, AC tables if it
+// ends past it. What stb_image refuses itself is left to it.
+std::string jpeg_huffman_fault(const uint8_t* bytes, size_t size) {
     auto at = [&](size_t i) -> size_t { return i < size ? bytes[i] : 0; };
     size_t i = 0;
-    while (at(i) == 0xFF) ++i;              // stb_image takes fill bytes before a marker, SOI too
-    if (i == 0 || at(i) != 0xD8) return 0;  // not a JPEG
+    while (at(i) == 0xFF) ++i;               // stb_image takes fill bytes before a marker, SOI too
+    if (i == 0 || at(i) != 0xD8) return "";  // not a JPEG
     ++i;
+    bool defined[2][4] = {};  // [DC, AC][table]
     while (i + 1 < size) {
         const uint8_t marker = bytes[i + 1];
         if (bytes[i] != 0xFF || marker == 0xFF || marker == 0x00) {
@@ -59,15 +64,28 @@ size_t oversized_jpeg_huffman_table(const uint8_t* bytes, size_t size) {
         const size_t end = i + 2 + (at(i + 2) << 8 | at(i + 3));
         if (marker == 0xC4) {
             for (size_t table = i + 4; table < end;) {
+                const size_t kind = at(table) >> 4, index = at(table) & 15;
+                if (kind > 1 || index > 3) return "";  // refused by stb_image
                 size_t codes = 0;
                 for (size_t k = 1; k <= 16; ++k) codes += at(table + k);
-                if (codes > 256) return codes;
+                if (codes > 256) return "a JPEG Huffman table of " + std::to_string(codes) + " codes; at most 256";
+                defined[kind][index] = true;
                 table += 17 + codes;
+            }
+        }
+        if (marker == 0xDA) {
+            const size_t components = at(i + 4);
+            const bool dc = at(i + 5 + 2 * components) == 0, ac = at(i + 6 + 2 * components) > 0;
+            for (size_t c = 0; c < components; ++c) {
+                const size_t tables = at(i + 6 + 2 * c), dc_table = tables >> 4, ac_table = tables & 15;
+                if (dc_table > 3 || ac_table > 3) return "";  // refused by stb_image
+                if ((dc && !defined[0][dc_table]) || (ac && !defined[1][ac_table]))
+                    return "a JPEG scan uses a Huffman table no DHT defined";
             }
         }
         i = end;
     }
-    return 0;
+    return "";
 }
 
 // stb_image 2.27 also loops forever on a Radiance HDR file whose
@@ -275,8 +293,8 @@ lc_result decode_image(const uint8_t* bytes, size_t size, uint32_t max_width, ui
         *why = std::string("not a readable image (") + (reason ? reason : "unknown reason") + ")";
         return LC_ERROR_IO;
     };
-    if (size_t codes = oversized_jpeg_huffman_table(bytes, size)) {
-        *why = "not a readable image (a JPEG Huffman table of " + std::to_string(codes) + " codes; at most 256)";
+    if (const std::string fault = jpeg_huffman_fault(bytes, size); !fault.empty()) {
+        *why = "not a readable image (" + fault + ")";
         return LC_ERROR_IO;
     }
     if (uint32_t length = png_chunk_past_end(bytes, size)) {
