@@ -6,7 +6,7 @@
 #                                build with -Werror, run every test, build and
 #                                run tests/consumer three ways, then a
 #                                clang build of the core, one under ASan + UBSan,
-#                                the module alone, and the KTX fuzzer
+#                                the module alone, and the KTX and image fuzzers
 # Packages already installed are left alone, so running it again costs only
 # the incremental build.
 set -euo pipefail
@@ -112,4 +112,11 @@ else
   rm -rf build-fuzz/corpus && mkdir -p build-fuzz/corpus
   ./build-fuzz/ktx_seed_corpus build-fuzz/corpus
   ./build-fuzz/ktx_load_fuzz -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ build-fuzz/corpus
+  # The same on lc_cubemap_load's image decoder (PNG, JPEG, HDR through
+  # stb_image, from memory) for 10 s, from tiny files of each kind.
+  echo "== fuzzing the image decoder"
+  rm -rf build-fuzz/image-corpus && mkdir -p build-fuzz/image-corpus
+  ./build-fuzz/image_seed_corpus build-fuzz/image-corpus
+  ./build-fuzz/image_load_fuzz -max_total_time=10 -timeout=5 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+    build-fuzz/image-corpus
 fi
