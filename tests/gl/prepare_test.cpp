@@ -150,7 +150,11 @@ TEST_P(ProgramsAhead, AfterPrepareTheDrawsCompileNothing) {
     EXPECT_GT(unprepared.shaders_compiled, 0u);
 
     start_over();
+    // Its warm-up draws go to a target of its own: the host's framebuffer keeps every pixel.
+    lc_platform_clear(platform_, 0.25f, 0.5f, 0.75f, 1.0f);
+    const std::vector<uint8_t> before = read_rgba8();
     ASSERT_EQ(lc_prepare(ctx_, draws_.data(), uint32_t(draws_.size())), LC_OK) << log_.errors();
+    EXPECT_EQ(read_rgba8(), before) << "lc_prepare drew into the host's framebuffer";
     const lc_context_stats prepared = stats();
     EXPECT_EQ(prepared.programs_linked, unprepared.programs_linked) << "the same programs, the depth pass among them";
     EXPECT_EQ(prepared.programs, prepared.programs_linked);

@@ -1187,16 +1187,22 @@ LC_API lc_result lc_end(lc_context* ctx);
  * objects looked up and its variant chosen exactly as lc_draw does for it
  * (the same code), with one difference: a light's shadow map counts as
  * rendered, as it will be when a frame renders it before its draws (a light
- * with a shadow map also gets the shadow depth pass built). Nothing is
- * drawn; programs already built are kept; count 0 does nothing (draws may
- * then be NULL). Every desc is checked before anything is built: a bad one
+ * with a shadow map also gets the shadow depth pass built). Then each desc
+ * is drawn once into a 1x1 target of the module's own (RGBA8, depth 24,
+ * made and deleted within the call): many drivers, llvmpipe among them,
+ * generate a program's code for a state at its first draw, not at its link,
+ * and this moves that work here too (a host framebuffer of other formats
+ * may still pay some of it at its first frame). The host's framebuffer is
+ * not drawn to. Programs already built are kept; count 0 does nothing
+ * (draws may then be NULL). Every desc is checked before anything is built: a bad one
  * fails the call with lc_draw's error for it and one log line,
  * "lc_prepare: draws[<index>]: " followed by the line lc_draw would log, and
  * nothing is built. Errors: LC_ERROR_INVALID_ARGUMENT (ctx NULL; draws NULL
  * with count > 0; a desc lc_draw rejects so), LC_ERROR_INVALID_HANDLE (a
  * desc's), LC_ERROR_SHADER (a variant failed to build; its info log is
- * logged), LC_ERROR_CONTEXT_LOST. GL state touched: program (restored, in a
- * pass too). */
+ * logged), LC_ERROR_CONTEXT_LOST. GL state touched: program, framebuffer,
+ * viewport, renderbuffer (restored, in a pass too) and, for the warm-up
+ * draws, what lc_draw touches (restored as lc_draw restores it). */
 LC_API lc_result lc_prepare(lc_context* ctx, const lc_draw_desc* draws, uint32_t count);
 
 /* The program-binary cache. Where the GL driver lists a program binary

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/context.h"
+#include "gl/gl_api.h"
 #include "render/draw.h"
 
 namespace lc::detail {
@@ -24,12 +25,41 @@ void log_with_index(lc_log_level level, const char* message, void* user) {
     log.host.fn(level, line, log.host.user);
 }
 
+// The first draw of a program under a new state is where llvmpipe (and GPU
+// drivers that key their code on state) generate the fragment code, not the
+// link: measured, a prepared chess-room frame still took 1.7 s where the
+// steady one takes 40 ms. So each prepared draw is also drawn once, into a
+// 1x1 target of the common default framebuffer's formats (RGBA8, depth 24),
+// which moves that work here too; a host framebuffer of other formats may
+// still pay some at its first frame. The target lives for this call only.
+void warm_up(lc_context* ctx, const std::vector<ResolvedDraw>& draws, const std::vector<VariantKey>& keys) {
+    const GlApi& gl = ctx->gl;
+    auto saved = ctx->guard("lc_prepare", kStateFramebuffer | kStateViewport | kStateRenderbuffer);
+    GLuint framebuffer = 0, targets[2] = {0, 0};
+    gl.GenRenderbuffers(2, targets);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, targets[0]);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 1, 1);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, targets[1]);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 1, 1);
+    gl.GenFramebuffers(1, &framebuffer);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, targets[0]);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, targets[1]);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
+        gl.Viewport(0, 0, 1, 1);
+        for (size_t i = 0; i < draws.size(); ++i) apply(ctx, draws[i], keys[i]);  // a failure is the frame's to report
+    }
+    gl.DeleteFramebuffers(1, &framebuffer);
+    gl.DeleteRenderbuffers(2, targets);
+}
+
 }  // namespace
 
 lc_result prepare_draws(lc_context* ctx, const lc_draw_desc* draws, uint32_t count) {
     DrawOptions options;
     options.shadow_map_as_rendered = true;
     std::vector<VariantKey> keys;
+    std::vector<ResolvedDraw> resolved;
     bool depth_pass = false;
     IndexedLog indexed{ctx->log};
     if (ctx->log.fn) ctx->log = Logger{log_with_index, &indexed};
@@ -40,15 +70,19 @@ lc_result prepare_draws(lc_context* ctx, const lc_draw_desc* draws, uint32_t cou
         VariantKey key = 0;
         result = resolve_variant(ctx, draws[i], options, &draw, &key);
         keys.push_back(key);
+        resolved.push_back(draw);
         depth_pass = depth_pass || (draw.light && draw.light->shadow_map_size);
     }
     ctx->log = indexed.host;
     if (result != LC_OK) return result;
 
-    auto saved = ctx->guard("lc_prepare", kStateProgram);
-    for (VariantKey key : keys)
-        if (!ctx->programs.get(ctx->gl, ctx->log, key)) result = LC_ERROR_SHADER;
-    if (depth_pass && !ctx->programs.depth(ctx->gl, ctx->log)) result = LC_ERROR_SHADER;
+    {
+        auto saved = ctx->guard("lc_prepare", kStateProgram);
+        for (VariantKey key : keys)
+            if (!ctx->programs.get(ctx->gl, ctx->log, key)) result = LC_ERROR_SHADER;
+        if (depth_pass && !ctx->programs.depth(ctx->gl, ctx->log)) result = LC_ERROR_SHADER;
+    }
+    if (result == LC_OK) warm_up(ctx, resolved, keys);
     if (!ctx->check_gl_errors("lc_prepare") && result == LC_OK) result = LC_ERROR_GL;
     return result;
 }
