@@ -1,10 +1,11 @@
 // The first-frame hitch of the chess room (examples/chess_room): its first
-// frame against its steady frame, three ways:
+// frame against its steady frame, four ways:
 //   cold     - nothing ahead: every variant compiles inside the first frame's lc_draw calls;
 //   prepare  - lc_prepare of the first frame's draws (cr_frame_draws) after the scene is made,
-//              its time stated apart;
+//              its time stated apart (it builds the programs and draws each desc once offscreen);
 //   binary   - lc_program_cache_load of a blob saved by an earlier run, right after
-//              lc_context_create (so the bakes use it too), its time stated apart.
+//              lc_context_create (so the bakes use it too), its time stated apart;
+//   binary + prepare - both: the programs from the blob, the warm-up draws from lc_prepare.
 // Each run is its own process (this program started again with --child), so
 // nothing the driver kept in memory carries over. Mesa lists a program binary
 // format only while its own shader cache is on, so the figures come in two
@@ -95,7 +96,7 @@ struct Run {
 };
 
 // One run in this process: the chess room's scene, then its frames.
-// mode: "cold", "prepare", "save" (cold, then the blob to --blob) or "load".
+// mode: "cold", "prepare", "save" (cold, then the blob to --blob), "load" or "load+prepare".
 int child(const Options& o) {
     // The chess room's own defaults and parser for the size and backend.
     std::vector<std::string> args = {"frame_hitch", "--size", o.size, "--backend", o.backend};
@@ -121,7 +122,8 @@ int child(const Options& o) {
     if (lc_context_create(&cd, &ctx) != LC_OK) return 1;
 
     Run run;
-    if (o.child == "load") {
+    const bool loads = o.child == "load" || o.child == "load+prepare";
+    if (loads) {
         std::FILE* f = std::fopen(o.blob.c_str(), "rb");
         if (!f) return 1;
         std::vector<uint8_t> blob;
@@ -148,12 +150,12 @@ int child(const Options& o) {
     cr_state state;
     state.effects = co.effects;
     cr_state_animate(&state, 0.0f);
-    if (o.child == "prepare") {
+    if (o.child == "prepare" || o.child == "load+prepare") {
         std::vector<lc_draw_desc> draws(CR_MAX_FRAME_DRAWS);
         const uint32_t count = cr_frame_draws(&scene, &state, co.width, co.height, draws.data(), nullptr);
         t0 = Clock::now();
         if (lc_prepare(ctx, draws.data(), count) != LC_OK) return 1;
-        run.ahead = ms_since(t0);
+        run.ahead += ms_since(t0);  // after a load: the load and the prepare
     }
     lc_context_stats before{}, after{};
     lc_context_get_stats(ctx, &before);
@@ -242,7 +244,8 @@ int main(int argc, char** argv) {
                         {"lc_prepare of the first frame's draws", "prepare", false},
                         {"cold: nothing ahead", "cold", true},
                         {"lc_prepare of the first frame's draws", "prepare", true},
-                        {"warm binary cache (lc_program_cache_load)", "load", true}};
+                        {"warm binary cache (lc_program_cache_load)", "load", true},
+                        {"warm binary cache, then lc_prepare", "load+prepare", true}};
     char blob_path[] = "/tmp/frame_hitch_blob_XXXXXX";
     const int fd = mkstemp(blob_path);
     if (fd < 0) return 1;
@@ -266,7 +269,7 @@ int main(int argc, char** argv) {
     for (unsigned i = 0; i < o.runs; ++i)
         for (size_t k = 0; k < row_count; ++k) {
             Run r;
-            const bool load = rows[k].mode == std::string("load");
+            const bool load = std::string(rows[k].mode).rfind("load", 0) == 0;
             if (!run_child(o, rows[k].mode, rows[k].mesa_cache, load ? blob_path : "", &r)) {
                 std::fprintf(stderr, "frame_hitch: a '%s' run failed\n", rows[k].mode);
                 return 1;
