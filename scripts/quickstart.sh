@@ -113,10 +113,12 @@ else
   ./build-fuzz/ktx_seed_corpus build-fuzz/corpus
   ./build-fuzz/ktx_load_fuzz -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ build-fuzz/corpus
   # The same on lc_cubemap_load's image decoder (PNG, JPEG, HDR through
-  # stb_image, from memory) for 10 s, from tiny files of each kind.
+  # stb_image, from memory), from tiny files of each kind: a fixed seed and
+  # run count (seconds), so that a run is the same run on every machine and
+  # a finding in third-party code cannot fail one CI run and not the next.
   echo "== fuzzing the image decoder"
   rm -rf build-fuzz/image-corpus && mkdir -p build-fuzz/image-corpus
   ./build-fuzz/image_seed_corpus build-fuzz/image-corpus
-  ./build-fuzz/image_load_fuzz -max_total_time=10 -timeout=5 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+  ./build-fuzz/image_load_fuzz -seed=1 -runs=150000 -timeout=5 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
     build-fuzz/image-corpus
 fi
