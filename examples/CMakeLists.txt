@@ -1,18 +1,24 @@
 # Small programs that use the module only through its public C API, as a
 # host engine would.
+# The one option parser of every example (getopt_long, usage from the same table).
+add_library(examples_cli STATIC common/cli.c)
+target_include_directories(examples_cli PUBLIC common)
+target_link_libraries(examples_cli PUBLIC localcube_platform)
+target_compile_options(examples_cli PRIVATE -Wall -Wextra)
+
 add_executable(first_frame first_frame.c)
-target_link_libraries(first_frame PRIVATE localcube localcube_platform m)
+target_link_libraries(first_frame PRIVATE localcube localcube_platform examples_cli m)
 target_compile_options(first_frame PRIVATE -Wall -Wextra)
 
 add_executable(bake_probe bake_probe.c)
-target_link_libraries(bake_probe PRIVATE localcube localcube_platform)
+target_link_libraries(bake_probe PRIVATE localcube localcube_platform examples_cli)
 target_compile_options(bake_probe PRIVATE -Wall -Wextra)
 
 # The chess room: one scene description and one render loop, shared by the
 # offscreen main job (chess_room) and the interactive viewer (chess_viewer).
 add_library(chess_room_common STATIC chess_room/scene.c chess_room/render.c chess_room/options.c
             chess_room/image.c)
-target_link_libraries(chess_room_common PUBLIC localcube localcube_platform m)
+target_link_libraries(chess_room_common PUBLIC localcube localcube_platform examples_cli m)
 target_compile_options(chess_room_common PRIVATE -Wall -Wextra)
 
 add_executable(chess_room chess_room/chess_room.c)

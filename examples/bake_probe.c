@@ -7,7 +7,7 @@
  * and as six PNG faces, with a progress bar, and prints sizes and times.
  *
  *   bake_probe [--size N] [--mips none|box|filtered] [--out DIR]
- *              [--load PX NX PY NY PZ NZ] [--backend NAME]
+ *              [--load PX NX PY NY PZ NZ] [--backend NAME] [--help]
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include "cli.h"
 #include "localcube/localcube.h"
 #include "localcube/platform.h"
 
@@ -149,14 +150,18 @@ static long file_size(const char* path) {
     return stat(path, &s) == 0 ? (long)s.st_size : -1;
 }
 
-/* The usage line: to stdout with exit status 0 when asked for (--help),
- * to stderr with 2 after a bad option. */
-static int usage(const char* program, FILE* to) {
-    fprintf(to,
-            "usage: %s [--size N] [--mips none|box|filtered] [--out DIR] [--load PX NX PY NY PZ NZ]"
-            " [--backend auto|egl-surfaceless|egl-device|osmesa] [--help]\n",
-            program);
-    return to == stdout ? 0 : 2;
+/* --mips: none, box or filtered. */
+static int parse_mips(const char* const* values, const ex_option* option) {
+    static const struct {
+        const char* name;
+        lc_mip_mode mode;
+    } modes[3] = {{"none", LC_MIPS_NONE}, {"box", LC_MIPS_GENERATE}, {"filtered", LC_MIPS_FILTERED}};
+    for (int i = 0; i < 3; ++i)
+        if (!strcmp(values[0], modes[i].name)) {
+            *(lc_mip_mode*)option->target = modes[i].mode;
+            return 1;
+        }
+    return 0;
 }
 
 int main(int argc, char** argv) {
@@ -166,32 +171,41 @@ int main(int argc, char** argv) {
     const char* load[6] = {0};
     lc_platform_desc platform_desc = {0};
     platform_desc.width = platform_desc.height = 16;
-    for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return usage(argv[0], stdout);
-        if (!strcmp(argv[i], "--size") && i + 1 < argc) {
-            const int s = atoi(argv[++i]);
-            if (s < 1 || s > 4096) return usage(argv[0], stderr);
-            size = (uint32_t)s;
-        } else if (!strcmp(argv[i], "--mips") && i + 1 < argc) {
-            const char* m = argv[++i];
-            if (!strcmp(m, "none"))
-                mips = LC_MIPS_NONE;
-            else if (!strcmp(m, "box"))
-                mips = LC_MIPS_GENERATE;
-            else if (!strcmp(m, "filtered"))
-                mips = LC_MIPS_FILTERED;
-            else
-                return usage(argv[0], stderr);
-        } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
-            out_dir = argv[++i];
-        } else if (!strcmp(argv[i], "--load") && i + 6 < argc) {
-            for (int f = 0; f < 6; ++f) load[f] = argv[++i];
-        } else if (!strcmp(argv[i], "--backend") && i + 1 < argc) {
-            if (!lc_platform_backend_from_name(argv[++i], &platform_desc.backend)) return usage(argv[0], stderr);
-        } else {
-            return usage(argv[0], stderr);
-        }
-    }
+    const ex_option options[] = {
+        {.name = "size",
+         .value_name = "N",
+         .help = "face size in pixels, 1..4096 (default 256)",
+         .parse = ex_parse_uint,
+         .target = &size,
+         .min = 1,
+         .max = 4096},
+        {.name = "mips",
+         .value_name = "MODE",
+         .help = "none, box or filtered (default filtered)",
+         .parse = parse_mips,
+         .target = &mips},
+        {.name = "out",
+         .value_name = "DIR",
+         .help = "where the KTX and PNG files go (default out/bake)",
+         .parse = ex_parse_string,
+         .target = &out_dir},
+        {.name = "load",
+         .value_name = "PX NX PY NY PZ NZ",
+         .help = "load six face images instead of baking the built-in room",
+         .parse = ex_parse_strings,
+         .target = load,
+         .values = 6},
+        {.name = "backend",
+         .value_name = "NAME",
+         .help = "auto, egl-surfaceless, egl-device or osmesa (default auto)",
+         .parse = ex_parse_backend,
+         .target = &platform_desc.backend},
+    };
+    const int parsed = ex_parse_options(argc, argv,
+                                        "Bakes a cubemap of a built-in room (or loads six faces) and writes it as\n"
+                                        "KTX (as baked, ASTC 4x4 and 8x8) and as six PNG faces.",
+                                        options, EX_COUNT(options));
+    if (parsed) return parsed == 1 ? 0 : 2;
 
     char error[512];
     lc_platform* platform = lc_platform_create(&platform_desc, error, sizeof error);

@@ -15,6 +15,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cli.h"
 #include "localcube/localcube.h"
 #include "localcube/platform.h"
 
@@ -165,14 +166,6 @@ static void make_walls(float* positions, float* normals, uint32_t* indices) {
     }
 }
 
-/* The usage line: to stdout with exit status 0 when asked for (--help),
- * to stderr with 2 after a bad option. */
-static int usage(const char* program, FILE* to) {
-    fprintf(to, "usage: %s [--backend auto|egl-surfaceless|egl-device|osmesa] [--size N] [--out PATH] [--help]\n",
-            program);
-    return to == stdout ? 0 : 2;
-}
-
 static int fail(const char* what, lc_result result) {
     fprintf(stderr, "first_frame: %s: %s\n", what, lc_result_string(result));
     return 1;
@@ -291,21 +284,32 @@ static int render(lc_context* ctx, lc_platform* platform, uint8_t* image) {
 int main(int argc, char** argv) {
     lc_platform_desc platform_desc = {0};
     const char* out_path = "out/first_frame.png";
-    platform_desc.width = platform_desc.height = 480;
-    for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return usage(argv[0], stdout);
-        if (!strcmp(argv[i], "--backend") && i + 1 < argc) {
-            if (!lc_platform_backend_from_name(argv[++i], &platform_desc.backend)) return usage(argv[0], stderr);
-        } else if (!strcmp(argv[i], "--size") && i + 1 < argc) {
-            const int size = atoi(argv[++i]);
-            if (size < 16 || size > 4096) return usage(argv[0], stderr);
-            platform_desc.width = platform_desc.height = (uint32_t)size;
-        } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
-            out_path = argv[++i];
-        } else {
-            return usage(argv[0], stderr);
-        }
-    }
+    uint32_t size = 480;
+    const ex_option options[] = {
+        {.name = "backend",
+         .value_name = "NAME",
+         .help = "auto, egl-surfaceless, egl-device or osmesa (default auto)",
+         .parse = ex_parse_backend,
+         .target = &platform_desc.backend},
+        {.name = "size",
+         .value_name = "N",
+         .help = "each half's size in pixels, 16..4096 (default 480)",
+         .parse = ex_parse_uint,
+         .target = &size,
+         .min = 16,
+         .max = 4096},
+        {.name = "out",
+         .value_name = "PATH",
+         .help = "the PNG written (default out/first_frame.png)",
+         .parse = ex_parse_string,
+         .target = &out_path},
+    };
+    const int parsed = ex_parse_options(argc, argv,
+                                        "Draws a mirror floor and sphere in a box room twice, side by side: the\n"
+                                        "infinite cubemap on the left, the locally corrected one on the right.",
+                                        options, EX_COUNT(options));
+    if (parsed) return parsed == 1 ? 0 : 2;
+    platform_desc.width = platform_desc.height = size;
 
     char error[512];
     lc_platform* platform = lc_platform_create(&platform_desc, error, sizeof error);

@@ -1,5 +1,6 @@
 /*
- * options.c — parsing, usage and the progress bar for both programs.
+ * options.c — the options of both programs (parsed by examples/common/cli.c),
+ * what a quality means, and the progress bar.
  */
 #define _POSIX_C_SOURCE 200809L /* isatty, fileno, also under a strict -std=c99 */
 
@@ -10,6 +11,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cli.h"
+
 static const char* const effect_names[CR_EFFECT_COUNT] = {"reflections", "refraction",       "cubemap-shadows",
                                                           "shadow-map",  "local-correction", "blending"};
 
@@ -17,70 +20,34 @@ const char* cr_effect_name(uint32_t effect_index) {
     return effect_index < CR_EFFECT_COUNT ? effect_names[effect_index] : "?";
 }
 
-static void print_usage(cr_program program, const char* name, FILE* to) {
-    const int offscreen = program == CR_PROGRAM_OFFSCREEN;
-    fprintf(to, "usage: %s [options]\n\n", name);
-    if (offscreen)
-        fprintf(to,
-                "Bakes the chess room's probes, renders an animation offscreen (the light moving\n"
-                "outside the windows, the pawn crossing the floor) and writes the frames, a\n"
-                "contact sheet and three comparisons as PNG files.\n\n");
-    else
-        fprintf(to,
-                "Opens a window on the chess room. Arrow keys or WASD move the light (left/right\n"
-                "around the room, up/down in height), a mouse drag on the floor moves the pawn,\n"
-                "1-6 toggle reflections, refraction, cubemap shadows, shadow map, local\n"
-                "correction and blending, space pauses or resumes the animation, Esc or Q quits.\n"
-                "The window title shows the frame time and the effects that are on.\n\n");
-    fprintf(to, "  --size WxH          frame size (default 640x480)\n");
-    if (offscreen) {
-        fprintf(to, "  --frames N          frames of animation to render (default 36)\n");
-        fprintf(to, "  --out DIR           where the PNG files go (default out/chess_room)\n");
-        fprintf(to,
-                "  --backend NAME      auto, egl-surfaceless, egl-device or osmesa (default auto:\n"
-                "                      LC_PLATFORM if set, else the first that starts)\n");
-    } else {
-        fprintf(to, "  --frames N          render N animated frames, then exit (default 0: until closed)\n");
-        fprintf(to, "  --screenshot FILE   write the last frame shown as a PNG on exit\n");
-    }
-    fprintf(to,
-            "  --cubemap N         probe face size in pixels, 16..2048 (default: the quality's)\n"
-            "  --quality Q         low, medium or high (default medium):\n"
-            "                        low:    128^2 probe, box-filtered mips, 512^2 shadow map, 1 PCF tap,\n"
-            "                                reflections and refraction corrected per vertex\n"
-            "                        medium: 256^2 probe, filtered mips (soft shadows by angle),\n"
-            "                                1024^2 shadow map, 4 PCF taps, corrected per fragment\n"
-            "                        high:   512^2 probe, filtered mips, 2048^2 shadow map, 16 PCF taps\n"
-            "  --effects LIST      comma-separated effects to draw: reflections, refraction,\n"
-            "                      cubemap-shadows, shadow-map, local-correction, blending\n"
-            "                      (of the room's and the alcove's probes), or all, none;\n"
-            "                      a name prefixed no- turns that one off (a list of only no-\n"
-            "                      names starts from all), e.g. --effects no-shadow-map\n"
-            "  --help              this text\n");
-}
-
-/* Parses "WxH" into a frame size within 16..4096 each. */
-static int parse_size(const char* s, uint32_t* w, uint32_t* h) {
+/* "WxH" into a frame size within 16..4096 each (the target: cr_options). */
+static int parse_size(const char* const* values, const ex_option* option) {
+    const char* s = values[0];
+    cr_options* o = (cr_options*)option->target;
     char* end;
     const long a = strtol(s, &end, 10);
     if (*end != 'x' && *end != 'X') return 0;
     const long b = strtol(end + 1, &end, 10);
     if (*end || a < 16 || b < 16 || a > 4096 || b > 4096) return 0;
-    *w = (uint32_t)a;
-    *h = (uint32_t)b;
+    o->width = (uint32_t)a;
+    o->height = (uint32_t)b;
     return 1;
 }
 
-static int parse_count(const char* s, long lo, long hi, uint32_t* out) {
-    char* end;
-    const long v = strtol(s, &end, 10);
-    if (end == s || *end || v < lo || v > hi) return 0;
-    *out = (uint32_t)v;
-    return 1;
+static int parse_quality(const char* const* values, const ex_option* option) {
+    static const char* const names[3] = {"low", "medium", "high"};
+    for (int q = 0; q < 3; ++q)
+        if (!strcmp(values[0], names[q])) {
+            *(cr_quality*)option->target = (cr_quality)q;
+            return 1;
+        }
+    return 0;
 }
 
 /* A comma list of effect names, "all", "none" and "no-NAME". */
-static int parse_effects(const char* list, uint32_t* out) {
+static int parse_effects(const char* const* values, const ex_option* option) {
+    const char* list = values[0];
+    uint32_t* out = (uint32_t*)option->target;
     uint32_t on = 0, off = 0;
     int any_plain = 0;
     const char* p = list;
@@ -113,6 +80,17 @@ static int parse_effects(const char* list, uint32_t* out) {
     return 1;
 }
 
+static const char about_offscreen[] =
+    "Bakes the chess room's probes, renders an animation offscreen (the light moving\n"
+    "outside the windows, the pawn crossing the floor) and writes the frames, a\n"
+    "contact sheet and three comparisons as PNG files.";
+static const char about_viewer[] =
+    "Opens a window on the chess room. Arrow keys or WASD move the light (left/right\n"
+    "around the room, up/down in height), a mouse drag on the floor moves the pawn,\n"
+    "1-6 toggle reflections, refraction, cubemap shadows, shadow map, local\n"
+    "correction and blending, space pauses or resumes the animation, Esc or Q quits.\n"
+    "The window title shows the frame time and the effects that are on.";
+
 int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out) {
     const int offscreen = program == CR_PROGRAM_OFFSCREEN;
     memset(out, 0, sizeof *out);
@@ -122,51 +100,78 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
     out->out_dir = "out/chess_room";
     out->quality = CR_QUALITY_MEDIUM;
     out->effects = CR_ALL_EFFECTS;
-    const char* name = argc > 0 ? argv[0] : "chess_room";
-    for (int i = 1; i < argc; ++i) {
-        const char* opt = argv[i];
-        const char* value = i + 1 < argc ? argv[i + 1] : NULL;
-        int ok = 1;
-        if (!strcmp(opt, "--help") || !strcmp(opt, "-h")) {
-            print_usage(program, name, stdout);
-            return 1;
-        }
-        if (!strcmp(opt, "--size") && value) {
-            ok = parse_size(value, &out->width, &out->height);
-        } else if (!strcmp(opt, "--frames") && value) {
-            ok = parse_count(value, offscreen ? 1 : 0, 100000, &out->frames);
-        } else if (!strcmp(opt, "--out") && value && offscreen) {
-            out->out_dir = value;
-        } else if (!strcmp(opt, "--backend") && value && offscreen) {
-            ok = lc_platform_backend_from_name(value, &out->backend);
-        } else if (!strcmp(opt, "--screenshot") && value && !offscreen) {
-            out->screenshot = value;
-        } else if (!strcmp(opt, "--cubemap") && value) {
-            ok = parse_count(value, 16, 2048, &out->cubemap_size);
-        } else if (!strcmp(opt, "--quality") && value) {
-            if (!strcmp(value, "low"))
-                out->quality = CR_QUALITY_LOW;
-            else if (!strcmp(value, "medium"))
-                out->quality = CR_QUALITY_MEDIUM;
-            else if (!strcmp(value, "high"))
-                out->quality = CR_QUALITY_HIGH;
-            else
-                ok = 0;
-        } else if (!strcmp(opt, "--effects") && value) {
-            ok = parse_effects(value, &out->effects);
-        } else {
-            fprintf(stderr, "%s: unknown option or missing value: %s\n", name, opt);
-            print_usage(program, name, stderr);
-            return 2;
-        }
-        if (!ok) {
-            fprintf(stderr, "%s: bad value for %s: %s\n", name, opt, value);
-            print_usage(program, name, stderr);
-            return 2;
-        }
-        ++i; /* every option but --help takes a value */
+    const ex_option size = {.name = "size",
+                            .value_name = "WxH",
+                            .help = "frame size (default 640x480)",
+                            .parse = parse_size,
+                            .target = out};
+    const ex_option common[] = {
+        {.name = "cubemap",
+         .value_name = "N",
+         .help = "probe face size in pixels, 16..2048 (default: the quality's)",
+         .parse = ex_parse_uint,
+         .target = &out->cubemap_size,
+         .min = 16,
+         .max = 2048},
+        {.name = "quality",
+         .value_name = "Q",
+         .help = "low, medium or high (default medium):\n"
+                 "  low:    128^2 probe, box-filtered mips, 512^2 shadow map, 1 PCF tap,\n"
+                 "          reflections and refraction corrected per vertex\n"
+                 "  medium: 256^2 probe, filtered mips (soft shadows by angle),\n"
+                 "          1024^2 shadow map, 4 PCF taps, corrected per fragment\n"
+                 "  high:   512^2 probe, filtered mips, 2048^2 shadow map, 16 PCF taps",
+         .parse = parse_quality,
+         .target = &out->quality},
+        {.name = "effects",
+         .value_name = "LIST",
+         .help = "comma-separated effects to draw: reflections, refraction,\n"
+                 "cubemap-shadows, shadow-map, local-correction, blending\n"
+                 "(of the room's and the alcove's probes), or all, none;\n"
+                 "a name prefixed no- turns that one off (a list of only no-\n"
+                 "names starts from all), e.g. --effects no-shadow-map",
+         .parse = parse_effects,
+         .target = &out->effects},
+    };
+    ex_option options[8];
+    int n = 0;
+    options[n++] = size;
+    if (offscreen) {
+        options[n++] = (ex_option){.name = "frames",
+                                   .value_name = "N",
+                                   .help = "frames of animation to render (default 36)",
+                                   .parse = ex_parse_uint,
+                                   .target = &out->frames,
+                                   .min = 1,
+                                   .max = 100000};
+        options[n++] = (ex_option){.name = "out",
+                                   .value_name = "DIR",
+                                   .help = "where the PNG files go (default out/chess_room)",
+                                   .parse = ex_parse_string,
+                                   .target = &out->out_dir};
+        options[n++] = (ex_option){.name = "backend",
+                                   .value_name = "NAME",
+                                   .help =
+                                       "auto, egl-surfaceless, egl-device or osmesa (default auto:\n"
+                                       "LC_PLATFORM if set, else the first that starts)",
+                                   .parse = ex_parse_backend,
+                                   .target = &out->backend};
+    } else {
+        options[n++] = (ex_option){.name = "frames",
+                                   .value_name = "N",
+                                   .help = "render N animated frames, then exit (default 0: until closed)",
+                                   .parse = ex_parse_uint,
+                                   .target = &out->frames,
+                                   .min = 0,
+                                   .max = 100000};
+        options[n++] = (ex_option){.name = "screenshot",
+                                   .value_name = "FILE",
+                                   .help = "write the last frame shown as a PNG on exit",
+                                   .parse = ex_parse_string,
+                                   .target = &out->screenshot};
     }
-    return 0;
+    for (int i = 0; i < EX_COUNT(common); ++i) options[n++] = common[i];
+    return ex_parse_options(argc, argv, offscreen ? about_offscreen : about_viewer, options, n);
 }
 
 void cr_options_scene_settings(const cr_options* options, cr_scene_settings* out) {

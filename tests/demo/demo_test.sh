@@ -3,6 +3,7 @@
 #   demo_test.sh offscreen  CHESS_ROOM PNG_CHECK OUT_DIR
 #   demo_test.sh bad-option CHESS_ROOM
 #   demo_test.sh help       PROGRAM...   (every example: --help exits 0 with its usage)
+#   demo_test.sh misuse     PROGRAM...   (every example: a bad command line exits 2 with its usage)
 #   demo_test.sh viewer     CHESS_VIEWER|"" PNG_CHECK OUT_DIR
 # Exit 77 is a skip (ctest SKIP_RETURN_CODE), with the reason printed;
 # under CI=true a missing SDL2 or xvfb-run fails instead, since the quick
@@ -44,6 +45,23 @@ help)
       exit 1
     fi
     echo "ok: $(basename "$program") --help -> exit 0, $(head -1 <<<"$out")"
+  done
+  ;;
+misuse)
+  # The one parser (examples/common/cli.c) refuses the same mistakes in
+  # every program: exit status 2, what was wrong, then the usage.
+  shift
+  for program in "$@"; do
+    for args in "--no-such-option" "--size" "stray-word" "--out"; do
+      # shellcheck disable=SC2086 # the words of $args are the arguments
+      err=$("$program" $args 2>&1 >/dev/null)
+      rc=$?
+      if ((rc != 2)) || ! grep -q "^usage:" <<<"$err"; then
+        echo "FAIL: $program $args exited $rc; stderr: $err"
+        exit 1
+      fi
+    done
+    echo "ok: $(basename "$program") refuses a bad command line with exit 2 and its usage"
   done
   ;;
 bad-option)
