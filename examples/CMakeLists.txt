@@ -46,3 +46,6 @@ if(LC_SDL2_TARGET)
 else()
   message(STATUS "chess_viewer not built: SDL2 not found (Debian: libsdl2-dev)")
 endif()
+
+# A host with its own shaders calling the module's GLSL library.
+add_subdirectory(host_shader)

@@ -40,6 +40,13 @@ lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp gl/obb_refl
                   gl/sphere_reflection_test.cpp gl/glossy_test.cpp gl/host_shader_test.cpp unit/local_correction_test.cpp
                   gl/cubemap_sources_test.cpp gl/material_test.cpp)
 lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
+# The host example's renderer (examples/host_shader), made here too when the
+# examples are not built.
+if(NOT TARGET host_renderer)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/examples/host_shader ${CMAKE_BINARY_DIR}/examples/host_shader)
+endif()
+lc_add_test_suite(host_example_tests reflection gl/host_example_test.cpp)
+target_link_libraries(host_example_tests PRIVATE host_renderer)
 add_library(lc_stability STATIC stability/extreme_matrix.cpp)
 target_include_directories(lc_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lc_stability PUBLIC localcube_internal)

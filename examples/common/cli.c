@@ -49,8 +49,8 @@ int ex_parse_options(int argc, char** argv, const char* about, const ex_option* 
         return 2;
     }
     for (int i = 0; i < count; ++i)
-        table[i] = (struct option){options[i].name, options[i].value_name ? required_argument : no_argument, NULL,
-                                   256 + i};
+        table[i] =
+            (struct option){options[i].name, options[i].value_name ? required_argument : no_argument, NULL, 256 + i};
     table[count] = (struct option){"help", no_argument, NULL, EX_HELP};
     table[count + 1] = (struct option){NULL, 0, NULL, 0};
     optind = 1;

@@ -30,9 +30,9 @@ typedef struct ex_option {
     const char* value_name; /* its value(s) in the usage, e.g. "N" or "PX NX PY NY PZ NZ" */
     const char* help;       /* the usage text; a '\n' starts a continuation line */
     ex_parse_fn parse;
-    void* target;           /* what parse writes */
-    long min, max;          /* ex_parse_uint's range; unused by the others */
-    int values;             /* how many words follow --name; 0 = 1 */
+    void* target;  /* what parse writes */
+    long min, max; /* ex_parse_uint's range; unused by the others */
+    int values;    /* how many words follow --name; 0 = 1 */
 } ex_option;
 
 #define EX_COUNT(array) ((int)(sizeof(array) / sizeof((array)[0])))

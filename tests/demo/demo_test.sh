@@ -4,6 +4,7 @@
 #   demo_test.sh bad-option CHESS_ROOM
 #   demo_test.sh help       PROGRAM...   (every example: --help exits 0 with its usage)
 #   demo_test.sh misuse     PROGRAM...   (every example: a bad command line exits 2 with its usage)
+#   demo_test.sh host       HOST_SHADER PNG_CHECK OUT_DIR
 #   demo_test.sh viewer     CHESS_VIEWER|"" PNG_CHECK OUT_DIR
 # Exit 77 is a skip (ctest SKIP_RETURN_CODE), with the reason printed;
 # under CI=true a missing SDL2 or xvfb-run fails instead, since the quick
@@ -46,6 +47,14 @@ help)
     fi
     echo "ok: $(basename "$program") --help -> exit 0, $(head -1 <<<"$out")"
   done
+  ;;
+host)
+  # The host example captures its own room, hands the cubemap to the module
+  # and draws through the GLSL library (its image tests are host_example_tests).
+  host_shader=$2 png_check=$3 out=$4
+  rm -rf "$out" && mkdir -p "$out"
+  "$host_shader" --size 96 --out "$out/host_shader.png" || { echo "FAIL: host_shader exited $?"; exit 1; }
+  check "$out/host_shader.png" 500 96 96
   ;;
 misuse)
   # The one parser (examples/common/cli.c) refuses the same mistakes in
