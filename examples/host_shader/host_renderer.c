@@ -8,7 +8,7 @@
 #include <string.h>
 
 const char* hs_gl_load(hs_gl* gl, lc_get_proc_address_fn get_proc_address, void* user) {
-#define HS_GL_LOAD(type, name)                                                 \
+#define HS_GL_LOAD(type, name)                                           \
     gl->name = (type)(void (*)(void))get_proc_address(user, "gl" #name); \
     if (!gl->name) return "gl" #name;
     HS_GL_FUNCTIONS(HS_GL_LOAD)
@@ -73,7 +73,8 @@ int hs_renderer_init(hs_renderer* r, lc_get_proc_address_fn get_proc_address, vo
     }
     const hs_gl* gl = &r->gl;
     const GLuint vertex = compile(r, GL_VERTEX_SHADER, shader_dir, "host_surface.vert", error, error_size);
-    const GLuint fragment = vertex ? compile(r, GL_FRAGMENT_SHADER, shader_dir, "host_surface.frag", error, error_size) : 0;
+    const GLuint fragment =
+        vertex ? compile(r, GL_FRAGMENT_SHADER, shader_dir, "host_surface.frag", error, error_size) : 0;
     if (!fragment) {
         if (vertex) gl->DeleteShader(vertex);
         return 1;
@@ -173,8 +174,8 @@ void hs_mesh_destroy(hs_renderer* r, hs_mesh* mesh) {
     memset(mesh, 0, sizeof *mesh);
 }
 
-lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const float* model,
-                  const hs_material* material, const hs_view* view, lc_probe probe, GLuint probe_cubemap) {
+lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const float* model, const hs_material* material,
+                  const hs_view* view, lc_probe probe, GLuint probe_cubemap) {
     static const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     if (!model) model = identity;
     /* The module's part: its probe's values for this object and camera. */

@@ -81,8 +81,8 @@ void hs_mesh_destroy(hs_renderer* r, hs_mesh* mesh);
  * `probe_cubemap` (its GL texture). Returns lc_probe_get_shader_params'
  * result. It leaves its program and its textures (units 0 and 1) bound and
  * no vertex array: a host's renderer sets its state per draw. */
-lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const float* model,
-                  const hs_material* material, const hs_view* view, lc_probe probe, GLuint probe_cubemap);
+lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const float* model, const hs_material* material,
+                  const hs_view* view, lc_probe probe, GLuint probe_cubemap);
 
 #ifdef __cplusplus
 }

@@ -35,7 +35,8 @@ static void print_log(lc_log_level level, const char* message, void* user) {
 }
 
 /* Column-major perspective (vertical fov in radians) * look-at. */
-static void look(const float eye[3], const float forward[3], const float up[3], float fov, float aspect, float out[16]) {
+static void look(const float eye[3], const float forward[3], const float up[3], float fov, float aspect,
+                 float out[16]) {
     float z[3], x[3], y[3];
     float len = sqrtf(forward[0] * forward[0] + forward[1] * forward[1] + forward[2] * forward[2]);
     for (int i = 0; i < 3; ++i) z[i] = -forward[i] / len;
@@ -64,7 +65,8 @@ static void look(const float eye[3], const float forward[3], const float up[3], 
 }
 
 /* A quad from corner `o` along `u` and `v`, facing u x v, into `mesh`. */
-static int make_quad(hs_renderer* r, const float o[3], const float u[3], const float v[3], float uv_scale, hs_mesh* mesh) {
+static int make_quad(hs_renderer* r, const float o[3], const float u[3], const float v[3], float uv_scale,
+                     hs_mesh* mesh) {
     float positions[12], normals[12];
     const float uvs[8] = {0, 0, uv_scale, 0, uv_scale, uv_scale, 0, uv_scale};
     const uint32_t indices[6] = {0, 1, 2, 0, 2, 3};
@@ -204,16 +206,32 @@ int main(int argc, char** argv) {
     int uncorrected = 0;
     lc_platform_desc platform_desc = {0};
     const ex_option options[] = {
-        {.name = "size", .value_name = "N", .help = "image size in pixels, 16..4096 (default 480)",
-         .parse = ex_parse_uint, .target = &size, .min = 16, .max = 4096},
-        {.name = "out", .value_name = "PATH", .help = "the PNG written (default out/host_shader.png)",
-         .parse = ex_parse_string, .target = &out_path},
-        {.name = "backend", .value_name = "NAME", .help = "auto, egl-surfaceless, egl-device or osmesa (default auto)",
-         .parse = ex_parse_backend, .target = &platform_desc.backend},
-        {.name = "shaders", .value_name = "DIR", .help = "where host_surface.vert/.frag are (default: the source folder)",
-         .parse = ex_parse_string, .target = &shader_dir},
-        {.name = "uncorrected", .help = "look the rays up uncorrected, to see what the correction does",
-         .parse = ex_parse_flag, .target = &uncorrected},
+        {.name = "size",
+         .value_name = "N",
+         .help = "image size in pixels, 16..4096 (default 480)",
+         .parse = ex_parse_uint,
+         .target = &size,
+         .min = 16,
+         .max = 4096},
+        {.name = "out",
+         .value_name = "PATH",
+         .help = "the PNG written (default out/host_shader.png)",
+         .parse = ex_parse_string,
+         .target = &out_path},
+        {.name = "backend",
+         .value_name = "NAME",
+         .help = "auto, egl-surfaceless, egl-device or osmesa (default auto)",
+         .parse = ex_parse_backend,
+         .target = &platform_desc.backend},
+        {.name = "shaders",
+         .value_name = "DIR",
+         .help = "where host_surface.vert/.frag are (default: the source folder)",
+         .parse = ex_parse_string,
+         .target = &shader_dir},
+        {.name = "uncorrected",
+         .help = "look the rays up uncorrected, to see what the correction does",
+         .parse = ex_parse_flag,
+         .target = &uncorrected},
     };
     const int parsed = ex_parse_options(argc, argv,
                                         "Draws a room with a mirror tile and a water pool through a renderer of the\n"
@@ -288,7 +306,8 @@ int main(int argc, char** argv) {
     set_light(&view);
     lc_platform_clear(platform, 0, 0, 0, 1);
     r.gl.Enable(GL_DEPTH_TEST);
-    for (int w = 0; w < 6; ++w) result = result ? result : hs_draw(&r, ctx, &s.walls[w], NULL, &s.wall_look[w], &view, probe, room_cubemap);
+    for (int w = 0; w < 6; ++w)
+        result = result ? result : hs_draw(&r, ctx, &s.walls[w], NULL, &s.wall_look[w], &view, probe, room_cubemap);
     s.mirror_look.uncorrected = s.water_look.uncorrected = uncorrected;
     if (result == LC_OK) result = hs_draw(&r, ctx, &s.mirror, NULL, &s.mirror_look, &view, probe, room_cubemap);
     if (result == LC_OK) result = hs_draw(&r, ctx, &s.water, NULL, &s.water_look, &view, probe, room_cubemap);

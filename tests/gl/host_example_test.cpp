@@ -19,9 +19,9 @@ protected:
         RoomTest::SetUp();
         if (HasFatalFailure() || IsSkipped()) return;
         char error[512] = "";
-        ASSERT_EQ(hs_renderer_init(&renderer_, lc_platform_get_proc_address, platform_, HS_SHADER_DIR, error,
-                                   sizeof error),
-                  0)
+        ASSERT_EQ(
+            hs_renderer_init(&renderer_, lc_platform_get_proc_address, platform_, HS_SHADER_DIR, error, sizeof error),
+            0)
             << error;
     }
     void TearDown() override {
@@ -31,8 +31,11 @@ protected:
 
     // The renderer's draw of `surface` (as the host's mesh) from `camera`.
     RgbaImage host_draw(const lc_ref::Mesh& surface, const hs_material& material, const Camera& camera) {
-        const hs_mesh_data data{glm::value_ptr(surface.positions[0]), glm::value_ptr(surface.normals[0]), nullptr,
-                                uint32_t(surface.positions.size()), surface.indices.data(),
+        const hs_mesh_data data{glm::value_ptr(surface.positions[0]),
+                                glm::value_ptr(surface.normals[0]),
+                                nullptr,
+                                uint32_t(surface.positions.size()),
+                                surface.indices.data(),
                                 uint32_t(surface.indices.size())};
         hs_mesh mesh{};
         EXPECT_EQ(hs_mesh_create(&renderer_, &data, &mesh), 0);
@@ -56,11 +59,11 @@ protected:
     void expect_host_matches_truth(const char* name, const lc_ref::Mesh& surface, hs_material material,
                                    const lc_ref::SecondaryRay& ray, const Camera& camera) {
         const Expected truth = trace(surface, ray, camera);
-        const ImageError host = compare_rgb(host_draw(surface, material, camera), truth.image, truth.mask,
-                                            kPixelThreshold);
+        const ImageError host =
+            compare_rgb(host_draw(surface, material, camera), truth.image, truth.mask, kPixelThreshold);
         material.uncorrected = 1;
-        const ImageError plain = compare_rgb(host_draw(surface, material, camera), truth.image, truth.mask,
-                                             kPixelThreshold);
+        const ImageError plain =
+            compare_rgb(host_draw(surface, material, camera), truth.image, truth.mask, kPixelThreshold);
         std::printf("[ measured ] %s host renderer %s\n[ measured ] %s uncorrected   %s\n", name,
                     describe(host).c_str(), name, describe(plain).c_str());
         ASSERT_GT(host.pixels, size_t(size_) * size_ / 20) << name;
