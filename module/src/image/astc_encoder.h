@@ -31,8 +31,9 @@ public:
     bool compress(const uint8_t* rgba, uint32_t size, std::vector<uint8_t>* blocks, std::string* error);
 
 private:
-    astcenc_context* context_ = nullptr;
-    uint32_t block_ = 0;
+    // Unused in a build without astcenc (astc_encoder_none.cpp), which clang reports.
+    [[maybe_unused]] astcenc_context* context_ = nullptr;
+    [[maybe_unused]] uint32_t block_ = 0;
 };
 
 }  // namespace lc::detail
