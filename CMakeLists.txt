@@ -18,6 +18,9 @@ endif()
 option(LC_BUILD_PLATFORM "Build the offscreen platform library (EGL/OSMesa)" ${PROJECT_IS_TOP_LEVEL})
 option(LC_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(LC_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+# Off: only the test suites that need no Embree ground truth, and no bench
+# (the aarch64 cross build: Embree is amd64-only in practice).
+option(LC_TEST_WITH_EMBREE "Build the tests and bench that compare against the Embree ground truth" ON)
 option(LC_INSTALL "Install the libraries, headers, CMake package and pkg-config files" ${PROJECT_IS_TOP_LEVEL})
 option(LC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Off by default so a newer compiler's new warnings do not break a user's
@@ -65,7 +68,9 @@ endif()
 if(LC_BUILD_TESTS AND LC_BUILD_PLATFORM)
   enable_testing()
   add_subdirectory(tests)
-  add_subdirectory(bench)  # its programs share the tests' scenes and matrices
+  if(LC_TEST_WITH_EMBREE)
+    add_subdirectory(bench)  # its programs share the tests' scenes and matrices
+  endif()
 endif()
 if(LC_INSTALL)
   include(cmake/install.cmake)

@@ -4,20 +4,26 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 find_program(LC_GLSLANG_VALIDATOR glslangValidator)
 
-add_subdirectory(reference)
-
 # Two libraries from tests/support: lc_test_kit, the scenes, images,
 # comparisons and the Embree glue, with no GoogleTest (the bench links it);
 # lc_test_support, the gtest fixtures (gl_fixture, room_test) on top of it.
-add_library(lc_test_kit STATIC support/images.cpp support/mirror_sphere.cpp support/room_scene.cpp
-            support/mirror_check.cpp support/shadow_room.cpp)
+# Without Embree (LC_TEST_WITH_EMBREE=OFF) they keep only what needs no
+# ground truth: images, the mirror sphere, the GL fixture.
+add_library(lc_test_kit STATIC support/images.cpp support/mirror_sphere.cpp)
 target_include_directories(lc_test_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lc_test_kit PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
                            LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-target_link_libraries(lc_test_kit PUBLIC localcube_internal localcube_platform lc_reference PkgConfig::STB)
+target_link_libraries(lc_test_kit PUBLIC localcube_internal localcube_platform PkgConfig::STB)
 
-add_library(lc_test_support STATIC support/gl_fixture.cpp support/room_test.cpp)
+add_library(lc_test_support STATIC support/gl_fixture.cpp)
 target_link_libraries(lc_test_support PUBLIC lc_test_kit GTest::gtest)
+
+if(LC_TEST_WITH_EMBREE)
+  add_subdirectory(reference)
+  target_sources(lc_test_kit PRIVATE support/room_scene.cpp support/mirror_check.cpp support/shadow_room.cpp)
+  target_link_libraries(lc_test_kit PUBLIC lc_reference)
+  target_sources(lc_test_support PRIVATE support/room_test.cpp)
+endif()
 
 # lc_add_test_suite(NAME LABEL sources...): one executable, its tests labelled LABEL.
 function(lc_add_test_suite name label)
@@ -26,40 +32,44 @@ function(lc_add_test_suite name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 
+# The suites that need no Embree come first: the aarch64 cross build
+# (scripts/cross_check.sh) builds only these.
 lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp unit/ktx_gl_names_test.cpp
                   unit/proxy_shapes_test.cpp unit/variant_key_test.cpp unit/probe_blending_test.cpp
                   unit/glossy_lobe_test.cpp)
-# The bench's static op counter (lc_spirv_cost, defined in bench/).
-lc_add_test_suite(spirv_cost_tests core unit/spirv_cost_test.cpp)
-target_link_libraries(spirv_cost_tests PRIVATE lc_spirv_cost)
 lc_add_test_suite(filter_tests bake unit/cubemap_filter_test.cpp)
-lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
-                  shaders/program_build_test.cpp shaders/uniform_block_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
-lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp gl/obb_reflection_test.cpp gl/blend_test.cpp
-                  gl/sphere_reflection_test.cpp gl/glossy_test.cpp gl/host_shader_test.cpp unit/local_correction_test.cpp
-                  gl/cubemap_sources_test.cpp gl/material_test.cpp)
-lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
-# The host example's renderer (examples/host_shader), made here too when the
-# examples are not built.
-if(NOT TARGET host_renderer)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/examples/host_shader ${CMAKE_BINARY_DIR}/examples/host_shader)
-endif()
-lc_add_test_suite(host_example_tests reflection gl/host_example_test.cpp)
-target_link_libraries(host_example_tests PRIVATE host_renderer)
 add_library(lc_stability STATIC stability/extreme_matrix.cpp)
 target_include_directories(lc_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lc_stability PUBLIC localcube_internal)
 lc_add_test_suite(stability_tests stability stability/stability_test.cpp stability/obb_stability_test.cpp
                   stability/sphere_stability_test.cpp stability/gpu_stability_test.cpp)
 target_link_libraries(stability_tests PRIVATE lc_stability)
-lc_add_test_suite(bake_tests bake gl/bake_test.cpp)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
-                  gl/context_loss_test.cpp gl/draw_pipeline_test.cpp gl/mesh_input_test.cpp gl/prepare_test.cpp
-                  gl/debug_labels_test.cpp)
+                  gl/context_loss_test.cpp gl/draw_pipeline_test.cpp gl/prepare_test.cpp gl/debug_labels_test.cpp)
 
-lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp gl/memory_load_test.cpp)
-lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)
+if(LC_TEST_WITH_EMBREE)
+  target_sources(gl_core_tests PRIVATE gl/mesh_input_test.cpp)
+  # The bench's static op counter (lc_spirv_cost, defined in bench/).
+  lc_add_test_suite(spirv_cost_tests core unit/spirv_cost_test.cpp)
+  target_link_libraries(spirv_cost_tests PRIVATE lc_spirv_cost)
+  lc_add_test_suite(variant_tests shaders unit/variant_test.cpp shaders/glslang_validation_test.cpp
+                    shaders/program_build_test.cpp shaders/uniform_block_test.cpp)
+  lc_add_test_suite(reflection_tests reflection gl/reflection_test.cpp gl/obb_reflection_test.cpp gl/blend_test.cpp
+                    gl/sphere_reflection_test.cpp gl/glossy_test.cpp gl/host_shader_test.cpp
+                    unit/local_correction_test.cpp gl/cubemap_sources_test.cpp gl/material_test.cpp)
+  lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
+  # The host example's renderer (examples/host_shader), made here too when the
+  # examples are not built.
+  if(NOT TARGET host_renderer)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/examples/host_shader ${CMAKE_BINARY_DIR}/examples/host_shader)
+  endif()
+  lc_add_test_suite(host_example_tests reflection gl/host_example_test.cpp)
+  target_link_libraries(host_example_tests PRIVATE host_renderer)
+  lc_add_test_suite(bake_tests bake gl/bake_test.cpp)
+  lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp gl/memory_load_test.cpp)
+  lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)
+endif()
 
 # The header is C99: a C program built with every warning as an error, then run.
 add_executable(c99_consumer c99/c99_consumer.c)

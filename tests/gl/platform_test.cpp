@@ -2,6 +2,7 @@
 // formats, writes PNGs, and fails with a reason that names it.
 #include <stb/stb_image.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -19,6 +20,9 @@ TEST_P(Platform, StartsTheBackendAskedFor) {
     EXPECT_NE(lc_platform_framebuffer(platform_), 0u);
     EXPECT_STRNE(lc_platform_renderer(platform_), "");
     const std::string version = lc_platform_gl_version(platform_);
+    // scripts/cross_check.sh reads this line: its arm64 run must be on llvmpipe.
+    std::printf("[ renderer ] %s: %s; %s\n", lc_platform_backend_name(GetParam()), lc_platform_renderer(platform_),
+                version.c_str());
     if (GetParam() == LC_PLATFORM_OSMESA)
         EXPECT_NE(version.find("Core Profile"), std::string::npos) << version;
     else
