@@ -6,7 +6,10 @@
 #                                build with -Werror, run every test, build and
 #                                run tests/consumer three ways, then a
 #                                clang build of the core, one under ASan + UBSan,
-#                                the module alone, and the KTX and image fuzzers
+#                                the module alone, the cross check
+#                                (scripts/cross_check.sh: aarch64 built and run
+#                                under qemu, armhf, clang + libc++), and the
+#                                KTX and image fuzzers
 # Packages already installed are left alone, so running it again costs only
 # the incremental build.
 set -euo pipefail
@@ -24,17 +27,7 @@ packages=(cmake g++ make pkg-config binutils
           clang-format  # scripts/check_format.sh
           python3-matplotlib  # bench/plot_results.py draws the bench plots
           libsdl2-dev xvfb xauth)  # the chess room's viewer, and a display for its test (xvfb-run)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "== installing: ${missing[*]}"
-  sudo=""
-  [[ $(id -u) -ne 0 ]] && sudo=sudo
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+scripts/install_packages.sh "${packages[@]}"
 
 jobs=$(nproc)
 build() {  # build DIR "TARGET..." [cmake options...]
@@ -104,6 +97,9 @@ else
   build build-module-only localcube -DLC_BUILD_PLATFORM=OFF -DLC_WITH_ASTCENC=OFF
   cmake -DLIBRARY=build-module-only/module/liblocalcube.so "-DBANNED=^lib(GL|GLX|EGL|GLES|OpenGL|OSMesa|X11|xcb|astcenc)" \
     -P tests/check_needed.cmake
+  # What an Android build takes: aarch64 cross-built and its tests run
+  # under qemu, the module for armhf and with clang + libc++ (docs/android.md).
+  scripts/cross_check.sh
   # libFuzzer (clang, ASan + UBSan) on the KTX parser for 20 s, from seed
   # files of every format; a crash, leak or failed check fails the script.
   echo "== fuzzing the KTX parser"
