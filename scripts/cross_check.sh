@@ -20,7 +20,7 @@ configure() {  # configure DIR TOOLCHAIN [cmake options...]
   local dir=$1 toolchain=$2
   shift 2
   echo "== configuring $dir ($toolchain)"
-  cmake -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="cmake/toolchains/$toolchain.cmake" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  cmake --no-warn-unused-cli -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="cmake/toolchains/$toolchain.cmake" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DLC_WERROR=ON -DLC_WITH_ASTCENC=OFF -DLC_INSTALL=OFF "$@" >/dev/null
 }
 links_only() {  # links_only LIBRARY CXX_RUNTIME: LIBRARY needs only the loader, the C
@@ -67,15 +67,19 @@ if [[ $renderer != *llvmpipe* ]]; then
   exit 1
 fi
 # Every suite at once, each one process: the longest (gl_core_tests) sets
-# the time. The one test left out sets LC_PLATFORM=osmesa, which this build
-# lacks.
+# the time. Two tests are left out: one sets LC_PLATFORM=osmesa, which this
+# build lacks, and one bounds the filter's time on the build machine, which
+# under emulation (and beside the other suites) measures qemu.
 echo "== running the aarch64 suites under qemu"
 mkdir -p build-aarch64/test-output
 pids=()
 suites=(gl_core_tests stability_tests filter_tests unit_tests platform_tests c99_consumer)
 for suite in "${suites[@]}"; do
   args=()
-  [[ $suite == platform_tests ]] && args=(--gtest_filter=-PlatformEnv.EnvironmentChoosesTheBackendForAuto)
+  case $suite in
+    platform_tests) args=(--gtest_filter=-PlatformEnv.EnvironmentChoosesTheBackendForAuto) ;;
+    filter_tests) args=(--gtest_filter=-FilteredMips.FullChainOf256IsFast) ;;
+  esac
   "${qemu[@]}" "build-aarch64/tests/$suite" "${args[@]}" >"build-aarch64/test-output/$suite.log" 2>&1 &
   pids+=($!)
 done
