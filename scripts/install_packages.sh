@@ -3,7 +3,7 @@
 # through sudo) and leaves every other package alone.
 #   scripts/install_packages.sh [--add-architecture ARCH] PACKAGE...
 # --add-architecture first lets apt fetch ARCH's packages (dpkg
-# --add-architecture, then apt-get update) if dpkg does not list it yet.
+# --add-architecture, then apt-get update) if dpkg or apt's lists lack it.
 set -euo pipefail
 
 sudo=""
@@ -12,7 +12,7 @@ updated=0
 if [[ ${1:-} == --add-architecture ]]; then
   arch=$2
   shift 2
-  if ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+  if ! dpkg --print-foreign-architectures | grep -qx "$arch" || ! apt-cache show "dpkg:$arch" >/dev/null 2>&1; then
     echo "== adding the $arch architecture to dpkg"
     $sudo dpkg --add-architecture "$arch"
     $sudo apt-get update -qq
