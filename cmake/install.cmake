@@ -16,7 +16,8 @@ endif()
 # the host's own shaders"): the same files the module embeds, in the order
 # lc_shader_library_source() joins them (kHostLibraryFiles).
 set(LC_INSTALLED_GLSL ${PROJECT_SOURCE_DIR}/shaders_gles/lc_local_correction.glsl
-                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_proxy.glsl)
+                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_proxy.glsl
+                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_cubemap_shadow.glsl)
 
 install(TARGETS ${LC_INSTALLED_TARGETS} EXPORT localcubeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

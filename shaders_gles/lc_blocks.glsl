@@ -4,7 +4,9 @@
 // declared only in the stages and variants that read it; a block declared in
 // both stages is this same text in both, as GLSL requires.
 
-// lc_proxy, the proxy data both probe blocks hold, is in lc_proxy.glsl.
+// lc_proxy, the proxy data both probe blocks hold, is in lc_proxy.glsl, and
+// lc_cubemap_shadow_params in lc_cubemap_shadow.glsl: the host library's
+// structs, which these blocks hold as they are.
 
 #ifdef LC_VERTEX_STAGE
 layout(std140) uniform LcObject {
@@ -47,15 +49,7 @@ layout(std140) uniform LcLight {
 
 #ifdef LC_CUBEMAP_SHADOW
 layout(std140) uniform LcCubemapShadow {
-    mat4 model_to_shadow_probe;  // the light's shadow probe's space
-    lc_proxy proxy;              // the shadow probe's box
-    vec3 light;                  // the light in shadow probe space
-    float softness;              // LOD per half-extent of distance to the box
-    float light_radius;          // the light's radius in largest half-extents
-    float lod_scale;             // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
-    float max_lod;
-    float weight;                // 1; 0 while the light is inside the box
-    float nearest_level;         // 1: the LOD rounded to a whole level; 0: as computed
+    lc_cubemap_shadow_params params;  // the light and its shadow probe (lc_cubemap_shadow.glsl)
 } lc_cubemap_shadow;
 #endif
 

@@ -128,6 +128,21 @@ bool lc_refract(vec3 d, vec3 n, float eta, out vec3 refracted) {
     return true;
 }
 
+// The ray that leaves a refracting surface into the probe, as both of the
+// module's stages take it: d the unit view direction, n the unit normal
+// toward the viewer (flipped on a back face), front whether the viewer sees
+// the front (entering the medium: eta = 1 / ior; leaving it: ior). In
+// `leaving` the refracted ray, or `reflected` on total internal reflection;
+// returns whether it refracted. Any shape's lookup direction takes it like
+// any other ray.
+bool lc_transmitted_ray(vec3 d, vec3 n, vec3 reflected, float ior, bool front, out vec3 leaving) {
+    vec3 refracted;
+    bool refracts = lc_refract(d, n, front ? 1.0 / ior : ior, refracted);
+    leaving = reflected;
+    if (refracts) leaving = refracted;
+    return refracts;
+}
+
 // Schlick's Fresnel reflectance.
 float lc_schlick_fresnel(float cos_theta, float ior) {
     float r = (ior - 1.0) / (ior + 1.0);

@@ -190,24 +190,18 @@ vec3 lc_transmission_color(vec3 leaving, bool refracts) {
 
 #ifdef LC_CUBEMAP_SHADOW
 // 1 - the static scene's opacity where the ray to the light leaves the box,
-// blurred by a LOD that grows with the distance travelled to get there.
+// blurred by a LOD that grows with the distance travelled to get there
+// (lc_cubemap_shadow.glsl).
 float lc_cubemap_visibility() {
-    lc_proxy b = lc_cubemap_shadow.proxy;
-    float distance;
-    vec3 direction =
-        lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.box_min, b.box_max, distance);
 #ifdef LC_SHADOW_LOD_PER_VERTEX
     // The rule at the vertices, interpolated: the fragment skips its
     // arithmetic (bench rows cubemap_soft "lod per vertex").
-    float lod = v_shadow_lod;
+    float distance;
+    vec3 direction = lc_cubemap_shadow_direction(v_shadow_position, lc_cubemap_shadow.params, distance);
+    return lc_cubemap_shadow_sample(u_shadow_cubemap, direction, v_shadow_lod, lc_cubemap_shadow.params);
 #else
-    float lod = lc_cubemap_shadow_lod(v_shadow_position, direction, distance);
+    return lc_cubemap_shadow_visibility(u_shadow_cubemap, v_shadow_position, lc_cubemap_shadow.params);
 #endif
-    // LC_SHADOW_LOD_NEAREST_LEVEL: a uniform select, not a variant: a whole
-    // LOD reads one level, and a sampler that sees no fraction skips the
-    // second (bench rows cubemap_soft "nearest level").
-    lod = lc_cubemap_shadow.nearest_level > 0.0 ? floor(lod + 0.5) : lod;
-    return 1.0 - lc_cubemap_shadow.weight * textureLod(u_shadow_cubemap, direction, lod).a;
 }
 #endif
 
@@ -285,9 +279,8 @@ void main() {
     vec3 reflected = lc_reflect_unnormalized(d, n);
     vec3 first_ray = reflected;
 #ifdef LC_REFRACTION
-    vec3 refracted;
-    bool refracts = lc_refract(d, n, front ? 1.0 / lc_environment.ior : lc_environment.ior, refracted);
-    if (refracts) first_ray = refracted;  // else total internal reflection: the reflection
+    // The refracted ray, or on total internal reflection the reflected one.
+    bool refracts = lc_transmitted_ray(d, n, reflected, lc_environment.ior, front, first_ray);
     vec3 environment = lc_transmission_color(first_ray, refracts);
 #ifdef LC_FRESNEL
     if (refracts) {

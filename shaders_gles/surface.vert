@@ -75,24 +75,21 @@ void main() {
         // best on fine meshes and the sphere, a little worse on 8x8 quads.
         v_reflection_lookup = lc_proxy_lookup_direction(p, reflected, lc_environment.proxy);
 #ifdef LC_REFRACTION
-        vec3 refracted;
-        v_refraction_lookup = lc_refract(d, n, front ? 1.0 / lc_environment.ior : lc_environment.ior, refracted)
-                                  ? lc_proxy_lookup_direction(p, refracted, lc_environment.proxy)
+        vec3 leaving;
+        v_refraction_lookup = lc_transmitted_ray(d, n, reflected, lc_environment.ior, front, leaving)
+                                  ? lc_proxy_lookup_direction(p, leaving, lc_environment.proxy)
                                   : v_reflection_lookup;
 #endif
     }
 #endif
 #ifdef LC_CUBEMAP_SHADOW
-    v_shadow_position = lc_clamp_into_box((lc_cubemap_shadow.model_to_shadow_probe * vec4(a_position, 1.0)).xyz,
-                                          lc_cubemap_shadow.proxy.clamp_min, lc_cubemap_shadow.proxy.clamp_max);
+    v_shadow_position = lc_cubemap_shadow_point(a_position, lc_cubemap_shadow.params);
 #endif
 #ifdef LC_SHADOW_LOD_PER_VERTEX
     {
-        lc_proxy b = lc_cubemap_shadow.proxy;
         float distance;
-        vec3 direction =
-            lc_shadow_lookup_direction(v_shadow_position, lc_cubemap_shadow.light, b.box_min, b.box_max, distance);
-        v_shadow_lod = lc_cubemap_shadow_lod(v_shadow_position, direction, distance);
+        vec3 direction = lc_cubemap_shadow_direction(v_shadow_position, lc_cubemap_shadow.params, distance);
+        v_shadow_lod = lc_cubemap_shadow_lod(v_shadow_position, direction, distance, lc_cubemap_shadow.params);
     }
 #endif
 #ifdef LC_SHADOW_MAP

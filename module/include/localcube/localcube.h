@@ -710,7 +710,26 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
  *     the corrected cubemap direction (world orientation) for a ray leaving
  *     p (the ray in probe orientation, i.e. world but for LC_PROXY_OBB)
  * with <shape> box, obb or sphere (lc_infinite_lookup_direction returns the
- * ray). tests/gl/host_shader_test.cpp is a host that draws with it. */
+ * ray). A refraction takes the same lookup, of the ray that
+ *   bool lc_transmitted_ray(vec3 d, vec3 n, vec3 reflected, float ior, bool front, out vec3 leaving)
+ * puts in `leaving`: the refracted ray, or `reflected` on total internal
+ * reflection (it returns whether it refracted), for the unit view direction
+ * d, the unit normal n toward the viewer (flipped on a back face) and
+ * `front`, whether the viewer sees the front face (the ray then enters the
+ * medium of index `ior`; else it leaves it). lc_schlick_fresnel(cos, ior)
+ * weighs the reflection over it as lc_draw's LC_FRESNEL_SCHLICK does.
+ * Cubemap shadows (a light's shadow probe, see lc_light_desc) take an
+ * lc_cubemap_shadow_params (lc_light_shader_params below):
+ *   vec3 lc_cubemap_shadow_point(vec3 model_position, lc_cubemap_shadow_params s)
+ *     the shaded point in the shadow probe's space, inside its box (per vertex)
+ *   float lc_cubemap_shadow_visibility(samplerCube shadow_cubemap, vec3 p, lc_cubemap_shadow_params s)
+ *     what the light's diffuse term is multiplied by (0 in shadow, 1 lit),
+ *     blurred by the light's rule (softness, or the area-light rule)
+ * and, to split that last one as LC_SHADOW_LOD_PER_VERTEX does (the LOD per
+ * vertex, interpolated), lc_cubemap_shadow_direction(p, s, out distance),
+ * lc_cubemap_shadow_lod(p, direction, distance, s) and
+ * lc_cubemap_shadow_sample(shadow_cubemap, direction, lod, s).
+ * tests/gl/host_shader_test.cpp is a host that draws with it. */
 
 /* GLSL struct lc_proxy, std140: a probe's proxy in its probe space. */
 typedef struct lc_shader_proxy {
@@ -733,6 +752,24 @@ typedef struct lc_probe_shader_params {
     float camera[4];          /* xyz: the camera position in the probe's space; w = 1 */
     lc_shader_proxy proxy;
 } lc_probe_shader_params;
+
+/* A light and its shadow probe as the host's shader takes them: the GLSL
+ * struct lc_cubemap_shadow_params, std140, so it may be copied into a
+ * uniform buffer as it is (240 bytes; a block holding it as its first
+ * member, as the module's own does). */
+typedef struct lc_light_shader_params {
+    float model_to_shadow_probe[16]; /* column-major: object space to the shadow probe's space (capture point
+                                        at the origin, over the box's largest half-extent), in double */
+    lc_shader_proxy proxy;           /* the shadow probe's box */
+    float light[3];                  /* the light's position in the shadow probe's space */
+    float softness;                  /* the light's softness: LOD per half-extent of distance to the box */
+    float light_radius;              /* the light's radius in largest half-extents; > 0: the area-light rule */
+    float lod_scale;                 /* cubemap size / (2 LC_FILTERED_LOD_ANGLE): blur angle to 2^LOD */
+    float max_lod;                   /* the shadow cubemap's mip levels - 1 */
+    float weight;                    /* 1; 0 while the light is inside the box (visibility 1 then) */
+    float nearest_level;             /* 1 with LC_SHADOW_LOD_NEAREST_LEVEL: whole levels only; else 0 */
+    float pad[3];
+} lc_light_shader_params;
 
 /* The GLSL ES 3.00 library, NUL-terminated, static (never freed). */
 LC_API const char* lc_shader_library_source(void);

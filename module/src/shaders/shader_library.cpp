@@ -70,11 +70,17 @@ VariantKey known_bits() {
 }
 
 // The files each stage is made of, in order: shared functions, then the stage.
-const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",          "lc_normal.glsl",
-                                    "lc_blocks.glsl",           "lc_cubemap_shadow.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {
-    "lc_local_correction.glsl", "lc_proxy.glsl", "lc_normal.glsl", "lc_blocks.glsl", "lc_blend.glsl",
-    "lc_cubemap_shadow.glsl",   "surface.frag"};
+// The host library's files come first, then what only the module's stages
+// read: the blocks hold the library's structs.
+const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",  "lc_cubemap_shadow.glsl",
+                                    "lc_normal.glsl",           "lc_blocks.glsl", "surface.vert"};
+const char* const kFragmentFiles[] = {"lc_local_correction.glsl",
+                                      "lc_proxy.glsl",
+                                      "lc_cubemap_shadow.glsl",
+                                      "lc_normal.glsl",
+                                      "lc_blocks.glsl",
+                                      "lc_blend.glsl",
+                                      "surface.frag"};
 
 }  // namespace
 
@@ -126,7 +132,8 @@ std::vector<const char*> stage_files(ShaderStage stage) {
     return {std::begin(kFragmentFiles), std::end(kFragmentFiles)};
 }
 
-const char* const kHostLibraryFiles[2] = {"lc_local_correction.glsl", "lc_proxy.glsl"};
+const char* const kHostLibraryFiles[kHostLibraryFileCount] = {"lc_local_correction.glsl", "lc_proxy.glsl",
+                                                              "lc_cubemap_shadow.glsl"};
 
 const std::string& host_library_source() {
     static const std::string text = [] {

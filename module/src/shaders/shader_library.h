@@ -92,8 +92,10 @@ std::string variant_source(VariantKey key, ShaderStage stage);
 
 // The files of shaders_gles/ that hosts' own shaders take
 // (lc_shader_library_source, installed as localcube/glsl/): the correction
-// and the proxy shapes, the same text the surface stages include.
-extern const char* const kHostLibraryFiles[2];
+// (reflection and refraction), the proxy shapes and cubemap shadows, the
+// same text the surface stages include.
+constexpr int kHostLibraryFileCount = 3;
+extern const char* const kHostLibraryFiles[kHostLibraryFileCount];
 // Their text, one after the other, behind a comment naming them: no
 // #version, precision, uniform or block (the host's own).
 const std::string& host_library_source();

@@ -43,15 +43,15 @@ const BlockMember kLightMembers[] = {
     LC_BLOCK_MEMBER(LcLightBlock, "LcLight", ambient),
 };
 const BlockMember kCubemapShadowMembers[] = {
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", model_to_shadow_probe),
-    LC_PROXY_MEMBERS(LcCubemapShadowBlock, "LcCubemapShadow", proxy),
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", light),
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", softness),
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", light_radius),
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", lod_scale),
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", max_lod),
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", weight),
-    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow", nearest_level),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", model_to_shadow_probe),
+    LC_PROXY_MEMBERS(LcCubemapShadowBlock, "LcCubemapShadow.params", proxy),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", light),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", softness),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", light_radius),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", lod_scale),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", max_lod),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", weight),
+    LC_BLOCK_MEMBER(LcCubemapShadowBlock, "LcCubemapShadow.params", nearest_level),
 };
 const BlockMember kShadowMapMembers[] = {
     LC_BLOCK_MEMBER(LcShadowMapBlock, "LcShadowMap", model_to_light_clip),

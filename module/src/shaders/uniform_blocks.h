@@ -113,18 +113,9 @@ struct LcLightBlock {
 static_assert(offsetof(LcLightBlock, color) == 16 && offsetof(LcLightBlock, ambient) == 32);
 static_assert(sizeof(LcLightBlock) == 48);
 
-struct LcCubemapShadowBlock {
-    float model_to_shadow_probe[16];
-    ProxyStd140 proxy;   // the shadow probe's box
-    float light[3];      // the light in shadow probe space
-    float softness;      // LOD per half-extent of distance to the box
-    float light_radius;  // the light's radius in largest half-extents
-    float lod_scale;     // size / (2 LC_FILTERED_LOD_ANGLE): blur angle -> 2^LOD
-    float max_lod;
-    float weight;         // 1; 0 while the light is inside the box
-    float nearest_level;  // 1: the LOD rounded to a whole level (LC_SHADOW_LOD_NEAREST_LEVEL); 0: as computed
-    float pad[3];
-};
+// The GLSL struct lc_cubemap_shadow_params, the block's only member: the
+// public lc_light_shader_params, which hosts' own shaders read too.
+using LcCubemapShadowBlock = lc_light_shader_params;
 static_assert(offsetof(LcCubemapShadowBlock, proxy) == 64 && offsetof(LcCubemapShadowBlock, light) == 192 &&
               offsetof(LcCubemapShadowBlock, softness) == 204 && offsetof(LcCubemapShadowBlock, light_radius) == 208 &&
               offsetof(LcCubemapShadowBlock, lod_scale) == 212 && offsetof(LcCubemapShadowBlock, max_lod) == 216 &&
