@@ -5,10 +5,14 @@
 // against the Embree truth (RoomTest's: mean <= 1, p99 <= 16, 0-255). The
 // control: the same host shader looking the ray up uncorrected is at least
 // 5x worse.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/context.h"
@@ -171,6 +175,70 @@ TEST_P(HostShader, ParamsAreCheckedAndTheLibraryIsTheModulesOwnText) {
         for (size_t at = library.find(declaration); at != std::string::npos; at = library.find(declaration, at + 1))
             EXPECT_TRUE(in_comment(at)) << "'" << declaration << "' outside a comment: the library declares "
                                         << "nothing of the host's";
+}
+
+// lc_light_get_shader_params: a light's cubemap-shadow values in host
+// memory, with no GL call (the context's GL table is emptied around it: a
+// call would crash the test), in the probe space lc_probe_get_shader_params
+// uses for the same box probe; its bad input is one line each.
+TEST_P(HostShader, LightParamsAreTheShadowProbesSpaceAndTouchNoGl) {
+    lc_light_desc desc{};
+    const glm::vec3 outside(5.0f, 3.5f, 0.5f);
+    std::copy_n(glm::value_ptr(outside), 3, desc.position);
+    desc.shadow_probe = box_probe_;
+    desc.softness = 1.5f;
+    lc_light light{0};
+    ASSERT_EQ(lc_light_create(ctx_, &desc, &light), LC_OK) << log_.errors();
+    const glm::mat4 model = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0.0f, -0.25f));
+    const float camera[3] = {0, 1, 0};
+    lc_probe_shader_params probe{};
+    ASSERT_EQ(lc_probe_get_shader_params(ctx_, box_probe_, glm::value_ptr(model), camera, &probe), LC_OK);
+
+    lc_light_shader_params params{};
+    const lc::detail::GlApi gl = ctx_->gl;
+    ctx_->gl = lc::detail::GlApi{};
+    const lc_result result = lc_light_get_shader_params(ctx_, light, glm::value_ptr(model), &params);
+    ctx_->gl = gl;
+    ASSERT_EQ(result, LC_OK) << log_.errors();
+    EXPECT_EQ(std::memcmp(params.model_to_shadow_probe, probe.model_to_probe, sizeof probe.model_to_probe), 0);
+    EXPECT_EQ(std::memcmp(&params.proxy, &probe.proxy, sizeof probe.proxy), 0);
+    // The light through the same space: the object's origin maps as the model translates it.
+    const glm::mat4 to_probe = glm::make_mat4(probe.model_to_probe) * glm::inverse(model);
+    const glm::vec3 light_in_probe = glm::vec3(to_probe * glm::vec4(outside, 1.0f));
+    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(params.light[axis], light_in_probe[axis], 1e-5f);
+    EXPECT_EQ(params.softness, 1.5f);
+    EXPECT_EQ(params.light_radius, 0.0f);
+    EXPECT_EQ(params.lod_scale, float(kCubemapSize) / (2.0f * LC_FILTERED_LOD_ANGLE));
+    EXPECT_EQ(params.weight, 1.0f) << "the light is outside the box";
+    EXPECT_EQ(params.nearest_level, 0.0f);
+
+    // Inside the box the technique does not apply; the area-light radius in half-extents.
+    std::copy_n(camera, 3, desc.position);
+    desc.radius = 0.5f;
+    desc.shadow_lod = LC_SHADOW_LOD_NEAREST_LEVEL;
+    ASSERT_EQ(lc_light_update(ctx_, light, &desc), LC_OK) << log_.errors();
+    ASSERT_EQ(lc_light_get_shader_params(ctx_, light, nullptr, &params), LC_OK) << log_.errors();
+    EXPECT_EQ(params.weight, 0.0f);
+    EXPECT_EQ(params.nearest_level, 1.0f);
+    EXPECT_GT(params.light_radius, 0.0f);
+
+    const float bad_model[16] = {NAN};
+    expect_rejected(lc_light_get_shader_params(ctx_, light, nullptr, nullptr), LC_ERROR_INVALID_ARGUMENT,
+                    "out is NULL");
+    expect_rejected(lc_light_get_shader_params(ctx_, lc_light{777}, nullptr, &params), LC_ERROR_INVALID_HANDLE,
+                    "lc_light_get_shader_params");
+    expect_rejected(lc_light_get_shader_params(ctx_, light, bad_model, &params), LC_ERROR_INVALID_ARGUMENT,
+                    "NaN or inf");
+    lc_light_desc unshadowed{};
+    lc_light plain{0};
+    ASSERT_EQ(lc_light_create(ctx_, &unshadowed, &plain), LC_OK);
+    expect_rejected(lc_light_get_shader_params(ctx_, plain, nullptr, &params), LC_ERROR_INVALID_ARGUMENT,
+                    "no shadow_probe");
+    // The shadow probe gone: the light is still there, its params not.
+    ASSERT_EQ(lc_probe_destroy(ctx_, box_probe_), LC_OK);
+    expect_rejected(lc_light_get_shader_params(ctx_, light, nullptr, &params), LC_ERROR_INVALID_HANDLE, "shadow_probe");
+    EXPECT_EQ(lc_light_set_position(ctx_, light, camera), LC_OK) << "the light is still registered";
+    box_probe_ = lc_probe{0};
 }
 
 LC_INSTANTIATE_GL_TEST(HostShader);

@@ -719,7 +719,7 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
  * medium of index `ior`; else it leaves it). lc_schlick_fresnel(cos, ior)
  * weighs the reflection over it as lc_draw's LC_FRESNEL_SCHLICK does.
  * Cubemap shadows (a light's shadow probe, see lc_light_desc) take an
- * lc_cubemap_shadow_params (lc_light_shader_params below):
+ * lc_cubemap_shadow_params, which lc_light_get_shader_params() fills:
  *   vec3 lc_cubemap_shadow_point(vec3 model_position, lc_cubemap_shadow_params s)
  *     the shaded point in the shadow probe's space, inside its box (per vertex)
  *   float lc_cubemap_shadow_visibility(samplerCube shadow_cubemap, vec3 p, lc_cubemap_shadow_params s)
@@ -756,7 +756,7 @@ typedef struct lc_probe_shader_params {
 /* A light and its shadow probe as the host's shader takes them: the GLSL
  * struct lc_cubemap_shadow_params, std140, so it may be copied into a
  * uniform buffer as it is (240 bytes; a block holding it as its first
- * member, as the module's own does). */
+ * member, as the module's own does). Filled by lc_light_get_shader_params(). */
 typedef struct lc_light_shader_params {
     float model_to_shadow_probe[16]; /* column-major: object space to the shadow probe's space (capture point
                                         at the origin, over the box's largest half-extent), in double */
@@ -975,6 +975,21 @@ LC_API lc_result lc_light_render_shadow_map(lc_context* ctx, lc_light light, con
 /* The shadow map's GL depth texture name (0 without one or while lost), for
  * debugging views. Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT. */
 LC_API lc_result lc_light_shadow_map_texture(lc_context* ctx, lc_light light, uint32_t* out_gl_texture);
+
+/* Fills *out for a host's own shader drawing an object with `model`
+ * (column-major, all zero or NULL = identity; the host's model matrix) lit
+ * by `light` with cubemap shadows, as lc_draw's would be ("The correction
+ * in the host's own shaders"): the light's shadow probe, its cubemap's size
+ * and levels, the light's softness rule and lc_shadow_lod's nearest level
+ * (LC_SHADOW_LOD_PER_VERTEX is the host's own choice of where it calls the
+ * library's functions). Values of order 1 however far from the origin the
+ * world is: the set-up is computed in double. Errors:
+ * LC_ERROR_INVALID_HANDLE (light, its shadow probe or that probe's
+ * cubemap), LC_ERROR_INVALID_ARGUMENT (NULL out, NaN or inf in model, a
+ * light without a shadow_probe, a shadow probe no longer LC_PROXY_BOX).
+ * GL state touched: none (no GL call). */
+LC_API lc_result lc_light_get_shader_params(lc_context* ctx, lc_light light, const float model[16],
+                                            lc_light_shader_params* out);
 
 /* ------------------------------------------------------------------------ */
 /* Drawing                                                                  */

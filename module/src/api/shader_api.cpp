@@ -1,12 +1,14 @@
 // The correction in the host's own shaders: the GLSL library's text, and the
-// values its functions take for one probe, computed as the module's draws
-// compute them (render/proxy_shapes.cpp's rows; double until the last step).
+// values its functions take for one probe or one light's cubemap shadows,
+// computed as the module's draws compute them (render/proxy_shapes.cpp's
+// rows, render/draw.h's cubemap_shadow_params; double until the last step).
 #include <cstring>
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/context.h"
 #include "math/finite.h"
+#include "render/draw.h"
 #include "render/proxy_shapes.h"
 #include "shaders/shader_library.h"
 #include "shaders/uniform_blocks.h"
@@ -33,9 +35,7 @@ extern "C" LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe
         ctx->log.error("%s: model or camera_position holds NaN or inf", call);
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    glm::dmat4 object(1.0);
-    static const float kZero[16] = {};
-    if (model && std::memcmp(model, kZero, sizeof kZero) != 0) object = glm::dmat4(glm::make_mat4(model));
+    const glm::dmat4 object = model ? model_or_identity(model) : glm::dmat4(1.0);
     const ProxyShape& shape = proxy_shape(p->proxy);
     const ProbeSpace space = shape.space(*p);
     const glm::mat4 model_to_probe(space.world_to_probe * object);
@@ -44,5 +44,36 @@ extern "C" LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe
     for (int i = 0; i < 3; ++i) out->camera[i] = float(camera[i]);
     out->camera[3] = 1.0f;
     shape.set_block(space, &out->proxy);
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_light_get_shader_params(lc_context* ctx, lc_light light, const float model[16],
+                                                       lc_light_shader_params* out) {
+    const char* call = "lc_light_get_shader_params";
+    if (lc_result r = require_context(ctx, call)) return r;
+    if (!out) {
+        ctx->log.error("%s: out is NULL", call);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const Light* l = lookup(ctx, ctx->lights, light.id, call, "light");
+    if (!l) return LC_ERROR_INVALID_HANDLE;
+    if (model && !finite(model, 16)) {
+        ctx->log.error("%s: model holds NaN or inf", call);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (!l->shadow_probe) {
+        ctx->log.error("%s: light '%s' has no shadow_probe (no cubemap shadows)", call, l->label.c_str());
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const Probe* probe = lookup(ctx, ctx->probes, l->shadow_probe, call, "probe (the light's shadow_probe)");
+    if (!probe) return LC_ERROR_INVALID_HANDLE;
+    if (!proxy_shape(probe->proxy).casts_cubemap_shadows) {
+        ctx->log.error("%s: light '%s': its shadow probe '%s' is no longer an LC_PROXY_BOX probe", call,
+                       l->label.c_str(), probe->label.c_str());
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const Cubemap* cubemap = lookup(ctx, ctx->cubemaps, probe->cubemap, call, "cubemap (the shadow probe's)");
+    if (!cubemap) return LC_ERROR_INVALID_HANDLE;
+    *out = cubemap_shadow_params(*l, *probe, *cubemap, model ? model_or_identity(model) : glm::dmat4(1.0));
     return LC_OK;
 }

@@ -188,27 +188,8 @@ LcLightBlock light_block(const ResolvedDraw& d, const DrawSpaces& s) {
     return b;
 }
 
-bool inside(const Probe& probe, glm::dvec3 p) {
-    return glm::all(glm::greaterThan(p, probe.box_min)) && glm::all(glm::lessThan(p, probe.box_max));
-}
-
 LcCubemapShadowBlock cubemap_shadow_block(const ResolvedDraw& d, const DrawSpaces& s) {
-    const Light& light = *d.light;
-    const ProxyShape& shape = proxy_shape(d.shadow_probe->proxy);
-    const ProbeSpace space = shape.space(*d.shadow_probe);
-    LcCubemapShadowBlock b{};
-    copy_mat4(b.model_to_shadow_probe, space.world_to_probe * s.model);
-    shape.set_block(space, &b.proxy);
-    copy3(b.light, glm::dvec3(space.world_to_probe * glm::dvec4(light.position, 1.0)));
-    b.softness = light.softness;
-    b.light_radius = float(light.radius / space.largest_half_extent);
-    b.lod_scale = float(d.shadow_cubemap->size) / (2.0f * LC_FILTERED_LOD_ANGLE);
-    b.max_lod = float(d.shadow_cubemap->mip_levels - 1);
-    // A light inside the box has no opening between it and the shaded
-    // point for the cubemap to record: the technique does not apply.
-    b.weight = inside(*d.shadow_probe, light.position) ? 0.0f : 1.0f;
-    b.nearest_level = (light.shadow_lod & LC_SHADOW_LOD_NEAREST_LEVEL) ? 1.0f : 0.0f;
-    return b;
+    return cubemap_shadow_params(*d.light, *d.shadow_probe, *d.shadow_cubemap, s.model);
 }
 
 LcShadowMapBlock shadow_map_block(const ResolvedDraw& d, const DrawSpaces& s) {
@@ -225,6 +206,33 @@ void bind_texture(const GlApi& gl, int unit, GLenum target, GLuint texture) {
 }
 
 }  // namespace
+
+namespace {
+
+bool inside(const Probe& probe, glm::dvec3 p) {
+    return glm::all(glm::greaterThan(p, probe.box_min)) && glm::all(glm::lessThan(p, probe.box_max));
+}
+
+}  // namespace
+
+lc_light_shader_params cubemap_shadow_params(const Light& light, const Probe& shadow_probe,
+                                             const Cubemap& shadow_cubemap, const glm::dmat4& model) {
+    const ProxyShape& shape = proxy_shape(shadow_probe.proxy);
+    const ProbeSpace space = shape.space(shadow_probe);
+    lc_light_shader_params b{};
+    copy_mat4(b.model_to_shadow_probe, space.world_to_probe * model);
+    shape.set_block(space, &b.proxy);
+    copy3(b.light, glm::dvec3(space.world_to_probe * glm::dvec4(light.position, 1.0)));
+    b.softness = light.softness;
+    b.light_radius = float(light.radius / space.largest_half_extent);
+    b.lod_scale = float(shadow_cubemap.size) / (2.0f * LC_FILTERED_LOD_ANGLE);
+    b.max_lod = float(shadow_cubemap.mip_levels - 1);
+    // A light inside the box has no opening between it and the shaded
+    // point for the cubemap to record: the technique does not apply.
+    b.weight = inside(shadow_probe, light.position) ? 0.0f : 1.0f;
+    b.nearest_level = (light.shadow_lod & LC_SHADOW_LOD_NEAREST_LEVEL) ? 1.0f : 0.0f;
+    return b;
+}
 
 lc_draw_desc draw_desc_defaults(const lc_draw_desc& desc) {
     lc_draw_desc d = desc;

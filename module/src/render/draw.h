@@ -4,6 +4,8 @@
 //   apply(ctx, draw, key)                program, uniform blocks, textures, state, the draw call
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include "localcube/localcube.h"
 #include "shaders/shader_library.h"
 
@@ -24,6 +26,13 @@ struct DrawOptions {
     // the time the frame draws (the host renders it first).
     bool shadow_map_as_rendered = false;
 };
+
+// The values cubemap shadows read (the LcCubemapShadow block, the public
+// lc_light_shader_params) for an object drawn with `model` (object to world)
+// lit by `light` through its shadow probe (a box) and that probe's cubemap:
+// the one set-up of lc_draw's block and lc_light_get_shader_params, in double.
+lc_light_shader_params cubemap_shadow_params(const Light& light, const Probe& shadow_probe,
+                                             const Cubemap& shadow_cubemap, const glm::dmat4& model);
 
 // `desc` with every zero that stands for a default replaced by it: the one
 // place the defaults of lc_draw_desc and its lc_material live. (A zero model
