@@ -22,8 +22,7 @@ struct lc_cubemap_shadow_params {
 // The shaded point in shadow probe space, brought a hair inside the box:
 // once per vertex is enough, the box is convex.
 vec3 lc_cubemap_shadow_point(vec3 model_position, lc_cubemap_shadow_params s) {
-    return lc_clamp_into_box((s.model_to_shadow_probe * vec4(model_position, 1.0)).xyz, s.proxy.clamp_min,
-                             s.proxy.clamp_max);
+    return lc_clamp_into_proxy_box((s.model_to_shadow_probe * vec4(model_position, 1.0)).xyz, s.proxy);
 }
 
 // Where the ray from the shadow-probe-space point p to the light leaves the
@@ -44,8 +43,8 @@ float lc_cubemap_shadow_lod(vec3 p, vec3 direction, float distance, lc_cubemap_s
         // The disc the light casts through the opening, R |P-Q| / |P-L|, seen
         // from C (|Q - C| is |direction| in these units); blur by half its angle.
         float to_light = length(s.light - p);
-        float angle = s.light_radius * distance / max(to_light * length(direction), 1e-6);
-        return clamp(log2(max(angle * s.lod_scale, 1e-6)), 0.0, s.max_lod);
+        float angle = s.light_radius * distance / max(to_light * length(direction), lc_tiny);
+        return clamp(log2(max(angle * s.lod_scale, lc_tiny)), 0.0, s.max_lod);
     }
     return min(s.softness * distance, s.max_lod);
 }

@@ -26,6 +26,20 @@ float lc_rounded(float v) { return v; }
 float lc_dot(vec3 a, vec3 b) { return dot(a, b); }
 #endif
 
+// A host's mediump build (LC_MEDIUMP, defined before the library) takes the
+// constants the stability tests' fp16 emulation found. The shaded point is
+// clamped inside by kInsideMarginMediump (module/src/math/local_correction.h:
+// fp16 spaces values near 2 by 2^-9, so the highp margin the shader params'
+// clamp bounds hold rounds back onto the faces in a mediump varying), and a
+// guard against zero is fp16's smallest normal, not a value a GPU may flush
+// to zero. The module's own stages are highp and define neither.
+#ifdef LC_MEDIUMP
+const float lc_mediump_inside_margin = 1.0 / 256.0;  // kInsideMarginMediump
+const float lc_tiny = 6.103515625e-5;                // 2^-14
+#else
+const float lc_tiny = 1e-6;
+#endif
+
 // The vertex stage's clamp: the shaded point brought a hair inside the box.
 // Once per vertex is enough: the box is convex, so every point interpolated
 // between clamped vertices is inside too.

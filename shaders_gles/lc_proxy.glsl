@@ -22,6 +22,19 @@ struct lc_proxy {
     float sphere_clamp_radius; // 1 less the inside margin: the vertex stage clamps the shaded point into it
 };
 
+// The shaded point brought inside the proxy's box (the box, the oriented box
+// and cubemap shadows): into its clamp bounds, or in a mediump build into
+// the box shrunk by the mediump margin (at most a quarter of each extent, as
+// box_clamp_bounds in local_correction.h).
+vec3 lc_clamp_into_proxy_box(vec3 p, lc_proxy proxy) {
+#ifdef LC_MEDIUMP
+    vec3 margin = min(vec3(lc_mediump_inside_margin), (proxy.box_max - proxy.box_min) * 0.25);
+    return lc_clamp_into_box(p, proxy.box_min + margin, proxy.box_max - margin);
+#else
+    return lc_clamp_into_box(p, proxy.clamp_min, proxy.clamp_max);
+#endif
+}
+
 // LC_PROXY_INFINITE: the cubemap as if infinitely far; right only at the capture point.
 vec3 lc_infinite_shaded_point(vec3 p, lc_proxy proxy) {
     return p;
@@ -32,7 +45,7 @@ vec3 lc_infinite_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
 
 // LC_PROXY_BOX (LC_LOCAL_BOX): the ray's exit from the box, seen from the capture point.
 vec3 lc_box_proxy_shaded_point(vec3 p, lc_proxy proxy) {
-    return lc_clamp_into_box(p, proxy.clamp_min, proxy.clamp_max);
+    return lc_clamp_into_proxy_box(p, proxy);
 }
 vec3 lc_box_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max);
@@ -50,7 +63,7 @@ vec3 lc_box_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
 // (turning the point alone is the classic OBB bug); reflection and refraction
 // commute with the turn. The lookup is turned back: one mat3 per lookup.
 vec3 lc_obb_proxy_shaded_point(vec3 p, lc_proxy proxy) {
-    return lc_clamp_into_box(p, proxy.clamp_min, proxy.clamp_max);
+    return lc_clamp_into_proxy_box(p, proxy);
 }
 vec3 lc_obb_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_rounded(proxy.probe_to_world * lc_box_lookup_direction(p, ray, proxy.box_min, proxy.box_max));
@@ -62,7 +75,11 @@ vec3 lc_obb_proxy_hit(vec3 p, vec3 ray, lc_proxy proxy, out float distance) {
 // LC_PROXY_SPHERE (LC_LOCAL_SPHERE): the ray's exit from the sphere, seen
 // from the capture point (which need not be the centre).
 vec3 lc_sphere_proxy_shaded_point(vec3 p, lc_proxy proxy) {
+#ifdef LC_MEDIUMP
+    return lc_clamp_into_sphere(p, proxy.sphere_center, 1.0 - lc_mediump_inside_margin);
+#else
     return lc_clamp_into_sphere(p, proxy.sphere_center, proxy.sphere_clamp_radius);
+#endif
 }
 vec3 lc_sphere_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy) {
     return lc_sphere_lookup_direction(p, ray, proxy.sphere_center);

@@ -82,17 +82,40 @@ TEST(GlslangValidatorExtras, Fp16EmulationBuildIsGlslEs300) {
                      " vec3(1.0)), 1.0); }\n");
 }
 
-// The host library as a host takes it (lc_shader_library_source), in a
-// mediump fragment shader calling every shape's two functions: the text
-// must stand alone at the precision a mobile host would choose.
+// The host library as a host takes it (lc_shader_library_source), whole, at
+// the precision a mobile host would choose: mediump, with and without the
+// mediump build's constants (LC_MEDIUMP), in a vertex stage that brings a
+// point into every shape and a fragment stage that calls every lookup,
+// refraction and the cubemap-shadow functions. The text must stand alone.
 TEST(GlslangValidatorExtras, HostLibraryIsGlslEs300AtMediump) {
-    std::string body = "out vec4 o;\nuniform lc_proxy u_proxy;\nin vec3 v_p;\nin vec3 v_ray;\nvoid main() {\n";
-    for (const char* shape : {"box", "obb", "sphere"})
-        body += std::string("    o.xyz += lc_") + shape + "_proxy_lookup_direction(lc_" + shape +
-                "_proxy_shaded_point(v_p, u_proxy), v_ray, u_proxy);\n";
-    body += "}\n";
-    expect_valid("host_library.frag",
-                 std::string("#version 300 es\nprecision mediump float;\n") + lc_shader_library_source() + body);
+    std::string vertex =
+        "uniform lc_proxy u_proxy;\nuniform lc_cubemap_shadow_params u_shadow;\n"
+        "in vec3 a_p;\nout vec3 v_p;\nout vec3 v_shadow_p;\nvoid main() {\n    v_p = vec3(0.0);\n";
+    std::string fragment =
+        "out vec4 o;\nuniform lc_proxy u_proxy;\nuniform lc_cubemap_shadow_params u_shadow;\n"
+        "uniform samplerCube u_shadow_cubemap;\nin vec3 v_p;\nin vec3 v_shadow_p;\nin vec3 v_d;\n"
+        "in vec3 v_n;\nvoid main() {\n    vec3 leaving;\n"
+        "    bool refracts = lc_transmitted_ray(v_d, v_n, reflect(v_d, v_n), 1.33, true, leaving);\n"
+        "    o = vec4(0.0, 0.0, 0.0, lc_schlick_fresnel(dot(-v_d, v_n), 1.33));\n"
+        "    float distance;\n";
+    for (const char* shape : {"box", "obb", "sphere"}) {
+        vertex += std::string("    v_p += lc_") + shape + "_proxy_shaded_point(a_p, u_proxy);\n";
+        fragment += std::string("    o.xyz += lc_") + shape + "_proxy_lookup_direction(v_p, leaving, u_proxy) + lc_" +
+                    shape + "_proxy_hit(v_p, leaving, u_proxy, distance);\n";
+    }
+    vertex += "    v_shadow_p = lc_cubemap_shadow_point(a_p, u_shadow);\n    gl_Position = vec4(v_p, 1.0);\n}\n";
+    fragment +=
+        "    vec3 direction = lc_cubemap_shadow_direction(v_shadow_p, u_shadow, distance);\n"
+        "    float lod = lc_cubemap_shadow_lod(v_shadow_p, direction, distance, u_shadow);\n"
+        "    o.w *= lc_cubemap_shadow_sample(u_shadow_cubemap, direction, lod, u_shadow) *\n"
+        "           lc_cubemap_shadow_visibility(u_shadow_cubemap, v_shadow_p, u_shadow);\n"
+        "    if (!refracts) o.xyz = lc_reflect_unnormalized(v_d, v_n);\n}\n";
+    for (const char* build : {"", "#define LC_MEDIUMP 1\n"}) {
+        const std::string head = std::string("#version 300 es\nprecision mediump float;\n") + build;
+        const std::string name = *build ? "host_library_lc_mediump" : "host_library_mediump";
+        expect_valid(name + ".vert", head + lc_shader_library_source() + vertex);
+        expect_valid(name + ".frag", head + lc_shader_library_source() + fragment);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryVariant, GlslangValidator, testing::ValuesIn(every_stage_of_every_variant()), test_name);

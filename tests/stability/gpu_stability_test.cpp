@@ -1,7 +1,8 @@
 // The extreme matrix on the GPU, for the box, the oriented box and the
 // sphere: one case per fragment, inputs fetched from a float texture, each
-// shape's lookup of lc_proxy.glsl run on them, the corrected direction
-// written as floats. Finite everywhere, equal to the C++ mirror in fp32,
+// shape's lookup of lc_proxy.glsl (in the host library's text,
+// lc_shader_library_source) run on them, the corrected direction written as
+// floats. Finite everywhere, equal to the C++ mirror in fp32,
 // and, in the shader's fp16 emulation, within the fp16 bound of the exact
 // answer.
 #include <algorithm>
@@ -143,8 +144,9 @@ protected:
         defines += "#define ATTRIBUTES " + std::to_string(kAttributes) + "\n#define CASES_PER_ROW " +
                    std::to_string(kCasesPerRow) + "\n#define IMAGE " + std::to_string(kImage) + "\n#define CASES " +
                    std::to_string(cases.size()) + "\n";
-        const std::string fragment = defines + lc::detail::embedded_shader("lc_local_correction.glsl") +
-                                     lc::detail::embedded_shader("lc_proxy.glsl") + kFragmentShader;
+        // The library as a host takes it, whole; fp16 as a mediump host builds it (LC_MEDIUMP).
+        if (fp16) defines += "#define LC_MEDIUMP 1\n";
+        const std::string fragment = defines + lc_shader_library_source() + kFragmentShader;
         const std::string vertex = "#version 300 es\n" + std::string(kVertexShader);
         const lc::detail::Logger logger{lc_test::LogCapture::callback, &log_};
         const GLuint program =

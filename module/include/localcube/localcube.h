@@ -703,7 +703,12 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
  * computed in double as the module's own draws compute it. The library
  * declares no uniform, no block and no precision: the host puts the values
  * where it likes (a std140 block laid out as lc_probe_shader_params is the
- * simplest) and sets its own precision before the text. Per probe shape:
+ * simplest) and sets its own precision before the text. A host whose
+ * fragment stage is mediump also puts "#define LC_MEDIUMP 1" before it: the
+ * shaded point is then clamped 1/256 inside the proxy (the params' clamp
+ * bounds, 1e-4 inside, would round back onto the faces in fp16) and guards
+ * against zero use fp16's smallest normal. That build is what glslang and
+ * the fp16 emulation of the stability tests check. Per probe shape:
  *   vec3 lc_<shape>_proxy_shaded_point(vec3 p, lc_proxy proxy)
  *     the probe-space point brought inside the shape (per vertex is enough)
  *   vec3 lc_<shape>_proxy_lookup_direction(vec3 p, vec3 ray, lc_proxy proxy)
