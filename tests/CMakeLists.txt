@@ -22,7 +22,7 @@ if(LC_TEST_WITH_EMBREE)
   add_subdirectory(reference)
   target_sources(lc_test_kit PRIVATE support/room_scene.cpp support/mirror_check.cpp support/shadow_room.cpp)
   target_link_libraries(lc_test_kit PUBLIC lc_reference)
-  target_sources(lc_test_support PRIVATE support/room_test.cpp)
+  target_sources(lc_test_support PRIVATE support/room_test.cpp support/host_program.cpp)
 endif()
 
 # lc_add_test_suite(NAME LABEL sources...): one executable, its tests labelled LABEL.

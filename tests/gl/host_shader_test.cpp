@@ -1,10 +1,12 @@
 // The correction in a host's own shaders (issue 15 item 1): a host program
-// with its own GLSL, vertex array, buffers and uniform buffer draws the box
-// room's floor mirror through lc_shader_library_source() and the values
-// lc_probe_get_shader_params() fills, and is held to lc_draw's thresholds
-// against the Embree truth (RoomTest's: mean <= 1, p99 <= 16, 0-255). The
-// control: the same host shader looking the ray up uncorrected is at least
-// 5x worse.
+// with its own GLSL, vertex array, buffers and uniform buffer draws through
+// lc_shader_library_source() and the values lc_probe_get_shader_params()
+// fills: the box room's floor mirror, and the refraction tests' water plane
+// (from above, and from below with total internal reflection), each held to
+// lc_draw's thresholds against the Embree truth (RoomTest's: mean <= 1, p99
+// <= 16, 0-255). The control: the same host shader looking the ray up
+// uncorrected is at least 5x worse. (The host's cubemap shadows are in
+// shadow_test.cpp, beside lc_draw's.)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/context.h"
+#include "support/host_program.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -28,23 +31,39 @@ uniform mat4 u_model_view_projection;
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 out vec3 v_probe_point;
+out vec3 v_view;
 out vec3 v_normal;
 void main() {
+    vec3 p = (probe.model_to_probe * vec4(a_position, 1.0)).xyz;
+    v_view = p - probe.camera.xyz;  // camera -> vertex, probe space (world orientation: the box is not turned)
     // The shaded point brought into the box once per vertex, as the module does.
-    v_probe_point = lc_box_proxy_shaded_point((probe.model_to_probe * vec4(a_position, 1.0)).xyz, probe.proxy);
-    v_normal = a_normal;  // the identity model: world normal, and the box is axis-aligned
+    v_probe_point = lc_box_proxy_shaded_point(p, probe.proxy);
+    v_normal = a_normal;  // the identity model: world normal
     gl_Position = u_model_view_projection * vec4(a_position, 1.0);
 }
 )";
+// A mirror (u_ior 0) or a refracting surface seen from either side, its ray
+// looked up corrected or (the control) as it is.
 const char* const kFragment = R"(
 layout(std140) uniform HostProbe { mat4 model_to_probe; vec4 camera; lc_proxy proxy; } probe;
 uniform samplerCube u_room;
 uniform int u_corrected;
+uniform float u_ior;
 in vec3 v_probe_point;
+in vec3 v_view;
 in vec3 v_normal;
 out vec4 colour;
 void main() {
-    vec3 ray = reflect(v_probe_point - probe.camera.xyz, normalize(v_normal));
+    vec3 d = normalize(v_view);
+    vec3 n = normalize(v_normal);
+    bool front = gl_FrontFacing;
+    if (!front) n = -n;
+    vec3 ray = reflect(d, n);
+    if (u_ior > 0.0) {
+        vec3 leaving;  // refracted, or on total internal reflection the reflection
+        lc_transmitted_ray(d, n, ray, u_ior, front, leaving);
+        ray = leaving;
+    }
     vec3 direction = u_corrected != 0 ? lc_box_proxy_lookup_direction(v_probe_point, ray, probe.proxy) : ray;
     colour = vec4(texture(u_room, direction).rgb, 1.0);
 }
@@ -52,59 +71,21 @@ void main() {
 
 class HostShader : public RoomTest {
 protected:
-    GLuint stage(GLenum type, const char* body) {
+    // The host's whole draw of `surface` from `camera` (ior 0: a mirror),
+    // corrected or not.
+    RgbaImage host_draw(const lc_ref::Mesh& surface, const Camera& camera, bool corrected, float ior = 0.0f) {
         const lc::detail::GlApi& gl = ctx_->gl;
-        const std::string text =
-            std::string("#version 300 es\nprecision highp float;\n") + lc_shader_library_source() + "\n" + body;
-        const char* source = text.c_str();
-        const GLuint shader = gl.CreateShader(type);
-        gl.ShaderSource(shader, 1, &source, nullptr);
-        gl.CompileShader(shader);
-        GLint ok = 0;
-        gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-        char log[2048] = {};
-        gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
-        EXPECT_TRUE(ok) << log;
-        return shader;
-    }
-
-    // The host's whole draw of `surface` from `camera`, corrected or not.
-    RgbaImage host_draw(const lc_ref::Mesh& surface, const Camera& camera, bool corrected) {
-        const lc::detail::GlApi& gl = ctx_->gl;
-        const GLuint program = gl.CreateProgram();
-        const GLuint vertex = stage(GL_VERTEX_SHADER, kVertex), fragment = stage(GL_FRAGMENT_SHADER, kFragment);
-        gl.AttachShader(program, vertex);
-        gl.AttachShader(program, fragment);
-        gl.LinkProgram(program);
-        GLint linked = 0;
-        gl.GetProgramiv(program, GL_LINK_STATUS, &linked);
-        EXPECT_TRUE(linked);
-
+        const GLuint program = host_program(gl, kVertex, kFragment);
         lc_probe_shader_params params{};
         EXPECT_EQ(lc_probe_get_shader_params(ctx_, box_probe_, nullptr, glm::value_ptr(camera.eye), &params), LC_OK)
             << log_.errors();
-        GLuint buffers[3], vertex_array = 0;
-        gl.GenBuffers(3, buffers);
-        gl.BindBuffer(GL_UNIFORM_BUFFER, buffers[0]);
+        GLuint block = 0;
+        gl.GenBuffers(1, &block);
+        gl.BindBuffer(GL_UNIFORM_BUFFER, block);
         gl.BufferData(GL_UNIFORM_BUFFER, sizeof params, &params, GL_STATIC_DRAW);
         gl.UniformBlockBinding(program, gl.GetUniformBlockIndex(program, "HostProbe"), 12);  // the host's point
-        gl.BindBufferBase(GL_UNIFORM_BUFFER, 12, buffers[0]);
-
-        gl.GenVertexArrays(1, &vertex_array);
-        gl.BindVertexArray(vertex_array);
-        std::vector<float> vertices;  // interleaved position, normal: the host's own layout
-        for (size_t i = 0; i < surface.positions.size(); ++i)
-            for (const glm::vec3& v : {surface.positions[i], surface.normals[i]})
-                vertices.insert(vertices.end(), {v.x, v.y, v.z});
-        gl.BindBuffer(GL_ARRAY_BUFFER, buffers[1]);
-        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
-        gl.EnableVertexAttribArray(0);
-        gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-        gl.EnableVertexAttribArray(1);
-        gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-        gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[2]);
-        gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(surface.indices.size() * sizeof(uint32_t)),
-                      surface.indices.data(), GL_STATIC_DRAW);
+        gl.BindBufferBase(GL_UNIFORM_BUFFER, 12, block);
+        HostMesh mesh(gl, surface);
 
         uint32_t room = 0;
         EXPECT_EQ(lc_cubemap_gl_texture(ctx_, cubemap_, &room), LC_OK);
@@ -113,23 +94,40 @@ protected:
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, room);
         gl.Uniform1i(gl.GetUniformLocation(program, "u_room"), 0);
         gl.Uniform1i(gl.GetUniformLocation(program, "u_corrected"), corrected ? 1 : 0);
+        gl.Uniform1f(gl.GetUniformLocation(program, "u_ior"), ior);
         gl.UniformMatrix4fv(gl.GetUniformLocation(program, "u_model_view_projection"), 1, GL_FALSE,
                             glm::value_ptr(camera.view_projection()));
         lc_platform_clear(platform_, 0, 0, 0, 1);
         gl.Enable(GL_DEPTH_TEST);
-        gl.DrawElements(GL_TRIANGLES, GLsizei(surface.indices.size()), GL_UNSIGNED_INT, nullptr);
+        mesh.draw(gl);
         gl.Disable(GL_DEPTH_TEST);
         RgbaImage image{size_, size_, read_rgba8()};
 
-        gl.BindVertexArray(0);
         gl.UseProgram(0);
-        gl.DeleteVertexArrays(1, &vertex_array);
-        gl.DeleteBuffers(3, buffers);
+        mesh.destroy(gl);
+        gl.DeleteBuffers(1, &block);
         gl.DeleteProgram(program);
-        gl.DeleteShader(vertex);
-        gl.DeleteShader(fragment);
         EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
         return image;
+    }
+
+    // The host's corrected draw against the truth of `ray`, with lc_draw's
+    // thresholds, and its uncorrected control kControlRatio times worse.
+    void expect_host_matches(const char* view, const lc_ref::Mesh& surface, const lc_ref::SecondaryRay& ray,
+                             const Camera& camera, float ior) {
+        const Expected truth = trace(surface, ray, camera);
+        const RgbaImage corrected = host_draw(surface, camera, true, ior);
+        const ImageError host = compare_rgb(corrected, truth.image, truth.mask, kPixelThreshold);
+        const ImageError plain =
+            compare_rgb(host_draw(surface, camera, false, ior), truth.image, truth.mask, kPixelThreshold);
+        std::printf("[ measured ] %-24s host shader %s\n[ measured ] %-24s uncorrected %s\n", view,
+                    describe(host).c_str(), view, describe(plain).c_str());
+        ASSERT_GT(host.pixels, size_t(size_) * size_ / 20) << view;
+        EXPECT_LE(host.mean, kMaxMean) << view << ": images in "
+                                       << write_failure_images(current_test_file_name() + "." + view, corrected,
+                                                               truth.image);
+        EXPECT_LE(host.p99, kMaxP99) << view;
+        EXPECT_GE(plain.mean, kControlRatio * host.mean) << view << ": the control, the ray uncorrected";
     }
 };
 
@@ -151,6 +149,20 @@ TEST_P(HostShader, AHostsOwnShaderCorrectsAsLcDrawDoes) {
         EXPECT_LE(host.p99, kMaxP99);
         EXPECT_GE(plain.mean, kControlRatio * host.mean) << "the control: the ray uncorrected";
     }
+}
+
+// Refraction in the host's shader (lc_transmitted_ray, then the box's
+// lookup): the refraction tests' water plane and views, from above at two
+// indices and from below, where total internal reflection turns every ray
+// into the reflection.
+TEST_P(HostShader, AHostsOwnShaderRefractsAsLcDrawDoes) {
+    const lc_ref::Mesh water = water_plane(room_, 0.8f);
+    const Camera above{{0.2f, 2.0f, 1.5f}, {0.0f, 0.0f, -1.0f}};
+    expect_host_matches("water/ior1.33", water, {lc_ref::SecondaryRay::Kind::kRefraction, 1.33f}, above, 1.33f);
+    expect_host_matches("water/ior1.50", water, {lc_ref::SecondaryRay::Kind::kRefraction, 1.5f}, above, 1.5f);
+    const glm::vec3 eye(0.5f, 0.3f, 1.5f);
+    const Camera under{eye, eye + glm::vec3(0.0f, std::tan(glm::radians(20.0f)), -1.0f), 36.0f};
+    expect_host_matches("water/from-below-tir", water, {lc_ref::SecondaryRay::Kind::kReflection}, under, 1.33f);
 }
 
 TEST_P(HostShader, ParamsAreCheckedAndTheLibraryIsTheModulesOwnText) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -18,6 +19,7 @@
 #include "core/context.h"
 #include "render/draw.h"
 #include "support/gl_fixture.h"
+#include "support/host_program.h"
 #include "support/images.h"
 #include "support/shadow_room.h"
 
@@ -136,6 +138,17 @@ void report(const char* what, const Agreement& a) {
                 100.0 * a.fraction, a.judged, 100.0 * a.truth_lit);
 }
 
+// Hard shadows' thresholds: the classification matches the truth; without
+// the cubemap term (everything lit, the control) it does not.
+void expect_hard_shadows(const std::string& who, const Agreement& shadowed, const Agreement& unshadowed) {
+    report((who + "cubemap shadows").c_str(), shadowed);
+    report((who + "control, no shadow term").c_str(), unshadowed);
+    EXPECT_GE(shadowed.judged, 5000u);
+    EXPECT_GE(shadowed.fraction, 0.97);
+    EXPECT_LE(unshadowed.fraction, 0.75) << "the control must be far worse";
+    EXPECT_LE(unshadowed.fraction, shadowed.fraction - 0.2);
+}
+
 // Hard shadows (softness 0, point light): the classification matches the
 // truth; without the cubemap term (everything lit) it does not.
 TEST_P(Shadows, HardCubemapShadowsAgreeWithTheTruth) {
@@ -148,12 +161,7 @@ TEST_P(Shadows, HardCubemapShadowsAgreeWithTheTruth) {
         std::printf("images in %s\n",
                     write_failure_images(current_test_file_name(), drawn, diffuse_image(expected)).c_str());
     const Agreement unshadowed = classify(draw_room(light, LC_SHADOWS_NO_CUBEMAP), expected);
-    report("cubemap shadows", shadowed);
-    report("control, no shadow term", unshadowed);
-    EXPECT_GE(shadowed.judged, 5000u);
-    EXPECT_GE(shadowed.fraction, 0.97);
-    EXPECT_LE(unshadowed.fraction, 0.75) << "the control must be far worse";
-    EXPECT_LE(unshadowed.fraction, shadowed.fraction - 0.2);
+    expect_hard_shadows("", shadowed, unshadowed);
 }
 
 // One bake, three light positions: the shadows follow the light.
@@ -333,6 +341,135 @@ TEST_P(Shadows, NearestLevelStaysCloseToAnAreaLight) {
     EXPECT_LE(nearest_error.mean, 1.15 * trilinear_error.mean) << "close to the area light still";
     EXPECT_GT(difference.mean, 0.1) << "control: the nearest level is another image";
 }
+
+// Cubemap shadows in a host's own shader (issue 15): its own program,
+// buffers and uniform buffer, lit as lc_draw lights the white room (N.L
+// times the visibility, no ambient), the visibility from the library's
+// lc_cubemap_shadow_visibility on the values lc_light_get_shader_params
+// fills. Held to lc_draw's thresholds, with the shadow term left out as
+// the control.
+const char* const kHostLitVertex = R"(
+layout(std140) uniform HostLight { lc_cubemap_shadow_params shadow; } light;
+uniform mat4 u_model_view_projection;
+uniform vec3 u_light_position;  // world; the room's model is the identity
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+out vec3 v_shadow_point;
+out vec3 v_to_light;
+out vec3 v_normal;
+void main() {
+    v_shadow_point = lc_cubemap_shadow_point(a_position, light.shadow);
+    v_to_light = u_light_position - a_position;
+    v_normal = a_normal;
+    gl_Position = u_model_view_projection * vec4(a_position, 1.0);
+}
+)";
+const char* const kHostLitFragment = R"(
+layout(std140) uniform HostLight { lc_cubemap_shadow_params shadow; } light;
+uniform samplerCube u_shadow_cubemap;
+uniform int u_shadowed;
+in vec3 v_shadow_point;
+in vec3 v_to_light;
+in vec3 v_normal;
+out vec4 colour;
+void main() {
+    float n_dot_l = max(dot(normalize(v_normal), normalize(v_to_light)), 0.0);
+    float visibility = 1.0;
+    if (u_shadowed != 0) visibility = lc_cubemap_shadow_visibility(u_shadow_cubemap, v_shadow_point, light.shadow);
+    colour = vec4(vec3(n_dot_l * visibility), 1.0);
+}
+)";
+
+class HostShadows : public Shadows {
+protected:
+    // The room drawn by the host's program, lit by `light` at `position`
+    // with its cubemap shadows (`shadowed`) or without (the control).
+    RgbaImage host_draw_room(lc_light light, glm::vec3 position, bool shadowed) {
+        const lc::detail::GlApi& gl = ctx_->gl;
+        const GLuint program = host_program(gl, kHostLitVertex, kHostLitFragment);
+        lc_light_shader_params params{};
+        EXPECT_EQ(lc_light_get_shader_params(ctx_, light, nullptr, &params), LC_OK) << log_.errors();
+        GLuint block = 0;
+        gl.GenBuffers(1, &block);
+        gl.BindBuffer(GL_UNIFORM_BUFFER, block);
+        gl.BufferData(GL_UNIFORM_BUFFER, sizeof params, &params, GL_STATIC_DRAW);
+        gl.UniformBlockBinding(program, gl.GetUniformBlockIndex(program, "HostLight"), 11);  // the host's point
+        gl.BindBufferBase(GL_UNIFORM_BUFFER, 11, block);
+        // The shadow probe's cubemap, as the host holds it.
+        const lc::detail::Light* l = ctx_->lights.get(light.id);
+        const lc::detail::Probe* probe = l ? ctx_->probes.get(l->shadow_probe) : nullptr;
+        uint32_t shadow_cubemap = 0;
+        EXPECT_TRUE(probe);
+        if (probe) EXPECT_EQ(lc_cubemap_gl_texture(ctx_, lc_cubemap{probe->cubemap}, &shadow_cubemap), LC_OK);
+
+        gl.UseProgram(program);
+        gl.ActiveTexture(GL_TEXTURE0);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, shadow_cubemap);
+        gl.Uniform1i(gl.GetUniformLocation(program, "u_shadow_cubemap"), 0);
+        gl.Uniform1i(gl.GetUniformLocation(program, "u_shadowed"), shadowed ? 1 : 0);
+        gl.Uniform3fv(gl.GetUniformLocation(program, "u_light_position"), 1, glm::value_ptr(position));
+        gl.UniformMatrix4fv(gl.GetUniformLocation(program, "u_model_view_projection"), 1, GL_FALSE,
+                            glm::value_ptr(kView.view_projection()));
+        lc_platform_clear(platform_, 0, 0, 0, 1);
+        gl.Enable(GL_DEPTH_TEST);
+        gl.Enable(GL_CULL_FACE);  // the room's inward faces, as lc_draw culls them
+        for (const lc_ref::Mesh& m : shadow_room_meshes(room_)) {
+            HostMesh mesh(gl, m);
+            mesh.draw(gl);
+            mesh.destroy(gl);
+        }
+        gl.Disable(GL_CULL_FACE);
+        gl.Disable(GL_DEPTH_TEST);
+        RgbaImage image{size_, size_, read_rgba8()};
+        gl.UseProgram(0);
+        gl.DeleteBuffers(1, &block);
+        gl.DeleteProgram(program);
+        EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+        return image;
+    }
+};
+
+// Hard shadows: lc_draw's agreement with the truth (>= 97% of the judged
+// pixels), and without the shadow term far worse.
+TEST_P(HostShadows, AHostsOwnShaderCastsHardCubemapShadows) {
+    const lc_probe probe = bake_probe(LC_MIPS_NONE);
+    const lc_light light = make_light(light_desc(kLights[0], probe, 0.0f));
+    const lc_ref::LightImage expected = truth(kLights[0], 0.0f, false);
+    const Agreement shadowed = classify(host_draw_room(light, kLights[0], true), expected);
+    const Agreement unshadowed = classify(host_draw_room(light, kLights[0], false), expected);
+    expect_hard_shadows("host shader, ", shadowed, unshadowed);
+}
+
+// Soft shadows by both rules (the default softness, and the area-light rule
+// from the light's radius) against the 0.25 m area light: each as close as
+// lc_draw's with the same light (within 5% of its mean error), and, as
+// lc_draw is held to, clearly closer than hard shadows (the control).
+TEST_P(HostShadows, AHostsOwnShaderCastsSoftCubemapShadowsByBothRules) {
+    constexpr float kLightRadius = 0.25f;
+    const lc_probe probe = bake_probe(LC_MIPS_FILTERED);
+    const lc_ref::LightImage soft = truth(kLights[0], kLightRadius, false);
+    const RgbaImage expected = diffuse_image(soft);
+    const std::vector<uint8_t> mask = erode(soft.mask, soft.width, soft.height);
+    const lc_light hard = make_light(light_desc(kLights[0], probe, 0.0f));
+    const ImageError hard_error = compare_rgb(host_draw_room(hard, kLights[0], true), expected, mask, 8.0);
+    lc_light_desc area = light_desc(kLights[0], probe, 0.0f);
+    area.radius = kLightRadius;
+    const struct {
+        const char* rule;
+        lc_light light;
+    } rules[] = {{"softness 1.5", make_light(light_desc(kLights[0], probe, LC_DEFAULT_SOFTNESS))},
+                 {"area-light rule", make_light(area)}};
+    for (const auto& r : rules) {
+        const ImageError host = compare_rgb(host_draw_room(r.light, kLights[0], true), expected, mask, 8.0);
+        const ImageError module = compare_rgb(draw_room(r.light), expected, mask, 8.0);
+        std::printf("[ measured ] %-16s host shader %5.2f, lc_draw %5.2f, hard (control) %5.2f: mean error, 0-255\n",
+                    r.rule, host.mean, module.mean, hard_error.mean);
+        EXPECT_LE(host.mean, 1.05 * module.mean) << r.rule;
+        EXPECT_LT(host.mean, 0.7 * hard_error.mean) << r.rule << ": blurring must bring the area light closer";
+    }
+}
+
+LC_INSTANTIATE_GL_TEST(HostShadows);
 
 // A dynamic sphere through the shadow map, at each PCF setting: its shadow
 // region matches the truth's, and the combined image holds both shadows.

@@ -734,7 +734,8 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
  * vertex, interpolated), lc_cubemap_shadow_direction(p, s, out distance),
  * lc_cubemap_shadow_lod(p, direction, distance, s) and
  * lc_cubemap_shadow_sample(shadow_cubemap, direction, lod, s).
- * tests/gl/host_shader_test.cpp is a host that draws with it. */
+ * tests/gl/host_shader_test.cpp (reflection, refraction) and the HostShadows
+ * tests of tests/gl/shadow_test.cpp are hosts that draw with it. */
 
 /* GLSL struct lc_proxy, std140: a probe's proxy in its probe space. */
 typedef struct lc_shader_proxy {
