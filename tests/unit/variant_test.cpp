@@ -68,12 +68,12 @@ std::set<std::string> macros_tested(ShaderStage stage) {
 // tested there: a missing row would be dead code, a wrong flag a needless
 // recompile (or a feature silently off in that stage).
 TEST(Variants, ShaderMacrosAreTheVariantTableWithItsStageFlags) {
-    // Set by the stability tests' fp16 emulation, by the source assembly
-    // (which stage it is), by lc_proxy.glsl (some proxy shape corrects) and
-    // by lc_blend.glsl (how many probes, from the count bits), not by
-    // variant bits.
-    const std::set<std::string> not_variant_bits = {"LC_EMULATE_FP16", "LC_VERTEX_STAGE", "LC_FRAGMENT_STAGE",
-                                                    "LC_LOCAL_PROXY", "LC_BLEND_COUNT"};
+    // Set by the stability tests' fp16 emulation, by a host's mediump build
+    // of the library, by the source assembly (which stage it is), by
+    // lc_proxy.glsl (some proxy shape corrects) and by lc_blend.glsl (how
+    // many probes, from the count bits), not by variant bits.
+    const std::set<std::string> not_variant_bits = {"LC_EMULATE_FP16",   "LC_MEDIUMP",     "LC_VERTEX_STAGE",
+                                                    "LC_FRAGMENT_STAGE", "LC_LOCAL_PROXY", "LC_BLEND_COUNT"};
     for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment}) {
         const char* stage_name = stage == ShaderStage::kVertex ? "vertex" : "fragment";
         const std::set<std::string> tested = macros_tested(stage);
