@@ -48,7 +48,8 @@ HostMesh::HostMesh(const lc::detail::GlApi& gl, const lc_ref::Mesh& mesh) {
     gl.BindVertexArray(vertex_array);
     std::vector<float> vertices;  // interleaved position, normal: the host's own layout
     for (size_t i = 0; i < mesh.positions.size(); ++i)
-        for (const glm::vec3& v : {mesh.positions[i], mesh.normals[i]}) vertices.insert(vertices.end(), {v.x, v.y, v.z});
+        for (const glm::vec3& v : {mesh.positions[i], mesh.normals[i]})
+            vertices.insert(vertices.end(), {v.x, v.y, v.z});
     gl.BindBuffer(GL_ARRAY_BUFFER, buffers[0]);
     gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
     gl.EnableVertexAttribArray(0);
