@@ -17,7 +17,8 @@ endif()
 # lc_shader_library_source() joins them (kHostLibraryFiles).
 set(LC_INSTALLED_GLSL ${PROJECT_SOURCE_DIR}/shaders_gles/lc_local_correction.glsl
                       ${PROJECT_SOURCE_DIR}/shaders_gles/lc_proxy.glsl
-                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_cubemap_shadow.glsl)
+                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_cubemap_shadow.glsl
+                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_blend.glsl)
 
 install(TARGETS ${LC_INSTALLED_TARGETS} EXPORT localcubeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -4,9 +4,10 @@
 // declared only in the stages and variants that read it; a block declared in
 // both stages is this same text in both, as GLSL requires.
 
-// lc_proxy, the proxy data both probe blocks hold, is in lc_proxy.glsl, and
-// lc_cubemap_shadow_params in lc_cubemap_shadow.glsl: the host library's
-// structs, which these blocks hold as they are.
+// lc_proxy, the proxy data both probe blocks hold, is in lc_proxy.glsl,
+// lc_cubemap_shadow_params in lc_cubemap_shadow.glsl and lc_blend_slot in
+// lc_blend.glsl: the host library's structs, which these blocks hold as
+// they are.
 
 #ifdef LC_VERTEX_STAGE
 layout(std140) uniform LcObject {
@@ -61,25 +62,6 @@ layout(std140) uniform LcShadowMap {
 #endif
 
 #if defined(LC_BLEND) && defined(LC_FRAGMENT_STAGE)
-// One blended probe: its proxy in its own probe space, and its influence
-// volume, both reached from the blend-space point by a scale, an offset and,
-// under LC_BLEND_SHAPES, a turn (lc_blend.glsl; BlendSlotStd140 in uniform_blocks.h).
-struct lc_blend_slot {
-    lc_proxy proxy;
-    vec3 probe_offset;           // probe-space point = blend point * probe_scale + probe_offset
-    float probe_scale;
-    vec3 influence_offset;       // influence point = blend point * influence_scale + influence_offset
-    float influence_scale;
-    vec3 half_extent;            // the influence box's faces, in influence units
-    float sphere;                // 1: the influence is the sphere of radius 1
-    vec3 inv_blend_low;          // 1 / blend distance of the -x, -y, -z faces (a sphere: .x)
-    float interior;              // 1: its share of the leftover weight goes back to the probes
-    vec3 inv_blend_high;         // ... of the +x, +y, +z faces
-    float lod;                   // this probe's LOD for the material's roughness
-    // Read under LC_BLEND_SHAPES only:
-    mat3 influence_rotation;     // world axes into an oriented influence box's (else the identity)
-    float sphere_proxy;          // 1: the probe's proxy is a sphere; 0: a box, oriented or not
-};
 layout(std140) uniform LcBlend {
     lc_blend_slot slot[4];       // in blend order (priority); the variant reads LC_BLEND_COUNT of them
     float fallback;              // 1: u_environment holds the fallback; 0: the base colour takes the leftover

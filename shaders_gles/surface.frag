@@ -35,6 +35,16 @@ in vec3 v_refraction_lookup;
 #endif
 
 #ifdef LC_BLEND
+// How many probes the variant blends, from its count bits.
+#if defined(LC_BLEND_FOUR)
+#define LC_BLEND_COUNT 4
+#elif defined(LC_BLEND_THREE)
+#define LC_BLEND_COUNT 3
+#elif defined(LC_BLEND_TWO)
+#define LC_BLEND_COUNT 2
+#else
+#define LC_BLEND_COUNT 1
+#endif
 // The blended probes' cubemaps, in blend order (lc_blend.glsl); u_environment
 // is the fallback.
 uniform samplerCube u_blend_probe_0;
@@ -123,6 +133,16 @@ vec3 lc_sample_environment(vec3 lookup) {
 vec4 lc_probe_weights;
 float lc_fallback_weight;
 vec3 lc_fallback_color;
+
+// The probes' weights at blend-space point x, in `weights`; returns the
+// fallback's (lc_blend.glsl).
+float lc_blend_weights(vec3 x, out vec4 weights) {
+    weights = vec4(0.0);
+    float taken = 0.0;
+    float interior = 0.0;
+    for (int k = 0; k < LC_BLEND_COUNT; ++k) weights[k] = lc_blend_take(lc_blend.slot[k], x, taken, interior);
+    return lc_blend_finish(taken, interior, weights);
+}
 
 vec3 lc_blend_sample(samplerCube cubemap, lc_blend_slot s, vec3 ray) {
     return lc_sample(cubemap, lc_blend_lookup(s, v_blend_position, ray), s.lod);

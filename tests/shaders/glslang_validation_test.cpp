@@ -84,16 +84,18 @@ TEST(GlslangValidatorExtras, Fp16EmulationBuildIsGlslEs300) {
 
 // The host library as a host takes it (lc_shader_library_source), whole, at
 // the precision a mobile host would choose: mediump, with and without the
-// mediump build's constants (LC_MEDIUMP), in a vertex stage that brings a
-// point into every shape and a fragment stage that calls every lookup,
-// refraction and the cubemap-shadow functions. The text must stand alone.
+// mediump build's constants (LC_MEDIUMP, with blending's LC_BLEND_SHAPES),
+// in a vertex stage that brings a point into every shape and a fragment
+// stage that calls every lookup, refraction, the cubemap-shadow functions
+// and blending's. The text must stand alone.
 TEST(GlslangValidatorExtras, HostLibraryIsGlslEs300AtMediump) {
     std::string vertex =
         "uniform lc_proxy u_proxy;\nuniform lc_cubemap_shadow_params u_shadow;\n"
         "in vec3 a_p;\nout vec3 v_p;\nout vec3 v_shadow_p;\nvoid main() {\n    v_p = vec3(0.0);\n";
     std::string fragment =
         "out vec4 o;\nuniform lc_proxy u_proxy;\nuniform lc_cubemap_shadow_params u_shadow;\n"
-        "uniform samplerCube u_shadow_cubemap;\nin vec3 v_p;\nin vec3 v_shadow_p;\nin vec3 v_d;\n"
+        "uniform lc_blend_slot u_slots[4];\nuniform samplerCube u_shadow_cubemap;\nin vec3 v_p;\nin vec3 "
+        "v_shadow_p;\nin vec3 v_d;\n"
         "in vec3 v_n;\nvoid main() {\n    vec3 leaving;\n"
         "    bool refracts = lc_transmitted_ray(v_d, v_n, reflect(v_d, v_n), 1.33, true, leaving);\n"
         "    o = vec4(0.0, 0.0, 0.0, lc_schlick_fresnel(dot(-v_d, v_n), 1.33));\n"
@@ -109,8 +111,12 @@ TEST(GlslangValidatorExtras, HostLibraryIsGlslEs300AtMediump) {
         "    float lod = lc_cubemap_shadow_lod(v_shadow_p, direction, distance, u_shadow);\n"
         "    o.w *= lc_cubemap_shadow_sample(u_shadow_cubemap, direction, lod, u_shadow) *\n"
         "           lc_cubemap_shadow_visibility(u_shadow_cubemap, v_shadow_p, u_shadow);\n"
-        "    if (!refracts) o.xyz = lc_reflect_unnormalized(v_d, v_n);\n}\n";
-    for (const char* build : {"", "#define LC_MEDIUMP 1\n"}) {
+        "    if (!refracts) o.xyz = lc_reflect_unnormalized(v_d, v_n);\n"
+        "    vec4 weights = vec4(0.0);\n    float taken = 0.0, interior = 0.0;\n"
+        "    for (int k = 0; k < 3; ++k) weights[k] = lc_blend_take(u_slots[k], v_p, taken, interior);\n"
+        "    o.w += lc_blend_finish(taken, interior, weights) + weights.x;\n"
+        "    o.xyz += lc_blend_lookup(u_slots[0], v_p, leaving);\n}\n";
+    for (const char* build : {"", "#define LC_MEDIUMP 1\n#define LC_BLEND_SHAPES 1\n"}) {
         const std::string head = std::string("#version 300 es\nprecision mediump float;\n") + build;
         const std::string name = *build ? "host_library_lc_mediump" : "host_library_mediump";
         expect_valid(name + ".vert", head + lc_shader_library_source() + vertex);

@@ -734,6 +734,14 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
  * vertex, interpolated), lc_cubemap_shadow_direction(p, s, out distance),
  * lc_cubemap_shadow_lod(p, direction, distance, s) and
  * lc_cubemap_shadow_sample(shadow_cubemap, direction, lod, s).
+ * Blending (LC_BLENDING_INFLUENCES) takes slots, struct lc_blend_slot:
+ * lc_blend_take(slot, x, inout taken, inout interior) per probe in priority
+ * order (taken and interior start at 0; it returns the probe's weight),
+ * then lc_blend_finish(taken, interior, inout weights) the final weights
+ * and the fallback's, and lc_blend_lookup(slot, x, ray) each probe's
+ * corrected lookup (define LC_BLEND_SHAPES before the library for turned
+ * influences and sphere or oriented-box probes). No call fills an
+ * lc_blend_slot for a host yet: the module fills its own per draw.
  * tests/gl/host_shader_test.cpp (reflection, refraction) and the HostShadows
  * tests of tests/gl/shadow_test.cpp are hosts that draw with it. */
 

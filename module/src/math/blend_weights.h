@@ -1,5 +1,8 @@
 // The per-pixel weights of blended probes (LC_BLENDING_INFLUENCES): the C++
-// mirror of shaders_gles/lc_blend.glsl, line for line, in double. The draw
+// mirror of shaders_gles/lc_blend.glsl (lc_influence_weight, and
+// lc_blend_take and lc_blend_finish, the loop body and the tail of
+// blend_weights below, on the slots they are given), line for line, in
+// double. The draw
 // fills InfluenceFrame from each probe's lc_influence (render/probe_blending.cpp)
 // and uploads the same values; the tests check the shader against this.
 //

@@ -70,17 +70,14 @@ VariantKey known_bits() {
 }
 
 // The files each stage is made of, in order: shared functions, then the stage.
-// The host library's files come first, then what only the module's stages
-// read: the blocks hold the library's structs.
+// The host library's files come first (the vertex stage has no use for
+// blending's), then what only the module's stages read: the blocks hold the
+// library's structs.
 const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",  "lc_cubemap_shadow.glsl",
                                     "lc_normal.glsl",           "lc_blocks.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {"lc_local_correction.glsl",
-                                      "lc_proxy.glsl",
-                                      "lc_cubemap_shadow.glsl",
-                                      "lc_normal.glsl",
-                                      "lc_blocks.glsl",
-                                      "lc_blend.glsl",
-                                      "surface.frag"};
+const char* const kFragmentFiles[] = {
+    "lc_local_correction.glsl", "lc_proxy.glsl", "lc_cubemap_shadow.glsl", "lc_blend.glsl", "lc_normal.glsl",
+    "lc_blocks.glsl",           "surface.frag"};
 
 }  // namespace
 
@@ -133,7 +130,7 @@ std::vector<const char*> stage_files(ShaderStage stage) {
 }
 
 const char* const kHostLibraryFiles[kHostLibraryFileCount] = {"lc_local_correction.glsl", "lc_proxy.glsl",
-                                                              "lc_cubemap_shadow.glsl"};
+                                                              "lc_cubemap_shadow.glsl", "lc_blend.glsl"};
 
 const std::string& host_library_source() {
     static const std::string text = [] {

@@ -92,9 +92,9 @@ std::string variant_source(VariantKey key, ShaderStage stage);
 
 // The files of shaders_gles/ that hosts' own shaders take
 // (lc_shader_library_source, installed as localcube/glsl/): the correction
-// (reflection and refraction), the proxy shapes and cubemap shadows, the
-// same text the surface stages include.
-constexpr int kHostLibraryFileCount = 3;
+// (reflection and refraction), the proxy shapes, cubemap shadows and the
+// blending weights, the same text the surface stages include.
+constexpr int kHostLibraryFileCount = 4;
 extern const char* const kHostLibraryFiles[kHostLibraryFileCount];
 // Their text, one after the other, behind a comment naming them: no
 // #version, precision, uniform or block (the host's own).
