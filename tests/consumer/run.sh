@@ -26,7 +26,7 @@ echo "== consumer $way"
 rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" >"$work/install.log"
 # The GLSL library a host's own shaders take, installed beside the header.
-for glsl in lc_local_correction.glsl lc_proxy.glsl; do
+for glsl in lc_local_correction.glsl lc_proxy.glsl lc_cubemap_shadow.glsl lc_blend.glsl; do
   cmp "$prefix/include/localcube/glsl/$glsl" "shaders_gles/$glsl"
 done
 
