@@ -69,6 +69,7 @@ if(LC_TEST_WITH_EMBREE)
   lc_add_test_suite(bake_tests bake gl/bake_test.cpp)
   lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp gl/memory_load_test.cpp)
   lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)
+  target_link_libraries(shadow_tests PRIVATE host_renderer)
 endif()
 
 # The header is C99: a C program built with every warning as an error, then run.

@@ -96,10 +96,13 @@ int hs_renderer_init(hs_renderer* r, lc_get_proc_address_fn get_proc_address, vo
     }
     gl->UniformBlockBinding(r->program, gl->GetUniformBlockIndex(r->program, "HostFrame"), 0);
     gl->UniformBlockBinding(r->program, gl->GetUniformBlockIndex(r->program, "HostProbe"), 1);
+    gl->UniformBlockBinding(r->program, gl->GetUniformBlockIndex(r->program, "HostLight"), 2);
 #define HS_UNIFORM(member, name) r->member = gl->GetUniformLocation(r->program, name);
     HS_UNIFORM(u_model, "u_model")
     HS_UNIFORM(u_albedo, "u_albedo")
     HS_UNIFORM(u_probe, "u_probe")
+    HS_UNIFORM(u_shadow_cubemap, "u_shadow_cubemap")
+    HS_UNIFORM(u_shadowed, "u_shadowed")
     HS_UNIFORM(u_albedo_color, "u_albedo_color")
     HS_UNIFORM(u_look, "u_look")
     HS_UNIFORM(u_reflectivity, "u_reflectivity")
@@ -108,6 +111,7 @@ int hs_renderer_init(hs_renderer* r, lc_get_proc_address_fn get_proc_address, vo
 #undef HS_UNIFORM
     gl->GenBuffers(1, &r->frame_block);
     gl->GenBuffers(1, &r->probe_block);
+    gl->GenBuffers(1, &r->light_block);
     static const uint8_t white[4] = {255, 255, 255, 255};
     gl->GenTextures(1, &r->white);
     gl->BindTexture(GL_TEXTURE_2D, r->white);
@@ -128,6 +132,7 @@ void hs_renderer_destroy(hs_renderer* r) {
     r->gl.DeleteProgram(r->program);
     r->gl.DeleteBuffers(1, &r->frame_block);
     r->gl.DeleteBuffers(1, &r->probe_block);
+    r->gl.DeleteBuffers(1, &r->light_block);
     r->gl.DeleteTextures(1, &r->white);
     memset(r, 0, sizeof *r);
 }
@@ -180,7 +185,11 @@ lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const fl
     if (!model) model = identity;
     /* The module's part: its probe's values for this object and camera. */
     lc_probe_shader_params probe_params;
-    const lc_result result = lc_probe_get_shader_params(ctx, probe, model, view->eye, &probe_params);
+    lc_light_shader_params light_params;
+    memset(&light_params, 0, sizeof light_params);
+    lc_result result = lc_probe_get_shader_params(ctx, probe, model, view->eye, &probe_params);
+    if (result == LC_OK && view->shadow_light.id)
+        result = lc_light_get_shader_params(ctx, view->shadow_light, model, &light_params);
     if (result != LC_OK) return result;
 
     const hs_gl* gl = &r->gl;
@@ -197,9 +206,12 @@ lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const fl
     gl->BufferData(GL_UNIFORM_BUFFER, sizeof frame, &frame, GL_STREAM_DRAW);
     gl->BindBuffer(GL_UNIFORM_BUFFER, r->probe_block);
     gl->BufferData(GL_UNIFORM_BUFFER, sizeof probe_params, &probe_params, GL_STREAM_DRAW);
+    gl->BindBuffer(GL_UNIFORM_BUFFER, r->light_block);
+    gl->BufferData(GL_UNIFORM_BUFFER, sizeof light_params, &light_params, GL_STREAM_DRAW);
     gl->BindBuffer(GL_UNIFORM_BUFFER, 0);
     gl->BindBufferBase(GL_UNIFORM_BUFFER, 0, r->frame_block);
     gl->BindBufferBase(GL_UNIFORM_BUFFER, 1, r->probe_block);
+    gl->BindBufferBase(GL_UNIFORM_BUFFER, 2, r->light_block);
 
     gl->UseProgram(r->program);
     gl->UniformMatrix4fv(r->u_model, 1, GL_FALSE, model);
@@ -209,6 +221,10 @@ lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const fl
     gl->ActiveTexture(GL_TEXTURE1);
     gl->BindTexture(GL_TEXTURE_CUBE_MAP, probe_cubemap);
     gl->Uniform1i(r->u_probe, 1);
+    gl->ActiveTexture(GL_TEXTURE2);
+    gl->BindTexture(GL_TEXTURE_CUBE_MAP, view->shadow_light.id ? view->shadow_cubemap : 0);
+    gl->Uniform1i(r->u_shadow_cubemap, 2);
+    gl->Uniform1i(r->u_shadowed, view->shadow_light.id ? 1 : 0);
     gl->ActiveTexture(GL_TEXTURE0);
     const float* c = material->albedo_color;
     gl->Uniform3fv(r->u_albedo_color, 1, c);

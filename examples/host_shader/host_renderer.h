@@ -24,9 +24,10 @@ extern "C" {
 typedef struct hs_renderer {
     hs_gl gl;
     GLuint program;
-    GLuint frame_block, probe_block; /* uniform buffers at bindings 0 and 1 */
-    GLuint white;                    /* the albedo of materials with no texture */
-    GLint u_model, u_albedo, u_probe, u_albedo_color, u_look, u_reflectivity, u_ior, u_corrected;
+    GLuint frame_block, probe_block, light_block; /* uniform buffers at bindings 0, 1 and 2 */
+    GLuint white;                                 /* the albedo of materials with no texture */
+    GLint u_model, u_albedo, u_probe, u_shadow_cubemap, u_shadowed, u_albedo_color, u_look, u_reflectivity, u_ior,
+        u_corrected;
 } hs_renderer;
 
 /* A mesh in the host's own layout: one interleaved buffer (position, normal,
@@ -62,6 +63,8 @@ typedef struct hs_view {
     float light[3];            /* the host's point light, world */
     float light_color[3];
     float ambient[3];
+    lc_light shadow_light; /* the module's light at `light`, for its cubemap shadows; {0} = none */
+    GLuint shadow_cubemap; /* its shadow probe's cubemap (GL texture) */
 } hs_view;
 
 /* Loads GL through `get_proc_address` (the loader the module is given too),
@@ -78,8 +81,9 @@ void hs_mesh_destroy(hs_renderer* r, hs_mesh* mesh);
 
 /* Draws `mesh` with `model` (column-major; NULL = identity) into the bound
  * framebuffer, its environment read from `probe` (a box probe of `ctx`) and
- * `probe_cubemap` (its GL texture). Returns lc_probe_get_shader_params'
- * result. It leaves its program and its textures (units 0 and 1) bound and
+ * `probe_cubemap` (its GL texture), its light shadowed by view->shadow_light's
+ * cubemap shadows. Returns lc_probe_get_shader_params' or
+ * lc_light_get_shader_params' result. It leaves its program and its textures (units 0 to 2) bound and
  * no vertex array: a host's renderer sets its state per draw. */
 lc_result hs_draw(hs_renderer* r, lc_context* ctx, const hs_mesh* mesh, const float* model, const hs_material* material,
                   const hs_view* view, lc_probe probe, GLuint probe_cubemap);

@@ -6,9 +6,13 @@
  * and albedo texture), vertex arrays, buffers and uniform blocks
  * (host_renderer.c). It renders its room into a cubemap of its own from a
  * capture point, hands that texture to the module (lc_cubemap_import) with
- * the room's box as the probe's proxy, then draws the room with a mirror
- * tile and a water pool whose lookups its fragment stage corrects by calling
- * the library, the values coming from lc_probe_get_shader_params().
+ * the room's box as the probe's proxy, and registers the sun outside the
+ * room's window as a light whose cubemap shadows read that probe (its alpha:
+ * walls 1, the window 0). Then it captures the room again, lit through the
+ * window, and draws it with a mirror tile and a water pool: its fragment
+ * stage calls the library for the corrected lookups and the soft shadows,
+ * the values coming from lc_probe_get_shader_params() and
+ * lc_light_get_shader_params().
  *
  *   host_shader [--size N] [--out PATH] [--backend NAME] [--uncorrected] [--help]
  */
@@ -23,11 +27,14 @@
 #include "localcube/platform.h"
 
 #define PROBE_SIZE 256
+#define PROBE_LEVELS 9 /* the full chain: soft shadows read the blurred levels */
 #define TEXTURE_SIZE 64
 
 static const float room_min[3] = {-3.0f, 0.0f, -3.0f};
 static const float room_max[3] = {3.0f, 3.0f, 3.0f};
 static const float capture[3] = {0.0f, 1.5f, 0.0f};
+static const float sun[3] = {6.0f, 4.2f, 1.2f};                                 /* outside the +x wall's window */
+static const float window_min[2] = {-1.0f, 1.0f}, window_max[2] = {1.0f, 2.2f}; /* z, y */
 
 static void print_log(lc_log_level level, const char* message, void* user) {
     (void)user;
@@ -107,27 +114,34 @@ static GLuint make_tiles(const hs_gl* gl) {
     return texture;
 }
 
+enum { WALLS = 9 }; /* five whole walls, the +x wall in four pieces round its window */
+
 typedef struct scene {
-    hs_mesh walls[6], mirror, water;
-    hs_material wall_look[6], mirror_look, water_look;
+    hs_mesh walls[WALLS], mirror, water;
+    hs_material wall_look[WALLS], mirror_look, water_look;
 } scene;
 
 static int make_scene(hs_renderer* r, GLuint tiles, scene* s) {
     const float* lo = room_min;
     const float* hi = room_max;
     const float ex = hi[0] - lo[0], ey = hi[1] - lo[1], ez = hi[2] - lo[2];
-    /* Corner, u, v of each wall, facing inward (u x v). */
-    const float walls[6][3][3] = {
-        {{hi[0], lo[1], lo[2]}, {0, 0, ez}, {0, ey, 0}}, {{lo[0], lo[1], lo[2]}, {0, ey, 0}, {0, 0, ez}},
-        {{lo[0], hi[1], lo[2]}, {ex, 0, 0}, {0, 0, ez}}, {{lo[0], lo[1], lo[2]}, {0, 0, ez}, {ex, 0, 0}},
-        {{lo[0], lo[1], hi[2]}, {0, ey, 0}, {ex, 0, 0}}, {{lo[0], lo[1], lo[2]}, {ex, 0, 0}, {0, ey, 0}},
+    const float x = hi[0], z0 = window_min[0], z1 = window_max[0], y0 = window_min[1], y1 = window_max[1];
+    /* Corner, u, v of each wall, facing inward (u x v), and its tint. */
+    const float walls[WALLS][4][3] = {
+        {{x, lo[1], lo[2]}, {0, 0, ez}, {0, y0 - lo[1], 0}, {1.0f, 0.55f, 0.5f}},   /* +x, below the window */
+        {{x, y1, lo[2]}, {0, 0, ez}, {0, hi[1] - y1, 0}, {1.0f, 0.55f, 0.5f}},      /* above it */
+        {{x, y0, lo[2]}, {0, 0, z0 - lo[2]}, {0, y1 - y0, 0}, {1.0f, 0.55f, 0.5f}}, /* beside it */
+        {{x, y0, z1}, {0, 0, hi[2] - z1}, {0, y1 - y0, 0}, {1.0f, 0.55f, 0.5f}},
+        {{lo[0], lo[1], lo[2]}, {0, ey, 0}, {0, 0, ez}, {0.55f, 1.0f, 0.6f}},
+        {{lo[0], hi[1], lo[2]}, {ex, 0, 0}, {0, 0, ez}, {1, 1, 1}},
+        {{lo[0], lo[1], lo[2]}, {0, 0, ez}, {ex, 0, 0}, {0.9f, 0.8f, 0.7f}},
+        {{lo[0], lo[1], hi[2]}, {0, ey, 0}, {ex, 0, 0}, {0.5f, 0.6f, 1.0f}},
+        {{lo[0], lo[1], lo[2]}, {ex, 0, 0}, {0, ey, 0}, {1.0f, 0.9f, 0.5f}},
     };
-    static const float tints[6][3] = {{1.0f, 0.55f, 0.5f}, {0.55f, 1.0f, 0.6f}, {1, 1, 1},
-                                      {0.9f, 0.8f, 0.7f},  {0.5f, 0.6f, 1.0f},  {1.0f, 0.9f, 0.5f}};
-    for (int w = 0; w < 6; ++w) {
+    for (int w = 0; w < WALLS; ++w) {
         if (make_quad(r, walls[w][0], walls[w][1], walls[w][2], 3.0f, &s->walls[w])) return 1;
         s->wall_look[w] = (hs_material){.look = HS_MATTE, .albedo = tiles};
-        memcpy(s->wall_look[w].albedo_color, tints[w], sizeof tints[w]);
+        memcpy(s->wall_look[w].albedo_color, walls[w][3], sizeof walls[w][3]);
     }
     /* A polished tile on the left half of the floor, a hair above it; a
      * pool's water on the right half, 0.3 above the floor. */
@@ -140,23 +154,25 @@ static int make_scene(hs_renderer* r, GLuint tiles, scene* s) {
 }
 
 static void destroy_scene(hs_renderer* r, scene* s) {
-    for (int w = 0; w < 6; ++w) hs_mesh_destroy(r, &s->walls[w]);
+    for (int w = 0; w < WALLS; ++w) hs_mesh_destroy(r, &s->walls[w]);
     hs_mesh_destroy(r, &s->mirror);
     hs_mesh_destroy(r, &s->water);
 }
 
-/* The host's light: a lamp under the ceiling. */
+/* The host's light: the sun outside, and the sky's ambient. */
 static void set_light(hs_view* view) {
-    const float light[3] = {-1.0f, 2.5f, -1.0f}, color[3] = {0.75f, 0.72f, 0.65f}, ambient[3] = {0.35f, 0.35f, 0.38f};
-    memcpy(view->light, light, sizeof light);
+    const float color[3] = {1.0f, 0.95f, 0.8f}, ambient[3] = {0.45f, 0.47f, 0.52f};
+    memcpy(view->light, sun, sizeof sun);
     memcpy(view->light_color, color, sizeof color);
     memcpy(view->ambient, ambient, sizeof ambient);
 }
 
-/* The host renders its own walls into its own cubemap from `capture`, with
- * the GL cube-face conventions (each face looks down its axis with -y, or
- * for the y faces +-z, as up). */
-static GLuint capture_room(hs_renderer* r, lc_context* ctx, lc_probe probe, scene* s) {
+/* The host renders its own walls into a new cubemap of its own from
+ * `capture`, with the GL cube-face conventions (each face looks down its
+ * axis with -y, or for the y faces +-z, as up): the sky (alpha 0) where no
+ * wall is, and the whole mip chain. `light` {0}: lit without shadows. */
+static GLuint capture_room(hs_renderer* r, lc_context* ctx, lc_probe probe, scene* s, lc_light light,
+                           GLuint shadow_cubemap) {
     static const float forward[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     static const float up[6][3] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
     const hs_gl* gl = &r->gl;
@@ -169,7 +185,7 @@ static GLuint capture_room(hs_renderer* r, lc_context* ctx, lc_probe probe, scen
     for (GLenum f = 0; f < 6; ++f)
         gl->TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA8, PROBE_SIZE, PROBE_SIZE, 0, GL_RGBA,
                        GL_UNSIGNED_BYTE, NULL);
-    gl->TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     gl->TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl->BindTexture(GL_TEXTURE_CUBE_MAP, 0);
     gl->GenRenderbuffers(1, &depth);
@@ -184,13 +200,18 @@ static GLuint capture_room(hs_renderer* r, lc_context* ctx, lc_probe probe, scen
     memset(&view, 0, sizeof view);
     memcpy(view.eye, capture, sizeof capture);
     set_light(&view);
+    view.shadow_light = light;
+    view.shadow_cubemap = shadow_cubemap;
     for (GLenum f = 0; f < 6; ++f) {
         gl->FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, cubemap, 0);
-        gl->ClearColor(0, 0, 0, 1);
+        gl->ClearColor(0.55f, 0.7f, 0.95f, 0.0f); /* the sky; its alpha 0: open */
         gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         look(capture, forward[f], up[f], 1.5707963f, 1.0f, view.view_projection);
-        for (int w = 0; w < 6; ++w) hs_draw(r, ctx, &s->walls[w], NULL, &s->wall_look[w], &view, probe, 0);
+        for (int w = 0; w < WALLS; ++w) hs_draw(r, ctx, &s->walls[w], NULL, &s->wall_look[w], &view, probe, 0);
     }
+    gl->BindTexture(GL_TEXTURE_CUBE_MAP, cubemap);
+    gl->GenerateMipmap(GL_TEXTURE_CUBE_MAP);
+    gl->BindTexture(GL_TEXTURE_CUBE_MAP, 0);
     gl->Disable(GL_DEPTH_TEST);
     gl->BindFramebuffer(GL_FRAMEBUFFER, (GLuint)host_framebuffer);
     gl->Viewport(host_viewport[0], host_viewport[1], host_viewport[2], host_viewport[3]);
@@ -267,6 +288,7 @@ int main(int argc, char** argv) {
     GLuint room_cubemap = 0;
     lc_cubemap cubemap = {0};
     lc_probe probe = {0};
+    lc_light light = {0};
     if (make_scene(&r, tiles, &s)) {
         fprintf(stderr, "host_shader: a GL error while making the scene\n");
         goto done;
@@ -275,7 +297,8 @@ int main(int argc, char** argv) {
      * probe's values are what the host's capture draws need), filled next. */
     GLuint texture = 0;
     r.gl.GenTextures(1, &texture);
-    lc_cubemap_import_desc import = {.gl_texture = texture, .size = PROBE_SIZE, .label = "host's room"};
+    lc_cubemap_import_desc import = {
+        .gl_texture = texture, .size = PROBE_SIZE, .mip_levels = PROBE_LEVELS, .label = "host's room"};
     lc_probe_desc probe_desc = {0};
     memcpy(probe_desc.position, capture, sizeof capture);
     memcpy(probe_desc.box_min, room_min, sizeof room_min);
@@ -291,8 +314,23 @@ int main(int argc, char** argv) {
         fprintf(stderr, "host_shader: registering the probe: %s\n", lc_result_string(result));
         goto done;
     }
-    room_cubemap = capture_room(&r, ctx, probe, &s);
-    result = lc_cubemap_set_import(ctx, cubemap, room_cubemap);
+    /* First the room's opacity (lit without shadows), then the sun, whose
+     * soft shadows read it (the area-light rule), then the room again, lit
+     * through its window, for the reflections. */
+    const lc_light none = {0};
+    const GLuint unlit = capture_room(&r, ctx, probe, &s, none, 0);
+    result = lc_cubemap_set_import(ctx, cubemap, unlit);
+    lc_light_desc light_desc = {0};
+    memcpy(light_desc.position, sun, sizeof sun);
+    light_desc.shadow_probe = probe;
+    light_desc.radius = 0.4f;
+    light_desc.label = "sun";
+    if (result == LC_OK) result = lc_light_create(ctx, &light_desc, &light);
+    if (result == LC_OK) {
+        room_cubemap = capture_room(&r, ctx, probe, &s, light, unlit);
+        result = lc_cubemap_set_import(ctx, cubemap, room_cubemap);
+    }
+    r.gl.DeleteTextures(1, &unlit);
     if (result != LC_OK) {
         fprintf(stderr, "host_shader: %s\n", lc_result_string(result));
         goto done;
@@ -304,9 +342,11 @@ int main(int argc, char** argv) {
     memcpy(view.eye, eye, sizeof eye);
     look(eye, forward, up, 1.4f, 1.0f, view.view_projection);
     set_light(&view);
-    lc_platform_clear(platform, 0, 0, 0, 1);
+    view.shadow_light = light;
+    view.shadow_cubemap = room_cubemap;
+    lc_platform_clear(platform, 0.55f, 0.7f, 0.95f, 1); /* the sky, through the window */
     r.gl.Enable(GL_DEPTH_TEST);
-    for (int w = 0; w < 6; ++w)
+    for (int w = 0; w < WALLS; ++w)
         result = result ? result : hs_draw(&r, ctx, &s.walls[w], NULL, &s.wall_look[w], &view, probe, room_cubemap);
     s.mirror_look.uncorrected = s.water_look.uncorrected = uncorrected;
     if (result == LC_OK) result = hs_draw(&r, ctx, &s.mirror, NULL, &s.mirror_look, &view, probe, room_cubemap);
@@ -326,8 +366,9 @@ int main(int argc, char** argv) {
     }
     free(image);
 done:
-    lc_probe_destroy(ctx, probe);
-    lc_cubemap_destroy(ctx, cubemap);
+    if (light.id) lc_light_destroy(ctx, light);
+    if (probe.id) lc_probe_destroy(ctx, probe);
+    if (cubemap.id) lc_cubemap_destroy(ctx, cubemap);
     r.gl.DeleteTextures(1, &room_cubemap);
     r.gl.DeleteTextures(1, &tiles);
     destroy_scene(&r, &s);

@@ -17,6 +17,11 @@ layout(std140) uniform HostProbe {
     lc_proxy proxy;
 } probe;
 
+// lc_light_shader_params as it is: the light's cubemap-shadow values.
+layout(std140) uniform HostLight {
+    lc_cubemap_shadow_params shadow;
+} light;
+
 uniform mat4 u_model;
 
 layout(location = 0) in vec3 a_position;
@@ -27,6 +32,7 @@ out vec3 v_world;
 out vec3 v_normal;
 out vec2 v_uv;
 out vec3 v_probe_point;
+out vec3 v_shadow_point;
 
 void main() {
     vec4 world = u_model * vec4(a_position, 1.0);
@@ -36,5 +42,7 @@ void main() {
     // The shaded point in the probe's space, brought inside its box once per
     // vertex (the module's own draws do the same).
     v_probe_point = lc_box_proxy_shaded_point((probe.model_to_probe * vec4(a_position, 1.0)).xyz, probe.proxy);
+    // The same point in the light's shadow probe's space, inside its box.
+    v_shadow_point = lc_cubemap_shadow_point(a_position, light.shadow);
     gl_Position = frame.view_projection * world;
 }

@@ -17,6 +17,7 @@
 #include <GLES3/gl3.h>
 
 #include "core/context.h"
+#include "host_renderer.h"
 #include "render/draw.h"
 #include "support/gl_fixture.h"
 #include "support/host_program.h"
@@ -470,6 +471,97 @@ TEST_P(HostShadows, AHostsOwnShaderCastsSoftCubemapShadowsByBothRules) {
 }
 
 LC_INSTANTIATE_GL_TEST(HostShadows);
+
+// The host example's renderer (examples/host_shader/host_renderer.c, C, its
+// own GLSL, buffers and blocks) lighting the white room with the same light:
+// its Lambert term times the library's visibility, no ambient, held to the
+// same thresholds as the host shader above and lc_draw.
+class HostExampleShadows : public Shadows {
+protected:
+    void SetUp() override {
+        Shadows::SetUp();
+        if (IsSkipped() || HasFatalFailure()) return;
+        char error[512] = "";
+        ASSERT_EQ(
+            hs_renderer_init(&renderer_, lc_platform_get_proc_address, platform_, HS_SHADER_DIR, error, sizeof error),
+            0)
+            << error;
+    }
+    void TearDown() override {
+        hs_renderer_destroy(&renderer_);
+        Shadows::TearDown();
+    }
+
+    // The room through the renderer; `light` {0}: unshadowed (the control).
+    RgbaImage example_draw_room(lc_light light, lc_probe probe, glm::vec3 position) {
+        hs_view view{};
+        std::copy_n(glm::value_ptr(kView.view_projection()), 16, view.view_projection);
+        std::copy_n(glm::value_ptr(kView.eye), 3, view.eye);
+        std::copy_n(glm::value_ptr(position), 3, view.light);
+        view.light_color[0] = view.light_color[1] = view.light_color[2] = 1.0f;
+        view.shadow_light = light;
+        const lc::detail::Probe* p = ctx_->probes.get(probe.id);
+        EXPECT_TRUE(p);
+        uint32_t cubemap = 0;
+        if (p) EXPECT_EQ(lc_cubemap_gl_texture(ctx_, lc_cubemap{p->cubemap}, &cubemap), LC_OK);
+        view.shadow_cubemap = cubemap;
+        hs_material white{};
+        white.look = HS_MATTE;
+        white.albedo_color[0] = white.albedo_color[1] = white.albedo_color[2] = 1.0f;
+        const lc::detail::GlApi& gl = ctx_->gl;
+        lc_platform_clear(platform_, 0, 0, 0, 1);
+        gl.Enable(GL_DEPTH_TEST);
+        gl.Enable(GL_CULL_FACE);  // the room's inward faces, as lc_draw culls them
+        for (const lc_ref::Mesh& m : shadow_room_meshes(room_)) {
+            const hs_mesh_data data{glm::value_ptr(m.positions[0]),
+                                    glm::value_ptr(m.normals[0]),
+                                    nullptr,
+                                    uint32_t(m.positions.size()),
+                                    m.indices.data(),
+                                    uint32_t(m.indices.size())};
+            hs_mesh mesh{};
+            EXPECT_EQ(hs_mesh_create(&renderer_, &data, &mesh), 0);
+            EXPECT_EQ(hs_draw(&renderer_, ctx_, &mesh, nullptr, &white, &view, probe, cubemap), LC_OK) << log_.errors();
+            hs_mesh_destroy(&renderer_, &mesh);
+        }
+        gl.Disable(GL_CULL_FACE);
+        gl.Disable(GL_DEPTH_TEST);
+        EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+        return RgbaImage{size_, size_, read_rgba8()};
+    }
+
+    hs_renderer renderer_{};
+};
+
+TEST_P(HostExampleShadows, ItsRendererCastsHardCubemapShadows) {
+    const lc_probe probe = bake_probe(LC_MIPS_NONE);
+    const lc_light light = make_light(light_desc(kLights[0], probe, 0.0f));
+    const lc_ref::LightImage expected = truth(kLights[0], 0.0f, false);
+    const Agreement shadowed = classify(example_draw_room(light, probe, kLights[0]), expected);
+    const Agreement unshadowed = classify(example_draw_room(lc_light{0}, probe, kLights[0]), expected);
+    expect_hard_shadows("host example, ", shadowed, unshadowed);
+}
+
+TEST_P(HostExampleShadows, ItsRendererCastsSoftCubemapShadowsByTheAreaLightRule) {
+    constexpr float kLightRadius = 0.25f;
+    const lc_probe probe = bake_probe(LC_MIPS_FILTERED);
+    const lc_ref::LightImage soft = truth(kLights[0], kLightRadius, false);
+    const RgbaImage expected = diffuse_image(soft);
+    const std::vector<uint8_t> mask = erode(soft.mask, soft.width, soft.height);
+    const lc_light hard = make_light(light_desc(kLights[0], probe, 0.0f));
+    lc_light_desc area = light_desc(kLights[0], probe, 0.0f);
+    area.radius = kLightRadius;
+    const lc_light area_light = make_light(area);
+    const ImageError example = compare_rgb(example_draw_room(area_light, probe, kLights[0]), expected, mask, 8.0);
+    const ImageError module = compare_rgb(draw_room(area_light), expected, mask, 8.0);
+    const ImageError hard_error = compare_rgb(example_draw_room(hard, probe, kLights[0]), expected, mask, 8.0);
+    std::printf("[ measured ] host example, area-light rule %5.2f, lc_draw %5.2f, hard (control) %5.2f: mean, 0-255\n",
+                example.mean, module.mean, hard_error.mean);
+    EXPECT_LE(example.mean, 1.05 * module.mean);
+    EXPECT_LT(example.mean, 0.7 * hard_error.mean) << "blurring must bring the area light closer";
+}
+
+LC_INSTANTIATE_GL_TEST(HostExampleShadows);
 
 // A dynamic sphere through the shadow map, at each PCF setting: its shadow
 // region matches the truth's, and the combined image holds both shadows.
