@@ -7,7 +7,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "host_renderer.h"
+#include "support/example_renderer.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -18,41 +18,26 @@ protected:
     void SetUp() override {
         RoomTest::SetUp();
         if (HasFatalFailure() || IsSkipped()) return;
-        char error[512] = "";
-        ASSERT_EQ(
-            hs_renderer_init(&renderer_, lc_platform_get_proc_address, platform_, HS_SHADER_DIR, error, sizeof error),
-            0)
-            << error;
+        ASSERT_EQ(renderer_.init(platform_), "");
     }
     void TearDown() override {
-        hs_renderer_destroy(&renderer_);
+        renderer_.destroy();
         RoomTest::TearDown();
     }
 
     // The renderer's draw of `surface` (as the host's mesh) from `camera`.
     RgbaImage host_draw(const lc_ref::Mesh& surface, const hs_material& material, const Camera& camera) {
-        const hs_mesh_data data{glm::value_ptr(surface.positions[0]),
-                                glm::value_ptr(surface.normals[0]),
-                                nullptr,
-                                uint32_t(surface.positions.size()),
-                                surface.indices.data(),
-                                uint32_t(surface.indices.size())};
-        hs_mesh mesh{};
-        EXPECT_EQ(hs_mesh_create(&renderer_, &data, &mesh), 0);
         hs_view view{};
         std::memcpy(view.view_projection, glm::value_ptr(camera.view_projection()), sizeof view.view_projection);
         std::memcpy(view.eye, glm::value_ptr(camera.eye), sizeof view.eye);
         uint32_t room = 0;
         EXPECT_EQ(lc_cubemap_gl_texture(ctx_, cubemap_, &room), LC_OK);
         lc_platform_clear(platform_, 0, 0, 0, 1);
-        renderer_.gl.Enable(GL_DEPTH_TEST);
-        EXPECT_EQ(hs_draw(&renderer_, ctx_, &mesh, nullptr, &material, &view, box_probe_, room), LC_OK)
-            << log_.errors();
-        renderer_.gl.Disable(GL_DEPTH_TEST);
-        RgbaImage image{size_, size_, read_rgba8()};
-        hs_mesh_destroy(&renderer_, &mesh);
-        EXPECT_EQ(renderer_.gl.GetError(), GLenum(GL_NO_ERROR));
-        return image;
+        renderer_.gl().Enable(GL_DEPTH_TEST);
+        renderer_.draw(ctx_, surface, material, view, box_probe_, room);
+        renderer_.gl().Disable(GL_DEPTH_TEST);
+        EXPECT_EQ(log_.errors(), "");
+        return RgbaImage{size_, size_, read_rgba8()};
     }
 
     // The host's look against the trace of `ray`, and the uncorrected control.
@@ -72,7 +57,7 @@ protected:
         EXPECT_GE(plain.mean, kControlRatio * host.mean) << name << ": the control, the ray uncorrected";
     }
 
-    hs_renderer renderer_{};
+    ExampleRenderer renderer_;
 };
 
 TEST_P(HostExample, ItsMirrorFloorMatchesTheTruth) {

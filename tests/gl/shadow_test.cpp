@@ -17,8 +17,8 @@
 #include <GLES3/gl3.h>
 
 #include "core/context.h"
-#include "host_renderer.h"
 #include "render/draw.h"
+#include "support/example_renderer.h"
 #include "support/gl_fixture.h"
 #include "support/host_program.h"
 #include "support/images.h"
@@ -481,14 +481,10 @@ protected:
     void SetUp() override {
         Shadows::SetUp();
         if (IsSkipped() || HasFatalFailure()) return;
-        char error[512] = "";
-        ASSERT_EQ(
-            hs_renderer_init(&renderer_, lc_platform_get_proc_address, platform_, HS_SHADER_DIR, error, sizeof error),
-            0)
-            << error;
+        ASSERT_EQ(renderer_.init(platform_), "");
     }
     void TearDown() override {
-        hs_renderer_destroy(&renderer_);
+        renderer_.destroy();
         Shadows::TearDown();
     }
 
@@ -512,25 +508,14 @@ protected:
         lc_platform_clear(platform_, 0, 0, 0, 1);
         gl.Enable(GL_DEPTH_TEST);
         gl.Enable(GL_CULL_FACE);  // the room's inward faces, as lc_draw culls them
-        for (const lc_ref::Mesh& m : shadow_room_meshes(room_)) {
-            const hs_mesh_data data{glm::value_ptr(m.positions[0]),
-                                    glm::value_ptr(m.normals[0]),
-                                    nullptr,
-                                    uint32_t(m.positions.size()),
-                                    m.indices.data(),
-                                    uint32_t(m.indices.size())};
-            hs_mesh mesh{};
-            EXPECT_EQ(hs_mesh_create(&renderer_, &data, &mesh), 0);
-            EXPECT_EQ(hs_draw(&renderer_, ctx_, &mesh, nullptr, &white, &view, probe, cubemap), LC_OK) << log_.errors();
-            hs_mesh_destroy(&renderer_, &mesh);
-        }
+        for (const lc_ref::Mesh& m : shadow_room_meshes(room_)) renderer_.draw(ctx_, m, white, view, probe, cubemap);
         gl.Disable(GL_CULL_FACE);
         gl.Disable(GL_DEPTH_TEST);
-        EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+        EXPECT_EQ(log_.errors(), "");
         return RgbaImage{size_, size_, read_rgba8()};
     }
 
-    hs_renderer renderer_{};
+    ExampleRenderer renderer_;
 };
 
 TEST_P(HostExampleShadows, ItsRendererCastsHardCubemapShadows) {
