@@ -47,7 +47,7 @@ add_library(localcube_objects OBJECT
   src/image/pixel_format.cpp src/image/box_mips.cpp src/image/filtered_mips.cpp src/image/ktx_format.cpp
   ${LC_ASTC_ENCODER_SOURCE}
   src/gl/gl_api.cpp src/gl/gl_state.cpp src/gl/gl_formats.cpp src/gl/gl_texture.cpp
-  src/core/log.cpp src/core/context.cpp
+  src/core/log.cpp src/core/host_memory.cpp src/core/context.cpp
   src/resources/mesh.cpp src/resources/texture.cpp src/resources/cubemap.cpp src/resources/light.cpp
   src/shaders/shader_library.cpp src/shaders/program_cache.cpp src/shaders/program_blob.cpp src/shaders/uniform_blocks.cpp
   src/io/image_files.cpp src/io/png_faces.cpp src/io/ktx_files.cpp

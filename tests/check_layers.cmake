@@ -12,15 +12,17 @@ endif()
 # rule: "<file or folder>|<allowed prefixes, comma-separated>", lowest layer first.
 set(rules
   "math/|"
-  "image/|math/"
+  "core/host_memory.h|"
+  "core/host_memory.cpp|core/host_memory.h"
+  "image/|math/,core/host_memory.h"
   "gl/|"
   "core/log.h|"
   "core/log.cpp|core/log.h"
   "core/handle_pool.h|"
-  "resources/|gl/,image/,math/,core/log.h,core/handle_pool.h"
+  "resources/|gl/,image/,math/,core/log.h,core/handle_pool.h,core/host_memory.h"
   "shaders/|gl/,core/log.h"
   "core/|gl/,resources/,shaders/,image/,math/"
-  "io/|image/,math/,core/log.h"
+  "io/|image/,math/,core/log.h,core/host_memory.h"
   "render/|core/,gl/,resources/,shaders/,image/,math/"
   "api/|core/,gl/,resources/,shaders/,image/,math/,io/,render/")
 

@@ -34,7 +34,7 @@ endforeach()
 
 # The parser, instrumented for coverage so libFuzzer can steer by it.
 add_library(lc_ktx_parser STATIC ${LC_ROOT}/module/src/image/ktx_format.cpp
-            ${LC_ROOT}/module/src/image/pixel_format.cpp)
+            ${LC_ROOT}/module/src/image/pixel_format.cpp ${LC_ROOT}/module/src/core/host_memory.cpp)
 target_include_directories(lc_ktx_parser BEFORE PUBLIC ${LC_FORBIDDEN} ${LC_ROOT}/module/include
                            ${LC_ROOT}/module/src)
 target_compile_options(lc_ktx_parser PUBLIC ${LC_SANITIZERS} -fno-exceptions -fno-rtti -Wall -Wextra -Wshadow
@@ -51,9 +51,10 @@ add_executable(ktx_seed_corpus ktx_seed_corpus.cpp)
 target_link_libraries(ktx_seed_corpus PRIVATE lc_ktx_parser)
 
 # The image decoder, with the module's logger it shares a file with (what
-# the io layer may include: core/log.h, image/, math/).
+# the io layer may include: core/log.h, core/host_memory.h, image/, math/).
 find_path(LC_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
-add_library(lc_image_decoder STATIC ${LC_ROOT}/module/src/io/image_files.cpp ${LC_ROOT}/module/src/core/log.cpp)
+add_library(lc_image_decoder STATIC ${LC_ROOT}/module/src/io/image_files.cpp ${LC_ROOT}/module/src/core/log.cpp
+            ${LC_ROOT}/module/src/core/host_memory.cpp)
 target_include_directories(lc_image_decoder BEFORE PUBLIC ${LC_FORBIDDEN} ${LC_ROOT}/module/include
                            ${LC_ROOT}/module/src PRIVATE ${LC_STB_INCLUDE_DIR})
 # Less three UBSan checks, for stb_image 2.27's (Debian 12's) own arithmetic,

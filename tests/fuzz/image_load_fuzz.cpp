@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace lc::detail;
     DecodedImage image;
     std::string why;
-    const lc_result result = decode_image(data, size, kMaxWidth, kMaxHeight, &image, &why);
+    const lc_result result = decode_image(default_host_allocator(), data, size, kMaxWidth, kMaxHeight, &image, &why);
     if (result != LC_OK) {
         if (result != LC_ERROR_IO && result != LC_ERROR_INVALID_ARGUMENT) std::abort();
         if (why.empty() || !image.bytes.empty() || image.width != 0 || image.height != 0) std::abort();

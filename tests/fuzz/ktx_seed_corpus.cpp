@@ -23,7 +23,9 @@ bool write_seed(const std::string& path, lc_pixel_format format, uint32_t size, 
             // Texels that vary, but stay finite as half floats (0x3C00 and below).
             std::vector<uint8_t> bytes(level_bytes(*pixel_format(format), size, level));
             for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = uint8_t(i % 2 ? (f + level) % 0x3C : i * 37);
-            cubemap.faces[f].push_back(std::move(bytes));
+            HostBuffer stored;
+            if (!stored.assign(default_host_allocator(), bytes.data(), bytes.size())) return false;
+            cubemap.faces[f].push_back(std::move(stored));
         }
     FILE* file = std::fopen(path.c_str(), "wb");
     if (!file) return false;

@@ -132,7 +132,7 @@ public:
     ~AstcDecoder() {
         if (context_) astcenc_context_free(context_);
     }
-    Bytes decode(const Bytes& blocks, uint32_t size) {
+    Bytes decode(const lc::detail::HostBuffer& blocks, uint32_t size) {
         Bytes texels(size_t(size) * size * 4);
         void* slices[1] = {texels.data()};
         astcenc_image image{size, size, 1, ASTCENC_TYPE_U8, slices};
@@ -383,7 +383,10 @@ TEST_P(Ktx, AstcKeepsMeasuredQualityAtEveryMipLevel) {
             const uint32_t s = std::max(1u, kFace >> level);
             double worst = 99.0;
             for (int f = 0; f < 6; ++f) {
-                decoded->faces[f].push_back(decoder.decode(compressed.faces[f][level], s));
+                const Bytes texels = decoder.decode(compressed.faces[f][level], s);
+                lc::detail::HostBuffer stored;
+                ASSERT_TRUE(stored.assign(lc::detail::default_host_allocator(), texels.data(), texels.size()));
+                decoded->faces[f].push_back(std::move(stored));
                 worst = std::min(
                     worst, psnr_rgb(decoded->faces[f].back().data(), original.faces[f][level].data(), size_t(s) * s));
             }

@@ -75,14 +75,16 @@ CubemapImage make_cubemap(uint32_t size, lc_pixel_format format, const TexelValu
                 }
             }
         }
-        c.faces[f].push_back(std::move(bytes));
+        HostBuffer stored;
+        EXPECT_TRUE(stored.assign(default_host_allocator(), bytes.data(), bytes.size()));
+        c.faces[f].push_back(std::move(stored));
     }
     return c;
 }
 
 glm::dvec4 texel(const CubemapImage& c, int face, uint32_t level, uint32_t x, uint32_t y) {
     const size_t i = 4 * (size_t(y) * level_size(c.size, level) + x);
-    const std::vector<uint8_t>& bytes = c.faces[face][level];
+    const HostBuffer& bytes = c.faces[face][level];
     glm::dvec4 v;
     for (int ch = 0; ch < 4; ++ch) {
         if (c.format == LC_FORMAT_RGBA16F) {
@@ -269,7 +271,7 @@ TEST(FilteredMips, BoxChainKeepsASeamDeltaOnItsFaceButTheFilterCrosses) {
     // across it (about 45% at level 2, where sigma is 4 texels there).
     constexpr uint32_t kSize = 64;
     CubemapImage box = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, kSize - 1, 32}});
-    CubemapImage filtered = box;
+    CubemapImage filtered = spots(kSize, LC_FORMAT_RGBA16F, {{kPosZ, kSize - 1, 32}});
     generate_box_mips(&box);
     generate_filtered_mips(&filtered, nullptr, nullptr);
     const double box_share = energy(box, 2, kPosX) / energy(box, 2);
@@ -331,10 +333,10 @@ TEST(FilteredMips, ChainHasEveryLevelAndKeepsLevelZero) {
         CubemapImage c = make_cubemap(size, LC_FORMAT_RGBA8, [](int f, uint32_t x, uint32_t y) {
             return glm::vec4(float(f) / 5.0f, float(x % 7) / 6.0f, float(y % 5) / 4.0f, 0.5f);
         });
-        const std::vector<uint8_t> level0 = c.faces[3][0];
-        generate_filtered_mips(&c, nullptr, nullptr);
+        const std::vector<uint8_t> level0(c.faces[3][0].begin(), c.faces[3][0].end());
+        ASSERT_TRUE(generate_filtered_mips(&c, nullptr, nullptr));
         ASSERT_EQ(c.mip_levels, full_mip_levels(size)) << size;
-        EXPECT_EQ(c.faces[3][0], level0) << size;
+        EXPECT_EQ(std::vector<uint8_t>(c.faces[3][0].begin(), c.faces[3][0].end()), level0) << size;
         for (int f = 0; f < 6; ++f) {
             ASSERT_EQ(c.faces[f].size(), c.mip_levels) << size;
             for (uint32_t level = 0; level < c.mip_levels; ++level)

@@ -31,8 +31,12 @@
  *   specific code, one log line through the host's logger (none: silent), and
  *   leaves every existing object untouched. Nothing aborts or throws across
  *   this boundary.
- * - Memory: the module keeps a CPU copy of every mesh and cubemap it was
- *   given, so lc_context_restored() can rebuild them after a context loss.
+ * - Memory: the module keeps a CPU copy of every mesh, texture and cubemap
+ *   it was given, so lc_context_restored() can rebuild them after a context
+ *   loss (a cubemap may be made without one: LC_CUBEMAP_NO_CPU_COPY). Its
+ *   bulk CPU memory goes through the host's lc_allocation_callbacks (see
+ *   there for what does and what does not yet), and running out of it is
+ *   LC_ERROR_OUT_OF_MEMORY with one log line, never an abort.
  *
  * ---------------------------------------------------------------------------
  * The host's GL state
@@ -204,19 +208,53 @@ typedef enum lc_context_flags {
     LC_CONTEXT_FLAGS_FORCE_32BIT = 0x7FFFFFFF
 } lc_context_flags;
 
+/* The host's allocator, in the pattern of Vulkan's VkAllocationCallbacks
+ * (and VMA's) and sokol's sg_allocator. `alloc` returns a block of `size`
+ * bytes (never 0) aligned to `alignment` (a power of two, at most
+ * alignof(max_align_t)), or NULL when there is no memory: the call that
+ * asked then fails with LC_ERROR_OUT_OF_MEMORY and one log line naming it
+ * and the size, and every object made before stays as it was. `free` takes
+ * a block `alloc` returned, never NULL. There is no realloc: where a
+ * decoder grows a buffer (stb_image), the module allocates the new size,
+ * copies and frees the old. Both are called on the context's thread, from
+ * inside lc_* calls only; the module's blocks are all freed by
+ * lc_context_destroy (by then alloc and free calls balance).
+ *
+ * What goes through them: the context itself and every bulk buffer, i.e.
+ * the CPU copies of cubemaps (every face and mip level), textures and
+ * meshes (vertex and index arrays), mip filtering's scratch, decoded image
+ * pixels (stb_image's own allocations included), files read whole for
+ * decoding, KTX parsing and bake read-backs. What does not yet: small
+ * bookkeeping in std containers (labels, handle pools, the program cache and
+ * its shader sources, log formatting is on the stack), the PNG and KTX
+ * savers' encode buffers, ASTC compression and the program-binary blob: a
+ * failure there still ends the process, as operator new does without
+ * exceptions. */
+typedef void* (*lc_alloc_fn)(size_t size, size_t alignment, void* user_data);
+typedef void (*lc_free_fn)(void* pointer, void* user_data);
+
+typedef struct lc_allocation_callbacks {
+    lc_alloc_fn alloc; /* 0 (with free 0) = malloc */
+    lc_free_fn free;   /* 0 (with alloc 0) = free; one without the other is an error */
+    void* user_data;   /* passed to both */
+} lc_allocation_callbacks;
+
 typedef struct lc_context_desc {
     lc_get_proc_address_fn get_proc_address; /* required */
     void* loader_user;                       /* passed to get_proc_address; 0 = NULL */
     lc_log_fn log;                           /* 0 = no logging */
     void* log_user;                          /* passed to log */
     uint32_t flags;                          /* lc_context_flags; 0 = save/restore state */
+    lc_allocation_callbacks allocator;       /* (0.4.0) bulk CPU memory; zero = malloc and free */
 } lc_context_desc;
 
 typedef struct lc_context lc_context;
 
 /* Creates a context on the GL context current on this thread: loads the GL
- * entry points and checks the GL version. On failure `*out` is NULL.
- * Errors: LC_ERROR_INVALID_ARGUMENT (desc or out NULL, no loader),
+ * entry points and checks the GL version. The context's own memory comes
+ * from desc.allocator. On failure `*out` is NULL.
+ * Errors: LC_ERROR_INVALID_ARGUMENT (desc or out NULL, no loader, one of
+ * allocator.alloc and allocator.free without the other),
  * LC_ERROR_UNSUPPORTED (GL too old or an entry point missing; logged by name),
  * LC_ERROR_OUT_OF_MEMORY. GL state touched: none. */
 LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out);
@@ -402,20 +440,49 @@ typedef enum lc_mip_mode {
  * (Measured on a 64^2 cubemap: within 11% of this at every level.) */
 #define LC_FILTERED_LOD_ANGLE 1.0f
 
+typedef enum lc_cubemap_flags {
+    /* Keep no CPU copy once the cubemap is uploaded: its pixels and mip
+     * chain are freed at the end of lc_cubemap_create, so it costs GPU
+     * memory alone (during the call the module still holds one copy, which
+     * the mips are made from). The host then owns the pixels for a context
+     * loss: after lc_context_restored() the cubemap has no texture, and
+     * lc_draw calls that read it (an environment, a blended probe's or a
+     * light's shadow probe's cubemap) return LC_ERROR_CONTEXT_LOST with one
+     * log line, until the host calls lc_cubemap_resupply() with its pixels.
+     * Saving it (lc_cubemap_save_ktx, _png_faces) is LC_ERROR_UNSUPPORTED. */
+    LC_CUBEMAP_NO_CPU_COPY = 1u << 0,
+    LC_CUBEMAP_FLAGS_FORCE_32BIT = 0x7FFFFFFF
+} lc_cubemap_flags;
+
 typedef struct lc_cubemap_desc {
     lc_image faces[LC_FACE_COUNT]; /* required: six square faces of equal size, 1..LC_MAX_IMAGE_SIZE */
     lc_pixel_format format;        /* 0 = LC_FORMAT_RGBA8 */
     lc_mip_mode mips;              /* 0 = LC_MIPS_NONE */
     const char* label;             /* name used in log lines; 0 = "cubemap" */
+    uint32_t flags;                /* (0.4.0) lc_cubemap_flags; 0 = keep a CPU copy for context loss */
 } lc_cubemap_desc;
 
-/* Uploads a cubemap from memory. Errors: LC_ERROR_INVALID_ARGUMENT (a missing
+/* Uploads a cubemap from memory. Its CPU copy (and mip chain) is made, from
+ * the host's allocator, before any GL call. Errors: LC_ERROR_INVALID_ARGUMENT (a missing
  * face, faces not square or of unequal size, zero or > LC_MAX_IMAGE_SIZE size, unknown
- * format; the log line names the face), LC_ERROR_UNSUPPORTED,
- * LC_ERROR_OUT_OF_MEMORY, LC_ERROR_LIMIT_REACHED, LC_ERROR_CONTEXT_LOST.
- * On failure `*out` is {0}. GL state touched: active texture, unit 0
- * cube-map binding, GL_UNPACK_ALIGNMENT. */
+ * format or flag; the log line names the face), LC_ERROR_UNSUPPORTED,
+ * LC_ERROR_OUT_OF_MEMORY (the allocator refused the copy or the mips: the
+ * log line gives the size; or GL_OUT_OF_MEMORY), LC_ERROR_LIMIT_REACHED,
+ * LC_ERROR_CONTEXT_LOST. On failure `*out` is {0}. GL state touched: active
+ * texture, unit 0 cube-map binding, GL_UNPACK_ALIGNMENT. */
 LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_desc* desc, lc_cubemap* out);
+
+/* Gives an LC_CUBEMAP_NO_CPU_COPY cubemap its pixels again, e.g. after
+ * lc_context_restored(): `desc` is checked as lc_cubemap_create checks it
+ * and must have the cubemap's face size, format and mip mode (its label and
+ * flags are ignored). A new texture is made from it (mips included) and,
+ * once it is, replaces the old one if there was one; on failure the
+ * cubemap keeps what it had. Errors: LC_ERROR_INVALID_HANDLE,
+ * LC_ERROR_INVALID_ARGUMENT (as lc_cubemap_create; a cubemap that keeps a
+ * CPU copy or was imported; a size, format or mip mode not the cubemap's),
+ * LC_ERROR_OUT_OF_MEMORY, LC_ERROR_CONTEXT_LOST. GL state touched: as
+ * lc_cubemap_create. */
+LC_API lc_result lc_cubemap_resupply(lc_context* ctx, lc_cubemap cubemap, const lc_cubemap_desc* desc);
 
 /* Destroys a cubemap; its handle becomes stale. Errors: LC_ERROR_INVALID_HANDLE. */
 LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap);
@@ -1310,13 +1377,32 @@ LC_API lc_result lc_program_cache_save(lc_context* ctx, void* data, size_t capac
  * program (restored). */
 LC_API lc_result lc_program_cache_load(lc_context* ctx, const void* data, size_t size, uint32_t* out_loaded);
 
-/* What the context has built. Counts since lc_context_create; a context
- * loss keeps the counts (lc_context_restored's rebuilds add to them). */
+/* What the context has built and what it holds. The program counts are
+ * since lc_context_create; a context loss keeps them (lc_context_restored's
+ * rebuilds add to them). The byte figures are of the objects alive now. */
 typedef struct lc_context_stats {
     uint32_t programs;         /* programs held now: shader variants and the shadow depth pass */
     uint32_t programs_linked;  /* programs linked from compiled shaders (glLinkProgram calls) */
     uint32_t programs_loaded;  /* programs taken from a blob (lc_program_cache_load) */
     uint32_t shaders_compiled; /* shader stages compiled (glCompileShader calls); variants share stages */
+    /* (0.4.0) CPU bytes of the copies kept for context loss, from the
+     * host's allocator: meshes' vertex and index arrays, cubemaps' faces
+     * and mip levels (0 for imported and LC_CUBEMAP_NO_CPU_COPY ones),
+     * textures' pixels. Not counted: the context's own block, labels and
+     * other small bookkeeping. */
+    uint64_t cpu_bytes_meshes;
+    uint64_t cpu_bytes_cubemaps;
+    uint64_t cpu_bytes_textures;
+    /* (0.4.0) Estimated GPU bytes: what the module's textures and buffers
+     * hold at their formats (every level of a cubemap, a texture's mip
+     * chain at 4/3 of level 0, vertex and index buffers, a light's depth
+     * map at 4 bytes a texel), not what a driver adds for alignment,
+     * compression or copies of its own. Imported cubemaps are the host's
+     * and count 0; a cubemap without a texture since a loss counts 0. */
+    uint64_t gpu_bytes_meshes;
+    uint64_t gpu_bytes_cubemaps;
+    uint64_t gpu_bytes_textures;
+    uint64_t gpu_bytes_lights;
 } lc_context_stats;
 
 /* Fills *out. Works on a lost context too. Errors: LC_ERROR_INVALID_ARGUMENT

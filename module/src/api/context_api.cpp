@@ -1,4 +1,5 @@
 // lc_context_*, versions, results: the module's entry and exit points.
+#include <cstddef>
 #include <cstdint>
 #include <new>
 
@@ -30,6 +31,14 @@ lc_result load_gl(lc_context* ctx, const char* call) {
     ctx->log.info("%s: %s %d.%d (%s)", call, ctx->gl.is_gles ? "OpenGL ES" : "desktop OpenGL", ctx->gl.major,
                   ctx->gl.minor, reinterpret_cast<const char*>(ctx->gl.GetString(GL_RENDERER)));
     return LC_OK;
+}
+
+// Destroys the context's members (its objects' buffers go back to the
+// allocator first), then gives its own memory back.
+void free_context(lc_context* ctx) {
+    const HostAllocator allocator = ctx->allocator;
+    ctx->~lc_context();
+    allocator.release(ctx);
 }
 
 }  // namespace
@@ -68,17 +77,25 @@ LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out
         log.error("lc_context_create: desc.get_proc_address is NULL");
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    void* memory = ::operator new(sizeof(lc_context), std::nothrow);
+    if (!desc->allocator.alloc != !desc->allocator.free) {
+        log.error("lc_context_create: desc.allocator.%s is set but desc.allocator.%s is NULL; give both or neither",
+                  desc->allocator.alloc ? "alloc" : "free", desc->allocator.alloc ? "free" : "alloc");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    HostAllocator allocator;
+    allocator.callbacks = desc->allocator;
+    static_assert(alignof(lc_context) <= alignof(std::max_align_t), "the host's alloc aligns to max_align_t");
+    void* memory = allocator.allocate(sizeof(lc_context));
     if (!memory) {
-        log.error("lc_context_create: out of memory");
+        log.error("lc_context_create: out of memory: the context (%zu bytes)", sizeof(lc_context));
         return LC_ERROR_OUT_OF_MEMORY;
     }
     lc_context* ctx = new (memory) lc_context(generation_seed);
     ctx->desc = *desc;
     ctx->log = log;
+    ctx->allocator = allocator;
     if (lc_result r = load_gl(ctx, "lc_context_create")) {
-        ctx->~lc_context();
-        ::operator delete(memory);
+        free_context(ctx);
         return r;
     }
     *out = ctx;
@@ -95,8 +112,7 @@ LC_API void lc_context_destroy(lc_context* ctx) {
         ctx->lights.for_each([&](Light& l) { l.destroy_gl(ctx->gl); });
         ctx->programs.destroy(ctx->gl);
     }
-    ctx->~lc_context();
-    ::operator delete(static_cast<void*>(ctx));
+    free_context(ctx);
 }
 
 LC_API lc_result lc_context_lost(lc_context* ctx) {
@@ -139,7 +155,9 @@ LC_API lc_result lc_context_restored(lc_context* ctx) {
             ctx->guard("lc_context_restored", kStateVertexArray | kStateTextures | kStatePixelStore | kStateFramebuffer,
                        1, lc_context::kGuardWatchesOutOfMemory);
         ctx->meshes.for_each([&](Mesh& m) { uploaded = uploaded && m.upload(ctx->gl); });
-        ctx->cubemaps.for_each([&](Cubemap& c) { uploaded = uploaded && (c.imported || c.upload(ctx->gl)); });
+        // Imported and LC_CUBEMAP_NO_CPU_COPY cubemaps wait for their host.
+        ctx->cubemaps.for_each(
+            [&](Cubemap& c) { uploaded = uploaded && (c.imported || !c.keeps_cpu_copy || c.upload(ctx->gl)); });
         ctx->textures.for_each([&](Texture& t) { uploaded = uploaded && t.upload(ctx->gl); });
         ctx->lights.for_each([&](Light& l) { uploaded = uploaded && l.upload(ctx->gl); });
     }

@@ -18,57 +18,98 @@
 namespace lc::detail {
 namespace {
 
-lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const char* label) {
+// `call` names the entry point in the log line (create, or resupply).
+lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const char* label, const char* call) {
     if (unsigned(d.format) >= LC_FORMAT_COUNT) {
-        log.error("lc_cubemap_create(%s): unknown format %d", label, int(d.format));
+        log.error("%s(%s): unknown format %d", call, label, int(d.format));
         return LC_ERROR_INVALID_ARGUMENT;
     }
     if (pixel_format(d.format)->block) {
-        log.error("lc_cubemap_create(%s): %s cubemaps come from files (lc_cubemap_load_ktx), not raw faces", label,
+        log.error("%s(%s): %s cubemaps come from files (lc_cubemap_load_ktx), not raw faces", call, label,
                   pixel_format(d.format)->name);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     if (d.mips != LC_MIPS_NONE && d.mips != LC_MIPS_GENERATE && d.mips != LC_MIPS_FILTERED) {
-        log.error("lc_cubemap_create(%s): unknown mip mode %d", label, int(d.mips));
+        log.error("%s(%s): unknown mip mode %d", call, label, int(d.mips));
         return LC_ERROR_INVALID_ARGUMENT;
     }
     const uint32_t size = d.faces[0].width;
     for (int f = 0; f < 6; ++f) {
         const lc_image& face = d.faces[f];
         if (!face.pixels) {
-            log.error("lc_cubemap_create(%s): face %d (%s) has no pixels; a cubemap needs all six faces", label, f,
+            log.error("%s(%s): face %d (%s) has no pixels; a cubemap needs all six faces", call, label, f,
                       kCubeFaces[f].name);
             return LC_ERROR_INVALID_ARGUMENT;
         }
         if (face.width == 0 || face.height == 0) {
-            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u", label, f, kCubeFaces[f].name, face.width,
-                      face.height);
+            log.error("%s(%s): face %d (%s) is %ux%u", call, label, f, kCubeFaces[f].name, face.width, face.height);
             return LC_ERROR_INVALID_ARGUMENT;
         }
         if (face.width != face.height) {
-            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u, not square", label, f, kCubeFaces[f].name,
-                      face.width, face.height);
+            log.error("%s(%s): face %d (%s) is %ux%u, not square", call, label, f, kCubeFaces[f].name, face.width,
+                      face.height);
             return LC_ERROR_INVALID_ARGUMENT;
         }
         if (face.width != size) {
-            log.error("lc_cubemap_create(%s): face %d (%s) is %ux%u but face 0 (+X) is %ux%u", label, f,
-                      kCubeFaces[f].name, face.width, face.height, size, size);
+            log.error("%s(%s): face %d (%s) is %ux%u but face 0 (+X) is %ux%u", call, label, f, kCubeFaces[f].name,
+                      face.width, face.height, size, size);
             return LC_ERROR_INVALID_ARGUMENT;
         }
     }
     if (size > LC_MAX_IMAGE_SIZE) {
-        log.error("lc_cubemap_create(%s): faces are %ux%u, over the %u limit", label, size, size, LC_MAX_IMAGE_SIZE);
+        log.error("%s(%s): faces are %ux%u, over the %u limit", call, label, size, size, LC_MAX_IMAGE_SIZE);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     if (d.format == LC_FORMAT_RGBA16F) {
         for (int f = 0; f < 6; ++f) {
             if (has_non_finite_half(static_cast<const uint8_t*>(d.faces[f].pixels), size_t(size) * size * 4)) {
-                log.error("lc_cubemap_create(%s): face %d (%s) holds a NaN or infinite half float", label, f,
+                log.error("%s(%s): face %d (%s) holds a NaN or infinite half float", call, label, f,
                           kCubeFaces[f].name);
                 return LC_ERROR_INVALID_ARGUMENT;
             }
         }
     }
+    return LC_OK;
+}
+
+// A checked desc's faces copied into `cubemap` (from the context's
+// allocator), then its mips: all of it before any GL call, so a refusal
+// costs nothing but this call (one line naming what and how many bytes).
+lc_result fill_cubemap_image(lc_context* ctx, const lc_cubemap_desc& desc, const char* call, const char* label,
+                             Cubemap* cubemap) {
+    cubemap->allocator = &ctx->allocator;
+    cubemap->size = desc.faces[0].width;
+    cubemap->format = desc.format;
+    cubemap->mips = desc.mips;
+    cubemap->mip_levels = 1;
+    const size_t face_bytes = level_bytes(*pixel_format(desc.format), cubemap->size, 0);
+    for (int f = 0; f < 6; ++f) {
+        HostBuffer level0;
+        if (!level0.assign(ctx->allocator, static_cast<const uint8_t*>(desc.faces[f].pixels), face_bytes))
+            return out_of_memory(ctx, call, label, (std::string("the copy of face ") + kCubeFaces[f].name).c_str());
+        cubemap->faces[f].clear();
+        cubemap->faces[f].push_back(std::move(level0));
+    }
+    if (desc.mips == LC_MIPS_GENERATE && !generate_box_mips(cubemap))
+        return out_of_memory(ctx, call, label, "a level of the box-filtered mip chain");
+    if (desc.mips == LC_MIPS_FILTERED && !generate_filtered_mips(cubemap, nullptr, nullptr))
+        return out_of_memory(ctx, call, label, "the filtered mip chain");
+    return LC_OK;
+}
+
+// The upload of a complete CPU image, under the state guard of a cubemap upload.
+lc_result upload_cubemap(lc_context* ctx, Cubemap* cubemap, const char* call) {
+    {
+        auto saved = ctx->guard(call, kStateTextures | kStatePixelStore, 1, lc_context::kGuardWatchesOutOfMemory);
+        if (!cubemap->upload(ctx->gl)) {
+            ctx->log.error("%s(%s): GL out of memory for %u^2 faces", call, cubemap->label.c_str(), cubemap->size);
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
+    }
+    ctx->check_gl_errors(call);
+    // LC_CUBEMAP_NO_CPU_COPY: the GL texture is the only copy now.
+    if (!cubemap->keeps_cpu_copy)
+        for (auto& face : cubemap->faces) face.clear();
     return LC_OK;
 }
 
@@ -125,14 +166,7 @@ lc_result register_cubemap(lc_context* ctx, std::unique_ptr<Cubemap> cubemap, co
                        label, format.name);
         return LC_ERROR_UNSUPPORTED;
     }
-    {
-        auto saved = ctx->guard(call, kStateTextures | kStatePixelStore, 1, lc_context::kGuardWatchesOutOfMemory);
-        if (!cubemap->upload(ctx->gl)) {
-            ctx->log.error("%s(%s): GL out of memory for %u^2 faces", call, label, cubemap->size);
-            return LC_ERROR_OUT_OF_MEMORY;
-        }
-    }
-    ctx->check_gl_errors(call);
+    if (lc_result r = upload_cubemap(ctx, cubemap.get(), call)) return r;
     out->id = ctx->cubemaps.insert(std::move(cubemap));
     return LC_OK;
 }
@@ -144,20 +178,53 @@ using namespace lc::detail;
 extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_desc* desc, lc_cubemap* out) {
     if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_create", true)) return r;
     const char* label = desc->label ? desc->label : "cubemap";
-    if (lc_result r = validate_cubemap(ctx->log, *desc, label)) return r;
+    if (lc_result r = validate_cubemap(ctx->log, *desc, label, "lc_cubemap_create")) return r;
+    if (desc->flags & ~uint32_t(LC_CUBEMAP_NO_CPU_COPY)) {
+        ctx->log.error("lc_cubemap_create(%s): flags 0x%x holds bits outside lc_cubemap_flags", label, desc->flags);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
 
     auto cubemap = std::make_unique<Cubemap>();
     cubemap->label = label;
-    cubemap->size = desc->faces[0].width;
-    cubemap->format = desc->format;
-    const size_t face_bytes = level_bytes(*pixel_format(desc->format), cubemap->size, 0);
-    for (int f = 0; f < 6; ++f) {
-        const uint8_t* pixels = static_cast<const uint8_t*>(desc->faces[f].pixels);
-        cubemap->faces[f] = {std::vector<uint8_t>(pixels, pixels + face_bytes)};
-    }
-    if (desc->mips == LC_MIPS_GENERATE) generate_box_mips(cubemap.get());
-    if (desc->mips == LC_MIPS_FILTERED) generate_filtered_mips(cubemap.get(), nullptr, nullptr);
+    cubemap->keeps_cpu_copy = !(desc->flags & LC_CUBEMAP_NO_CPU_COPY);
+    if (lc_result r = fill_cubemap_image(ctx, *desc, "lc_cubemap_create", label, cubemap.get())) return r;
     return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_create", out);
+}
+
+extern "C" LC_API lc_result lc_cubemap_resupply(lc_context* ctx, lc_cubemap cubemap, const lc_cubemap_desc* desc) {
+    const char* const call = "lc_cubemap_resupply";
+    if (lc_result r = require_current(ctx, call)) return r;
+    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    const char* label = c->label.c_str();
+    if (!desc) {
+        ctx->log.error("%s(%s): desc is NULL", call, label);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (c->imported || c->keeps_cpu_copy) {
+        ctx->log.error("%s(%s): %s", call, label,
+                       c->imported ? "an imported cubemap is the host's texture (lc_cubemap_set_import)"
+                                   : "the module keeps this cubemap's CPU copy; only LC_CUBEMAP_NO_CPU_COPY ones "
+                                     "are re-supplied");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (lc_result r = validate_cubemap(ctx->log, *desc, label, call)) return r;
+    if (desc->faces[0].width != c->size || desc->format != c->format || desc->mips != c->mips) {
+        ctx->log.error("%s(%s): faces %ux%u %s with mip mode %d, but the cubemap was made %ux%u %s with mip mode %d",
+                       call, label, desc->faces[0].width, desc->faces[0].width, pixel_format(desc->format)->name,
+                       int(desc->mips), c->size, c->size, pixel_format(c->format)->name, int(c->mips));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    // A new texture first; the old one (if any) goes only once it is made.
+    Cubemap next;
+    next.label = c->label;
+    next.keeps_cpu_copy = false;
+    if (lc_result r = fill_cubemap_image(ctx, *desc, call, label, &next)) return r;
+    if (lc_result r = upload_cubemap(ctx, &next, call)) return r;
+    c->destroy_gl(ctx->gl);
+    c->texture = next.texture;
+    c->mip_levels = next.mip_levels;
+    return LC_OK;
 }
 
 extern "C" LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap) {
@@ -219,6 +286,7 @@ extern "C" LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_fi
     const char* first = desc->layout == LC_LAYOUT_SIX_FILES ? desc->face_paths[0] : desc->cross_path;
     const char* label = desc->label ? desc->label : (first ? first : "cubemap");
     CubemapImage image;
+    image.allocator = &ctx->allocator;
     if (lc_result r = read_image_files(ctx->log, *desc, label, &image)) return r;
     // Created like any other, so the same checks (size limit) apply.
     lc_cubemap_desc cubemap{};
@@ -248,13 +316,18 @@ extern "C" LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_lo
     }
     auto cubemap = std::make_unique<Cubemap>();
     cubemap->label = desc->label ? desc->label : desc->path ? desc->path : "KTX data";
+    cubemap->allocator = &ctx->allocator;
     const char* label = cubemap->label.c_str();
     bool generate_mips = false;
     if (lc_result r = desc->path ? read_ktx_file(ctx->log, desc->path, label, cubemap.get(), &generate_mips)
                                  : read_ktx_data(ctx->log, static_cast<const uint8_t*>(desc->data), desc->size, label,
                                                  cubemap.get(), &generate_mips))
         return r;
-    if (generate_mips) generate_box_mips(cubemap.get());
+    if (generate_mips) {
+        cubemap->mips = LC_MIPS_GENERATE;
+        if (!generate_box_mips(cubemap.get()))
+            return out_of_memory(ctx, call, label, "a level of the box-filtered mip chain");
+    }
     return register_cubemap(ctx, std::move(cubemap), call, out);
 }
 
@@ -272,9 +345,10 @@ extern "C" LC_API lc_result lc_cubemap_save_ktx(lc_context* ctx, lc_cubemap cube
     const Cubemap* source = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
     if (!source) return LC_ERROR_INVALID_HANDLE;
     const char* label = source->label.c_str();
-    if (source->imported) {
-        ctx->log.error("%s(%s): an imported cubemap is the host's texture; the module holds no copy to save", call,
-                       label);
+    if (source->imported || !source->keeps_cpu_copy) {
+        ctx->log.error(
+            "%s(%s): %s; the module holds no copy to save", call, label,
+            source->imported ? "an imported cubemap is the host's texture" : "made with LC_CUBEMAP_NO_CPU_COPY");
         return LC_ERROR_UNSUPPORTED;
     }
     return write_ktx_file(ctx->log, *source, label, *desc);
@@ -289,9 +363,10 @@ extern "C" LC_API lc_result lc_cubemap_save_png_faces(lc_context* ctx, lc_cubema
     }
     const Cubemap* source = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
     if (!source) return LC_ERROR_INVALID_HANDLE;
-    if (source->imported) {
-        ctx->log.error("%s(%s): an imported cubemap is the host's texture; the module holds no copy to save", call,
-                       source->label.c_str());
+    if (source->imported || !source->keeps_cpu_copy) {
+        ctx->log.error(
+            "%s(%s): %s; the module holds no copy to save", call, source->label.c_str(),
+            source->imported ? "an imported cubemap is the host's texture" : "made with LC_CUBEMAP_NO_CPU_COPY");
         return LC_ERROR_UNSUPPORTED;
     }
     return write_png_faces(ctx->log, *source, source->label.c_str(), path_prefix);
@@ -303,6 +378,8 @@ extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc*
     if (lc_result r = validate_bake(ctx, d)) return r;
     auto cubemap = std::make_unique<Cubemap>();
     cubemap->label = d.label;
+    cubemap->allocator = &ctx->allocator;
+    cubemap->mips = d.mips;
     if (lc_result r = bake_cubemap(ctx, d, d.label, cubemap.get())) return r;
     return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);
 }

@@ -96,7 +96,9 @@ extern "C" LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* 
 
     auto mesh = std::make_unique<Mesh>();
     mesh->label = label;
-    const Mesh::NormalRepair repaired = mesh->assign(*desc);
+    Mesh::NormalRepair repaired;
+    if (!mesh->assign(ctx->allocator, *desc, &repaired))
+        return out_of_memory(ctx, "lc_mesh_create", label, "the vertex and index arrays");
 
     {
         auto saved = ctx->guard("lc_mesh_create", kStateVertexArray, 0, lc_context::kGuardWatchesOutOfMemory);

@@ -69,6 +69,21 @@ LC_API lc_result lc_context_get_stats(const lc_context* ctx, lc_context_stats* o
     out->programs_linked = c.programs_linked;
     out->programs_loaded = c.programs_loaded;
     out->shaders_compiled = c.shaders_compiled;
+    ctx->meshes.for_each([&](const Mesh& m) {
+        out->cpu_bytes_meshes += m.bytes();
+        if (m.vertex_array) out->gpu_bytes_meshes += m.bytes();  // the buffers hold the arrays as they are
+    });
+    ctx->cubemaps.for_each([&](const Cubemap& cubemap) {
+        out->cpu_bytes_cubemaps += cubemap.bytes();
+        out->gpu_bytes_cubemaps += cubemap.gpu_bytes();
+    });
+    ctx->textures.for_each([&](const Texture& t) {
+        out->cpu_bytes_textures += t.pixels.size();
+        out->gpu_bytes_textures += t.gpu_bytes();
+    });
+    ctx->lights.for_each([&](const Light& l) {
+        if (l.depth_texture) out->gpu_bytes_lights += uint64_t(l.shadow_map_size) * l.shadow_map_size * 4;
+    });
     return LC_OK;
 }
 

@@ -25,7 +25,8 @@ extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_
     texture->mipmapped = desc->mips == LC_MIPS_GENERATE;
     texture->clamp = desc->clamp != 0;
     const uint8_t* pixels = static_cast<const uint8_t*>(image.pixels);
-    texture->pixels.assign(pixels, pixels + size_t(image.width) * image.height * 4);
+    if (!texture->pixels.assign(ctx->allocator, pixels, size_t(image.width) * image.height * 4))
+        return out_of_memory(ctx, "lc_texture_create", label, "the pixels");
     {
         auto saved =
             ctx->guard("lc_texture_create", kStateTextures | kStatePixelStore, 1, lc_context::kGuardWatchesOutOfMemory);

@@ -82,6 +82,11 @@ void forget_pass_on_loss(lc_context* ctx) {
     if (ctx->pass) ctx->pass->forget();  // no GL call on a lost context
 }
 
+lc_result out_of_memory(const lc_context* ctx, const char* call, const char* label, const char* what) {
+    ctx->log.error("%s(%s): out of memory: %s (%zu bytes)", call, label, what, ctx->allocator.failed_bytes);
+    return LC_ERROR_OUT_OF_MEMORY;
+}
+
 lc_result require_context(const lc_context* ctx, const char* call) {
     (void)call;  // no logger without a context
     return ctx ? LC_OK : LC_ERROR_INVALID_ARGUMENT;

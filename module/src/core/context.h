@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/handle_pool.h"
+#include "core/host_memory.h"
 #include "core/log.h"
 #include "gl/gl_api.h"
 #include "gl/gl_state.h"
@@ -20,6 +21,9 @@ struct lc_context {
     lc_context_desc desc{};
     lc::detail::GlApi gl;
     lc::detail::Logger log;
+    // The host's callbacks: every bulk buffer of the context's objects
+    // points here, so the context outlives them all.
+    lc::detail::HostAllocator allocator;
     bool lost = false;
 
     lc::detail::HandlePool<lc::detail::Mesh> meshes;
@@ -95,6 +99,11 @@ lc_result require_current(const lc_context* ctx, const char* call);  // not lost
 }  // namespace lc::detail
 
 namespace lc::detail {
+
+// The one log line of a bulk allocation the host's allocator refused:
+// "<call>(<label>): out of memory: <what> (<bytes> bytes)"; returns
+// LC_ERROR_OUT_OF_MEMORY.
+lc_result out_of_memory(const lc_context* ctx, const char* call, const char* label, const char* what);
 
 // The opening checks of every lc_*_create: clears *out, then requires the
 // context (not lost, when the call makes GL objects) and non-NULL desc and out.

@@ -12,11 +12,11 @@ namespace {
 // One 2x2 box step of one face: `src` is `size` wide, the result
 // level_size(size, 1); odd sizes reuse their last row and column.
 template <typename Texel, typename Average>
-std::vector<uint8_t> halve(const std::vector<uint8_t>& src, uint32_t size, Average average) {
+bool halve(const HostBuffer& src, uint32_t size, Average average, HostBuffer* dst) {
     const uint32_t half = level_size(size, 1);
-    std::vector<uint8_t> dst(size_t(half) * half * sizeof(Texel));
+    if (!dst->allocate(src.allocator(), size_t(half) * half * sizeof(Texel))) return false;
     const Texel* in = reinterpret_cast<const Texel*>(src.data());
-    Texel* out = reinterpret_cast<Texel*>(dst.data());
+    Texel* out = reinterpret_cast<Texel*>(dst->data());
     for (uint32_t y = 0; y < half; ++y) {
         for (uint32_t x = 0; x < half; ++x) {
             const uint32_t x0 = std::min(2 * x, size - 1), x1 = std::min(2 * x + 1, size - 1);
@@ -24,7 +24,7 @@ std::vector<uint8_t> halve(const std::vector<uint8_t>& src, uint32_t size, Avera
             out[y * half + x] = average(in[y0 * size + x0], in[y0 * size + x1], in[y1 * size + x0], in[y1 * size + x1]);
         }
     }
-    return dst;
+    return true;
 }
 
 struct Rgba8 {
@@ -50,16 +50,26 @@ Rgba16f average_rgba16f(Rgba16f a, Rgba16f b, Rgba16f c, Rgba16f d) {
 
 }  // namespace
 
-void generate_box_mips(CubemapImage* image) {
-    image->mip_levels = full_mip_levels(image->size);
+bool generate_box_mips(CubemapImage* image) {
+    const uint32_t levels = full_mip_levels(image->size);
     for (auto& face : image->faces) {
         face.resize(1);
-        for (uint32_t level = 1; level < image->mip_levels; ++level) {
+        for (uint32_t level = 1; level < levels; ++level) {
             const uint32_t size = level_size(image->size, level - 1);
-            face.push_back(image->format == LC_FORMAT_RGBA16F ? halve<Rgba16f>(face.back(), size, average_rgba16f)
-                                                              : halve<Rgba8>(face.back(), size, average_rgba8));
+            HostBuffer next;
+            const bool made = image->format == LC_FORMAT_RGBA16F
+                                  ? halve<Rgba16f>(face.back(), size, average_rgba16f, &next)
+                                  : halve<Rgba8>(face.back(), size, average_rgba8, &next);
+            if (!made) {
+                for (auto& f : image->faces) f.resize(1);  // level 0 alone, as before the call
+                image->mip_levels = 1;
+                return false;
+            }
+            face.push_back(std::move(next));
         }
     }
+    image->mip_levels = levels;
+    return true;
 }
 
 }  // namespace lc::detail

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/host_memory.h"
 #include "localcube/localcube.h"
 
 namespace lc::detail {
@@ -14,8 +15,20 @@ struct CubemapImage {
     uint32_t size = 0;  // level 0 face size
     uint32_t mip_levels = 1;
     lc_pixel_format format = LC_FORMAT_RGBA8;
-    // faces[f][level]: every level, tightly packed texels or ASTC blocks.
-    std::vector<std::vector<uint8_t>> faces[LC_FACE_COUNT];
+    // faces[f][level]: every level, tightly packed texels or ASTC blocks,
+    // from `allocator` (the level lists themselves are small std vectors).
+    std::vector<HostBuffer> faces[LC_FACE_COUNT];
+    // Where the pixels come from: a context's (the host's callbacks), or
+    // malloc for images made outside one. Mips and parsers allocate here.
+    const HostAllocator* allocator = &default_host_allocator();
+
+    // The bytes of every face and level.
+    size_t bytes() const {
+        size_t total = 0;
+        for (const auto& face : faces)
+            for (const HostBuffer& level : face) total += level.size();
+        return total;
+    }
 };
 
 }  // namespace lc::detail

@@ -34,18 +34,19 @@ const FaceBasis kFaces[6] = {face_basis(0), face_basis(1), face_basis(2), face_b
 // Every texel of one level: xyz its unit direction, w its solid angle.
 struct LevelTable {
     uint32_t size = 0;
-    std::vector<glm::vec4> faces[6];
+    HostArray<glm::vec4> faces[6];
 };
 
 // The solid angle of the part of a face plane z = 1 between (0, 0) and (x, y).
 double corner_solid_angle(double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0)); }
 
-LevelTable make_level_table(uint32_t size) {
-    LevelTable table;
+// False when `allocator` refuses the table.
+bool make_level_table(const HostAllocator& allocator, uint32_t size, LevelTable* out) {
+    LevelTable& table = *out;
     table.size = size;
     const double texel = 2.0 / size;
     for (int f = 0; f < 6; ++f) {
-        table.faces[f].resize(size_t(size) * size);
+        if (!table.faces[f].allocate(allocator, size_t(size) * size)) return false;
         for (uint32_t y = 0; y < size; ++y) {
             const double t0 = y * texel - 1.0, t1 = t0 + texel;
             for (uint32_t x = 0; x < size; ++x) {
@@ -58,7 +59,7 @@ LevelTable make_level_table(uint32_t size) {
             }
         }
     }
-    return table;
+    return true;
 }
 
 // exp(-angle^2 / (2 sigma^2)) out to 3 sigma, tabulated against the squared
@@ -171,12 +172,13 @@ glm::vec4 gather(const glm::vec3& dir, const LevelTable& source, const Lobe& lob
     return weight_sum > 0.0f ? sum / weight_sum : sum;
 }
 
-// Fills face f of `target` from `source`.
+// Fills face f of `target` from `source`; false when `out` cannot be allocated.
 template <typename Fetch>
-void filter_face(const LevelTable& source, const LevelTable& target, int f, const Lobe& lobe, const Fetch& fetch,
-                 std::vector<glm::vec4>* out) {
-    out->resize(target.faces[f].size());
+bool filter_face(const LevelTable& source, const LevelTable& target, int f, const Lobe& lobe, const Fetch& fetch,
+                 HostArray<glm::vec4>* out) {
+    if (!out->allocate(target.faces[f].allocator(), target.faces[f].size())) return false;
     for (size_t i = 0; i < out->size(); ++i) (*out)[i] = gather(glm::vec3(target.faces[f][i]), source, lobe, fetch);
+    return true;
 }
 
 // Level 0 as stored, read through a table from component bits to float.
@@ -206,8 +208,10 @@ StoredLevel<uint16_t> stored_rgba16f(const CubemapImage& cubemap) {
     return level;
 }
 
-std::vector<uint8_t> encode(const std::vector<glm::vec4>& texels, lc_pixel_format format) {
-    std::vector<uint8_t> bytes(texels.size() * pixel_format(format)->bytes_per_pixel);
+// The texels in `format`'s bytes; false when `bytes` cannot be allocated.
+bool encode(const HostArray<glm::vec4>& texels, lc_pixel_format format, HostBuffer* encoded) {
+    if (!encoded->allocate(texels.allocator(), texels.size() * pixel_format(format)->bytes_per_pixel)) return false;
+    HostBuffer& bytes = *encoded;
     if (format == LC_FORMAT_RGBA16F) {
         uint16_t* out = reinterpret_cast<uint16_t*>(bytes.data());
         for (size_t i = 0; i < texels.size(); ++i)
@@ -217,16 +221,21 @@ std::vector<uint8_t> encode(const std::vector<glm::vec4>& texels, lc_pixel_forma
             for (int c = 0; c < 4; ++c)
                 bytes[4 * i + c] = uint8_t(std::clamp(texels[i][c], 0.0f, 1.0f) * 255.0f + 0.5f);
     }
-    return bytes;
+    return true;
 }
 
 }  // namespace
 
-void generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void* progress_user) {
+bool generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void* progress_user) {
     const uint32_t levels = full_mip_levels(cubemap->size);
     const uint32_t total = 6 * (levels - 1);  // units: faces x levels
-    cubemap->mip_levels = levels;
+    const HostAllocator& allocator = *cubemap->allocator;
+    cubemap->mip_levels = 1;
     for (auto& face : cubemap->faces) face.resize(1);
+    const auto refused = [&] {
+        for (auto& face : cubemap->faces) face.resize(1);  // level 0 alone, as before the call
+        return false;
+    };
     if (progress) progress("filter", 0, total, progress_user);
 
     const auto sigma = [&](uint32_t level) {
@@ -247,26 +256,33 @@ void generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void
     // for small angles; the tests find it within 2/255 of filtering level 0
     // directly down to the 2x2 level. The step's lobe is one or two source
     // texels wide, so each level costs its texels times a small kernel.
-    LevelTable source = make_level_table(cubemap->size);
-    std::vector<glm::vec4> previous[6], current[6];
+    LevelTable source;
+    if (!make_level_table(allocator, cubemap->size, &source)) return refused();
+    HostArray<glm::vec4> previous[6], current[6];
     uint32_t done = 0;
     for (uint32_t level = 1; level < levels; ++level) {
-        LevelTable target = make_level_table(level_size(cubemap->size, level));
+        LevelTable target;
+        if (!make_level_table(allocator, level_size(cubemap->size, level), &target)) return refused();
         const Lobe lobe(std::sqrt(sigma(level) * sigma(level) - sigma(level - 1) * sigma(level - 1)));
         for (int f = 0; f < 6; ++f) {
+            bool filtered;
             if (level > 1)
-                filter_face(
+                filtered = filter_face(
                     source, target, f, lobe, [&](int g, uint32_t j) { return previous[g][j]; }, &current[f]);
             else if (half_float)
-                filter_face(source, target, f, lobe, level0_rgba16f, &current[f]);
+                filtered = filter_face(source, target, f, lobe, level0_rgba16f, &current[f]);
             else
-                filter_face(source, target, f, lobe, level0_rgba8, &current[f]);
-            cubemap->faces[f].push_back(encode(current[f], cubemap->format));
+                filtered = filter_face(source, target, f, lobe, level0_rgba8, &current[f]);
+            HostBuffer bytes;
+            if (!filtered || !encode(current[f], cubemap->format, &bytes)) return refused();
+            cubemap->faces[f].push_back(std::move(bytes));
             if (progress) progress("filter", ++done, total, progress_user);
         }
         std::swap(previous, current);
         source = std::move(target);
     }
+    cubemap->mip_levels = levels;
+    return true;
 }
 
 }  // namespace lc::detail

@@ -171,7 +171,7 @@ KtxStatus parse_ktx(const uint8_t* bytes, size_t size, KtxLayout* layout, Cubema
     const PixelFormat& format = *pixel_format(l.format);
 
     // The header check proved that every level below fits in `size`.
-    std::vector<std::vector<uint8_t>> faces[6];
+    std::vector<HostBuffer> faces[6];
     size_t offset = kKtxHeaderBytes + size_t(l.key_value_bytes);
     for (uint32_t level = 0; level < l.levels; ++level) {
         const size_t face_bytes = level_bytes(format, l.size, level);
@@ -183,11 +183,14 @@ KtxStatus parse_ktx(const uint8_t* bytes, size_t size, KtxLayout* layout, Cubema
         }
         offset += 4;
         for (int f = 0; f < 6; ++f) {
-            faces[f].emplace_back(bytes + offset, bytes + offset + face_bytes);
-            const std::vector<uint8_t>& face = faces[f].back();
+            HostBuffer face;
+            if (!face.assign(*out->allocator, bytes + offset, face_bytes))
+                return fail(LC_ERROR_OUT_OF_MEMORY, "out of memory: level %u face %s (%zu bytes)", level,
+                            kCubeFaces[f].name, face_bytes);
             if (l.format == LC_FORMAT_RGBA16F && has_non_finite_half(face.data(), face.size() / 2))
                 return fail(LC_ERROR_INVALID_ARGUMENT, "level %u face %s holds a NaN or infinite half float", level,
                             kCubeFaces[f].name);
+            faces[f].push_back(std::move(face));
             offset += size_t(padded(face_bytes));
         }
     }
@@ -227,7 +230,7 @@ bool write_ktx(const CubemapImage& cubemap, KtxWriteFn write, void* write_user, 
         put_u32(image_size, uint32_t(face_bytes));
         if (!write(image_size, 4, write_user)) return false;
         for (int face = 0; face < 6; ++face) {
-            const std::vector<uint8_t>& data = cubemap.faces[face][level];
+            const HostBuffer& data = cubemap.faces[face][level];
             if (!write(data.data(), data.size(), write_user)) return false;
             const size_t padding = size_t(padded(face_bytes) - face_bytes);
             if (padding && !write(zeros, padding, write_user)) return false;

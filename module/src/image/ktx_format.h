@@ -40,8 +40,9 @@ KtxStatus read_ktx_header(const uint8_t* bytes, size_t available, uint64_t file_
 
 // Parses a whole KTX 1.1 file: the header as above, then each level's
 // imageSize and the face images, into `out` (size, format, mip_levels,
-// faces). Half-float faces must be finite,
-// as lc_cubemap_create requires. `out` is untouched on failure.
+// faces), allocated from out->allocator (refused: LC_ERROR_OUT_OF_MEMORY).
+// Half-float faces must be finite, as lc_cubemap_create requires. `out` is
+// untouched on failure.
 KtxStatus parse_ktx(const uint8_t* bytes, size_t size, KtxLayout* layout, CubemapImage* out);
 
 // Where write_ktx sends the file: returns false to stop the writing.

@@ -9,34 +9,39 @@
 #include <string>
 #include <vector>
 
+#include "core/host_memory.h"
 #include "core/log.h"
 #include "image/cubemap_image.h"
 
 namespace lc::detail {
 
-// A whole file's bytes, read in pieces until its end (a length from fseek
-// is not trusted: a directory's is huge). False with `why` ("cannot open: ...").
-bool read_whole_file(const char* path, std::vector<uint8_t>* out, std::string* why);
+// A whole file's bytes from `allocator`, read in pieces until its end (a
+// length from fseek is not trusted: a directory's is huge). LC_ERROR_IO
+// ("cannot open: ...") or LC_ERROR_OUT_OF_MEMORY, with `why`.
+lc_result read_whole_file(const HostAllocator& allocator, const char* path, HostBuffer* out, std::string* why);
 
 // One image file's bytes decoded by stb_image.
 struct DecodedImage {
     int width = 0, height = 0;
     bool hdr = false;
-    std::vector<uint8_t> bytes;  // rgba8, or rgba16f as little-endian uint16
+    HostBuffer bytes;  // rgba8, or rgba16f as little-endian uint16
 };
 
 // Decodes a PNG, JPEG, Radiance HDR (any stb_image format) file held in
 // memory: what lc_cubemap_load does with every image, from a path or not.
 // An image wider than `max_width` or higher than `max_height` is refused
-// from its header, before its pixels are allocated. Returns LC_ERROR_IO
-// (not an image: `why` holds stb_image's reason) or LC_ERROR_INVALID_ARGUMENT
-// (too large, or over 2 GiB of bytes), with `why` set and `out` empty.
-lc_result decode_image(const uint8_t* bytes, size_t size, uint32_t max_width, uint32_t max_height, DecodedImage* out,
-                       std::string* why);
+// from its header, before its pixels are allocated. Every allocation,
+// stb_image's own too, comes from `allocator`. Returns LC_ERROR_IO (not an
+// image: `why` holds stb_image's reason), LC_ERROR_INVALID_ARGUMENT (too
+// large, or over 2 GiB of bytes) or LC_ERROR_OUT_OF_MEMORY (the allocator
+// refused), with `why` set and `out` empty.
+lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, size_t size, uint32_t max_width,
+                       uint32_t max_height, DecodedImage* out, std::string* why);
 
 // lc_cubemap_load: level 0 of six face images or one cross image, each from
 // a file or from memory (an RGBA8 image, or RGBA16F if they are HDR), after
-// the desc's path/data fields are checked. `desc.layout` is valid.
+// the desc's path/data fields are checked, allocated from out->allocator.
+// `desc.layout` is valid.
 lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& desc, const char* label, CubemapImage* out);
 
 // lc_cubemap_save_png_faces: level 0 of an RGBA8 image as

@@ -13,8 +13,51 @@
 #include "io/cubemap_files.h"
 #include "io/third_party.h"
 
+namespace lc::detail {
+namespace {
+
+// stb_image allocates through these, from the allocator of the decode in
+// progress on this thread. stb takes no user pointer, so a decode names its
+// allocator in a thread-local for its duration (StbAllocatorScope): a
+// context is used from one thread at a time and a decode never re-enters,
+// and contexts decoding on two threads each see their own.
+struct StbAllocation {
+    const HostAllocator* allocator = nullptr;
+    bool refused = false;  // a request failed: the decode's "outofmem"
+};
+thread_local StbAllocation t_stb;
+
+void* stb_malloc(size_t bytes) {
+    void* pointer = t_stb.allocator->allocate(bytes ? bytes : 1);
+    if (!pointer) t_stb.refused = true;
+    return pointer;
+}
+
+void stb_free(void* pointer) { t_stb.allocator->release(pointer); }
+
+// No realloc among the host's callbacks: a new block, the old bytes, the old block freed.
+void* stb_realloc_sized(void* pointer, size_t old_bytes, size_t new_bytes) {
+    void* grown = stb_malloc(new_bytes);
+    if (grown && pointer) std::memcpy(grown, pointer, old_bytes < new_bytes ? old_bytes : new_bytes);
+    if (grown) stb_free(pointer);
+    return grown;
+}
+
+class StbAllocatorScope {
+public:
+    explicit StbAllocatorScope(const HostAllocator& allocator) { t_stb = StbAllocation{&allocator, false}; }
+    ~StbAllocatorScope() { t_stb = StbAllocation{}; }
+    bool refused() const { return t_stb.refused; }
+};
+
+}  // namespace
+}  // namespace lc::detail
+
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
+#define STBI_MALLOC(bytes) lc::detail::stb_malloc(bytes)
+#define STBI_FREE(pointer) lc::detail::stb_free(pointer)
+#define STBI_REALLOC_SIZED(pointer, old_bytes, new_bytes) lc::detail::stb_realloc_sized(pointer, old_bytes, new_bytes)
 LC_THIRD_PARTY_BEGIN
 #include <stb/stb_image.h>
 LC_THIRD_PARTY_END
@@ -165,9 +208,11 @@ uint32_t png_chunk_past_end(const uint8_t* bytes, size_t size) {
 
 // Copies the square cell (col, row) of size `cell` out of a cross image,
 // turned 180 degrees when `rotated`.
-std::vector<uint8_t> cut_cell(const DecodedImage& image, int cell, int col, int row, bool rotated) {
+// False when `face` cannot be allocated.
+bool cut_cell(const DecodedImage& image, int cell, int col, int row, bool rotated, HostBuffer* out) {
     const size_t pixel = image.hdr ? 8 : 4;
-    std::vector<uint8_t> face(size_t(cell) * cell * pixel);
+    if (!out->allocate(image.bytes.allocator(), size_t(cell) * cell * pixel)) return false;
+    HostBuffer& face = *out;
     for (int y = 0; y < cell; ++y) {
         for (int x = 0; x < cell; ++x) {
             const int sx = col * cell + (rotated ? cell - 1 - x : x);
@@ -176,7 +221,7 @@ std::vector<uint8_t> cut_cell(const DecodedImage& image, int cell, int col, int 
                         pixel);
         }
     }
-    return face;
+    return true;
 }
 
 struct CrossCell {
@@ -237,21 +282,21 @@ lc_result check_source(const Logger& log, const char* label, const char* path, c
 }
 
 // Reads (a path) and decodes one image; `what` starts its log line ("face +X ").
-lc_result load_source(const Logger& log, const char* label, const ImageSource& source, const char* what,
-                      uint32_t max_width, uint32_t max_height, DecodedImage* out) {
-    std::vector<uint8_t> file;
+lc_result load_source(const Logger& log, const HostAllocator& allocator, const char* label, const ImageSource& source,
+                      const char* what, uint32_t max_width, uint32_t max_height, DecodedImage* out) {
+    HostBuffer file;
     std::string why;
     const uint8_t* bytes = source.data;
     size_t size = source.size;
     if (source.path) {
-        if (!read_whole_file(source.path, &file, &why)) {
+        if (lc_result r = read_whole_file(allocator, source.path, &file, &why)) {
             log.error("lc_cubemap_load(%s): %s%s: %s", label, what, source.name.c_str(), why.c_str());
-            return LC_ERROR_IO;
+            return r;
         }
         bytes = file.data();
         size = file.size();
     }
-    if (lc_result r = decode_image(bytes, size, max_width, max_height, out, &why)) {
+    if (lc_result r = decode_image(allocator, bytes, size, max_width, max_height, out, &why)) {
         log.error("lc_cubemap_load(%s): %s%s: %s", label, what, source.name.c_str(), why.c_str());
         return r;
     }
@@ -260,35 +305,57 @@ lc_result load_source(const Logger& log, const char* label, const ImageSource& s
 
 }  // namespace
 
-bool read_whole_file(const char* path, std::vector<uint8_t>* out, std::string* why) {
+lc_result read_whole_file(const HostAllocator& allocator, const char* path, HostBuffer* out, std::string* why) {
+    out->reset();
     FILE* file = std::fopen(path, "rb");
     if (!file) {
         *why = std::string("cannot open: ") + std::strerror(errno);
-        return false;
+        return LC_ERROR_IO;
     }
-    out->clear();
-    uint8_t chunk[64 * 1024];
-    size_t got = 0;
-    while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) out->insert(out->end(), chunk, chunk + got);
-    const bool failed = std::ferror(file) != 0;
+    // Read into a buffer that doubles when full, then into one of the exact
+    // size: the host's allocator has no realloc, and the result is kept.
+    HostBuffer buffer;
+    size_t length = 0;
+    lc_result result = LC_OK;
+    for (size_t capacity = 64 * 1024;; capacity *= 2) {
+        HostBuffer bigger;
+        if (!bigger.allocate(allocator, capacity)) {
+            *why = "out of memory reading it (" + std::to_string(capacity) + " bytes)";
+            result = LC_ERROR_OUT_OF_MEMORY;
+            break;
+        }
+        if (length) std::memcpy(bigger.data(), buffer.data(), length);
+        buffer = std::move(bigger);
+        length += std::fread(buffer.data() + length, 1, capacity - length, file);
+        if (length < capacity) break;  // the end, or an error
+    }
+    const bool failed = result == LC_OK && std::ferror(file) != 0;
     const int error = errno;
     std::fclose(file);
     if (failed) {
         *why = std::string("cannot read: ") + std::strerror(error);
-        out->clear();
-        return false;
+        return LC_ERROR_IO;
     }
-    return true;
+    if (result == LC_OK && !out->assign(allocator, buffer.data(), length)) {
+        *why = "out of memory reading it (" + std::to_string(length) + " bytes)";
+        result = LC_ERROR_OUT_OF_MEMORY;
+    }
+    return result;
 }
 
-lc_result decode_image(const uint8_t* bytes, size_t size, uint32_t max_width, uint32_t max_height, DecodedImage* out,
-                       std::string* why) {
+lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, size_t size, uint32_t max_width,
+                       uint32_t max_height, DecodedImage* out, std::string* why) {
     *out = DecodedImage{};
+    const StbAllocatorScope stb_allocator(allocator);
     if (size > size_t(INT_MAX)) {
         *why = std::to_string(size) + " bytes, more than stb_image reads (2 GiB)";
         return LC_ERROR_INVALID_ARGUMENT;
     }
     auto not_an_image = [&] {
+        if (stb_allocator.refused()) {
+            *why = "out of memory decoding it (" + std::to_string(allocator.failed_bytes) + " bytes)";
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
         const char* reason = stbi_failure_reason();
         *why = std::string("not a readable image (") + (reason ? reason : "unknown reason") + ")";
         return LC_ERROR_IO;
@@ -322,17 +389,21 @@ lc_result decode_image(const uint8_t* bytes, size_t size, uint32_t max_width, ui
         float* pixels = stbi_loadf_from_memory(bytes, int(size), &out->width, &out->height, &channels, 4);
         if (pixels) {
             const size_t count = size_t(out->width) * size_t(out->height) * 4;
-            out->bytes.resize(count * 2);
-            for (size_t i = 0; i < count; ++i) {
-                const uint16_t h = float_to_half(pixels[i]);
-                std::memcpy(&out->bytes[2 * i], &h, 2);
+            if (out->bytes.allocate(allocator, count * 2)) {
+                for (size_t i = 0; i < count; ++i) {
+                    const uint16_t h = float_to_half(pixels[i]);
+                    std::memcpy(&out->bytes[2 * i], &h, 2);
+                }
+            } else {
+                t_stb.refused = true;
             }
             stbi_image_free(pixels);
         }
     } else {
         stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &out->width, &out->height, &channels, 4);
         if (pixels) {
-            out->bytes.assign(pixels, pixels + size_t(out->width) * size_t(out->height) * 4);
+            if (!out->bytes.assign(allocator, pixels, size_t(out->width) * size_t(out->height) * 4))
+                t_stb.refused = true;
             stbi_image_free(pixels);
         }
     }
@@ -367,15 +438,16 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
         if (r) return r;
     }
 
-    std::vector<uint8_t> faces[6];
+    const HostAllocator& allocator = *out->allocator;
+    HostBuffer faces[6];
     bool hdr = false;
     uint32_t size = 0;
     if (six) {
         for (int f = 0; f < 6; ++f) {
             const std::string what = std::string("face ") + kCubeFaces[f].name + " ";
             DecodedImage image;
-            if (lc_result r =
-                    load_source(log, name, sources[f], what.c_str(), LC_MAX_IMAGE_SIZE, LC_MAX_IMAGE_SIZE, &image))
+            if (lc_result r = load_source(log, allocator, name, sources[f], what.c_str(), LC_MAX_IMAGE_SIZE,
+                                          LC_MAX_IMAGE_SIZE, &image))
                 return r;
             if (image.width != image.height || (f > 0 && (uint32_t(image.width) != size || image.hdr != hdr))) {
                 log.error("lc_cubemap_load(%s): %s%s is %dx%d%s, but %s", name, what.c_str(), sources[f].name.c_str(),
@@ -391,8 +463,8 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
     } else {
         const int cols = horizontal ? 4 : 3, rows = horizontal ? 3 : 4;
         DecodedImage image;
-        if (lc_result r =
-                load_source(log, name, sources[0], "", cols * LC_MAX_IMAGE_SIZE, rows * LC_MAX_IMAGE_SIZE, &image))
+        if (lc_result r = load_source(log, allocator, name, sources[0], "", cols * LC_MAX_IMAGE_SIZE,
+                                      rows * LC_MAX_IMAGE_SIZE, &image))
             return r;
         const int cell = image.width / cols;
         if (cell == 0 || image.width != cell * cols || image.height != cell * rows) {
@@ -402,7 +474,13 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
             return LC_ERROR_INVALID_ARGUMENT;
         }
         const CrossCell* cells = horizontal ? kHorizontalCross : kVerticalCross;
-        for (int f = 0; f < 6; ++f) faces[f] = cut_cell(image, cell, cells[f].col, cells[f].row, cells[f].rotated);
+        for (int f = 0; f < 6; ++f) {
+            if (!cut_cell(image, cell, cells[f].col, cells[f].row, cells[f].rotated, &faces[f])) {
+                log.error("lc_cubemap_load(%s): out of memory: face %s cut from %s (%zu bytes)", name,
+                          kCubeFaces[f].name, sources[0].name.c_str(), allocator.failed_bytes);
+                return LC_ERROR_OUT_OF_MEMORY;
+            }
+        }
         size = uint32_t(cell);
         hdr = image.hdr;
     }
@@ -410,7 +488,10 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
     out->size = size;
     out->format = hdr ? LC_FORMAT_RGBA16F : LC_FORMAT_RGBA8;
     out->mip_levels = 1;
-    for (int f = 0; f < 6; ++f) out->faces[f] = {std::move(faces[f])};
+    for (int f = 0; f < 6; ++f) {
+        out->faces[f].clear();
+        out->faces[f].push_back(std::move(faces[f]));
+    }
     return LC_OK;
 }
 

@@ -31,6 +31,7 @@ lc_result compress_to_astc(const Logger& log, const CubemapImage& source, const 
         log.error("%s(%s): astcenc cannot encode %s here: %s", kSave, label, astc.name, why.c_str());
         return LC_ERROR_UNSUPPORTED;
     }
+    out->allocator = source.allocator;
     out->size = source.size;
     out->format = format;
     out->mip_levels = source.mip_levels;
@@ -43,7 +44,13 @@ lc_result compress_to_astc(const Logger& log, const CubemapImage& source, const 
                 log.error("%s(%s): astcenc failed on level %u face %d: %s", kSave, label, level, face, why.c_str());
                 return LC_ERROR_UNSUPPORTED;
             }
-            out->faces[face].push_back(std::move(blocks));
+            HostBuffer stored;
+            if (!stored.assign(*out->allocator, blocks.data(), blocks.size())) {
+                log.error("%s(%s): out of memory: ASTC blocks of level %u face %d (%zu bytes)", kSave, label, level,
+                          face, blocks.size());
+                return LC_ERROR_OUT_OF_MEMORY;
+            }
+            out->faces[face].push_back(std::move(stored));
             if (progress) progress(astc.name, ++done, total, progress_user);
         }
     }
@@ -129,11 +136,11 @@ lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const ch
 
 lc_result read_ktx_file(const Logger& log, const char* path, const char* label, CubemapImage* out,
                         bool* generate_mips) {
-    std::vector<uint8_t> bytes;
+    HostBuffer bytes;
     std::string why;
-    if (!read_whole_file(path, &bytes, &why)) {
+    if (lc_result r = read_whole_file(*out->allocator, path, &bytes, &why)) {
         log.error("%s(%s): file '%s': %s", kLoad, label, path, why.c_str());
-        return LC_ERROR_IO;
+        return r;
     }
     return parse_ktx_bytes(log, bytes.data(), bytes.size(), label, "file '" + std::string(path) + "'", out,
                            generate_mips);

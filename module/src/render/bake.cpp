@@ -83,7 +83,16 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
         }
         const glm::vec3 eye(d.position[0], d.position[1], d.position[2]);
         const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, near_plane, far_plane);
-        std::vector<float> floats(half_float ? size_t(size) * size * 4 : 0);
+        // The read-back buffers, allocated before any face is drawn.
+        HostArray<float> floats;
+        HostBuffer faces[6];
+        bool allocated = floats.allocate(ctx->allocator, half_float ? size_t(size) * size * 4 : 0);
+        for (int face = 0; face < 6 && allocated; ++face)
+            allocated = faces[face].allocate(ctx->allocator, level_bytes(*pixel_format(d.format), size, 0));
+        if (!allocated) {
+            target.destroy(gl);
+            return out_of_memory(ctx, "lc_cubemap_bake", label, "the faces' read-back buffers");
+        }
         for (int face = 0; face < 6; ++face) {
             const CubeFace& f = kCubeFaces[face];
             const glm::mat4 view = glm::lookAt(eye, eye + glm::make_vec3(f.n), glm::make_vec3(f.v));
@@ -121,7 +130,7 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
             }
             // Read the face into the CPU copy; its rows are the face's rows (see image/cube_faces.h).
             set_module_pixel_store(gl);
-            std::vector<uint8_t> texels(level_bytes(*pixel_format(d.format), size, 0));
+            HostBuffer& texels = faces[face];
             if (half_float) {
                 gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_FLOAT, floats.data());
                 for (size_t i = 0; i < floats.size(); ++i) {
@@ -131,17 +140,22 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
             } else {
                 gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
             }
-            cubemap->faces[face] = {std::move(texels)};
             report(d, "bake faces", uint32_t(face + 1), 6);
         }
         target.destroy(gl);
         if (!ctx->check_gl_errors("lc_cubemap_bake")) return LC_ERROR_GL;
+        for (int face = 0; face < 6; ++face) {
+            cubemap->faces[face].clear();
+            cubemap->faces[face].push_back(std::move(faces[face]));
+        }
     }
     if (d.mips == LC_MIPS_GENERATE) {
-        generate_box_mips(cubemap);
+        if (!generate_box_mips(cubemap))
+            return out_of_memory(ctx, "lc_cubemap_bake", label, "a level of the box-filtered mip chain");
         report(d, "mips", 1, 1);
     } else if (d.mips == LC_MIPS_FILTERED) {
-        generate_filtered_mips(cubemap, d.progress, d.progress_user);
+        if (!generate_filtered_mips(cubemap, d.progress, d.progress_user))
+            return out_of_memory(ctx, "lc_cubemap_bake", label, "the filtered mip chain");
     }
     return LC_OK;
 }

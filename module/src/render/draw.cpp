@@ -72,10 +72,9 @@ const Cubemap* probe_cubemap(const lc_context* ctx, const Probe& probe, bool qui
     *error = LC_ERROR_INVALID_HANDLE;
     if (cubemap && !cubemap->texture) {
         if (!quiet)
-            ctx->log.error(
-                "lc_draw: imported cubemap '%s' has no texture since the context loss; "
-                "call lc_cubemap_set_import()",
-                cubemap->label.c_str());
+            ctx->log.error("lc_draw: %s cubemap '%s' has no texture since the context loss; call %s",
+                           cubemap->imported ? "imported" : "LC_CUBEMAP_NO_CPU_COPY", cubemap->label.c_str(),
+                           cubemap->imported ? "lc_cubemap_set_import()" : "lc_cubemap_resupply() with its pixels");
         *error = LC_ERROR_CONTEXT_LOST;
         return nullptr;
     }

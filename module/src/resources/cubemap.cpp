@@ -16,7 +16,7 @@ bool Cubemap::upload(const GlApi& gl) {
                                         const GLsizei s = GLsizei(level_size(size, level));
                                         for (int face = 0; face < 6; ++face) {
                                             const GLenum target = GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face);
-                                            const std::vector<uint8_t>& data = faces[face][level];
+                                            const HostBuffer& data = faces[face][level];
                                             if (compressed)
                                                 gl.CompressedTexImage2D(target, GLint(level), f.internal_format, s, s,
                                                                         0, GLsizei(data.size()), data.data());
@@ -30,6 +30,13 @@ bool Cubemap::upload(const GlApi& gl) {
                                 });
     label_gl_object(gl, GL_TEXTURE, texture, "cubemap", label.c_str());
     return texture != 0;
+}
+
+size_t Cubemap::gpu_bytes() const {
+    if (!texture || imported) return 0;
+    size_t total = 0;
+    for (uint32_t level = 0; level < mip_levels; ++level) total += 6 * level_bytes(*pixel_format(format), size, level);
+    return total;
 }
 
 void Cubemap::destroy_gl(const GlApi& gl) {

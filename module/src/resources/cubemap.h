@@ -12,6 +12,10 @@ namespace lc::detail {
 struct Cubemap : CubemapImage {
     std::string label;
     bool imported = false;  // the host's texture: never uploaded or deleted here, and no CPU image
+    // False with LC_CUBEMAP_NO_CPU_COPY: the faces are emptied once
+    // uploaded, and after a context loss the host re-supplies them.
+    bool keeps_cpu_copy = true;
+    lc_mip_mode mips = LC_MIPS_NONE;  // how the chain was made (a re-supply must match)
 
     GLuint texture = 0;
 
@@ -19,6 +23,8 @@ struct Cubemap : CubemapImage {
     bool upload(const GlApi& gl);
     void destroy_gl(const GlApi& gl);
     void forget_gl() { texture = 0; }
+    // Estimated GPU bytes of the module's texture: every face and level.
+    size_t gpu_bytes() const;
 };
 
 }  // namespace lc::detail

@@ -57,8 +57,15 @@ DescIndices desc_indices(const lc_mesh_desc& desc) {
     return d;
 }
 
-Mesh::NormalRepair Mesh::assign(const lc_mesh_desc& desc) {
+bool Mesh::assign(const HostAllocator& allocator, const lc_mesh_desc& desc, NormalRepair* repaired) {
     vertex_count = desc.vertex_count;
+    const DescIndices host_indices = desc_indices(desc);
+    const size_t index_bytes = host_indices.data ? size_t(desc.index_count) * host_indices.size : 0;
+    if (!positions.allocate(allocator, size_t(vertex_count) * 3) ||
+        !normals.allocate(allocator, size_t(vertex_count) * 3) ||
+        !texcoords.allocate(allocator, desc.texcoords ? size_t(vertex_count) * 2 : 0) ||
+        !indices.assign(allocator, host_indices.data, index_bytes))
+        return false;
     const DescAttribute host_positions = desc_attribute(desc.positions, desc.layout.position, kVec3Bytes);
     const DescAttribute host_normals = desc_attribute(desc.normals, desc.layout.normal, kVec3Bytes);
     const DescAttribute host_texcoords = desc_attribute(desc.texcoords, desc.layout.texcoord, kVec2Bytes);
@@ -72,26 +79,21 @@ Mesh::NormalRepair Mesh::assign(const lc_mesh_desc& desc) {
         hi = glm::max(hi, p);
     }
     centre = 0.5 * (lo + hi);
-    positions.resize(size_t(vertex_count) * 3);
-    normals.resize(size_t(vertex_count) * 3);
     for (size_t i = 0; i < vertex_count; ++i) {
         for (int c = 0; c < 3; ++c) {
             positions[i * 3 + size_t(c)] = float(double(host_positions.get(i, c)) - centre[c]);
             normals[i * 3 + size_t(c)] = host_normals.get(i, c);
         }
     }
-    texcoords.clear();
     if (host_texcoords.first) {
-        texcoords.resize(size_t(vertex_count) * 2);
         for (size_t i = 0; i < vertex_count; ++i)
             for (int c = 0; c < 2; ++c) texcoords[i * 2 + size_t(c)] = host_texcoords.get(i, c);
     }
-    const DescIndices host_indices = desc_indices(desc);
     index_type = host_indices.data ? host_indices.type : LC_INDEX_NONE;
     index_count = host_indices.data ? desc.index_count : 0;
-    indices.assign(host_indices.data, host_indices.data + size_t(index_count) * host_indices.size);
     compute_bounds();
-    return repair_normals();
+    *repaired = repair_normals();
+    return true;
 }
 
 bool Mesh::upload(const GlApi& gl) {

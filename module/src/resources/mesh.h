@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/host_memory.h"
 #include "gl/gl_api.h"
 
 namespace lc::detail {
@@ -59,9 +60,10 @@ struct Mesh {
     std::string label;
     // Positions relative to `centre`, so they are small however far from
     // the origin the host's vertices are.
-    std::vector<float> positions, normals, texcoords;  // tightly packed; texcoords may be empty
+    // From the context's allocator.
+    HostArray<float> positions, normals, texcoords;  // tightly packed; texcoords may be empty
     // The host's indices at the width it gave them (uploaded as they are).
-    std::vector<unsigned char> indices;  // empty: non-indexed
+    HostBuffer indices;  // empty: non-indexed
     lc_index_type index_type = LC_INDEX_NONE;
     uint32_t index_count = 0;
     uint32_t vertex_count = 0;
@@ -80,10 +82,13 @@ struct Mesh {
     struct NormalRepair {
         uint32_t count = 0, first_vertex = 0;
     };
-    // Copies a valid desc's arrays (the API checked them) into packed ones,
-    // re-centres the positions on their bounding box's centre, bounds them,
-    // and repairs the normals too short to normalise (see lc_mesh_create).
-    NormalRepair assign(const lc_mesh_desc& desc);
+    // Copies a valid desc's arrays (the API checked them) into packed ones
+    // from `allocator`, re-centres the positions on their bounding box's
+    // centre, bounds them, and repairs the normals too short to normalise
+    // (see lc_mesh_create). False when the allocator refuses an array.
+    bool assign(const HostAllocator& allocator, const lc_mesh_desc& desc, NormalRepair* repaired);
+    // The CPU arrays' bytes, which the GL buffers hold too.
+    size_t bytes() const { return positions.bytes() + normals.bytes() + texcoords.bytes() + indices.bytes(); }
     // The matrix from the stored (re-centred) positions to world: the host's
     // model matrix (all zero = identity) with the centre folded back in, in
     // double, so world-space offsets cancel before anything is rounded.

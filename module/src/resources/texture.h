@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/host_memory.h"
 #include "gl/gl_api.h"
 
 namespace lc::detail {
@@ -13,13 +14,15 @@ struct Texture {
     std::string label;
     uint32_t width = 0, height = 0;
     bool mipmapped = false, clamp = false;
-    std::vector<uint8_t> pixels;  // RGBA8, tightly packed
+    HostBuffer pixels;  // RGBA8, tightly packed, from the context's allocator
 
     GLuint texture = 0;
 
     bool upload(const GlApi& gl);
     void destroy_gl(const GlApi& gl);
     void forget_gl() { texture = 0; }
+    // Estimated GPU bytes: level 0, and a third more for a mip chain.
+    size_t gpu_bytes() const { return texture ? (mipmapped ? pixels.size() / 3 * 4 : pixels.size()) : 0; }
 };
 
 }  // namespace lc::detail
