@@ -46,7 +46,8 @@ lc_add_test_suite(stability_tests stability stability/stability_test.cpp stabili
                   stability/sphere_stability_test.cpp stability/gpu_stability_test.cpp)
 target_link_libraries(stability_tests PRIVATE lc_stability)
 lc_add_test_suite(gl_core_tests core gl/draw_test.cpp gl/api_errors_test.cpp gl/gl_state_test.cpp
-                  gl/context_loss_test.cpp gl/draw_pipeline_test.cpp gl/prepare_test.cpp gl/debug_labels_test.cpp)
+                  gl/context_loss_test.cpp gl/draw_pipeline_test.cpp gl/prepare_test.cpp gl/debug_labels_test.cpp
+                  gl/host_memory_test.cpp)
 
 if(LC_TEST_WITH_EMBREE)
   target_sources(gl_core_tests PRIVATE gl/mesh_input_test.cpp)
@@ -103,3 +104,14 @@ add_test(NAME shared_library_soname_follows_the_api_version
                  -DHEADER=${PROJECT_SOURCE_DIR}/module/include/localcube/localcube.h
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soname.cmake)
 set_tests_properties(shared_library_soname_follows_the_api_version PROPERTIES LABELS core)
+
+# A 16384^2 cubemap under a 2 GiB address-space cap returns
+# LC_ERROR_OUT_OF_MEMORY before GL sees it: a process of its own per backend,
+# since the cap is the whole process's (77: the backend cannot start here).
+add_executable(address_space_cap gl/address_space_cap.cpp)
+target_link_libraries(address_space_cap PRIVATE localcube_static localcube_platform)
+foreach(backend egl-surfaceless osmesa)
+  string(REPLACE "-" "_" test_suffix ${backend})
+  add_test(NAME cubemap_16384_under_2gib_cap/${test_suffix} COMMAND address_space_cap ${backend})
+  set_tests_properties(cubemap_16384_under_2gib_cap/${test_suffix} PROPERTIES LABELS core SKIP_RETURN_CODE 77)
+endforeach()

@@ -602,13 +602,21 @@ protected:
     }
 
     // A cubemap of `format` and `mips` whose faces are all one colour.
-    lc_cubemap make_cubemap(lc_pixel_format format, lc_mip_mode mips, uint32_t size = 8) {
+    // A new cubemap of `format` and `mips` (flags: lc_cubemap_flags), or with
+    // `resupply`, that cubemap's pixels given again (lc_cubemap_resupply).
+    lc_cubemap make_cubemap(lc_pixel_format format, lc_mip_mode mips, uint32_t size = 8, uint32_t flags = 0,
+                            lc_cubemap resupply = {0}) {
         const size_t texel_bytes = format == LC_FORMAT_RGBA16F ? 8 : 4;
         std::vector<uint8_t> texels(size_t(size) * size * texel_bytes, 0x3C);  // 0x3C3C: half 1.06, RGBA8 60
         lc_cubemap_desc desc{};
         for (auto& face : desc.faces) face = lc_image{size, size, texels.data()};
         desc.format = format;
         desc.mips = mips;
+        desc.flags = flags;
+        if (resupply.id) {
+            EXPECT_EQ(lc_cubemap_resupply(ctx_, resupply, &desc), LC_OK) << log_.errors();
+            return resupply;
+        }
         lc_cubemap cubemap{0};
         EXPECT_EQ(lc_cubemap_create(ctx_, &desc, &cubemap), LC_OK) << log_.errors();
         return cubemap;
@@ -678,6 +686,11 @@ void HostGlState::call_every_gl_entry_point() {
     kept("lc_cubemap_create (RGBA8, LC_MIPS_FILTERED)",
          [&] { filtered = make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_FILTERED); });
     kept("lc_cubemap_create (RGBA16F)", [&] { half = make_cubemap(LC_FORMAT_RGBA16F, LC_MIPS_NONE); });
+    lc_cubemap no_copy{0};
+    kept("lc_cubemap_create (LC_CUBEMAP_NO_CPU_COPY)",
+         [&] { no_copy = make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_GENERATE, 8, LC_CUBEMAP_NO_CPU_COPY); });
+    kept("lc_cubemap_resupply",
+         [&] { make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_GENERATE, 8, LC_CUBEMAP_NO_CPU_COPY, no_copy); });
     const std::vector<std::string> paths = write_face_files();
     lc_cubemap loaded{0};
     kept("lc_cubemap_load", [&] {
@@ -939,6 +952,8 @@ void HostGlState::call_every_gl_entry_point() {
     kept("lc_context_restored", [&] { ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors(); });
     kept("lc_cubemap_set_import (after the loss)",
          [&] { ASSERT_EQ(lc_cubemap_set_import(ctx_, imported, hosts_cubemap), LC_OK) << log_.errors(); });
+    kept("lc_cubemap_resupply (after the loss)",
+         [&] { make_cubemap(LC_FORMAT_RGBA8, LC_MIPS_GENERATE, 8, LC_CUBEMAP_NO_CPU_COPY, no_copy); });
     draw("lit, after the loss", lit);
     kept("lc_light_render_shadow_map (after the loss)",
          [&] { ASSERT_EQ(lc_light_render_shadow_map(ctx_, light, casters, 2), LC_OK) << log_.errors(); });

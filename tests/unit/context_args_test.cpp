@@ -89,6 +89,7 @@ TEST(ContextArgs, NullContextIsInvalidEverywhere) {
     EXPECT_EQ(lc_cubemap_create(nullptr, &cubemap_desc, &cubemap), LC_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(lc_cubemap_destroy(nullptr, cubemap), LC_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(lc_cubemap_gl_texture(nullptr, cubemap, &name), LC_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(lc_cubemap_resupply(nullptr, cubemap, &cubemap_desc), LC_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(lc_draw(nullptr, &draw), LC_ERROR_INVALID_ARGUMENT);
     lc_context_destroy(nullptr);  // ignored, no crash
 }

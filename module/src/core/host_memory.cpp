@@ -7,8 +7,8 @@ namespace lc::detail {
 void* HostAllocator::allocate(size_t bytes) const {
     // Every element type the module stores (floats, vec4s, texels) needs at
     // most the alignment malloc gives.
-    void* pointer = callbacks.alloc ? callbacks.alloc(bytes, alignof(std::max_align_t), callbacks.user_data)
-                                    : std::malloc(bytes);
+    void* pointer =
+        callbacks.alloc ? callbacks.alloc(bytes, alignof(std::max_align_t), callbacks.user_data) : std::malloc(bytes);
     if (!pointer) failed_bytes = bytes;
     return pointer;
 }
