@@ -78,12 +78,26 @@ int fail(const char* why) {
 
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+#define LC_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LC_UNDER_ASAN 1
+#endif
+#endif
+
 int main(int argc, char** argv) {
     lc_platform_desc platform_desc{};
     if (argc != 2 || !lc_platform_backend_from_name(argv[1], &platform_desc.backend)) {
         std::fprintf(stderr, "usage: %s <egl-surfaceless|osmesa|...>\n", argv[0]);
         return 2;
     }
+#ifdef LC_UNDER_ASAN
+    // AddressSanitizer reserves terabytes of shadow memory at start: no
+    // address-space cap leaves room for anything else. The main build runs it.
+    std::printf("skipped: an address-space cap and AddressSanitizer's shadow memory exclude each other\n");
+    return 77;
+#endif
     const rlimit cap{kCap, kCap};
     if (setrlimit(RLIMIT_AS, &cap) != 0) return fail("setrlimit(RLIMIT_AS)");
     platform_desc.width = platform_desc.height = 16;

@@ -90,10 +90,12 @@ lc_probe_desc box_probe(lc_cubemap cubemap) {
     return d;
 }
 
-// A floor quad from (-0.5, 0, -0.5) to (0.5, 0, 0.5), with texcoords.
+// A floor quad from (-0.5, 0, -0.5) to (0.5, 0, 0.5), with texcoords. Vertex
+// 1's normal is zero, so lc_mesh_create's repair (and its scratch) runs: it
+// becomes the triangles' +y, the others' normal.
 struct Floor {
     float positions[12] = {-0.5f, 0, 0.5f, 0.5f, 0, 0.5f, 0.5f, 0, -0.5f, -0.5f, 0, -0.5f};
-    float normals[12] = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
+    float normals[12] = {0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0};
     float texcoords[8] = {0, 0, 1, 0, 1, 1, 0, 1};
     uint32_t indices[6] = {0, 1, 2, 0, 2, 3};
 
@@ -209,91 +211,92 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
     const uint8_t texels[16] = {255, 255, 255, 255, 90, 90, 90, 255, 90, 90, 90, 255, 255, 255, 255, 255};
     const Floor floor;
 
-    const std::vector<std::pair<const char*, Step>> steps = {
-        {"lc_mesh_create",
-         [&](Scene& s) {
-             const lc_mesh_desc d = floor.desc();
-             return lc_mesh_create(s.ctx, &d, &s.floor);
-         }},
-        {"lc_cubemap_create (filtered mips) + lc_probe_create",
-         [&](Scene& s) {
-             const lc_cubemap_desc d = cubemap_desc(faces, LC_MIPS_FILTERED, "pixels");
-             if (lc_result r = lc_cubemap_create(s.ctx, &d, &s.cubemaps[0])) return r;
-             const lc_probe_desc p = box_probe(s.cubemaps[0]);
-             return lc_probe_create(s.ctx, &p, &s.probes[0]);
-         }},
-        {"lc_texture_create",
-         [&](Scene& s) {
-             lc_texture_desc d{};
-             d.image = lc_image{2, 2, texels};
-             d.mips = LC_MIPS_GENERATE;
-             return lc_texture_create(s.ctx, &d, &s.texture);
-         }},
+    const std::vector<std::pair<const char*, Step>> steps =
+        {
+            {"lc_mesh_create",
+             [&](Scene& s) {
+        const lc_mesh_desc d = floor.desc();
+        return lc_mesh_create(s.ctx, &d, &s.floor);
+             }},
+            {"lc_cubemap_create (filtered mips) + lc_probe_create",
+             [&](Scene& s) {
+        const lc_cubemap_desc d = cubemap_desc(faces, LC_MIPS_FILTERED, "pixels");
+        if (lc_result r = lc_cubemap_create(s.ctx, &d, &s.cubemaps[0])) return r;
+        const lc_probe_desc p = box_probe(s.cubemaps[0]);
+        return lc_probe_create(s.ctx, &p, &s.probes[0]);
+             }},
+                                                    {"lc_texture_create",
+                                                     [&](Scene& s) {
+        lc_texture_desc d{};
+        d.image = lc_image{2, 2, texels};
+        d.mips = LC_MIPS_GENERATE;
+        return lc_texture_create(s.ctx, &d, &s.texture);
+                                                     }},
         {"lc_light_create",
          [&](Scene& s) {
-             lc_light_desc d{};
-             d.position[1] = 5.0f;
-             d.shadow_map_size = 16;
-             return lc_light_create(s.ctx, &d, &s.light);
+        lc_light_desc d{};
+        d.position[1] = 5.0f;
+        d.shadow_map_size = 16;
+        return lc_light_create(s.ctx, &d, &s.light);
          }},
         {"lc_cubemap_bake + lc_probe_create",
          [&](Scene& s) {
-             lc_bake_item item{};
-             item.mesh = s.floor;
-             item.material.base_color[0] = 0.9f;
-             item.material.base_texture = s.texture;
-             lc_bake_desc d{};
-             d.position[1] = 1.0f;
-             d.size = kFace;
-             d.mips = LC_MIPS_GENERATE;
-             d.items = &item;
-             d.item_count = 1;
-             d.background[2] = 0.5f;
-             if (lc_result r = lc_cubemap_bake(s.ctx, &d, &s.cubemaps[1])) return r;
-             const lc_probe_desc p = box_probe(s.cubemaps[1]);
-             return lc_probe_create(s.ctx, &p, &s.probes[1]);
+        lc_bake_item item{};
+        item.mesh = s.floor;
+        item.material.base_color[0] = 0.9f;
+        item.material.base_texture = s.texture;
+        lc_bake_desc d{};
+        d.position[1] = 1.0f;
+        d.size = kFace;
+        d.mips = LC_MIPS_GENERATE;
+        d.items = &item;
+        d.item_count = 1;
+        d.background[2] = 0.5f;
+        if (lc_result r = lc_cubemap_bake(s.ctx, &d, &s.cubemaps[1])) return r;
+        const lc_probe_desc p = box_probe(s.cubemaps[1]);
+        return lc_probe_create(s.ctx, &p, &s.probes[1]);
          }},
         {"lc_cubemap_load (a PNG cross in memory) + lc_probe_create",
          [&](Scene& s) {
-             lc_cubemap_file_desc d{};
-             d.layout = LC_LAYOUT_HORIZONTAL_CROSS;
-             d.cross_data = png.data();
-             d.cross_size = png.size();
-             d.mips = LC_MIPS_GENERATE;
-             if (lc_result r = lc_cubemap_load(s.ctx, &d, &s.cubemaps[2])) return r;
-             const lc_probe_desc p = box_probe(s.cubemaps[2]);
-             return lc_probe_create(s.ctx, &p, &s.probes[2]);
+        lc_cubemap_file_desc d{};
+        d.layout = LC_LAYOUT_HORIZONTAL_CROSS;
+        d.cross_data = png.data();
+        d.cross_size = png.size();
+        d.mips = LC_MIPS_GENERATE;
+        if (lc_result r = lc_cubemap_load(s.ctx, &d, &s.cubemaps[2])) return r;
+        const lc_probe_desc p = box_probe(s.cubemaps[2]);
+        return lc_probe_create(s.ctx, &p, &s.probes[2]);
          }},
         {"lc_cubemap_save_ktx + lc_cubemap_load_ktx (a file) + lc_probe_create",
          [&](Scene& s) {
-             lc_ktx_save_desc save{};
-             save.path = ktx_path.c_str();
-             if (lc_result r = lc_cubemap_save_ktx(s.ctx, s.cubemaps[0], &save)) return r;
-             lc_ktx_load_desc d{};
-             d.path = ktx_path.c_str();
-             if (lc_result r = lc_cubemap_load_ktx(s.ctx, &d, &s.cubemaps[3])) return r;
-             const lc_probe_desc p = box_probe(s.cubemaps[3]);
-             return lc_probe_create(s.ctx, &p, &s.probes[3]);
+        lc_ktx_save_desc save{};
+        save.path = ktx_path.c_str();
+        if (lc_result r = lc_cubemap_save_ktx(s.ctx, s.cubemaps[0], &save)) return r;
+        lc_ktx_load_desc d{};
+        d.path = ktx_path.c_str();
+        if (lc_result r = lc_cubemap_load_ktx(s.ctx, &d, &s.cubemaps[3])) return r;
+        const lc_probe_desc p = box_probe(s.cubemaps[3]);
+        return lc_probe_create(s.ctx, &p, &s.probes[3]);
          }},
         {"lc_probe_update + lc_light_update",
          [&](Scene& s) {
-             lc_probe_desc p = box_probe(s.cubemaps[1]);
-             p.position[1] = 1.0f;
-             if (lc_result r = lc_probe_update(s.ctx, s.probes[0], &p)) return r;
-             lc_light_desc d{};
-             d.position[1] = 6.0f;
-             d.shadow_map_size = 32;
-             return lc_light_update(s.ctx, s.light, &d);
+        lc_probe_desc p = box_probe(s.cubemaps[1]);
+        p.position[1] = 1.0f;
+        if (lc_result r = lc_probe_update(s.ctx, s.probes[0], &p)) return r;
+        lc_light_desc d{};
+        d.position[1] = 6.0f;
+        d.shadow_map_size = 32;
+        return lc_light_update(s.ctx, s.light, &d);
          }},
         {"lc_probe_destroy + lc_cubemap_destroy",
          [&](Scene& s) {
-             if (lc_result r = lc_probe_destroy(s.ctx, s.probes[2])) return r;
-             s.probes[2] = lc_probe{0};
-             const lc_result r = lc_cubemap_destroy(s.ctx, s.cubemaps[2]);
-             s.cubemaps[2] = lc_cubemap{0};
-             return r;
+        if (lc_result r = lc_probe_destroy(s.ctx, s.probes[2])) return r;
+        s.probes[2] = lc_probe{0};
+        const lc_result r = lc_cubemap_destroy(s.ctx, s.cubemaps[2]);
+        s.cubemaps[2] = lc_cubemap{0};
+        return r;
          }},
-    };
+        };
 
     // The run with nothing refused: its allocation count and, after each step, the scene's image.
     CountingAllocator reference;
@@ -315,9 +318,9 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
     EXPECT_FALSE(reference.bad_alignment);
     EXPECT_EQ(reference.allocations, reference.frees) << "every block is freed by lc_context_destroy";
     // Every step that keeps pixels, arrays or decodes asks the allocator (the context once, the
-    // mesh 4 arrays, the filtered cubemap 6 faces and its chain): not a test of nothing.
+    // mesh 4 arrays and its repair, the filtered cubemap 6 faces and its chain): not a test of nothing.
     const uint64_t total = reference.requests;
-    ASSERT_GE(requests_after[1] - requests_after[0], 4u);
+    ASSERT_GE(requests_after[1] - requests_after[0], 4u + 2u);  // and the normal repair's two
     ASSERT_GE(requests_after[2] - requests_after[1], 6u + 6u * 2u);
     for (size_t i : {3, 5, 6, 7})  // the texture, the bake, the PNG, the KTX file
         EXPECT_GT(requests_after[i] - requests_after[i - 1], 0u) << steps[i - 1].first << " allocates nothing";
@@ -367,7 +370,8 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
             EXPECT_EQ(draw_error, "");
             // ... and the same call succeeds now that memory is there.
             EXPECT_EQ(steps[failed_step].second(s), LC_OK) << steps[failed_step].first << ": " << log_.errors();
-            EXPECT_EQ(draw_scene(platform_, size_, s, &draw_error), images[failed_step + 1]) << steps[failed_step].first;
+            EXPECT_EQ(draw_scene(platform_, size_, s, &draw_error), images[failed_step + 1])
+                << steps[failed_step].first;
             destroy_scene(s);
         }
         EXPECT_EQ(allocator.allocations, allocator.frees) << "a block leaked";
@@ -439,8 +443,7 @@ TEST_P(HostMemory, CubemapWithoutCpuCopyIsResuppliedAfterALoss) {
     lc_ktx_save_desc save{};
     save.path = "unused.ktx";
     expect_rejected(lc_cubemap_save_ktx(ctx_, no_copy, &save), LC_ERROR_UNSUPPORTED, "LC_CUBEMAP_NO_CPU_COPY");
-    expect_rejected(lc_cubemap_save_png_faces(ctx_, no_copy, "unused"), LC_ERROR_UNSUPPORTED,
-                    "LC_CUBEMAP_NO_CPU_COPY");
+    expect_rejected(lc_cubemap_save_png_faces(ctx_, no_copy, "unused"), LC_ERROR_UNSUPPORTED, "LC_CUBEMAP_NO_CPU_COPY");
     d.flags = 0;
     expect_rejected(lc_cubemap_resupply(ctx_, kept, &d), LC_ERROR_INVALID_ARGUMENT, "keeps this cubemap's CPU copy");
 
@@ -550,9 +553,8 @@ TEST_P(HostMemory, StatsCountTheBytesOfEachKindAsObjectsComeAndGo) {
     ASSERT_EQ(lc_texture_destroy(ctx_, texture), LC_OK);
     ASSERT_EQ(lc_light_destroy(ctx_, light), LC_OK);
     ASSERT_EQ(lc_context_get_stats(ctx_, &s), LC_OK);
-    EXPECT_EQ(s.cpu_bytes_meshes + s.cpu_bytes_textures + s.gpu_bytes_meshes + s.gpu_bytes_textures +
-                  s.gpu_bytes_lights,
-              0u);
+    EXPECT_EQ(
+        s.cpu_bytes_meshes + s.cpu_bytes_textures + s.gpu_bytes_meshes + s.gpu_bytes_textures + s.gpu_bytes_lights, 0u);
 }
 
 // A zeroed lc_allocation_callbacks is malloc; half of one is refused.

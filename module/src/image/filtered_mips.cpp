@@ -185,27 +185,26 @@ bool filter_face(const LevelTable& source, const LevelTable& target, int f, cons
 template <typename Component>
 struct StoredLevel {
     const Component* faces[6] = {};
-    std::vector<float> decode;
+    HostArray<float> decode;
     glm::vec4 operator()(int f, uint32_t i) const {
         const Component* c = faces[f] + 4 * size_t(i);
         return {decode[c[0]], decode[c[1]], decode[c[2]], decode[c[3]]};
     }
 };
 
-StoredLevel<uint8_t> stored_rgba8(const CubemapImage& cubemap) {
-    StoredLevel<uint8_t> level;
-    for (int f = 0; f < 6; ++f) level.faces[f] = cubemap.faces[f][0].data();
-    level.decode.resize(256);
-    for (int i = 0; i < 256; ++i) level.decode[i] = float(i) / 255.0f;
-    return level;
+// False when the decode table cannot be allocated.
+bool stored_rgba8(const CubemapImage& cubemap, StoredLevel<uint8_t>* level) {
+    for (int f = 0; f < 6; ++f) level->faces[f] = cubemap.faces[f][0].data();
+    if (!level->decode.allocate(*cubemap.allocator, 256)) return false;
+    for (int i = 0; i < 256; ++i) level->decode[i] = float(i) / 255.0f;
+    return true;
 }
 
-StoredLevel<uint16_t> stored_rgba16f(const CubemapImage& cubemap) {
-    StoredLevel<uint16_t> level;
-    for (int f = 0; f < 6; ++f) level.faces[f] = reinterpret_cast<const uint16_t*>(cubemap.faces[f][0].data());
-    level.decode.resize(65536);
-    for (uint32_t i = 0; i < 65536; ++i) level.decode[i] = half_to_float(uint16_t(i));
-    return level;
+bool stored_rgba16f(const CubemapImage& cubemap, StoredLevel<uint16_t>* level) {
+    for (int f = 0; f < 6; ++f) level->faces[f] = reinterpret_cast<const uint16_t*>(cubemap.faces[f][0].data());
+    if (!level->decode.allocate(*cubemap.allocator, 65536)) return false;
+    for (uint32_t i = 0; i < 65536; ++i) level->decode[i] = half_to_float(uint16_t(i));
+    return true;
 }
 
 // The texels in `format`'s bytes; false when `bytes` cannot be allocated.
@@ -244,10 +243,8 @@ bool generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void
     const bool half_float = cubemap->format == LC_FORMAT_RGBA16F;
     StoredLevel<uint8_t> level0_rgba8;
     StoredLevel<uint16_t> level0_rgba16f;
-    if (half_float)
-        level0_rgba16f = stored_rgba16f(*cubemap);
-    else
-        level0_rgba8 = stored_rgba8(*cubemap);
+    if (!(half_float ? stored_rgba16f(*cubemap, &level0_rgba16f) : stored_rgba8(*cubemap, &level0_rgba8)))
+        return refused();
 
     // Level L is filtered from level L - 1's float result (not its rounded
     // bytes, so RGBA8 rounds once per texel): blurring a sigma_{L-1} lobe by

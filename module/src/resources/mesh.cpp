@@ -1,6 +1,8 @@
 // Meshes: the CPU copy, its bounds, the GL upload and the draw call.
 #include "resources/mesh.h"
 
+#include <algorithm>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl/gl_formats.h"
@@ -92,8 +94,7 @@ bool Mesh::assign(const HostAllocator& allocator, const lc_mesh_desc& desc, Norm
     index_type = host_indices.data ? host_indices.type : LC_INDEX_NONE;
     index_count = host_indices.data ? desc.index_count : 0;
     compute_bounds();
-    *repaired = repair_normals();
-    return true;
+    return repair_normals(allocator, repaired);
 }
 
 bool Mesh::upload(const GlApi& gl) {
@@ -184,17 +185,21 @@ void Mesh::compute_bounds() {
     }
 }
 
-Mesh::NormalRepair Mesh::repair_normals() {
-    NormalRepair repair;
+bool Mesh::repair_normals(const HostAllocator& allocator, NormalRepair* out) {
+    NormalRepair& repair = *out;
+    repair = NormalRepair{};
     // Each short normal's slot in the sums below; most meshes have none, and pay one pass.
-    std::vector<int32_t> slot;
+    HostArray<int32_t> slot;
     for (uint32_t v = 0; v < vertex_count; ++v) {
         if (!too_short(&normals[size_t(v) * 3])) continue;
-        if (slot.empty()) slot.assign(vertex_count, -1);
+        if (slot.empty()) {
+            if (!slot.allocate(allocator, vertex_count)) return false;
+            std::fill(slot.begin(), slot.end(), -1);
+        }
         if (repair.count++ == 0) repair.first_vertex = v;
         slot[v] = int32_t(repair.count - 1);
     }
-    if (!repair.count) return repair;
+    if (!repair.count) return true;
 
     // Per short normal: the area-weighted sum of its triangles' normals, the
     // sum of their lengths (to tell a cancelled sum), and the first non-zero one.
@@ -202,7 +207,9 @@ Mesh::NormalRepair Mesh::repair_normals() {
         glm::dvec3 sum{0.0}, first{0.0};
         double total = 0.0;
     };
-    std::vector<Faces> faces(repair.count);
+    HostArray<Faces> faces;
+    if (!faces.allocate(allocator, repair.count)) return false;
+    std::fill(faces.begin(), faces.end(), Faces{});
     const DescIndices stored{indices.data(), index_type, gl_index_type(index_type).size};
     const size_t corners = indices.empty() ? vertex_count : index_count;
     auto position = [&](uint32_t v) { return glm::dvec3(glm::make_vec3(&positions[size_t(v) * 3])); };
@@ -232,7 +239,7 @@ Mesh::NormalRepair Mesh::repair_normals() {
                                                        : f.first;
         for (int c = 0; c < 3; ++c) normals[size_t(v) * 3 + size_t(c)] = float(n[c]);
     }
-    return repair;
+    return true;
 }
 
 }  // namespace lc::detail

@@ -85,7 +85,8 @@ struct Mesh {
     // Copies a valid desc's arrays (the API checked them) into packed ones
     // from `allocator`, re-centres the positions on their bounding box's
     // centre, bounds them, and repairs the normals too short to normalise
-    // (see lc_mesh_create). False when the allocator refuses an array.
+    // (see lc_mesh_create). False when the allocator refuses an array or
+    // the repair's scratch.
     bool assign(const HostAllocator& allocator, const lc_mesh_desc& desc, NormalRepair* repaired);
     // The CPU arrays' bytes, which the GL buffers hold too.
     size_t bytes() const { return positions.bytes() + normals.bytes() + texcoords.bytes() + indices.bytes(); }
@@ -110,8 +111,8 @@ struct Mesh {
     void forget_gl() { vertex_array = vertex_buffer = index_buffer = 0; }
 
 private:
-    void compute_bounds();          // from positions
-    NormalRepair repair_normals();  // from positions and indices
+    void compute_bounds();                                                   // from positions
+    bool repair_normals(const HostAllocator& allocator, NormalRepair* out);  // from positions and indices
 };
 
 }  // namespace lc::detail
