@@ -220,16 +220,18 @@ typedef enum lc_context_flags {
  * inside lc_* calls only; the module's blocks are all freed by
  * lc_context_destroy (by then alloc and free calls balance).
  *
- * What goes through them: the context itself and every bulk buffer, i.e.
+ * What goes through them: the context's own block and every bulk buffer:
  * the CPU copies of cubemaps (every face and mip level), textures and
- * meshes (vertex and index arrays), mip filtering's scratch, decoded image
- * pixels (stb_image's own allocations included), files read whole for
- * decoding, KTX parsing and bake read-backs. What does not yet: small
- * bookkeeping in std containers (labels, handle pools, the program cache and
- * its shader sources, log formatting is on the stack), the PNG and KTX
- * savers' encode buffers, ASTC compression and the program-binary blob: a
- * failure there still ends the process, as operator new does without
- * exceptions. */
+ * meshes (vertex and index arrays, and the scratch of the normal repair),
+ * mip filtering's scratch and tables, decoded image pixels (stb_image's own
+ * allocations included), files read whole for decoding, KTX parsing and
+ * bake read-backs. What does not yet: small bookkeeping in std containers
+ * (labels, handle pools, the objects' own structs, the program cache and
+ * its shader sources, lc_prepare's lists; log lines are formatted on the
+ * stack), the buffers of the savers (lc_cubemap_save_png_faces' PNG
+ * encoding, lc_cubemap_save_ktx's ASTC encoder) and the program-binary
+ * blob of lc_program_cache_save: a failure there still ends the process,
+ * as operator new does without exceptions. */
 typedef void* (*lc_alloc_fn)(size_t size, size_t alignment, void* user_data);
 typedef void (*lc_free_fn)(void* pointer, void* user_data);
 
@@ -541,8 +543,10 @@ typedef struct lc_cubemap_file_desc {
  * size without data: the log names the field; faces not square or of
  * unequal size, a cross whose size is not 4:3 or 3:4 of square cells, an
  * image wider or higher than the layout allows with LC_MAX_IMAGE_SIZE faces
- * (refused before it is decoded), mixed 8-bit and HDR images), then as
- * lc_cubemap_create. Nothing is created on failure. GL state touched: as
+ * (refused before it is decoded), mixed 8-bit and HDR images),
+ * LC_ERROR_OUT_OF_MEMORY (the host's allocator refused a file's, a
+ * decode's or a face's buffer: the log line names it and the size), then
+ * as lc_cubemap_create. Nothing is created on failure. GL state touched: as
  * lc_cubemap_create. */
 LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_file_desc* desc, lc_cubemap* out);
 
@@ -615,7 +619,9 @@ typedef struct lc_ktx_load_desc {
  * truncated file or data), LC_ERROR_INVALID_ARGUMENT (both or neither of
  * path and data, size 0 with data or a size without data; a malformed or
  * unsupported file: the log says which field), LC_ERROR_UNSUPPORTED (ASTC without
- * GL_KHR_texture_compression_astc_ldr), then as lc_cubemap_create.
+ * GL_KHR_texture_compression_astc_ldr), LC_ERROR_OUT_OF_MEMORY (the file's
+ * or a level's buffer: the log line gives the size), then as
+ * lc_cubemap_create.
  * GL state touched: as lc_cubemap_create. */
 LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_load_desc* desc, lc_cubemap* out);
 
@@ -1398,7 +1404,9 @@ typedef struct lc_context_stats {
      * chain at 4/3 of level 0, vertex and index buffers, a light's depth
      * map at 4 bytes a texel), not what a driver adds for alignment,
      * compression or copies of its own. Imported cubemaps are the host's
-     * and count 0; a cubemap without a texture since a loss counts 0. */
+     * and count 0; so does every object while the context is lost, and an
+     * LC_CUBEMAP_NO_CPU_COPY cubemap until it is re-supplied. Programs and
+     * the module's small uniform buffers are not counted. */
     uint64_t gpu_bytes_meshes;
     uint64_t gpu_bytes_cubemaps;
     uint64_t gpu_bytes_textures;
@@ -1462,8 +1470,9 @@ typedef struct lc_bake_desc {
  * over LC_MAX_IMAGE_SIZE, planes out of order, nothing to draw, a bad item
  * value), an item's LC_ERROR_INVALID_HANDLE (mesh or base texture),
  * LC_ERROR_UNSUPPORTED (RGBA16F without a renderable half-float format),
- * LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL state touched: every group
- * of the list (restored). */
+ * LC_ERROR_OUT_OF_MEMORY (the read-back buffers, allocated before any face
+ * is drawn, or the mip chain), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL
+ * state touched: every group of the list (restored). */
 LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out);
 
 #ifdef __cplusplus
