@@ -50,7 +50,7 @@ std::vector<std::vector<uint8_t>> faces_of(lc_context* ctx, lc_cubemap cubemap) 
     std::vector<std::vector<uint8_t>> faces;
     const lc::detail::Cubemap* c = ctx->cubemaps.get(cubemap.id);
     if (!c) return faces;
-    for (const auto& face : c->faces) faces.push_back(face[0]);
+    for (const auto& face : c->faces) faces.emplace_back(face[0].begin(), face[0].end());
     return faces;
 }
 

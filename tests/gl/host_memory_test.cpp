@@ -211,36 +211,33 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
     const uint8_t texels[16] = {255, 255, 255, 255, 90, 90, 90, 255, 90, 90, 90, 255, 255, 255, 255, 255};
     const Floor floor;
 
-    const std::vector<std::pair<const char*, Step>> steps =
-        {
-            {"lc_mesh_create",
-             [&](Scene& s) {
+    // Cubemap i of the scene gets its box probe, probe i.
+    auto with_probe = [](Scene& s, int i) {
+        const lc_probe_desc p = box_probe(s.cubemaps[i]);
+        return lc_probe_create(s.ctx, &p, &s.probes[i]);
+    };
+    const Step make_mesh = [&](Scene& s) {
         const lc_mesh_desc d = floor.desc();
         return lc_mesh_create(s.ctx, &d, &s.floor);
-             }},
-            {"lc_cubemap_create (filtered mips) + lc_probe_create",
-             [&](Scene& s) {
+    };
+    const Step make_cubemap = [&](Scene& s) {
         const lc_cubemap_desc d = cubemap_desc(faces, LC_MIPS_FILTERED, "pixels");
-        if (lc_result r = lc_cubemap_create(s.ctx, &d, &s.cubemaps[0])) return r;
-        const lc_probe_desc p = box_probe(s.cubemaps[0]);
-        return lc_probe_create(s.ctx, &p, &s.probes[0]);
-             }},
-                                                    {"lc_texture_create",
-                                                     [&](Scene& s) {
+        const lc_result r = lc_cubemap_create(s.ctx, &d, &s.cubemaps[0]);
+        return r ? r : with_probe(s, 0);
+    };
+    const Step make_texture = [&](Scene& s) {
         lc_texture_desc d{};
         d.image = lc_image{2, 2, texels};
         d.mips = LC_MIPS_GENERATE;
         return lc_texture_create(s.ctx, &d, &s.texture);
-                                                     }},
-        {"lc_light_create",
-         [&](Scene& s) {
+    };
+    const Step make_light = [&](Scene& s) {
         lc_light_desc d{};
         d.position[1] = 5.0f;
         d.shadow_map_size = 16;
         return lc_light_create(s.ctx, &d, &s.light);
-         }},
-        {"lc_cubemap_bake + lc_probe_create",
-         [&](Scene& s) {
+    };
+    const Step bake = [&](Scene& s) {
         lc_bake_item item{};
         item.mesh = s.floor;
         item.material.base_color[0] = 0.9f;
@@ -252,34 +249,28 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         d.items = &item;
         d.item_count = 1;
         d.background[2] = 0.5f;
-        if (lc_result r = lc_cubemap_bake(s.ctx, &d, &s.cubemaps[1])) return r;
-        const lc_probe_desc p = box_probe(s.cubemaps[1]);
-        return lc_probe_create(s.ctx, &p, &s.probes[1]);
-         }},
-        {"lc_cubemap_load (a PNG cross in memory) + lc_probe_create",
-         [&](Scene& s) {
+        const lc_result r = lc_cubemap_bake(s.ctx, &d, &s.cubemaps[1]);
+        return r ? r : with_probe(s, 1);
+    };
+    const Step load_png = [&](Scene& s) {
         lc_cubemap_file_desc d{};
         d.layout = LC_LAYOUT_HORIZONTAL_CROSS;
         d.cross_data = png.data();
         d.cross_size = png.size();
         d.mips = LC_MIPS_GENERATE;
-        if (lc_result r = lc_cubemap_load(s.ctx, &d, &s.cubemaps[2])) return r;
-        const lc_probe_desc p = box_probe(s.cubemaps[2]);
-        return lc_probe_create(s.ctx, &p, &s.probes[2]);
-         }},
-        {"lc_cubemap_save_ktx + lc_cubemap_load_ktx (a file) + lc_probe_create",
-         [&](Scene& s) {
+        const lc_result r = lc_cubemap_load(s.ctx, &d, &s.cubemaps[2]);
+        return r ? r : with_probe(s, 2);
+    };
+    const Step save_and_load_ktx = [&](Scene& s) {
         lc_ktx_save_desc save{};
         save.path = ktx_path.c_str();
         if (lc_result r = lc_cubemap_save_ktx(s.ctx, s.cubemaps[0], &save)) return r;
         lc_ktx_load_desc d{};
         d.path = ktx_path.c_str();
-        if (lc_result r = lc_cubemap_load_ktx(s.ctx, &d, &s.cubemaps[3])) return r;
-        const lc_probe_desc p = box_probe(s.cubemaps[3]);
-        return lc_probe_create(s.ctx, &p, &s.probes[3]);
-         }},
-        {"lc_probe_update + lc_light_update",
-         [&](Scene& s) {
+        const lc_result r = lc_cubemap_load_ktx(s.ctx, &d, &s.cubemaps[3]);
+        return r ? r : with_probe(s, 3);
+    };
+    const Step update = [&](Scene& s) {
         lc_probe_desc p = box_probe(s.cubemaps[1]);
         p.position[1] = 1.0f;
         if (lc_result r = lc_probe_update(s.ctx, s.probes[0], &p)) return r;
@@ -287,16 +278,25 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         d.position[1] = 6.0f;
         d.shadow_map_size = 32;
         return lc_light_update(s.ctx, s.light, &d);
-         }},
-        {"lc_probe_destroy + lc_cubemap_destroy",
-         [&](Scene& s) {
+    };
+    const Step destroy = [&](Scene& s) {
         if (lc_result r = lc_probe_destroy(s.ctx, s.probes[2])) return r;
         s.probes[2] = lc_probe{0};
         const lc_result r = lc_cubemap_destroy(s.ctx, s.cubemaps[2]);
         s.cubemaps[2] = lc_cubemap{0};
         return r;
-         }},
-        };
+    };
+    const std::vector<std::pair<const char*, Step>> steps = {
+        {"lc_mesh_create", make_mesh},
+        {"lc_cubemap_create (filtered mips) + lc_probe_create", make_cubemap},
+        {"lc_texture_create", make_texture},
+        {"lc_light_create", make_light},
+        {"lc_cubemap_bake + lc_probe_create", bake},
+        {"lc_cubemap_load (a PNG cross in memory) + lc_probe_create", load_png},
+        {"lc_cubemap_save_ktx + lc_cubemap_load_ktx (a file) + lc_probe_create", save_and_load_ktx},
+        {"lc_probe_update + lc_light_update", update},
+        {"lc_probe_destroy + lc_cubemap_destroy", destroy},
+    };
 
     // The run with nothing refused: its allocation count and, after each step, the scene's image.
     CountingAllocator reference;

@@ -30,7 +30,12 @@ TEST(KtxFormat, HeaderNamesEachFormatAsGlDoes) {
         CubemapImage image;
         image.size = 4;
         image.format = format;
-        for (auto& face : image.faces) face = {std::vector<uint8_t>(level_bytes(*pixel_format(format), 4, 0))};
+        for (auto& face : image.faces) {
+            const std::vector<uint8_t> zeros(level_bytes(*pixel_format(format), 4, 0));
+            HostBuffer level0;
+            ASSERT_TRUE(level0.assign(default_host_allocator(), zeros.data(), zeros.size()));
+            face.push_back(std::move(level0));
+        }
         std::vector<uint8_t> file;
         ASSERT_TRUE(write_ktx(image, append, &file, nullptr, nullptr));
         const GlFormat& gl = gl_format(format);

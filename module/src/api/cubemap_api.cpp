@@ -113,6 +113,15 @@ lc_result upload_cubemap(lc_context* ctx, Cubemap* cubemap, const char* call) {
     return LC_OK;
 }
 
+// The saves work from the CPU copy: LC_ERROR_UNSUPPORTED, and one line, for
+// a cubemap without one.
+lc_result require_cpu_copy(const lc_context* ctx, const Cubemap& cubemap, const char* call) {
+    if (!cubemap.imported && cubemap.keeps_cpu_copy) return LC_OK;
+    ctx->log.error("%s(%s): %s; the module holds no copy to save", call, cubemap.label.c_str(),
+                   cubemap.imported ? "an imported cubemap is the host's texture" : "made with LC_CUBEMAP_NO_CPU_COPY");
+    return LC_ERROR_UNSUPPORTED;
+}
+
 // One bake item, as the bake will draw it: every field a bake uses, checked
 // as lc_draw would check it, so that no face fails halfway with a second line.
 lc_result validate_bake_item(const lc_context* ctx, const lc_bake_item& item, uint32_t index, const char* label) {
@@ -345,12 +354,7 @@ extern "C" LC_API lc_result lc_cubemap_save_ktx(lc_context* ctx, lc_cubemap cube
     const Cubemap* source = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
     if (!source) return LC_ERROR_INVALID_HANDLE;
     const char* label = source->label.c_str();
-    if (source->imported || !source->keeps_cpu_copy) {
-        ctx->log.error(
-            "%s(%s): %s; the module holds no copy to save", call, label,
-            source->imported ? "an imported cubemap is the host's texture" : "made with LC_CUBEMAP_NO_CPU_COPY");
-        return LC_ERROR_UNSUPPORTED;
-    }
+    if (lc_result r = require_cpu_copy(ctx, *source, call)) return r;
     return write_ktx_file(ctx->log, *source, label, *desc);
 }
 
@@ -363,12 +367,7 @@ extern "C" LC_API lc_result lc_cubemap_save_png_faces(lc_context* ctx, lc_cubema
     }
     const Cubemap* source = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
     if (!source) return LC_ERROR_INVALID_HANDLE;
-    if (source->imported || !source->keeps_cpu_copy) {
-        ctx->log.error(
-            "%s(%s): %s; the module holds no copy to save", call, source->label.c_str(),
-            source->imported ? "an imported cubemap is the host's texture" : "made with LC_CUBEMAP_NO_CPU_COPY");
-        return LC_ERROR_UNSUPPORTED;
-    }
+    if (lc_result r = require_cpu_copy(ctx, *source, call)) return r;
     return write_png_faces(ctx->log, *source, source->label.c_str(), path_prefix);
 }
 
