@@ -566,13 +566,13 @@ TEST_P(HostMemory, AllocatorNeedsBothCallbacksOrNeither) {
     desc.log_user = &log_;
     CountingAllocator allocator;
     desc.allocator = allocator.callbacks();
-    desc.allocator.free = nullptr;
+    desc.allocator.free_fn = nullptr;
     lc_context* ctx = nullptr;
-    expect_rejected(lc_context_create(&desc, &ctx), LC_ERROR_INVALID_ARGUMENT, {"allocator.alloc", "both"});
+    expect_rejected(lc_context_create(&desc, &ctx), LC_ERROR_INVALID_ARGUMENT, {"allocator.alloc_fn", "both"});
     EXPECT_EQ(ctx, nullptr);
     desc.allocator = allocator.callbacks();
-    desc.allocator.alloc = nullptr;
-    expect_rejected(lc_context_create(&desc, &ctx), LC_ERROR_INVALID_ARGUMENT, {"allocator.free", "both"});
+    desc.allocator.alloc_fn = nullptr;
+    expect_rejected(lc_context_create(&desc, &ctx), LC_ERROR_INVALID_ARGUMENT, {"allocator.free_fn", "both"});
     EXPECT_EQ(allocator.requests, 0u);
 }
 

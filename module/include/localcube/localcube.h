@@ -209,16 +209,16 @@ typedef enum lc_context_flags {
 } lc_context_flags;
 
 /* The host's allocator, in the pattern of Vulkan's VkAllocationCallbacks
- * (and VMA's) and sokol's sg_allocator. `alloc` returns a block of `size`
- * bytes (never 0) aligned to `alignment` (a power of two, at most
+ * (and VMA's) and sokol's sg_allocator. `alloc_fn` returns a block of
+ * `size` bytes (never 0) aligned to `alignment` (a power of two, at most
  * alignof(max_align_t)), or NULL when there is no memory: the call that
  * asked then fails with LC_ERROR_OUT_OF_MEMORY and one log line naming it
- * and the size, and every object made before stays as it was. `free` takes
- * a block `alloc` returned, never NULL. There is no realloc: where a
+ * and the size, and every object made before stays as it was. `free_fn`
+ * takes a block `alloc_fn` returned, never NULL. There is no realloc: where a
  * decoder grows a buffer (stb_image), the module allocates the new size,
  * copies and frees the old. Both are called on the context's thread, from
  * inside lc_* calls only; the module's blocks are all freed by
- * lc_context_destroy (by then alloc and free calls balance).
+ * lc_context_destroy (by then alloc_fn and free_fn calls balance).
  *
  * What goes through them: the context's own block and every bulk buffer:
  * the CPU copies of cubemaps (every face and mip level), textures and
@@ -235,10 +235,12 @@ typedef enum lc_context_flags {
 typedef void* (*lc_alloc_fn)(size_t size, size_t alignment, void* user_data);
 typedef void (*lc_free_fn)(void* pointer, void* user_data);
 
+/* (The members are not called alloc and free, which a host's debug
+ * allocator may #define.) */
 typedef struct lc_allocation_callbacks {
-    lc_alloc_fn alloc; /* 0 (with free 0) = malloc */
-    lc_free_fn free;   /* 0 (with alloc 0) = free; one without the other is an error */
-    void* user_data;   /* passed to both */
+    lc_alloc_fn alloc_fn; /* 0 (with free_fn 0) = malloc */
+    lc_free_fn free_fn;   /* 0 (with alloc_fn 0) = free; one without the other is an error */
+    void* user_data;      /* passed to both */
 } lc_allocation_callbacks;
 
 typedef struct lc_context_desc {
@@ -256,7 +258,7 @@ typedef struct lc_context lc_context;
  * entry points and checks the GL version. The context's own memory comes
  * from desc.allocator. On failure `*out` is NULL.
  * Errors: LC_ERROR_INVALID_ARGUMENT (desc or out NULL, no loader, one of
- * allocator.alloc and allocator.free without the other),
+ * allocator.alloc_fn and allocator.free_fn without the other),
  * LC_ERROR_UNSUPPORTED (GL too old or an entry point missing; logged by name),
  * LC_ERROR_OUT_OF_MEMORY. GL state touched: none. */
 LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out);

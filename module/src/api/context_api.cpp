@@ -77,9 +77,9 @@ LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out
         log.error("lc_context_create: desc.get_proc_address is NULL");
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    if (!desc->allocator.alloc != !desc->allocator.free) {
+    if (!desc->allocator.alloc_fn != !desc->allocator.free_fn) {
         log.error("lc_context_create: desc.allocator.%s is set but desc.allocator.%s is NULL; give both or neither",
-                  desc->allocator.alloc ? "alloc" : "free", desc->allocator.alloc ? "free" : "alloc");
+                  desc->allocator.alloc_fn ? "alloc_fn" : "free_fn", desc->allocator.alloc_fn ? "free_fn" : "alloc_fn");
         return LC_ERROR_INVALID_ARGUMENT;
     }
     HostAllocator allocator;

@@ -7,16 +7,16 @@ namespace lc::detail {
 void* HostAllocator::allocate(size_t bytes) const {
     // Every element type the module stores (floats, vec4s, texels) needs at
     // most the alignment malloc gives.
-    void* pointer =
-        callbacks.alloc ? callbacks.alloc(bytes, alignof(std::max_align_t), callbacks.user_data) : std::malloc(bytes);
+    void* pointer = callbacks.alloc_fn ? callbacks.alloc_fn(bytes, alignof(std::max_align_t), callbacks.user_data)
+                                       : std::malloc(bytes);
     if (!pointer) failed_bytes = bytes;
     return pointer;
 }
 
 void HostAllocator::release(void* pointer) const {
     if (!pointer) return;
-    if (callbacks.free)
-        callbacks.free(pointer, callbacks.user_data);
+    if (callbacks.free_fn)
+        callbacks.free_fn(pointer, callbacks.user_data);
     else
         std::free(pointer);
 }
