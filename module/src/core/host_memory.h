@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 #include <utility>
 
 #include "localcube/localcube.h"
@@ -35,6 +36,9 @@ const HostAllocator& default_host_allocator();
 // returns false); nothing else of it allocates.
 template <typename T>
 class HostArray {
+    static_assert(std::is_trivially_copyable_v<T>, "moved and copied as bytes, never constructed");
+    static_assert(alignof(T) <= alignof(std::max_align_t), "the host's alloc_fn aligns to max_align_t");
+
 public:
     HostArray() = default;
     HostArray(const HostArray&) = delete;
