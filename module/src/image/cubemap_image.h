@@ -23,8 +23,8 @@ struct CubemapImage {
     const HostAllocator* allocator = &default_host_allocator();
 
     // The bytes of every face and level.
-    size_t bytes() const {
-        size_t total = 0;
+    uint64_t bytes() const {
+        uint64_t total = 0;
         for (const auto& face : faces)
             for (const HostBuffer& level : face) total += level.size();
         return total;

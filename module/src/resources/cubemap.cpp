@@ -32,10 +32,11 @@ bool Cubemap::upload(const GlApi& gl) {
     return texture != 0;
 }
 
-size_t Cubemap::gpu_bytes() const {
+uint64_t Cubemap::gpu_bytes() const {
     if (!texture || imported) return 0;
-    size_t total = 0;
-    for (uint32_t level = 0; level < mip_levels; ++level) total += 6 * level_bytes(*pixel_format(format), size, level);
+    uint64_t total = 0;
+    for (uint32_t level = 0; level < mip_levels; ++level)
+        total += 6 * uint64_t(level_bytes(*pixel_format(format), size, level));
     return total;
 }
 

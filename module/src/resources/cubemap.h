@@ -23,8 +23,9 @@ struct Cubemap : CubemapImage {
     bool upload(const GlApi& gl);
     void destroy_gl(const GlApi& gl);
     void forget_gl() { texture = 0; }
-    // Estimated GPU bytes of the module's texture: every face and level.
-    size_t gpu_bytes() const;
+    // Estimated GPU bytes of the module's texture: every face and level
+    // (in 64 bits: six 16384^2 faces pass 4 GiB, a 32-bit size_t).
+    uint64_t gpu_bytes() const;
 };
 
 }  // namespace lc::detail

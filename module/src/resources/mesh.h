@@ -89,7 +89,9 @@ struct Mesh {
     // the repair's scratch.
     bool assign(const HostAllocator& allocator, const lc_mesh_desc& desc, NormalRepair* repaired);
     // The CPU arrays' bytes, which the GL buffers hold too.
-    size_t bytes() const { return positions.bytes() + normals.bytes() + texcoords.bytes() + indices.bytes(); }
+    uint64_t bytes() const {
+        return uint64_t(positions.bytes()) + normals.bytes() + texcoords.bytes() + indices.bytes();
+    }
     // The matrix from the stored (re-centred) positions to world: the host's
     // model matrix (all zero = identity) with the centre folded back in, in
     // double, so world-space offsets cancel before anything is rounded.

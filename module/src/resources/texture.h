@@ -22,7 +22,7 @@ struct Texture {
     void destroy_gl(const GlApi& gl);
     void forget_gl() { texture = 0; }
     // Estimated GPU bytes: level 0, and a third more for a mip chain.
-    size_t gpu_bytes() const { return texture ? (mipmapped ? pixels.size() / 3 * 4 : pixels.size()) : 0; }
+    uint64_t gpu_bytes() const { return texture ? (mipmapped ? uint64_t(pixels.size()) * 4 / 3 : pixels.size()) : 0; }
 };
 
 }  // namespace lc::detail
