@@ -195,11 +195,7 @@ int main(int argc, char** argv) {
          .parse = ex_parse_strings,
          .target = load,
          .values = 6},
-        {.name = "backend",
-         .value_name = "NAME",
-         .help = "auto, egl-surfaceless, egl-device or osmesa (default auto)",
-         .parse = ex_parse_backend,
-         .target = &platform_desc.backend},
+        EX_BACKEND_OPTION(&platform_desc.backend),
     };
     const int parsed = ex_parse_options(argc, argv,
                                         "Bakes a cubemap of a built-in room (or loads six faces) and writes it as\n"

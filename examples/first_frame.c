@@ -286,11 +286,7 @@ int main(int argc, char** argv) {
     const char* out_path = "out/first_frame.png";
     uint32_t size = 480;
     const ex_option options[] = {
-        {.name = "backend",
-         .value_name = "NAME",
-         .help = "auto, egl-surfaceless, egl-device or osmesa (default auto)",
-         .parse = ex_parse_backend,
-         .target = &platform_desc.backend},
+        EX_BACKEND_OPTION(&platform_desc.backend),
         {.name = "size",
          .value_name = "N",
          .help = "each half's size in pixels, 16..4096 (default 480)",

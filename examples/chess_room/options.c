@@ -149,13 +149,7 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
                                    .help = "where the PNG files go (default out/chess_room)",
                                    .parse = ex_parse_string,
                                    .target = &out->out_dir};
-        options[n++] = (ex_option){.name = "backend",
-                                   .value_name = "NAME",
-                                   .help =
-                                       "auto, egl-surfaceless, egl-device or osmesa (default auto:\n"
-                                       "LC_PLATFORM if set, else the first that starts)",
-                                   .parse = ex_parse_backend,
-                                   .target = &out->backend};
+        options[n++] = (ex_option)EX_BACKEND_OPTION(&out->backend);
     } else {
         options[n++] = (ex_option){.name = "frames",
                                    .value_name = "N",

@@ -37,6 +37,16 @@ typedef struct ex_option {
 
 #define EX_COUNT(array) ((int)(sizeof(array) / sizeof((array)[0])))
 
+/* The --backend option every example takes, writing an lc_platform_backend. */
+#define EX_BACKEND_OPTION(backend)                                         \
+    {                                                                      \
+        .name = "backend", .value_name = "NAME",                           \
+        .help =                                                            \
+            "auto, egl-surfaceless, egl-device or osmesa (default auto:\n" \
+            "LC_PLATFORM if set, else the first that starts)",             \
+        .parse = ex_parse_backend, .target = (backend)                     \
+    }
+
 /* Parses argv[1..] by `options`. Returns 0 to run; 1 after printing the
  * usage to stdout for --help (exit with 0); 2 after printing what was wrong
  * and the usage to stderr (exit with 2). `about` is the usage's paragraph
