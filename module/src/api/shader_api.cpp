@@ -35,7 +35,7 @@ extern "C" LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe
         ctx->log.error("%s: model or camera_position holds NaN or inf", call);
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    const glm::dmat4 object = model ? model_or_identity(model) : glm::dmat4(1.0);
+    const glm::dmat4 object = model_or_identity(model);
     const ProxyShape& shape = proxy_shape(p->proxy);
     const ProbeSpace space = shape.space(*p);
     const glm::mat4 model_to_probe(space.world_to_probe * object);
@@ -74,6 +74,6 @@ extern "C" LC_API lc_result lc_light_get_shader_params(lc_context* ctx, lc_light
     }
     const Cubemap* cubemap = lookup(ctx, ctx->cubemaps, probe->cubemap, call, "cubemap (the shadow probe's)");
     if (!cubemap) return LC_ERROR_INVALID_HANDLE;
-    *out = cubemap_shadow_params(*l, *probe, *cubemap, model ? model_or_identity(model) : glm::dmat4(1.0));
+    *out = cubemap_shadow_params(*l, *probe, *cubemap, model_or_identity(model));
     return LC_OK;
 }

@@ -22,9 +22,9 @@ inline bool all_zero(const float* v, size_t n) {
     return true;
 }
 
-// A column-major model matrix from the API, in double; all zero = identity.
+// A column-major model matrix from the API, in double; NULL or all zero = identity.
 inline glm::dmat4 model_or_identity(const float m[16]) {
-    return all_zero(m, 16) ? glm::dmat4(1.0) : glm::dmat4(glm::make_mat4(m));
+    return !m || all_zero(m, 16) ? glm::dmat4(1.0) : glm::dmat4(glm::make_mat4(m));
 }
 
 }  // namespace lc::detail
