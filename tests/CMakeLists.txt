@@ -36,7 +36,7 @@ endfunction()
 # (scripts/cross_check.sh) builds only these.
 lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_test.cpp unit/ktx_gl_names_test.cpp
                   unit/proxy_shapes_test.cpp unit/variant_key_test.cpp unit/probe_blending_test.cpp
-                  unit/glossy_lobe_test.cpp)
+                  unit/glossy_lobe_test.cpp unit/host_containers_test.cpp)
 lc_add_test_suite(filter_tests bake unit/cubemap_filter_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
 add_library(lc_stability STATIC stability/extreme_matrix.cpp)
@@ -91,6 +91,7 @@ add_test(NAME shared_library_links_no_gl_or_window_system
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:localcube> "-DBANNED=^lib(GL|GLX|EGL|GLES|OpenGL|OSMesa|X11|xcb)"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
 set_tests_properties(shared_library_links_no_gl_or_window_system PROPERTIES LABELS core)
+
 add_subdirectory(demo)
 
 # module/src keeps its layers' include rules (docs/architecture.md).

@@ -2,6 +2,7 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 
 namespace lc::detail {
 
@@ -27,5 +28,20 @@ LC_LOGGER_METHOD(error, LC_LOG_ERROR)
 LC_LOGGER_METHOD(warning, LC_LOG_WARNING)
 LC_LOGGER_METHOD(info, LC_LOG_INFO)
 #undef LC_LOGGER_METHOD
+
+void Reason::set(const char* format, ...) {
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(text_, sizeof text_, format, args);
+    va_end(args);
+}
+
+void Reason::append(const char* format, ...) {
+    const size_t used = std::strlen(text_);
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(text_ + used, sizeof text_ - used, format, args);
+    va_end(args);
+}
 
 }  // namespace lc::detail

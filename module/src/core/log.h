@@ -15,4 +15,19 @@ struct Logger {
     void info(const char* format, ...) const __attribute__((format(printf, 2, 3)));
 };
 
+// Why something failed, for a call's one log line: a fixed buffer, so that
+// saying why never allocates (and so never fails when memory is what ran
+// out). Long reasons are cut.
+class Reason {
+public:
+    void set(const char* format, ...) __attribute__((format(printf, 2, 3)));
+    void append(const char* format, ...) __attribute__((format(printf, 2, 3)));
+    void clear() { text_[0] = '\0'; }
+    const char* c_str() const { return text_; }
+    bool empty() const { return text_[0] == '\0'; }
+
+private:
+    char text_[256] = {};
+};
+
 }  // namespace lc::detail

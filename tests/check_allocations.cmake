@@ -1,0 +1,35 @@
+# Fails if an object of LIBRARY (the static module) calls an allocator other
+# than the host's: operator new or delete, or malloc and its family, outside
+# core/host_memory.cpp, the one place that calls malloc and free for a host
+# that gave no callbacks. A container that would allocate behind the host's
+# back shows here as an undefined _Znwm, whatever the test sequences cover.
+find_program(NM nm REQUIRED)
+execute_process(COMMAND ${NM} -A --undefined-only ${LIBRARY} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${LIBRARY}")
+endif()
+set(banned "^(_Znw|_Zna|_Zdl|_Zda|malloc$|calloc$|realloc$|reallocarray$|free$|strdup$|strndup$|aligned_alloc$|posix_memalign$|memalign$|valloc$)")
+string(REPLACE "\n" ";" lines "${symbols}")
+set(objects 0)
+foreach(line IN LISTS lines)
+  # "liblocalcube.a:draw.cpp.o:                 U _Znwm"
+  if(line MATCHES "^[^:]+:([^:]+):[ \t]+U ([^ \t]+)$")
+    set(object "${CMAKE_MATCH_1}")
+    set(name "${CMAKE_MATCH_2}")
+    list(APPEND seen ${object})
+    if(name MATCHES "${banned}" AND NOT (object STREQUAL "host_memory.cpp.o" AND name MATCHES "^(malloc|free)$"))
+      list(APPEND faults "${object}: ${name}")
+    endif()
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES seen)
+list(LENGTH seen objects)
+if(objects LESS 10)
+  message(FATAL_ERROR "${LIBRARY}: nm listed only ${objects} objects with undefined symbols")
+endif()
+if(faults)
+  list(REMOVE_DUPLICATES faults)
+  list(JOIN faults "\n  " text)
+  message(FATAL_ERROR "allocations that bypass the host's callbacks:\n  ${text}")
+endif()
+message(STATUS "${objects} objects allocate only through the host's callbacks")
