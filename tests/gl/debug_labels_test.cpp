@@ -71,12 +71,13 @@ protected:
 TEST_P(DebugLabels, TheModulesObjectsCarryTheirLabels) {
     uint32_t texture = 0;
     ASSERT_EQ(lc_cubemap_gl_texture(ctx_, scene_.cubemap, &texture), LC_OK);
-    const std::string cubemap_label = ctx_->cubemaps.get(scene_.cubemap.id)->label;
+    const std::string cubemap_label = ctx_->cubemaps.get(scene_.cubemap.id)->label.c_str();
     EXPECT_EQ(label_of(GL_TEXTURE, texture), "localcube cubemap '" + cubemap_label + "'");
     const lc::detail::Mesh& mesh = *ctx_->meshes.get(scene_.mesh.id);
-    EXPECT_EQ(label_of(lc::detail::kGlDebugLabelVertexArray, mesh.vertex_array), "localcube mesh '" + mesh.label + "'");
+    EXPECT_EQ(label_of(lc::detail::kGlDebugLabelVertexArray, mesh.vertex_array),
+              "localcube mesh '" + std::string(mesh.label.c_str()) + "'");
     EXPECT_EQ(label_of(lc::detail::kGlDebugLabelBuffer, mesh.vertex_buffer),
-              "localcube mesh vertices '" + mesh.label + "'");
+              "localcube mesh vertices '" + std::string(mesh.label.c_str()) + "'");
     // The program a draw links is named by its variant.
     ASSERT_EQ(lc_draw(ctx_, &scene_.draw), LC_OK) << log_.errors();
     const lc::detail::VariantKey key = lc::detail::variant_for(ctx_, scene_.draw);

@@ -14,35 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "support/counting_allocator.h"
 #include "support/gl_fixture.h"
 
 namespace lc_test {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Counts the module's allocations and frees, and refuses the `fail_at`-th
-// request (counting from 1; 0 = none).
-struct CountingAllocator {
-    uint64_t requests = 0, allocations = 0, frees = 0, fail_at = 0;
-    bool bad_alignment = false;
-
-    lc_allocation_callbacks callbacks() {
-        return lc_allocation_callbacks{&CountingAllocator::alloc, &CountingAllocator::release, this};
-    }
-    static void* alloc(size_t size, size_t alignment, void* user) {
-        auto* a = static_cast<CountingAllocator*>(user);
-        if (size == 0 || alignment == 0 || (alignment & (alignment - 1)) || alignment > alignof(std::max_align_t))
-            a->bad_alignment = true;
-        if (++a->requests == a->fail_at) return nullptr;
-        ++a->allocations;
-        return std::malloc(size);  // malloc's alignment is max_align_t's
-    }
-    static void release(void* pointer, void* user) {
-        ++static_cast<CountingAllocator*>(user)->frees;
-        std::free(pointer);
-    }
-};
 
 uint64_t fnv1a(const std::vector<uint8_t>& bytes) {
     uint64_t h = 1469598103934665603ull;
@@ -270,10 +248,13 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         const lc_result r = lc_cubemap_load_ktx(s.ctx, &d, &s.cubemaps[3]);
         return r ? r : with_probe(s, 3);
     };
-    const Step update = [&](Scene& s) {
+    // One update a step: an update copies its label, so either may fail.
+    const Step update_probe = [&](Scene& s) {
         lc_probe_desc p = box_probe(s.cubemaps[1]);
         p.position[1] = 1.0f;
-        if (lc_result r = lc_probe_update(s.ctx, s.probes[0], &p)) return r;
+        return lc_probe_update(s.ctx, s.probes[0], &p);
+    };
+    const Step update_light = [&](Scene& s) {
         lc_light_desc d{};
         d.position[1] = 6.0f;
         d.shadow_map_size = 32;
@@ -294,7 +275,8 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         {"lc_cubemap_bake + lc_probe_create", bake},
         {"lc_cubemap_load (a PNG cross in memory) + lc_probe_create", load_png},
         {"lc_cubemap_save_ktx + lc_cubemap_load_ktx (a file) + lc_probe_create", save_and_load_ktx},
-        {"lc_probe_update + lc_light_update", update},
+        {"lc_probe_update", update_probe},
+        {"lc_light_update", update_light},
         {"lc_probe_destroy + lc_cubemap_destroy", destroy},
     };
 

@@ -375,8 +375,8 @@ TEST_P(Ktx, AstcKeepsMeasuredQualityAtEveryMipLevel) {
         const lc::detail::Cubemap& original = cpu_copy(source);
         ASSERT_EQ(compressed.mip_levels, levels);
         AstcDecoder decoder(c.block);
-        auto decoded = std::make_unique<lc::detail::Cubemap>();
-        decoded->label = "decoded";
+        auto decoded = lc::detail::host_new<lc::detail::Cubemap>(lc::detail::default_host_allocator());
+        ASSERT_TRUE(decoded && decoded->label.assign("decoded"));
         decoded->size = kFace;
         decoded->mip_levels = levels;
         for (uint32_t level = 0; level < levels; ++level) {

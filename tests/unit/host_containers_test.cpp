@@ -7,31 +7,15 @@
 
 #include "core/host_memory.h"
 #include "core/log.h"
+#include "support/counting_allocator.h"
 
 namespace lc::detail {
 namespace {
 
-// Callbacks that count live blocks and refuse once `budget` allocations are spent.
-struct CountingHost {
-    int live = 0;
-    int allocations = 0;
-    int budget = 1 << 30;
+// The module's view of a test's counting callbacks.
+struct CountingHost : lc_test::CountingAllocator {
     HostAllocator allocator;
-
-    CountingHost() {
-        allocator.callbacks.user_data = this;
-        allocator.callbacks.alloc_fn = [](size_t bytes, size_t, void* user) -> void* {
-            auto* host = static_cast<CountingHost*>(user);
-            if (host->allocations >= host->budget) return nullptr;
-            ++host->allocations;
-            ++host->live;
-            return std::malloc(bytes);
-        };
-        allocator.callbacks.free_fn = [](void* pointer, void* user) {
-            --static_cast<CountingHost*>(user)->live;
-            std::free(pointer);
-        };
-    }
+    CountingHost() { allocator.callbacks = callbacks(); }
 };
 
 TEST(HostVector, GrowsThroughTheHostAndKeepsItsContentsWhenRefused) {
@@ -40,14 +24,14 @@ TEST(HostVector, GrowsThroughTheHostAndKeepsItsContentsWhenRefused) {
         HostVector<std::string> names(host.allocator);
         for (int i = 0; i < 4; ++i) ASSERT_TRUE(names.push_back("name " + std::to_string(i)));
         EXPECT_EQ(host.allocations, 1) << "room for four at the first push";
-        host.budget = host.allocations;
+        host.refusing = true;
         EXPECT_FALSE(names.push_back("one too many"));
         EXPECT_EQ(host.allocator.failed_bytes, 8 * sizeof(std::string)) << "the refused size, for the log line";
         EXPECT_FALSE(names.reserve(100));
         EXPECT_FALSE(names.resize(9));
         ASSERT_EQ(names.size(), 4u);
         EXPECT_EQ(names[3], "name 3") << "a refused growth moves nothing";
-        host.budget = 1 << 30;
+        host.refusing = false;
         ASSERT_TRUE(names.push_back("fifth"));
         EXPECT_EQ(names[0], "name 0");
         EXPECT_EQ(names.back(), "fifth");
@@ -58,7 +42,7 @@ TEST(HostVector, GrowsThroughTheHostAndKeepsItsContentsWhenRefused) {
         EXPECT_TRUE(names.empty());
         EXPECT_EQ(moved[1], "name 1");
     }
-    EXPECT_EQ(host.live, 0) << "every block freed";
+    EXPECT_EQ(host.live(), 0) << "every block freed";
 }
 
 TEST(HostVector, RefusesACountWhoseBytesOverflow) {
@@ -80,15 +64,15 @@ TEST(HostString, AppendsAndFormatsThroughTheHost) {
         EXPECT_STREQ(s.c_str(), "cubemap 3 of six");
         EXPECT_EQ(s.size(), 16u);
         EXPECT_TRUE(s == "cubemap 3 of six");
-        host.budget = host.allocations;
+        host.refusing = true;
         EXPECT_FALSE(s.append(std::string(1000, 'x').c_str()));
         EXPECT_FALSE(s.assign("a longer label that needs a block of its own"));
         EXPECT_STREQ(s.c_str(), "cubemap 3 of six") << "a refused append or assign keeps the text";
-        host.budget = 1 << 30;
+        host.refusing = false;
         ASSERT_TRUE(s.assign(nullptr));
         EXPECT_STREQ(s.c_str(), "");
     }
-    EXPECT_EQ(host.live, 0);
+    EXPECT_EQ(host.live(), 0);
 }
 
 TEST(HostPtr, ConstructsInHostMemoryAndDestroysOnReset) {
@@ -103,13 +87,13 @@ TEST(HostPtr, ConstructsInHostMemoryAndDestroysOnReset) {
     destroyed = 0;  // the temporary
     ASSERT_TRUE(p);
     EXPECT_EQ(p->value, 7);
-    EXPECT_EQ(host.live, 1);
+    EXPECT_EQ(host.live(), 1);
     HostPtr<Probe> q = std::move(p);
     EXPECT_FALSE(p);
     q.reset();
     EXPECT_EQ(destroyed, 1);
-    EXPECT_EQ(host.live, 0);
-    host.budget = host.allocations;
+    EXPECT_EQ(host.live(), 0);
+    host.refusing = true;
     EXPECT_FALSE(host_new<Probe>(host.allocator, Probe{&destroyed, 8})) << "empty when the host refuses";
 }
 

@@ -226,11 +226,15 @@ TEST(ProbeBlending, AHardEdgeIsFullUpToAndOnItsFaceAndSteep) {
 // back about the capture point, and its bounds tests are the same.
 TEST(ProbeBlending, AnOrientedInfluenceIsItsBoxTurnedAboutTheCapturePoint) {
     const glm::dvec3 lo{10, 0, -3}, hi{16, 3, 1}, capture{12, 1.5, -1};
-    Probe straight = box_probe(lo, hi, 0.0);
-    straight.position = capture;
     const double blend[6] = {0.5, 1.0, 0.0, 0.3, 0.8, 0.2};  // every face its own
-    std::copy_n(blend, 6, straight.influence.blend_distance);
-    Probe turned = straight;
+    auto unturned = [&] {
+        Probe p = box_probe(lo, hi, 0.0);
+        p.position = capture;
+        std::copy_n(blend, 6, p.influence.blend_distance);
+        return p;
+    };
+    const Probe straight = unturned();
+    Probe turned = unturned();
     turned.influence.shape = LC_INFLUENCE_OBB;
     turned.influence.orientation = glm::angleAxis(glm::radians(37.0), glm::normalize(glm::dvec3(0.2, 1.0, -0.1)));
     turned.influence.pivot = capture;

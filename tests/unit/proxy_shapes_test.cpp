@@ -79,16 +79,16 @@ TEST(ProxyShapes, TheBoxRowValidatesItsFields) {
         d.box_max[i] = 1.0f;
     }
     const ProxyShape& box = proxy_shape(LC_PROXY_BOX);
-    EXPECT_EQ(box.validate(d), "");
+    EXPECT_EQ(std::string(box.validate(d).c_str()), "");
     lc_probe_desc inverted = d;
     inverted.box_min[1] = 2.0f;
-    EXPECT_NE(box.validate(inverted).find("box_min.y"), std::string::npos);
+    EXPECT_NE(std::string(box.validate(inverted).c_str()).find("box_min.y"), std::string::npos);
     lc_probe_desc nan = d;
     nan.box_max[2] = NAN;
-    EXPECT_NE(box.validate(nan).find("NaN"), std::string::npos);
+    EXPECT_NE(std::string(box.validate(nan).c_str()).find("NaN"), std::string::npos);
     lc_probe_desc outside = d;
     outside.position[0] = 3.0f;
-    EXPECT_NE(box.validate(outside).find("outside the box"), std::string::npos);
+    EXPECT_NE(std::string(box.validate(outside).c_str()).find("outside the box"), std::string::npos);
 }
 
 // A probe of the box [-1, 3] x [-2, 2] x [-4, 4] captured at (1, 0, 0).
@@ -147,17 +147,18 @@ TEST(ProxyShapes, TheSphereRowValidatesItsFields) {
     d.sphere_center[1] = 2.0f;
     d.sphere_radius = 3.0f;
     const ProxyShape& sphere = proxy_shape(LC_PROXY_SPHERE);
-    EXPECT_EQ(sphere.validate(d), "") << "the capture point at the origin, 2 from the centre";
+    EXPECT_EQ(std::string(sphere.validate(d).c_str()), "") << "the capture point at the origin, 2 from the centre";
     lc_probe_desc on = d;
     on.position[1] = 5.0f;  // on the sphere's top
-    EXPECT_EQ(sphere.validate(on), "");
+    EXPECT_EQ(std::string(sphere.validate(on).c_str()), "");
     lc_probe_desc outside = d;
     outside.position[1] = -1.5f;
-    EXPECT_NE(sphere.validate(outside).find("outside the sphere (3.5 from its centre, radius 3)"), std::string::npos);
+    EXPECT_NE(std::string(sphere.validate(outside).c_str()).find("outside the sphere (3.5 from its centre, radius 3)"),
+              std::string::npos);
     for (float radius : {0.0f, -1.0f}) {
         lc_probe_desc flat = d;
         flat.sphere_radius = radius;
-        EXPECT_NE(sphere.validate(flat).find("is not above zero"), std::string::npos) << radius;
+        EXPECT_NE(std::string(sphere.validate(flat).c_str()).find("is not above zero"), std::string::npos) << radius;
     }
 }
 

@@ -90,10 +90,9 @@ LC_API lc_result lc_context_create(const lc_context_desc* desc, lc_context** out
         log.error("lc_context_create: out of memory: the context (%zu bytes)", sizeof(lc_context));
         return LC_ERROR_OUT_OF_MEMORY;
     }
-    lc_context* ctx = new (memory) lc_context(generation_seed);
+    lc_context* ctx = new (memory) lc_context(allocator, generation_seed);
     ctx->desc = *desc;
     ctx->log = log;
-    ctx->allocator = allocator;
     if (lc_result r = load_gl(ctx, "lc_context_create")) {
         free_context(ctx);
         return r;

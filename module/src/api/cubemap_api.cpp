@@ -18,6 +18,14 @@
 namespace lc::detail {
 namespace {
 
+// A new cubemap of a create, load, import or bake call: its label and its
+// pixels' allocator the host's.
+lc_result new_cubemap(lc_context* ctx, const char* call, const char* label, HostPtr<Cubemap>* out) {
+    if (lc_result r = new_object(ctx, call, label, out)) return r;
+    (*out)->allocator = &ctx->allocator;
+    return copy_label(ctx, call, label, &(*out)->label);
+}
+
 // `call` names the entry point in the log line (create, or resupply).
 lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const char* label, const char* call) {
     if (unsigned(d.format) >= LC_FORMAT_COUNT) {
@@ -86,7 +94,7 @@ lc_result fill_cubemap_image(lc_context* ctx, const lc_cubemap_desc& desc, const
     for (int f = 0; f < 6; ++f) {
         HostBuffer level0;
         if (!level0.assign(ctx->allocator, static_cast<const uint8_t*>(desc.faces[f].pixels), face_bytes))
-            return out_of_memory(ctx, call, label, (std::string("the copy of face ") + kCubeFaces[f].name).c_str());
+            return out_of_memory(ctx, call, label, Reason::format("the copy of face %s", kCubeFaces[f].name).c_str());
         cubemap->faces[f].clear();
         cubemap->faces[f].push_back(std::move(level0));
     }
@@ -125,19 +133,20 @@ lc_result require_cpu_copy(const lc_context* ctx, const Cubemap& cubemap, const 
 // One bake item, as the bake will draw it: every field a bake uses, checked
 // as lc_draw would check it, so that no face fails halfway with a second line.
 lc_result validate_bake_item(const lc_context* ctx, const lc_bake_item& item, uint32_t index, const char* label) {
-    const std::string what = "lc_cubemap_bake(" + std::string(label) + "): item " + std::to_string(index);
+    const Reason what = Reason::format("lc_cubemap_bake(%s): item %u", label, index);
     auto fail = [&](const char* why) {
         ctx->log.error("%s: %s", what.c_str(), why);
         return LC_ERROR_INVALID_ARGUMENT;
     };
-    if (!lookup(ctx, ctx->meshes, item.mesh.id, (what + "'s mesh").c_str(), "mesh")) return LC_ERROR_INVALID_HANDLE;
+    if (!lookup(ctx, ctx->meshes, item.mesh.id, Reason::format("%s's mesh", what.c_str()).c_str(), "mesh"))
+        return LC_ERROR_INVALID_HANDLE;
     if (!finite(item.model, 16)) return fail("model matrix holds NaN or inf");
     const lc_material& m = item.material;
     for (float c : m.base_color)
         if (!(c >= 0.0f && c <= 1.0f)) return fail("material.base_color is outside [0, 1] (or NaN)");
     if (!(m.transparency >= 0.0f && m.transparency <= 1.0f)) return fail("material.transparency is outside [0, 1]");
-    if (m.base_texture.id &&
-        !lookup(ctx, ctx->textures, m.base_texture.id, (what + "'s material.base_texture").c_str(), "texture"))
+    if (m.base_texture.id && !lookup(ctx, ctx->textures, m.base_texture.id,
+                                     Reason::format("%s's material.base_texture", what.c_str()).c_str(), "texture"))
         return LC_ERROR_INVALID_HANDLE;
     return LC_OK;
 }
@@ -166,9 +175,9 @@ lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d) {
 
 }  // namespace
 
-lc_result register_cubemap(lc_context* ctx, std::unique_ptr<Cubemap> cubemap, const char* call, lc_cubemap* out) {
+lc_result register_cubemap(lc_context* ctx, HostPtr<Cubemap> cubemap, const char* call, lc_cubemap* out) {
     const char* label = cubemap->label.c_str();
-    if (!pool_has_room(ctx, ctx->cubemaps, call, label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
+    if (lc_result r = make_room(ctx, ctx->cubemaps, call, label, "cubemaps")) return r;
     const PixelFormat& format = *pixel_format(cubemap->format);
     if (format.block && !has_gl_extension(ctx->gl, "GL_KHR_texture_compression_astc_ldr")) {
         ctx->log.error("%s(%s): this GL context cannot sample %s (GL_KHR_texture_compression_astc_ldr missing)", call,
@@ -193,8 +202,8 @@ extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_
         return LC_ERROR_INVALID_ARGUMENT;
     }
 
-    auto cubemap = std::make_unique<Cubemap>();
-    cubemap->label = label;
+    HostPtr<Cubemap> cubemap;
+    if (lc_result r = new_cubemap(ctx, "lc_cubemap_create", label, &cubemap)) return r;
     cubemap->keeps_cpu_copy = !(desc->flags & LC_CUBEMAP_NO_CPU_COPY);
     if (lc_result r = fill_cubemap_image(ctx, *desc, "lc_cubemap_create", label, cubemap.get())) return r;
     return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_create", out);
@@ -226,7 +235,7 @@ extern "C" LC_API lc_result lc_cubemap_resupply(lc_context* ctx, lc_cubemap cube
     }
     // A new texture first; the old one (if any) goes only once it is made.
     Cubemap next;
-    next.label = c->label;
+    if (lc_result r = copy_label(ctx, call, label, &next.label)) return r;
     next.keeps_cpu_copy = false;
     if (lc_result r = fill_cubemap_image(ctx, *desc, call, label, &next)) return r;
     if (lc_result r = upload_cubemap(ctx, &next, call)) return r;
@@ -262,9 +271,9 @@ extern "C" LC_API lc_result lc_cubemap_import(lc_context* ctx, const lc_cubemap_
                        desc->gl_texture, desc->size, levels);
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    if (!pool_has_room(ctx, ctx->cubemaps, "lc_cubemap_import", label, "cubemaps")) return LC_ERROR_LIMIT_REACHED;
-    auto cubemap = std::make_unique<Cubemap>();
-    cubemap->label = label;
+    if (lc_result r = make_room(ctx, ctx->cubemaps, "lc_cubemap_import", label, "cubemaps")) return r;
+    HostPtr<Cubemap> cubemap;
+    if (lc_result r = new_cubemap(ctx, "lc_cubemap_import", label, &cubemap)) return r;
     cubemap->size = desc->size;
     cubemap->mip_levels = levels;
     cubemap->imported = true;
@@ -323,9 +332,13 @@ extern "C" LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_lo
         ctx->log.error("%s: desc->size is %zu but desc->data is NULL", call, desc->size);
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    auto cubemap = std::make_unique<Cubemap>();
-    cubemap->label = desc->label ? desc->label : desc->path ? desc->path : "KTX data";
-    cubemap->allocator = &ctx->allocator;
+    HostPtr<Cubemap> cubemap;
+    if (lc_result r = new_cubemap(ctx, call,
+                                  desc->label  ? desc->label
+                                  : desc->path ? desc->path
+                                               : "KTX data",
+                                  &cubemap))
+        return r;
     const char* label = cubemap->label.c_str();
     bool generate_mips = false;
     if (lc_result r = desc->path ? read_ktx_file(ctx->log, desc->path, label, cubemap.get(), &generate_mips)
@@ -375,9 +388,8 @@ extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc*
     if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_bake", true)) return r;
     const lc_bake_desc d = bake_desc_defaults(*desc);
     if (lc_result r = validate_bake(ctx, d)) return r;
-    auto cubemap = std::make_unique<Cubemap>();
-    cubemap->label = d.label;
-    cubemap->allocator = &ctx->allocator;
+    HostPtr<Cubemap> cubemap;
+    if (lc_result r = new_cubemap(ctx, "lc_cubemap_bake", d.label, &cubemap)) return r;
     cubemap->mips = d.mips;
     if (lc_result r = bake_cubemap(ctx, d, d.label, cubemap.get())) return r;
     return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);

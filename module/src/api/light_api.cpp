@@ -45,7 +45,7 @@ lc_result validate(const lc_context* ctx, const lc_light_desc& desc, const char*
         if (!proxy_shape(probe->proxy).casts_cubemap_shadows)
             return fail("shadow_probe is not an LC_PROXY_BOX probe");  // the only shape that casts them
     }
-    light->label = label;
+    if (lc_result r = copy_label(ctx, call, label, &light->label)) return r;
     light->position = glm::dvec3(d.position[0], d.position[1], d.position[2]);
     light->radiance = glm::make_vec3(d.color) * d.intensity;
     light->shadow_probe = d.shadow_probe.id;
@@ -76,10 +76,10 @@ using namespace lc::detail;
 
 extern "C" LC_API lc_result lc_light_create(lc_context* ctx, const lc_light_desc* desc, lc_light* out) {
     if (lc_result r = begin_create(ctx, desc, out, "lc_light_create", desc && desc->shadow_map_size)) return r;
-    auto light = std::make_unique<Light>();
+    HostPtr<Light> light;
+    if (lc_result r = new_object(ctx, "lc_light_create", desc->label ? desc->label : "light", &light)) return r;
     if (lc_result r = validate(ctx, *desc, "lc_light_create", light.get())) return r;
-    if (!pool_has_room(ctx, ctx->lights, "lc_light_create", light->label.c_str(), "lights"))
-        return LC_ERROR_LIMIT_REACHED;
+    if (lc_result r = make_room(ctx, ctx->lights, "lc_light_create", light->label.c_str(), "lights")) return r;
     if (light->shadow_map_size)
         if (lc_result r = make_shadow_map(ctx, light.get(), "lc_light_create")) return r;
     ctx->check_gl_errors("lc_light_create");

@@ -92,10 +92,11 @@ extern "C" LC_API lc_result lc_mesh_create(lc_context* ctx, const lc_mesh_desc* 
     if (lc_result r = begin_create(ctx, desc, out, "lc_mesh_create", true)) return r;
     const char* label = desc->label ? desc->label : "mesh";
     if (lc_result r = validate(ctx->log, *desc, label)) return r;
-    if (!pool_has_room(ctx, ctx->meshes, "lc_mesh_create", label, "meshes")) return LC_ERROR_LIMIT_REACHED;
+    if (lc_result r = make_room(ctx, ctx->meshes, "lc_mesh_create", label, "meshes")) return r;
 
-    auto mesh = std::make_unique<Mesh>();
-    mesh->label = label;
+    HostPtr<Mesh> mesh;
+    if (lc_result r = new_object(ctx, "lc_mesh_create", label, &mesh)) return r;
+    if (lc_result r = copy_label(ctx, "lc_mesh_create", label, &mesh->label)) return r;
     Mesh::NormalRepair repaired;
     if (!mesh->assign(ctx->allocator, *desc, &repaired))
         return out_of_memory(ctx, "lc_mesh_create", label, "the vertex and index arrays");

@@ -12,6 +12,6 @@ namespace lc::detail {
 // faces of the right byte sizes): checks that the GL context can sample the
 // format, uploads it and hands out a handle. `call` names the public entry
 // point for log lines.
-lc_result register_cubemap(lc_context* ctx, std::unique_ptr<Cubemap> cubemap, const char* call, lc_cubemap* out);
+lc_result register_cubemap(lc_context* ctx, HostPtr<Cubemap> cubemap, const char* call, lc_cubemap* out);
 
 }  // namespace lc::detail

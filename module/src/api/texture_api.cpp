@@ -17,9 +17,10 @@ extern "C" LC_API lc_result lc_texture_create(lc_context* ctx, const lc_texture_
         ctx->log.error("lc_texture_create(%s): unknown mip mode %d", label, int(desc->mips));
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    if (!pool_has_room(ctx, ctx->textures, "lc_texture_create", label, "textures")) return LC_ERROR_LIMIT_REACHED;
-    auto texture = std::make_unique<Texture>();
-    texture->label = label;
+    if (lc_result r = make_room(ctx, ctx->textures, "lc_texture_create", label, "textures")) return r;
+    HostPtr<Texture> texture;
+    if (lc_result r = new_object(ctx, "lc_texture_create", label, &texture)) return r;
+    if (lc_result r = copy_label(ctx, "lc_texture_create", label, &texture->label)) return r;
     texture->width = image.width;
     texture->height = image.height;
     texture->mipmapped = desc->mips == LC_MIPS_GENERATE;

@@ -3,9 +3,6 @@
 // opens with.
 #include "core/context.h"
 
-#include <cstdio>
-#include <string>
-
 using namespace lc::detail;
 
 bool lc_context::checks_gl_errors() const {
@@ -24,13 +21,10 @@ GlStateGuard lc_context::guard(const char* call, uint32_t groups, int texture_un
 
 void lc_context::take_host_errors(const char* call, const char* when, bool always) const {
     if (!always && !checks_gl_errors()) return;  // nobody reads them: they stay the host's to read
-    std::string errors;
+    lc::detail::Reason errors;
     int count = 0;
-    for (GLenum error; (error = gl.GetError()) != GL_NO_ERROR && count < 8; ++count) {
-        char hex[16];
-        std::snprintf(hex, sizeof hex, "%s0x%04x", count ? ", " : "", unsigned(error));
-        errors += hex;
-    }
+    for (GLenum error; (error = gl.GetError()) != GL_NO_ERROR && count < 8; ++count)
+        errors.append("%s0x%04x", count ? ", " : "", unsigned(error));
     if (count)
         log.warning("%s: GL error%s %s %s left pending by the host %s; not localcube's", call, count > 1 ? "s" : "",
                     errors.c_str(), count > 1 ? "were" : "was", when);
@@ -85,6 +79,13 @@ void forget_pass_on_loss(lc_context* ctx) {
 lc_result out_of_memory(const lc_context* ctx, const char* call, const char* label, const char* what) {
     ctx->log.error("%s(%s): out of memory: %s (%zu bytes)", call, label, what, ctx->allocator.failed_bytes);
     return LC_ERROR_OUT_OF_MEMORY;
+}
+
+lc_result copy_label(const lc_context* ctx, const char* call, const char* label, HostString* out) {
+    HostString copy(ctx->allocator);
+    if (!copy.assign(label)) return out_of_memory(ctx, call, label, "its label");
+    *out = std::move(copy);
+    return LC_OK;
 }
 
 lc_result require_context(const lc_context* ctx, const char* call) {

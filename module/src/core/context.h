@@ -2,7 +2,6 @@
 // resource pools and the program cache. Private to the module.
 #pragma once
 
-#include <memory>
 #include <optional>
 
 #include "core/handle_pool.h"
@@ -35,10 +34,11 @@ struct lc_context {
     // A blending draw that had to leave probes out warns once per context.
     mutable bool warned_dropped_blend_probes = false;
 
-    // Each pool's generations start at their own seed (see handle_pool.h).
-    explicit lc_context(uint16_t (*seed)(const void* context, uint32_t type_tag))
-        : meshes(seed(this, 1)), cubemaps(seed(this, 2)), textures(seed(this, 3)), probes(seed(this, 4)),
-          lights(seed(this, 5)) {}
+    // The pools live in the host's memory; each pool's generations start
+    // at their own seed (see handle_pool.h).
+    lc_context(const lc::detail::HostAllocator& host, uint16_t (*seed)(const void* context, uint32_t type_tag))
+        : allocator(host), meshes(allocator, seed(this, 1)), cubemaps(allocator, seed(this, 2)),
+          textures(allocator, seed(this, 3)), probes(allocator, seed(this, 4)), lights(allocator, seed(this, 5)) {}
 
     // Between lc_begin and lc_end: `pass` holds the host's state saved by
     // lc_begin (empty once forgotten on a context loss, or with
@@ -118,13 +118,28 @@ lc_result begin_create(const lc_context* ctx, const Desc* desc, Handle* out, con
     return LC_OK;
 }
 
-// False, after logging "<call>(<label>): too many <kinds>", when `pool` is full.
+// A create call's new object, in the host's memory; or the out-of-memory line.
 template <typename T>
-bool pool_has_room(const lc_context* ctx, const HandlePool<T>& pool, const char* call, const char* label,
-                   const char* kinds) {
-    if (!pool.full()) return true;
+lc_result new_object(const lc_context* ctx, const char* call, const char* label, HostPtr<T>* out) {
+    *out = host_new<T>(ctx->allocator);
+    return *out ? LC_OK : out_of_memory(ctx, call, label, "the object");
+}
+
+// A create or update call's label, copied into the host's memory; or the
+// out-of-memory line.
+lc_result copy_label(const lc_context* ctx, const char* call, const char* label, HostString* out);
+
+// Room in `pool` for the object a create call is about to make, so that
+// registering it cannot fail once its GL objects exist. Else one line:
+// "<call>(<label>): too many <kinds>" (LC_ERROR_LIMIT_REACHED) or the
+// out-of-memory line (LC_ERROR_OUT_OF_MEMORY).
+template <typename T>
+lc_result make_room(const lc_context* ctx, HandlePool<T>& pool, const char* call, const char* label,
+                    const char* kinds) {
+    if (pool.reserve()) return LC_OK;
+    if (!pool.full()) return out_of_memory(ctx, call, label, "the handle table");
     ctx->log.error("%s(%s): too many %s (limit %u)", call, label, kinds, HandlePool<T>::kMaxSlots);
-    return false;
+    return LC_ERROR_LIMIT_REACHED;
 }
 
 // The live object behind a handle, or nullptr after logging

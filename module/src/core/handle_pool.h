@@ -6,12 +6,15 @@
 // and object type, which makes handles from another context or pool fail the
 // check too (unless the 16-bit generations collide). Generation 0 is skipped,
 // so id 0 is never valid.
+//
+// Slots and the free list live in the host's memory. reserve() makes the
+// room first, so that inserting the object a call has made (with its GL
+// objects) cannot fail after the fact, and erase() never allocates.
 #pragma once
 
 #include <cstdint>
-#include <memory>
-#include <new>
-#include <vector>
+
+#include "core/host_memory.h"
 
 namespace lc::detail {
 
@@ -20,21 +23,34 @@ class HandlePool {
 public:
     static constexpr uint32_t kMaxSlots = 0xFFFF;
 
-    explicit HandlePool(uint16_t generation_seed = 1) : seed_(generation_seed ? generation_seed : 1) {}
+    explicit HandlePool(const HostAllocator& allocator, uint16_t generation_seed = 1)
+        : slots_(allocator), free_(allocator), seed_(generation_seed ? generation_seed : 1) {}
 
     bool full() const { return free_.empty() && slots_.size() >= kMaxSlots; }
 
-    // Takes ownership of `object`; returns its handle id, or 0 when the pool
-    // is full (check full() first to keep the object).
-    uint32_t insert(std::unique_ptr<T> object) {
+    // Room for one more object: after it returns true the next insert()
+    // cannot fail. False when the pool is full or the host's allocator
+    // refuses (full() tells which).
+    bool reserve() {
+        if (!free_.empty() || slots_.size() < slots_.capacity()) return true;
+        if (slots_.size() >= kMaxSlots) return false;
+        size_t capacity = slots_.size() + slots_.size() / 2 + 4;
+        if (capacity > kMaxSlots) capacity = kMaxSlots;
+        // free_ first and never smaller than slots_, so erase() has room.
+        return free_.reserve(capacity) && slots_.reserve(capacity);
+    }
+
+    // Takes ownership of `object`; returns its handle id, or 0 (and destroys
+    // the object) without a successful reserve() first.
+    uint32_t insert(HostPtr<T> object) {
+        if (!reserve()) return 0;
         uint32_t index;
         if (!free_.empty()) {
             index = free_.back();
             free_.pop_back();
         } else {
-            if (slots_.size() >= kMaxSlots) return 0;
             index = uint32_t(slots_.size());
-            slots_.push_back(Slot{nullptr, seed_});
+            slots_.push_back(Slot{HostPtr<T>(), seed_});
         }
         slots_[index].object = std::move(object);
         return (uint32_t(slots_[index].generation) << 16) | index;
@@ -56,7 +72,7 @@ public:
         slot.object.reset();
         slot.generation = uint16_t(slot.generation + 1);
         if (slot.generation == 0) slot.generation = 1;
-        free_.push_back(id & 0xFFFF);
+        free_.push_back(id & 0xFFFF);  // within the capacity reserve() gave it
         return true;
     }
 
@@ -77,11 +93,11 @@ public:
 
 private:
     struct Slot {
-        std::unique_ptr<T> object;
+        HostPtr<T> object;
         uint16_t generation;
     };
-    std::vector<Slot> slots_;
-    std::vector<uint32_t> free_;
+    HostVector<Slot> slots_;
+    HostVector<uint32_t> free_;  // capacity >= slots_'s, so erase() cannot fail
     uint16_t seed_;
 };
 

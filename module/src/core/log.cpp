@@ -29,6 +29,15 @@ LC_LOGGER_METHOD(warning, LC_LOG_WARNING)
 LC_LOGGER_METHOD(info, LC_LOG_INFO)
 #undef LC_LOGGER_METHOD
 
+Reason Reason::format(const char* format, ...) {
+    Reason reason;
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(reason.text_, sizeof reason.text_, format, args);
+    va_end(args);
+    return reason;
+}
+
 void Reason::set(const char* format, ...) {
     va_list args;
     va_start(args, format);

@@ -20,6 +20,7 @@ struct Logger {
 // out). Long reasons are cut.
 class Reason {
 public:
+    static Reason format(const char* format, ...) __attribute__((format(printf, 1, 2)));
     void set(const char* format, ...) __attribute__((format(printf, 2, 3)));
     void append(const char* format, ...) __attribute__((format(printf, 2, 3)));
     void clear() { text_[0] = '\0'; }

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <string>
 
 namespace lc::detail {
 
@@ -23,7 +22,11 @@ void load_debug_functions(lc_get_proc_address_fn loader, void* user, GlApi* api)
     const bool core = api->is_gles ? version >= 32 : version >= 43;
     if (!core && !has_gl_extension(*api, "GL_KHR_debug")) return;
     const char* suffix = core || !api->is_gles ? "" : "KHR";
-    auto get = [&](const char* name) { return loader(user, (std::string(name) + suffix).c_str()); };
+    auto get = [&](const char* name) {
+        char suffixed[64];
+        std::snprintf(suffixed, sizeof suffixed, "%s%s", name, suffix);
+        return loader(user, suffixed);
+    };
     api->ObjectLabel = reinterpret_cast<GlApi::ObjectLabelFn>(get("glObjectLabel"));
     api->PushDebugGroup = reinterpret_cast<GlApi::PushDebugGroupFn>(get("glPushDebugGroup"));
     api->PopDebugGroup = reinterpret_cast<GlApi::PopDebugGroupFn>(get("glPopDebugGroup"));
@@ -75,8 +78,11 @@ bool has_gl_extension(const GlApi& gl, const char* name) {
 
 void label_gl_object(const GlApi& gl, GLenum identifier, GLuint name, const char* what, const char* label) {
     if (!gl.ObjectLabel || !name) return;
-    const std::string text = std::string("localcube ") + what + (label ? std::string(" '") + label + "'" : "");
-    gl.ObjectLabel(identifier, name, GLsizei(text.size()), text.c_str());
+    // GL_MAX_LABEL_LENGTH is at least 256: longer labels are cut, never allocated.
+    char text[256];
+    const int length = label ? std::snprintf(text, sizeof text, "localcube %s '%s'", what, label)
+                             : std::snprintf(text, sizeof text, "localcube %s", what);
+    if (length > 0) gl.ObjectLabel(identifier, name, -1, text);
 }
 
 bool has_program_binaries(const GlApi& gl) {

@@ -290,10 +290,10 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
     finish_blend_selection(bounds, r.mesh ? corners : nullptr, &selection);
     if (selection.dropped && !quiet && !ctx->warned_dropped_blend_probes) {
         ctx->warned_dropped_blend_probes = true;
-        std::string names;  // once per context: the only allocation on this path
+        Reason names;  // a fixed buffer: a long list is cut
         for_each_candidate([&](const Probe* p) {
             if (reaches_draw(*p, bounds) && !selection.holds(p))
-                names += (names.empty() ? "'" : ", '") + p->label + "'";
+                names.append(names.empty() ? "'%s'" : ", '%s'", p->label.c_str());
         });
         ctx->log.warning(
             "lc_draw: more than %d probes reach the draw; left out (lowest priority): %s "

@@ -1,37 +1,32 @@
 #include "render/proxy_shapes.h"
 
-#include <cstdio>
-
 #include "math/finite.h"
 
 namespace lc::detail {
 namespace {
 
 // LC_PROXY_INFINITE: the cubemap as if infinitely far; no fields, no correction.
-std::string validate_infinite(const lc_probe_desc&) { return {}; }
+Reason validate_infinite(const lc_probe_desc&) { return {}; }
 ProbeSpace infinite_space(const Probe&) { return ProbeSpace{}; }
 void set_infinite_block(const ProbeSpace&, ProxyStd140* block) { *block = ProxyStd140{}; }
 
 // LC_PROXY_BOX: an axis-aligned box around the capture point.
-std::string validate_box(const lc_probe_desc& d) {
-    if (!finite(d.box_min, 3) || !finite(d.box_max, 3)) return "box holds NaN or inf";
+Reason validate_box(const lc_probe_desc& d) {
+    if (!finite(d.box_min, 3) || !finite(d.box_max, 3)) return Reason::format("box holds NaN or inf");
     const glm::dvec3 box_min(d.box_min[0], d.box_min[1], d.box_min[2]);
     const glm::dvec3 box_max(d.box_max[0], d.box_max[1], d.box_max[2]);
     const glm::dvec3 extent = box_max - box_min;
     for (int axis = 0; axis < 3; ++axis) {
-        if (!(extent[axis] > 0.0)) {
-            char why[96];
-            std::snprintf(why, sizeof why, "box_min.%c %g is not below box_max.%c %g", "xyz"[axis], box_min[axis],
-                          "xyz"[axis], box_max[axis]);
-            return why;
-        }
+        if (!(extent[axis] > 0.0))
+            return Reason::format("box_min.%c %g is not below box_max.%c %g", "xyz"[axis], box_min[axis], "xyz"[axis],
+                                  box_max[axis]);
     }
     const double largest = glm::max(extent.x, glm::max(extent.y, extent.z));
     if (glm::min(extent.x, glm::min(extent.y, extent.z)) < 1e-6 * largest)
-        return "box is over 1e6 times longer than it is thin";
+        return Reason::format("box is over 1e6 times longer than it is thin");
     const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
     if (glm::any(glm::lessThan(position, box_min)) || glm::any(glm::greaterThan(position, box_max)))
-        return "position (the capture point) is outside the box";
+        return Reason::format("position (the capture point) is outside the box");
     return {};
 }
 ProbeSpace box_space(const Probe& probe) { return box_probe_space(probe.position, probe.box_min, probe.box_max); }
@@ -69,22 +64,14 @@ ProbeSpace obb_space(const Probe& probe) {
 
 // LC_PROXY_SPHERE: a sphere holding the capture point. The one log line
 // gives the distance and radius, since "outside" alone says not by how much.
-std::string validate_sphere(const lc_probe_desc& d) {
-    if (!(d.sphere_radius > 0.0f)) {
-        char why[96];
-        std::snprintf(why, sizeof why, "sphere_radius %g is not above zero", double(d.sphere_radius));
-        return why;
-    }
+Reason validate_sphere(const lc_probe_desc& d) {
+    if (!(d.sphere_radius > 0.0f)) return Reason::format("sphere_radius %g is not above zero", double(d.sphere_radius));
     const glm::dvec3 center(d.sphere_center[0], d.sphere_center[1], d.sphere_center[2]);
     const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
     const double distance = glm::length(position - center);
-    if (distance > double(d.sphere_radius)) {
-        char why[128];
-        std::snprintf(why, sizeof why,
-                      "position (the capture point) is outside the sphere (%g from its centre, radius %g)", distance,
-                      double(d.sphere_radius));
-        return why;
-    }
+    if (distance > double(d.sphere_radius))
+        return Reason::format("position (the capture point) is outside the sphere (%g from its centre, radius %g)",
+                              distance, double(d.sphere_radius));
     return {};
 }
 ProbeSpace sphere_space(const Probe& probe) {

@@ -5,7 +5,7 @@
 // shaders_gles/lc_proxy.glsl) and its functions in lc_proxy.glsl.
 #pragma once
 
-#include <string>
+#include "core/log.h"
 
 #include "localcube/localcube.h"
 #include "math/probe_space.h"
@@ -22,9 +22,9 @@ struct ProxyShape {
     const char* glsl_shaded_point;  // what lc_proxy_shaded_point is under that bit (lc_proxy.glsl)
     const char* glsl_lookup;        // what lc_proxy_lookup_direction is under that bit
     bool casts_cubemap_shadows;     // may be a light's shadow_probe (the shadow lookup is the box's)
-    // The desc's proxy fields checked: an empty string when sound, else why
+    // The desc's proxy fields checked: an empty reason when sound, else why
     // not (the text of the one log line).
-    std::string (*validate)(const lc_probe_desc& desc);
+    Reason (*validate)(const lc_probe_desc& desc);
     // The probe's space (capture point at the origin, the shape scaled to
     // order 1) and the block fields of lc_proxy in it.
     ProbeSpace (*space)(const Probe& probe);

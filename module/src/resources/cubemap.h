@@ -2,7 +2,7 @@
 // saving) and its GL texture.
 #pragma once
 
-#include <string>
+#include "core/host_memory.h"
 
 #include "gl/gl_api.h"
 #include "image/cubemap_image.h"
@@ -10,7 +10,7 @@
 namespace lc::detail {
 
 struct Cubemap : CubemapImage {
-    std::string label;
+    HostString label;
     bool imported = false;  // the host's texture: never uploaded or deleted here, and no CPU image
     // False with LC_CUBEMAP_NO_CPU_COPY: the faces are emptied once
     // uploaded, and after a context loss the host re-supplies them.

@@ -2,7 +2,7 @@
 // shadow_map_size, its shadow map.
 #pragma once
 
-#include <string>
+#include "core/host_memory.h"
 
 #include <glm/glm.hpp>
 
@@ -20,7 +20,7 @@ lc_light_desc light_desc_defaults(const lc_light_desc& d);
 // with hardware comparison and the framebuffer that renders into it. After
 // a context loss the map is remade empty; the host renders it every frame.
 struct Light {
-    std::string label;
+    HostString label;
     glm::dvec3 position{0.0};   // double, like probes, for far-from-origin worlds
     glm::vec3 radiance{1.0f};   // colour * intensity
     uint32_t shadow_probe = 0;  // handle id; 0 = no cubemap shadows

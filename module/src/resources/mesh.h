@@ -5,8 +5,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <string>
-#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -57,7 +55,7 @@ struct WorldSphere {
 };
 
 struct Mesh {
-    std::string label;
+    HostString label;
     // Positions relative to `centre`, so they are small however far from
     // the origin the host's vertices are.
     // From the context's allocator.

@@ -1,7 +1,7 @@
 // The object behind an lc_probe: a cubemap, its capture point and its proxy.
 #pragma once
 
-#include <string>
+#include "core/host_memory.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -34,7 +34,7 @@ struct Influence {
 // A probe holds no GL object: its cubemap does. Positions are kept in
 // double so probe-space transforms stay exact far from the origin.
 struct Probe {
-    std::string label;
+    HostString label;
     uint32_t cubemap = 0;  // handle id
     lc_proxy proxy = LC_PROXY_INFINITE;
     glm::dvec3 position{0.0}, box_min{0.0}, box_max{0.0};

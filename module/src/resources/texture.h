@@ -2,8 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
-#include <vector>
 
 #include "core/host_memory.h"
 #include "gl/gl_api.h"
@@ -11,7 +9,7 @@
 namespace lc::detail {
 
 struct Texture {
-    std::string label;
+    HostString label;
     uint32_t width = 0, height = 0;
     bool mipmapped = false, clamp = false;
     HostBuffer pixels;  // RGBA8, tightly packed, from the context's allocator
