@@ -16,6 +16,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "support/gl_fixture.h"
+#include "support/host_program.h"
 #include "support/images.h"
 #include "support/room_scene.h"
 
@@ -579,7 +580,166 @@ void BlendTest::expect_weights_equal_mirror(bool shapes) {
 TEST_P(BlendTest, ShaderWeightsEqualTheirCppMirror) { expect_weights_equal_mirror(false); }
 TEST_P(BlendTest, TurnedInfluenceWeightsEqualTheirCppMirror) { expect_weights_equal_mirror(true); }
 
+// The blend in a host's own shaders (lc_blend_get_shader_params): the
+// host's stages, block and vertex array read the two wings' probes through
+// the library's lc_blend_take / lc_blend_finish / lc_blend_lookup.
+const char* const kHostBlendVertex = R"(
+layout(std140) uniform HostBlend { mat4 model_to_blend; lc_blend_slot slot[4]; } blend;
+uniform mat4 u_view_projection;
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+out vec3 v_world;
+out vec3 v_blend;
+out vec3 v_normal;
+void main() {
+    v_world = a_position;  // the identity model
+    v_blend = (blend.model_to_blend * vec4(a_position, 1.0)).xyz;
+    v_normal = a_normal;
+    gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+)";
+// Blended, or (the control) slot 0's probe alone at full weight.
+const char* const kHostBlendFragment = R"(
+layout(std140) uniform HostBlend { mat4 model_to_blend; lc_blend_slot slot[4]; } blend;
+uniform samplerCube u_slot_0;
+uniform samplerCube u_slot_1;
+uniform vec3 u_eye;
+uniform int u_blended;
+in vec3 v_world;
+in vec3 v_blend;
+in vec3 v_normal;
+out vec4 colour;
+void main() {
+    vec3 ray = reflect(normalize(v_world - u_eye), normalize(v_normal));
+    vec4 w = vec4(1.0, 0.0, 0.0, 0.0);
+    if (u_blended != 0) {
+        float taken = 0.0, interior = 0.0;
+        w[0] = lc_blend_take(blend.slot[0], v_blend, taken, interior);
+        w[1] = lc_blend_take(blend.slot[1], v_blend, taken, interior);
+        lc_blend_finish(taken, interior, w);  // no fallback: its share is dropped
+    }
+    vec3 c = w[0] * textureLod(u_slot_0, lc_blend_lookup(blend.slot[0], v_blend, ray), blend.slot[0].lod).rgb;
+    c += w[1] * textureLod(u_slot_1, lc_blend_lookup(blend.slot[1], v_blend, ray), blend.slot[1].lod).rgb;
+    colour = vec4(c, 1.0);
+}
+)";
+
+class HostBlend : public BlendTest {
+protected:
+    // The host's draw of the floor from `camera`, blended or not.
+    RgbaImage host_draw(const Camera& camera, bool blended) {
+        const lc::detail::GlApi& gl = ctx_->gl;
+        const GLuint program = host_program(gl, kHostBlendVertex, kHostBlendFragment);
+        const lc_probe wings[2] = {wing_a_, wing_b_};
+        lc_blend_shader_params params{};
+        lc_probe slots[LC_MAX_BLENDED_PROBES];
+        EXPECT_EQ(lc_blend_get_shader_params(ctx_, wings, 2, nullptr, 0.0f, &params, slots), LC_OK) << log_.errors();
+        // Blend order: the same priority, so the smaller volume, B's corridor, first.
+        EXPECT_EQ(slots[0].id, wing_b_.id);
+        EXPECT_EQ(slots[1].id, wing_a_.id);
+        EXPECT_EQ(slots[2].id, 0u);
+        GLuint block = 0;
+        gl.GenBuffers(1, &block);
+        gl.BindBuffer(GL_UNIFORM_BUFFER, block);
+        gl.BufferData(GL_UNIFORM_BUFFER, sizeof params, &params, GL_STATIC_DRAW);
+        gl.UniformBlockBinding(program, gl.GetUniformBlockIndex(program, "HostBlend"), 12);
+        gl.BindBufferBase(GL_UNIFORM_BUFFER, 12, block);
+        HostMesh mesh(gl, floor_mirror());
+        gl.UseProgram(program);
+        for (int k = 0; k < 2; ++k) {
+            uint32_t texture = 0;
+            EXPECT_EQ(lc_cubemap_gl_texture(ctx_, slots[k].id == wing_a_.id ? cubemap_a_ : cubemap_b_, &texture),
+                      LC_OK);
+            gl.ActiveTexture(GL_TEXTURE0 + k);
+            gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+            gl.Uniform1i(gl.GetUniformLocation(program, k ? "u_slot_1" : "u_slot_0"), k);
+        }
+        gl.Uniform1i(gl.GetUniformLocation(program, "u_blended"), blended ? 1 : 0);
+        gl.Uniform3fv(gl.GetUniformLocation(program, "u_eye"), 1, glm::value_ptr(camera.eye));
+        gl.UniformMatrix4fv(gl.GetUniformLocation(program, "u_view_projection"), 1, GL_FALSE,
+                            glm::value_ptr(camera.view_projection()));
+        lc_platform_clear(platform_, 0, 0, 0, 1);
+        gl.Enable(GL_DEPTH_TEST);
+        mesh.draw(gl);
+        gl.Disable(GL_DEPTH_TEST);
+        RgbaImage image{size_, size_, read_rgba8()};
+        for (int k = 1; k >= 0; --k) {
+            gl.ActiveTexture(GL_TEXTURE0 + k);
+            gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
+        }
+        gl.UseProgram(0);
+        mesh.destroy(gl);
+        gl.DeleteBuffers(1, &block);
+        gl.DeleteProgram(program);
+        EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+        return image;
+    }
+};
+
+// lc_draw's thresholds against the truth in both wings, and lc_draw's own
+// blend within RGBA8 rounding; the control (the first slot's probe alone)
+// fails them in wing A, which that probe does not see.
+TEST_P(HostBlend, AHostsOwnShaderBlendsAsLcDrawDoes) {
+    struct View {
+        const char* name;
+        Camera camera;
+    };
+    for (const View& v : {View{"wing A", kWingAView}, View{"wing B", kWingBView}}) {
+        const Truth truth = trace(v.camera);
+        const FloorRegions regions = floor_regions(v.camera, size_, truth.mask);
+        const std::vector<uint8_t>& wing = std::string(v.name) == "wing A" ? regions.wing_a : regions.wing_b;
+        const RgbaImage host = host_draw(v.camera, true);
+        const ImageError e_host = measure(host, truth, wing);
+        const ImageError e_control = measure(host_draw(v.camera, false), truth, wing);
+        const ImageError e_module = compare_rgb(host, draw(v.camera, true), truth.mask, kPixelThreshold);
+        std::printf(
+            "[ measured ] %-8s host blend %s\n[ measured ] %-8s host, slot 0 alone %s\n"
+            "[ measured ] %-8s host blend vs lc_draw's %s\n",
+            v.name, describe(e_host).c_str(), v.name, describe(e_control).c_str(), v.name, describe(e_module).c_str());
+        write_images(std::string(v.name) + ".host_blend", host, truth);
+        ASSERT_GT(e_host.pixels, size_t(size_) * size_ / 10) << v.name;
+        EXPECT_LE(e_host.mean, kMaxMean) << v.name;
+        EXPECT_LE(e_host.p99, kMaxP99) << v.name;
+        EXPECT_LE(e_module.mean, 0.5) << v.name << ": the host's blend is lc_draw's";
+        if (std::string(v.name) == "wing A")
+            EXPECT_GE(e_control.mean, kControlRatio * e_host.mean) << "the control: corridor B's probe alone in A";
+    }
+}
+
+// Bad input: its error and one line each, and nothing written.
+TEST_P(HostBlend, BadProbeListsAreRefusedWithOneLineEach) {
+    lc_blend_shader_params params{};
+    lc_probe slots[LC_MAX_BLENDED_PROBES];
+    const lc_probe twice[2] = {wing_a_, wing_a_}, no_influence[2] = {wing_a_, whole_l_}, stale[1] = {{0xdead}};
+    const lc_probe five[5] = {wing_a_, wing_b_, wing_a_, wing_b_, wing_a_};
+    const float nan_model[16] = {NAN};
+    struct Case {
+        const char* what;
+        const lc_probe* probes;
+        uint32_t count;
+        const float* model;
+        float roughness;
+        lc_result expected;
+    } cases[] = {
+        {"the same probe twice", twice, 2, nullptr, 0.0f, LC_ERROR_INVALID_ARGUMENT},
+        {"a probe with no influence", no_influence, 2, nullptr, 0.0f, LC_ERROR_INVALID_ARGUMENT},
+        {"no probe", twice, 0, nullptr, 0.0f, LC_ERROR_INVALID_ARGUMENT},
+        {"five probes", five, 5, nullptr, 0.0f, LC_ERROR_INVALID_ARGUMENT},
+        {"a NaN model", twice, 1, nan_model, 0.0f, LC_ERROR_INVALID_ARGUMENT},
+        {"roughness 2", twice, 1, nullptr, 2.0f, LC_ERROR_INVALID_ARGUMENT},
+        {"a stale handle", stale, 1, nullptr, 0.0f, LC_ERROR_INVALID_HANDLE},
+    };
+    for (const Case& c : cases) {
+        log_.clear();
+        EXPECT_EQ(lc_blend_get_shader_params(ctx_, c.probes, c.count, c.model, c.roughness, &params, slots), c.expected)
+            << c.what;
+        EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << c.what << ":\n" << log_.errors();
+    }
+    EXPECT_EQ(lc_blend_get_shader_params(ctx_, twice, 1, nullptr, 0.0f, &params, nullptr), LC_ERROR_INVALID_ARGUMENT);
+}
+
 LC_INSTANTIATE_GL_TEST(BlendTest);
+LC_INSTANTIATE_GL_TEST(HostBlend);
 
 }  // namespace
 }  // namespace lc_test

@@ -815,10 +815,13 @@ LC_API lc_result lc_probe_destroy(lc_context* ctx, lc_probe probe);
  * then lc_blend_finish(taken, interior, inout weights) the final weights
  * and the fallback's, and lc_blend_lookup(slot, x, ray) each probe's
  * corrected lookup (define LC_BLEND_SHAPES before the library for turned
- * influences and sphere or oriented-box probes). No call fills an
- * lc_blend_slot for a host yet: the module fills its own per draw.
- * tests/gl/host_shader_test.cpp (reflection, refraction) and the HostShadows
- * tests of tests/gl/shadow_test.cpp are hosts that draw with it. */
+ * influences and sphere or oriented-box probes), where x is the point in
+ * the blend space (model_to_blend times the object-space position) and the
+ * ray is in world orientation. lc_blend_get_shader_params() fills the slots
+ * and model_to_blend, and says which probe each slot holds.
+ * tests/gl/host_shader_test.cpp (reflection, refraction), the HostShadows
+ * tests of tests/gl/shadow_test.cpp and the HostBlend tests of
+ * tests/gl/blend_test.cpp are hosts that draw with it. */
 
 /* GLSL struct lc_proxy, std140: a probe's proxy in its probe space. */
 typedef struct lc_shader_proxy {
@@ -860,6 +863,35 @@ typedef struct lc_light_shader_params {
     float pad[3];
 } lc_light_shader_params;
 
+/* GLSL struct lc_blend_slot, std140 (272 bytes): one blended probe, its
+ * proxy and its influence, both reached from the blend-space point. */
+typedef struct lc_blend_slot_params {
+    lc_shader_proxy proxy; /* the probe's proxy in its probe space */
+    float probe_offset[3]; /* probe-space point = blend point * probe_scale + probe_offset */
+    float probe_scale;
+    float influence_offset[3]; /* influence point = blend point * influence_scale + influence_offset */
+    float influence_scale;
+    float half_extent[3];           /* the influence box's, in influence units */
+    float sphere;                   /* 1: the influence is a sphere of radius 1 */
+    float inv_blend_low[3];         /* 1 / the blend distances of the -x, -y, -z faces (a sphere: [0]) */
+    float interior;                 /* 1: lc_influence.interior */
+    float inv_blend_high[3];        /* ... of the +x, +y, +z faces */
+    float lod;                      /* the LOD of the roughness asked for, in this probe's cubemap */
+    float influence_rotation[3][4]; /* LC_BLEND_SHAPES: world axes into a turned influence's (mat3, padded) */
+    float sphere_proxy;             /* LC_BLEND_SHAPES: 1 where the proxy is a sphere */
+    float pad[3];
+} lc_blend_slot_params;
+
+/* What a host's blending shader needs for one object, laid out as the
+ * std140 block
+ *   { mat4 model_to_blend; lc_blend_slot slot[LC_MAX_BLENDED_PROBES]; }
+ * (1152 bytes); slots past the count are zero. */
+typedef struct lc_blend_shader_params {
+    float model_to_blend[16]; /* column-major: object space to the blend space (world less the first
+                                 probe's capture point, over the largest probe's size), in double */
+    lc_blend_slot_params slot[LC_MAX_BLENDED_PROBES];
+} lc_blend_shader_params;
+
 /* The GLSL ES 3.00 library, NUL-terminated, static (never freed). */
 LC_API const char* lc_shader_library_source(void);
 
@@ -871,6 +903,21 @@ LC_API const char* lc_shader_library_source(void);
  * out, NaN or inf). GL state touched: none. */
 LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe probe, const float model[16],
                                             const float camera_position[3], lc_probe_shader_params* out);
+
+/* Fills *out for drawing an object with `model` (as above) blended between
+ * `probes` (1..LC_MAX_BLENDED_PROBES probes with influences, each once), at
+ * `roughness` (0..1; each slot's lod). The slots are in blend order (higher
+ * influence.priority first, then the smaller volume), the order
+ * lc_blend_take needs; slot_probes[k] is the probe of slot k, whose cubemap
+ * the host binds for it (slots past probe_count get {0}). This is the blend
+ * of lc_draw's LC_BLENDING_INFLUENCES with these probes and no fallback.
+ * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (NULL probes,
+ * out or slot_probes, a count of 0 or over LC_MAX_BLENDED_PROBES, a probe
+ * without an influence or given twice, roughness outside [0, 1], NaN or
+ * inf). GL state touched: none. */
+LC_API lc_result lc_blend_get_shader_params(lc_context* ctx, const lc_probe* probes, uint32_t probe_count,
+                                            const float model[16], float roughness, lc_blend_shader_params* out,
+                                            lc_probe slot_probes[LC_MAX_BLENDED_PROBES]);
 
 /* ------------------------------------------------------------------------ */
 /* Textures                                                                 */

@@ -92,6 +92,12 @@ void copy_mat4(float* out, const glm::dmat4& m) {
     std::memcpy(out, glm::value_ptr(rounded), sizeof(float) * 16);
 }
 
+// Object to the blend space: world less its origin, over its scale.
+glm::dmat4 model_to_blend(const BlendSpace& space, const glm::dmat4& model) {
+    return glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / space.scale)) * glm::translate(glm::dmat4(1.0), -space.origin) *
+           model;
+}
+
 // The one place a draw's model matrix is made: object (as stored) to world, in double.
 glm::dmat4 model_matrix(const ResolvedDraw& d) {
     return d.mesh ? d.mesh->model_matrix(d.desc.model) : model_or_identity(d.desc.model);
@@ -113,8 +119,7 @@ struct DrawSpaces {
 LcObjectBlock object_block(const ResolvedDraw& d, const DrawSpaces& s) {
     LcObjectBlock b{};
     copy_mat4(b.model_view_projection, glm::dmat4(glm::make_mat4(d.desc.view_projection)) * s.model);
-    copy_mat4(b.model_to_blend, glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / s.blend.scale)) *
-                                    glm::translate(glm::dmat4(1.0), -s.blend.origin) * s.model);
+    copy_mat4(b.model_to_blend, model_to_blend(s.blend, s.model));
     const glm::dmat3 orient = s.world_to_probe_orientation();
     copy_mat4(b.model_to_camera, glm::dmat4(orient) * glm::translate(glm::dmat4(1.0), -s.camera) * s.model);
     copy_mat4(b.model_to_probe, s.environment.world_to_probe * s.model);
@@ -152,29 +157,11 @@ LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s)
 }
 
 LcBlendBlock blend_block(const ResolvedDraw& d, const DrawSpaces& s) {
+    const lc_blend_shader_params params =
+        blend_shader_params(d.blend_probes, d.blend_cubemaps, d.blend_count, d.desc.material.roughness, s.model);
     LcBlendBlock b{};
-    for (int k = 0; k < d.blend_count; ++k) {
-        const Probe& probe = *d.blend_probes[k];
-        const ProxyShape& shape = proxy_shape(probe.proxy);
-        const ProbeSpace space = shape.space(probe);
-        BlendSlotStd140& slot = b.slot[k];
-        shape.set_block(space, &slot.proxy);
-        // probe point = turn^T (world - capture) / extent, world = blend * scale + origin:
-        // turn^T (blend * probe_scale) + the origin's probe point (the turn, the proxy's probe_to_world).
-        copy3(slot.probe_offset, space.to_probe(s.blend.origin));
-        slot.probe_scale = float(s.blend.scale / space.largest_half_extent);
-        const InfluenceFrame f = influence_frame(probe.influence, s.blend);
-        for (int column = 0; column < 3; ++column) copy3(slot.influence_rotation[column], f.rotation[column]);
-        slot.sphere_proxy = probe.proxy == LC_PROXY_SPHERE ? 1.0f : 0.0f;
-        copy3(slot.influence_offset, f.offset);
-        slot.influence_scale = float(f.scale);
-        copy3(slot.half_extent, f.half_extent);
-        slot.sphere = f.sphere ? 1.0f : 0.0f;
-        copy3(slot.inv_blend_low, f.inv_blend_low);
-        slot.interior = f.interior ? 1.0f : 0.0f;
-        copy3(slot.inv_blend_high, f.inv_blend_high);
-        slot.lod = material_lod(d.desc.material, *d.blend_cubemaps[k]);
-    }
+    static_assert(sizeof b.slot == sizeof params.slot, "LcBlend's slots are lc_blend_shader_params' slots");
+    std::memcpy(b.slot, params.slot, sizeof b.slot);
     b.fallback = d.probe ? 1.0f : 0.0f;
     return b;
 }
@@ -231,6 +218,38 @@ lc_light_shader_params cubemap_shadow_params(const Light& light, const Probe& sh
     b.weight = inside(shadow_probe, light.position) ? 0.0f : 1.0f;
     b.nearest_level = (light.shadow_lod & LC_SHADOW_LOD_NEAREST_LEVEL) ? 1.0f : 0.0f;
     return b;
+}
+
+lc_blend_shader_params blend_shader_params(const Probe* const* probes, const Cubemap* const* cubemaps, int count,
+                                           float roughness, const glm::dmat4& model) {
+    lc_blend_shader_params out{};
+    const BlendSpace space = blend_space(probes, count);
+    copy_mat4(out.model_to_blend, model_to_blend(space, model));
+    for (int k = 0; k < count; ++k) {
+        const Probe& probe = *probes[k];
+        const ProxyShape& shape = proxy_shape(probe.proxy);
+        const ProbeSpace probe_space = shape.space(probe);
+        BlendSlotStd140 slot{};
+        shape.set_block(probe_space, &slot.proxy);
+        // probe point = turn^T (world - capture) / extent, world = blend * scale + origin:
+        // turn^T (blend * probe_scale) + the origin's probe point (the turn, the proxy's probe_to_world).
+        copy3(slot.probe_offset, probe_space.to_probe(space.origin));
+        slot.probe_scale = float(space.scale / probe_space.largest_half_extent);
+        const InfluenceFrame f = influence_frame(probe.influence, space);
+        for (int column = 0; column < 3; ++column) copy3(slot.influence_rotation[column], f.rotation[column]);
+        slot.sphere_proxy = probe.proxy == LC_PROXY_SPHERE ? 1.0f : 0.0f;
+        copy3(slot.influence_offset, f.offset);
+        slot.influence_scale = float(f.scale);
+        copy3(slot.half_extent, f.half_extent);
+        slot.sphere = f.sphere ? 1.0f : 0.0f;
+        copy3(slot.inv_blend_low, f.inv_blend_low);
+        slot.interior = f.interior ? 1.0f : 0.0f;
+        copy3(slot.inv_blend_high, f.inv_blend_high);
+        slot.lod = roughness_lod(roughness, cubemaps[k]->size, cubemaps[k]->mip_levels);
+        static_assert(sizeof slot == sizeof out.slot[k], "lc_blend_slot_params is BlendSlotStd140");
+        std::memcpy(&out.slot[k], &slot, sizeof slot);
+    }
+    return out;
 }
 
 lc_draw_desc draw_desc_defaults(const lc_draw_desc& desc) {

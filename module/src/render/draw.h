@@ -34,6 +34,14 @@ struct DrawOptions {
 lc_light_shader_params cubemap_shadow_params(const Light& light, const Probe& shadow_probe,
                                              const Cubemap& shadow_cubemap, const glm::dmat4& model);
 
+// The blended probes' values (the LcBlend block's slots, the public
+// lc_blend_shader_params) for an object drawn with `model`, blending
+// `count` probes in blend order at `roughness`, each read in its cubemap:
+// the one set-up of lc_draw's block and lc_blend_get_shader_params, in
+// double. Slots past `count` are zero.
+lc_blend_shader_params blend_shader_params(const Probe* const* probes, const Cubemap* const* cubemaps, int count,
+                                           float roughness, const glm::dmat4& model);
+
 // `desc` with every zero that stands for a default replaced by it: the one
 // place the defaults of lc_draw_desc and its lc_material live. (A zero model
 // is the identity; every other zero of both structs means what it says.)
