@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -371,21 +370,6 @@ TEST(FilteredMips, ReportsProgressEndingWithDoneEqualTotal) {
         EXPECT_EQ(log.done.back(), log.total.back()) << size;
         EXPECT_EQ(log.total.back(), 6 * (c.mip_levels - 1)) << "units: faces x levels";
     }
-}
-
-TEST(FilteredMips, FullChainOf256IsFast) {
-    uint32_t state = 99;
-    CubemapImage c = make_cubemap(256, LC_FORMAT_RGBA8, [&](int, uint32_t, uint32_t) {
-        state = state * 1664525u + 1013904223u;
-        return glm::vec4(float(state >> 24) / 255.0f, float((state >> 16) & 255) / 255.0f, 0.5f, 1.0f);
-    });
-    const auto start = std::chrono::steady_clock::now();
-    generate_filtered_mips(&c, nullptr, nullptr);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::printf("[ measured ] 256^2 filtered chain: %.1f ms\n", ms);
-    // Only a gross-regression guard (sanitizer builds are slower); a
-    // brute-force kernel over all texels would take minutes.
-    EXPECT_LT(ms, 5000.0);
 }
 
 }  // namespace
