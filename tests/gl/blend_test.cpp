@@ -232,27 +232,30 @@ const Camera kWingAView{{2.6f, 2.0f, 1.6f}, {-0.5f, 0.0f, -1.5f}};
 const Camera kWingBView{{3.4f, 1.9f, -1.5f}, {6.5f, 0.0f, -1.5f}};
 const Camera kDoorwayView{{1.2f, 1.6f, -1.5f}, {3.2f, 0.0f, -1.5f}};
 
+// The two wings' views, each measured over its own wing's floor.
+struct WingView {
+    const char* name;
+    Camera camera;
+    bool in_a;
+};
+const WingView kWingViews[] = {{"wing A", kWingAView, true}, {"wing B", kWingBView, false}};
+
 TEST_P(BlendTest, TwoBlendedProbesMeetTheThresholdsInBothWingsWhereOneBoxForTheWholeLFails) {
-    struct View {
-        const char* name;
-        Camera camera;
-    };
-    for (const View& v : {View{"wing A", kWingAView}, View{"wing B", kWingBView}}) {
+    for (const WingView& v : kWingViews) {
         const Truth truth = trace(v.camera);
         const FloorRegions regions = floor_regions(v.camera, size_, truth.mask);
         const RgbaImage blended = draw(v.camera, true);
         const RgbaImage whole = draw(v.camera, false, whole_l_);
         write_images(std::string(v.name) + ".blended", blended, truth);
         write_images(std::string(v.name) + ".one_box", whole, truth);
-        const bool in_a = std::string(v.name) == "wing A";
-        const std::vector<uint8_t>& wing = in_a ? regions.wing_a : regions.wing_b;
+        const std::vector<uint8_t>& wing = v.in_a ? regions.wing_a : regions.wing_b;
         const ImageError e_blend = measure(blended, truth, wing), e_whole = measure(whole, truth, wing);
         std::printf("[ measured ] %-8s blended  %s\n[ measured ] %-8s one box  %s\n", v.name, describe(e_blend).c_str(),
                     v.name, describe(e_whole).c_str());
         ASSERT_GT(e_blend.pixels, size_t(size_) * size_ / 10) << v.name << ": the wing's floor should fill the view";
         EXPECT_LE(e_blend.mean, kMaxMean) << v.name << ": " << describe(e_blend);
         EXPECT_LE(e_blend.p99, kMaxP99) << v.name << ": " << describe(e_blend);
-        if (!in_a) EXPECT_GE(e_whole.mean, kControlRatio * e_blend.mean) << "one box for the whole L, far wing";
+        if (!v.in_a) EXPECT_GE(e_whole.mean, kControlRatio * e_blend.mean) << "one box for the whole L, far wing";
     }
 }
 
@@ -680,14 +683,10 @@ protected:
 // blend within RGBA8 rounding; the control (the first slot's probe alone)
 // fails them in wing A, which that probe does not see.
 TEST_P(HostBlend, AHostsOwnShaderBlendsAsLcDrawDoes) {
-    struct View {
-        const char* name;
-        Camera camera;
-    };
-    for (const View& v : {View{"wing A", kWingAView}, View{"wing B", kWingBView}}) {
+    for (const WingView& v : kWingViews) {
         const Truth truth = trace(v.camera);
         const FloorRegions regions = floor_regions(v.camera, size_, truth.mask);
-        const std::vector<uint8_t>& wing = std::string(v.name) == "wing A" ? regions.wing_a : regions.wing_b;
+        const std::vector<uint8_t>& wing = v.in_a ? regions.wing_a : regions.wing_b;
         const RgbaImage host = host_draw(v.camera, true);
         const ImageError e_host = measure(host, truth, wing);
         const ImageError e_control = measure(host_draw(v.camera, false), truth, wing);
@@ -701,7 +700,7 @@ TEST_P(HostBlend, AHostsOwnShaderBlendsAsLcDrawDoes) {
         EXPECT_LE(e_host.mean, kMaxMean) << v.name;
         EXPECT_LE(e_host.p99, kMaxP99) << v.name;
         EXPECT_LE(e_module.mean, 0.5) << v.name << ": the host's blend is lc_draw's";
-        if (std::string(v.name) == "wing A")
+        if (v.in_a)
             EXPECT_GE(e_control.mean, kControlRatio * e_host.mean) << "the control: corridor B's probe alone in A";
     }
 }
