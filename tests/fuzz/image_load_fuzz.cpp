@@ -21,7 +21,7 @@ constexpr uint32_t kMaxWidth = 1024, kMaxHeight = 768;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace lc::detail;
     DecodedImage image;
-    std::string why;
+    Reason why;
     const lc_result result = decode_image(default_host_allocator(), data, size, kMaxWidth, kMaxHeight, &image, &why);
     if (result != LC_OK) {
         if (result != LC_ERROR_IO && result != LC_ERROR_INVALID_ARGUMENT) std::abort();

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const KtxStatus status = parse_ktx(data, size, &layout, &cubemap);
     if (!status.ok()) {
         if (status.result != LC_ERROR_IO && status.result != LC_ERROR_INVALID_ARGUMENT) std::abort();
-        if (status.message.empty()) std::abort();
+        if (status.message[0] == '\0') std::abort();
         return 0;
     }
     if (cubemap.size == 0 || cubemap.size > 16384 || cubemap.mip_levels != layout.levels) std::abort();

@@ -2,6 +2,7 @@
 // of each format, with and without a mip chain, made by write_ktx itself.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "image/ktx_format.h"
 #include "image/pixel_format.h"

@@ -2,9 +2,8 @@
 // KTX code so the codec's API stays in one small file.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <string>
-#include <vector>
 
 struct astcenc_context;
 
@@ -22,13 +21,15 @@ public:
     ~AstcEncoder();
 
     // Prepares for `block` x `block` texel blocks (4 or 8). False, with
-    // `error` set to astcenc's reason, if astcenc refuses.
-    bool init(uint32_t block, std::string* error);
+    // `error` pointing at astcenc's reason (a static string), if astcenc refuses.
+    bool init(uint32_t block, const char** error);
 
     // Compresses a tightly packed `size` x `size` RGBA8 image into
     // ceil(size / block)^2 blocks of 16 bytes, row by row (the layout
-    // glCompressedTexImage2D takes). False, with `error` set, on failure.
-    bool compress(const uint8_t* rgba, uint32_t size, std::vector<uint8_t>* blocks, std::string* error);
+    // glCompressedTexImage2D takes), written to the `bytes` at `blocks`,
+    // which the caller allocates (from the image's allocator) to hold them.
+    // False, with `error` pointing at a static reason, on failure.
+    bool compress(const uint8_t* rgba, uint32_t size, uint8_t* blocks, size_t bytes, const char** error);
 
 private:
     // Unused in a build without astcenc (astc_encoder_none.cpp), which clang reports.

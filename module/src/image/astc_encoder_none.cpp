@@ -7,13 +7,13 @@ namespace lc::detail {
 
 AstcEncoder::~AstcEncoder() = default;
 
-bool AstcEncoder::init(uint32_t /*block*/, std::string* error) {
+bool AstcEncoder::init(uint32_t /*block*/, const char** error) {
     *error = "this build has no ASTC encoder (configured with LC_WITH_ASTCENC=OFF)";
     return false;
 }
 
-bool AstcEncoder::compress(const uint8_t* /*rgba*/, uint32_t /*size*/, std::vector<uint8_t>* /*blocks*/,
-                           std::string* error) {
+bool AstcEncoder::compress(const uint8_t* /*rgba*/, uint32_t /*size*/, uint8_t* /*blocks*/, size_t /*bytes*/,
+                           const char** error) {
     *error = "this build has no ASTC encoder (configured with LC_WITH_ASTCENC=OFF)";
     return false;
 }

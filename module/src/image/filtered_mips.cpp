@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include <algorithm>
-#include <vector>
+#include <utility>
 
 #include <glm/glm.hpp>
 

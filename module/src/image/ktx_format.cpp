@@ -68,12 +68,13 @@ const KtxFormat& ktx_format(lc_pixel_format format) { return kKtxFormats[format]
 
 KtxStatus fail(lc_result result, const char* format, ...) __attribute__((format(printf, 2, 3)));
 KtxStatus fail(lc_result result, const char* format, ...) {
-    char message[256];
+    KtxStatus status;
+    status.result = result;
     va_list args;
     va_start(args, format);
-    std::vsnprintf(message, sizeof message, format, args);
+    std::vsnprintf(status.message, sizeof status.message, format, args);
     va_end(args);
-    return KtxStatus{result, message};
+    return status;
 }
 
 }  // namespace
@@ -171,7 +172,7 @@ KtxStatus parse_ktx(const uint8_t* bytes, size_t size, KtxLayout* layout, Cubema
     const PixelFormat& format = *pixel_format(l.format);
 
     // The header check proved that every level below fits in `size`.
-    std::vector<HostBuffer> faces[6];
+    FaceLevels faces[6];
     size_t offset = kKtxHeaderBytes + size_t(l.key_value_bytes);
     for (uint32_t level = 0; level < l.levels; ++level) {
         const size_t face_bytes = level_bytes(format, l.size, level);
@@ -190,7 +191,7 @@ KtxStatus parse_ktx(const uint8_t* bytes, size_t size, KtxLayout* layout, Cubema
             if (l.format == LC_FORMAT_RGBA16F && has_non_finite_half(face.data(), face.size() / 2))
                 return fail(LC_ERROR_INVALID_ARGUMENT, "level %u face %s holds a NaN or infinite half float", level,
                             kCubeFaces[f].name);
-            faces[f].push_back(std::move(face));
+            faces[f].push_back(std::move(face));  // the header check bounds the levels
             offset += size_t(padded(face_bytes));
         }
     }

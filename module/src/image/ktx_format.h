@@ -5,7 +5,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <string>
 
 #include "image/cubemap_image.h"
 
@@ -14,10 +13,12 @@ namespace lc::detail {
 constexpr size_t kKtxHeaderBytes = 64;
 
 // A failed check: the lc_result to return and what was wrong, naming the
-// field ("numberOfFaces is 1; a cubemap has 6").
+// field ("numberOfFaces is 1; a cubemap has 6"). The message is a fixed
+// buffer (cut if long), so that a refusal costs no allocation; image/ sees
+// only core/host_memory.h, not core/log.h's Reason.
 struct KtxStatus {
     lc_result result = LC_OK;
-    std::string message;
+    char message[256] = {};
     bool ok() const { return result == LC_OK; }
 };
 

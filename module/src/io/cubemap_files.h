@@ -6,8 +6,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <string>
-#include <vector>
 
 #include "core/host_memory.h"
 #include "core/log.h"
@@ -18,7 +16,7 @@ namespace lc::detail {
 // A whole file's bytes from `allocator`, read in pieces until its end (a
 // length from fseek is not trusted: a directory's is huge). LC_ERROR_IO
 // ("cannot open: ...") or LC_ERROR_OUT_OF_MEMORY, with `why`.
-lc_result read_whole_file(const HostAllocator& allocator, const char* path, HostBuffer* out, std::string* why);
+lc_result read_whole_file(const HostAllocator& allocator, const char* path, HostBuffer* out, Reason* why);
 
 // One image file's bytes decoded by stb_image.
 struct DecodedImage {
@@ -36,7 +34,7 @@ struct DecodedImage {
 // large, or over 2 GiB of bytes) or LC_ERROR_OUT_OF_MEMORY (the allocator
 // refused), with `why` set and `out` empty.
 lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, size_t size, uint32_t max_width,
-                       uint32_t max_height, DecodedImage* out, std::string* why);
+                       uint32_t max_height, DecodedImage* out, Reason* why);
 
 // lc_cubemap_load: level 0 of six face images or one cross image, each from
 // a file or from memory (an RGBA8 image, or RGBA16F if they are HDR), after

@@ -1,14 +1,13 @@
 // lc_cubemap_load's images: six faces or one cross, each a file or a file's
 // bytes in memory, decoded by stb_image from memory either way (compiled
 // here, static, so the module needs no image library of its own).
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <string>
-#include <vector>
 
 #include "io/cubemap_files.h"
 #include "io/third_party.h"
@@ -80,18 +79,18 @@ uint16_t float_to_half(float value) {
 // 257-entry Huffman table when a JPEG's DHT segment declares more than 256
 // codes, and decodes a scan with a table no DHT defined, reading its
 // uninitialized memory as indexes: the image fuzzer found both. Returns
-// why a JPEG would do either ("" if it would not), walking the segments
+// whether a JPEG would do either, with why in `fault`, walking the segments
 // as stb_image does: a length-prefixed segment is skipped whole,
 // entropy-coded data after a scan byte by byte (a 0xFF in it is followed
 // by 0, a restart or the next marker), a DHT is read table by table while
 // its length lasts (as zeros past the end), and a scan (SOS) uses its
 // components' DC tables if it starts at coefficient 0, AC tables if it
 // ends past it. What stb_image refuses itself is left to it.
-std::string jpeg_huffman_fault(const uint8_t* bytes, size_t size) {
+bool jpeg_huffman_fault(const uint8_t* bytes, size_t size, Reason* fault) {
     auto at = [&](size_t i) -> size_t { return i < size ? bytes[i] : 0; };
     size_t i = 0;
-    while (at(i) == 0xFF) ++i;               // stb_image takes fill bytes before a marker, SOI too
-    if (i == 0 || at(i) != 0xD8) return "";  // not a JPEG
+    while (at(i) == 0xFF) ++i;                  // stb_image takes fill bytes before a marker, SOI too
+    if (i == 0 || at(i) != 0xD8) return false;  // not a JPEG
     ++i;
     bool defined[2][4] = {};  // [DC, AC][table]
     while (i + 1 < size) {
@@ -108,10 +107,13 @@ std::string jpeg_huffman_fault(const uint8_t* bytes, size_t size) {
         if (marker == 0xC4) {
             for (size_t table = i + 4; table < end;) {
                 const size_t kind = at(table) >> 4, index = at(table) & 15;
-                if (kind > 1 || index > 3) return "";  // refused by stb_image
+                if (kind > 1 || index > 3) return false;  // refused by stb_image
                 size_t codes = 0;
                 for (size_t k = 1; k <= 16; ++k) codes += at(table + k);
-                if (codes > 256) return "a JPEG Huffman table of " + std::to_string(codes) + " codes; at most 256";
+                if (codes > 256) {
+                    fault->set("a JPEG Huffman table of %zu codes; at most 256", codes);
+                    return true;
+                }
                 defined[kind][index] = true;
                 table += 17 + codes;
             }
@@ -121,14 +123,16 @@ std::string jpeg_huffman_fault(const uint8_t* bytes, size_t size) {
             const bool dc = at(i + 5 + 2 * components) == 0, ac = at(i + 6 + 2 * components) > 0;
             for (size_t c = 0; c < components; ++c) {
                 const size_t tables = at(i + 6 + 2 * c), dc_table = tables >> 4, ac_table = tables & 15;
-                if (dc_table > 3 || ac_table > 3) return "";  // refused by stb_image
-                if ((dc && !defined[0][dc_table]) || (ac && !defined[1][ac_table]))
-                    return "a JPEG scan uses a Huffman table no DHT defined";
+                if (dc_table > 3 || ac_table > 3) return false;  // refused by stb_image
+                if ((dc && !defined[0][dc_table]) || (ac && !defined[1][ac_table])) {
+                    fault->set("a JPEG scan uses a Huffman table no DHT defined");
+                    return true;
+                }
             }
         }
         i = end;
     }
-    return "";
+    return false;
 }
 
 // stb_image 2.27 also loops forever on a Radiance HDR file whose
@@ -157,10 +161,13 @@ bool hdr_run_length_hangs(const uint8_t* bytes, size_t size) {
     line = i;
     while (i < size && bytes[i] != '\n') ++i;
     if (i >= size) return false;
-    const std::string resolution(text + line, i - line);
+    // Parsed as stb_image parses it: a copy cut at its 1024-byte token buffer.
+    char resolution[1024];
+    const size_t length = std::min(i - line, sizeof resolution - 1);
+    std::memcpy(resolution, text + line, length);
+    resolution[length] = '\0';
     ++i;
-    // Parsed as stb_image parses it.
-    char* token = const_cast<char*>(resolution.c_str());
+    char* token = resolution;
     if (std::strncmp(token, "-Y ", 3) != 0) return false;
     const int height = int(std::strtol(token + 3, &token, 10));
     while (*token == ' ') ++token;
@@ -240,7 +247,7 @@ struct ImageSource {
     const char* path = nullptr;
     const uint8_t* data = nullptr;
     size_t size = 0;
-    std::string name;  // "file 'a.png'" or "face_data[2] (1234 bytes)"
+    Reason name;  // "file 'a.png'" or "face_data[2] (1234 bytes)"
 };
 
 // Checks one image's path, data and size fields: face `index`'s, or (-1)
@@ -251,33 +258,34 @@ lc_result check_source(const Logger& log, const char* label, const char* path, c
     const char* path_field = face ? "face_paths" : "cross_path";
     const char* data_field = face ? "face_data" : "cross_data";
     const char* size_field = face ? "face_sizes" : "cross_size";
-    const std::string at = face ? "[" + std::to_string(index) + "]" : "";
+    char at[8] = "";
+    if (face) std::snprintf(at, sizeof at, "[%d]", index);
     const char* which = face ? kCubeFaces[index].name : "the cross";
     if (path && data) {
-        log.error("lc_cubemap_load(%s): %s%s and %s%s are both set for %s; give one", label, path_field, at.c_str(),
-                  data_field, at.c_str(), which);
+        log.error("lc_cubemap_load(%s): %s%s and %s%s are both set for %s; give one", label, path_field, at, data_field,
+                  at, which);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     if (!path && !data) {
         log.error("lc_cubemap_load(%s): %s%s (%s) is NULL and so is %s%s; %s needs a path or data", label, path_field,
-                  at.c_str(), which, data_field, at.c_str(), face ? "each face" : "a cross layout");
+                  at, which, data_field, at, face ? "each face" : "a cross layout");
         return LC_ERROR_INVALID_ARGUMENT;
     }
     if (data && size == 0) {
-        log.error("lc_cubemap_load(%s): %s%s is set but %s%s is 0", label, data_field, at.c_str(), size_field,
-                  at.c_str());
+        log.error("lc_cubemap_load(%s): %s%s is set but %s%s is 0", label, data_field, at, size_field, at);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     if (!data && size != 0) {
-        log.error("lc_cubemap_load(%s): %s%s is %zu but %s%s is NULL", label, size_field, at.c_str(), size, data_field,
-                  at.c_str());
+        log.error("lc_cubemap_load(%s): %s%s is %zu but %s%s is NULL", label, size_field, at, size, data_field, at);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     out->path = path;
     out->data = static_cast<const uint8_t*>(data);
     out->size = size;
-    out->name = path ? "file '" + std::string(path) + "'"
-                     : std::string(data_field) + at + " (" + std::to_string(size) + " bytes)";
+    if (path)
+        out->name.set("file '%s'", path);
+    else
+        out->name.set("%s%s (%zu bytes)", data_field, at, size);
     return LC_OK;
 }
 
@@ -285,7 +293,7 @@ lc_result check_source(const Logger& log, const char* label, const char* path, c
 lc_result load_source(const Logger& log, const HostAllocator& allocator, const char* label, const ImageSource& source,
                       const char* what, uint32_t max_width, uint32_t max_height, DecodedImage* out) {
     HostBuffer file;
-    std::string why;
+    Reason why;
     const uint8_t* bytes = source.data;
     size_t size = source.size;
     if (source.path) {
@@ -305,11 +313,11 @@ lc_result load_source(const Logger& log, const HostAllocator& allocator, const c
 
 }  // namespace
 
-lc_result read_whole_file(const HostAllocator& allocator, const char* path, HostBuffer* out, std::string* why) {
+lc_result read_whole_file(const HostAllocator& allocator, const char* path, HostBuffer* out, Reason* why) {
     out->reset();
     FILE* file = std::fopen(path, "rb");
     if (!file) {
-        *why = std::string("cannot open: ") + std::strerror(errno);
+        why->set("cannot open: %s", std::strerror(errno));
         return LC_ERROR_IO;
     }
     // Read into a buffer that doubles when full, then into one of the exact
@@ -320,7 +328,7 @@ lc_result read_whole_file(const HostAllocator& allocator, const char* path, Host
     for (size_t capacity = 64 * 1024;; capacity *= 2) {
         HostBuffer bigger;
         if (!bigger.allocate(allocator, capacity)) {
-            *why = "out of memory reading it (" + std::to_string(capacity) + " bytes)";
+            why->set("out of memory reading it (%zu bytes)", capacity);
             result = LC_ERROR_OUT_OF_MEMORY;
             break;
         }
@@ -333,43 +341,43 @@ lc_result read_whole_file(const HostAllocator& allocator, const char* path, Host
     const int error = errno;
     std::fclose(file);
     if (failed) {
-        *why = std::string("cannot read: ") + std::strerror(error);
+        why->set("cannot read: %s", std::strerror(error));
         return LC_ERROR_IO;
     }
     if (result == LC_OK && !out->assign(allocator, buffer.data(), length)) {
-        *why = "out of memory reading it (" + std::to_string(length) + " bytes)";
+        why->set("out of memory reading it (%zu bytes)", length);
         result = LC_ERROR_OUT_OF_MEMORY;
     }
     return result;
 }
 
 lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, size_t size, uint32_t max_width,
-                       uint32_t max_height, DecodedImage* out, std::string* why) {
+                       uint32_t max_height, DecodedImage* out, Reason* why) {
     *out = DecodedImage{};
     const StbAllocatorScope stb_allocator(allocator);
     if (size > size_t(INT_MAX)) {
-        *why = std::to_string(size) + " bytes, more than stb_image reads (2 GiB)";
+        why->set("%zu bytes, more than stb_image reads (2 GiB)", size);
         return LC_ERROR_INVALID_ARGUMENT;
     }
     auto not_an_image = [&] {
         if (stb_allocator.refused()) {
-            *why = "out of memory decoding it (" + std::to_string(allocator.failed_bytes) + " bytes)";
+            why->set("out of memory decoding it (%zu bytes)", allocator.failed_bytes);
             return LC_ERROR_OUT_OF_MEMORY;
         }
         const char* reason = stbi_failure_reason();
-        *why = std::string("not a readable image (") + (reason ? reason : "unknown reason") + ")";
+        why->set("not a readable image (%s)", reason ? reason : "unknown reason");
         return LC_ERROR_IO;
     };
-    if (const std::string fault = jpeg_huffman_fault(bytes, size); !fault.empty()) {
-        *why = "not a readable image (" + fault + ")";
+    if (Reason fault; jpeg_huffman_fault(bytes, size, &fault)) {
+        why->set("not a readable image (%s)", fault.c_str());
         return LC_ERROR_IO;
     }
     if (uint32_t length = png_chunk_past_end(bytes, size)) {
-        *why = "not a readable image (a PNG chunk of " + std::to_string(length) + " bytes runs past the end)";
+        why->set("not a readable image (a PNG chunk of %u bytes runs past the end)", length);
         return LC_ERROR_IO;
     }
     if (hdr_run_length_hangs(bytes, size)) {
-        *why = "not a readable image (HDR run-length data with a count of 0, or cut short)";
+        why->set("not a readable image (HDR run-length data with a count of 0, or cut short)");
         return LC_ERROR_IO;
     }
     // The header first: a few bytes can claim a huge image, and stb_image
@@ -377,9 +385,8 @@ lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, siz
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels)) return not_an_image();
     auto too_large = [&](int w, int h) {
-        *why = "the image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the " +
-               std::to_string(max_width) + "x" + std::to_string(max_height) +
-               " this layout allows (LC_MAX_IMAGE_SIZE faces)";
+        why->set("the image is %dx%d, over the %ux%u this layout allows (LC_MAX_IMAGE_SIZE faces)", w, h, max_width,
+                 max_height);
         return LC_ERROR_INVALID_ARGUMENT;
     };
     if (uint32_t(width) > max_width || uint32_t(height) > max_height) return too_large(width, height);
@@ -416,8 +423,7 @@ lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, siz
         const int w = out->width, h = out->height;
         *out = DecodedImage{};
         if (uint32_t(w) > max_width || uint32_t(h) > max_height) return too_large(w, h);
-        *why = "not a readable image (its header says " + std::to_string(width) + "x" + std::to_string(height) +
-               ", its pixels " + std::to_string(w) + "x" + std::to_string(h) + ")";
+        why->set("not a readable image (its header says %dx%d, its pixels %dx%d)", width, height, w, h);
         return LC_ERROR_IO;
     }
     return LC_OK;
@@ -444,13 +450,14 @@ lc_result read_image_files(const Logger& log, const lc_cubemap_file_desc& d, con
     uint32_t size = 0;
     if (six) {
         for (int f = 0; f < 6; ++f) {
-            const std::string what = std::string("face ") + kCubeFaces[f].name + " ";
+            char what[16];
+            std::snprintf(what, sizeof what, "face %s ", kCubeFaces[f].name);
             DecodedImage image;
-            if (lc_result r = load_source(log, allocator, name, sources[f], what.c_str(), LC_MAX_IMAGE_SIZE,
-                                          LC_MAX_IMAGE_SIZE, &image))
+            if (lc_result r =
+                    load_source(log, allocator, name, sources[f], what, LC_MAX_IMAGE_SIZE, LC_MAX_IMAGE_SIZE, &image))
                 return r;
             if (image.width != image.height || (f > 0 && (uint32_t(image.width) != size || image.hdr != hdr))) {
-                log.error("lc_cubemap_load(%s): %s%s is %dx%d%s, but %s", name, what.c_str(), sources[f].name.c_str(),
+                log.error("lc_cubemap_load(%s): %s%s is %dx%d%s, but %s", name, what, sources[f].name.c_str(),
                           image.width, image.height, image.hdr ? " HDR" : "",
                           image.width != image.height ? "faces must be square"
                                                       : "every face must match the first in size and kind");

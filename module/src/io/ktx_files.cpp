@@ -6,8 +6,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <string>
-#include <vector>
 
 #include "image/astc_encoder.h"
 #include "image/ktx_format.h"
@@ -26,9 +24,9 @@ lc_result compress_to_astc(const Logger& log, const CubemapImage& source, const 
                            lc_progress_fn progress, void* progress_user, CubemapImage* out) {
     const PixelFormat& astc = *pixel_format(format);
     AstcEncoder encoder;
-    std::string why;
+    const char* why = "";
     if (!encoder.init(astc.block, &why)) {
-        log.error("%s(%s): astcenc cannot encode %s here: %s", kSave, label, astc.name, why.c_str());
+        log.error("%s(%s): astcenc cannot encode %s here: %s", kSave, label, astc.name, why);
         return LC_ERROR_UNSUPPORTED;
     }
     out->allocator = source.allocator;
@@ -39,18 +37,18 @@ lc_result compress_to_astc(const Logger& log, const CubemapImage& source, const 
     uint32_t done = 0;
     for (uint32_t level = 0; level < source.mip_levels; ++level) {
         for (int face = 0; face < 6; ++face) {
-            std::vector<uint8_t> blocks;
-            if (!encoder.compress(source.faces[face][level].data(), level_size(source.size, level), &blocks, &why)) {
-                log.error("%s(%s): astcenc failed on level %u face %d: %s", kSave, label, level, face, why.c_str());
-                return LC_ERROR_UNSUPPORTED;
-            }
-            HostBuffer stored;
-            if (!stored.assign(*out->allocator, blocks.data(), blocks.size())) {
+            HostBuffer blocks;
+            if (!blocks.allocate(*out->allocator, level_bytes(astc, source.size, level))) {
                 log.error("%s(%s): out of memory: ASTC blocks of level %u face %d (%zu bytes)", kSave, label, level,
-                          face, blocks.size());
+                          face, out->allocator->failed_bytes);
                 return LC_ERROR_OUT_OF_MEMORY;
             }
-            out->faces[face].push_back(std::move(stored));
+            if (!encoder.compress(source.faces[face][level].data(), level_size(source.size, level), blocks.data(),
+                                  blocks.size(), &why)) {
+                log.error("%s(%s): astcenc failed on level %u face %d: %s", kSave, label, level, face, why);
+                return LC_ERROR_UNSUPPORTED;
+            }
+            out->faces[face].push_back(std::move(blocks));
             if (progress) progress(astc.name, ++done, total, progress_user);
         }
     }
@@ -72,11 +70,11 @@ bool write_to_file(const void* bytes, size_t count, void* user) {
 
 // The one parse of a KTX file, from a path's bytes or the host's: `source`
 // names them in the log line.
-lc_result parse_ktx_bytes(const Logger& log, const uint8_t* bytes, size_t size, const char* label,
-                          const std::string& source, CubemapImage* out, bool* generate_mips) {
+lc_result parse_ktx_bytes(const Logger& log, const uint8_t* bytes, size_t size, const char* label, const Reason& source,
+                          CubemapImage* out, bool* generate_mips) {
     KtxLayout layout;
     if (KtxStatus s = parse_ktx(bytes, size, &layout, out); !s.ok()) {
-        log.error("%s(%s): %s: %s", kLoad, label, source.c_str(), s.message.c_str());
+        log.error("%s(%s): %s: %s", kLoad, label, source.c_str(), s.message);
         return s.result;
     }
     *generate_mips = layout.generate_mips;
@@ -96,7 +94,12 @@ lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const ch
     }
 
     // Opened before compressing, so an unwritable path fails at once.
-    const std::string temp = std::string(desc.path) + ".tmp";
+    HostString temp(*source.allocator);
+    if (!temp.assign(desc.path) || !temp.append(".tmp")) {
+        log.error("%s(%s): out of memory: the path '%s.tmp' (%zu bytes)", kSave, label, desc.path,
+                  source.allocator->failed_bytes);
+        return LC_ERROR_OUT_OF_MEMORY;
+    }
     FileSink sink{std::fopen(temp.c_str(), "wb")};
     if (!sink.file) {
         log.error("%s(%s): cannot create '%s': %s", kSave, label, temp.c_str(), std::strerror(errno));
@@ -137,18 +140,21 @@ lc_result write_ktx_file(const Logger& log, const CubemapImage& source, const ch
 lc_result read_ktx_file(const Logger& log, const char* path, const char* label, CubemapImage* out,
                         bool* generate_mips) {
     HostBuffer bytes;
-    std::string why;
+    Reason why;
     if (lc_result r = read_whole_file(*out->allocator, path, &bytes, &why)) {
         log.error("%s(%s): file '%s': %s", kLoad, label, path, why.c_str());
         return r;
     }
-    return parse_ktx_bytes(log, bytes.data(), bytes.size(), label, "file '" + std::string(path) + "'", out,
-                           generate_mips);
+    Reason source;
+    source.set("file '%s'", path);
+    return parse_ktx_bytes(log, bytes.data(), bytes.size(), label, source, out, generate_mips);
 }
 
 lc_result read_ktx_data(const Logger& log, const uint8_t* data, size_t size, const char* label, CubemapImage* out,
                         bool* generate_mips) {
-    return parse_ktx_bytes(log, data, size, label, "data (" + std::to_string(size) + " bytes)", out, generate_mips);
+    Reason source;
+    source.set("data (%zu bytes)", size);
+    return parse_ktx_bytes(log, data, size, label, source, out, generate_mips);
 }
 
 }  // namespace lc::detail
