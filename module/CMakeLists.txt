@@ -50,7 +50,7 @@ add_library(localcube_objects OBJECT
   src/core/log.cpp src/core/host_memory.cpp src/core/context.cpp
   src/resources/mesh.cpp src/resources/texture.cpp src/resources/cubemap.cpp src/resources/light.cpp
   src/shaders/shader_library.cpp src/shaders/program_cache.cpp src/shaders/program_blob.cpp src/shaders/uniform_blocks.cpp
-  src/io/image_files.cpp src/io/png_faces.cpp src/io/ktx_files.cpp
+  src/io/stb_allocator.cpp src/io/image_files.cpp src/io/png_faces.cpp src/io/ktx_files.cpp
   src/render/draw.cpp src/render/probe_blending.cpp src/render/proxy_shapes.cpp src/render/shadow_map.cpp src/render/bake.cpp
   src/render/prepare.cpp
   src/api/context_api.cpp src/api/mesh_api.cpp src/api/texture_api.cpp src/api/cubemap_api.cpp

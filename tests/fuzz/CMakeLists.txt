@@ -53,8 +53,8 @@ target_link_libraries(ktx_seed_corpus PRIVATE lc_ktx_parser)
 # The image decoder, with the module's logger it shares a file with (what
 # the io layer may include: core/log.h, core/host_memory.h, image/, math/).
 find_path(LC_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
-add_library(lc_image_decoder STATIC ${LC_ROOT}/module/src/io/image_files.cpp ${LC_ROOT}/module/src/core/log.cpp
-            ${LC_ROOT}/module/src/core/host_memory.cpp)
+add_library(lc_image_decoder STATIC ${LC_ROOT}/module/src/io/image_files.cpp ${LC_ROOT}/module/src/io/stb_allocator.cpp
+            ${LC_ROOT}/module/src/core/log.cpp ${LC_ROOT}/module/src/core/host_memory.cpp)
 target_include_directories(lc_image_decoder BEFORE PUBLIC ${LC_FORBIDDEN} ${LC_ROOT}/module/include
                            ${LC_ROOT}/module/src PRIVATE ${LC_STB_INCLUDE_DIR})
 # Less three UBSan checks, for stb_image 2.27's (Debian 12's) own arithmetic,

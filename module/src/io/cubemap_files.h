@@ -32,7 +32,8 @@ struct DecodedImage {
 // stb_image's own too, comes from `allocator`. Returns LC_ERROR_IO (not an
 // image: `why` holds stb_image's reason), LC_ERROR_INVALID_ARGUMENT (too
 // large, or over 2 GiB of bytes) or LC_ERROR_OUT_OF_MEMORY (the allocator
-// refused), with `why` set and `out` empty.
+// refused, even a request stb_image could do without), with `why` set and
+// `out` empty.
 lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, size_t size, uint32_t max_width,
                        uint32_t max_height, DecodedImage* out, Reason* why);
 

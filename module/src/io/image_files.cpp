@@ -10,47 +10,8 @@
 #include <cstring>
 
 #include "io/cubemap_files.h"
+#include "io/stb_allocator.h"
 #include "io/third_party.h"
-
-namespace lc::detail {
-namespace {
-
-// stb_image allocates through these, from the allocator of the decode in
-// progress on this thread. stb takes no user pointer, so a decode names its
-// allocator in a thread-local for its duration (StbAllocatorScope): a
-// context is used from one thread at a time and a decode never re-enters,
-// and contexts decoding on two threads each see their own.
-struct StbAllocation {
-    const HostAllocator* allocator = nullptr;
-    bool refused = false;  // a request failed: the decode's "outofmem"
-};
-thread_local StbAllocation t_stb;
-
-void* stb_malloc(size_t bytes) {
-    void* pointer = t_stb.allocator->allocate(bytes ? bytes : 1);
-    if (!pointer) t_stb.refused = true;
-    return pointer;
-}
-
-void stb_free(void* pointer) { t_stb.allocator->release(pointer); }
-
-// No realloc among the host's callbacks: a new block, the old bytes, the old block freed.
-void* stb_realloc_sized(void* pointer, size_t old_bytes, size_t new_bytes) {
-    void* grown = stb_malloc(new_bytes);
-    if (grown && pointer) std::memcpy(grown, pointer, old_bytes < new_bytes ? old_bytes : new_bytes);
-    if (grown) stb_free(pointer);
-    return grown;
-}
-
-class StbAllocatorScope {
-public:
-    explicit StbAllocatorScope(const HostAllocator& allocator) { t_stb = StbAllocation{&allocator, false}; }
-    ~StbAllocatorScope() { t_stb = StbAllocation{}; }
-    bool refused() const { return t_stb.refused; }
-};
-
-}  // namespace
-}  // namespace lc::detail
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -354,7 +315,7 @@ lc_result read_whole_file(const HostAllocator& allocator, const char* path, Host
 lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, size_t size, uint32_t max_width,
                        uint32_t max_height, DecodedImage* out, Reason* why) {
     *out = DecodedImage{};
-    const StbAllocatorScope stb_allocator(allocator);
+    StbAllocatorScope stb_allocator(allocator);
     if (size > size_t(INT_MAX)) {
         why->set("%zu bytes, more than stb_image reads (2 GiB)", size);
         return LC_ERROR_INVALID_ARGUMENT;
@@ -382,8 +343,11 @@ lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, siz
     }
     // The header first: a few bytes can claim a huge image, and stb_image
     // would allocate (and fill) all of it before finding the data short.
+    // A refusal stb_image can do without (its JPEG probe takes one for "not
+    // a JPEG") fails the call all the same: every refusal is the host's to see.
     int width = 0, height = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels)) return not_an_image();
+    if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels) || stb_allocator.refused())
+        return not_an_image();
     auto too_large = [&](int w, int h) {
         why->set("the image is %dx%d, over the %ux%u this layout allows (LC_MAX_IMAGE_SIZE faces)", w, h, max_width,
                  max_height);
@@ -402,7 +366,7 @@ lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, siz
                     std::memcpy(&out->bytes[2 * i], &h, 2);
                 }
             } else {
-                t_stb.refused = true;
+                stb_allocator.refuse();
             }
             stbi_image_free(pixels);
         }
@@ -410,11 +374,11 @@ lc_result decode_image(const HostAllocator& allocator, const uint8_t* bytes, siz
         stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &out->width, &out->height, &channels, 4);
         if (pixels) {
             if (!out->bytes.assign(allocator, pixels, size_t(out->width) * size_t(out->height) * 4))
-                t_stb.refused = true;
+                stb_allocator.refuse();
             stbi_image_free(pixels);
         }
     }
-    if (out->bytes.empty()) {
+    if (out->bytes.empty() || stb_allocator.refused()) {
         *out = DecodedImage{};
         return not_an_image();
     }
