@@ -329,9 +329,9 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
             ASSERT_EQ(s.ctx, nullptr);
         }
         if (created == LC_OK && failed_step == steps.size()) {
-            // A refusal the code that asked could do without: stb_image
-            // probes an image as a JPEG first, and takes a refused JPEG
-            // decoder for "not a JPEG" before it reads the PNG. Nothing
+            // A refusal the code that asked did without, which should not
+            // be: even stb_image's JPEG probe, which takes a refused JPEG
+            // decoder for "not a JPEG" and reads on, fails the load. Nothing
             // failed, so nothing is logged, and the scene is the reference's.
             ++absorbed;
             std::string draw_error;
@@ -361,7 +361,7 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
     }
     std::printf("[ measured ] %llu of the %llu refusals failed no call\n", static_cast<unsigned long long>(absorbed),
                 static_cast<unsigned long long>(total));
-    EXPECT_LE(absorbed, 2u) << "a refusal is an error, but for stb_image's JPEG probe";
+    EXPECT_EQ(absorbed, 0u) << "every refusal is an error, stb_image's JPEG probe's too";
 }
 
 // Floors with the probes of `probes` as mirrors, side by side; LC_OK or the first draw's error.
