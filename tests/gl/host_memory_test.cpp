@@ -9,8 +9,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -111,8 +113,9 @@ struct Scene {
     lc_mesh floor{0};
     lc_texture texture{0};
     lc_light light{0};
-    lc_cubemap cubemaps[4] = {};  // from pixels (filtered mips), baked, a PNG cross, a KTX file
-    lc_probe probes[4] = {};
+    // From pixels (filtered mips), baked, a PNG cross, a KTX file, six PNG files, ASTC KTX bytes.
+    lc_cubemap cubemaps[6] = {};
+    lc_probe probes[6] = {};
 };
 
 // Each step of the sequence: one or two public calls that make (or change,
@@ -141,13 +144,13 @@ uint64_t draw_scene(lc_platform* platform, uint32_t size, const Scene& s, std::s
     base.light = s.light;
     base.ambient[0] = base.ambient[1] = base.ambient[2] = 0.2f;
     draw_at(-4.0f, base);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 6; ++i) {
         if (!s.probes[i].id) continue;
         lc_draw_desc mirror = d;
         mirror.material.environment = s.probes[i];
         mirror.material.reflectivity = 1.0f;
         mirror.material.roughness = i == 0 ? 0.4f : 0.0f;  // the filtered chain's levels too
-        draw_at(-2.0f + 1.5f * float(i), mirror);
+        draw_at(-2.5f + float(i), mirror);
     }
     std::vector<uint8_t> pixels(size_t(size) * size * 4);
     lc_platform_read_rgba8(platform, pixels.data());
@@ -172,6 +175,11 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
     const fs::path dir = fs::path(LC_TEST_OUTPUT_DIR) / current_test_file_name();
     fs::create_directories(dir);
     const std::string ktx_path = (dir / "from_pixels.ktx").string();
+    const std::string astc_path = (dir / "from_pixels_astc.ktx").string();
+    const std::string faces_prefix = (dir / "baked").string();
+    const char* const suffixes[6] = {"_px.png", "_nx.png", "_py.png", "_ny.png", "_pz.png", "_nz.png"};
+    std::string face_paths[6];
+    for (int f = 0; f < 6; ++f) face_paths[f] = faces_prefix + suffixes[f];
 
     std::vector<uint8_t> faces[6];
     for (int f = 0; f < 6; ++f) faces[f] = face_pixels(f);
@@ -248,6 +256,29 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         const lc_result r = lc_cubemap_load_ktx(s.ctx, &d, &s.cubemaps[3]);
         return r ? r : with_probe(s, 3);
     };
+    // The PNG encoder and six decodes from paths.
+    const Step save_and_load_png_faces = [&](Scene& s) {
+        if (lc_result r = lc_cubemap_save_png_faces(s.ctx, s.cubemaps[1], faces_prefix.c_str())) return r;
+        lc_cubemap_file_desc d{};
+        d.layout = LC_LAYOUT_SIX_FILES;
+        for (int f = 0; f < 6; ++f) d.face_paths[f] = face_paths[f].c_str();
+        const lc_result r = lc_cubemap_load(s.ctx, &d, &s.cubemaps[4]);
+        return r ? r : with_probe(s, 4);
+    };
+    // The ASTC encoder, and a KTX load from memory.
+    const Step save_astc_and_load_bytes = [&](Scene& s) {
+        lc_ktx_save_desc save{};
+        save.path = astc_path.c_str();
+        save.encoding = LC_KTX_ASTC_4x4;
+        if (lc_result r = lc_cubemap_save_ktx(s.ctx, s.cubemaps[0], &save)) return r;
+        std::ifstream file(astc_path, std::ios::binary);
+        const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+        lc_ktx_load_desc d{};
+        d.data = bytes.data();
+        d.size = bytes.size();
+        const lc_result r = lc_cubemap_load_ktx(s.ctx, &d, &s.cubemaps[5]);
+        return r ? r : with_probe(s, 5);
+    };
     // One update a step: an update copies its label, so either may fail.
     const Step update_probe = [&](Scene& s) {
         lc_probe_desc p = box_probe(s.cubemaps[1]);
@@ -275,6 +306,9 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         {"lc_cubemap_bake + lc_probe_create", bake},
         {"lc_cubemap_load (a PNG cross in memory) + lc_probe_create", load_png},
         {"lc_cubemap_save_ktx + lc_cubemap_load_ktx (a file) + lc_probe_create", save_and_load_ktx},
+        {"lc_cubemap_save_png_faces + lc_cubemap_load (six PNG files) + lc_probe_create", save_and_load_png_faces},
+        {"lc_cubemap_save_ktx (ASTC 4x4) + lc_cubemap_load_ktx (in memory) + lc_probe_create",
+         save_astc_and_load_bytes},
         {"lc_probe_update", update_probe},
         {"lc_light_update", update_light},
         {"lc_probe_destroy + lc_cubemap_destroy", destroy},
@@ -304,7 +338,7 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
     const uint64_t total = reference.requests;
     ASSERT_GE(requests_after[1] - requests_after[0], 4u + 2u);  // and the normal repair's two
     ASSERT_GE(requests_after[2] - requests_after[1], 6u + 6u * 2u);
-    for (size_t i : {3, 5, 6, 7})  // the texture, the bake, the PNG, the KTX file
+    for (size_t i : {3, 5, 6, 7, 8, 9})  // the texture, the bake, the PNG, the KTX file, the PNG faces, the ASTC
         EXPECT_GT(requests_after[i] - requests_after[i - 1], 0u) << steps[i - 1].first << " allocates nothing";
     std::printf("[ measured ] the sequence asks the allocator %llu times\n", static_cast<unsigned long long>(total));
 
