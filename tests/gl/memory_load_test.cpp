@@ -377,7 +377,7 @@ TEST_P(MemoryLoad, ImagePathAndDataFieldsAreChecked) {
 
 // Three faults of stb_image 2.27 (Debian 12's) the image fuzzer found, each
 // refused before stb_image runs: on the old code the JPEG wrote past its
-// Huffman table, the HDR file hung, the PNG allocated 2 GiB.
+// Huffman table, the HDR files hung, the PNG allocated 2 GiB.
 TEST_P(MemoryLoad, FilesThatBreakStbImageAreRefusedFirst) {
     // A DHT segment of one table whose 16 code counts add up to 257.
     const Bytes jpeg = {0xFF, 0xD8, 0xFF, 0xC4, 0x00, 0x13, 0x00, 0xFF, 0x02, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
@@ -385,6 +385,11 @@ TEST_P(MemoryLoad, FilesThatBreakStbImageAreRefusedFirst) {
     const std::string hdr_text = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 8\n";
     Bytes hdr(hdr_text.begin(), hdr_text.end());
     hdr.insert(hdr.end(), {0x02, 0x02, 0x00, 0x08, 0x00});
+    // The same, its header ended by a line that starts with a NUL (stb_image's
+    // empty line too; the image fuzzer found it).
+    Bytes hdr_nul_line(hdr.begin(), hdr.begin() + 34);
+    hdr_nul_line.insert(hdr_nul_line.end(), {0x00, 'x', '\n'});
+    hdr_nul_line.insert(hdr_nul_line.end(), hdr.begin() + 35, hdr.end());
     // A 4x4 PNG whose IDAT claims 0x7FFFFFF0 bytes and holds 4.
     const std::vector<Bytes> faces = direction_cubemap_faces(4);
     Bytes png = png_bytes(4, 4, faces[0].data());
@@ -395,6 +400,7 @@ TEST_P(MemoryLoad, FilesThatBreakStbImageAreRefusedFirst) {
         const char* why;
     } cases[] = {{jpeg, "a JPEG Huffman table of 257 codes"},
                  {hdr, "HDR run-length data with a count of 0"},
+                 {hdr_nul_line, "HDR run-length data with a count of 0"},
                  {png, "a PNG chunk of 2147483632 bytes runs past the end"}};
     for (const auto& c : cases) {
         SCOPED_TRACE(c.why);

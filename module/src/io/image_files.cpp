@@ -110,13 +110,14 @@ bool hdr_run_length_hangs(const uint8_t* bytes, size_t size) {
     if (!(size >= 11 && std::memcmp(text, "#?RADIANCE\n", 11) == 0) &&
         !(size >= 7 && std::memcmp(text, "#?RGBE\n", 7) == 0))
         return false;
-    // Lines up to the first empty one, then the resolution line.
+    // Lines up to the first empty one, then the resolution line. stb_image
+    // reads a line as a C string, so one that starts with a NUL is empty too.
     size_t i = 0, line = 0;
     for (bool empty = false; !empty;) {
         line = i;
         while (i < size && bytes[i] != '\n') ++i;
         if (i >= size) return false;
-        empty = i == line;
+        empty = i == line || bytes[line] == '\0';
         ++i;
     }
     line = i;
