@@ -395,10 +395,16 @@ TEST_P(MemoryLoad, FilesThatBreakStbImageAreRefusedFirst) {
     Bytes png = png_bytes(4, 4, faces[0].data());
     png.resize(33);  // signature and IHDR
     png.insert(png.end(), {0x7F, 0xFF, 0xFF, 0xF0, 'I', 'D', 'A', 'T', 1, 2, 3, 4});
+    // A 16-bit PGM, a format stb_image decodes (past its buffer, in 2.27)
+    // but the module does not take.
+    const std::string pgm_text = "P5\n1 1\n65535\n";
+    Bytes pgm(pgm_text.begin(), pgm_text.end());
+    pgm.insert(pgm.end(), {0x12, 0x34});
     const struct {
         const Bytes& bytes;
         const char* why;
     } cases[] = {{jpeg, "a JPEG Huffman table of 257 codes"},
+                 {pgm, "unknown image type"},
                  {hdr, "HDR run-length data with a count of 0"},
                  {hdr_nul_line, "HDR run-length data with a count of 0"},
                  {png, "a PNG chunk of 2147483632 bytes runs past the end"}};

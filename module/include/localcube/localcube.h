@@ -534,8 +534,9 @@ typedef struct lc_cubemap_file_desc {
     size_t cross_size;                /* bytes at cross_data; 0 with cross_data 0 */
 } lc_cubemap_file_desc;
 
-/* Loads a cubemap from PNG, JPEG (any stb_image format) or Radiance HDR
- * images, each a file or a file's bytes in memory (decoded the same way).
+/* Loads a cubemap from PNG, JPEG or Radiance HDR images (stb_image's
+ * decoders of those three; its others are not built in), each a file or a
+ * file's bytes in memory (decoded the same way).
  * 8-bit images give LC_FORMAT_RGBA8; HDR ones LC_FORMAT_RGBA16F
  * (values beyond the half-float range are clamped to 65504). All six faces
  * must be images of one kind. Errors: LC_ERROR_IO (a file missing, or a file

@@ -15,6 +15,12 @@
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
+// The three formats the header names, and no other decoder of untrusted
+// bytes: stb_image 2.27's 16-bit PNM one writes past its buffer (found by
+// the image fuzzer), and TGA, BMP, PSD, GIF and PIC are nobody's probes.
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_HDR
 #define STBI_MALLOC(bytes) lc::detail::stb_malloc(bytes)
 #define STBI_FREE(pointer) lc::detail::stb_free(pointer)
 #define STBI_REALLOC_SIZED(pointer, old_bytes, new_bytes) lc::detail::stb_realloc_sized(pointer, old_bytes, new_bytes)
