@@ -83,6 +83,15 @@ lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const ch
 // A checked desc's faces copied into `cubemap` (from the context's
 // allocator), then its mips: all of it before any GL call, so a refusal
 // costs nothing but this call (one line naming what and how many bytes).
+// The chain `cubemap->mips` asks for, from its level 0.
+lc_result generate_mips(lc_context* ctx, const char* call, const char* label, Cubemap* cubemap) {
+    if (cubemap->mips == LC_MIPS_GENERATE && !generate_box_mips(cubemap))
+        return out_of_memory(ctx, call, label, "a level of the box-filtered mip chain");
+    if (cubemap->mips == LC_MIPS_FILTERED && !generate_filtered_mips(cubemap, nullptr, nullptr))
+        return out_of_memory(ctx, call, label, "the filtered mip chain");
+    return LC_OK;
+}
+
 lc_result fill_cubemap_image(lc_context* ctx, const lc_cubemap_desc& desc, const char* call, const char* label,
                              Cubemap* cubemap) {
     cubemap->allocator = &ctx->allocator;
@@ -98,11 +107,7 @@ lc_result fill_cubemap_image(lc_context* ctx, const lc_cubemap_desc& desc, const
         cubemap->faces[f].clear();
         cubemap->faces[f].push_back(std::move(level0));
     }
-    if (desc.mips == LC_MIPS_GENERATE && !generate_box_mips(cubemap))
-        return out_of_memory(ctx, call, label, "a level of the box-filtered mip chain");
-    if (desc.mips == LC_MIPS_FILTERED && !generate_filtered_mips(cubemap, nullptr, nullptr))
-        return out_of_memory(ctx, call, label, "the filtered mip chain");
-    return LC_OK;
+    return generate_mips(ctx, call, label, cubemap);
 }
 
 // The upload of a complete CPU image, under the state guard of a cubemap upload.
@@ -303,16 +308,24 @@ extern "C" LC_API lc_result lc_cubemap_load(lc_context* ctx, const lc_cubemap_fi
     }
     const char* first = desc->layout == LC_LAYOUT_SIX_FILES ? desc->face_paths[0] : desc->cross_path;
     const char* label = desc->label ? desc->label : (first ? first : "cubemap");
+    const char* call = "lc_cubemap_load";
     CubemapImage image;
     image.allocator = &ctx->allocator;
     if (lc_result r = read_image_files(ctx->log, *desc, label, &image)) return r;
-    // Created like any other, so the same checks (size limit) apply.
-    lc_cubemap_desc cubemap{};
-    for (int f = 0; f < 6; ++f) cubemap.faces[f] = lc_image{image.size, image.size, image.faces[f][0].data()};
-    cubemap.format = image.format;
-    cubemap.mips = desc->mips;
-    cubemap.label = label;
-    return lc_cubemap_create(ctx, &cubemap, out);
+    // Checked as lc_cubemap_create checks its faces (the size limit, half
+    // floats finite), then the decoded faces become the cubemap's level 0
+    // as they are: no second copy.
+    lc_cubemap_desc faces{};
+    for (int f = 0; f < 6; ++f) faces.faces[f] = lc_image{image.size, image.size, image.faces[f][0].data()};
+    faces.format = image.format;
+    faces.mips = desc->mips;
+    if (lc_result r = validate_cubemap(ctx->log, faces, label, call)) return r;
+    HostPtr<Cubemap> cubemap;
+    if (lc_result r = new_cubemap(ctx, call, label, &cubemap)) return r;
+    static_cast<CubemapImage&>(*cubemap) = std::move(image);
+    cubemap->mips = desc->mips;
+    if (lc_result r = generate_mips(ctx, call, label, cubemap.get())) return r;
+    return register_cubemap(ctx, std::move(cubemap), call, out);
 }
 
 extern "C" LC_API lc_result lc_cubemap_load_ktx(lc_context* ctx, const lc_ktx_load_desc* desc, lc_cubemap* out) {
