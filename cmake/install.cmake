@@ -14,11 +14,8 @@ if(LC_BUILD_PLATFORM)
 endif()
 # The GLSL library hosts' own shaders take (localcube.h, "The correction in
 # the host's own shaders"): the same files the module embeds, in the order
-# lc_shader_library_source() joins them (kHostLibraryFiles).
-set(LC_INSTALLED_GLSL ${PROJECT_SOURCE_DIR}/shaders_gles/lc_local_correction.glsl
-                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_proxy.glsl
-                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_cubemap_shadow.glsl
-                      ${PROJECT_SOURCE_DIR}/shaders_gles/lc_blend.glsl)
+# lc_shader_library_source() joins them (module/CMakeLists.txt).
+list(TRANSFORM LC_HOST_LIBRARY_FILES PREPEND ${PROJECT_SOURCE_DIR}/shaders_gles/ OUTPUT_VARIABLE LC_INSTALLED_GLSL)
 
 install(TARGETS ${LC_INSTALLED_TARGETS} EXPORT localcubeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

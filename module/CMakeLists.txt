@@ -4,9 +4,14 @@ include(GNUInstallDirs)
 file(GLOB LC_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders_gles/*.glsl
      ${PROJECT_SOURCE_DIR}/shaders_gles/*.vert ${PROJECT_SOURCE_DIR}/shaders_gles/*.frag)
 set(LC_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
+# The GLSL library hosts' own shaders take, in the order
+# lc_shader_library_source() joins them; cmake/install.cmake installs them.
+set(LC_HOST_LIBRARY_FILES lc_local_correction.glsl lc_proxy.glsl lc_cubemap_shadow.glsl lc_blend.glsl)
+set(LC_HOST_LIBRARY_FILES ${LC_HOST_LIBRARY_FILES} PARENT_SCOPE)
 add_custom_command(
   OUTPUT ${LC_EMBEDDED_SHADERS}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${LC_EMBEDDED_SHADERS} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders_gles
+          "-DHOST_LIBRARY=${LC_HOST_LIBRARY_FILES}"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   DEPENDS ${LC_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders_gles/ into the module"

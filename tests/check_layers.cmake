@@ -20,7 +20,7 @@ set(rules
   "core/log.cpp|core/log.h"
   "core/handle_pool.h|"
   "resources/|gl/,image/,math/,core/log.h,core/handle_pool.h,core/host_memory.h"
-  "shaders/|gl/,core/log.h"
+  "shaders/|gl/,core/log.h,core/host_memory.h"
   "core/|gl/,resources/,shaders/,image/,math/"
   "io/|image/,math/,core/log.h,core/host_memory.h"
   "render/|core/,gl/,resources/,shaders/,image/,math/"

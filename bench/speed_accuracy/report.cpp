@@ -472,7 +472,7 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
           "once. The shadow map's depth pass is not a library variant and is not counted.\n\n"
        << "| variant | ALU ops | texture fetches | all ops | loops left |\n|---|---|---|---|---|\n";
     for (const auto& [key, c] : costs) {
-        md << "| " << lc::detail::variant_name(key) << " | ";
+        md << "| " << lc::detail::variant_name(key).c_str() << " | ";
         if (c.ok)
             md << c.alu << " | " << c.fetches << " | " << c.total << " | " << c.loops_left << " |\n";
         else

@@ -18,8 +18,8 @@ std::map<lc::detail::VariantKey, StaticCost> static_costs(const std::vector<Row>
     fs::create_directories(shader_folder);
     std::map<lc::detail::VariantKey, StaticCost> costs;
     for (auto key : keys)
-        costs[key] = compile_and_count(lc::detail::variant_source(key, lc::detail::ShaderStage::kFragment),
-                                       shader_folder, lc::detail::variant_name(key));
+        costs[key] = compile_and_count(lc::detail::variant_source(key, lc::detail::ShaderStage::kFragment).c_str(),
+                                       shader_folder, lc::detail::variant_name(key).c_str());
     fs::remove_all(shader_folder);
     progress("static costs of %zu variants counted", costs.size());
     return costs;

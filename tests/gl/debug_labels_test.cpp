@@ -81,10 +81,10 @@ TEST_P(DebugLabels, TheModulesObjectsCarryTheirLabels) {
     // The program a draw links is named by its variant.
     ASSERT_EQ(lc_draw(ctx_, &scene_.draw), LC_OK) << log_.errors();
     const lc::detail::VariantKey key = lc::detail::variant_for(ctx_, scene_.draw);
-    const lc::detail::SurfaceProgram* program = ctx_->programs.get(ctx_->gl, ctx_->log, key);  // built: no GL call
-    ASSERT_NE(program, nullptr);
+    const lc::detail::SurfaceProgram* program = nullptr;
+    ASSERT_EQ(ctx_->programs.get(ctx_->gl, ctx_->log, key, &program), LC_OK);  // built: no GL call
     EXPECT_EQ(label_of(lc::detail::kGlDebugLabelProgram, program->program),
-              "localcube program '" + lc::detail::variant_name(key) + "'");
+              std::string("localcube program '") + lc::detail::variant_name(key).c_str() + "'");
 }
 
 TEST_P(DebugLabels, EachCallIsADebugGroupAndTheStackIsLeftAsItWas) {

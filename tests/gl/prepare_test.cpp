@@ -116,20 +116,12 @@ protected:
         log_.clear();
     }
 
-    bool driver_lists_formats() {
-        const auto get_integer =
-            reinterpret_cast<void (*)(uint32_t, int32_t*)>(lc_platform_get_proc_address(platform_, "glGetIntegerv"));
-        int32_t formats = 0;
-        get_integer(0x87FE /* GL_NUM_PROGRAM_BINARY_FORMATS */, &formats);
-        return formats > 0;
-    }
-
     // Starts a context, builds the scene's programs and saves them; skips
     // where the driver lists no binary format (Mesa with its shader cache off).
     std::vector<uint8_t> saved_blob() {
         EXPECT_TRUE(make_context());
         make_scene();
-        if (!driver_lists_formats()) return {};
+        if (!driver_lists_binary_formats()) return {};
         EXPECT_EQ(lc_prepare(ctx_, draws_.data(), uint32_t(draws_.size())), LC_OK) << log_.errors();
         return save();
     }
@@ -216,17 +208,24 @@ TEST_P(ProgramsAhead, ABinaryCacheRoundTripDrawsTheSamePixelsWithoutCompiling) {
 TEST_P(ProgramsAhead, AForeignStaleOrCorruptBlobIsOneLineAndTheDrawIsCompiled) {
     const std::vector<uint8_t> blob = saved_blob();
     if (blob.empty()) GTEST_SKIP() << "the driver lists no program binary format";
-    std::vector<lc::detail::BlobEntry> entries;
-    std::string why;
+    lc::detail::HostVector<lc::detail::BlobEntry> entries;
+    lc::detail::Reason why;
+    // The blob of `entries` for a driver, as bytes.
+    auto written = [&](uint64_t driver_hash) {
+        lc::detail::HostBuffer out;
+        EXPECT_TRUE(lc::detail::write_program_blob(lc::detail::default_host_allocator(), driver_hash, entries.data(),
+                                                   entries.size(), &out));
+        return std::vector<uint8_t>(out.begin(), out.end());
+    };
     // The driver's hash as the module computes it is in the header; a blob
     // of the same entries for another driver, and one whose first entry was
     // built from other sources.
     uint64_t driver = 0;
     std::memcpy(&driver, blob.data() + 16, sizeof driver);
-    ASSERT_TRUE(lc::detail::read_program_blob(blob.data(), blob.size(), driver, &entries, &why)) << why;
-    const std::vector<uint8_t> other_driver = lc::detail::write_program_blob(driver ^ 1, entries);
+    ASSERT_EQ(lc::detail::read_program_blob(blob.data(), blob.size(), driver, &entries, &why), LC_OK) << why.c_str();
+    const std::vector<uint8_t> other_driver = written(driver ^ 1);
     entries[0].source_hash ^= 1;
-    const std::vector<uint8_t> other_sources = lc::detail::write_program_blob(driver, entries);
+    const std::vector<uint8_t> other_sources = written(driver);
     std::vector<uint8_t> flipped = blob;
     flipped[blob.size() - 7] ^= 0x20;
     std::vector<uint8_t> truncated(blob.begin(), blob.begin() + long(blob.size() / 2));

@@ -619,7 +619,7 @@ TEST_P(Shadows, NoCasterMeansNoShadowMapCode) {
     // And the draws that run then are the cubemap-shadow variant alone.
     draw_room(light);
     for (const auto& name : {"lit+cubeshadow"})
-        EXPECT_NE(lc::detail::variant_name(lc::detail::variant_for(ctx_, draw)).find(name), std::string::npos);
+        EXPECT_NE(std::strstr(lc::detail::variant_name(lc::detail::variant_for(ctx_, draw)).c_str(), name), nullptr);
 }
 
 // GL calls that make objects or storage, counted behind the module's back.

@@ -39,7 +39,7 @@ std::vector<StageOf> every_stage_of_every_variant() {
 std::string stage_extension(ShaderStage stage) { return stage == ShaderStage::kVertex ? "vert" : "frag"; }
 
 std::string test_name(const testing::TestParamInfo<StageOf>& info) {
-    std::string name = variant_name(info.param.key) + "_" + stage_extension(info.param.stage);
+    std::string name = variant_name(info.param.key).c_str() + ("_" + stage_extension(info.param.stage));
     for (char& c : name)
         if (c == '+') c = '_';
     return name;
@@ -70,7 +70,7 @@ class GlslangValidator : public testing::TestWithParam<StageOf> {};
 
 TEST_P(GlslangValidator, AcceptsAsGlslEs300) {
     expect_valid(test_name({GetParam(), 0}) + "." + stage_extension(GetParam().stage),
-                 variant_source(GetParam().key, GetParam().stage));
+                 variant_source(GetParam().key, GetParam().stage).c_str());
 }
 
 // The stability tests' fp16 emulation of the correction math, too.

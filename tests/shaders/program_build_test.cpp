@@ -31,9 +31,12 @@ TEST_P(ProgramBuild, EveryVariantLinksFromStagesCompiledOnce) {
     ASSERT_TRUE(load(&gl));
     lc::detail::ProgramCache cache;
     std::set<lc::detail::VariantKey> vertex_keys, fragment_keys;
-    const std::vector<lc::detail::VariantKey> keys = lc::detail::all_variants();
+    const lc::detail::HostVector<lc::detail::VariantKey> keys = lc::detail::all_variants();
+    ASSERT_FALSE(keys.empty());
     for (lc::detail::VariantKey key : keys) {
-        EXPECT_NE(cache.get(gl, logger(), key), nullptr) << lc::detail::variant_name(key) << ": " << log_.errors();
+        const lc::detail::SurfaceProgram* program = nullptr;
+        EXPECT_EQ(cache.get(gl, logger(), key, &program), LC_OK)
+            << lc::detail::variant_name(key).c_str() << ": " << log_.errors();
         vertex_keys.insert(lc::detail::stage_key(key, ShaderStage::kVertex));
         fragment_keys.insert(lc::detail::stage_key(key, ShaderStage::kFragment));
     }
@@ -50,10 +53,10 @@ TEST_P(ProgramBuild, EveryVariantLinksFromStagesCompiledOnce) {
 TEST_P(ProgramBuild, CompileFailureNamesTheVariantAndCarriesTheDriverLog) {
     GlApi gl;
     ASSERT_TRUE(load(&gl));
-    const std::string vertex = lc::detail::variant_source(0, lc::detail::ShaderStage::kVertex);
+    const lc::detail::HostString vertex = lc::detail::variant_source(0, lc::detail::ShaderStage::kVertex);
     const std::string broken =
         "#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = undeclared_thing; }\n";
-    EXPECT_EQ(lc::detail::link_program(gl, logger(), "test-broken", vertex, broken), 0u);
+    EXPECT_EQ(lc::detail::link_program(gl, logger(), "test-broken", vertex.c_str(), broken.c_str()), 0u);
     ASSERT_EQ(log_.count(LC_LOG_ERROR), 1);
     const std::string line = log_.errors();
     EXPECT_NE(line.find("'test-broken'"), std::string::npos) << line;

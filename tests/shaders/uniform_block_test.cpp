@@ -54,18 +54,18 @@ TEST_P(UniformBlocks, EveryBlockOfEveryVariantMatchesItsCppStruct) {
     ProgramCache cache;
     int blocks_checked = 0;
     for (VariantKey key : all_variants()) {
-        const SurfaceProgram* program = cache.get(gl, logger(), key);
-        ASSERT_NE(program, nullptr) << variant_name(key) << ": " << log_.errors();
+        const SurfaceProgram* program = nullptr;
+        ASSERT_EQ(cache.get(gl, logger(), key, &program), LC_OK) << variant_name(key).c_str() << ": " << log_.errors();
         for (const UniformBlockInfo& block : kUniformBlocks) {
             const GLuint index = gl.GetUniformBlockIndex(program->program, block.glsl_name);
             const bool expected = block.feature == 0 || (key & block.feature);
-            EXPECT_EQ(index != GL_INVALID_INDEX, expected)
-                << variant_name(key) << ": " << block.glsl_name << (expected ? " missing" : " declared but unused");
+            EXPECT_EQ(index != GL_INVALID_INDEX, expected) << variant_name(key).c_str() << ": " << block.glsl_name
+                                                           << (expected ? " missing" : " declared but unused");
             if (index == GL_INVALID_INDEX) continue;
             GLint binding = -1;
             gl.GetActiveUniformBlockiv(program->program, index, GL_UNIFORM_BLOCK_BINDING, &binding);
-            EXPECT_EQ(GLuint(binding), block.binding) << variant_name(key) << ": " << block.glsl_name;
-            expect_layout(gl, program->program, index, block, variant_name(key));
+            EXPECT_EQ(GLuint(binding), block.binding) << variant_name(key).c_str() << ": " << block.glsl_name;
+            expect_layout(gl, program->program, index, block, variant_name(key).c_str());
             ++blocks_checked;
         }
     }
@@ -80,8 +80,8 @@ TEST_P(UniformBlocks, AWrongOffsetIsSeen) {
     GlApi gl;
     ASSERT_TRUE(load(&gl));
     ProgramCache cache;
-    const SurfaceProgram* program = cache.get(gl, logger(), kVariantLit);
-    ASSERT_NE(program, nullptr) << log_.errors();
+    const SurfaceProgram* program = nullptr;
+    ASSERT_EQ(cache.get(gl, logger(), kVariantLit, &program), LC_OK) << log_.errors();
     const UniformBlockInfo& light = kUniformBlocks[kBlockLight];
     const char* name = light.members[1].glsl_name;  // LcLight.color, at 16 after a padded vec3
     GLuint uniform = GL_INVALID_INDEX;

@@ -149,8 +149,8 @@ protected:
         const std::string fragment = defines + lc_shader_library_source() + kFragmentShader;
         const std::string vertex = "#version 300 es\n" + std::string(kVertexShader);
         const lc::detail::Logger logger{lc_test::LogCapture::callback, &log_};
-        const GLuint program =
-            lc::detail::link_program(gl, logger, fp16 ? "stability-fp16" : "stability-fp32", vertex, fragment);
+        const GLuint program = lc::detail::link_program(gl, logger, fp16 ? "stability-fp16" : "stability-fp32",
+                                                        vertex.c_str(), fragment.c_str());
         EXPECT_NE(program, 0u) << log_.errors();
         if (!program) return {};
 

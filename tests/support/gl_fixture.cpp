@@ -127,6 +127,14 @@ void GlTest::expect_rejected(lc_result result, lc_result expected, std::initiali
     log_.clear();
 }
 
+bool GlTest::driver_lists_binary_formats() const {
+    const auto get_integer =
+        reinterpret_cast<void (*)(uint32_t, int32_t*)>(lc_platform_get_proc_address(platform_, "glGetIntegerv"));
+    int32_t formats = 0;
+    get_integer(0x87FE /* GL_NUM_PROGRAM_BINARY_FORMATS */, &formats);
+    return formats > 0;
+}
+
 std::vector<uint8_t> GlTest::read_rgba8() {
     std::vector<uint8_t> pixels(size_t(size_) * size_ * 4);
     EXPECT_TRUE(lc_platform_read_rgba8(platform_, pixels.data()));

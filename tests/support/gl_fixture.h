@@ -62,6 +62,10 @@ protected:
         expect_rejected(result, expected, {words});
     }
 
+    // Whether the driver lists a program binary format (not Mesa with its
+    // shader cache off): lc_program_cache_save works.
+    bool driver_lists_binary_formats() const;
+
     // The offscreen image, top row first.
     std::vector<uint8_t> read_rgba8();
     std::vector<float> read_rgba32f();  // needs color_format_ = RGBA32F

@@ -67,7 +67,7 @@ TEST(ProxyShapes, EachRowsGlslFunctionIsDefinedAndSelected) {
         // The assembled stages of a variant with the row's bit carry the selection file.
         const VariantKey key = kVariantEnvironment | shape.variant_bit;
         for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment})
-            EXPECT_NE(variant_source(key, stage).find(shape.glsl_lookup), std::string::npos) << shape.name;
+            EXPECT_NE(std::strstr(variant_source(key, stage).c_str(), shape.glsl_lookup), nullptr) << shape.name;
     }
 }
 

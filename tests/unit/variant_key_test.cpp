@@ -73,7 +73,7 @@ TEST_F(VariantKeyTest, EachFeatureSetsItsBit) {
     EXPECT_TRUE(is_valid_variant(kVariantEnvironment | kVariantLocalSphere | kVariantDebugOutput));
     EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantLocalBox | kVariantLocalSphere)) << "one shape";
     EXPECT_FALSE(is_valid_variant(kVariantEnvironment | kVariantLocalObb | kVariantLocalSphere)) << "one shape";
-    EXPECT_EQ(variant_name(kVariantEnvironment | kVariantLocalSphere), "env+sphere");
+    EXPECT_STREQ(variant_name(kVariantEnvironment | kVariantLocalSphere).c_str(), "env+sphere");
 
     d = with_environment(infinite);
     d.desc.material.roughness = 0.5f;
@@ -180,7 +180,7 @@ TEST_F(VariantKeyTest, EveryKeyOfEveryCombinationIsAValidVariant) {
             if ((bits & 8) && d.light) d.shadow_map = true;
             d.desc.material.ior = (bits & 16) ? 1.33f : 0.0f;
             d.desc.material.correction = (bits & 32) ? LC_CORRECTION_PER_VERTEX : LC_CORRECTION_PER_FRAGMENT;
-            EXPECT_TRUE(is_valid_variant(variant_key(d))) << variant_name(variant_key(d));
+            EXPECT_TRUE(is_valid_variant(variant_key(d))) << variant_name(variant_key(d)).c_str();
         }
 }
 

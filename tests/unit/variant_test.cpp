@@ -12,7 +12,8 @@ namespace lc::detail {
 namespace {
 
 TEST(Variants, EnumerationHoldsEveryValidKeyOnce) {
-    const std::vector<VariantKey> keys = all_variants();
+    const HostVector<VariantKey> keys = all_variants();
+    ASSERT_FALSE(keys.empty());
     const std::set<VariantKey> unique(keys.begin(), keys.end());
     EXPECT_EQ(unique.size(), keys.size());
     EXPECT_TRUE(unique.count(0)) << "the plain base-colour variant";
@@ -26,14 +27,14 @@ TEST(Variants, UnknownBitsAreInvalid) {
 }
 
 TEST(Variants, NamesSayWhatIsIn) {
-    EXPECT_EQ(variant_name(0), "base");
-    EXPECT_EQ(variant_name(kVariantEnvironment), "env");
+    EXPECT_STREQ(variant_name(0).c_str(), "base");
+    EXPECT_STREQ(variant_name(kVariantEnvironment).c_str(), "env");
 }
 
 TEST(Variants, SourcesDefineOnlyTheFeaturesUsed) {
     for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment}) {
-        const std::string base = variant_source(0, stage);
-        const std::string reflect = variant_source(kVariantEnvironment, stage);
+        const std::string base = variant_source(0, stage).c_str();
+        const std::string reflect = variant_source(kVariantEnvironment, stage).c_str();
         EXPECT_EQ(base.rfind("#version 300 es\n", 0), 0u) << "the #version line comes first";
         EXPECT_EQ(base.find("#define LC_ENVIRONMENT"), std::string::npos);
         EXPECT_NE(reflect.find("#define LC_ENVIRONMENT 1"), std::string::npos);
@@ -98,7 +99,8 @@ TEST(Variants, StageKeysKeepOnlyTheBitsAStageReads) {
     EXPECT_NE(stage_key(refract | kVariantFresnel, ShaderStage::kFragment), stage_key(refract, ShaderStage::kFragment));
     for (VariantKey key : all_variants())
         for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment})
-            EXPECT_EQ(variant_source(key, stage), variant_source(stage_key(key, stage), stage)) << variant_name(key);
+            EXPECT_STREQ(variant_source(key, stage).c_str(), variant_source(stage_key(key, stage), stage).c_str())
+                << variant_name(key).c_str();
 }
 
 }  // namespace

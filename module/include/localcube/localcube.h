@@ -1335,6 +1335,8 @@ typedef struct lc_draw_desc {
  * LC_PROXY_INFINITE, a blend_probes entry without an influence or named
  * twice, host geometry without blend_probes), LC_ERROR_INVALID_HANDLE (mesh,
  * light, probe or its cubemap, texture, a blend_probes entry), LC_ERROR_SHADER,
+ * LC_ERROR_OUT_OF_MEMORY (the allocator refused the program cache's room for
+ * the draw's new variant: nothing is built, a later draw tries again),
  * LC_ERROR_CONTEXT_LOST (also for an imported cubemap not yet set again after
  * a loss).
  * GL state touched: program, vertex array, textures (units 0 environment or
@@ -1389,7 +1391,9 @@ LC_API lc_result lc_end(lc_context* ctx);
  * nothing is built. Errors: LC_ERROR_INVALID_ARGUMENT (ctx NULL; draws NULL
  * with count > 0; a desc lc_draw rejects so), LC_ERROR_INVALID_HANDLE (a
  * desc's), LC_ERROR_SHADER (a variant failed to build; its info log is
- * logged), LC_ERROR_CONTEXT_LOST. GL state touched: program, framebuffer,
+ * logged), LC_ERROR_OUT_OF_MEMORY (the allocator refused the resolved descs
+ * or the program cache's room for a variant: the programs built before it
+ * stay), LC_ERROR_CONTEXT_LOST. GL state touched: program, framebuffer,
  * viewport, renderbuffer (restored, in a pass too) and, for the warm-up
  * draws, what lc_draw touches (restored as lc_draw restores it). */
 LC_API lc_result lc_prepare(lc_context* ctx, const lc_draw_desc* draws, uint32_t count);
@@ -1413,8 +1417,9 @@ LC_API lc_result lc_prepare(lc_context* ctx, const lc_draw_desc* draws, uint32_t
  * LC_ERROR_INVALID_ARGUMENT (ctx or out_size NULL; capacity less than the
  * blob: *out_size is the size it needs, nothing is written),
  * LC_ERROR_UNSUPPORTED (the driver lists no binary format: *out_size is 0),
- * LC_ERROR_CONTEXT_LOST. One log line with each error. GL state touched:
- * none. */
+ * LC_ERROR_OUT_OF_MEMORY (the allocator refused the programs' binaries or
+ * the blob: *out_size is 0), LC_ERROR_CONTEXT_LOST. One log line with each
+ * error. GL state touched: none. */
 LC_API lc_result lc_program_cache_save(lc_context* ctx, void* data, size_t capacity, size_t* out_size);
 
 /* lc_program_cache_load: takes the programs of a blob lc_program_cache_save
@@ -1429,8 +1434,9 @@ LC_API lc_result lc_program_cache_save(lc_context* ctx, void* data, size_t capac
  * the driver lists no binary format it takes nothing (one warning line).
  * Programs already built are kept. Call it once the context is made,
  * before lc_prepare and the first draws. Errors: LC_ERROR_INVALID_ARGUMENT
- * (ctx or data NULL, size 0), LC_ERROR_CONTEXT_LOST. GL state touched:
- * program (restored). */
+ * (ctx or data NULL, size 0), LC_ERROR_OUT_OF_MEMORY (the allocator refused
+ * the table of the blob's programs: one error line, nothing is taken),
+ * LC_ERROR_CONTEXT_LOST. GL state touched: program (restored). */
 LC_API lc_result lc_program_cache_load(lc_context* ctx, const void* data, size_t size, uint32_t* out_loaded);
 
 /* What the context has built and what it holds. The program counts are

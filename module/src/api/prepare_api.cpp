@@ -31,7 +31,8 @@ LC_API lc_result lc_program_cache_save(lc_context* ctx, void* data, size_t capac
         ctx->log.error("lc_program_cache_save: the GL driver lists no program binary format");
         return LC_ERROR_UNSUPPORTED;
     }
-    const std::vector<uint8_t> blob = ctx->programs.save_binaries(ctx->gl, driver_hash(ctx->gl));
+    HostBuffer blob;
+    if (lc_result r = ctx->programs.save_binaries(ctx->gl, ctx->log, driver_hash(ctx->gl), &blob)) return r;
     *out_size = blob.size();
     if (!ctx->check_gl_errors("lc_program_cache_save")) return LC_ERROR_GL;
     if (!data) return LC_OK;  // the size only
@@ -52,8 +53,10 @@ LC_API lc_result lc_program_cache_load(lc_context* ctx, const void* data, size_t
         return LC_ERROR_INVALID_ARGUMENT;
     }
     auto saved = ctx->guard("lc_program_cache_load", kStateProgram);
-    const uint32_t loaded = ctx->programs.load_binaries(ctx->gl, ctx->log, driver_hash(ctx->gl), data, size);
+    uint32_t loaded = 0;
+    const lc_result r = ctx->programs.load_binaries(ctx->gl, ctx->log, driver_hash(ctx->gl), data, size, &loaded);
     if (out_loaded) *out_loaded = loaded;
+    if (r) return r;
     return ctx->check_gl_errors("lc_program_cache_load") ? LC_OK : LC_ERROR_GL;
 }
 

@@ -31,7 +31,7 @@ static_assert(sizeof(lc_blend_shader_params) == 64 + LC_MAX_BLENDED_PROBES * 272
                   offsetof(lc_blend_shader_params, slot) == 64,
               "lc_blend_shader_params is the std140 block { mat4; lc_blend_slot[4]; }");
 
-extern "C" LC_API const char* lc_shader_library_source(void) { return host_library_source().c_str(); }
+extern "C" LC_API const char* lc_shader_library_source(void) { return kHostLibrarySource; }
 
 extern "C" LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe probe, const float model[16],
                                                        const float camera_position[3], lc_probe_shader_params* out) {

@@ -30,7 +30,7 @@ struct lc_context {
     lc::detail::HandlePool<lc::detail::Texture> textures;
     lc::detail::HandlePool<lc::detail::Probe> probes;
     lc::detail::HandlePool<lc::detail::Light> lights;
-    lc::detail::ProgramCache programs;
+    lc::detail::ProgramCache programs{allocator};  // its tables in the host's memory too
     // A blending draw that had to leave probes out warns once per context.
     mutable bool warned_dropped_blend_probes = false;
 

@@ -442,8 +442,8 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
                       : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
                                                       : kBaseTextureUnit + 1;
     auto saved = ctx->guard("lc_draw", kPassStateGroups, units, lc_context::kGuardSkippedInPass);
-    const SurfaceProgram* program = ctx->programs.get(gl, ctx->log, key);
-    if (!program) return LC_ERROR_SHADER;
+    const SurfaceProgram* program = nullptr;
+    if (lc_result r = ctx->programs.get(gl, ctx->log, key, &program)) return r;
 
     DrawSpaces spaces;
     spaces.model = model_matrix(d);

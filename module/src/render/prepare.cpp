@@ -1,7 +1,6 @@
 #include "render/prepare.h"
 
 #include <cstdio>
-#include <vector>
 
 #include "core/context.h"
 #include "gl/gl_api.h"
@@ -32,7 +31,7 @@ void log_with_index(lc_log_level level, const char* message, void* user) {
 // 1x1 target of the common default framebuffer's formats (RGBA8, depth 24),
 // which moves that work here too; a host framebuffer of other formats may
 // still pay some at its first frame. The target lives for this call only.
-void warm_up(lc_context* ctx, const std::vector<ResolvedDraw>& draws, const std::vector<VariantKey>& keys) {
+void warm_up(lc_context* ctx, const HostVector<ResolvedDraw>& draws, const HostVector<VariantKey>& keys) {
     const GlApi& gl = ctx->gl;
     auto saved = ctx->guard("lc_prepare", kStateFramebuffer | kStateViewport | kStateRenderbuffer);
     GLuint framebuffer = 0, targets[2] = {0, 0};
@@ -58,8 +57,15 @@ void warm_up(lc_context* ctx, const std::vector<ResolvedDraw>& draws, const std:
 lc_result prepare_draws(lc_context* ctx, const lc_draw_desc* draws, uint32_t count) {
     DrawOptions options;
     options.shadow_map_as_rendered = true;
-    std::vector<VariantKey> keys;
-    std::vector<ResolvedDraw> resolved;
+    HostVector<VariantKey> keys(ctx->allocator);
+    HostVector<ResolvedDraw> resolved(ctx->allocator);
+    // Room for every desc first: past this point nothing allocates but the
+    // program cache, which says so itself.
+    if (!keys.reserve(count) || !resolved.reserve(count)) {
+        ctx->log.error("lc_prepare: out of memory: the resolved draws of %u descs (%zu bytes)", count,
+                       ctx->allocator.failed_bytes);
+        return LC_ERROR_OUT_OF_MEMORY;
+    }
     bool depth_pass = false;
     IndexedLog indexed{ctx->log};
     if (ctx->log.fn) ctx->log = Logger{log_with_index, &indexed};
@@ -78,8 +84,12 @@ lc_result prepare_draws(lc_context* ctx, const lc_draw_desc* draws, uint32_t cou
 
     {
         auto saved = ctx->guard("lc_prepare", kStateProgram);
-        for (VariantKey key : keys)
-            if (!ctx->programs.get(ctx->gl, ctx->log, key)) result = LC_ERROR_SHADER;
+        for (VariantKey key : keys) {
+            const SurfaceProgram* program = nullptr;
+            const lc_result r = ctx->programs.get(ctx->gl, ctx->log, key, &program);
+            if (r == LC_ERROR_OUT_OF_MEMORY) return r;  // its line logged; what was built stays
+            if (r != LC_OK) result = r;
+        }
         if (depth_pass && !ctx->programs.depth(ctx->gl, ctx->log)) result = LC_ERROR_SHADER;
     }
     if (result == LC_OK) warm_up(ctx, resolved, keys);

@@ -1,5 +1,6 @@
 #include "shaders/program_blob.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 
@@ -24,10 +25,10 @@ struct EntryHeader {
 };
 static_assert(sizeof(Header) == 32 && sizeof(EntryHeader) == 32, "no padding in the blob's records");
 
-template <typename T>
-void append(std::vector<uint8_t>* out, const T& value) {
-    const auto* bytes = reinterpret_cast<const uint8_t*>(&value);
-    out->insert(out->end(), bytes, bytes + sizeof value);
+// Copies `size` bytes to `*at` and moves it past them.
+void put(uint8_t** at, const void* bytes, size_t size) {
+    std::memcpy(*at, bytes, size);
+    *at += size;
 }
 
 uint64_t entry_checksum(const EntryHeader& h, const uint8_t* binary) {
@@ -43,52 +44,63 @@ uint64_t fnv1a(const void* data, size_t size, uint64_t seed) {
     return hash;
 }
 
-std::vector<uint8_t> write_program_blob(uint64_t driver_hash, const std::vector<BlobEntry>& entries) {
-    std::vector<uint8_t> out;
-    Header h{kMagic, kLayoutVersion, LC_API_VERSION, uint32_t(entries.size()), driver_hash, 0};
+bool write_program_blob(const HostAllocator& allocator, uint64_t driver_hash, const BlobEntry* entries, size_t count,
+                        HostBuffer* out) {
+    size_t size = sizeof(Header);
+    for (size_t i = 0; i < count; ++i) size += sizeof(EntryHeader) + entries[i].length;
+    if (!out->allocate(allocator, size)) return false;
+    uint8_t* at = out->data();
+    Header h{kMagic, kLayoutVersion, LC_API_VERSION, uint32_t(count), driver_hash, 0};
     h.checksum = fnv1a(&h, offsetof(Header, checksum));
-    append(&out, h);
-    for (const BlobEntry& e : entries) {
+    put(&at, &h, sizeof h);
+    for (size_t i = 0; i < count; ++i) {
+        const BlobEntry& e = entries[i];
         EntryHeader record{uint32_t(e.kind), e.key, e.format, e.length, e.source_hash, 0};
         record.checksum = entry_checksum(record, e.binary);
-        append(&out, record);
-        out.insert(out.end(), e.binary, e.binary + e.length);
+        put(&at, &record, sizeof record);
+        put(&at, e.binary, e.length);
     }
-    return out;
+    return true;
 }
 
-bool read_program_blob(const void* data, size_t size, uint64_t driver_hash, std::vector<BlobEntry>* entries,
-                       std::string* why) {
+lc_result read_program_blob(const void* data, size_t size, uint64_t driver_hash, HostVector<BlobEntry>* entries,
+                            Reason* why) {
     entries->clear();
-    auto fail = [&](std::string reason) {
+    // Every failure's reason in `why`, and no entry kept.
+    auto fail = [&]() {
         entries->clear();
-        *why = std::move(reason);
-        return false;
+        return LC_ERROR_INVALID_ARGUMENT;
     };
     const auto* bytes = static_cast<const uint8_t*>(data);
     Header h;
-    if (size < sizeof h) return fail("it is shorter than its header (" + std::to_string(size) + " bytes)");
+    if (size < sizeof h) return why->set("it is shorter than its header (%zu bytes)", size), fail();
     std::memcpy(&h, bytes, sizeof h);
-    if (h.magic != kMagic) return fail("it is not a localcube program cache (wrong magic)");
-    if (h.checksum != fnv1a(&h, offsetof(Header, checksum))) return fail("its header is corrupt (checksum)");
+    if (h.magic != kMagic) return why->set("it is not a localcube program cache (wrong magic)"), fail();
+    if (h.checksum != fnv1a(&h, offsetof(Header, checksum)))
+        return why->set("its header is corrupt (checksum)"), fail();
     if (h.layout_version != kLayoutVersion || h.api_version != LC_API_VERSION)
-        return fail("it was written by another localcube version");
-    if (h.driver_hash != driver_hash) return fail("it was written by another GL driver (renderer or version)");
+        return why->set("it was written by another localcube version"), fail();
+    if (h.driver_hash != driver_hash)
+        return why->set("it was written by another GL driver (renderer or version)"), fail();
+    // Room for every entry up front, so that reading never fails half way;
+    // no more than the blob's bytes can hold, whatever its header claims.
+    if (!entries->reserve(std::min<size_t>(h.entry_count, (size - sizeof h) / sizeof(EntryHeader))))
+        return LC_ERROR_OUT_OF_MEMORY;
     size_t at = sizeof h;
     for (uint32_t i = 0; i < h.entry_count; ++i) {
         EntryHeader e;
-        if (size - at < sizeof e) return fail("it is truncated (entry " + std::to_string(i) + ")");
+        if (size - at < sizeof e) return why->set("it is truncated (entry %u)", i), fail();
         std::memcpy(&e, bytes + at, sizeof e);
         at += sizeof e;
-        if (e.kind > uint32_t(BlobProgramKind::kDepth)) return fail("entry " + std::to_string(i) + " is corrupt");
-        if (size - at < e.length) return fail("it is truncated (entry " + std::to_string(i) + "'s binary)");
+        if (e.kind > uint32_t(BlobProgramKind::kDepth)) return why->set("entry %u is corrupt", i), fail();
+        if (size - at < e.length) return why->set("it is truncated (entry %u's binary)", i), fail();
         if (e.length == 0 || entry_checksum(e, bytes + at) != e.checksum)
-            return fail("entry " + std::to_string(i) + " is corrupt (checksum)");
+            return why->set("entry %u is corrupt (checksum)", i), fail();
         entries->push_back(BlobEntry{BlobProgramKind(e.kind), e.key, e.format, e.source_hash, bytes + at, e.length});
         at += e.length;
     }
-    if (at != size) return fail("it has " + std::to_string(size - at) + " bytes after its last entry");
-    return true;
+    if (at != size) return why->set("it has %zu bytes after its last entry", size - at), fail();
+    return LC_OK;
 }
 
 }  // namespace lc::detail

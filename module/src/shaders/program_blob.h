@@ -17,8 +17,10 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <string>
-#include <vector>
+
+#include "core/host_memory.h"
+#include "core/log.h"
+#include "localcube/localcube.h"
 
 namespace lc::detail {
 
@@ -36,13 +38,18 @@ struct BlobEntry {
     uint32_t length = 0;
 };
 
-// The blob of `entries` for the driver of `driver_hash`.
-std::vector<uint8_t> write_program_blob(uint64_t driver_hash, const std::vector<BlobEntry>& entries);
+// The blob of `entries` for the driver of `driver_hash`, in memory from
+// `allocator`; false (and `out` empty) if it refuses.
+bool write_program_blob(const HostAllocator& allocator, uint64_t driver_hash, const BlobEntry* entries, size_t count,
+                        HostBuffer* out);
 
-// The entries of `data`, pointing into it, if it is a whole, intact blob of
-// this module version for the driver of `driver_hash`; otherwise false and
-// `why` says what is wrong with it (for the one log line).
-bool read_program_blob(const void* data, size_t size, uint64_t driver_hash, std::vector<BlobEntry>* entries,
-                       std::string* why);
+// Reads `data` into `entries` (pointing into it; their memory from the
+// vector's allocator). LC_OK if it is a whole, intact blob of this module
+// version for the driver of `driver_hash`; LC_ERROR_INVALID_ARGUMENT if it
+// is not, and `why` says what is wrong with it (for the one log line);
+// LC_ERROR_OUT_OF_MEMORY if the entries' room was refused. `entries` is
+// empty unless LC_OK.
+lc_result read_program_blob(const void* data, size_t size, uint64_t driver_hash, HostVector<BlobEntry>* entries,
+                            Reason* why);
 
 }  // namespace lc::detail

@@ -1,6 +1,7 @@
 #include "shaders/program_cache.h"
 
-#include <string>
+#include <algorithm>
+#include <cstring>
 
 #include "shaders/program_blob.h"
 
@@ -8,33 +9,38 @@ namespace lc::detail {
 
 namespace {
 
-// The info log of a shader or a program, through the matching pair of getters.
-template <typename GetIv, typename GetLog>
-std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
-    GLint length = 0;
-    get_iv(object, GL_INFO_LOG_LENGTH, &length);
-    std::string text(size_t(length > 1 ? length : 1), '\0');
-    get_log(object, GLsizei(text.size()), nullptr, &text[0]);
-    return text.c_str();
+// The info log of a shader or a program, through the matching pair of
+// getters; a long one is cut, as the log line it goes into would cut it.
+struct InfoLog {
+    char text[1024] = {};
+    const char* c_str() const { return text; }
+};
+template <typename GetLog>
+InfoLog info_log(GLuint object, GetLog get_log) {
+    InfoLog log;
+    get_log(object, GLsizei(sizeof log.text), nullptr, log.text);
+    return log;
 }
 
-GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage stage, const std::string& source) {
-    const char* text = source.c_str();
+GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage stage, const char* const* strings,
+               int count) {
     const GLuint shader = gl.CreateShader(stage == ShaderStage::kVertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER);
-    gl.ShaderSource(shader, 1, &text, nullptr);
+    gl.ShaderSource(shader, count, strings, nullptr);
     gl.CompileShader(shader);
     GLint ok = GL_FALSE;
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
         log.error("shader variant '%s': %s stage failed to compile: %s", name,
-                  stage == ShaderStage::kVertex ? "vertex" : "fragment",
-                  info_log(shader, gl.GetShaderiv, gl.GetShaderInfoLog).c_str());
+                  stage == ShaderStage::kVertex ? "vertex" : "fragment", info_log(shader, gl.GetShaderInfoLog).c_str());
         gl.DeleteShader(shader);
         return 0;
     }
     label_gl_object(gl, kGlDebugLabelShader, shader,
                     stage == ShaderStage::kVertex ? "vertex stage of" : "fragment stage of", name);
     return shader;
+}
+GLuint compile(const GlApi& gl, const Logger& log, const char* name, ShaderStage stage, const StageSource& source) {
+    return compile(gl, log, name, stage, source.strings(), source.count());
 }
 
 // Links two compiled stages; the shader objects stay their owner's to delete.
@@ -48,8 +54,7 @@ GLuint link(const GlApi& gl, const Logger& log, const char* name, GLuint vertex,
     GLint ok = GL_FALSE;
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
-        log.error("shader variant '%s' failed to link: %s", name,
-                  info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog).c_str());
+        log.error("shader variant '%s' failed to link: %s", name, info_log(program, gl.GetProgramInfoLog).c_str());
         gl.DeleteProgram(program);
         return 0;
     }
@@ -57,10 +62,33 @@ GLuint link(const GlApi& gl, const Logger& log, const char* name, GLuint vertex,
     return program;
 }
 
-// The shadow depth pass's two stages.
-const std::string kDepthHeader = "#version 300 es\nprecision highp float;\n";
-std::string depth_source(ShaderStage stage) {
-    return kDepthHeader + embedded_shader(stage == ShaderStage::kVertex ? "shadow_depth.vert" : "shadow_depth.frag");
+// The text of a stage's strings, joined, into a running hash.
+uint64_t hash_strings(const StageSource& source, uint64_t hash) {
+    for (int i = 0; i < source.count(); ++i) hash = fnv1a(source.strings()[i], std::strlen(source.strings()[i]), hash);
+    return hash;
+}
+
+// Room for `extra` more elements, grown as push_back grows it (doubling),
+// so that inserting them afterwards cannot fail; the contents stay as they
+// were either way.
+template <typename T>
+bool make_room(HostVector<T>* table, size_t extra) {
+    size_t pushed = 0;
+    bool ok = true;
+    while (pushed < extra && (ok = table->push_back(T{}))) ++pushed;
+    while (pushed--) table->pop_back();
+    return ok;
+}
+
+// Inserts `slot` into `table`, kept sorted by `key`; the room was made first.
+template <typename T, typename Key>
+T* insert_sorted(HostVector<T>* table, T slot, Key key) {
+    T* at =
+        std::lower_bound(table->begin(), table->end(), slot, [&](const T& a, const T& b) { return key(a) < key(b); });
+    const size_t index = size_t(at - table->begin());
+    table->push_back(slot);
+    std::rotate(table->begin() + index, table->end() - 1, table->end());
+    return table->begin() + index;
 }
 
 }  // namespace
@@ -69,61 +97,83 @@ uint64_t driver_hash(const GlApi& gl) {
     uint64_t hash = fnv1a(nullptr, 0);
     for (GLenum name : {GL_VENDOR, GL_RENDERER, GL_VERSION}) {
         const char* text = reinterpret_cast<const char*>(gl.GetString(name));
-        const std::string value = text ? text : "";
-        hash = fnv1a(value.c_str(), value.size() + 1, hash);  // + 1: the NUL between strings
+        if (!text) text = "";
+        hash = fnv1a(text, std::strlen(text) + 1, hash);  // + 1: the NUL between strings
     }
     return hash;
 }
 
 uint64_t program_source_hash(bool depth, VariantKey key) {
-    const std::string vertex = depth ? depth_source(ShaderStage::kVertex) : variant_source(key, ShaderStage::kVertex);
-    const std::string fragment =
-        depth ? depth_source(ShaderStage::kFragment) : variant_source(key, ShaderStage::kFragment);
-    return fnv1a(fragment.data(), fragment.size(), fnv1a(vertex.data(), vertex.size() + 1));  // + 1: the NUL between
+    const auto stage_hash = [&](ShaderStage stage, uint64_t hash) {
+        return depth ? hash_strings(StageSource(StageSource::DepthPass{}, stage), hash)
+                     : hash_strings(StageSource(key, stage), hash);
+    };
+    const uint64_t vertex = fnv1a("", 1, stage_hash(ShaderStage::kVertex, fnv1a(nullptr, 0)));  // the NUL between
+    return stage_hash(ShaderStage::kFragment, vertex);
 }
 
-GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const std::string& vertex_source,
-                    const std::string& fragment_source) {
-    const GLuint vertex = compile(gl, log, name, ShaderStage::kVertex, vertex_source);
-    const GLuint fragment = vertex ? compile(gl, log, name, ShaderStage::kFragment, fragment_source) : 0;
+GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const char* vertex_source,
+                    const char* fragment_source) {
+    const GLuint vertex = compile(gl, log, name, ShaderStage::kVertex, &vertex_source, 1);
+    const GLuint fragment = vertex ? compile(gl, log, name, ShaderStage::kFragment, &fragment_source, 1) : 0;
     const GLuint program = fragment ? link(gl, log, name, vertex, fragment) : 0;
     if (vertex) gl.DeleteShader(vertex);
     if (fragment) gl.DeleteShader(fragment);
     return program;
 }
 
+ProgramCache::ProgramSlot* ProgramCache::find_program(VariantKey key) {
+    ProgramSlot* at = std::lower_bound(programs_.begin(), programs_.end(), key,
+                                       [](const ProgramSlot& slot, VariantKey k) { return slot.key < k; });
+    return at != programs_.end() && at->key == key ? at : nullptr;
+}
+
+void ProgramCache::insert(ProgramSlot slot) {
+    insert_sorted(&programs_, slot, [](const ProgramSlot& s) { return s.key; });
+}
+
 GLuint ProgramCache::stage(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage stage) {
-    auto [entry, added] = stages_.try_emplace(stage_entry(key, stage), 0);
-    if (added) {
-        entry->second = compile(gl, log, variant_name(key).c_str(), stage, variant_source(key, stage));
-        ++counters_.shaders_compiled;
-    }
-    return entry->second;
+    const uint64_t entry = stage_entry(key, stage);
+    const StageSlot* at = std::lower_bound(stages_.begin(), stages_.end(), entry,
+                                           [](const StageSlot& slot, uint64_t e) { return slot.entry < e; });
+    if (at != stages_.end() && at->entry == entry) return at->shader;
+    const GLuint shader = compile(gl, log, variant_name(key).c_str(), stage, StageSource(key, stage));
+    ++counters_.shaders_compiled;
+    insert_sorted(&stages_, StageSlot{entry, shader}, [](const StageSlot& s) { return s.entry; });
+    return shader;
 }
 
 size_t ProgramCache::compiled_stage_count(ShaderStage stage) const {
     size_t count = 0;
-    for (const auto& [entry, shader] : stages_) count += (entry >> 32) == uint64_t(stage == ShaderStage::kFragment);
+    for (const StageSlot& slot : stages_) count += (slot.entry >> 32) == uint64_t(stage == ShaderStage::kFragment);
     return count;
 }
 
-const SurfaceProgram* ProgramCache::get(const GlApi& gl, const Logger& log, VariantKey key) {
-    auto found = programs_.find(key);
-    if (found != programs_.end()) return found->second.failed ? nullptr : &found->second.surface;
-
-    Entry& entry = programs_[key];
+lc_result ProgramCache::get(const GlApi& gl, const Logger& log, VariantKey key, const SurfaceProgram** out) {
+    *out = nullptr;
+    if (const ProgramSlot* found = find_program(key)) {
+        if (found->failed) return LC_ERROR_SHADER;
+        *out = &found->surface;
+        return LC_OK;
+    }
+    // Room for the program and its two stages before any GL work: a refusal
+    // then leaves the cache as it was, and nothing built is thrown away.
+    if (!make_room(&programs_, 1) || !make_room(&stages_, 2)) {
+        log.error("shader variant '%s': out of memory: the program cache's room for it (%zu bytes)",
+                  variant_name(key).c_str(), programs_.allocator().failed_bytes);
+        return LC_ERROR_OUT_OF_MEMORY;
+    }
     const GLuint vertex = stage(gl, log, key, ShaderStage::kVertex);
     const GLuint fragment = vertex ? stage(gl, log, key, ShaderStage::kFragment) : 0;
     const GLuint program = fragment ? link(gl, log, variant_name(key).c_str(), vertex, fragment) : 0;
     if (fragment) ++counters_.programs_linked;
-    if (!program) {
-        entry.failed = true;
-        return nullptr;
-    }
-    entry.surface.program = program;
+    ProgramSlot slot{key, SurfaceProgram{program}, program == 0};
+    insert(slot);
+    if (!program) return LC_ERROR_SHADER;
     bind_blocks_and_samplers(gl, program);
     log.info("built shader variant '%s'", variant_name(key).c_str());
-    return &entry.surface;
+    *out = &find_program(key)->surface;
+    return LC_OK;
 }
 
 void ProgramCache::bind_blocks_and_samplers(const GlApi& gl, GLuint program) {
@@ -143,10 +193,11 @@ void ProgramCache::bind_blocks_and_samplers(const GlApi& gl, GLuint program) {
 const DepthProgram* ProgramCache::depth(const GlApi& gl, const Logger& log) {
     if (!depth_.tried) {
         depth_.tried = true;
-        const GLuint vertex =
-            compile(gl, log, "shadow depth", ShaderStage::kVertex, depth_source(ShaderStage::kVertex));
-        const GLuint fragment =
-            vertex ? compile(gl, log, "shadow depth", ShaderStage::kFragment, depth_source(ShaderStage::kFragment)) : 0;
+        const GLuint vertex = compile(gl, log, "shadow depth", ShaderStage::kVertex,
+                                      StageSource(StageSource::DepthPass{}, ShaderStage::kVertex));
+        const GLuint fragment = vertex ? compile(gl, log, "shadow depth", ShaderStage::kFragment,
+                                                 StageSource(StageSource::DepthPass{}, ShaderStage::kFragment))
+                                       : 0;
         depth_.program.program = fragment ? link(gl, log, "shadow depth", vertex, fragment) : 0;
         counters_.shaders_compiled += vertex ? 2 : 1;  // the fragment stage only after the vertex one
         if (fragment) ++counters_.programs_linked;
@@ -162,40 +213,42 @@ const DepthProgram* ProgramCache::depth(const GlApi& gl, const Logger& log) {
 
 uint32_t ProgramCache::program_count() const {
     uint32_t count = depth_.program.program ? 1 : 0;
-    for (const auto& [key, entry] : programs_) count += entry.surface.program ? 1 : 0;
+    for (const ProgramSlot& slot : programs_) count += slot.surface.program ? 1 : 0;
     return count;
 }
 
-std::vector<uint8_t> ProgramCache::save_binaries(const GlApi& gl, uint64_t driver_hash) const {
-    if (!has_program_binaries(gl)) return {};
-    struct Binary {
-        BlobEntry entry;
-        std::vector<uint8_t> bytes;
-    };
-    std::vector<Binary> binaries;
+lc_result ProgramCache::save_binaries(const GlApi& gl, const Logger& log, uint64_t driver_hash, HostBuffer* out) const {
+    out->reset();
+    if (!has_program_binaries(gl)) return LC_OK;
+    const HostAllocator& allocator = programs_.allocator();
+    // Each program's binary, then the blob of them all.
+    HostVector<BlobEntry> entries(allocator);
+    HostVector<HostBuffer> binaries(allocator);
+    const size_t most = programs_.size() + 1;  // the depth pass too
+    bool ok = entries.reserve(most) && binaries.reserve(most);
     auto add = [&](BlobProgramKind kind, VariantKey key, GLuint program) {
         GLint length = 0;
         gl.GetProgramiv(program, GL_PROGRAM_BINARY_LENGTH, &length);
-        if (length <= 0) return;  // the driver keeps this one to itself: it is compiled next time
-        Binary b;
-        b.bytes.resize(size_t(length));
+        if (!ok || length <= 0) return;  // the driver keeps this one to itself: it is compiled next time
+        HostBuffer bytes;
+        ok = bytes.allocate(allocator, size_t(length));
+        if (!ok) return;
         GLenum format = 0;
         GLsizei written = 0;
-        gl.GetProgramBinary(program, length, &written, &format, b.bytes.data());
+        gl.GetProgramBinary(program, length, &written, &format, bytes.data());
         if (written <= 0) return;
-        b.entry = BlobEntry{
-            kind, key, format, program_source_hash(kind == BlobProgramKind::kDepth, key), nullptr, uint32_t(written)};
-        binaries.push_back(std::move(b));
+        entries.push_back(BlobEntry{kind, key, format, program_source_hash(kind == BlobProgramKind::kDepth, key),
+                                    bytes.data(), uint32_t(written)});
+        binaries.push_back(std::move(bytes));  // where the entry points, kept until the blob is written
     };
-    for (const auto& [key, entry] : programs_)
-        if (entry.surface.program) add(BlobProgramKind::kSurface, key, entry.surface.program);
+    for (const ProgramSlot& slot : programs_)
+        if (slot.surface.program) add(BlobProgramKind::kSurface, slot.key, slot.surface.program);
     if (depth_.program.program) add(BlobProgramKind::kDepth, 0, depth_.program.program);
-    std::vector<BlobEntry> entries;
-    for (Binary& b : binaries) {
-        b.entry.binary = b.bytes.data();
-        entries.push_back(b.entry);
-    }
-    return write_program_blob(driver_hash, entries);
+    ok = ok && write_program_blob(allocator, driver_hash, entries.data(), entries.size(), out);
+    if (ok) return LC_OK;
+    log.error("lc_program_cache_save: out of memory: the programs' binaries and their blob (%zu bytes)",
+              allocator.failed_bytes);
+    return LC_ERROR_OUT_OF_MEMORY;
 }
 
 bool ProgramCache::adopt_binary(const GlApi& gl, uint32_t kind, VariantKey key, GLenum format, const void* binary,
@@ -217,49 +270,59 @@ bool ProgramCache::adopt_binary(const GlApi& gl, uint32_t kind, VariantKey key, 
         depth_.program.model_to_light_clip = gl.GetUniformLocation(program, "u_model_to_light_clip");
         return true;
     }
-    Entry& entry = programs_[key];
-    entry.surface.program = program;
+    insert(ProgramSlot{key, SurfaceProgram{program}, false});  // load_binaries made the room
     // A loaded program starts with its uniforms reset: the bindings again.
     bind_blocks_and_samplers(gl, program);
     return true;
 }
 
-uint32_t ProgramCache::load_binaries(const GlApi& gl, const Logger& log, uint64_t driver_hash, const void* data,
-                                     size_t size) {
+lc_result ProgramCache::load_binaries(const GlApi& gl, const Logger& log, uint64_t driver_hash, const void* data,
+                                      size_t size, uint32_t* loaded) {
+    *loaded = 0;
     if (!has_program_binaries(gl)) {
         log.warning("lc_program_cache_load: the GL driver lists no program binary format; nothing loaded");
-        return 0;
+        return LC_OK;
     }
-    std::vector<BlobEntry> entries;
-    std::string why;
-    bool whole = read_program_blob(data, size, driver_hash, &entries, &why);
+    const HostAllocator& allocator = programs_.allocator();
+    HostVector<BlobEntry> entries(allocator);
+    Reason why;
+    lc_result read = read_program_blob(data, size, driver_hash, &entries, &why);
+    // Room for every surface program of it before the driver sees any, so
+    // that a refusal takes nothing.
+    if (read == LC_OK && !make_room(&programs_, entries.size())) read = LC_ERROR_OUT_OF_MEMORY;
+    if (read == LC_ERROR_OUT_OF_MEMORY) {
+        log.error("lc_program_cache_load: out of memory: the table of the blob's programs (%zu bytes)",
+                  allocator.failed_bytes);
+        return LC_ERROR_OUT_OF_MEMORY;
+    }
+    bool whole = read == LC_OK;
     // Every entry is checked before the driver sees any: one of other sources
     // (another variant set) makes the whole blob stale.
     for (size_t i = 0; whole && i < entries.size(); ++i) {
         const BlobEntry& e = entries[i];
         const bool depth = e.kind == BlobProgramKind::kDepth;
         if (!depth && !is_valid_variant(e.key)) {
-            why = "entry " + std::to_string(i) + " names no shader variant of this build";
+            why.set("entry %zu names no shader variant of this build", i);
             whole = false;
         } else if (e.source_hash != program_source_hash(depth, e.key)) {
-            why = "entry " + std::to_string(i) + " was built from other shader sources";
+            why.set("entry %zu was built from other shader sources", i);
             whole = false;
         }
     }
     if (!whole) {
         log.warning("lc_program_cache_load: blob rejected (%s); programs are compiled when needed", why.c_str());
-        return 0;
+        return LC_OK;
     }
-    uint32_t loaded = 0, refused = 0, held = 0;
+    uint32_t refused = 0, held = 0;
     for (const BlobEntry& e : entries) {
         const bool depth = e.kind == BlobProgramKind::kDepth;
         // A program built already stays: the blob's copy is not needed.
-        if (depth ? depth_.tried : programs_.count(e.key) != 0) {
+        if (depth ? depth_.tried : find_program(e.key) != nullptr) {
             ++held;
             continue;
         }
         if (adopt_binary(gl, uint32_t(e.kind), e.key, e.format, e.binary, GLsizei(e.length)))
-            ++loaded;
+            ++*loaded;
         else
             ++refused;
     }
@@ -267,16 +330,16 @@ uint32_t ProgramCache::load_binaries(const GlApi& gl, const Logger& log, uint64_
         log.warning("lc_program_cache_load: the driver refused %u of %zu programs; they are compiled when needed",
                     refused, entries.size());
     else
-        log.info("lc_program_cache_load: %u programs loaded (%u built already)", loaded, held);
-    return loaded;
+        log.info("lc_program_cache_load: %u programs loaded (%u built already)", *loaded, held);
+    return LC_OK;
 }
 
 void ProgramCache::destroy(const GlApi& gl) {
-    for (auto& [key, entry] : programs_)
-        if (entry.surface.program) gl.DeleteProgram(entry.surface.program);
+    for (const ProgramSlot& slot : programs_)
+        if (slot.surface.program) gl.DeleteProgram(slot.surface.program);
     if (depth_.program.program) gl.DeleteProgram(depth_.program.program);
-    for (auto& [entry, shader] : stages_)
-        if (shader) gl.DeleteShader(shader);
+    for (const StageSlot& slot : stages_)
+        if (slot.shader) gl.DeleteShader(slot.shader);
     uniform_buffers.destroy(gl);
     forget();
 }

@@ -4,12 +4,12 @@
 // stage ignores share that stage (all_variants() needs far fewer
 // vertex stages than programs). A variant that failed is remembered, so a
 // broken shader is reported once instead of being recompiled every frame.
+// Its tables are sorted arrays in the host's memory (tens of programs: a
+// binary search per draw), grown before any GL work, so that a refusal
+// leaves the cache as it was.
 #pragma once
 
-#include <string>
-#include <unordered_map>
-#include <vector>
-
+#include "core/host_memory.h"
 #include "core/log.h"
 #include "gl/gl_api.h"
 #include "shaders/shader_library.h"
@@ -32,9 +32,15 @@ struct DepthProgram {
 
 class ProgramCache {
 public:
-    // The program of `key`, building it if needed; nullptr (and an error
-    // logged on first failure) if it does not compile or link.
-    const SurfaceProgram* get(const GlApi& gl, const Logger& log, VariantKey key);
+    // Its tables' memory comes from `allocator`, which outlives the cache.
+    explicit ProgramCache(const HostAllocator& allocator = default_host_allocator())
+        : programs_(allocator), stages_(allocator) {}
+
+    // The program of `key` in *out (valid until the next call that builds
+    // or loads one), building it if needed. LC_ERROR_SHADER (an error logged
+    // on first failure) if it does not compile or link; LC_ERROR_OUT_OF_MEMORY
+    // (one line, the cache as it was) if the room for it is refused.
+    lc_result get(const GlApi& gl, const Logger& log, VariantKey key, const SurfaceProgram** out);
 
     // The depth pass program, built on first use; nullptr if it fails.
     const DepthProgram* depth(const GlApi& gl, const Logger& log);
@@ -42,15 +48,20 @@ public:
     // Deletes every program and uniform buffer (the context must be current).
     void destroy(const GlApi& gl);
     // The blob of every program built so far (lc_program_cache_save), for the
-    // driver of `driver_hash`; programs the driver will not give out are left
-    // out. Empty, with no GL call, if the driver lists no binary format.
-    std::vector<uint8_t> save_binaries(const GlApi& gl, uint64_t driver_hash) const;
+    // driver of `driver_hash`, into *out (from the cache's allocator);
+    // programs the driver will not give out are left out. Empty, with no GL
+    // call, if the driver lists no binary format. LC_ERROR_OUT_OF_MEMORY
+    // (one line, `out` empty) if the blob's memory is refused.
+    lc_result save_binaries(const GlApi& gl, const Logger& log, uint64_t driver_hash, HostBuffer* out) const;
     // Takes the programs of a blob save_binaries wrote (lc_program_cache_load),
     // each one a program no draw needs to build; a blob that is not whole, of
     // this version and driver and these sources is rejected before the driver
     // sees any of it. Logs one warning if the blob, or a program of it, is
-    // refused, else one info line; returns how many programs it took.
-    uint32_t load_binaries(const GlApi& gl, const Logger& log, uint64_t driver_hash, const void* data, size_t size);
+    // refused, else one info line; *loaded is how many programs it took.
+    // LC_ERROR_OUT_OF_MEMORY (one line, nothing taken) if the room for its
+    // programs is refused; LC_OK otherwise.
+    lc_result load_binaries(const GlApi& gl, const Logger& log, uint64_t driver_hash, const void* data, size_t size,
+                            uint32_t* loaded);
 
     // Forgets every program and uniform buffer without GL calls (context lost).
     void forget() {
@@ -80,11 +91,22 @@ public:
     uint32_t program_count() const;
 
 private:
-    struct Entry {
+    // A surface variant built (or failed), in programs_ sorted by key.
+    struct ProgramSlot {
+        VariantKey key = 0;
         SurfaceProgram surface;
         bool failed = false;
     };
+    // A compiled stage (0 if it failed), in stages_ sorted by stage_entry().
+    struct StageSlot {
+        uint64_t entry = 0;
+        GLuint shader = 0;
+    };
+    ProgramSlot* find_program(VariantKey key);
+    // Inserts in key order; the room was made first (make_room), so it cannot fail.
+    void insert(ProgramSlot slot);
     // The compiled stage of a stage key, 0 if it failed; see stage_entry().
+    // stages_ has room for it.
     GLuint stage(const GlApi& gl, const Logger& log, VariantKey key, ShaderStage stage);
     static uint64_t stage_entry(VariantKey key, ShaderStage stage) {
         return uint64_t(stage_key(key, stage)) | (uint64_t(stage == ShaderStage::kFragment) << 32);
@@ -96,9 +118,9 @@ private:
     bool adopt_binary(const GlApi& gl, uint32_t kind, VariantKey key, GLenum format, const void* binary,
                       GLsizei length);
 
-    std::unordered_map<VariantKey, Entry> programs_;
+    HostVector<ProgramSlot> programs_;
     Counters counters_;
-    std::unordered_map<uint64_t, GLuint> stages_;
+    HostVector<StageSlot> stages_;
     struct {
         DepthProgram program;
         bool tried = false;
@@ -115,7 +137,7 @@ uint64_t program_source_hash(bool depth, VariantKey key);
 
 // Compiles and links a program of two stages' sources. Returns 0 and logs
 // `name` (what the log calls the variant) and the driver's info log on failure.
-GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const std::string& vertex_source,
-                    const std::string& fragment_source);
+GLuint link_program(const GlApi& gl, const Logger& log, const char* name, const char* vertex_source,
+                    const char* fragment_source);
 
 }  // namespace lc::detail

@@ -1,5 +1,8 @@
 #include "shaders/shader_library.h"
 
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
 #include <cstring>
 #include <iterator>
 
@@ -7,7 +10,7 @@ namespace lc::detail {
 
 // A table aligned by hand, so clang-format leaves it alone.
 // clang-format off
-const VariantFeature kVariantFeatures[] = {
+constexpr VariantFeature kVariantFeatures[] = {
     // bit                   define               name          requires             excludes       vertex fragment
     //                                                                                              requires any
     {kVariantEnvironment,   "LC_ENVIRONMENT",    "env",        0,                   0,             true,  true,  0},
@@ -63,6 +66,16 @@ const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantF
 
 namespace {
 
+constexpr size_t length(const char* text) { return std::char_traits<char>::length(text); }
+
+// The longest name: every short name, joined by '+', and its NUL.
+constexpr size_t longest_variant_name() {
+    size_t size = 0;
+    for (const VariantFeature& f : kVariantFeatures) size += length(f.short_name) + 1;
+    return size;
+}
+static_assert(longest_variant_name() <= kVariantNameCapacity, "VariantName holds every name");
+
 VariantKey known_bits() {
     VariantKey bits = 0;
     for (const VariantFeature& f : kVariantFeatures) bits |= f.bit;
@@ -73,11 +86,56 @@ VariantKey known_bits() {
 // The host library's files come first (the vertex stage has no use for
 // blending's), then what only the module's stages read: the blocks hold the
 // library's structs.
-const char* const kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",  "lc_cubemap_shadow.glsl",
-                                    "lc_normal.glsl",           "lc_blocks.glsl", "surface.vert"};
-const char* const kFragmentFiles[] = {
+constexpr const char* kVertexFiles[] = {"lc_local_correction.glsl", "lc_proxy.glsl",  "lc_cubemap_shadow.glsl",
+                                        "lc_normal.glsl",           "lc_blocks.glsl", "surface.vert"};
+constexpr const char* kFragmentFiles[] = {
     "lc_local_correction.glsl", "lc_proxy.glsl", "lc_cubemap_shadow.glsl", "lc_blend.glsl", "lc_normal.glsl",
     "lc_blocks.glsl",           "surface.frag"};
+
+// What a surface stage's preamble holds at most: its fixed lines, every
+// feature's #define and, per file, the line naming it and its "#line" (the
+// longest of each line stands for it in the sum).
+constexpr const char kVersionLines[] = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+constexpr const char kStageDefine[] = "#define LC_FRAGMENT_STAGE 1\n";
+constexpr const char kFileLine[] = "// source string 99: \n";
+constexpr const char kLineDirective[] = "#line 1 99\n";
+constexpr size_t file_lines(const char* const* files, size_t count) {
+    size_t size = 0;
+    for (size_t i = 0; i < count; ++i) size += sizeof kFileLine + length(files[i]) + sizeof kLineDirective;
+    return size;
+}
+constexpr size_t longest_preamble() {
+    size_t size = sizeof kVersionLines + sizeof kStageDefine;
+    for (const VariantFeature& f : kVariantFeatures) size += sizeof "#define  1\n" + length(f.define);
+    return size + std::max(file_lines(kVertexFiles, std::size(kVertexFiles)),
+                           file_lines(kFragmentFiles, std::size(kFragmentFiles)));
+}
+
+// Strings written printf-style one after the other into a fixed buffer,
+// each NUL-terminated. The buffer is sized for the longest preamble
+// (checked at compile time), so nothing is ever cut.
+class Preamble {
+public:
+    Preamble(char* buffer, size_t capacity) : buffer_(buffer), capacity_(capacity) { buffer_[0] = '\0'; }
+    // The string being written.
+    const char* start() const { return buffer_ + start_; }
+    // Starts the next string, after the current one's NUL.
+    void next() { start_ = used_ = used_ + 1; }
+    // Appends to the current string.
+    void add(const char* format, ...) __attribute__((format(printf, 2, 3)));
+
+private:
+    char* buffer_;
+    size_t capacity_, used_ = 0, start_ = 0;
+};
+
+void Preamble::add(const char* format, ...) {
+    va_list args;
+    va_start(args, format);
+    const int written = std::vsnprintf(buffer_ + used_, capacity_ - used_, format, args);
+    va_end(args);
+    if (written > 0) used_ += size_t(written);
+}
 
 }  // namespace
 
@@ -96,22 +154,25 @@ bool is_valid_variant(VariantKey key) {
     return true;
 }
 
-std::string variant_name(VariantKey key) {
-    std::string name;
+VariantName variant_name(VariantKey key) {
+    VariantName name{};
+    size_t used = 0;
     for (const VariantFeature& f : kVariantFeatures) {
         if (!(key & f.bit)) continue;
-        if (!name.empty()) name += '+';
-        name += f.short_name;
+        if (used) name.text[used++] = '+';
+        std::memcpy(name.text + used, f.short_name, length(f.short_name));
+        used += length(f.short_name);
     }
-    return name.empty() ? "base" : name;
+    if (!used) std::memcpy(name.text, "base", sizeof "base");
+    return name;
 }
 
-std::vector<VariantKey> all_variants() {
-    std::vector<VariantKey> keys;
+HostVector<VariantKey> all_variants(const HostAllocator& allocator) {
+    HostVector<VariantKey> keys(allocator);
     const VariantKey bits = known_bits();
     // Every subset of the known bits, walked as submasks from all bits down to none.
     for (VariantKey key = bits;; key = (key - 1) & bits) {
-        if (is_valid_variant(key)) keys.push_back(key);
+        if (is_valid_variant(key) && !keys.push_back(key)) return HostVector<VariantKey>(allocator);
         if (key == 0) break;
     }
     return keys;
@@ -124,43 +185,49 @@ VariantKey stage_key(VariantKey key, ShaderStage stage) {
     return key & bits;
 }
 
-std::vector<const char*> stage_files(ShaderStage stage) {
-    if (stage == ShaderStage::kVertex) return {std::begin(kVertexFiles), std::end(kVertexFiles)};
-    return {std::begin(kFragmentFiles), std::end(kFragmentFiles)};
+FileList stage_files(ShaderStage stage) {
+    if (stage == ShaderStage::kVertex) return {kVertexFiles, std::size(kVertexFiles)};
+    return {kFragmentFiles, std::size(kFragmentFiles)};
 }
 
-const char* const kHostLibraryFiles[kHostLibraryFileCount] = {"lc_local_correction.glsl", "lc_proxy.glsl",
-                                                              "lc_cubemap_shadow.glsl", "lc_blend.glsl"};
-
-const std::string& host_library_source() {
-    static const std::string text = [] {
-        std::string s =
-            "// localcube's GLSL ES 3.00 library (localcube.h: \"The correction in the host's own shaders\")\n";
-        for (const char* file : kHostLibraryFiles) s += std::string("// ---- ") + file + "\n" + embedded_shader(file);
-        return s;
-    }();
-    return text;
-}
-
-std::string variant_source(VariantKey key, ShaderStage stage) {
-    std::string source = "#version 300 es\n";
+StageSource::StageSource(VariantKey key, ShaderStage stage) {
+    static_assert(longest_preamble() <= sizeof preamble_, "the preamble is never cut");
+    static_assert(std::size(kFragmentFiles) <= kMaxFiles && std::size(kVertexFiles) <= kMaxFiles, "strings_ fits");
+    Preamble text(preamble_, sizeof preamble_);
     // The module's own surface shaders run highp; mediump behaviour is held
     // to its bounds by the fp16 emulation of the stability tests.
-    source += "precision highp float;\nprecision highp int;\n";
+    text.add("%s", kVersionLines);
     // lc_blocks.glsl declares each block only in the stages that read it.
-    source += stage == ShaderStage::kVertex ? "#define LC_VERTEX_STAGE 1\n" : "#define LC_FRAGMENT_STAGE 1\n";
+    text.add("#define LC_%s_STAGE 1\n", stage == ShaderStage::kVertex ? "VERTEX" : "FRAGMENT");
     for (const VariantFeature& f : kVariantFeatures)
-        if (stage_key(key, stage) & f.bit) source += std::string("#define ") + f.define + " 1\n";
+        if (stage_key(key, stage) & f.bit) text.add("#define %s 1\n", f.define);
     // Each file starts with "#line 1 N", so a driver's "N:line" in an info
     // log names file N of this list (1-based).
-    const std::vector<const char*> files = stage_files(stage);
-    for (size_t i = 0; i < files.size(); ++i)
-        source += "// source string " + std::to_string(i + 1) + ": " + files[i] + "\n";
+    const FileList files = stage_files(stage);
+    for (size_t i = 0; i < files.size(); ++i) text.add("// source string %zu: %s\n", i + 1, files.names[i]);
+    add(text.start());
     for (size_t i = 0; i < files.size(); ++i) {
-        source += "#line 1 " + std::to_string(i + 1) + "\n";
-        source += embedded_shader(files[i]);
+        text.next();
+        text.add("#line 1 %zu\n", i + 1);
+        add(text.start());
+        add(embedded_shader(files.names[i]));
     }
-    return source;
+}
+
+StageSource::StageSource(DepthPass, ShaderStage stage) {
+    add("#version 300 es\nprecision highp float;\n");
+    add(embedded_shader(stage == ShaderStage::kVertex ? "shadow_depth.vert" : "shadow_depth.frag"));
+}
+
+HostString StageSource::text(const HostAllocator& allocator) const {
+    HostString joined(allocator);
+    for (int i = 0; i < count_; ++i)
+        if (!joined.append(strings_[i])) return HostString(allocator);
+    return joined;
+}
+
+HostString variant_source(VariantKey key, ShaderStage stage, const HostAllocator& allocator) {
+    return StageSource(key, stage).text(allocator);
 }
 
 }  // namespace lc::detail

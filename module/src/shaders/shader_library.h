@@ -2,9 +2,10 @@
 // for exactly those features, assembled from the files in shaders_gles/.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <string>
-#include <vector>
+
+#include "core/host_memory.h"
 
 namespace lc::detail {
 
@@ -71,11 +72,21 @@ extern const int kVariantFeatureCount;
 
 bool is_valid_variant(VariantKey key);
 
-// "base" for the empty key, otherwise the short names of its bits joined by '+'.
-std::string variant_name(VariantKey key);
+// A variant's name, held in place: names are short and bounded (every
+// short name joined fits, checked where the table is), so naming a variant
+// in a log line never allocates.
+constexpr size_t kVariantNameCapacity = 192;
+struct VariantName {
+    char text[kVariantNameCapacity];
+    const char* c_str() const { return text; }
+};
 
-// Every valid key: the set the library can ever build (and the test suite validates).
-std::vector<VariantKey> all_variants();
+// "base" for the empty key, otherwise the short names of its bits joined by '+'.
+VariantName variant_name(VariantKey key);
+
+// Every valid key: the set the library can ever build (and the test suite
+// validates). Empty if `allocator` refuses (only tests and tools ask).
+HostVector<VariantKey> all_variants(const HostAllocator& allocator = default_host_allocator());
 
 enum class ShaderStage { kVertex, kFragment };
 
@@ -83,12 +94,50 @@ enum class ShaderStage { kVertex, kFragment };
 // variants whose stage keys match share that stage's compiled shader.
 VariantKey stage_key(VariantKey key, ShaderStage stage);
 
-// The stage files of shaders_gles/ each stage is assembled from, in order.
-std::vector<const char*> stage_files(ShaderStage stage);
+// A fixed list of names (a table of this file), for range-for.
+struct FileList {
+    const char* const* names;
+    size_t count;
+    const char* const* begin() const { return names; }
+    const char* const* end() const { return names + count; }
+    size_t size() const { return count; }
+};
 
-// Full GLSL ES 3.00 source of one stage of a variant, #version line first.
-// Depends on stage_key(key, stage) only.
-std::string variant_source(VariantKey key, ShaderStage stage);
+// The stage files of shaders_gles/ each stage is assembled from, in order.
+FileList stage_files(ShaderStage stage);
+
+// The GLSL ES 3.00 source of one stage as the strings glShaderSource joins:
+// a preamble (#version, precision, the variant's #defines, which source
+// string is which file), then each file behind its "#line 1 N". Held in
+// place: building a source never allocates. It points into itself, so it
+// is neither copied nor moved.
+class StageSource {
+public:
+    // A surface variant's stage; depends on stage_key(key, stage) only.
+    StageSource(VariantKey key, ShaderStage stage);
+    // The shadow depth pass's stage (shadow_depth.vert/.frag).
+    struct DepthPass {};
+    StageSource(DepthPass, ShaderStage stage);
+    StageSource(const StageSource&) = delete;
+    StageSource& operator=(const StageSource&) = delete;
+
+    const char* const* strings() const { return strings_; }
+    int count() const { return count_; }
+    // The joined text (for tests and tools); empty if `allocator` refuses.
+    HostString text(const HostAllocator& allocator) const;
+
+private:
+    static constexpr int kMaxFiles = 8;
+    void add(const char* string) { strings_[count_++] = string; }
+
+    char preamble_[2048];  // the preamble, then each "#line" line, each NUL-terminated
+    const char* strings_[1 + 2 * kMaxFiles];
+    int count_ = 0;
+};
+
+// Full GLSL ES 3.00 source of one stage of a variant, #version line first
+// (StageSource joined), for tests and tools; empty if `allocator` refuses.
+HostString variant_source(VariantKey key, ShaderStage stage, const HostAllocator& allocator = default_host_allocator());
 
 // The files of shaders_gles/ that hosts' own shaders take
 // (lc_shader_library_source, installed as localcube/glsl/): the correction
@@ -97,7 +146,8 @@ std::string variant_source(VariantKey key, ShaderStage stage);
 constexpr int kHostLibraryFileCount = 4;
 extern const char* const kHostLibraryFiles[kHostLibraryFileCount];
 // Their text, one after the other, behind a comment naming them: no
-// #version, precision, uniform or block (the host's own).
-const std::string& host_library_source();
+// #version, precision, uniform or block (the host's own). Joined at build
+// time (cmake/embed_shaders.cmake), so it is static and never allocated.
+extern const char* const kHostLibrarySource;
 
 }  // namespace lc::detail
