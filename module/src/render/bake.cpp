@@ -119,7 +119,10 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
                 std::memcpy(draw.camera_position, d.position, sizeof draw.camera_position);
                 if (lc_result r = draw_surface(ctx, draw, DrawOptions{})) {
                     target.destroy(gl);
-                    ctx->log.error("lc_cubemap_bake(%s): drawing item %u failed: %s", label, i, lc_result_string(r));
+                    // Out of memory is the program cache's one line already.
+                    if (r != LC_ERROR_OUT_OF_MEMORY)
+                        ctx->log.error("lc_cubemap_bake(%s): drawing item %u failed: %s", label, i,
+                                       lc_result_string(r));
                     return r;
                 }
             }
