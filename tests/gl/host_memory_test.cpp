@@ -13,6 +13,7 @@
 #include <functional>
 #include <initializer_list>
 #include <iterator>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,7 @@ protected:
 // The objects the scripted sequence makes; {0} until made.
 struct Scene {
     lc_context* ctx = nullptr;
+    CountingAllocator* allocator = nullptr;  // ctx's
     lc_mesh floor{0};
     lc_texture texture{0};
     lc_light light{0};
@@ -122,11 +124,10 @@ struct Scene {
 // or destroy) objects, returning the first result that is not LC_OK.
 using Step = std::function<lc_result(Scene&)>;
 
-// Every object of the scene drawn into the platform's image, and its hash:
-// equal hashes mean every object still draws exactly as it did.
-uint64_t draw_scene(lc_platform* platform, uint32_t size, const Scene& s, std::string* error) {
-    lc_platform_clear(platform, 0, 0, 0, 1);
-    if (!s.floor.id) return 0;
+// The draws of every object of the scene, a floor each, side by side.
+std::vector<lc_draw_desc> scene_draws(const Scene& s) {
+    std::vector<lc_draw_desc> draws;
+    if (!s.floor.id) return draws;
     lc_draw_desc d{};
     d.mesh = s.floor;
     const float view_projection[16] = {0.2f, 0, 0, 0, 0, 0, -0.1f, 0, 0, -0.5f, 0, 0, 0, 0, 0, 1};
@@ -135,8 +136,7 @@ uint64_t draw_scene(lc_platform* platform, uint32_t size, const Scene& s, std::s
     d.model[0] = d.model[5] = d.model[10] = d.model[15] = 1.0f;
     auto draw_at = [&](float x, lc_draw_desc draw) {
         draw.model[12] = x;
-        const lc_result r = lc_draw(s.ctx, &draw);
-        if (r != LC_OK) *error += std::string("a draw at x = ") + std::to_string(x) + ": " + lc_result_string(r) + "\n";
+        draws.push_back(draw);
     };
     lc_draw_desc base = d;
     base.material.base_color[0] = base.material.base_color[1] = base.material.base_color[2] = 0.8f;
@@ -151,6 +151,20 @@ uint64_t draw_scene(lc_platform* platform, uint32_t size, const Scene& s, std::s
         mirror.material.reflectivity = 1.0f;
         mirror.material.roughness = i == 0 ? 0.4f : 0.0f;  // the filtered chain's levels too
         draw_at(-2.5f + float(i), mirror);
+    }
+    return draws;
+}
+
+// Every object of the scene drawn into the platform's image, and its hash:
+// equal hashes mean every object still draws exactly as it did.
+uint64_t draw_scene(lc_platform* platform, uint32_t size, const Scene& s, std::string* error) {
+    lc_platform_clear(platform, 0, 0, 0, 1);
+    if (!s.floor.id) return 0;
+    for (const lc_draw_desc& draw : scene_draws(s)) {
+        const lc_result r = lc_draw(s.ctx, &draw);
+        if (r != LC_OK)
+            *error +=
+                std::string("a draw at x = ") + std::to_string(draw.model[12]) + ": " + lc_result_string(r) + "\n";
     }
     std::vector<uint8_t> pixels(size_t(size) * size * 4);
     lc_platform_read_rgba8(platform, pixels.data());
@@ -298,7 +312,31 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         s.cubemaps[2] = lc_cubemap{0};
         return r;
     };
-    const std::vector<std::pair<const char*, Step>> steps = {
+    // The program cache's calls: programs built ahead for the scene's draws,
+    // and their binaries saved and taken by a second context (where none is
+    // built yet, so that each is loaded). They change no object, so their
+    // pictures are the step's before.
+    const Step prepare = [&](Scene& s) {
+        const std::vector<lc_draw_desc> draws = scene_draws(s);
+        return lc_prepare(s.ctx, draws.data(), uint32_t(draws.size()));
+    };
+    const Step save_and_load_programs = [&](Scene& s) {
+        size_t size = 0;
+        if (lc_result r = lc_program_cache_save(s.ctx, nullptr, 0, &size)) return r;
+        std::vector<uint8_t> blob(size);
+        if (lc_result r = lc_program_cache_save(s.ctx, blob.data(), blob.size(), &size)) return r;
+        lc_context* other = nullptr;
+        if (lc_result r = create_context(s.allocator, &other)) return r;
+        uint32_t loaded = 0;
+        const lc_result r = lc_program_cache_load(other, blob.data(), blob.size(), &loaded);
+        if (r == LC_OK) EXPECT_GT(loaded, 1u) << "the surface programs and the depth pass";
+        lc_context_destroy(other);
+        return r;
+    };
+    const std::set<std::string> keep_the_picture = {"lc_prepare (the scene's draws)",
+                                                    "lc_program_cache_save + lc_program_cache_load (a second context)"};
+
+    std::vector<std::pair<const char*, Step>> steps = {
         {"lc_mesh_create", make_mesh},
         {"lc_cubemap_create (filtered mips) + lc_probe_create", make_cubemap},
         {"lc_texture_create", make_texture},
@@ -311,12 +349,18 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
          save_astc_and_load_bytes},
         {"lc_probe_update", update_probe},
         {"lc_light_update", update_light},
+        {"lc_prepare (the scene's draws)", prepare},
         {"lc_probe_destroy + lc_cubemap_destroy", destroy},
     };
+    // Only where the driver gives program binaries out (Mesa with its shader cache on).
+    if (driver_lists_binary_formats())
+        steps.insert(steps.end() - 1,
+                     {"lc_program_cache_save + lc_program_cache_load (a second context)", save_and_load_programs});
 
     // The run with nothing refused: its allocation count and, after each step, the scene's image.
     CountingAllocator reference;
     Scene scene;
+    scene.allocator = &reference;
     ASSERT_EQ(create_context(&reference, &scene.ctx), LC_OK) << log_.errors();
     std::string error;
     std::vector<uint64_t> images = {draw_scene(platform_, size_, scene, &error)};
@@ -328,14 +372,28 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         ASSERT_EQ(error, "") << name;
     }
     // Each step changes the picture, so comparing pictures checks every object.
-    for (size_t i = 1; i < images.size(); ++i) EXPECT_NE(images[i], images[i - 1]) << steps[i - 1].first;
+    for (size_t i = 1; i < images.size(); ++i) {
+        if (keep_the_picture.count(steps[i - 1].first))
+            EXPECT_EQ(images[i], images[i - 1]) << steps[i - 1].first;
+        else
+            EXPECT_NE(images[i], images[i - 1]) << steps[i - 1].first;
+    }
     destroy_scene(scene);
     ASSERT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
     EXPECT_FALSE(reference.bad_alignment);
     EXPECT_EQ(reference.allocations, reference.frees) << "every block is freed by lc_context_destroy";
     // Every step that keeps pixels, arrays or decodes asks the allocator (the context once, the
     // mesh 4 arrays and its repair, the filtered cubemap 6 faces and its chain): not a test of nothing.
-    const uint64_t total = reference.requests;
+    // The refused runs draw nothing between the steps (a draw builds
+    // programs, which the steps after it would then not build), so a run of
+    // the steps alone counts their allocations.
+    CountingAllocator steps_only;
+    Scene alone;
+    alone.allocator = &steps_only;
+    ASSERT_EQ(create_context(&steps_only, &alone.ctx), LC_OK) << log_.errors();
+    for (const auto& [name, step] : steps) ASSERT_EQ(step(alone), LC_OK) << name << ": " << log_.errors();
+    destroy_scene(alone);
+    const uint64_t total = steps_only.requests;
     ASSERT_GE(requests_after[1] - requests_after[0], 4u + 2u);  // and the normal repair's two
     ASSERT_GE(requests_after[2] - requests_after[1], 6u + 6u * 2u);
     for (size_t i : {3, 5, 6, 7, 8, 9})  // the texture, the bake, the PNG, the KTX file, the PNG faces, the ASTC
@@ -349,6 +407,7 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         CountingAllocator allocator;
         allocator.fail_at = k;
         Scene s;
+        s.allocator = &allocator;
         const lc_result created = create_context(&allocator, &s.ctx);
         size_t failed_step = steps.size();  // none
         if (created == LC_OK) {
