@@ -66,7 +66,11 @@ const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantF
 
 namespace {
 
-constexpr size_t length(const char* text) { return std::char_traits<char>::length(text); }
+constexpr size_t length(const char* text) {
+    size_t n = 0;
+    while (text[n]) ++n;
+    return n;
+}
 
 // The longest name: every short name, joined by '+', and its NUL.
 constexpr size_t longest_variant_name() {
