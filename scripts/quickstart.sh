@@ -103,17 +103,17 @@ else
   # What an Android build takes: aarch64 cross-built and its tests run
   # under qemu, the module for armhf and with clang + libc++ (docs/android.md).
   scripts/cross_check.sh
-  # libFuzzer (clang, ASan + UBSan) on the KTX parser for 20 s, from seed
-  # files of every format; a crash, leak or failed check fails the script.
-  echo "== fuzzing the KTX parser"
+  # libFuzzer (clang, ASan + UBSan) on the KTX parser for 20 s and on the
+  # image decoder (stb_image's PNG, JPEG and HDR) for 20 s, each from seed
+  # files of every format; a crash, hang (5 s), leak or failed check fails
+  # the script.
+  echo "== fuzzing the KTX parser and the image decoder"
   CXX=clang++ cmake -S tests/fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   cmake --build build-fuzz -j "$jobs"
-  rm -rf build-fuzz/corpus && mkdir -p build-fuzz/corpus
+  rm -rf build-fuzz/corpus build-fuzz/image-corpus && mkdir -p build-fuzz/corpus build-fuzz/image-corpus
   ./build-fuzz/ktx_seed_corpus build-fuzz/corpus
   ./build-fuzz/ktx_load_fuzz -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ build-fuzz/corpus
-  # The image decoder's fuzzer (tests/fuzz/image_load_fuzz, built above)
-  # is not run here: stb_image 2.27 (Debian 12's) still has faults it finds
-  # within seconds (an HDR input it loops on past the 5 s timeout, found in
-  # a fresh-clone run), which would fail CI by chance. Run it by hand:
-  #   ./build-fuzz/image_seed_corpus DIR && ./build-fuzz/image_load_fuzz -timeout=5 DIR
+  ./build-fuzz/image_seed_corpus build-fuzz/image-corpus
+  ./build-fuzz/image_load_fuzz -max_total_time=20 -timeout=5 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+    build-fuzz/image-corpus
 fi

@@ -92,6 +92,11 @@ add_test(NAME shared_library_links_no_gl_or_window_system
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
 set_tests_properties(shared_library_links_no_gl_or_window_system PROPERTIES LABELS core)
 
+# ... and allocates only through the host's callbacks (core/host_memory.h).
+add_test(NAME module_allocates_only_through_the_host
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:localcube_static> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_allocations.cmake)
+set_tests_properties(module_allocates_only_through_the_host PROPERTIES LABELS core)
+
 add_subdirectory(demo)
 
 # module/src keeps its layers' include rules (docs/architecture.md).

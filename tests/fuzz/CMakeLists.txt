@@ -7,7 +7,7 @@
 #   build-fuzz/ktx_seed_corpus build-fuzz/corpus
 #   build-fuzz/ktx_load_fuzz -max_total_time=20 build-fuzz/corpus
 #   build-fuzz/image_seed_corpus build-fuzz/image-corpus
-#   build-fuzz/image_load_fuzz -max_total_time=10 build-fuzz/image-corpus
+#   build-fuzz/image_load_fuzz -max_total_time=20 -timeout=5 build-fuzz/image-corpus
 cmake_minimum_required(VERSION 3.22)
 project(localcube_fuzz CXX)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -33,10 +33,10 @@
  *   this boundary.
  * - Memory: the module keeps a CPU copy of every mesh, texture and cubemap
  *   it was given, so lc_context_restored() can rebuild them after a context
- *   loss (a cubemap may be made without one: LC_CUBEMAP_NO_CPU_COPY). Its
- *   bulk CPU memory goes through the host's lc_allocation_callbacks (see
- *   there for what does and what does not yet), and running out of it is
- *   LC_ERROR_OUT_OF_MEMORY with one log line, never an abort.
+ *   loss (a cubemap may be made without one: LC_CUBEMAP_NO_CPU_COPY). Every
+ *   CPU allocation it makes goes through the host's lc_allocation_callbacks
+ *   (see there), and running out is LC_ERROR_OUT_OF_MEMORY with one log
+ *   line, never an abort.
  *
  * ---------------------------------------------------------------------------
  * The host's GL state
@@ -220,18 +220,19 @@ typedef enum lc_context_flags {
  * inside lc_* calls only; the module's blocks are all freed by
  * lc_context_destroy (by then alloc_fn and free_fn calls balance).
  *
- * What goes through them: the context's own block and every bulk buffer:
- * the CPU copies of cubemaps (every face and mip level), textures and
- * meshes (vertex and index arrays, and the scratch of the normal repair),
- * mip filtering's scratch and tables, decoded image pixels (stb_image's own
- * allocations included), files read whole for decoding, KTX parsing and
- * bake read-backs. What does not yet: small bookkeeping in std containers
- * (labels, handle pools, the objects' own structs, the program cache and
- * its shader sources, lc_prepare's lists; log lines are formatted on the
- * stack), the buffers of the savers (lc_cubemap_save_png_faces' PNG
- * encoding, lc_cubemap_save_ktx's ASTC encoder) and the program-binary
- * blob of lc_program_cache_save: a failure there still ends the process,
- * as operator new does without exceptions. */
+ * What goes through them: every CPU allocation the module makes. The
+ * context's own block, its handle tables, every object's struct and label,
+ * the program cache with its tables and shader sources, lc_prepare's
+ * lists, the CPU copies of cubemaps (every face and mip level), textures
+ * and meshes, mip filtering's scratch and tables, decoded and encoded
+ * images (stb_image's and stb_image_write's own blocks included), files
+ * read whole, KTX parsing, ASTC blocks, the program-binary blob and bake
+ * read-backs. Log lines and failure texts are formatted in fixed buffers
+ * on the stack. Outside them: the GL driver's memory, the C library's own
+ * (a FILE's buffer), and astcenc's while lc_cubemap_save_ktx encodes ASTC:
+ * astcenc makes its context with operator new, so its running out is not
+ * the module's to report. (tests/check_allocations.cmake fails the tests
+ * if an object of the module calls operator new or malloc.) */
 typedef void* (*lc_alloc_fn)(size_t size, size_t alignment, void* user_data);
 typedef void (*lc_free_fn)(void* pointer, void* user_data);
 
@@ -249,7 +250,7 @@ typedef struct lc_context_desc {
     lc_log_fn log;                           /* 0 = no logging */
     void* log_user;                          /* passed to log */
     uint32_t flags;                          /* lc_context_flags; 0 = save/restore state */
-    lc_allocation_callbacks allocator;       /* (0.4.0) bulk CPU memory; zero = malloc and free */
+    lc_allocation_callbacks allocator;       /* (0.4.0) all CPU memory; zero = malloc and free */
 } lc_context_desc;
 
 typedef struct lc_context lc_context;
