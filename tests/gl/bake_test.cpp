@@ -244,6 +244,148 @@ TEST_P(Bake, HalfFloatBakeMatchesTheRgba8Bake) {
     EXPECT_LE(worst, 1.0);
 }
 
+// LC_BAKE_ON_GPU ----------------------------------------------------------
+
+// The largest and the mean difference of two cubemaps' CPU copies, level by
+// level (RGBA8 bytes).
+struct LevelDifference {
+    int largest = 0;
+    double mean = 0.0;
+};
+std::vector<LevelDifference> level_differences(const lc::detail::Cubemap& a, const lc::detail::Cubemap& b) {
+    std::vector<LevelDifference> out;
+    for (uint32_t level = 0; level < std::min(a.mip_levels, b.mip_levels); ++level) {
+        LevelDifference d;
+        size_t count = 0;
+        for (int f = 0; f < 6; ++f) {
+            const lc::detail::HostBuffer &x = a.faces[f][level], &y = b.faces[f][level];
+            for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+                const int e = std::abs(int(x[i]) - int(y[i]));
+                d.largest = std::max(d.largest, e);
+                d.mean += e;
+                ++count;
+            }
+        }
+        d.mean /= double(std::max<size_t>(count, 1));
+        out.push_back(d);
+    }
+    return out;
+}
+
+// glReadPixels calls, counted while a test swaps the context's entry for this one.
+int g_read_pixels = 0;
+PFNGLREADPIXELSPROC g_real_read_pixels = nullptr;
+void GL_APIENTRY counting_read_pixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* out) {
+    ++g_read_pixels;
+    g_real_read_pixels(x, y, w, h, format, type, out);
+}
+
+// The faces rendered into the texture are the faces the CPU path reads back,
+// and glGenerateMipmap's chain is the CPU's box chain within rounding.
+TEST_P(Bake, OnTheGpuTheFacesAreTheCpuPathsAndTheBoxChainWithinRounding) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    lc_bake_desc d = room_bake(room, room_.capture, 64);
+    d.mips = LC_MIPS_GENERATE;
+    lc_cubemap cpu, gpu;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &cpu), LC_OK) << log_.errors();
+    d.flags = LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &gpu), LC_OK) << log_.errors();
+    const lc::detail::Cubemap& a = *ctx_->cubemaps.get(cpu.id);
+    const lc::detail::Cubemap& b = *ctx_->cubemaps.get(gpu.id);
+    ASSERT_EQ(b.mip_levels, a.mip_levels);
+    ASSERT_EQ(b.mip_levels, 7u);
+    const std::vector<LevelDifference> diff = level_differences(a, b);
+    for (size_t level = 0; level < diff.size(); ++level) {
+        std::printf("[ measured ] level %zu: GPU bake vs CPU bake, largest %d, mean %.3f (0-255)\n", level,
+                    diff[level].largest, diff[level].mean);
+        // Both make each level from the one before, rounded to 8 bits, by a
+        // 2x2 box: their rounding may differ by 1/2 a level (measured: largest
+        // 1, 2, 2, 2, 2, 3 and mean 0.06-1.4 from level 1 to 6).
+        if (level == 0) {
+            EXPECT_EQ(diff[level].largest, 0) << "the same draws into the same format";
+        } else {
+            EXPECT_LE(diff[level].largest, 1 + int(level) / 2) << "level " << level;
+            EXPECT_LE(diff[level].mean, 0.3 * double(level)) << "level " << level;
+        }
+    }
+    // Control: the same comparison tells chains apart (the CPU chain against
+    // the GPU chain one level down, the nearest thing to a wrong filter).
+    const lc::detail::HostBuffer& level1 = a.faces[0][1];
+    const lc::detail::HostBuffer& level0 = b.faces[0][0];
+    int control = 0;
+    for (uint32_t y = 0; y < 32; ++y)
+        for (uint32_t x = 0; x < 32; ++x)
+            for (int c = 0; c < 3; ++c)
+                control = std::max(
+                    control, std::abs(int(level1[(y * 32 + x) * 4 + c]) - int(level0[((2 * y) * 64 + 2 * x) * 4 + c])));
+    EXPECT_GT(control, 8) << "a texel of level 0 is not its 2x2 box";
+}
+
+// No read-back, no CPU copy: the cubemap is its texture; it draws what the
+// CPU-path bake draws, its saves are refused, and after a context loss it
+// is lost until baked again. With LC_BAKE_KEEP_CPU_COPY, one read-back a
+// face and level, and it survives the loss.
+TEST_P(Bake, OnTheGpuNothingIsReadBackUnlessTheHostAsks) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    lc_bake_desc d = room_bake(room, room_.capture, kCubemapSize);
+    d.mips = LC_MIPS_GENERATE;
+    lc_cubemap cpu, gpu, kept;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &cpu), LC_OK) << log_.errors();
+    g_real_read_pixels = ctx_->gl.ReadPixels;
+    ctx_->gl.ReadPixels = counting_read_pixels;
+    g_read_pixels = 0;
+    d.flags = LC_BAKE_ON_GPU;
+    const lc_result baked = lc_cubemap_bake(ctx_, &d, &gpu);
+    const int reads_without_copy = g_read_pixels;
+    d.flags = LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY;
+    const lc_result baked_kept = lc_cubemap_bake(ctx_, &d, &kept);
+    const int reads_with_copy = g_read_pixels - reads_without_copy;
+    ctx_->gl.ReadPixels = g_real_read_pixels;
+    ASSERT_EQ(baked, LC_OK) << log_.errors();
+    ASSERT_EQ(baked_kept, LC_OK) << log_.errors();
+    EXPECT_EQ(reads_without_copy, 0);
+    const uint32_t levels = ctx_->cubemaps.get(kept.id)->mip_levels;
+    EXPECT_EQ(reads_with_copy, int(6 * levels)) << "one read-back a face and level";
+    EXPECT_TRUE(ctx_->cubemaps.get(gpu.id)->faces[0].empty()) << "no CPU copy";
+
+    const lc_material mirror = [] {
+        lc_material m{};
+        m.reflectivity = 1.0f;
+        return m;
+    }();
+    const Camera camera{{0.5f, 1.6f, 1.5f}, {0.3f, 0.0f, -1.0f}};
+    const lc_ref::Mesh floor = floor_mirror(room_);
+    use_cubemap(cpu);
+    const RgbaImage from_cpu = draw(floor, mirror, true, camera);
+    use_cubemap(gpu);
+    const RgbaImage from_gpu = draw(floor, mirror, true, camera);
+    const ImageError e = compare_rgb(from_gpu, from_cpu, std::vector<uint8_t>(size_t(size_) * size_, 1), 2.0);
+    std::printf("[ measured ] floor mirror, GPU-baked probe vs CPU-baked: %s\n", describe(e).c_str());
+    // Level 0 is the same; where the mirror's footprint reaches level 1 or
+    // 2 the chains' rounding shows (measured: mean 0.07, max 2).
+    EXPECT_LE(e.mean, 0.2);
+    EXPECT_LE(e.max, 3.0);
+
+    const std::string path = (std::string(LC_TEST_OUTPUT_DIR) + "/" + current_test_file_name() + ".ktx");
+    lc_ktx_save_desc save{};
+    save.path = path.c_str();
+    log_.clear();
+    EXPECT_EQ(lc_cubemap_save_ktx(ctx_, gpu, &save), LC_ERROR_UNSUPPORTED);
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
+    EXPECT_EQ(lc_cubemap_save_ktx(ctx_, kept, &save), LC_OK) << log_.errors();
+
+    ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
+    ASSERT_TRUE(replace_platform());
+    ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
+    uint32_t texture = 0;
+    ASSERT_EQ(lc_cubemap_gl_texture(ctx_, kept, &texture), LC_OK);
+    EXPECT_NE(texture, 0u) << "re-uploaded from the copy it was asked to keep";
+    ASSERT_EQ(lc_cubemap_gl_texture(ctx_, gpu, &texture), LC_OK);
+    EXPECT_EQ(texture, 0u) << "nothing to re-upload: baked again, or re-supplied";
+}
+
 TEST_P(Bake, BadDescriptionsAreRejected) {
     lc_bake_desc d{};
     lc_cubemap out{5};
@@ -260,6 +402,17 @@ TEST_P(Bake, BadDescriptionsAreRejected) {
     d.format = LC_FORMAT_ASTC_4x4;
     EXPECT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(log_.errors().find("RGBA8 or RGBA16F"), std::string::npos) << log_.errors();
+    d.format = LC_FORMAT_RGBA8;
+    d.draw_face = [](lc_cube_face, const float*, const float*, void*) {};
+    d.items = nullptr;
+    d.item_count = 0;
+    for (uint32_t flags : {uint32_t(LC_BAKE_KEEP_CPU_COPY), 1u << 7}) {
+        log_.clear();
+        d.flags = flags;
+        EXPECT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT) << flags;
+        EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
+        EXPECT_NE(log_.errors().find("flags"), std::string::npos) << log_.errors();
+    }
 }
 
 // The planes and the background are checked after their defaults: NaN, or a

@@ -899,7 +899,7 @@ void HostGlState::call_every_gl_entry_point() {
     bake.item_count = 2;
     bake.mips = LC_MIPS_GENERATE;
     bake.background[0] = 0.75f;
-    lc_cubemap baked[3] = {};
+    lc_cubemap baked[5] = {};
     kept("lc_cubemap_bake (items, RGBA8)",
          [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[0]), LC_OK) << log_.errors(); });
     // The host's callback leaves odd state of its own behind, all of it
@@ -930,6 +930,17 @@ void HostGlState::call_every_gl_entry_point() {
     bake.mips = LC_MIPS_NONE;
     kept("lc_cubemap_bake (callback only)",
          [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[2]), LC_OK) << log_.errors(); });
+    // On the GPU: rendered into the texture, glGenerateMipmap, and the read-back of every level.
+    bake.items = items;
+    bake.item_count = 2;
+    bake.mips = LC_MIPS_GENERATE;
+    bake.flags = LC_BAKE_ON_GPU;
+    kept("lc_cubemap_bake (on the GPU, box mips)",
+         [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[3]), LC_OK) << log_.errors(); });
+    bake.flags = LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY;
+    kept("lc_cubemap_bake (on the GPU, with its CPU copy)",
+         [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[4]), LC_OK) << log_.errors(); });
+    bake.flags = 0;
 
     // Rejected calls leave the state alone too (each logs its one line).
     kept("lc_light_render_shadow_map (rejected: NaN model)", [&] {

@@ -1498,6 +1498,24 @@ typedef struct lc_bake_item {
                               the front face as in lc_draw_desc.model */
 } lc_bake_item;
 
+/* How lc_cubemap_bake works (lc_bake_desc.flags). */
+typedef enum lc_bake_flags {
+    /* The faces are rendered straight into level 0 of the cubemap's texture
+     * and its mips built there (LC_MIPS_GENERATE by glGenerateMipmap), with
+     * no read-back, no CPU copy and no wait on the GPU: the cubemap is then
+     * as one made with LC_CUBEMAP_NO_CPU_COPY (its saves are
+     * LC_ERROR_UNSUPPORTED; after a context loss it is baked again, or
+     * re-supplied). An RGBA16F bake is RGBA8, with a warning, where
+     * half floats are not colour-renderable (no EXT_color_buffer_half_float).
+     * Without it the faces are read back and the mips built on the CPU. */
+    LC_BAKE_ON_GPU = 1u << 0,
+    /* With LC_BAKE_ON_GPU: every level is read back once the chain is
+     * built, into a CPU copy, so the cubemap can be saved and survives a
+     * context loss like any other. */
+    LC_BAKE_KEEP_CPU_COPY = 1u << 1,
+    LC_BAKE_FLAGS_FORCE_32BIT = 0x7FFFFFFF
+} lc_bake_flags;
+
 typedef struct lc_bake_desc {
     float position[3];         /* the capture point, world space */
     uint32_t size;             /* face size in pixels; 0 = 256 */
@@ -1513,6 +1531,7 @@ typedef struct lc_bake_desc {
     lc_progress_fn progress; /* 0 = none; stages "bake faces", then mips */
     void* progress_user;
     const char* label; /* 0 = "baked cubemap" */
+    uint32_t flags;    /* (0.4.0) lc_bake_flags; 0 = read back, mips on the CPU */
 } lc_bake_desc;
 
 /* Renders the scene into a new cubemap from `position`: colour in rgb,
@@ -1520,15 +1539,18 @@ typedef struct lc_bake_desc {
  * surfaces, background and openings 0), then builds the mip chain. The faces
  * are read back into the module's CPU copy, so a baked cubemap survives a
  * context loss like any other (lc_context_restored re-uploads it; nothing
- * is re-baked) and can be saved. To use it, point a probe at it
+ * is re-baked) and can be saved; with LC_BAKE_ON_GPU nothing is read back
+ * and the chain is built on the GPU (see lc_bake_flags). To use it, point a probe at it
  * (lc_probe_create or lc_probe_update). Every item is checked before
  * anything is drawn; a bad one fails the bake with one log line that names
  * it. Errors: LC_ERROR_INVALID_ARGUMENT (NaN position or background, size
  * over LC_MAX_IMAGE_SIZE, planes out of order, nothing to draw, a bad item
- * value), an item's LC_ERROR_INVALID_HANDLE (mesh or base texture),
- * LC_ERROR_UNSUPPORTED (RGBA16F without a renderable half-float format),
- * LC_ERROR_OUT_OF_MEMORY (the read-back buffers, allocated before any face
- * is drawn, or the mip chain), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL
+ * value, flags outside lc_bake_flags, LC_BAKE_KEEP_CPU_COPY without
+ * LC_BAKE_ON_GPU), an item's LC_ERROR_INVALID_HANDLE (mesh or base
+ * texture), LC_ERROR_UNSUPPORTED (on the CPU path, RGBA16F without a
+ * renderable half-float format), LC_ERROR_OUT_OF_MEMORY (the read-back
+ * buffers or the CPU copy, allocated before any face is drawn, the mip
+ * chain, or GL's memory for the texture), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL
  * state touched: every group of the list (restored). */
 LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out);
 

@@ -173,6 +173,10 @@ lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d) {
     if (!finite(d.background, 3)) return fail("background holds NaN or inf");
     if (!(d.near_plane > 0.0f && d.far_plane > d.near_plane && std::isfinite(d.far_plane)))
         return fail("near_plane and far_plane must satisfy 0 < near < far (finite; 0 = their defaults)");
+    if (d.flags & ~uint32_t(LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY))
+        return fail("flags holds bits outside lc_bake_flags");
+    if ((d.flags & LC_BAKE_KEEP_CPU_COPY) && !(d.flags & LC_BAKE_ON_GPU))
+        return fail("flags: LC_BAKE_KEEP_CPU_COPY is for LC_BAKE_ON_GPU (a bake on the CPU keeps its copy anyway)");
     for (uint32_t i = 0; i < d.item_count; ++i)
         if (lc_result r = validate_bake_item(ctx, d.items[i], i, label)) return r;
     return LC_OK;
@@ -404,6 +408,13 @@ extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc*
     HostPtr<Cubemap> cubemap;
     if (lc_result r = new_cubemap(ctx, "lc_cubemap_bake", d.label, &cubemap)) return r;
     cubemap->mips = d.mips;
-    if (lc_result r = bake_cubemap(ctx, d, d.label, cubemap.get())) return r;
-    return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);
+    if (!(d.flags & LC_BAKE_ON_GPU)) {
+        if (lc_result r = bake_cubemap(ctx, d, d.label, cubemap.get())) return r;
+        return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);
+    }
+    // Its texture made and filled on the GPU: registered as it is.
+    if (lc_result r = make_room(ctx, ctx->cubemaps, "lc_cubemap_bake", d.label, "cubemaps")) return r;
+    if (lc_result r = bake_cubemap_on_gpu(ctx, d, d.label, cubemap.get())) return r;
+    out->id = ctx->cubemaps.insert(std::move(cubemap));
+    return LC_OK;
 }

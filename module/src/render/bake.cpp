@@ -1,7 +1,9 @@
-// lc_cubemap_bake's rendering: the generation stage. Each face is rendered into an
-// offscreen framebuffer (the module's items, then the host's callback),
-// read back into the CPU copy, and the cubemap is built from that copy like
-// any other: mips on the CPU, then registered by the API.
+// lc_cubemap_bake's rendering: the generation stage. Each face is rendered
+// (the module's items, then the host's callback) either into an offscreen
+// framebuffer and read back into the CPU copy, the cubemap then built from
+// that copy like any other (mips on the CPU, registered by the API), or,
+// with LC_BAKE_ON_GPU, straight into level 0 of the cubemap's texture, its
+// mips built there too and nothing read back unless the host asks.
 #include "render/bake.h"
 
 #include <cstring>
@@ -11,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl/gl_formats.h"
+#include "gl/gl_texture.h"
 #include "image/cube_faces.h"
 #include "image/mips.h"
 #include "image/pixel_format.h"
@@ -40,6 +43,26 @@ struct FaceTarget {
         label_gl_object(gl, GL_RENDERBUFFER, depth, "bake face depth");
         return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     }
+    // LC_BAKE_ON_GPU: depth only, the colour being a face and level of
+    // `texture` (attach() picks which; face 0, level 0 to begin with).
+    bool create_on_texture(const GlApi& gl, GLuint texture, uint32_t size) {
+        gl.GenRenderbuffers(1, &depth);
+        gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
+        gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, GLsizei(size), GLsizei(size));
+        gl.GenFramebuffers(1, &framebuffer);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+        attach(gl, texture, 0, 0);
+        label_gl_object(gl, GL_FRAMEBUFFER, framebuffer, "bake face target");
+        label_gl_object(gl, GL_RENDERBUFFER, depth, "bake face depth");
+        return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    }
+    // Binds the framebuffer with face `face`, level `level` of `texture` as its colour.
+    void attach(const GlApi& gl, GLuint texture, int face, uint32_t level) const {
+        gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
+                                texture, GLint(level));
+    }
     void destroy(const GlApi& gl) {
         if (framebuffer) gl.DeleteFramebuffers(1, &framebuffer);
         if (color) gl.DeleteRenderbuffers(1, &color);
@@ -49,6 +72,87 @@ struct FaceTarget {
 
 void report(const lc_bake_desc& d, const char* stage, uint32_t done, uint32_t total) {
     if (d.progress) d.progress(stage, done, total, d.progress_user);
+}
+
+// Reads the bound framebuffer's size x size colour into `texels` (RGBA8,
+// or RGBA16F through `floats`, one face's worth): the CPU copy's rows are
+// the face's rows (see image/cube_faces.h).
+void read_face(const GlApi& gl, uint32_t size, bool half_float, HostArray<float>* floats, HostBuffer* texels) {
+    set_module_pixel_store(gl);
+    if (half_float) {
+        gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_FLOAT, floats->data());
+        for (size_t i = 0; i < size_t(size) * size * 4; ++i) {
+            const uint16_t h = half_bits((*floats)[i]);
+            std::memcpy(&(*texels)[2 * i], &h, 2);
+        }
+    } else {
+        gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_UNSIGNED_BYTE, texels->data());
+    }
+}
+
+// Draws face `face` of the bake into the framebuffer bound: cleared (alpha
+// 0 where nothing is drawn), the module's items, then the host's callback.
+lc_result draw_face(lc_context* ctx, const lc_bake_desc& d, const char* label, int face) {
+    const GlApi& gl = ctx->gl;
+    const uint32_t size = d.size;
+    const glm::vec3 eye(d.position[0], d.position[1], d.position[2]);
+    const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, d.near_plane, d.far_plane);
+    const CubeFace& f = kCubeFaces[face];
+    const glm::mat4 view = glm::lookAt(eye, eye + glm::make_vec3(f.n), glm::make_vec3(f.v));
+    GLint framebuffer = 0;
+    gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
+    gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.DepthMask(GL_TRUE);
+    gl.ClearColor(d.background[0], d.background[1], d.background[2], 0.0f);  // nothing there: alpha 0
+    gl.ClearDepthf(1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (uint32_t i = 0; i < d.item_count; ++i) {
+        const lc_bake_item& item = d.items[i];
+        lc_draw_desc draw{};
+        draw.mesh = item.mesh;
+        // Unlit, and only what a bake uses (and the API checked): nothing else can fail the draw.
+        std::memcpy(draw.material.base_color, item.material.base_color, sizeof draw.material.base_color);
+        draw.material.base_texture = item.material.base_texture;
+        draw.material.transparency = item.material.transparency;
+        draw.material.double_sided = item.material.double_sided;
+        std::memcpy(draw.model, item.model, sizeof draw.model);
+        const glm::mat4 view_projection = projection * view;
+        std::memcpy(draw.view_projection, glm::value_ptr(view_projection), sizeof draw.view_projection);
+        std::memcpy(draw.camera_position, d.position, sizeof draw.camera_position);
+        if (lc_result r = draw_surface(ctx, draw, DrawOptions{})) {
+            // Out of memory is the program cache's one line already.
+            if (r != LC_ERROR_OUT_OF_MEMORY)
+                ctx->log.error("lc_cubemap_bake(%s): drawing item %u failed: %s", label, i, lc_result_string(r));
+            return r;
+        }
+    }
+    if (d.draw_face) {
+        d.draw_face(lc_cube_face(face), glm::value_ptr(view), glm::value_ptr(projection), d.draw_user);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));                // the host may have moved it
+        ctx->take_host_errors("lc_cubemap_bake", "by the draw_face callback");  // not the bake's
+    }
+    return LC_OK;
+}
+
+// A cube texture with every face of `levels` levels allocated and nothing
+// in it, left bound to nothing; 0 on GL_OUT_OF_MEMORY. The caller's guard
+// saves the texture and pixel-store groups.
+GLuint make_render_texture(const GlApi& gl, lc_pixel_format format, uint32_t size, uint32_t levels) {
+    const GlFormat& f = gl_format(format);
+    const GLuint texture = create_gl_texture(
+        gl, GL_TEXTURE_CUBE_MAP, levels > 1 ? Mips::kUploadedMips : Mips::kNone, GL_CLAMP_TO_EDGE, [&] {
+            for (uint32_t level = 0; level < levels; ++level) {
+                const GLsizei s = GLsizei(level_size(size, level));
+                for (int face = 0; face < 6; ++face)
+                    gl.TexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), GLint(level), GLint(f.internal_format),
+                                  s, s, 0, f.format, f.type, nullptr);
+            }
+            gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(levels - 1));
+        });
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);  // rendered into: no draw of the bake may sample it
+    return texture;
 }
 
 }  // namespace
@@ -64,7 +168,6 @@ lc_bake_desc bake_desc_defaults(const lc_bake_desc& d) {
 
 lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label, CubemapImage* out) {
     const uint32_t size = d.size;
-    const float near_plane = d.near_plane, far_plane = d.far_plane;
     const bool half_float = d.format == LC_FORMAT_RGBA16F;
     const GlApi& gl = ctx->gl;
 
@@ -81,8 +184,6 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
                            half_float ? " (EXT_color_buffer_half_float or _float missing?)" : "");
             return LC_ERROR_UNSUPPORTED;
         }
-        const glm::vec3 eye(d.position[0], d.position[1], d.position[2]);
-        const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, near_plane, far_plane);
         // The read-back buffers, allocated before any face is drawn.
         HostArray<float> floats;
         HostBuffer faces[6];
@@ -94,55 +195,12 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
             return out_of_memory(ctx, "lc_cubemap_bake", label, "the faces' read-back buffers");
         }
         for (int face = 0; face < 6; ++face) {
-            const CubeFace& f = kCubeFaces[face];
-            const glm::mat4 view = glm::lookAt(eye, eye + glm::make_vec3(f.n), glm::make_vec3(f.v));
             gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-            gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
-            gl.Disable(GL_SCISSOR_TEST);
-            gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-            gl.DepthMask(GL_TRUE);
-            gl.ClearColor(d.background[0], d.background[1], d.background[2], 0.0f);  // nothing there: alpha 0
-            gl.ClearDepthf(1.0f);
-            gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            for (uint32_t i = 0; i < d.item_count; ++i) {
-                const lc_bake_item& item = d.items[i];
-                lc_draw_desc draw{};
-                draw.mesh = item.mesh;
-                // Unlit, and only what a bake uses (and the API checked): nothing else can fail the draw.
-                std::memcpy(draw.material.base_color, item.material.base_color, sizeof draw.material.base_color);
-                draw.material.base_texture = item.material.base_texture;
-                draw.material.transparency = item.material.transparency;
-                draw.material.double_sided = item.material.double_sided;
-                std::memcpy(draw.model, item.model, sizeof draw.model);
-                const glm::mat4 view_projection = projection * view;
-                std::memcpy(draw.view_projection, glm::value_ptr(view_projection), sizeof draw.view_projection);
-                std::memcpy(draw.camera_position, d.position, sizeof draw.camera_position);
-                if (lc_result r = draw_surface(ctx, draw, DrawOptions{})) {
-                    target.destroy(gl);
-                    // Out of memory is the program cache's one line already.
-                    if (r != LC_ERROR_OUT_OF_MEMORY)
-                        ctx->log.error("lc_cubemap_bake(%s): drawing item %u failed: %s", label, i,
-                                       lc_result_string(r));
-                    return r;
-                }
+            if (lc_result r = draw_face(ctx, d, label, face)) {
+                target.destroy(gl);
+                return r;
             }
-            if (d.draw_face) {
-                d.draw_face(lc_cube_face(face), glm::value_ptr(view), glm::value_ptr(projection), d.draw_user);
-                gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);            // the host may have moved it
-                ctx->take_host_errors("lc_cubemap_bake", "by the draw_face callback");  // not the bake's
-            }
-            // Read the face into the CPU copy; its rows are the face's rows (see image/cube_faces.h).
-            set_module_pixel_store(gl);
-            HostBuffer& texels = faces[face];
-            if (half_float) {
-                gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_FLOAT, floats.data());
-                for (size_t i = 0; i < floats.size(); ++i) {
-                    const uint16_t h = half_bits(floats[i]);
-                    std::memcpy(&texels[2 * i], &h, 2);
-                }
-            } else {
-                gl.ReadPixels(0, 0, GLsizei(size), GLsizei(size), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-            }
+            read_face(gl, size, half_float, &floats, &faces[face]);
             report(d, "bake faces", uint32_t(face + 1), 6);
         }
         target.destroy(gl);
@@ -160,6 +218,97 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
         if (!generate_filtered_mips(cubemap, d.progress, d.progress_user))
             return out_of_memory(ctx, "lc_cubemap_bake", label, "the filtered mip chain");
     }
+    return LC_OK;
+}
+
+lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, Cubemap* cubemap) {
+    const GlApi& gl = ctx->gl;
+    const uint32_t size = d.size;
+    const uint32_t levels = d.mips == LC_MIPS_NONE ? 1 : full_mip_levels(size);
+    const bool keep_cpu_copy = (d.flags & LC_BAKE_KEEP_CPU_COPY) != 0;
+    auto saved = ctx->guard("lc_cubemap_bake", kStateAll, LC_MAX_TEXTURE_UNITS, lc_context::kGuardWatchesOutOfMemory);
+    GLuint texture = 0;
+    FaceTarget target;
+    const auto release = [&] {
+        target.destroy(gl);
+        target = FaceTarget{};
+        if (texture) gl.DeleteTextures(1, &texture);
+        texture = 0;
+    };
+    const auto fail = [&](lc_result r) {
+        release();
+        return r;
+    };
+    // RGBA16F needs EXT_color_buffer_half_float (or _float) to be rendered
+    // into; without it the bake is RGBA8, and says so.
+    lc_pixel_format format = d.format;
+    for (;;) {
+        if (!(texture = make_render_texture(gl, format, size, levels))) {
+            ctx->log.error("lc_cubemap_bake(%s): GL out of memory for %u^2 faces", label, size);
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
+        if (target.create_on_texture(gl, texture, size)) break;
+        release();
+        if (format != LC_FORMAT_RGBA16F) {
+            ctx->log.error("lc_cubemap_bake(%s): cannot render to an RGBA8 cube texture here", label);
+            return LC_ERROR_UNSUPPORTED;
+        }
+        ctx->log.warning(
+            "lc_cubemap_bake(%s): RGBA16F is not colour-renderable here (no EXT_color_buffer_half_float); "
+            "baked as RGBA8",
+            label);
+        format = LC_FORMAT_RGBA8;
+    }
+    const bool half_float = format == LC_FORMAT_RGBA16F;
+    // The CPU copy the host asked for, allocated before anything is drawn.
+    HostArray<float> floats;
+    if (keep_cpu_copy) {
+        bool allocated = floats.allocate(ctx->allocator, half_float ? size_t(size) * size * 4 : 0);
+        for (int face = 0; face < 6 && allocated; ++face) {
+            cubemap->faces[face].clear();
+            for (uint32_t level = 0; level < levels && allocated; ++level) {
+                HostBuffer bytes;
+                allocated = bytes.allocate(ctx->allocator, level_bytes(*pixel_format(format), size, level)) &&
+                            cubemap->faces[face].push_back(std::move(bytes));
+            }
+        }
+        if (!allocated) {
+            for (auto& face : cubemap->faces) face.clear();
+            release();
+            return out_of_memory(ctx, "lc_cubemap_bake", label, "the CPU copy (LC_BAKE_KEEP_CPU_COPY)");
+        }
+    }
+    for (int face = 0; face < 6; ++face) {
+        target.attach(gl, texture, face, 0);
+        if (lc_result r = draw_face(ctx, d, label, face)) return fail(r);
+        report(d, "bake faces", uint32_t(face + 1), 6);
+    }
+    if (d.mips == LC_MIPS_GENERATE) {
+        gl.ActiveTexture(GL_TEXTURE0);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+        gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
+        report(d, "mips", 1, 1);
+    } else if (d.mips == LC_MIPS_FILTERED) {
+        ctx->log.error("lc_cubemap_bake(%s): LC_MIPS_FILTERED is not built on the GPU yet", label);
+        return fail(LC_ERROR_UNSUPPORTED);
+    }
+    // LC_BAKE_KEEP_CPU_COPY: the one read-back, of the finished chain.
+    if (keep_cpu_copy)
+        for (uint32_t level = 0; level < levels; ++level)
+            for (int face = 0; face < 6; ++face) {
+                target.attach(gl, texture, face, level);
+                read_face(gl, level_size(size, level), half_float, &floats, &cubemap->faces[face][level]);
+            }
+    target.destroy(gl);
+    target = FaceTarget{};
+    if (!ctx->check_gl_errors("lc_cubemap_bake")) return fail(LC_ERROR_GL);
+    label_gl_object(gl, GL_TEXTURE, texture, "cubemap", label);
+    cubemap->texture = texture;
+    cubemap->size = size;
+    cubemap->format = format;
+    cubemap->mip_levels = levels;
+    cubemap->keeps_cpu_copy = keep_cpu_copy;
     return LC_OK;
 }
 

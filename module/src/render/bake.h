@@ -18,4 +18,12 @@ lc_bake_desc bake_desc_defaults(const lc_bake_desc& d);
 // render the format or a GL error occurs.
 lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label, CubemapImage* out);
 
+// LC_BAKE_ON_GPU: the same faces rendered straight into level 0 of a new
+// texture for `cubemap` (RGBA16F is baked RGBA8, with a warning, where it
+// is not colour-renderable), the mips `d.mips` asks for built there, and
+// nothing read back but with LC_BAKE_KEEP_CPU_COPY (every level, once the
+// chain is built). Sets the cubemap's texture, size, format, levels and
+// keeps_cpu_copy; the API registers it as it is (no upload).
+lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, Cubemap* cubemap);
+
 }  // namespace lc::detail
