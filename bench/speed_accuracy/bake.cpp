@@ -47,19 +47,29 @@ void bake(Bench& bench) {
         return d;
     };
     const int bake_reps = 5;  // a bake or an ASTC encode is seconds, not milliseconds
-    for (uint32_t s : bench.opt.quick ? std::vector<uint32_t>{256} : std::vector<uint32_t>{256, 512}) {
+    for (uint32_t s : bench.opt.quick ? std::vector<uint32_t>{256} : std::vector<uint32_t>{128, 256, 512}) {
         const std::string at = "size=" + std::to_string(s);
         std::vector<Config> group;
-        const std::pair<const char*, lc_mip_mode> stages[] = {{"faces LC_MIPS_NONE", LC_MIPS_NONE},
-                                                              {"faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE},
-                                                              {"faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED}};
-        for (const auto& [name, mips] : stages) {
+        // The CPU path (read back, mips on the CPU) and LC_BAKE_ON_GPU's.
+        struct Stage {
+            const char* name;
+            lc_mip_mode mips;
+            uint32_t flags;
+        };
+        const Stage stages[] = {{"faces LC_MIPS_NONE", LC_MIPS_NONE, 0},
+                                {"faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE, 0},
+                                {"faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED, 0},
+                                {"on the GPU: faces LC_MIPS_NONE", LC_MIPS_NONE, LC_BAKE_ON_GPU},
+                                {"on the GPU: faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE, LC_BAKE_ON_GPU}};
+        const size_t stage_count = sizeof stages / sizeof stages[0];
+        for (const Stage& stage : stages) {
             Config c;
             c.effect = "bake";
             c.technique = "lc_cubemap_bake";
-            c.setting = std::string(name) + " " + at;
+            c.setting = std::string(stage.name) + " " + at;
             c.baseline = 0;
-            const lc_bake_desc d = bake_desc(s, mips, LC_FORMAT_RGBA8);
+            lc_bake_desc d = bake_desc(s, stage.mips, LC_FORMAT_RGBA8);
+            d.flags = stage.flags;
             c.frame = [ctx, d]() {
                 lc_cubemap cubemap{0};
                 check(lc_cubemap_bake(ctx, &d, &cubemap), "lc_cubemap_bake");
@@ -101,8 +111,8 @@ void bake(Bench& bench) {
         }
         std::vector<Row> measured = measure_group("bake " + at, group, bake_reps, 1);
         for (size_t i = 0; i < measured.size(); ++i) {
-            if (i >= 3) {
-                const auto bytes = fs::file_size(paths[i - 3]);
+            if (i >= stage_count) {
+                const auto bytes = fs::file_size(paths[i - stage_count]);
                 measured[i].setting += " bytes=" + std::to_string(bytes);
                 measured[i].note = "bytes per probe (KTX file, all mip levels)";
             }
