@@ -386,6 +386,137 @@ TEST_P(Bake, OnTheGpuNothingIsReadBackUnlessTheHostAsks) {
     EXPECT_EQ(texture, 0u) << "nothing to re-upload: baked again, or re-supplied";
 }
 
+// Every face and level of a cube texture, read back by the test (RGBA8).
+std::vector<uint8_t> read_texture(const lc::detail::GlApi& gl, GLuint texture, uint32_t size, uint32_t levels) {
+    std::vector<uint8_t> bytes;
+    GLuint framebuffer = 0;
+    gl.GenFramebuffers(1, &framebuffer);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    for (uint32_t level = 0; level < levels; ++level) {
+        const uint32_t s = std::max(1u, size >> level);
+        for (int face = 0; face < 6; ++face) {
+            gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
+                                    texture, GLint(level));
+            std::vector<uint8_t> texels(size_t(s) * s * 4);
+            gl.ReadPixels(0, 0, GLsizei(s), GLsizei(s), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+            bytes.insert(bytes.end(), texels.begin(), texels.end());
+        }
+    }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.DeleteFramebuffers(1, &framebuffer);
+    return bytes;
+}
+
+// A re-bake a face a step: until its last step every draw reads the old
+// cubemap, texel for texel, and from then on exactly what a bake from the
+// new place makes; the texture being filled is neither in between (the
+// double buffer is what keeps it out of sight). No step reads back.
+TEST_P(Bake, AnUpdateSpreadOverStepsIsNeverSeenHalfDone) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    constexpr uint32_t kSize = 32;
+    const glm::vec3 moved = room_.capture + glm::vec3(0.8f, -0.3f, 0.5f);
+    lc_bake_desc d = room_bake(room, room_.capture, kSize);
+    d.mips = LC_MIPS_GENERATE;
+    d.flags = LC_BAKE_ON_GPU;
+    lc_cubemap probe, fresh;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &probe), LC_OK) << log_.errors();
+    lc_bake_desc next = room_bake(room, moved, kSize);
+    next.mips = LC_MIPS_GENERATE;
+    next.flags = LC_BAKE_ON_GPU;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &next, &fresh), LC_OK) << log_.errors();
+    const lc::detail::GlApi& gl = ctx_->gl;
+    const uint32_t levels = ctx_->cubemaps.get(probe.id)->mip_levels;
+    auto contents = [&](lc_cubemap c) {
+        uint32_t texture = 0;
+        EXPECT_EQ(lc_cubemap_gl_texture(ctx_, c, &texture), LC_OK);
+        return read_texture(gl, texture, kSize, levels);
+    };
+    const std::vector<uint8_t> before = contents(probe), after = contents(fresh);
+    ASSERT_NE(before, after) << "the move must show";
+
+    ASSERT_EQ(lc_cubemap_update_begin(ctx_, probe, &next), LC_OK) << log_.errors();
+    const lc_update_budget one_face{1, 0};
+    int complete = 0, steps = 0, reads = 0;
+    while (!complete && steps < 10) {
+        g_real_read_pixels = ctx_->gl.ReadPixels;
+        ctx_->gl.ReadPixels = counting_read_pixels;
+        g_read_pixels = 0;
+        const lc_result r = lc_cubemap_update_step(ctx_, probe, &one_face, &complete);
+        reads += g_read_pixels;
+        ctx_->gl.ReadPixels = g_real_read_pixels;
+        ASSERT_EQ(r, LC_OK) << log_.errors();
+        ++steps;
+        if (!complete) {
+            EXPECT_EQ(contents(probe), before) << "step " << steps << ": a draw would see the update half done";
+            const std::vector<uint8_t> filling = read_texture(gl, ctx_->cubemaps.get(probe.id)->update.back, kSize, 1);
+            const std::vector<uint8_t> before0(before.begin(), before.begin() + filling.size()),
+                after0(after.begin(), after.begin() + filling.size());
+            EXPECT_NE(filling, before0) << "step " << steps << ": the control, the texture being filled";
+            EXPECT_NE(filling, after0) << "step " << steps;
+        }
+    }
+    EXPECT_EQ(steps, 6) << "one face a step";
+    EXPECT_EQ(reads, 0) << "no read-back in a step";
+    EXPECT_EQ(contents(probe), after) << "complete: what a bake from the new place makes";
+
+    // Two faces a step: three steps; the second update reuses the textures.
+    ASSERT_EQ(lc_cubemap_update_begin(ctx_, probe, &d), LC_OK) << log_.errors();
+    const lc_update_budget two_faces{2, 0};
+    for (steps = 0, complete = 0; !complete && steps < 10; ++steps)
+        ASSERT_EQ(lc_cubemap_update_step(ctx_, probe, &two_faces, &complete), LC_OK) << log_.errors();
+    EXPECT_EQ(steps, 3);
+    EXPECT_EQ(contents(probe), before) << "back where it was baked first";
+
+    // After a context loss it has no texture (no CPU copy): an update bakes it again.
+    ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
+    ASSERT_TRUE(replace_platform());
+    ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
+    uint32_t texture = 1;
+    ASSERT_EQ(lc_cubemap_gl_texture(ctx_, probe, &texture), LC_OK);
+    EXPECT_EQ(texture, 0u);
+    ASSERT_EQ(lc_cubemap_update_begin(ctx_, probe, &next), LC_OK) << log_.errors();
+    const lc_update_budget all_faces{6, 0};
+    ASSERT_EQ(lc_cubemap_update_step(ctx_, probe, &all_faces, &complete), LC_OK) << log_.errors();
+    EXPECT_EQ(complete, 1) << "six faces in one step";
+    EXPECT_EQ(contents(probe), after);
+}
+
+// Misuse: its error and one line each; the cubemap draws as before.
+TEST_P(Bake, UpdateMisuseIsRefusedWithOneLineEach) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    lc_bake_desc d = room_bake(room, room_.capture, 16);
+    lc_cubemap on_cpu, on_gpu;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &on_cpu), LC_OK) << log_.errors();
+    d.flags = LC_BAKE_ON_GPU;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &on_gpu), LC_OK) << log_.errors();
+    const lc_update_budget budget{1, 0};
+    int complete = 0;
+    lc_bake_desc bigger = d;
+    bigger.size = 32;
+    struct Case {  // each LC_ERROR_INVALID_ARGUMENT
+        const char* what;
+        lc_result result;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"a step before any begin", lc_cubemap_update_step(ctx_, on_gpu, &budget, &complete), "no update in progress"},
+        {"a CPU-path bake", lc_cubemap_update_begin(ctx_, on_cpu, &d), "LC_BAKE_ON_GPU"},
+        {"another size", lc_cubemap_update_begin(ctx_, on_gpu, &bigger), "the cubemap is 16^2"},
+        {"no desc", lc_cubemap_update_begin(ctx_, on_gpu, nullptr), "desc is NULL"},
+    };
+    for (const Case& c : cases) {
+        EXPECT_EQ(c.result, LC_ERROR_INVALID_ARGUMENT) << c.what;
+        EXPECT_NE(log_.errors().find(c.says), std::string::npos) << c.what << ": " << log_.errors();
+    }
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 4) << "one line each:\n" << log_.errors();
+    log_.clear();
+    ASSERT_EQ(lc_cubemap_update_begin(ctx_, on_gpu, &d), LC_OK) << log_.errors();
+    EXPECT_EQ(lc_cubemap_update_step(ctx_, on_gpu, nullptr, &complete), LC_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
+}
+
 TEST_P(Bake, BadDescriptionsAreRejected) {
     lc_bake_desc d{};
     lc_cubemap out{5};

@@ -940,6 +940,16 @@ void HostGlState::call_every_gl_entry_point() {
     bake.flags = LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY;
     kept("lc_cubemap_bake (on the GPU, with its CPU copy)",
          [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[4]), LC_OK) << log_.errors(); });
+    bake.flags = LC_BAKE_ON_GPU;
+    bake.position[0] = 0.25f;
+    kept("lc_cubemap_update_begin + lc_cubemap_update_step (first and last)", [&] {
+        ASSERT_EQ(lc_cubemap_update_begin(ctx_, baked[3], &bake), LC_OK) << log_.errors();
+        const lc_update_budget budget{5, 0};
+        int complete = 0;
+        ASSERT_EQ(lc_cubemap_update_step(ctx_, baked[3], &budget, &complete), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_cubemap_update_step(ctx_, baked[3], &budget, &complete), LC_OK) << log_.errors();
+        ASSERT_EQ(complete, 1);
+    });
     bake.flags = 0;
 
     // Rejected calls leave the state alone too (each logs its one line).

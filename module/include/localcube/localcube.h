@@ -1554,6 +1554,45 @@ typedef struct lc_bake_desc {
  * state touched: every group of the list (restored). */
 LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out);
 
+/* ------------------------------------------------------------------------ */
+/* Probes updated at runtime                                                */
+/* ------------------------------------------------------------------------ */
+/* A cubemap baked with LC_BAKE_ON_GPU (and no CPU copy) is re-baked in
+ * steps, a few faces a frame, double-buffered: the steps draw into a second
+ * texture, and draws go on reading the last complete one until the new one
+ * is finished (faces and mips), which then takes its place at once. No
+ * step reads anything back or waits on the GPU. */
+
+/* How much one lc_cubemap_update_step does. */
+typedef struct lc_update_budget {
+    uint32_t faces;      /* faces rendered per step; 0 = 1 (a full update takes 6 steps) */
+    uint32_t mip_levels; /* reserved for mip chains built a level at a time; 0 */
+} lc_update_budget;
+
+/* Starts (or restarts, dropping its progress) a re-bake of `cubemap` from
+ * `desc`: a new position, items or callback, the same size, format (as
+ * baked: RGBA8 where RGBA16F fell back), mip mode and flags LC_BAKE_ON_GPU.
+ * The items are copied; the meshes and textures they name, the draw_face
+ * callback and its user pointer must stay valid until the update
+ * completes. desc.label and desc.progress are not used. No GL call.
+ * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (as
+ * lc_cubemap_bake's, a cubemap not baked with LC_BAKE_ON_GPU or keeping a
+ * CPU copy, or another size, format or mip mode), LC_ERROR_UNSUPPORTED
+ * (LC_MIPS_FILTERED, not yet built on the GPU), LC_ERROR_OUT_OF_MEMORY. */
+LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap cubemap, const lc_bake_desc* desc);
+
+/* One step of the update begun: the next budget->faces faces; the step that
+ * draws the last face also builds the mips and puts the new cubemap in
+ * place, and sets *complete to 1 (else 0). The first step of a cubemap's
+ * first update makes its second texture. Errors: LC_ERROR_INVALID_HANDLE
+ * (also an item's mesh or texture destroyed since begin; the update stays),
+ * LC_ERROR_INVALID_ARGUMENT (NULL budget or complete, no update begun),
+ * LC_ERROR_OUT_OF_MEMORY (GL's, for the second texture), LC_ERROR_SHADER,
+ * LC_ERROR_CONTEXT_LOST (the update is dropped with the context). GL state
+ * touched: every group of the list (restored). */
+LC_API lc_result lc_cubemap_update_step(lc_context* ctx, lc_cubemap cubemap, const lc_update_budget* budget,
+                                        int* complete);
+
 #ifdef __cplusplus
 }
 #endif

@@ -137,8 +137,9 @@ lc_result require_cpu_copy(const lc_context* ctx, const Cubemap& cubemap, const 
 
 // One bake item, as the bake will draw it: every field a bake uses, checked
 // as lc_draw would check it, so that no face fails halfway with a second line.
-lc_result validate_bake_item(const lc_context* ctx, const lc_bake_item& item, uint32_t index, const char* label) {
-    const Reason what = Reason::format("lc_cubemap_bake(%s): item %u", label, index);
+lc_result validate_bake_item(const lc_context* ctx, const lc_bake_item& item, uint32_t index, const char* call,
+                             const char* label) {
+    const Reason what = Reason::format("%s(%s): item %u", call, label, index);
     auto fail = [&](const char* why) {
         ctx->log.error("%s: %s", what.c_str(), why);
         return LC_ERROR_INVALID_ARGUMENT;
@@ -156,11 +157,11 @@ lc_result validate_bake_item(const lc_context* ctx, const lc_bake_item& item, ui
     return LC_OK;
 }
 
-// Checks a bake desc with its defaults filled in (bake_desc_defaults), every item included.
-lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d) {
-    const char* label = d.label;
+// Checks a bake desc with its defaults filled in (bake_desc_defaults), every
+// item included; `call` and `label` name it in the log line.
+lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d, const char* call, const char* label) {
     auto fail = [&](const char* why) {
-        ctx->log.error("lc_cubemap_bake(%s): %s", label, why);
+        ctx->log.error("%s(%s): %s", call, label, why);
         return LC_ERROR_INVALID_ARGUMENT;
     };
     for (float v : d.position)
@@ -178,7 +179,7 @@ lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d) {
     if ((d.flags & LC_BAKE_KEEP_CPU_COPY) && !(d.flags & LC_BAKE_ON_GPU))
         return fail("flags: LC_BAKE_KEEP_CPU_COPY is for LC_BAKE_ON_GPU (a bake on the CPU keeps its copy anyway)");
     for (uint32_t i = 0; i < d.item_count; ++i)
-        if (lc_result r = validate_bake_item(ctx, d.items[i], i, label)) return r;
+        if (lc_result r = validate_bake_item(ctx, d.items[i], i, call, label)) return r;
     return LC_OK;
 }
 
@@ -404,7 +405,7 @@ extern "C" LC_API lc_result lc_cubemap_save_png_faces(lc_context* ctx, lc_cubema
 extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_cubemap* out) {
     if (lc_result r = begin_create(ctx, desc, out, "lc_cubemap_bake", true)) return r;
     const lc_bake_desc d = bake_desc_defaults(*desc);
-    if (lc_result r = validate_bake(ctx, d)) return r;
+    if (lc_result r = validate_bake(ctx, d, "lc_cubemap_bake", d.label)) return r;
     HostPtr<Cubemap> cubemap;
     if (lc_result r = new_cubemap(ctx, "lc_cubemap_bake", d.label, &cubemap)) return r;
     cubemap->mips = d.mips;
@@ -417,4 +418,71 @@ extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc*
     if (lc_result r = bake_cubemap_on_gpu(ctx, d, d.label, cubemap.get())) return r;
     out->id = ctx->cubemaps.insert(std::move(cubemap));
     return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap cubemap, const lc_bake_desc* desc) {
+    const char* const call = "lc_cubemap_update_begin";
+    if (lc_result r = require_context(ctx, call)) return r;
+    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    const char* label = c->label.c_str();
+    if (!desc) {
+        ctx->log.error("%s(%s): desc is NULL", call, label);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    const lc_bake_desc d = bake_desc_defaults(*desc);
+    if (lc_result r = validate_bake(ctx, d, call, label)) return r;
+    if (!c->baked_on_gpu || c->keeps_cpu_copy) {
+        ctx->log.error("%s(%s): only a cubemap baked with LC_BAKE_ON_GPU and no CPU copy is updated this way", call,
+                       label);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (d.size != c->size || d.format != c->format || d.mips != c->mips || d.flags != LC_BAKE_ON_GPU) {
+        ctx->log.error(
+            "%s(%s): desc gives %u^2 %s with mip mode %d and flags 0x%x; the cubemap is %u^2 %s with mip "
+            "mode %d, flags LC_BAKE_ON_GPU",
+            call, label, d.size, pixel_format(d.format)->name, int(d.mips), d.flags, c->size,
+            pixel_format(c->format)->name, int(c->mips));
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (d.mips == LC_MIPS_FILTERED) {
+        ctx->log.error("%s(%s): LC_MIPS_FILTERED is not built on the GPU yet", call, label);
+        return LC_ERROR_UNSUPPORTED;
+    }
+    // The items are the host's until the call returns: copied, so a step
+    // may come frames later.
+    HostVector<lc_bake_item> items(ctx->allocator);
+    if (!items.reserve(d.item_count)) return out_of_memory(ctx, call, label, "the copy of the items");
+    for (uint32_t i = 0; i < d.item_count; ++i) items.push_back(d.items[i]);
+    CubemapUpdate& u = c->update;
+    u.items = std::move(items);
+    u.desc = d;
+    u.desc.items = u.items.data();
+    u.desc.progress = nullptr;  // a step is one frame's work; progress is the steps'
+    u.faces_done = 0;
+    u.active = true;
+    return LC_OK;
+}
+
+extern "C" LC_API lc_result lc_cubemap_update_step(lc_context* ctx, lc_cubemap cubemap, const lc_update_budget* budget,
+                                                   int* complete) {
+    const char* const call = "lc_cubemap_update_step";
+    if (complete) *complete = 0;
+    if (lc_result r = require_current(ctx, call)) return r;
+    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
+    if (!c) return LC_ERROR_INVALID_HANDLE;
+    const char* label = c->label.c_str();
+    if (!budget || !complete) {
+        ctx->log.error("%s(%s): %s is NULL", call, label, budget ? "complete" : "budget");
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    if (!c->update.active) {
+        ctx->log.error("%s(%s): no update in progress (lc_cubemap_update_begin starts one)", call, label);
+        return LC_ERROR_INVALID_ARGUMENT;
+    }
+    // Its meshes and textures must still be live (destroyed since begin: refused, the update kept).
+    const lc_bake_desc& d = c->update.desc;
+    for (uint32_t i = 0; i < d.item_count; ++i)
+        if (lc_result r = validate_bake_item(ctx, d.items[i], i, call, label)) return r;
+    return update_step_on_gpu(ctx, c, *budget, complete);
 }

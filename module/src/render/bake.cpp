@@ -6,6 +6,7 @@
 // mips built there too and nothing read back unless the host asks.
 #include "render/bake.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include <glm/glm.hpp>
@@ -221,6 +222,65 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
     return LC_OK;
 }
 
+namespace {
+
+// A GPU bake's texture of `levels` levels and its face target; RGBA16F is
+// RGBA8, with a warning, where it cannot be rendered (no
+// EXT_color_buffer_half_float), so *format may change. Under the caller's guard.
+lc_result make_gpu_target(lc_context* ctx, const char* label, uint32_t size, uint32_t levels, lc_pixel_format* format,
+                          GLuint* texture, FaceTarget* target) {
+    const GlApi& gl = ctx->gl;
+    for (;;) {
+        if (!(*texture = make_render_texture(gl, *format, size, levels))) {
+            ctx->log.error("lc_cubemap_bake(%s): GL out of memory for %u^2 faces", label, size);
+            return LC_ERROR_OUT_OF_MEMORY;
+        }
+        if (target->create_on_texture(gl, *texture, size)) return LC_OK;
+        target->destroy(gl);
+        *target = FaceTarget{};
+        gl.DeleteTextures(1, texture);
+        *texture = 0;
+        if (*format != LC_FORMAT_RGBA16F) {
+            ctx->log.error("lc_cubemap_bake(%s): cannot render to an RGBA8 cube texture here", label);
+            return LC_ERROR_UNSUPPORTED;
+        }
+        ctx->log.warning(
+            "lc_cubemap_bake(%s): RGBA16F is not colour-renderable here (no EXT_color_buffer_half_float); "
+            "baked as RGBA8",
+            label);
+        *format = LC_FORMAT_RGBA8;
+    }
+}
+
+// Faces [first, first + count) of the bake, into level 0 of `texture`.
+lc_result draw_faces_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, GLuint texture,
+                            const FaceTarget& target, uint32_t first, uint32_t count) {
+    for (uint32_t face = first; face < first + count; ++face) {
+        target.attach(ctx->gl, texture, int(face), 0);
+        if (lc_result r = draw_face(ctx, d, label, int(face))) return r;
+        report(d, "bake faces", face + 1, 6);
+    }
+    return LC_OK;
+}
+
+// The chain `mips` asks for, from level 0 of `texture`, on the GPU.
+lc_result build_mips_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, GLuint texture) {
+    const GlApi& gl = ctx->gl;
+    if (d.mips == LC_MIPS_GENERATE) {
+        gl.ActiveTexture(GL_TEXTURE0);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+        gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
+        report(d, "mips", 1, 1);
+    } else if (d.mips == LC_MIPS_FILTERED) {
+        ctx->log.error("lc_cubemap_bake(%s): LC_MIPS_FILTERED is not built on the GPU yet", label);
+        return LC_ERROR_UNSUPPORTED;
+    }
+    return LC_OK;
+}
+
+}  // namespace
+
 lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, Cubemap* cubemap) {
     const GlApi& gl = ctx->gl;
     const uint32_t size = d.size;
@@ -239,26 +299,8 @@ lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char
         release();
         return r;
     };
-    // RGBA16F needs EXT_color_buffer_half_float (or _float) to be rendered
-    // into; without it the bake is RGBA8, and says so.
     lc_pixel_format format = d.format;
-    for (;;) {
-        if (!(texture = make_render_texture(gl, format, size, levels))) {
-            ctx->log.error("lc_cubemap_bake(%s): GL out of memory for %u^2 faces", label, size);
-            return LC_ERROR_OUT_OF_MEMORY;
-        }
-        if (target.create_on_texture(gl, texture, size)) break;
-        release();
-        if (format != LC_FORMAT_RGBA16F) {
-            ctx->log.error("lc_cubemap_bake(%s): cannot render to an RGBA8 cube texture here", label);
-            return LC_ERROR_UNSUPPORTED;
-        }
-        ctx->log.warning(
-            "lc_cubemap_bake(%s): RGBA16F is not colour-renderable here (no EXT_color_buffer_half_float); "
-            "baked as RGBA8",
-            label);
-        format = LC_FORMAT_RGBA8;
-    }
+    if (lc_result r = make_gpu_target(ctx, label, size, levels, &format, &texture, &target)) return r;
     const bool half_float = format == LC_FORMAT_RGBA16F;
     // The CPU copy the host asked for, allocated before anything is drawn.
     HostArray<float> floats;
@@ -278,21 +320,8 @@ lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char
             return out_of_memory(ctx, "lc_cubemap_bake", label, "the CPU copy (LC_BAKE_KEEP_CPU_COPY)");
         }
     }
-    for (int face = 0; face < 6; ++face) {
-        target.attach(gl, texture, face, 0);
-        if (lc_result r = draw_face(ctx, d, label, face)) return fail(r);
-        report(d, "bake faces", uint32_t(face + 1), 6);
-    }
-    if (d.mips == LC_MIPS_GENERATE) {
-        gl.ActiveTexture(GL_TEXTURE0);
-        gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
-        gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
-        gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
-        report(d, "mips", 1, 1);
-    } else if (d.mips == LC_MIPS_FILTERED) {
-        ctx->log.error("lc_cubemap_bake(%s): LC_MIPS_FILTERED is not built on the GPU yet", label);
-        return fail(LC_ERROR_UNSUPPORTED);
-    }
+    if (lc_result r = draw_faces_on_gpu(ctx, d, label, texture, target, 0, 6)) return fail(r);
+    if (lc_result r = build_mips_on_gpu(ctx, d, label, texture)) return fail(r);
     // LC_BAKE_KEEP_CPU_COPY: the one read-back, of the finished chain.
     if (keep_cpu_copy)
         for (uint32_t level = 0; level < levels; ++level)
@@ -309,6 +338,37 @@ lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char
     cubemap->format = format;
     cubemap->mip_levels = levels;
     cubemap->keeps_cpu_copy = keep_cpu_copy;
+    cubemap->baked_on_gpu = true;
+    return LC_OK;
+}
+
+lc_result update_step_on_gpu(lc_context* ctx, Cubemap* cubemap, const lc_update_budget& budget, int* complete) {
+    const GlApi& gl = ctx->gl;
+    CubemapUpdate& u = cubemap->update;
+    const char* label = cubemap->label.c_str();
+    auto saved =
+        ctx->guard("lc_cubemap_update_step", kStateAll, LC_MAX_TEXTURE_UNITS, lc_context::kGuardWatchesOutOfMemory);
+    FaceTarget target{u.framebuffer, 0, u.depth};
+    if (!u.back) {  // the first update: the second texture
+        lc_pixel_format format = cubemap->format;
+        if (lc_result r = make_gpu_target(ctx, label, cubemap->size, cubemap->mip_levels, &format, &u.back, &target))
+            return r;
+        u.framebuffer = target.framebuffer;
+        u.depth = target.depth;
+        label_gl_object(gl, GL_TEXTURE, u.back, "cubemap (updated)", label);
+    }
+    const uint32_t faces = std::min(budget.faces ? budget.faces : 1u, 6u - u.faces_done);
+    if (lc_result r = draw_faces_on_gpu(ctx, u.desc, label, u.back, target, u.faces_done, faces)) return r;
+    u.faces_done += faces;
+    *complete = 0;
+    if (u.faces_done == 6) {
+        if (lc_result r = build_mips_on_gpu(ctx, u.desc, label, u.back)) return r;
+        // Complete: draws read it from now on; the old one is the next update's.
+        std::swap(cubemap->texture, u.back);
+        u.active = false;
+        *complete = 1;
+    }
+    if (!ctx->check_gl_errors("lc_cubemap_update_step")) return LC_ERROR_GL;
     return LC_OK;
 }
 

@@ -26,4 +26,10 @@ lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label
 // keeps_cpu_copy; the API registers it as it is (no upload).
 lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, Cubemap* cubemap);
 
+// One step of the update `cubemap->update` holds (lc_cubemap_update_step):
+// up to budget.faces faces into the second texture; once all six are
+// there, its mips, and it takes the place of the texture (*complete = 1).
+// No read-back and no wait on the GPU.
+lc_result update_step_on_gpu(lc_context* ctx, Cubemap* cubemap, const lc_update_budget& budget, int* complete);
+
 }  // namespace lc::detail

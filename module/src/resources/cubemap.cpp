@@ -37,11 +37,14 @@ uint64_t Cubemap::gpu_bytes() const {
     uint64_t total = 0;
     for (uint32_t level = 0; level < mip_levels; ++level)
         total += 6 * uint64_t(level_bytes(*pixel_format(format), size, level));
-    return total;
+    return update.back ? 2 * total : total;  // an update's second texture
 }
 
 void Cubemap::destroy_gl(const GlApi& gl) {
     if (texture && !imported) gl.DeleteTextures(1, &texture);
+    if (update.back) gl.DeleteTextures(1, &update.back);
+    if (update.framebuffer) gl.DeleteFramebuffers(1, &update.framebuffer);
+    if (update.depth) gl.DeleteRenderbuffers(1, &update.depth);
     forget_gl();
 }
 

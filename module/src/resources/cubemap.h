@@ -9,6 +9,19 @@
 
 namespace lc::detail {
 
+// A re-bake spread over frames (lc_cubemap_update_begin / _step): drawn
+// into `back`, which takes the place of the cubemap's texture only once
+// every face and level is done, so no draw sees it half made.
+struct CubemapUpdate {
+    bool active = false;
+    lc_bake_desc desc{};             // its items point into `items`
+    HostVector<lc_bake_item> items;  // the host's array, copied at begin
+    uint32_t faces_done = 0;         // 0..6; then the mips
+    // Kept from one update to the next: the texture being filled (the last
+    // front texture, once swapped) and its face target.
+    GLuint back = 0, framebuffer = 0, depth = 0;
+};
+
 struct Cubemap : CubemapImage {
     HostString label;
     bool imported = false;  // the host's texture: never uploaded or deleted here, and no CPU image
@@ -17,12 +30,19 @@ struct Cubemap : CubemapImage {
     bool keeps_cpu_copy = true;
     lc_mip_mode mips = LC_MIPS_NONE;  // how the chain was made (a re-supply must match)
 
+    bool baked_on_gpu = false;  // LC_BAKE_ON_GPU: its texture was rendered, and may be updated
+
     GLuint texture = 0;
+    CubemapUpdate update;
 
     // Uploads every level of every face. Returns false on GL_OUT_OF_MEMORY.
     bool upload(const GlApi& gl);
     void destroy_gl(const GlApi& gl);
-    void forget_gl() { texture = 0; }
+    void forget_gl() {
+        texture = 0;
+        update.active = false;
+        update.back = update.framebuffer = update.depth = 0;
+    }
     // Estimated GPU bytes of the module's texture: every face and level
     // (in 64 bits: six 16384^2 faces pass 4 GiB, a 32-bit size_t).
     uint64_t gpu_bytes() const;
