@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "groups.h"
 
@@ -61,7 +62,6 @@ void bake(Bench& bench) {
                                 {"faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED, 0},
                                 {"on the GPU: faces LC_MIPS_NONE", LC_MIPS_NONE, LC_BAKE_ON_GPU},
                                 {"on the GPU: faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE, LC_BAKE_ON_GPU}};
-        const size_t stage_count = sizeof stages / sizeof stages[0];
         for (const Stage& stage : stages) {
             Config c;
             c.effect = "bake";
@@ -93,6 +93,7 @@ void bake(Bench& bench) {
                               {"ASTC_4x4", rgba8, LC_KTX_ASTC_4x4},
                               {"ASTC_8x8", rgba8, LC_KTX_ASTC_8x8}};
         std::vector<std::string> paths;
+        const size_t first_save = group.size();
         for (const Save& save : saves) {
             const std::string path = (scratch / (std::string(save.name) + "_" + std::to_string(s) + ".ktx")).string();
             paths.push_back(path);
@@ -109,10 +110,35 @@ void bake(Bench& bench) {
             };
             group.push_back(c);
         }
+        // A GPU-baked probe updated within a budget: one step a frame, each
+        // frame's median; a full update takes ceil(6 / faces) frames, the
+        // last of them building the mips and swapping the textures in.
+        lc_bake_desc on_gpu = bake_desc(s, LC_MIPS_GENERATE, LC_FORMAT_RGBA8);
+        on_gpu.flags = LC_BAKE_ON_GPU;
+        lc_cubemap updated{0};
+        check(lc_cubemap_bake(ctx, &on_gpu, &updated), "bake on the GPU");
+        for (uint32_t faces : {1u, 2u, 6u}) {
+            Config c;
+            c.effect = "bake";
+            c.technique = "lc_cubemap_update_step";
+            c.setting = "faces=" + std::to_string(faces) + " LC_MIPS_GENERATE on the GPU " + at;
+            c.note = "a full update in " + std::to_string((6 + faces - 1) / faces) + " frame(s)";
+            c.baseline = 0;
+            auto active = std::make_shared<bool>(false);
+            c.frame = [ctx, on_gpu, updated, faces, active]() {
+                if (!*active) check(lc_cubemap_update_begin(ctx, updated, &on_gpu), "lc_cubemap_update_begin");
+                const lc_update_budget budget{faces, 0};
+                int complete = 0;
+                check(lc_cubemap_update_step(ctx, updated, &budget, &complete), "lc_cubemap_update_step");
+                *active = !complete;
+            };
+            group.push_back(c);
+        }
         std::vector<Row> measured = measure_group("bake " + at, group, bake_reps, 1);
+        check(lc_cubemap_destroy(ctx, updated), "cubemap destroy");
         for (size_t i = 0; i < measured.size(); ++i) {
-            if (i >= stage_count) {
-                const auto bytes = fs::file_size(paths[i - stage_count]);
+            if (i >= first_save && i < first_save + paths.size()) {
+                const auto bytes = fs::file_size(paths[i - first_save]);
                 measured[i].setting += " bytes=" + std::to_string(bytes);
                 measured[i].note = "bytes per probe (KTX file, all mip levels)";
             }
