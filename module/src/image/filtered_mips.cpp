@@ -67,7 +67,8 @@ bool make_level_table(const HostAllocator& allocator, uint32_t size, LevelTable*
 // pair than acos and exp, and exact at the table points.
 class Lobe {
 public:
-    explicit Lobe(float sigma) : radius_(std::min(kLobeSigmas * sigma, kPi)) {
+    explicit Lobe(const FilterStep& step) : radius_(step.radius) {
+        const float sigma = step.sigma;
         sin_radius_ = std::sin(radius_);
         // No point of a face is more than acos(1/sqrt(3)) (its corners) from its normal.
         face_reach_cos_ = std::cos(std::min(radius_ + 0.9553166f, kPi));
@@ -225,6 +226,12 @@ bool encode(const HostArray<glm::vec4>& texels, lc_pixel_format format, HostBuff
 
 }  // namespace
 
+FilterStep filtered_mip_step(uint32_t size, uint32_t level) {
+    const auto sigma = [&](uint32_t l) { return l ? LC_FILTERED_LOD_ANGLE * float(1u << l) / float(size) : 0.0f; };
+    const float step = std::sqrt(sigma(level) * sigma(level) - sigma(level - 1) * sigma(level - 1));
+    return {step, std::min(kLobeSigmas * step, kPi)};
+}
+
 bool generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void* progress_user) {
     const uint32_t levels = full_mip_levels(cubemap->size);
     const uint32_t total = 6 * (levels - 1);  // units: faces x levels
@@ -237,9 +244,6 @@ bool generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void
     };
     if (progress) progress("filter", 0, total, progress_user);
 
-    const auto sigma = [&](uint32_t level) {
-        return level ? LC_FILTERED_LOD_ANGLE * float(1u << level) / float(cubemap->size) : 0.0f;
-    };
     const bool half_float = cubemap->format == LC_FORMAT_RGBA16F;
     StoredLevel<uint8_t> level0_rgba8;
     StoredLevel<uint16_t> level0_rgba16f;
@@ -260,7 +264,7 @@ bool generate_filtered_mips(CubemapImage* cubemap, lc_progress_fn progress, void
     for (uint32_t level = 1; level < levels; ++level) {
         LevelTable target;
         if (!make_level_table(allocator, level_size(cubemap->size, level), &target)) return refused();
-        const Lobe lobe(std::sqrt(sigma(level) * sigma(level) - sigma(level - 1) * sigma(level - 1)));
+        const Lobe lobe(filtered_mip_step(cubemap->size, level));
         for (int f = 0; f < 6; ++f) {
             bool filtered;
             if (level > 1)

@@ -17,4 +17,14 @@ bool generate_box_mips(CubemapImage* image);
 // "filter" progress a face and level at a time.
 bool generate_filtered_mips(CubemapImage* image, lc_progress_fn progress, void* progress_user);
 
+// The Gaussian lobe that makes level `level` (>= 1) of a filtered chain
+// whose level 0 is `size` texels wide from level `level` - 1: sigma takes
+// level - 1's width to level's (radians), radius is where the lobe is cut
+// (3 sigma, at most pi). The CPU filter and the GPU one (render/gpu_mips.cpp)
+// both take it from here.
+struct FilterStep {
+    float sigma, radius;
+};
+FilterStep filtered_mip_step(uint32_t size, uint32_t level);
+
 }  // namespace lc::detail

@@ -92,7 +92,7 @@ lc_result read_program_blob(const void* data, size_t size, uint64_t driver_hash,
         if (size - at < sizeof e) return why->set("it is truncated (entry %u)", i), fail();
         std::memcpy(&e, bytes + at, sizeof e);
         at += sizeof e;
-        if (e.kind > uint32_t(BlobProgramKind::kDepth)) return why->set("entry %u is corrupt", i), fail();
+        if (e.kind > uint32_t(BlobProgramKind::kFilterLobe)) return why->set("entry %u is corrupt", i), fail();
         if (size - at < e.length) return why->set("it is truncated (entry %u's binary)", i), fail();
         if (e.length == 0 || entry_checksum(e, bytes + at) != e.checksum)
             return why->set("entry %u is corrupt (checksum)", i), fail();

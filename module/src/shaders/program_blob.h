@@ -5,7 +5,7 @@
 //   header  magic "LCPB", layout version, LC_API_VERSION, entry count,
 //           hash of the driver's vendor, renderer and version strings,
 //           checksum of the header's bytes before it
-//   entries one after another: kind (surface variant or depth pass),
+//   entries one after another: kind (surface variant or fixed pass),
 //           variant key, GL binary format, length, hash of the program's
 //           GLSL sources, checksum of those fields and the binary, then
 //           the binary's bytes
@@ -27,11 +27,12 @@ namespace lc::detail {
 // FNV-1a, 64 bits: the blob's hashes and checksums (corruption, not malice).
 uint64_t fnv1a(const void* data, size_t size, uint64_t seed = 0xcbf29ce484222325ull);
 
-enum class BlobProgramKind : uint32_t { kSurface = 0, kDepth = 1 };
+// A surface variant, or a fixed pass (FixedPass + 1).
+enum class BlobProgramKind : uint32_t { kSurface = 0, kDepth = 1, kFilterLobe = 2 };
 
 struct BlobEntry {
     BlobProgramKind kind = BlobProgramKind::kSurface;
-    uint32_t key = 0;                 // the surface variant's key; 0 for the depth pass
+    uint32_t key = 0;                 // the surface variant's key; 0 for a fixed pass
     uint32_t format = 0;              // GL's binary format, as glGetProgramBinary gave it
     uint64_t source_hash = 0;         // of the GLSL it was built from (program_source_hash)
     const uint8_t* binary = nullptr;  // into the blob (reading) or the writer's program (writing)

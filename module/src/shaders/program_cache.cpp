@@ -91,6 +91,10 @@ T* insert_sorted(HostVector<T>* table, T slot, Key key) {
     return table->begin() + index;
 }
 
+// A fixed pass's blob kind, and back.
+BlobProgramKind blob_kind(FixedPass pass) { return BlobProgramKind(uint32_t(pass) + 1); }
+FixedPass fixed_pass_of(BlobProgramKind kind) { return FixedPass(uint32_t(kind) - 1); }
+
 }  // namespace
 
 uint64_t driver_hash(const GlApi& gl) {
@@ -103,10 +107,10 @@ uint64_t driver_hash(const GlApi& gl) {
     return hash;
 }
 
-uint64_t program_source_hash(bool depth, VariantKey key) {
+uint64_t program_source_hash(BlobProgramKind kind, VariantKey key) {
     const auto stage_hash = [&](ShaderStage stage, uint64_t hash) {
-        return depth ? hash_strings(StageSource(StageSource::DepthPass{}, stage), hash)
-                     : hash_strings(StageSource(key, stage), hash);
+        return kind == BlobProgramKind::kSurface ? hash_strings(StageSource(key, stage), hash)
+                                                 : hash_strings(StageSource(fixed_pass_of(kind), stage), hash);
     };
     const uint64_t vertex = fnv1a("", 1, stage_hash(ShaderStage::kVertex, fnv1a(nullptr, 0)));  // the NUL between
     return stage_hash(ShaderStage::kFragment, vertex);
@@ -190,29 +194,53 @@ void ProgramCache::bind_blocks_and_samplers(const GlApi& gl, GLuint program) {
     }
 }
 
-const DepthProgram* ProgramCache::depth(const GlApi& gl, const Logger& log) {
-    if (!depth_.tried) {
-        depth_.tried = true;
-        const GLuint vertex = compile(gl, log, "shadow depth", ShaderStage::kVertex,
-                                      StageSource(StageSource::DepthPass{}, ShaderStage::kVertex));
-        const GLuint fragment = vertex ? compile(gl, log, "shadow depth", ShaderStage::kFragment,
-                                                 StageSource(StageSource::DepthPass{}, ShaderStage::kFragment))
-                                       : 0;
-        depth_.program.program = fragment ? link(gl, log, "shadow depth", vertex, fragment) : 0;
-        counters_.shaders_compiled += vertex ? 2 : 1;  // the fragment stage only after the vertex one
-        if (fragment) ++counters_.programs_linked;
-        if (vertex) gl.DeleteShader(vertex);
-        if (fragment) gl.DeleteShader(fragment);
-        if (depth_.program.program) {
-            depth_.program.model_to_light_clip = gl.GetUniformLocation(depth_.program.program, "u_model_to_light_clip");
-            log.info("built the shadow depth program");
-        }
+void ProgramCache::build_fixed(const GlApi& gl, const Logger& log, FixedPass pass) {
+    if (fixed_tried_[int(pass)]) return;
+    fixed_tried_[int(pass)] = true;
+    const char* name = fixed_pass(pass).name;
+    const GLuint vertex = compile(gl, log, name, ShaderStage::kVertex, StageSource(pass, ShaderStage::kVertex));
+    const GLuint fragment =
+        vertex ? compile(gl, log, name, ShaderStage::kFragment, StageSource(pass, ShaderStage::kFragment)) : 0;
+    const GLuint program = fragment ? link(gl, log, name, vertex, fragment) : 0;
+    counters_.shaders_compiled += vertex ? 2 : 1;  // the fragment stage only after the vertex one
+    if (fragment) ++counters_.programs_linked;
+    if (vertex) gl.DeleteShader(vertex);
+    if (fragment) gl.DeleteShader(fragment);
+    if (!program) return;
+    adopt_fixed(gl, pass, program);
+    log.info("built the %s program", name);
+}
+
+void ProgramCache::adopt_fixed(const GlApi& gl, FixedPass pass, GLuint program) {
+    fixed_tried_[int(pass)] = true;
+    const auto location = [&](const char* uniform) { return gl.GetUniformLocation(program, uniform); };
+    if (pass == FixedPass::kShadowDepth) {
+        depth_ = {program, location("u_model_to_light_clip")};
+        return;
     }
-    return depth_.program.program ? &depth_.program : nullptr;
+    filter_lobe_ = {program,
+                    location("u_source"),
+                    location("u_faces"),
+                    location("u_target_face"),
+                    location("u_target_size"),
+                    location("u_source_size"),
+                    location("u_sigma"),
+                    location("u_radius")};
+}
+
+const DepthProgram* ProgramCache::depth(const GlApi& gl, const Logger& log) {
+    build_fixed(gl, log, FixedPass::kShadowDepth);
+    return depth_.program ? &depth_ : nullptr;
+}
+
+const FilterLobeProgram* ProgramCache::filter_lobe(const GlApi& gl, const Logger& log) {
+    build_fixed(gl, log, FixedPass::kFilterLobe);
+    return filter_lobe_.program ? &filter_lobe_ : nullptr;
 }
 
 uint32_t ProgramCache::program_count() const {
-    uint32_t count = depth_.program.program ? 1 : 0;
+    uint32_t count = 0;
+    for (int pass = 0; pass < kFixedPassCount; ++pass) count += fixed_program(FixedPass(pass)) ? 1 : 0;
     for (const ProgramSlot& slot : programs_) count += slot.surface.program ? 1 : 0;
     return count;
 }
@@ -224,7 +252,7 @@ lc_result ProgramCache::save_binaries(const GlApi& gl, const Logger& log, uint64
     // Each program's binary, then the blob of them all.
     HostVector<BlobEntry> entries(allocator);
     HostVector<HostBuffer> binaries(allocator);
-    const size_t most = programs_.size() + 1;  // the depth pass too
+    const size_t most = programs_.size() + kFixedPassCount;  // the fixed passes too
     bool ok = entries.reserve(most) && binaries.reserve(most);
     auto add = [&](BlobProgramKind kind, VariantKey key, GLuint program) {
         GLint length = 0;
@@ -237,13 +265,14 @@ lc_result ProgramCache::save_binaries(const GlApi& gl, const Logger& log, uint64
         GLsizei written = 0;
         gl.GetProgramBinary(program, length, &written, &format, bytes.data());
         if (written <= 0) return;
-        entries.push_back(BlobEntry{kind, key, format, program_source_hash(kind == BlobProgramKind::kDepth, key),
-                                    bytes.data(), uint32_t(written)});
+        entries.push_back(
+            BlobEntry{kind, key, format, program_source_hash(kind, key), bytes.data(), uint32_t(written)});
         binaries.push_back(std::move(bytes));  // where the entry points, kept until the blob is written
     };
     for (const ProgramSlot& slot : programs_)
         if (slot.surface.program) add(BlobProgramKind::kSurface, slot.key, slot.surface.program);
-    if (depth_.program.program) add(BlobProgramKind::kDepth, 0, depth_.program.program);
+    for (int pass = 0; pass < kFixedPassCount; ++pass)
+        if (fixed_program(FixedPass(pass))) add(blob_kind(FixedPass(pass)), 0, fixed_program(FixedPass(pass)));
     ok = ok && write_program_blob(allocator, driver_hash, entries.data(), entries.size(), out);
     if (ok) return LC_OK;
     log.error("lc_program_cache_save: out of memory: the programs' binaries and their blob (%zu bytes)",
@@ -262,12 +291,12 @@ bool ProgramCache::adopt_binary(const GlApi& gl, uint32_t kind, VariantKey key, 
         return false;
     }
     ++counters_.programs_loaded;
+    const bool fixed = kind != uint32_t(BlobProgramKind::kSurface);
+    const FixedPass pass = fixed_pass_of(BlobProgramKind(kind));
     label_gl_object(gl, kGlDebugLabelProgram, program, "program (from a binary)",
-                    kind == uint32_t(BlobProgramKind::kDepth) ? "shadow depth" : variant_name(key).c_str());
-    if (kind == uint32_t(BlobProgramKind::kDepth)) {
-        depth_.tried = true;
-        depth_.program.program = program;
-        depth_.program.model_to_light_clip = gl.GetUniformLocation(program, "u_model_to_light_clip");
+                    fixed ? fixed_pass(pass).name : variant_name(key).c_str());
+    if (fixed) {
+        adopt_fixed(gl, pass, program);
         return true;
     }
     insert(ProgramSlot{key, SurfaceProgram{program}, false});  // load_binaries made the room
@@ -300,11 +329,10 @@ lc_result ProgramCache::load_binaries(const GlApi& gl, const Logger& log, uint64
     // (another variant set) makes the whole blob stale.
     for (size_t i = 0; whole && i < entries.size(); ++i) {
         const BlobEntry& e = entries[i];
-        const bool depth = e.kind == BlobProgramKind::kDepth;
-        if (!depth && !is_valid_variant(e.key)) {
+        if (e.kind == BlobProgramKind::kSurface && !is_valid_variant(e.key)) {
             why.set("entry %zu names no shader variant of this build", i);
             whole = false;
-        } else if (e.source_hash != program_source_hash(depth, e.key)) {
+        } else if (e.source_hash != program_source_hash(e.kind, e.key)) {
             why.set("entry %zu was built from other shader sources", i);
             whole = false;
         }
@@ -315,9 +343,9 @@ lc_result ProgramCache::load_binaries(const GlApi& gl, const Logger& log, uint64
     }
     uint32_t refused = 0, held = 0;
     for (const BlobEntry& e : entries) {
-        const bool depth = e.kind == BlobProgramKind::kDepth;
+        const bool fixed = e.kind != BlobProgramKind::kSurface;
         // A program built already stays: the blob's copy is not needed.
-        if (depth ? depth_.tried : find_program(e.key) != nullptr) {
+        if (fixed ? fixed_tried_[int(fixed_pass_of(e.kind))] : find_program(e.key) != nullptr) {
             ++held;
             continue;
         }
@@ -337,7 +365,8 @@ lc_result ProgramCache::load_binaries(const GlApi& gl, const Logger& log, uint64
 void ProgramCache::destroy(const GlApi& gl) {
     for (const ProgramSlot& slot : programs_)
         if (slot.surface.program) gl.DeleteProgram(slot.surface.program);
-    if (depth_.program.program) gl.DeleteProgram(depth_.program.program);
+    for (int pass = 0; pass < kFixedPassCount; ++pass)
+        if (fixed_program(FixedPass(pass))) gl.DeleteProgram(fixed_program(FixedPass(pass)));
     for (const StageSlot& slot : stages_)
         if (slot.shader) gl.DeleteShader(slot.shader);
     uniform_buffers.destroy(gl);

@@ -12,6 +12,7 @@
 #include "core/host_memory.h"
 #include "core/log.h"
 #include "gl/gl_api.h"
+#include "shaders/program_blob.h"
 #include "shaders/shader_library.h"
 #include "shaders/uniform_blocks.h"
 
@@ -30,6 +31,13 @@ struct DepthProgram {
     GLint model_to_light_clip = -1;
 };
 
+// The GPU mip filter's lobe (filter_lobe.vert/.frag): its uniforms'
+// locations; the sampler and the face table are set by the pass.
+struct FilterLobeProgram {
+    GLuint program = 0;
+    GLint source = -1, faces = -1, target_face = -1, target_size = -1, source_size = -1, sigma = -1, radius = -1;
+};
+
 class ProgramCache {
 public:
     // Its tables' memory comes from `allocator`, which outlives the cache.
@@ -44,6 +52,9 @@ public:
 
     // The depth pass program, built on first use; nullptr if it fails.
     const DepthProgram* depth(const GlApi& gl, const Logger& log);
+    // The GPU mip filter's program, built on first use; nullptr if it fails
+    // (its one error line logged the first time).
+    const FilterLobeProgram* filter_lobe(const GlApi& gl, const Logger& log);
 
     // Deletes every program and uniform buffer (the context must be current).
     void destroy(const GlApi& gl);
@@ -68,6 +79,8 @@ public:
         programs_.clear();
         stages_.clear();
         depth_ = {};
+        filter_lobe_ = {};
+        for (bool& tried : fixed_tried_) tried = false;
         uniform_buffers.forget();
     }
 
@@ -75,8 +88,12 @@ public:
     // with the programs that read them.
     UniformBuffers uniform_buffers;
 
-    // Surface variants built (or failed) so far, plus the depth pass once built.
-    size_t built_count() const { return programs_.size() + (depth_.tried ? 1 : 0); }
+    // Surface variants built (or failed) so far, plus each fixed pass once built.
+    size_t built_count() const {
+        size_t count = programs_.size();
+        for (bool tried : fixed_tried_) count += tried ? 1 : 0;
+        return count;
+    }
     // Distinct surface stages compiled (or failed) so far.
     size_t compiled_stage_count(ShaderStage stage) const;
 
@@ -87,7 +104,7 @@ public:
         uint32_t programs_loaded = 0;   // programs taken from a blob (glProgramBinary)
     };
     const Counters& counters() const { return counters_; }
-    // Programs held now: surface variants and the depth pass, however they were made.
+    // Programs held now: surface variants and the fixed passes, however they were made.
     uint32_t program_count() const;
 
 private:
@@ -118,22 +135,31 @@ private:
     bool adopt_binary(const GlApi& gl, uint32_t kind, VariantKey key, GLenum format, const void* binary,
                       GLsizei length);
 
+    // A fixed pass's program (0 until built or loaded, or if it failed).
+    GLuint fixed_program(FixedPass pass) const {
+        return pass == FixedPass::kShadowDepth ? depth_.program : filter_lobe_.program;
+    }
+    // Builds a fixed pass's program the first time it is asked for.
+    void build_fixed(const GlApi& gl, const Logger& log, FixedPass pass);
+    // Takes a fixed pass's program (built or loaded) and finds its uniforms.
+    void adopt_fixed(const GlApi& gl, FixedPass pass, GLuint program);
+
     HostVector<ProgramSlot> programs_;
     Counters counters_;
     HostVector<StageSlot> stages_;
-    struct {
-        DepthProgram program;
-        bool tried = false;
-    } depth_;
+    DepthProgram depth_;
+    FilterLobeProgram filter_lobe_;
+    bool fixed_tried_[kFixedPassCount] = {};  // built (or failed) or loaded, by FixedPass
 };
 
 // The hash of the GL driver's vendor, renderer and version strings: a blob
 // written under another driver (or another version of it) is stale.
 uint64_t driver_hash(const GlApi& gl);
 
-// The hash of the GLSL a program is built from (both stages; the depth pass's
-// when `depth`): a blob entry built from other sources is stale.
-uint64_t program_source_hash(bool depth, VariantKey key);
+// The hash of the GLSL a program is built from (both stages: the surface
+// variant `key`'s, or a fixed pass's): a blob entry built from other
+// sources is stale.
+uint64_t program_source_hash(BlobProgramKind kind, VariantKey key);
 
 // Compiles and links a program of two stages' sources. Returns 0 and logs
 // `name` (what the log calls the variant) and the driver's info log on failure.

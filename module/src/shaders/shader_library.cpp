@@ -218,9 +218,15 @@ StageSource::StageSource(VariantKey key, ShaderStage stage) {
     }
 }
 
-StageSource::StageSource(DepthPass, ShaderStage stage) {
+const FixedPassInfo kFixedPasses[kFixedPassCount] = {
+    {"shadow depth", "shadow_depth.vert", "shadow_depth.frag"},
+    {"filter lobe", "filter_lobe.vert", "filter_lobe.frag"},
+};
+
+StageSource::StageSource(FixedPass pass, ShaderStage stage) {
     add("#version 300 es\nprecision highp float;\n");
-    add(embedded_shader(stage == ShaderStage::kVertex ? "shadow_depth.vert" : "shadow_depth.frag"));
+    const FixedPassInfo& info = fixed_pass(pass);
+    add(embedded_shader(stage == ShaderStage::kVertex ? info.vertex_file : info.fragment_file));
 }
 
 HostString StageSource::text(const HostAllocator& allocator) const {

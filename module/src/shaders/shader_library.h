@@ -106,6 +106,18 @@ struct FileList {
 // The stage files of shaders_gles/ each stage is assembled from, in order.
 FileList stage_files(ShaderStage stage);
 
+// The module's passes that are one program each, outside the variant table:
+// the shadow map's depth pass and the GPU mip filter's lobe.
+enum class FixedPass : uint32_t { kShadowDepth, kFilterLobe };
+constexpr int kFixedPassCount = 2;
+struct FixedPassInfo {
+    const char* name;  // what log lines and debug labels call it
+    const char* vertex_file;
+    const char* fragment_file;
+};
+extern const FixedPassInfo kFixedPasses[kFixedPassCount];
+inline const FixedPassInfo& fixed_pass(FixedPass pass) { return kFixedPasses[int(pass)]; }
+
 // The GLSL ES 3.00 source of one stage as the strings glShaderSource joins:
 // a preamble (#version, precision, the variant's #defines, which source
 // string is which file), then each file behind its "#line 1 N". Held in
@@ -115,9 +127,8 @@ class StageSource {
 public:
     // A surface variant's stage; depends on stage_key(key, stage) only.
     StageSource(VariantKey key, ShaderStage stage);
-    // The shadow depth pass's stage (shadow_depth.vert/.frag).
-    struct DepthPass {};
-    StageSource(DepthPass, ShaderStage stage);
+    // A fixed pass's stage (its files in kFixedPasses).
+    StageSource(FixedPass pass, ShaderStage stage);
     StageSource(const StageSource&) = delete;
     StageSource& operator=(const StageSource&) = delete;
 
