@@ -38,6 +38,7 @@ lc_add_test_suite(unit_tests core unit/handle_pool_test.cpp unit/context_args_te
                   unit/proxy_shapes_test.cpp unit/variant_key_test.cpp unit/probe_blending_test.cpp
                   unit/glossy_lobe_test.cpp unit/host_containers_test.cpp)
 lc_add_test_suite(filter_tests bake unit/cubemap_filter_test.cpp)
+lc_add_test_suite(gpu_mips_tests bake gl/gpu_mips_test.cpp)
 lc_add_test_suite(platform_tests platform gl/platform_test.cpp)
 add_library(lc_stability STATIC stability/extreme_matrix.cpp)
 target_include_directories(lc_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

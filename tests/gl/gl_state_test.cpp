@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/context.h"
+#include "render/gpu_mips.h"
 #include "support/gl_fixture.h"
 #include "support/images.h"
 #include "support/mirror_sphere.h"
@@ -53,7 +55,8 @@ constexpr GLenum kTextureCubeMapSeamless = 0x884F;  // desktop GL only; always o
     X(LINKPROGRAM, LinkProgram) X(PIXELSTOREI, PixelStorei) X(POLYGONOFFSET, PolygonOffset)                         \
     X(READBUFFER, ReadBuffer) X(RENDERBUFFERSTORAGE, RenderbufferStorage) X(SAMPLECOVERAGE, SampleCoverage)         \
     X(SCISSOR, Scissor) X(SHADERSOURCE, ShaderSource) X(STENCILFUNCSEPARATE, StencilFuncSeparate)                   \
-    X(STENCILMASKSEPARATE, StencilMaskSeparate) X(STENCILOPSEPARATE, StencilOpSeparate) X(USEPROGRAM, UseProgram)   \
+    X(STENCILMASKSEPARATE, StencilMaskSeparate) X(STENCILOPSEPARATE, StencilOpSeparate) X(TEXSTORAGE2D, TexStorage2D) \
+    X(USEPROGRAM, UseProgram)                                                                                       \
     X(VERTEXATTRIB4F, VertexAttrib4f) X(VERTEXATTRIBPOINTER, VertexAttribPointer) X(VIEWPORT, Viewport)
 // clang-format on
 
@@ -784,6 +787,19 @@ void HostGlState::call_every_gl_entry_point() {
          [&] { ASSERT_EQ(lc_light_render_shadow_map(ctx_, light, nullptr, 0), LC_OK) << log_.errors(); });
     kept("lc_light_render_shadow_map (again, two casters)",
          [&] { ASSERT_EQ(lc_light_render_shadow_map(ctx_, light, casters, 2), LC_OK) << log_.errors(); });
+    // The GPU mip filter, not public yet: under the guard its caller opens.
+    GLuint cube = 0;
+    gl.GenTextures(1, &cube);
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, cube);
+    gl.TexStorage2D(GL_TEXTURE_CUBE_MAP, 4, GL_RGBA8, 8, 8);
+    kept("build_filtered_mips_on_gpu (under its caller's guard)", [&] {
+        auto saved = ctx_->guard("gl_state_test", lc::detail::kGpuMipsStateGroups, lc::detail::kGpuMipsTextureUnits,
+                                 lc_context::kGuardWatchesOutOfMemory);
+        ASSERT_EQ(lc::detail::build_filtered_mips_on_gpu(ctx_, cube, 8, LC_FORMAT_RGBA8, 4, "gl_state_test", "cube"),
+                  LC_OK)
+            << log_.errors();
+    });
+    gl.DeleteTextures(1, &cube);
     uint32_t shadow_texture = 0;
     kept("lc_light_shadow_map_texture",
          [&] { ASSERT_EQ(lc_light_shadow_map_texture(ctx_, light, &shadow_texture), LC_OK) << log_.errors(); });
@@ -1049,6 +1065,7 @@ TEST_P(HostGlState, SkipRestoreFlagLeavesTheModulesState) {
     EXPECT_TRUE(changed("lc_draw (base colour)", "GL_CURRENT_PROGRAM")) << "lc_draw's program stays bound";
     EXPECT_TRUE(changed("lc_draw (lit, both shadows, every unit)", "unit 3 GL_TEXTURE_BINDING_2D"));
     EXPECT_TRUE(changed("lc_light_render_shadow_map (two casters)", "GL_DRAW_FRAMEBUFFER_BINDING"));
+    EXPECT_TRUE(changed("build_filtered_mips_on_gpu (under its caller's guard)", "GL_CURRENT_PROGRAM"));
 }
 
 // The three leaks a new user found (issue 12): each one on its own, with

@@ -1,0 +1,116 @@
+// LC_MIPS_FILTERED on the GPU: each level of each face is one full-screen
+// triangle into a framebuffer holding that face and level, whose fragment
+// shader (shaders_gles/filter_lobe.frag) gathers the level before it.
+#include "render/gpu_mips.h"
+
+#include "gl/gl_texture.h"
+#include "image/cube_faces.h"
+#include "image/mips.h"
+#include "image/pixel_format.h"
+
+namespace lc::detail {
+namespace {
+
+// The texture's own parameters the pass changes, put back as found.
+struct TextureParameters {
+    static constexpr GLenum kNames[4] = {GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_MIN_FILTER,
+                                         GL_TEXTURE_MAG_FILTER};
+    GLint values[4] = {};
+
+    void save(const GlApi& gl) {
+        for (int i = 0; i < 4; ++i) gl.GetTexParameteriv(GL_TEXTURE_CUBE_MAP, kNames[i], &values[i]);
+    }
+    void restore(const GlApi& gl) const {
+        for (int i = 0; i < 4; ++i) gl.TexParameteri(GL_TEXTURE_CUBE_MAP, kNames[i], values[i]);
+    }
+};
+
+// Every face's n, u, v, in the order filter_lobe.frag's u_faces takes them.
+struct FaceTable {
+    float values[LC_FACE_COUNT * 9] = {};
+    FaceTable() {
+        for (int f = 0; f < LC_FACE_COUNT; ++f) {
+            for (int i = 0; i < 3; ++i) {
+                values[9 * f + i] = kCubeFaces[f].n[i];
+                values[9 * f + 3 + i] = kCubeFaces[f].u[i];
+                values[9 * f + 6 + i] = kCubeFaces[f].v[i];
+            }
+        }
+    }
+};
+
+}  // namespace
+
+lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
+                                     uint32_t levels, const char* call, const char* label) {
+    const GlApi& gl = ctx->gl;
+    if (levels < 2) return LC_OK;
+    const FilterLobeProgram* program = ctx->programs.filter_lobe(gl, ctx->log);
+    if (!program) return LC_ERROR_SHADER;
+
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+    gl.BindSampler(0, 0);  // a sampler object would override the texture's filters
+    TextureParameters found;
+    found.save(gl);
+    // NEAREST: a tap at a source texel's centre reads that texel alone.
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+
+    GLuint framebuffer = 0, vertex_array = 0;
+    gl.GenFramebuffers(1, &framebuffer);
+    gl.GenVertexArrays(1, &vertex_array);  // no attributes: the triangle comes from gl_VertexID
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.BindVertexArray(vertex_array);
+    label_gl_object(gl, GL_FRAMEBUFFER, framebuffer, "GPU mip filter target", label);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.UseProgram(program->program);
+    gl.Uniform1i(program->source, 0);
+    static const FaceTable kFaceTable;
+    gl.Uniform3fv(program->faces, 3 * LC_FACE_COUNT, kFaceTable.values);
+
+    lc_result result = LC_OK;
+    for (uint32_t level = 1; level < levels && result == LC_OK; ++level) {
+        // Level L - 1 alone is sampled while L is drawn: no feedback loop.
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, GLint(level - 1));
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(level - 1));
+        const FilterStep step = filtered_mip_step(size, level);
+        const uint32_t target_size = level_size(size, level);
+        gl.Uniform1f(program->sigma, step.sigma);
+        gl.Uniform1f(program->radius, step.radius);
+        gl.Uniform1i(program->source_size, GLint(level_size(size, level - 1)));
+        gl.Uniform1f(program->target_size, float(target_size));
+        gl.Viewport(0, 0, GLsizei(target_size), GLsizei(target_size));
+        for (int face = 0; face < LC_FACE_COUNT; ++face) {
+            gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
+                                    texture, GLint(level));
+            if (level == 1 && face == 0 && gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+                const bool half_float = format == LC_FORMAT_RGBA16F;
+                ctx->log.error("%s(%s): cannot render the mip chain to %s here%s", call, label,
+                               half_float ? "RGBA16F" : "RGBA8",
+                               half_float ? " (EXT_color_buffer_half_float or _float missing?)" : "");
+                result = LC_ERROR_UNSUPPORTED;
+                break;
+            }
+            gl.Uniform1i(program->target_face, face);
+            gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        }
+    }
+
+    found.restore(gl);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, 0);
+    gl.DeleteFramebuffers(1, &framebuffer);
+    gl.DeleteVertexArrays(1, &vertex_array);
+    if (drain_out_of_memory(gl)) {
+        ctx->log.error("%s(%s): out of memory: GL ran out rendering the filtered mip chain", call, label);
+        return LC_ERROR_OUT_OF_MEMORY;
+    }
+    return result;
+}
+
+}  // namespace lc::detail

@@ -1,0 +1,330 @@
+// LC_MIPS_FILTERED built on the GPU (render/gpu_mips.cpp) against the CPU
+// filter (image/filtered_mips.cpp) on the same level 0, level by level,
+// with glGenerateMipmap's box chain as the control that must fail the same
+// tolerances; and the pass's promises: the texture's parameters as found,
+// no read-back during the call. (The host's GL state around it:
+// gl_state_test.cpp.) The GPU levels are read back by the test itself.
+#include <GLES3/gl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/context.h"
+#include "image/cube_faces.h"
+#include "image/mips.h"
+#include "image/pixel_format.h"
+#include "math/half.h"
+#include "render/gpu_mips.h"
+#include "support/gl_fixture.h"
+
+namespace lc_test {
+namespace {
+
+using lc::detail::CubemapImage;
+using lc::detail::HostBuffer;
+using lc::detail::level_size;
+
+// Every texel of every level, as floats: [level][face][4 * texel + channel].
+using Chain = std::vector<std::vector<std::vector<float>>>;
+
+// Level 0 with detail at every scale: each texel's direction in RGB (a
+// gradient across every seam), hashed noise in alpha, and a bright spot on
+// the +X/+Z seam (over 1 only in RGBA16F; RGBA8 clamps it).
+float texel_value(int face, uint32_t x, uint32_t y, uint32_t n, int channel, bool half_float) {
+    const lc::detail::CubeFace& f = lc::detail::kCubeFaces[face];
+    const float s = 2.0f * (x + 0.5f) / n - 1.0f, t = 2.0f * (y + 0.5f) / n - 1.0f;
+    const glm::vec3 dir = glm::normalize(glm::vec3(f.n[0], f.n[1], f.n[2]) + s * glm::vec3(f.u[0], f.u[1], f.u[2]) +
+                                         t * glm::vec3(f.v[0], f.v[1], f.v[2]));
+    if (channel == 3) {
+        uint32_t h = (uint32_t(face) * 73856093u) ^ (x * 19349663u) ^ (y * 83492791u);
+        h = (h ^ (h >> 13)) * 0x5bd1e995u;
+        return float((h ^ (h >> 15)) & 1023u) / 1023.0f;
+    }
+    const float spot = glm::dot(dir, glm::normalize(glm::vec3(1.0f, 0.2f, 1.0f))) > 0.995f ? 1.0f : 0.0f;
+    const float base = 0.5f + 0.5f * dir[channel];
+    return channel == 0 ? base + spot * (half_float ? 15.0f : 1.0f) : base;
+}
+
+CubemapImage level0(uint32_t size, lc_pixel_format format) {
+    const bool half_float = format == LC_FORMAT_RGBA16F;
+    CubemapImage c;
+    c.size = size;
+    c.format = format;
+    for (int f = 0; f < 6; ++f) {
+        std::vector<uint8_t> bytes(lc::detail::level_bytes(*lc::detail::pixel_format(format), size, 0));
+        for (uint32_t y = 0; y < size; ++y) {
+            for (uint32_t x = 0; x < size; ++x) {
+                for (int ch = 0; ch < 4; ++ch) {
+                    const float v = texel_value(f, x, y, size, ch, half_float);
+                    const size_t i = 4 * (size_t(y) * size + x) + ch;
+                    if (half_float) {
+                        const uint16_t h = lc::detail::half_bits(v);
+                        std::memcpy(&bytes[2 * i], &h, 2);
+                    } else {
+                        bytes[i] = uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+                    }
+                }
+            }
+        }
+        HostBuffer stored;
+        EXPECT_TRUE(stored.assign(lc::detail::default_host_allocator(), bytes.data(), bytes.size()));
+        c.faces[f].push_back(std::move(stored));
+    }
+    return c;
+}
+
+Chain chain_of(const CubemapImage& c) {
+    Chain chain(c.mip_levels, std::vector<std::vector<float>>(6));
+    for (uint32_t level = 0; level < c.mip_levels; ++level) {
+        for (int f = 0; f < 6; ++f) {
+            const HostBuffer& bytes = c.faces[f][level];
+            const size_t count = 4 * size_t(level_size(c.size, level)) * level_size(c.size, level);
+            for (size_t i = 0; i < count; ++i) {
+                if (c.format == LC_FORMAT_RGBA16F) {
+                    uint16_t h;
+                    std::memcpy(&h, &bytes[2 * i], 2);
+                    chain[level][f].push_back(lc::detail::half_to_float(h));
+                } else {
+                    chain[level][f].push_back(bytes[i] / 255.0f);
+                }
+            }
+        }
+    }
+    return chain;
+}
+
+// How far a level is from the CPU's: mean and max over every channel of
+// every texel; RGBA8 in steps of 1/255, RGBA16F relative to max(1, |cpu|).
+struct Difference {
+    double mean = 0, max = 0;
+};
+Difference difference(const Chain& gpu, const Chain& cpu, uint32_t level, bool half_float) {
+    Difference d;
+    size_t count = 0;
+    for (int f = 0; f < 6; ++f) {
+        for (size_t i = 0; i < cpu[level][f].size(); ++i) {
+            const double a = gpu[level][f][i], b = cpu[level][f][i];
+            const double e = half_float ? std::abs(a - b) / std::max(1.0, std::abs(b)) : std::abs(a - b) * 255.0;
+            d.mean += e;
+            d.max = std::max(d.max, e);
+            ++count;
+        }
+    }
+    d.mean /= double(count);
+    return d;
+}
+
+// Counts glReadPixels calls made through the context's table.
+int g_read_pixels = 0;
+PFNGLREADPIXELSPROC g_real_read_pixels = nullptr;
+void GL_APIENTRY counting_read_pixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* out) {
+    ++g_read_pixels;
+    g_real_read_pixels(x, y, w, h, format, type, out);
+}
+
+class GpuMips : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        if (IsSkipped() || HasFailure()) return;
+        ASSERT_TRUE(make_context());
+        tex_storage_ = reinterpret_cast<PFNGLTEXSTORAGE2DPROC>(lc_platform_get_proc_address(platform_, "glTexStorage2D"));
+        tex_sub_image_ =
+            reinterpret_cast<PFNGLTEXSUBIMAGE2DPROC>(lc_platform_get_proc_address(platform_, "glTexSubImage2D"));
+        ASSERT_TRUE(tex_storage_ && tex_sub_image_);
+    }
+    void TearDown() override {
+        if (texture_) ctx_->gl.DeleteTextures(1, &texture_);
+        GlTest::TearDown();
+    }
+
+    // The cubemap texture of `image`'s level 0 with storage for every level,
+    // its parameters set to what a cubemap of the module has.
+    void make_texture(const CubemapImage& image) {
+        const lc::detail::GlApi& gl = ctx_->gl;
+        const bool half_float = image.format == LC_FORMAT_RGBA16F;
+        levels_ = lc::detail::full_mip_levels(image.size);
+        gl.GenTextures(1, &texture_);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture_);
+        tex_storage_(GL_TEXTURE_CUBE_MAP, GLsizei(levels_), half_float ? GL_RGBA16F : GL_RGBA8, GLsizei(image.size),
+                     GLsizei(image.size));
+        for (int f = 0; f < 6; ++f)
+            tex_sub_image_(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, 0, 0, GLsizei(image.size),
+                           GLsizei(image.size), GL_RGBA, half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE,
+                           image.faces[f][0].data());
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(levels_ - 1));
+        ASSERT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+    }
+
+    // The pass under the guard its caller opens.
+    lc_result build(uint32_t size, lc_pixel_format format) {
+        auto saved = ctx_->guard("gpu_mips_test", lc::detail::kGpuMipsStateGroups, lc::detail::kGpuMipsTextureUnits,
+                                 lc_context::kGuardWatchesOutOfMemory);
+        return lc::detail::build_filtered_mips_on_gpu(ctx_, texture_, size, format, levels_, "gpu_mips_test", "probe");
+    }
+
+    // Every level of the texture, read back through a framebuffer.
+    Chain read_back(uint32_t size, bool half_float) {
+        const lc::detail::GlApi& gl = ctx_->gl;
+        Chain chain(levels_, std::vector<std::vector<float>>(6));
+        GLuint framebuffer = 0;
+        gl.GenFramebuffers(1, &framebuffer);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        for (uint32_t level = 0; level < levels_; ++level) {
+            const uint32_t n = level_size(size, level);
+            for (int f = 0; f < 6; ++f) {
+                gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f),
+                                        texture_, GLint(level));
+                std::vector<float>& out = chain[level][f];
+                out.resize(4 * size_t(n) * n);
+                if (half_float) {
+                    gl.ReadPixels(0, 0, GLsizei(n), GLsizei(n), GL_RGBA, GL_FLOAT, out.data());
+                } else {
+                    std::vector<uint8_t> bytes(out.size());
+                    gl.ReadPixels(0, 0, GLsizei(n), GLsizei(n), GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+                    for (size_t i = 0; i < bytes.size(); ++i) out[i] = bytes[i] / 255.0f;
+                }
+            }
+        }
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        gl.DeleteFramebuffers(1, &framebuffer);
+        EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+        return chain;
+    }
+
+    // The GPU chain (or, as the control, glGenerateMipmap's) of a level 0
+    // against the CPU filter's, with every level's difference printed.
+    std::vector<Difference> compare(uint32_t size, lc_pixel_format format, bool box_control) {
+        const bool half_float = format == LC_FORMAT_RGBA16F;
+        CubemapImage cpu = level0(size, format);
+        make_texture(cpu);
+        if (HasFatalFailure()) return {};
+        if (box_control) {
+            ctx_->gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
+        } else {
+            EXPECT_EQ(build(size, format), LC_OK) << log_.errors();
+        }
+        const Chain gpu = read_back(size, half_float);
+        EXPECT_TRUE(lc::detail::generate_filtered_mips(&cpu, nullptr, nullptr));
+        const Chain reference = chain_of(cpu);
+        std::vector<Difference> differences;
+        for (uint32_t level = 1; level < levels_; ++level) {
+            differences.push_back(difference(gpu, reference, level, half_float));
+            std::printf("[ measured ] %s %s %u^2 level %u (%u^2): mean %.4f max %.4f %s\n",
+                        box_control ? "glGenerateMipmap" : "GPU filter", half_float ? "RGBA16F" : "RGBA8", size, level,
+                        level_size(size, level), differences.back().mean, differences.back().max,
+                        half_float ? "(relative)" : "(1/255 steps)");
+        }
+        return differences;
+    }
+
+    PFNGLTEXSTORAGE2DPROC tex_storage_ = nullptr;
+    PFNGLTEXSUBIMAGE2DPROC tex_sub_image_ = nullptr;
+    GLuint texture_ = 0;
+    uint32_t levels_ = 0;
+};
+
+// The tolerances every level of the GPU chain meets. RGBA8: the GPU filters
+// each level from the level before as stored, so it is rounded to 1/255 at
+// every level, where the CPU filters from its unrounded floats and rounds
+// once; RGBA16F likewise rounds to half at every level. Both also differ by
+// the CPU's tabulated lobe against the shader's exp, and fp32 against double
+// in the solid angles. Measured on llvmpipe (both backends), 64^2 and 128^2:
+// RGBA8 at most 1 step, mean at most 0.34 (the 1x1 level: 24 values);
+// RGBA16F at most 0.0020, mean at most 0.0013. The box chain misses by
+// 11 steps and 0.27 at least.
+struct Tolerance {
+    double mean, max;
+};
+constexpr Tolerance kRgba8Tolerance{0.6, 2.0};         // steps of 1/255
+constexpr Tolerance kRgba16fTolerance{0.0025, 0.004};  // relative to max(1, |cpu|)
+
+Tolerance tolerance(lc_pixel_format format) {
+    return format == LC_FORMAT_RGBA16F ? kRgba16fTolerance : kRgba8Tolerance;
+}
+
+bool within(const Difference& d, const Tolerance& t) { return d.mean <= t.mean && d.max <= t.max; }
+
+struct Case {
+    uint32_t size;
+    lc_pixel_format format;
+};
+constexpr Case kCases[] = {
+    {64, LC_FORMAT_RGBA8}, {128, LC_FORMAT_RGBA8}, {64, LC_FORMAT_RGBA16F}, {128, LC_FORMAT_RGBA16F}};
+
+TEST_P(GpuMips, EveryLevelMatchesTheCpuFilter) {
+    for (const Case& c : kCases) {
+        SCOPED_TRACE(testing::Message() << c.size << "^2 " << (c.format == LC_FORMAT_RGBA16F ? "RGBA16F" : "RGBA8"));
+        const std::vector<Difference> d = compare(c.size, c.format, false);
+        ASSERT_EQ(d.size(), size_t(levels_ - 1));
+        for (size_t i = 0; i < d.size(); ++i) {
+            EXPECT_LE(d[i].mean, tolerance(c.format).mean) << "level " << i + 1;
+            EXPECT_LE(d[i].max, tolerance(c.format).max) << "level " << i + 1;
+        }
+        ctx_->gl.DeleteTextures(1, &texture_);
+        texture_ = 0;
+    }
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+}
+
+// Control: the box chain of the same level 0 fails the tolerances at every
+// level, so the comparison above can tell the lobe from no lobe.
+TEST_P(GpuMips, ControlTheBoxChainFailsTheTolerances) {
+    for (const Case& c : kCases) {
+        SCOPED_TRACE(testing::Message() << c.size << "^2 " << (c.format == LC_FORMAT_RGBA16F ? "RGBA16F" : "RGBA8"));
+        const std::vector<Difference> d = compare(c.size, c.format, true);
+        for (size_t i = 0; i < d.size(); ++i) EXPECT_FALSE(within(d[i], tolerance(c.format))) << "level " << i + 1;
+        ctx_->gl.DeleteTextures(1, &texture_);
+        texture_ = 0;
+    }
+}
+
+TEST_P(GpuMips, KeepsTheTexturesParametersAndReadsNothingBack) {
+    CubemapImage image = level0(32, LC_FORMAT_RGBA8);
+    make_texture(image);
+    ASSERT_FALSE(HasFatalFailure());
+    const lc::detail::GlApi& gl = ctx_->gl;
+    // Odd values of the host's, within what a complete chain allows.
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(levels_ - 2));
+    const GLenum names[] = {GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER};
+    const auto parameters = [&] {
+        std::vector<GLint> values;
+        for (GLenum name : names) {
+            GLint value = -1;
+            gl.GetTexParameteriv(GL_TEXTURE_CUBE_MAP, name, &value);
+            values.push_back(value);
+        }
+        return values;
+    };
+    const std::vector<GLint> before = parameters();
+
+    g_real_read_pixels = ctx_->gl.ReadPixels;
+    ctx_->gl.ReadPixels = counting_read_pixels;
+    g_read_pixels = 0;
+    EXPECT_EQ(build(32, LC_FORMAT_RGBA8), LC_OK) << log_.errors();
+    EXPECT_EQ(g_read_pixels, 0) << "the pass read pixels back";
+    // The counter counts: the test's own read-back goes through it.
+    const Chain gpu = read_back(32, false);
+    EXPECT_EQ(g_read_pixels, int(6 * levels_));
+    ctx_->gl.ReadPixels = g_real_read_pixels;
+
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture_);
+    EXPECT_EQ(parameters(), before);
+    // glFinish is not in the module's GL table (gl/gl_functions.h), so the
+    // pass cannot call it; the table has no glFlush either.
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+}
+
+LC_INSTANTIATE_GL_TEST(GpuMips);
+
+}  // namespace
+}  // namespace lc_test
