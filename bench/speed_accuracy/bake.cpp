@@ -1,16 +1,90 @@
-// Bake rows: lc_cubemap_bake of the textured room by mip mode, and
+// Bake rows: lc_cubemap_bake of the textured room by mip mode,
 // lc_cubemap_save_ktx of the filtered chain in each format a probe ships
-// in, with the bytes per probe.
+// in, with the bytes per probe, and the filtered chain built on the GPU
+// against the CPU filter.
+#include <GLES3/gl3.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
+#include "core/context.h"
 #include "groups.h"
+#include "image/mips.h"
+#include "image/pixel_format.h"
+#include "render/gpu_mips.h"
 
 namespace fs = std::filesystem;
 
 namespace lc_bench {
+
+namespace {
+
+// A module step that reports refusal as false: out of memory.
+void check_allocated(bool ok, const char* what) { check(ok ? LC_OK : LC_ERROR_OUT_OF_MEMORY, what); }
+
+// LC_MIPS_FILTERED of one RGBA8 level 0 (a gradient: the cost does not
+// depend on the texels) on the CPU (generate_filtered_mips, the baseline)
+// and on the GPU (build_filtered_mips_on_gpu into the texture's levels,
+// as a GPU bake leaves them), timed in one group, each frame bounded by
+// glFinish.
+void filtered_chain(Bench& bench, uint32_t s, int reps) {
+    lc_context* ctx = bench.ctx;
+    const lc::detail::GlApi& gl = ctx->gl;
+    const auto tex_storage =
+        reinterpret_cast<PFNGLTEXSTORAGE2DPROC>(lc_platform_get_proc_address(bench.platform, "glTexStorage2D"));
+    const auto tex_sub_image =
+        reinterpret_cast<PFNGLTEXSUBIMAGE2DPROC>(lc_platform_get_proc_address(bench.platform, "glTexSubImage2D"));
+    if (!tex_storage || !tex_sub_image) {
+        std::fprintf(stderr, "speed_accuracy: no glTexStorage2D or glTexSubImage2D\n");
+        std::exit(1);
+    }
+    auto image = std::make_shared<lc::detail::CubemapImage>();
+    image->size = s;
+    image->format = LC_FORMAT_RGBA8;
+    std::vector<uint8_t> texels(4 * size_t(s) * s);
+    for (size_t i = 0; i < texels.size(); ++i) texels[i] = uint8_t(i * 7 / 5);
+    for (auto& face : image->faces) {
+        lc::detail::HostBuffer bytes;
+        check_allocated(bytes.assign(lc::detail::default_host_allocator(), texels.data(), texels.size()), "level 0");
+        face.push_back(std::move(bytes));
+    }
+    const uint32_t levels = lc::detail::full_mip_levels(s);
+    GLuint texture = 0;
+    gl.GenTextures(1, &texture);
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+    tex_storage(GL_TEXTURE_CUBE_MAP, GLsizei(levels), GL_RGBA8, GLsizei(s), GLsizei(s));
+    for (int f = 0; f < 6; ++f)
+        tex_sub_image(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, 0, 0, GLsizei(s), GLsizei(s), GL_RGBA,
+                      GL_UNSIGNED_BYTE, texels.data());
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
+
+    const std::string at = "size=" + std::to_string(s);
+    std::vector<Config> group(2);
+    group[0].effect = group[1].effect = "bake";
+    group[0].technique = "generate_filtered_mips";
+    group[0].setting = "CPU, RGBA8 " + at;
+    group[0].baseline = 0;
+    group[0].frame = [image] {
+        check_allocated(lc::detail::generate_filtered_mips(image.get(), nullptr, nullptr), "generate_filtered_mips");
+    };
+    group[1].technique = "build_filtered_mips_on_gpu";
+    group[1].setting = "GPU, RGBA8 " + at;
+    group[1].baseline = 0;
+    group[1].note = "the filtered chain of a texture's level 0 on the GPU, no read-back";
+    group[1].frame = [ctx, texture, s, levels] {
+        auto saved = ctx->guard("bench", lc::detail::kGpuMipsStateGroups, lc::detail::kGpuMipsTextureUnits,
+                                lc_context::kGuardWatchesOutOfMemory);
+        check(lc::detail::build_filtered_mips_on_gpu(ctx, texture, s, LC_FORMAT_RGBA8, levels, "bench", "chain"),
+              "build_filtered_mips_on_gpu");
+    };
+    for (Row& row : measure_group("filtered chain " + at, group, reps, 1)) bench.rows.push_back(row);
+    gl.DeleteTextures(1, &texture);
+}
+
+}  // namespace
 
 void bake(Bench& bench) {
     lc_context* ctx = bench.ctx;
@@ -147,6 +221,8 @@ void bake(Bench& bench) {
         check(lc_cubemap_destroy(ctx, rgba8), "destroy");
         check(lc_cubemap_destroy(ctx, rgba16f), "destroy");
     }
+    for (uint32_t s : bench.opt.quick ? std::vector<uint32_t>{256} : std::vector<uint32_t>{128, 256, 512})
+        filtered_chain(bench, s, bake_reps);
     fs::remove_all(scratch);
     for (lc_mesh m : meshes) check(lc_mesh_destroy(ctx, m), "mesh destroy");
     for (lc_texture t : textures) check(lc_texture_destroy(ctx, t), "texture destroy");
