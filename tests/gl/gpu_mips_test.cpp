@@ -133,7 +133,8 @@ protected:
         GlTest::SetUp();
         if (IsSkipped() || HasFailure()) return;
         ASSERT_TRUE(make_context());
-        tex_storage_ = reinterpret_cast<PFNGLTEXSTORAGE2DPROC>(lc_platform_get_proc_address(platform_, "glTexStorage2D"));
+        tex_storage_ =
+            reinterpret_cast<PFNGLTEXSTORAGE2DPROC>(lc_platform_get_proc_address(platform_, "glTexStorage2D"));
         tex_sub_image_ =
             reinterpret_cast<PFNGLTEXSUBIMAGE2DPROC>(lc_platform_get_proc_address(platform_, "glTexSubImage2D"));
         ASSERT_TRUE(tex_storage_ && tex_sub_image_);
@@ -180,8 +181,8 @@ protected:
         for (uint32_t level = 0; level < levels_; ++level) {
             const uint32_t n = level_size(size, level);
             for (int f = 0; f < 6; ++f) {
-                gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f),
-                                        texture_, GLint(level));
+                gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                        GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), texture_, GLint(level));
                 std::vector<float>& out = chain[level][f];
                 out.resize(4 * size_t(n) * n);
                 if (half_float) {
@@ -322,6 +323,41 @@ TEST_P(GpuMips, KeepsTheTexturesParametersAndReadsNothingBack) {
     // glFinish is not in the module's GL table (gl/gl_functions.h), so the
     // pass cannot call it; the table has no glFlush either.
     EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+}
+
+// The filter's program is a blob entry of its own: after a load, the pass
+// compiles nothing and renders the same chain.
+TEST_P(GpuMips, TheFilterProgramRoundTripsThroughTheBinaryCache) {
+    if (!driver_lists_binary_formats()) GTEST_SKIP() << "the driver lists no program binary format";
+    const CubemapImage image = level0(32, LC_FORMAT_RGBA16F);
+    make_texture(image);
+    ASSERT_FALSE(HasFatalFailure());
+    ASSERT_EQ(build(32, LC_FORMAT_RGBA16F), LC_OK) << log_.errors();
+    const Chain compiled = read_back(32, true);
+    size_t size = 0;
+    ASSERT_EQ(lc_program_cache_save(ctx_, nullptr, 0, &size), LC_OK) << log_.errors();
+    std::vector<uint8_t> blob(size);
+    ASSERT_EQ(lc_program_cache_save(ctx_, blob.data(), blob.size(), &size), LC_OK) << log_.errors();
+
+    ctx_->gl.DeleteTextures(1, &texture_);
+    texture_ = 0;
+    lc_context_destroy(ctx_);
+    ctx_ = nullptr;
+    ASSERT_TRUE(replace_platform());
+    ASSERT_TRUE(make_context());
+    uint32_t loaded = 0;
+    ASSERT_EQ(lc_program_cache_load(ctx_, blob.data(), blob.size(), &loaded), LC_OK) << log_.errors();
+    EXPECT_EQ(loaded, 1u);
+    make_texture(image);
+    ASSERT_FALSE(HasFatalFailure());
+    ASSERT_EQ(build(32, LC_FORMAT_RGBA16F), LC_OK) << log_.errors();
+    lc_context_stats stats{};
+    ASSERT_EQ(lc_context_get_stats(ctx_, &stats), LC_OK);
+    EXPECT_EQ(stats.programs_loaded, 1u);
+    EXPECT_EQ(stats.shaders_compiled, 0u);
+    EXPECT_EQ(stats.programs_linked, 0u);
+    EXPECT_EQ(read_back(32, true), compiled);
+    EXPECT_EQ(log_.count(LC_LOG_WARNING) + log_.count(LC_LOG_ERROR), 0) << log_.errors();
 }
 
 LC_INSTANTIATE_GL_TEST(GpuMips);
