@@ -127,6 +127,26 @@ void GL_APIENTRY counting_read_pixels(GLint x, GLint y, GLsizei w, GLsizei h, GL
     g_real_read_pixels(x, y, w, h, format, type, out);
 }
 
+// A GL that fails on demand: a fragment stage that does not compile, and
+// GL_OUT_OF_MEMORY reported once after the first draw.
+PFNGLSHADERSOURCEPROC g_real_shader_source = nullptr;
+void GL_APIENTRY broken_shader_source(GLuint shader, GLsizei, const GLchar* const*, const GLint*) {
+    const char* broken = "#version 300 es\nvoid main() { not glsl }\n";
+    g_real_shader_source(shader, 1, &broken, nullptr);
+}
+PFNGLDRAWARRAYSPROC g_real_draw_arrays = nullptr;
+PFNGLGETERRORPROC g_real_get_error = nullptr;
+bool g_out_of_memory_pending = false;
+void GL_APIENTRY drawing_runs_out(GLenum mode, GLint first, GLsizei count) {
+    g_real_draw_arrays(mode, first, count);
+    g_out_of_memory_pending = true;
+}
+GLenum GL_APIENTRY get_error_out_of_memory() {
+    if (!g_out_of_memory_pending) return g_real_get_error();
+    g_out_of_memory_pending = false;
+    return GL_OUT_OF_MEMORY;
+}
+
 class GpuMips : public GlTest {
 protected:
     void SetUp() override {
@@ -323,6 +343,33 @@ TEST_P(GpuMips, KeepsTheTexturesParametersAndReadsNothingBack) {
     // glFinish is not in the module's GL table (gl/gl_functions.h), so the
     // pass cannot call it; the table has no glFlush either.
     EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+}
+
+TEST_P(GpuMips, AFilterThatDoesNotBuildIsAShaderErrorOfOneLine) {
+    make_texture(level0(16, LC_FORMAT_RGBA8));
+    ASSERT_FALSE(HasFatalFailure());
+    g_real_shader_source = ctx_->gl.ShaderSource;
+    ctx_->gl.ShaderSource = broken_shader_source;
+    const lc_result first = build(16, LC_FORMAT_RGBA8);
+    const lc_result again = build(16, LC_FORMAT_RGBA8);
+    ctx_->gl.ShaderSource = g_real_shader_source;
+    expect_rejected(first, LC_ERROR_SHADER, {"filter lobe", "compile"});
+    EXPECT_EQ(again, LC_ERROR_SHADER);
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << "a failed program is reported once: " << log_.errors();
+}
+
+TEST_P(GpuMips, GlOutOfMemoryIsOneLine) {
+    make_texture(level0(16, LC_FORMAT_RGBA8));
+    ASSERT_FALSE(HasFatalFailure());
+    g_real_draw_arrays = ctx_->gl.DrawArrays;
+    g_real_get_error = ctx_->gl.GetError;
+    ctx_->gl.DrawArrays = drawing_runs_out;
+    ctx_->gl.GetError = get_error_out_of_memory;
+    const lc_result result = build(16, LC_FORMAT_RGBA8);
+    ctx_->gl.DrawArrays = g_real_draw_arrays;
+    ctx_->gl.GetError = g_real_get_error;
+    g_out_of_memory_pending = false;
+    expect_rejected(result, LC_ERROR_OUT_OF_MEMORY, {"gpu_mips_test(probe)", "out of memory"});
 }
 
 // The filter's program is a blob entry of its own: after a load, the pass
