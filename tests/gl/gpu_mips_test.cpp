@@ -164,20 +164,28 @@ protected:
         GlTest::TearDown();
     }
 
-    // The cubemap texture of `image`'s level 0 with storage for every level,
-    // its parameters set to what a cubemap of the module has.
-    void make_texture(const CubemapImage& image) {
+    // The cubemap texture of `image`'s level 0 with storage for every level
+    // (immutable, or each level by glTexImage2D as a GPU bake makes it), its
+    // parameters set to what a cubemap of the module has.
+    void make_texture(const CubemapImage& image, bool immutable = true) {
         const lc::detail::GlApi& gl = ctx_->gl;
         const bool half_float = image.format == LC_FORMAT_RGBA16F;
+        const GLenum internal_format = half_float ? GL_RGBA16F : GL_RGBA8;
+        const GLenum type = half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE;
         levels_ = lc::detail::full_mip_levels(image.size);
         gl.GenTextures(1, &texture_);
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture_);
-        tex_storage_(GL_TEXTURE_CUBE_MAP, GLsizei(levels_), half_float ? GL_RGBA16F : GL_RGBA8, GLsizei(image.size),
-                     GLsizei(image.size));
+        if (immutable)
+            tex_storage_(GL_TEXTURE_CUBE_MAP, GLsizei(levels_), internal_format, GLsizei(image.size),
+                         GLsizei(image.size));
+        for (uint32_t level = 0; level < levels_ && !immutable; ++level)
+            for (int f = 0; f < 6; ++f)
+                gl.TexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), GLint(level), GLint(internal_format),
+                              GLsizei(level_size(image.size, level)), GLsizei(level_size(image.size, level)), 0,
+                              GL_RGBA, type, nullptr);
         for (int f = 0; f < 6; ++f)
             tex_sub_image_(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, 0, 0, GLsizei(image.size),
-                           GLsizei(image.size), GL_RGBA, half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE,
-                           image.faces[f][0].data());
+                           GLsizei(image.size), GL_RGBA, type, image.faces[f][0].data());
         gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
         gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(levels_ - 1));
@@ -222,10 +230,10 @@ protected:
 
     // The GPU chain (or, as the control, glGenerateMipmap's) of a level 0
     // against the CPU filter's, with every level's difference printed.
-    std::vector<Difference> compare(uint32_t size, lc_pixel_format format, bool box_control) {
+    std::vector<Difference> compare(uint32_t size, lc_pixel_format format, bool immutable, bool box_control) {
         const bool half_float = format == LC_FORMAT_RGBA16F;
         CubemapImage cpu = level0(size, format);
-        make_texture(cpu);
+        make_texture(cpu, immutable);
         if (HasFatalFailure()) return {};
         if (box_control) {
             ctx_->gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
@@ -238,10 +246,10 @@ protected:
         std::vector<Difference> differences;
         for (uint32_t level = 1; level < levels_; ++level) {
             differences.push_back(difference(gpu, reference, level, half_float));
-            std::printf("[ measured ] %s %s %u^2 level %u (%u^2): mean %.4f max %.4f %s\n",
-                        box_control ? "glGenerateMipmap" : "GPU filter", half_float ? "RGBA16F" : "RGBA8", size, level,
-                        level_size(size, level), differences.back().mean, differences.back().max,
-                        half_float ? "(relative)" : "(1/255 steps)");
+            std::printf("[ measured ] %s %s%s %u^2 level %u (%u^2): mean %.4f max %.4f %s\n",
+                        box_control ? "glGenerateMipmap" : "GPU filter", half_float ? "RGBA16F" : "RGBA8",
+                        immutable ? "" : " (glTexImage2D levels)", size, level, level_size(size, level),
+                        differences.back().mean, differences.back().max, half_float ? "(relative)" : "(1/255 steps)");
         }
         return differences;
     }
@@ -276,14 +284,19 @@ bool within(const Difference& d, const Tolerance& t) { return d.mean <= t.mean &
 struct Case {
     uint32_t size;
     lc_pixel_format format;
+    bool immutable;  // glTexStorage2D, or each level by glTexImage2D
 };
-constexpr Case kCases[] = {
-    {64, LC_FORMAT_RGBA8}, {128, LC_FORMAT_RGBA8}, {64, LC_FORMAT_RGBA16F}, {128, LC_FORMAT_RGBA16F}};
+constexpr Case kCases[] = {{64, LC_FORMAT_RGBA8, true},
+                           {128, LC_FORMAT_RGBA8, true},
+                           {64, LC_FORMAT_RGBA16F, true},
+                           {128, LC_FORMAT_RGBA16F, true},
+                           {64, LC_FORMAT_RGBA16F, false}};
 
 TEST_P(GpuMips, EveryLevelMatchesTheCpuFilter) {
     for (const Case& c : kCases) {
-        SCOPED_TRACE(testing::Message() << c.size << "^2 " << (c.format == LC_FORMAT_RGBA16F ? "RGBA16F" : "RGBA8"));
-        const std::vector<Difference> d = compare(c.size, c.format, false);
+        SCOPED_TRACE(testing::Message() << c.size << "^2 " << (c.format == LC_FORMAT_RGBA16F ? "RGBA16F" : "RGBA8")
+                                        << (c.immutable ? "" : " (glTexImage2D levels)"));
+        const std::vector<Difference> d = compare(c.size, c.format, c.immutable, false);
         ASSERT_EQ(d.size(), size_t(levels_ - 1));
         for (size_t i = 0; i < d.size(); ++i) {
             EXPECT_LE(d[i].mean, tolerance(c.format).mean) << "level " << i + 1;
@@ -299,8 +312,9 @@ TEST_P(GpuMips, EveryLevelMatchesTheCpuFilter) {
 // level, so the comparison above can tell the lobe from no lobe.
 TEST_P(GpuMips, ControlTheBoxChainFailsTheTolerances) {
     for (const Case& c : kCases) {
-        SCOPED_TRACE(testing::Message() << c.size << "^2 " << (c.format == LC_FORMAT_RGBA16F ? "RGBA16F" : "RGBA8"));
-        const std::vector<Difference> d = compare(c.size, c.format, true);
+        SCOPED_TRACE(testing::Message() << c.size << "^2 " << (c.format == LC_FORMAT_RGBA16F ? "RGBA16F" : "RGBA8")
+                                        << (c.immutable ? "" : " (glTexImage2D levels)"));
+        const std::vector<Difference> d = compare(c.size, c.format, c.immutable, true);
         for (size_t i = 0; i < d.size(); ++i) EXPECT_FALSE(within(d[i], tolerance(c.format))) << "level " << i + 1;
         ctx_->gl.DeleteTextures(1, &texture_);
         texture_ = 0;

@@ -14,9 +14,10 @@ constexpr uint32_t kGpuMipsStateGroups =
     kStateProgram | kStateVertexArray | kStateTextures | kStateFramebuffer | kStateViewport | kStateRaster;
 constexpr int kGpuMipsTextureUnits = 1;
 
-// Renders levels 1..levels-1 of every face of `texture`, a complete
-// GL_TEXTURE_CUBE_MAP of immutable storage (glTexStorage2D) with `levels`
-// levels of `format` (RGBA8 or RGBA16F, colour-renderable here) whose
+// Renders levels 1..levels-1 of every face of `texture`, a
+// GL_TEXTURE_CUBE_MAP with every one of its `levels` levels allocated
+// (glTexStorage2D, or glTexImage2D per level) in `format` (RGBA8 or
+// RGBA16F, colour-renderable here) whose
 // level 0 holds the faces `size` texels wide: level L from level L - 1 by
 // filtered_mip_step's lobe, one full-screen triangle per face and level.
 // Queues GL work only: no glFinish, no read-back, no CPU copy. The texture's
