@@ -9,6 +9,7 @@
 
 #include "core/context.h"
 #include "math/half.h"
+#include "support/read_pixels_counter.h"
 #include "support/room_test.h"
 
 namespace lc_test {
@@ -272,14 +273,6 @@ std::vector<LevelDifference> level_differences(const lc::detail::Cubemap& a, con
     return out;
 }
 
-// glReadPixels calls, counted while a test swaps the context's entry for this one.
-int g_read_pixels = 0;
-PFNGLREADPIXELSPROC g_real_read_pixels = nullptr;
-void GL_APIENTRY counting_read_pixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* out) {
-    ++g_read_pixels;
-    g_real_read_pixels(x, y, w, h, format, type, out);
-}
-
 // The faces rendered into the texture are the faces the CPU path reads back,
 // and glGenerateMipmap's chain is the CPU's box chain within rounding.
 TEST_P(Bake, OnTheGpuTheFacesAreTheCpuPathsAndTheBoxChainWithinRounding) {
@@ -333,16 +326,17 @@ TEST_P(Bake, OnTheGpuNothingIsReadBackUnlessTheHostAsks) {
     d.mips = LC_MIPS_GENERATE;
     lc_cubemap cpu, gpu, kept;
     ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &cpu), LC_OK) << log_.errors();
-    g_real_read_pixels = ctx_->gl.ReadPixels;
-    ctx_->gl.ReadPixels = counting_read_pixels;
-    g_read_pixels = 0;
-    d.flags = LC_BAKE_ON_GPU;
-    const lc_result baked = lc_cubemap_bake(ctx_, &d, &gpu);
-    const int reads_without_copy = g_read_pixels;
-    d.flags = LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY;
-    const lc_result baked_kept = lc_cubemap_bake(ctx_, &d, &kept);
-    const int reads_with_copy = g_read_pixels - reads_without_copy;
-    ctx_->gl.ReadPixels = g_real_read_pixels;
+    lc_result baked, baked_kept;
+    int reads_without_copy, reads_with_copy;
+    {
+        const ReadPixelsCounter reads(ctx_);
+        d.flags = LC_BAKE_ON_GPU;
+        baked = lc_cubemap_bake(ctx_, &d, &gpu);
+        reads_without_copy = reads.calls();
+        d.flags = LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY;
+        baked_kept = lc_cubemap_bake(ctx_, &d, &kept);
+        reads_with_copy = reads.calls() - reads_without_copy;
+    }
     ASSERT_EQ(baked, LC_OK) << log_.errors();
     ASSERT_EQ(baked_kept, LC_OK) << log_.errors();
     EXPECT_EQ(reads_without_copy, 0);
@@ -439,12 +433,12 @@ TEST_P(Bake, AnUpdateSpreadOverStepsIsNeverSeenHalfDone) {
     const lc_update_budget one_face{1, 0};
     int complete = 0, steps = 0, reads = 0;
     while (!complete && steps < 10) {
-        g_real_read_pixels = ctx_->gl.ReadPixels;
-        ctx_->gl.ReadPixels = counting_read_pixels;
-        g_read_pixels = 0;
-        const lc_result r = lc_cubemap_update_step(ctx_, probe, &one_face, &complete);
-        reads += g_read_pixels;
-        ctx_->gl.ReadPixels = g_real_read_pixels;
+        lc_result r;
+        {
+            const ReadPixelsCounter counter(ctx_);
+            r = lc_cubemap_update_step(ctx_, probe, &one_face, &complete);
+            reads += counter.calls();
+        }
         ASSERT_EQ(r, LC_OK) << log_.errors();
         ++steps;
         if (!complete) {

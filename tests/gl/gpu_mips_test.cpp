@@ -21,6 +21,7 @@
 #include "math/half.h"
 #include "render/gpu_mips.h"
 #include "support/gl_fixture.h"
+#include "support/read_pixels_counter.h"
 
 namespace lc_test {
 namespace {
@@ -117,14 +118,6 @@ Difference difference(const Chain& gpu, const Chain& cpu, uint32_t level, bool h
     }
     d.mean /= double(count);
     return d;
-}
-
-// Counts glReadPixels calls made through the context's table.
-int g_read_pixels = 0;
-PFNGLREADPIXELSPROC g_real_read_pixels = nullptr;
-void GL_APIENTRY counting_read_pixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* out) {
-    ++g_read_pixels;
-    g_real_read_pixels(x, y, w, h, format, type, out);
 }
 
 // A GL that fails on demand: a fragment stage that does not compile, and
@@ -342,15 +335,14 @@ TEST_P(GpuMips, KeepsTheTexturesParametersAndReadsNothingBack) {
     };
     const std::vector<GLint> before = parameters();
 
-    g_real_read_pixels = ctx_->gl.ReadPixels;
-    ctx_->gl.ReadPixels = counting_read_pixels;
-    g_read_pixels = 0;
-    EXPECT_EQ(build(32, LC_FORMAT_RGBA8), LC_OK) << log_.errors();
-    EXPECT_EQ(g_read_pixels, 0) << "the pass read pixels back";
-    // The counter counts: the test's own read-back goes through it.
-    const Chain gpu = read_back(32, false);
-    EXPECT_EQ(g_read_pixels, int(6 * levels_));
-    ctx_->gl.ReadPixels = g_real_read_pixels;
+    {
+        const ReadPixelsCounter reads(ctx_);
+        EXPECT_EQ(build(32, LC_FORMAT_RGBA8), LC_OK) << log_.errors();
+        EXPECT_EQ(reads.calls(), 0) << "the pass read pixels back";
+        // The counter counts: the test's own read-back goes through it.
+        const Chain gpu = read_back(32, false);
+        EXPECT_EQ(reads.calls(), int(6 * levels_));
+    }
 
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture_);
     EXPECT_EQ(parameters(), before);
