@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -349,6 +350,43 @@ TEST_P(GpuMips, KeepsTheTexturesParametersAndReadsNothingBack) {
     // glFinish is not in the module's GL table (gl/gl_functions.h), so the
     // pass cannot call it; the table has no glFlush either.
     EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+}
+
+// A chain built a few levels a call (an update's steps) is the chain built
+// in one, texel for texel.
+TEST_P(GpuMips, LevelsBuiltInStepsAreTheWholeChain) {
+    const CubemapImage image = level0(32, LC_FORMAT_RGBA16F);
+    make_texture(image);
+    ASSERT_FALSE(HasFatalFailure());
+    ASSERT_EQ(build(32, LC_FORMAT_RGBA16F), LC_OK) << log_.errors();
+    const Chain whole = read_back(32, true);
+    ctx_->gl.DeleteTextures(1, &texture_);
+    texture_ = 0;
+    make_texture(image);
+    ASSERT_FALSE(HasFatalFailure());
+    for (const auto& [first, end] : {std::pair<uint32_t, uint32_t>{1, 3}, {3, 4}, {4, levels_}}) {
+        auto saved = ctx_->guard("gpu_mips_test", lc::detail::kGpuMipsStateGroups, lc::detail::kGpuMipsTextureUnits,
+                                 lc_context::kGuardWatchesOutOfMemory);
+        ASSERT_EQ(lc::detail::build_filtered_mip_levels_on_gpu(ctx_, texture_, 32, LC_FORMAT_RGBA16F, first, end,
+                                                               "gpu_mips_test", "probe"),
+                  LC_OK)
+            << log_.errors();
+    }
+    const Chain stepped = read_back(32, true);
+    EXPECT_EQ(stepped, whole);
+    // Control: a chain whose last levels were never built is not the whole one.
+    ctx_->gl.DeleteTextures(1, &texture_);
+    texture_ = 0;
+    make_texture(image);
+    ASSERT_FALSE(HasFatalFailure());
+    {
+        auto saved = ctx_->guard("gpu_mips_test", lc::detail::kGpuMipsStateGroups, lc::detail::kGpuMipsTextureUnits,
+                                 lc_context::kGuardWatchesOutOfMemory);
+        ASSERT_EQ(lc::detail::build_filtered_mip_levels_on_gpu(ctx_, texture_, 32, LC_FORMAT_RGBA16F, 1, 3,
+                                                               "gpu_mips_test", "probe"),
+                  LC_OK);
+    }
+    EXPECT_NE(read_back(32, true), whole);
 }
 
 TEST_P(GpuMips, AFilterThatDoesNotBuildIsAShaderErrorOfOneLine) {

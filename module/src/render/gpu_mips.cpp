@@ -43,8 +43,14 @@ struct FaceTable {
 
 lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
                                      uint32_t levels, const char* call, const char* label) {
+    return build_filtered_mip_levels_on_gpu(ctx, texture, size, format, 1, levels, call, label);
+}
+
+lc_result build_filtered_mip_levels_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
+                                           uint32_t first, uint32_t end, const char* call, const char* label) {
     const GlApi& gl = ctx->gl;
-    if (levels < 2) return LC_OK;
+    first = first ? first : 1;  // level 0 is the faces
+    if (first >= end) return LC_OK;
     const FilterLobeProgram* program = ctx->programs.filter_lobe(gl, ctx->log);
     if (!program) return LC_ERROR_SHADER;
 
@@ -75,7 +81,7 @@ lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t s
     gl.Uniform3fv(program->faces, 3 * LC_FACE_COUNT, kFaceTable.values);
 
     lc_result result = LC_OK;
-    for (uint32_t level = 1; level < levels && result == LC_OK; ++level) {
+    for (uint32_t level = first; level < end && result == LC_OK; ++level) {
         // Level L - 1 alone is sampled while L is drawn: no feedback loop.
         gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, GLint(level - 1));
         gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(level - 1));
@@ -89,7 +95,7 @@ lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t s
         for (int face = 0; face < LC_FACE_COUNT; ++face) {
             gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
                                     texture, GLint(level));
-            if (level == 1 && face == 0 && gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            if (level == first && face == 0 && gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
                 const bool half_float = format == LC_FORMAT_RGBA16F;
                 ctx->log.error("%s(%s): cannot render the mip chain to %s here%s", call, label,
                                half_float ? "RGBA16F" : "RGBA8",

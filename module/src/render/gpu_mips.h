@@ -29,4 +29,10 @@ constexpr int kGpuMipsTextureUnits = 1;
 lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
                                      uint32_t levels, const char* call, const char* label);
 
+// Levels [first, end) only (1 <= first; every level below first built),
+// each from the one before, as above: a chain built a few levels a step.
+// Building [1, k) then [k, levels) renders what [1, levels) does.
+lc_result build_filtered_mip_levels_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
+                                           uint32_t first, uint32_t end, const char* call, const char* label);
+
 }  // namespace lc::detail
