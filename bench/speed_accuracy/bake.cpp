@@ -187,11 +187,15 @@ void bake(Bench& bench) {
         // A GPU-baked probe updated within a budget: one step a frame, each
         // frame's median; a full update takes ceil(6 / faces) frames, the
         // last of them building the mips and swapping the textures in.
+        // Each budget its own probe: the group interleaves its rows' frames,
+        // and a row must step only the update it began.
         lc_bake_desc on_gpu = bake_desc(s, LC_MIPS_GENERATE, LC_FORMAT_RGBA8);
         on_gpu.flags = LC_BAKE_ON_GPU;
-        lc_cubemap updated{0};
-        check(lc_cubemap_bake(ctx, &on_gpu, &updated), "bake on the GPU");
+        std::vector<lc_cubemap> probes;
         for (uint32_t faces : {1u, 2u, 6u}) {
+            lc_cubemap updated{0};
+            check(lc_cubemap_bake(ctx, &on_gpu, &updated), "bake on the GPU");
+            probes.push_back(updated);
             Config c;
             c.effect = "bake";
             c.technique = "lc_cubemap_update_step";
@@ -209,7 +213,7 @@ void bake(Bench& bench) {
             group.push_back(c);
         }
         std::vector<Row> measured = measure_group("bake " + at, group, bake_reps, 1);
-        check(lc_cubemap_destroy(ctx, updated), "cubemap destroy");
+        for (lc_cubemap probe : probes) check(lc_cubemap_destroy(ctx, probe), "cubemap destroy");
         for (size_t i = 0; i < measured.size(); ++i) {
             if (i >= first_save && i < first_save + paths.size()) {
                 const auto bytes = fs::file_size(paths[i - first_save]);
