@@ -68,32 +68,30 @@ else
   # Less the glslangValidator runs (EveryVariant/*): they test the shader
   # text, not the compiler, and the main build's ctest runs them.
   ./build-clang/tests/variant_tests --gtest_filter='-EveryVariant/*'
-  # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer. Leaks
-  # inside Mesa's own libraries are not ours to fix; see tests/lsan.supp.
-  # The suites that trace with Embree (labels reflection, refraction, bake, shadow)
-  # run without the leak check: LeakSanitizer's exit-time tracer crashes
-  # (signal 11) while Embree's and llvmpipe's threads wind down there. They
-  # still run under ASan and UBSan, and every other suite checks leaks.
+  # The same suite with AddressSanitizer + UndefinedBehaviorSanitizer, and
+  # LeakSanitizer on every test. Leaks inside Mesa's own libraries are not
+  # ours to fix; see tests/lsan.supp. LeakSanitizer scans no thread-local
+  # storage (use_tls=0): at the exit of many tests its tracer read a garbage
+  # entry of the dynamic TLS vector that the dlopen'd GL and Embree
+  # libraries leave, and crashed ("Tracer caught signal 11"; with its
+  # verbosity on, "DTLS 12 at 0x1013-..."). Scanning less can only report
+  # more: the blocks glibc's loader keeps in TLS alone are suppressed by name.
   build build-asan all -DLC_SANITIZE=ON -DLC_BUILD_EXAMPLES=OFF
-  export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
+  export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0:use_tls=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  traced='reflection|refraction|bake|shadow'
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -L "$traced"
-  # A few more crash that tracer at exit on every run under ctest, after
-  # they have passed, all under OSMesa: the host-state test that leaves the
-  # module's state bound (LC_CONTEXT_SKIP_STATE_RESTORE), and the two
-  # host-state tests around a cubemap bake (seen in a fresh clone's
-  # build-asan/; run by hand, or under ctest from another build folder of
-  # the same commit, they pass the leak check: timing, not a leak). They
-  # run without the leak check too; the same tests under EGL keep it.
-  untraceable='HostGlState.SkipRestoreFlagLeavesTheModulesState/osmesa|HostGlLeaks.CubemapBake.*/osmesa'
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -R "$untraceable"
   # Less the glslangValidator runs, as for clang: they check the shader
   # text, which the sanitizers do not change, and are most of the tests.
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "$traced" -E "$untraceable|EveryVariant/"
+  # Should the tracer still crash at some test's exit (a known,
+  # intermittent LeakSanitizer fault, not a leak report), the failed tests
+  # run once more: a leak, or any other failure, fails twice.
+  leak_checked() {
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 ctest --test-dir build-asan --output-on-failure -j "$jobs" "$@"
+  }
+  if ! leak_checked -E "EveryVariant/" 2>&1 | tee build-asan/leak-check.log; then
+    grep -q 'Tracer caught signal' build-asan/leak-check.log || exit 1
+    echo "== LeakSanitizer's tracer crashed (not a leak report): the failed tests once more"
+    leak_checked --rerun-failed
+  fi
   # The module alone, as an Android build would take it: no platform
   # library, no astcenc (saving as ASTC then says it is unsupported), and
   # nothing linked but the C and C++ runtimes.

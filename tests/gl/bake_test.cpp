@@ -511,6 +511,56 @@ TEST_P(Bake, UpdateMisuseIsRefusedWithOneLineEach) {
     EXPECT_EQ(log_.count(LC_LOG_ERROR), 1) << log_.errors();
 }
 
+// LC_MIPS_FILTERED on the GPU: the lobe's shader against the CPU filter,
+// level by level, within the GPU filter's own tolerances (gpu_mips_test.cpp:
+// the GPU rounds each level to 8 bits, the CPU once), and an update of a
+// filtered probe two levels a step, never seen half done.
+TEST_P(Bake, OnTheGpuTheFilteredChainIsTheCpuFiltersAndUpdatesALevelBudgetAtATime) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    constexpr uint32_t kSize = 32;
+    lc_bake_desc d = room_bake(room, room_.capture, kSize);
+    d.mips = LC_MIPS_FILTERED;
+    lc_cubemap cpu, gpu;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &cpu), LC_OK) << log_.errors();
+    d.flags = LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &gpu), LC_OK) << log_.errors();
+    const std::vector<LevelDifference> diff =
+        level_differences(*ctx_->cubemaps.get(cpu.id), *ctx_->cubemaps.get(gpu.id));
+    ASSERT_EQ(diff.size(), 6u);
+    for (size_t level = 0; level < diff.size(); ++level) {
+        std::printf("[ measured ] filtered level %zu: GPU bake vs CPU bake, largest %d, mean %.3f (0-255)\n", level,
+                    diff[level].largest, diff[level].mean);
+        EXPECT_LE(diff[level].largest, level ? 2 : 0) << "level " << level;
+        EXPECT_LE(diff[level].mean, 0.6) << "level " << level;
+    }
+
+    d.flags = LC_BAKE_ON_GPU;
+    lc_cubemap probe, fresh;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &probe), LC_OK) << log_.errors();
+    lc_bake_desc next = room_bake(room, room_.capture + glm::vec3(-0.6f, 0.4f, 0.3f), kSize);
+    next.mips = LC_MIPS_FILTERED;
+    next.flags = LC_BAKE_ON_GPU;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &next, &fresh), LC_OK) << log_.errors();
+    auto contents = [&](lc_cubemap c) {
+        uint32_t texture = 0;
+        EXPECT_EQ(lc_cubemap_gl_texture(ctx_, c, &texture), LC_OK);
+        return read_texture(ctx_->gl, texture, kSize, 6);
+    };
+    const std::vector<uint8_t> before = contents(probe), after = contents(fresh);
+    ASSERT_NE(before, after);
+    ASSERT_EQ(lc_cubemap_update_begin(ctx_, probe, &next), LC_OK) << log_.errors();
+    const lc_update_budget budget{6, 2};  // the faces and levels 1-2, then 3-4, then 5
+    int complete = 0, steps = 0;
+    while (!complete && steps < 10) {
+        ASSERT_EQ(lc_cubemap_update_step(ctx_, probe, &budget, &complete), LC_OK) << log_.errors();
+        ++steps;
+        if (!complete) EXPECT_EQ(contents(probe), before) << "step " << steps;
+    }
+    EXPECT_EQ(steps, 3);
+    EXPECT_EQ(contents(probe), after) << "what a filtered bake from the new place makes";
+}
+
 TEST_P(Bake, BadDescriptionsAreRejected) {
     lc_bake_desc d{};
     lc_cubemap out{5};

@@ -1501,7 +1501,8 @@ typedef struct lc_bake_item {
 /* How lc_cubemap_bake works (lc_bake_desc.flags). */
 typedef enum lc_bake_flags {
     /* The faces are rendered straight into level 0 of the cubemap's texture
-     * and its mips built there (LC_MIPS_GENERATE by glGenerateMipmap), with
+     * and its mips built there (LC_MIPS_GENERATE by glGenerateMipmap,
+     * LC_MIPS_FILTERED by a shader of the CPU filter's lobe), with
      * no read-back, no CPU copy and no wait on the GPU: the cubemap is then
      * as one made with LC_CUBEMAP_NO_CPU_COPY (its saves are
      * LC_ERROR_UNSUPPORTED; after a context loss it is baked again, or
@@ -1566,7 +1567,8 @@ LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_c
 /* How much one lc_cubemap_update_step does. */
 typedef struct lc_update_budget {
     uint32_t faces;      /* faces rendered per step; 0 = 1 (a full update takes 6 steps) */
-    uint32_t mip_levels; /* reserved for mip chains built a level at a time; 0 */
+    uint32_t mip_levels; /* LC_MIPS_FILTERED: levels built per step once the faces are done;
+                            0 = all (a box chain is always built whole) */
 } lc_update_budget;
 
 /* Starts (or restarts, dropping its progress) a re-bake of `cubemap` from
@@ -1577,13 +1579,13 @@ typedef struct lc_update_budget {
  * completes. desc.label and desc.progress are not used. No GL call.
  * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (as
  * lc_cubemap_bake's, a cubemap not baked with LC_BAKE_ON_GPU or keeping a
- * CPU copy, or another size, format or mip mode), LC_ERROR_UNSUPPORTED
- * (LC_MIPS_FILTERED, not yet built on the GPU), LC_ERROR_OUT_OF_MEMORY. */
+ * CPU copy, or another size, format or mip mode), LC_ERROR_OUT_OF_MEMORY. */
 LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap cubemap, const lc_bake_desc* desc);
 
-/* One step of the update begun: the next budget->faces faces; the step that
- * draws the last face also builds the mips and puts the new cubemap in
- * place, and sets *complete to 1 (else 0). The first step of a cubemap's
+/* One step of the update begun: the next budget->faces faces, then (in the
+ * same step as the last face, and in the steps after it) the mips, as
+ * budget->mip_levels says; the step that finishes the chain puts the new
+ * cubemap in place and sets *complete to 1 (else 0). The first step of a cubemap's
  * first update makes its second texture. Errors: LC_ERROR_INVALID_HANDLE
  * (also an item's mesh or texture destroyed since begin; the update stays),
  * LC_ERROR_INVALID_ARGUMENT (NULL budget or complete, no update begun),

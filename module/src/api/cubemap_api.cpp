@@ -445,10 +445,6 @@ extern "C" LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap 
             pixel_format(c->format)->name, int(c->mips));
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    if (d.mips == LC_MIPS_FILTERED) {
-        ctx->log.error("%s(%s): LC_MIPS_FILTERED is not built on the GPU yet", call, label);
-        return LC_ERROR_UNSUPPORTED;
-    }
     // The items are the host's until the call returns: copied, so a step
     // may come frames later.
     HostVector<lc_bake_item> items(ctx->allocator);
@@ -460,6 +456,7 @@ extern "C" LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap 
     u.desc.items = u.items.data();
     u.desc.progress = nullptr;  // a step is one frame's work; progress is the steps'
     u.faces_done = 0;
+    u.levels_done = 1;
     u.active = true;
     return LC_OK;
 }

@@ -20,6 +20,7 @@
 #include "image/pixel_format.h"
 #include "math/half.h"
 #include "render/draw.h"
+#include "render/gpu_mips.h"
 
 namespace lc::detail {
 namespace {
@@ -263,19 +264,22 @@ lc_result draw_faces_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* 
     return LC_OK;
 }
 
-// The chain `mips` asks for, from level 0 of `texture`, on the GPU.
-lc_result build_mips_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, GLuint texture) {
+// Levels [first, end) of the chain `d.mips` asks for, from the level below
+// (level 0 first), on the GPU: the box chain by glGenerateMipmap, whole
+// (any range asks for all of it), the filtered one by the lobe's shader.
+lc_result build_mips_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* call, const char* label, GLuint texture,
+                            lc_pixel_format format, uint32_t first, uint32_t end) {
     const GlApi& gl = ctx->gl;
     if (d.mips == LC_MIPS_GENERATE) {
         gl.ActiveTexture(GL_TEXTURE0);
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
         gl.GenerateMipmap(GL_TEXTURE_CUBE_MAP);
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
-        report(d, "mips", 1, 1);
     } else if (d.mips == LC_MIPS_FILTERED) {
-        ctx->log.error("lc_cubemap_bake(%s): LC_MIPS_FILTERED is not built on the GPU yet", label);
-        return LC_ERROR_UNSUPPORTED;
+        if (lc_result r = build_filtered_mip_levels_on_gpu(ctx, texture, d.size, format, first, end, call, label))
+            return r;
     }
+    report(d, "mips", end - 1, full_mip_levels(d.size) - 1);
     return LC_OK;
 }
 
@@ -321,7 +325,9 @@ lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char
         }
     }
     if (lc_result r = draw_faces_on_gpu(ctx, d, label, texture, target, 0, 6)) return fail(r);
-    if (lc_result r = build_mips_on_gpu(ctx, d, label, texture)) return fail(r);
+    if (levels > 1)
+        if (lc_result r = build_mips_on_gpu(ctx, d, "lc_cubemap_bake", label, texture, format, 1, levels))
+            return fail(r);
     // LC_BAKE_KEEP_CPU_COPY: the one read-back, of the finished chain.
     if (keep_cpu_copy)
         for (uint32_t level = 0; level < levels; ++level)
@@ -361,8 +367,17 @@ lc_result update_step_on_gpu(lc_context* ctx, Cubemap* cubemap, const lc_update_
     if (lc_result r = draw_faces_on_gpu(ctx, u.desc, label, u.back, target, u.faces_done, faces)) return r;
     u.faces_done += faces;
     *complete = 0;
-    if (u.faces_done == 6) {
-        if (lc_result r = build_mips_on_gpu(ctx, u.desc, label, u.back)) return r;
+    const uint32_t levels = cubemap->mip_levels;
+    if (u.faces_done == 6 && u.levels_done < levels) {
+        // A box chain is built whole; a filtered one budget.mip_levels levels a step.
+        const uint32_t step = cubemap->mips == LC_MIPS_FILTERED && budget.mip_levels ? budget.mip_levels : levels;
+        const uint32_t end = std::min(levels, u.levels_done + step);
+        if (lc_result r = build_mips_on_gpu(ctx, u.desc, "lc_cubemap_update_step", label, u.back, cubemap->format,
+                                            u.levels_done, end))
+            return r;
+        u.levels_done = end;
+    }
+    if (u.faces_done == 6 && u.levels_done == levels) {
         // Complete: draws read it from now on; the old one is the next update's.
         std::swap(cubemap->texture, u.back);
         u.active = false;

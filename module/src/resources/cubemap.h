@@ -17,6 +17,7 @@ struct CubemapUpdate {
     lc_bake_desc desc{};             // its items point into `items`
     HostVector<lc_bake_item> items;  // the host's array, copied at begin
     uint32_t faces_done = 0;         // 0..6; then the mips
+    uint32_t levels_done = 1;        // levels built: 1 (level 0, once the faces are done) .. the chain's
     // Kept from one update to the next: the texture being filled (the last
     // front texture, once swapped) and its face target.
     GLuint back = 0, framebuffer = 0, depth = 0;
