@@ -6,6 +6,7 @@
 //
 //   build/bench/speed_accuracy --out bench/results [--quick] [--repeat N]
 //                              [--backend egl-surfaceless|egl-device|osmesa] [--size N]
+//                              [--only bake]
 //
 // The program by role: harness.* (offscreen target, round-robin timing,
 // rows), one file per measurement group (reflection, refraction, shadows,
@@ -72,6 +73,12 @@ int main(int argc, char** argv) {
         };
         if (a == "--quick") {
             opt.quick = true;
+        } else if (a == "--only") {
+            if (value() != "bake") {
+                std::fprintf(stderr, "speed_accuracy: --only takes bake (the one group measured alone)\n");
+                return 2;
+            }
+            opt.bake_only = true;
         } else if (a == "--print-renderer") {
             print_renderer = true;
         } else if (a == "--out") {
@@ -97,7 +104,8 @@ int main(int argc, char** argv) {
         } else {
             std::fprintf(stderr,
                          "usage: speed_accuracy [--quick] [--repeat N] [--out DIR] "
-                         "[--backend egl-surfaceless|egl-device|osmesa] [--size N] [--print-renderer]\n");
+                         "[--backend egl-surfaceless|egl-device|osmesa] [--size N] [--only bake] "
+                         "[--print-renderer]\n");
             return a == "--help" ? 0 : 2;
         }
     }
@@ -135,7 +143,7 @@ int main(int argc, char** argv) {
              opt.rounds());
 
     // The groups in the order of the results' rows.
-    {
+    if (!opt.bake_only) {
         TexturedRoom room;
         room.create(bench);
         reflection(bench, room);  // sets the main probes the next two use
@@ -143,7 +151,7 @@ int main(int argc, char** argv) {
         scaling_resolution(bench, room);
         room.destroy(bench);
     }
-    {
+    if (!opt.bake_only) {
         ShadowScene scene;
         scene.create(bench);
         shadows(bench, scene);
@@ -154,7 +162,7 @@ int main(int argc, char** argv) {
     }
     clear_rows(bench);
     bake(bench);
-    precision(bench);
+    if (!opt.bake_only) precision(bench);
 
     const std::map<lc::detail::VariantKey, StaticCost> costs = static_costs(bench.rows);
 
@@ -167,7 +175,7 @@ int main(int argc, char** argv) {
     std::string safe_caption;
     for (char ch : caption)
         if (unsafe.find(ch) == std::string::npos) safe_caption += ch;  // it goes into a shell command
-    const std::string plots = draw_plots(out, safe_caption);
+    const std::string plots = opt.bake_only ? "--only bake" : draw_plots(out, safe_caption);
     if (!plots.empty()) std::fprintf(stderr, "speed_accuracy: plots skipped: %s\n", plots.c_str());
     write_markdown(bench, costs, out, seconds, plots);
     progress("wrote %s/summary.csv, summary.md%s in %.0f s", out.string().c_str(), plots.empty() ? " and plots" : "",
