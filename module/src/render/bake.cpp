@@ -33,31 +33,28 @@ struct FaceTarget {
         gl.GenRenderbuffers(1, &color);
         gl.BindRenderbuffer(GL_RENDERBUFFER, color);
         gl.RenderbufferStorage(GL_RENDERBUFFER, internal_format, GLsizei(size), GLsizei(size));
-        gl.GenRenderbuffers(1, &depth);
-        gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
-        gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, GLsizei(size), GLsizei(size));
-        gl.GenFramebuffers(1, &framebuffer);
-        gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-        label_gl_object(gl, GL_FRAMEBUFFER, framebuffer, "bake face target");
         label_gl_object(gl, GL_RENDERBUFFER, color, "bake face colour");
-        label_gl_object(gl, GL_RENDERBUFFER, depth, "bake face depth");
+        create_depth_and_framebuffer(gl, size);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
         return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     }
     // LC_BAKE_ON_GPU: depth only, the colour being a face and level of
     // `texture` (attach() picks which; face 0, level 0 to begin with).
     bool create_on_texture(const GlApi& gl, GLuint texture, uint32_t size) {
+        create_depth_and_framebuffer(gl, size);
+        attach(gl, texture, 0, 0);
+        return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    }
+    // The depth renderbuffer and the framebuffer holding it, left bound.
+    void create_depth_and_framebuffer(const GlApi& gl, uint32_t size) {
         gl.GenRenderbuffers(1, &depth);
         gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
         gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, GLsizei(size), GLsizei(size));
         gl.GenFramebuffers(1, &framebuffer);
         gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
         gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-        attach(gl, texture, 0, 0);
         label_gl_object(gl, GL_FRAMEBUFFER, framebuffer, "bake face target");
         label_gl_object(gl, GL_RENDERBUFFER, depth, "bake face depth");
-        return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     }
     // Binds the framebuffer with face `face`, level `level` of `texture` as its colour.
     void attach(const GlApi& gl, GLuint texture, int face, uint32_t level) const {
