@@ -11,8 +11,10 @@ find_program(LC_GLSLANG_VALIDATOR glslangValidator)
 # ground truth: images, the mirror sphere, the GL fixture.
 add_library(lc_test_kit STATIC support/images.cpp support/mirror_sphere.cpp)
 target_include_directories(lc_test_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# LC_TEST_WITH_ASTCENC: the module can encode ASTC (not in the cross build).
 target_compile_definitions(lc_test_kit PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
-                           LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+                           LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+                           LC_TEST_WITH_ASTCENC=$<BOOL:${LC_WITH_ASTCENC}>)
 target_link_libraries(lc_test_kit PUBLIC localcube_internal localcube_platform PkgConfig::STB)
 
 add_library(lc_test_support STATIC support/gl_fixture.cpp)

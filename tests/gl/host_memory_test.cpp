@@ -279,11 +279,11 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         const lc_result r = lc_cubemap_load(s.ctx, &d, &s.cubemaps[4]);
         return r ? r : with_probe(s, 4);
     };
-    // The ASTC encoder, and a KTX load from memory.
+    // The ASTC encoder (a build without one saves the file as it is), and a KTX load from memory.
     const Step save_astc_and_load_bytes = [&](Scene& s) {
         lc_ktx_save_desc save{};
         save.path = astc_path.c_str();
-        save.encoding = LC_KTX_ASTC_4x4;
+        save.encoding = LC_TEST_WITH_ASTCENC ? LC_KTX_ASTC_4x4 : LC_KTX_AS_IS;
         if (lc_result r = lc_cubemap_save_ktx(s.ctx, s.cubemaps[0], &save)) return r;
         std::ifstream file(astc_path, std::ios::binary);
         const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
@@ -345,7 +345,7 @@ TEST_P(HostMemory, EveryAllocationMayFailAndLosesNothing) {
         {"lc_cubemap_load (a PNG cross in memory) + lc_probe_create", load_png},
         {"lc_cubemap_save_ktx + lc_cubemap_load_ktx (a file) + lc_probe_create", save_and_load_ktx},
         {"lc_cubemap_save_png_faces + lc_cubemap_load (six PNG files) + lc_probe_create", save_and_load_png_faces},
-        {"lc_cubemap_save_ktx (ASTC 4x4) + lc_cubemap_load_ktx (in memory) + lc_probe_create",
+        {"lc_cubemap_save_ktx (ASTC 4x4 where astcenc is built) + lc_cubemap_load_ktx (in memory) + lc_probe_create",
          save_astc_and_load_bytes},
         {"lc_probe_update", update_probe},
         {"lc_light_update", update_light},
