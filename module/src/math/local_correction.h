@@ -21,6 +21,7 @@
 // times a positive factor, which a cubemap ignores. No division, no epsilon.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/glm.hpp>

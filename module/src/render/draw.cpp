@@ -2,6 +2,7 @@
 // apply (GL). See draw.h.
 #include "render/draw.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
