@@ -2,7 +2,6 @@
 // checks here; the CPU image, files and bake below (image/, io/, render/).
 #include <cmath>
 #include <cstring>
-#include <string>
 
 #include "api/register_cubemap.h"
 #include "core/context.h"

@@ -2,8 +2,6 @@
 // bake), declared for the tests that register a hand-made CPU image.
 #pragma once
 
-#include <memory>
-
 #include "core/context.h"
 
 namespace lc::detail {
