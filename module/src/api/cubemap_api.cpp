@@ -25,6 +25,26 @@ lc_result new_cubemap(lc_context* ctx, const char* call, const char* label, Host
     return copy_label(ctx, call, label, &(*out)->label);
 }
 
+// The opening of a call on a live cubemap with a desc (lc_cubemap_resupply,
+// lc_cubemap_update_begin): the context (current, when the call makes GL
+// calls), the handle and a non-NULL desc; else null, *error set and its one
+// line logged.
+Cubemap* cubemap_with_desc(lc_context* ctx, lc_cubemap cubemap, const void* desc, const char* call, bool makes_gl_calls,
+                           lc_result* error) {
+    if ((*error = makes_gl_calls ? require_current(ctx, call) : require_context(ctx, call))) return nullptr;
+    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
+    if (!c) {
+        *error = LC_ERROR_INVALID_HANDLE;
+        return nullptr;
+    }
+    if (!desc) {
+        ctx->log.error("%s(%s): desc is NULL", call, c->label.c_str());
+        *error = LC_ERROR_INVALID_ARGUMENT;
+        return nullptr;
+    }
+    return c;
+}
+
 // `call` names the entry point in the log line (create, or resupply).
 lc_result validate_cubemap(const Logger& log, const lc_cubemap_desc& d, const char* label, const char* call) {
     if (unsigned(d.format) >= LC_FORMAT_COUNT) {
@@ -220,14 +240,10 @@ extern "C" LC_API lc_result lc_cubemap_create(lc_context* ctx, const lc_cubemap_
 
 extern "C" LC_API lc_result lc_cubemap_resupply(lc_context* ctx, lc_cubemap cubemap, const lc_cubemap_desc* desc) {
     const char* const call = "lc_cubemap_resupply";
-    if (lc_result r = require_current(ctx, call)) return r;
-    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
-    if (!c) return LC_ERROR_INVALID_HANDLE;
+    lc_result error = LC_OK;
+    Cubemap* c = cubemap_with_desc(ctx, cubemap, desc, call, true, &error);
+    if (!c) return error;
     const char* label = c->label.c_str();
-    if (!desc) {
-        ctx->log.error("%s(%s): desc is NULL", call, label);
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
     if (c->imported || c->keeps_cpu_copy) {
         ctx->log.error("%s(%s): %s", call, label,
                        c->imported ? "an imported cubemap is the host's texture (lc_cubemap_set_import)"
@@ -421,14 +437,10 @@ extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc*
 
 extern "C" LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap cubemap, const lc_bake_desc* desc) {
     const char* const call = "lc_cubemap_update_begin";
-    if (lc_result r = require_context(ctx, call)) return r;
-    Cubemap* c = lookup(ctx, ctx->cubemaps, cubemap.id, call, "cubemap");
-    if (!c) return LC_ERROR_INVALID_HANDLE;
+    lc_result error = LC_OK;
+    Cubemap* c = cubemap_with_desc(ctx, cubemap, desc, call, false, &error);
+    if (!c) return error;
     const char* label = c->label.c_str();
-    if (!desc) {
-        ctx->log.error("%s(%s): desc is NULL", call, label);
-        return LC_ERROR_INVALID_ARGUMENT;
-    }
     const lc_bake_desc d = bake_desc_defaults(*desc);
     if (lc_result r = validate_bake(ctx, d, call, label)) return r;
     if (!c->baked_on_gpu || c->keeps_cpu_copy) {
