@@ -122,6 +122,31 @@ protected:
         return c;
     }
 
+    // The soft-shadow comparison the host tests share: the filtered shadow
+    // probe, the truth of the first light as a 0.25 m area light (diffuse
+    // image, eroded mask), and two lights at it: hard (the control) and by
+    // the area-light rule.
+    struct SoftShadowCase {
+        lc_probe probe{0};
+        RgbaImage expected;
+        std::vector<uint8_t> mask;
+        lc_light hard{0}, area{0};
+        ImageError error_of(const RgbaImage& image) const { return compare_rgb(image, expected, mask, 8.0); }
+    };
+    SoftShadowCase soft_shadow_case() {
+        constexpr float kLightRadius = 0.25f;
+        SoftShadowCase c;
+        c.probe = bake_probe(LC_MIPS_FILTERED);
+        const lc_ref::LightImage soft = truth(kLights[0], kLightRadius, false);
+        c.expected = diffuse_image(soft);
+        c.mask = erode(soft.mask, soft.width, soft.height);
+        c.hard = make_light(light_desc(kLights[0], c.probe, 0.0f));
+        lc_light_desc area = light_desc(kLights[0], c.probe, 0.0f);
+        area.radius = kLightRadius;
+        c.area = make_light(area);
+        return c;
+    }
+
     // Between the first light and the floor's lit patch under the +z window,
     // so its shadow falls inside the patch.
     static constexpr glm::vec3 kSphereCentre{0.457f, 0.5f, 0.843f};
@@ -446,23 +471,16 @@ TEST_P(HostShadows, AHostsOwnShaderCastsHardCubemapShadows) {
 // lc_draw's with the same light (within 5% of its mean error), and, as
 // lc_draw is held to, clearly closer than hard shadows (the control).
 TEST_P(HostShadows, AHostsOwnShaderCastsSoftCubemapShadowsByBothRules) {
-    constexpr float kLightRadius = 0.25f;
-    const lc_probe probe = bake_probe(LC_MIPS_FILTERED);
-    const lc_ref::LightImage soft = truth(kLights[0], kLightRadius, false);
-    const RgbaImage expected = diffuse_image(soft);
-    const std::vector<uint8_t> mask = erode(soft.mask, soft.width, soft.height);
-    const lc_light hard = make_light(light_desc(kLights[0], probe, 0.0f));
-    const ImageError hard_error = compare_rgb(host_draw_room(hard, kLights[0], true), expected, mask, 8.0);
-    lc_light_desc area = light_desc(kLights[0], probe, 0.0f);
-    area.radius = kLightRadius;
+    const SoftShadowCase c = soft_shadow_case();
+    const ImageError hard_error = c.error_of(host_draw_room(c.hard, kLights[0], true));
     const struct {
         const char* rule;
         lc_light light;
-    } rules[] = {{"softness 1.5", make_light(light_desc(kLights[0], probe, LC_DEFAULT_SOFTNESS))},
-                 {"area-light rule", make_light(area)}};
+    } rules[] = {{"softness 1.5", make_light(light_desc(kLights[0], c.probe, LC_DEFAULT_SOFTNESS))},
+                 {"area-light rule", c.area}};
     for (const auto& r : rules) {
-        const ImageError host = compare_rgb(host_draw_room(r.light, kLights[0], true), expected, mask, 8.0);
-        const ImageError module = compare_rgb(draw_room(r.light), expected, mask, 8.0);
+        const ImageError host = c.error_of(host_draw_room(r.light, kLights[0], true));
+        const ImageError module = c.error_of(draw_room(r.light));
         std::printf("[ measured ] %-16s host shader %5.2f, lc_draw %5.2f, hard (control) %5.2f: mean error, 0-255\n",
                     r.rule, host.mean, module.mean, hard_error.mean);
         EXPECT_LE(host.mean, 1.05 * module.mean) << r.rule;
@@ -528,18 +546,10 @@ TEST_P(HostExampleShadows, ItsRendererCastsHardCubemapShadows) {
 }
 
 TEST_P(HostExampleShadows, ItsRendererCastsSoftCubemapShadowsByTheAreaLightRule) {
-    constexpr float kLightRadius = 0.25f;
-    const lc_probe probe = bake_probe(LC_MIPS_FILTERED);
-    const lc_ref::LightImage soft = truth(kLights[0], kLightRadius, false);
-    const RgbaImage expected = diffuse_image(soft);
-    const std::vector<uint8_t> mask = erode(soft.mask, soft.width, soft.height);
-    const lc_light hard = make_light(light_desc(kLights[0], probe, 0.0f));
-    lc_light_desc area = light_desc(kLights[0], probe, 0.0f);
-    area.radius = kLightRadius;
-    const lc_light area_light = make_light(area);
-    const ImageError example = compare_rgb(example_draw_room(area_light, probe, kLights[0]), expected, mask, 8.0);
-    const ImageError module = compare_rgb(draw_room(area_light), expected, mask, 8.0);
-    const ImageError hard_error = compare_rgb(example_draw_room(hard, probe, kLights[0]), expected, mask, 8.0);
+    const SoftShadowCase c = soft_shadow_case();
+    const ImageError example = c.error_of(example_draw_room(c.area, c.probe, kLights[0]));
+    const ImageError module = c.error_of(draw_room(c.area));
+    const ImageError hard_error = c.error_of(example_draw_room(c.hard, c.probe, kLights[0]));
     std::printf("[ measured ] host example, area-light rule %5.2f, lc_draw %5.2f, hard (control) %5.2f: mean, 0-255\n",
                 example.mean, module.mean, hard_error.mean);
     EXPECT_LE(example.mean, 1.05 * module.mean);
