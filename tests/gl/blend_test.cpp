@@ -636,7 +636,12 @@ protected:
         const lc_probe wings[2] = {wing_a_, wing_b_};
         lc_blend_shader_params params{};
         lc_probe slots[LC_MAX_BLENDED_PROBES];
-        EXPECT_EQ(lc_blend_get_shader_params(ctx_, wings, 2, nullptr, 0.0f, &params, slots), LC_OK) << log_.errors();
+        // No GL call: the context's GL table is emptied around it (a call would crash).
+        const lc::detail::GlApi module_gl = ctx_->gl;
+        ctx_->gl = lc::detail::GlApi{};
+        const lc_result filled = lc_blend_get_shader_params(ctx_, wings, 2, nullptr, 0.0f, &params, slots);
+        ctx_->gl = module_gl;
+        EXPECT_EQ(filled, LC_OK) << log_.errors();
         // Blend order: the same priority, so the smaller volume, B's corridor, first.
         EXPECT_EQ(slots[0].id, wing_b_.id);
         EXPECT_EQ(slots[1].id, wing_a_.id);
