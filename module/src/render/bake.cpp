@@ -358,7 +358,7 @@ lc_result update_step_on_gpu(lc_context* ctx, Cubemap* cubemap, const lc_update_
             return r;
         u.framebuffer = target.framebuffer;
         u.depth = target.depth;
-        label_gl_object(gl, GL_TEXTURE, u.back, "cubemap (updated)", label);
+        label_gl_object(gl, GL_TEXTURE, u.back, "cubemap", label);  // the two swap roles
     }
     const uint32_t faces = std::min(budget.faces ? budget.faces : 1u, 6u - u.faces_done);
     if (lc_result r = draw_faces_on_gpu(ctx, u.desc, label, u.back, target, u.faces_done, faces)) return r;
