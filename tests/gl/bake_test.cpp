@@ -646,8 +646,21 @@ TEST_P(Bake, EveryItemIsValidatedBeforeAnythingIsDrawn) {
     ASSERT_EQ(lc_texture_destroy(ctx_, texture), LC_OK);
     expect_item_rejected(LC_ERROR_INVALID_HANDLE, {"item 2", "base_texture"});
     room.items[2].material.base_texture = lc_texture{0};
+    // A lit item's light, ambient and shadows (lc_draw's checks).
+    lc_light_desc light_desc{};
+    lc_light light{0};
+    ASSERT_EQ(lc_light_create(ctx_, &light_desc, &light), LC_OK) << log_.errors();
+    room.items[1].light = lc_light{light.id + 7};
+    expect_item_rejected(LC_ERROR_INVALID_HANDLE, {"item 1", "light"});
+    room.items[1].light = light;
+    room.items[1].ambient[2] = -0.5f;
+    expect_item_rejected(LC_ERROR_INVALID_ARGUMENT, {"item 1", "ambient"});
+    room.items[1].ambient[2] = 0.25f;
+    room.items[1].shadows = 1u << 7;
+    expect_item_rejected(LC_ERROR_INVALID_ARGUMENT, {"item 1", "shadows"});
+    room.items[1].shadows = LC_SHADOWS_NO_CUBEMAP;
 
-    // The corrected items bake, and every face is drawn.
+    // The corrected items bake (item 1 lit), and every face is drawn.
     d.items = room.items.data();
     ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &out), LC_OK) << log_.errors();
     EXPECT_EQ(faces_drawn, 6);

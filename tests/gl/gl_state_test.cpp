@@ -958,7 +958,13 @@ void HostGlState::call_every_gl_entry_point() {
          [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[4]), LC_OK) << log_.errors(); });
     bake.flags = LC_BAKE_ON_GPU;
     bake.position[0] = 0.25f;
-    kept("lc_cubemap_update_begin + lc_cubemap_update_step (first and last)", [&] {
+    items[0].light = light;  // lit: the light's block, its shadow probe's cubemap and its shadow map
+    kept("lc_cubemap_bake (a lit item)", [&] {
+        lc_cubemap lit_bake{0};
+        ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &lit_bake), LC_OK) << log_.errors();
+        ASSERT_EQ(lc_cubemap_destroy(ctx_, lit_bake), LC_OK);
+    });
+    kept("lc_cubemap_update_begin + lc_cubemap_update_step (first and last, a lit item)", [&] {
         ASSERT_EQ(lc_cubemap_update_begin(ctx_, baked[3], &bake), LC_OK) << log_.errors();
         const lc_update_budget budget{5, 0};
         int complete = 0;
@@ -966,6 +972,7 @@ void HostGlState::call_every_gl_entry_point() {
         ASSERT_EQ(lc_cubemap_update_step(ctx_, baked[3], &budget, &complete), LC_OK) << log_.errors();
         ASSERT_EQ(complete, 1);
     });
+    items[0].light = lc_light{0};
     bake.flags = 0;
 
     // Rejected calls leave the state alone too (each logs its one line).

@@ -190,6 +190,94 @@ TEST_P(Shadows, HardCubemapShadowsAgreeWithTheTruth) {
     expect_hard_shadows("", shadowed, unshadowed);
 }
 
+// A lit bake: the room baked white and lit by a low light through the
+// windows, its cubemap shadows from the (unlit) shadow probe, so that the
+// sun patches on the -x wall are in the probe. A mirror floor reflecting it
+// is held to the truth of the lit room (each reflected point shaded as a lit
+// draw shades it, its visibility traced by Embree); the controls, the room
+// baked unlit (white, or at the lit room's mean brightness as the demo used
+// to) or lit without its shadows, show no patches and fail.
+TEST_P(Shadows, LitBakeReflectionsShowTheSunPatchesOfTheTruth) {
+    constexpr uint32_t kLitBakeSize = 256;
+    const glm::vec3 low_light(6.0f, 1.8f, 0.1f);  // through both windows onto the -x wall
+    const glm::vec3 ambient(0.15f);
+    const lc_probe shadow_probe = bake_probe(LC_MIPS_NONE);
+    const lc_light light = make_light(light_desc(low_light, shadow_probe, 0.0f));
+    auto lit_probe = [&](lc_light by, uint32_t shadows, float white) {
+        lc_bake_item look{};
+        look.material.base_color[0] = look.material.base_color[1] = look.material.base_color[2] = white;
+        look.light = by;
+        std::copy_n(glm::value_ptr(ambient), 3, look.ambient);
+        look.shadows = shadows;
+        lc_probe probe{0};
+        EXPECT_EQ(bake_room_probe(ctx_, room_, meshes_, kLitBakeSize, LC_MIPS_NONE, look, LC_BAKE_ON_GPU, &probe),
+                  LC_OK)
+            << log_.errors();
+        return probe;
+    };
+
+    const Camera camera{{1.5f, 1.6f, 0.0f}, {-0.8f, 0.0f, 0.0f}, 75.0f};
+    const lc_ref::Mesh mirror = quad({-1.9f, 0.01f, -1.9f}, {0.0f, 0.0f, 3.8f}, {3.8f, 0.0f, 0.0f});
+    lc_ref::Scene surfaces;
+    surfaces.add_mesh(mirror);
+    surfaces.commit();
+    lc_ref::Light point;
+    point.position = low_light;
+    lc_ref::Lighting lighting;
+    lighting.light = &point;
+    lighting.ambient = ambient;
+    lc_ref::SecondaryRay ray;
+    ray.lighting = &lighting;
+    const lc_ref::Image truth_image = lc_ref::trace(surfaces, truth_room_, reference_view(camera, size_), ray);
+    const RgbaImage expected{size_, size_, truth_image.rgba8()};
+    const std::vector<uint8_t> mask = erode(truth_image.mask, size_, size_);
+    double mean_brightness = 0.0, patches = 0.0;
+    for (size_t i = 0; i < mask.size(); ++i) {
+        mean_brightness += mask[i] * double(truth_image.rgb[i].r);
+        patches += mask[i] && truth_image.rgb[i].r > ambient.r + 0.2f;
+    }
+    mean_brightness /= double(std::count(mask.begin(), mask.end(), uint8_t(1)));
+    ASSERT_GT(patches, 0.05 * double(size_) * size_) << "the view must show the reflected sun patches";
+
+    lc_mesh mirror_mesh{0};
+    ASSERT_EQ(create_module_mesh(ctx_, mirror, &mirror_mesh), LC_OK) << log_.errors();
+    // Judged twice: over the whole mirror, and away from the truth's hard
+    // patch edges, where the 1-pixel band of rasterization against pixel
+    // centres and of the probes' texel placement holds the p99 (measured:
+    // 1.2% of the mirror's pixels over 24 at 256^2 faces, 1.4% at 128^2).
+    const std::vector<uint8_t> inner = away_from_edges(expected, mask, 24);
+    struct Errors {
+        ImageError whole, inner;
+    };
+    auto reflection = [&](const char* name, lc_probe probe) {
+        lc_platform_clear(platform_, 0, 0, 0, 1);
+        lc_draw_desc d = room_draw(lc_light{0}, 0, camera);
+        d.mesh = mirror_mesh;
+        d.material = lc_material{};
+        d.material.reflectivity = 1.0f;
+        d.material.environment = probe;
+        EXPECT_EQ(lc_draw(ctx_, &d), LC_OK) << log_.errors();
+        const RgbaImage image{size_, size_, read_rgba8()};
+        const Errors e{compare_rgb(image, expected, mask, 24.0), compare_rgb(image, expected, inner, 24.0)};
+        std::printf("[ measured ] lit bake reflection, %-10s whole %s\n", name, describe(e.whole).c_str());
+        std::printf("[ measured ] lit bake reflection, %-10s inner %s\n", name, describe(e.inner).c_str());
+        if (std::getenv("LC_TEST_WRITE_IMAGES"))
+            write_failure_images(current_test_file_name() + "." + name, image, expected);
+        return e;
+    };
+    const Errors lit = reflection("lit", lit_probe(light, 0, 1.0f));
+    const Errors unlit = reflection("unlit", lit_probe(lc_light{0}, 0, 1.0f));  // controls: no sun patches
+    const Errors exposed = reflection("exposed", lit_probe(lc_light{0}, 0, float(mean_brightness)));
+    const Errors unshadowed = reflection("unshadowed", lit_probe(light, LC_SHADOWS_NO_CUBEMAP, 1.0f));
+    EXPECT_GT(lit.inner.pixels, lit.whole.pixels * 9 / 10) << "the edges are a thin band";
+    EXPECT_LE(lit.whole.mean, 1.5) << describe(lit.whole);
+    EXPECT_TRUE(lit.inner.mean <= 1.0 && lit.inner.p99 <= 16.0) << describe(lit.inner);
+    for (const Errors& control : {unlit, exposed, unshadowed}) {
+        EXPECT_GE(control.whole.mean, 5.0 * lit.whole.mean) << describe(control.whole) << " vs " << describe(lit.whole);
+        EXPECT_GT(control.inner.p99, 16.0) << describe(control.inner);
+    }
+}
+
 // One bake, three light positions: the shadows follow the light.
 TEST_P(Shadows, OneBakeFollowsTheLight) {
     const lc_probe probe = bake_probe(LC_MIPS_NONE);

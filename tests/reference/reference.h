@@ -109,6 +109,18 @@ struct Image {
     std::vector<uint8_t> rgba8() const;
 };
 
+struct Light;
+
+// The environment as a lit draw shows it: each surface the secondary ray
+// hits is its colour times (ambient + color * max(N.L, 0) * visibility), N
+// its shading normal, the visibility light_visibility()'s through the
+// environment itself. Nothing hit is black, as without it.
+struct Lighting {
+    const Light* light = nullptr;  // required
+    glm::vec3 color{1.0f};
+    glm::vec3 ambient{0.0f};
+};
+
 // What to follow after the primary ray hits a surface of `surfaces`.
 struct SecondaryRay {
     enum class Kind {
@@ -124,6 +136,7 @@ struct SecondaryRay {
     // through a back face eta = ior. 1.33 water, 1.5 glass.
     float ior = 1.0f;
     int max_bounces = 8;
+    const Lighting* lighting = nullptr;  // null: the environment's colours as they are (unlit)
 };
 
 // For every pixel centre: the primary ray from `view.eye` through it (the

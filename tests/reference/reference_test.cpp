@@ -383,6 +383,48 @@ TEST(Trace, ReflectionOffAMirrorFloor) {
     }
 }
 
+// With lighting, the reflected wall is lit: inside the closed room a point
+// light lights each wall by its cosine, worked out here from the wall's
+// plane; outside it, the walls shut it out and only the ambient is left.
+TEST(Trace, ReflectionOfALitRoom) {
+    const MirrorFloor scene;
+    const View view = MirrorFloor::view(48);
+    lc_ref::Light light;
+    lc_ref::Lighting lighting;
+    lighting.light = &light;
+    lighting.color = glm::vec3(0.8f);
+    lighting.ambient = glm::vec3(0.1f);
+    SecondaryRay lit;
+    lit.lighting = &lighting;
+    for (const glm::vec3 at : {glm::vec3(0.3f, 0.5f, -0.4f), glm::vec3(5.0f, 0.5f, 0.0f)}) {
+        light.position = at;
+        const bool inside = std::abs(at.x) < kRoomHalf;
+        const Image image = lc_ref::trace(scene.mirror, scene.room, view, lit);
+        int checked = 0, lit_by_the_light = 0;
+        for (uint32_t y = 0; y < view.height; ++y) {
+            for (uint32_t x = 0; x < view.width; ++x) {
+                const size_t pixel = size_t(y) * view.width + x;
+                if (!image.mask[pixel]) continue;
+                const glm::vec3 d = pixel_direction(view, x, y);
+                const glm::vec3 p = view.eye + ((-1.0f - view.eye.y) / d.y) * d;
+                glm::vec3 q;
+                const int wall = room_wall_hit(p, glm::vec3(d.x, -d.y, d.z), 0.01f, &q);
+                if (wall < 0) continue;
+                const float n_dot_l = std::max(glm::dot(-kAxes[wall], glm::normalize(at - q)), 0.0f);
+                const float direct = inside ? n_dot_l : 0.0f;
+                expect_vec3_near(image.rgb[pixel], kWallColors[wall] * (lighting.ambient + lighting.color * direct),
+                                 1e-4f, "lit wall");
+                ++checked;
+                lit_by_the_light += direct > 0.05f;
+            }
+        }
+        EXPECT_GT(checked, 300);
+        if (inside) {
+            EXPECT_GT(lit_by_the_light, checked / 2) << "the control: the light must show";
+        }
+    }
+}
+
 // A water surface at y = 0 (x, z in [-1.9, 1.9]) facing up, inside the room.
 struct WaterPlane {
     Scene water, room;

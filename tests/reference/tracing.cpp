@@ -1,5 +1,6 @@
 // trace / trace_primary: primary rays through pixel centres, then the
 // reflected or refracted ray GLSL would compute for the same hit.
+#include <algorithm>
 #include <cmath>
 
 #include "parallel_rows.h"
@@ -26,6 +27,20 @@ bool refract_glsl(glm::vec3 incident, glm::vec3 normal, float eta, glm::vec3* re
     return true;
 }
 
+// What the ray sees of the environment: its colour, lit as ray.lighting says if it says.
+glm::vec3 environment_color(const Scene& environment, glm::vec3 origin, glm::vec3 direction, const SecondaryRay& ray) {
+    if (!ray.lighting) return environment.color_along(origin, direction);
+    const Hit hit = environment.intersect(origin, direction);
+    if (!hit.hit) return glm::vec3(0.0f);
+    const Lighting& lit = *ray.lighting;
+    const glm::vec3 to_light = lit.light->position - hit.position;
+    const float length = glm::length(to_light);
+    const float n_dot_l = length > 0.0f ? std::max(glm::dot(hit.shading_normal, to_light / length), 0.0f) : 0.0f;
+    const float visibility =
+        n_dot_l > 0.0f ? light_visibility(environment, hit.position, hit.geometric_normal, *lit.light) : 0.0f;
+    return environment.color_at(hit) * (lit.ambient + lit.color * (n_dot_l * visibility));
+}
+
 // Relative index for crossing `hit`: `ior` is inside over outside, and front faces face outside.
 float crossing_eta(const Hit& hit, float ior) { return hit.front_face ? 1.0f / ior : ior; }
 
@@ -38,10 +53,10 @@ glm::vec3 color_through_solid(const Scene& surfaces, const Scene& environment, R
     const float offset = 1e-4f * surfaces.extent();
     for (int reflections = 0;; ++reflections) {
         const Hit exit = surfaces.intersect(inside.origin, inside.direction, offset);
-        if (!exit.hit) return environment.color_along(inside.origin, inside.direction);
+        if (!exit.hit) return environment_color(environment, inside.origin, inside.direction, ray);
         glm::vec3 outgoing;
         if (refract_glsl(inside.direction, exit.shading_normal, crossing_eta(exit, ray.ior), &outgoing)) {
-            return environment.color_along(exit.position, outgoing);
+            return environment_color(environment, exit.position, outgoing, ray);
         }
         if (reflections == ray.max_bounces) return glm::vec3(0.0f);
         inside = {exit.position, reflect_glsl(inside.direction, exit.shading_normal)};
@@ -53,18 +68,19 @@ glm::vec3 secondary_color(const Scene& surfaces, const Scene& environment, const
                           const SecondaryRay& ray) {
     const glm::vec3 normal = hit.shading_normal;  // faces the eye, back faces already flipped
     const glm::vec3 reflected = reflect_glsl(direction, normal);
-    if (ray.kind == SecondaryRay::Kind::kReflection) return environment.color_along(hit.position, reflected);
+    if (ray.kind == SecondaryRay::Kind::kReflection)
+        return environment_color(environment, hit.position, reflected, ray);
 
     glm::vec3 refracted;
     const bool crossed = refract_glsl(direction, normal, crossing_eta(hit, ray.ior), &refracted);
     if (ray.kind == SecondaryRay::Kind::kRefraction) {
-        return environment.color_along(hit.position, crossed ? refracted : reflected);
+        return environment_color(environment, hit.position, crossed ? refracted : reflected, ray);
     }
     // Two interfaces: the ray is inside the solid if it crossed in through a front face, or if it met a back
     // face (the eye inside) and reflected totally; otherwise it is outside and goes straight to the environment.
     const bool inside = crossed == hit.front_face;
     const Ray next{hit.position, crossed ? refracted : reflected};
-    if (!inside) return environment.color_along(next.origin, next.direction);
+    if (!inside) return environment_color(environment, next.origin, next.direction, ray);
     return color_through_solid(surfaces, environment, next, ray);
 }
 

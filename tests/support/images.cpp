@@ -58,6 +58,22 @@ size_t differing_pixels(const RgbaImage& a, const RgbaImage& b) {
     return n;
 }
 
+std::vector<uint8_t> away_from_edges(const RgbaImage& truth, const std::vector<uint8_t>& mask, int step) {
+    const uint32_t w = truth.width, h = truth.height;
+    auto differs = [&](size_t a, size_t b) {
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(truth.pixels[a * 4 + c]) - int(truth.pixels[b * 4 + c])) > step) return true;
+        return false;
+    };
+    std::vector<uint8_t> kept(mask.size(), 0);
+    for (uint32_t y = 1; y + 1 < h; ++y)
+        for (uint32_t x = 1; x + 1 < w; ++x) {
+            const size_t i = size_t(y) * w + x;
+            kept[i] = mask[i] && !differs(i, i - 1) && !differs(i, i + 1) && !differs(i, i - w) && !differs(i, i + w);
+        }
+    return kept;
+}
+
 std::string write_failure_images(const std::string& test_name, const RgbaImage& actual, const RgbaImage& expected) {
     std::string name = test_name;
     for (char& c : name)

@@ -27,6 +27,12 @@ ImageError compare_rgb(const RgbaImage& actual, const RgbaImage& expected, const
 
 std::string describe(const ImageError& e);
 
+// The pixels of `mask` none of whose four neighbours differs from it in
+// `truth` by more than `step` (0-255) in any channel: away from the truth's
+// hard edges, where a pixel's worth of rasterization or texel placement
+// decides between the two sides (the image border is left out).
+std::vector<uint8_t> away_from_edges(const RgbaImage& truth, const std::vector<uint8_t>& mask, int step);
+
 // The largest RGB difference between two images, in 0-255 units (255 if their sizes differ).
 int largest_difference(const RgbaImage& a, const RgbaImage& b);
 

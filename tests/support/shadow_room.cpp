@@ -45,13 +45,12 @@ std::vector<lc_ref::Mesh> shadow_room_meshes(const ShadowRoom& room) {
     return meshes;
 }
 
-lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const std::vector<lc_mesh>& meshes,
-                                 uint32_t size, lc_mip_mode mips, lc_probe* out) {
+lc_result bake_room_probe(lc_context* ctx, const ShadowRoom& room, const std::vector<lc_mesh>& meshes, uint32_t size,
+                          lc_mip_mode mips, const lc_bake_item& look, uint32_t flags, lc_probe* out) {
     std::vector<lc_bake_item> items;
     for (lc_mesh mesh : meshes) {
-        lc_bake_item item{};
+        lc_bake_item item = look;
         item.mesh = mesh;
-        item.material.base_color[0] = item.material.base_color[1] = item.material.base_color[2] = 0.8f;
         items.push_back(item);
     }
     lc_bake_desc bake{};
@@ -60,6 +59,7 @@ lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const 
     bake.mips = mips;
     bake.items = items.data();
     bake.item_count = uint32_t(items.size());
+    bake.flags = flags;
     lc_cubemap cubemap{0};
     if (lc_result r = lc_cubemap_bake(ctx, &bake, &cubemap)) return r;
     lc_probe_desc p{};
@@ -69,6 +69,13 @@ lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const 
     std::copy_n(glm::value_ptr(room.box_min), 3, p.box_min);
     std::copy_n(glm::value_ptr(room.box_max), 3, p.box_max);
     return lc_probe_create(ctx, &p, out);
+}
+
+lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const std::vector<lc_mesh>& meshes,
+                                 uint32_t size, lc_mip_mode mips, lc_probe* out) {
+    lc_bake_item grey{};
+    grey.material.base_color[0] = grey.material.base_color[1] = grey.material.base_color[2] = 0.8f;
+    return bake_room_probe(ctx, room, meshes, size, mips, grey, 0, out);
 }
 
 std::vector<float> drawn_visibility(const RgbaImage& drawn, const lc_ref::LightImage& truth) {

@@ -33,6 +33,12 @@ std::vector<lc_ref::Mesh> shadow_room_meshes(const ShadowRoom& room);
 lc_result bake_shadow_room_probe(lc_context* ctx, const ShadowRoom& room, const std::vector<lc_mesh>& meshes,
                                  uint32_t size, lc_mip_mode mips, lc_probe* out);
 
+// The same bake with every mesh drawn as `look` says (its mesh replaced),
+// `flags` as lc_bake_desc.flags: e.g. white and lit, the probe that a
+// reflection of the lit room reads.
+lc_result bake_room_probe(lc_context* ctx, const ShadowRoom& room, const std::vector<lc_mesh>& meshes, uint32_t size,
+                          lc_mip_mode mips, const lc_bake_item& look, uint32_t flags, lc_probe* out);
+
 // Lit/shadowed agreement between a lit draw and the truth, over the receiver
 // pixels (eroded mask, N.L > 0.1) away from the truth's shadow edges: a
 // pixel next to one of the other class is left out, so the one-pixel band

@@ -1496,6 +1496,15 @@ typedef struct lc_bake_item {
                               and checked as lc_draw checks them; the rest is ignored */
     float model[16];      /* object to world, finite; all zero = identity; a mirroring one flips
                               the front face as in lc_draw_desc.model */
+    /* (0.4.0) A lit bake: with a light, the item is drawn as lc_draw draws
+     * it lit (base * (ambient + light * max(N.L, 0) * visibility), with the
+     * light's cubemap shadows and its shadow map as last rendered), so a
+     * reflection of the probe shows the lit scene, sun patches included.
+     * {0} = unlit, the base colour as it is: what a shadow probe needs,
+     * its alpha being the scene's transparency whatever the light. */
+    lc_light light;
+    float ambient[3]; /* with a light: ambient light, linear RGB >= 0, finite */
+    uint32_t shadows; /* with a light: lc_shadow_flags, as lc_draw_desc.shadows */
 } lc_bake_item;
 
 /* How lc_cubemap_bake works (lc_bake_desc.flags). */
@@ -1547,8 +1556,8 @@ typedef struct lc_bake_desc {
  * it. Errors: LC_ERROR_INVALID_ARGUMENT (NaN position or background, size
  * over LC_MAX_IMAGE_SIZE, planes out of order, nothing to draw, a bad item
  * value, flags outside lc_bake_flags, LC_BAKE_KEEP_CPU_COPY without
- * LC_BAKE_ON_GPU), an item's LC_ERROR_INVALID_HANDLE (mesh or base
- * texture), LC_ERROR_UNSUPPORTED (on the CPU path, RGBA16F without a
+ * LC_BAKE_ON_GPU), an item's LC_ERROR_INVALID_HANDLE (mesh, base
+ * texture or light), LC_ERROR_UNSUPPORTED (on the CPU path, RGBA16F without a
  * renderable half-float format), LC_ERROR_OUT_OF_MEMORY (the read-back
  * buffers or the CPU copy, allocated before any face is drawn, the mip
  * chain, or GL's memory for the texture), LC_ERROR_SHADER, LC_ERROR_CONTEXT_LOST. GL
@@ -1574,9 +1583,11 @@ typedef struct lc_update_budget {
 /* Starts (or restarts, dropping its progress) a re-bake of `cubemap` from
  * `desc`: a new position, items or callback, the same size, format (as
  * baked: RGBA8 where RGBA16F fell back), mip mode and flags LC_BAKE_ON_GPU.
- * The items are copied; the meshes and textures they name, the draw_face
- * callback and its user pointer must stay valid until the update
- * completes. desc.label and desc.progress are not used. No GL call.
+ * The items are copied; the meshes, textures and lights they name, the
+ * draw_face callback and its user pointer must stay valid until the update
+ * completes. A lit item is lit as its light is at each step (a light moved
+ * mid-update lights the faces of one update from different places; the
+ * next update catches up). desc.label and desc.progress are not used. No GL call.
  * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (as
  * lc_cubemap_bake's, a cubemap not baked with LC_BAKE_ON_GPU or keeping a
  * CPU copy, or another size, format or mip mode), LC_ERROR_OUT_OF_MEMORY. */
@@ -1587,7 +1598,7 @@ LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap cubemap, co
  * budget->mip_levels says; the step that finishes the chain puts the new
  * cubemap in place and sets *complete to 1 (else 0). The first step of a cubemap's
  * first update makes its second texture. Errors: LC_ERROR_INVALID_HANDLE
- * (also an item's mesh or texture destroyed since begin; the update stays),
+ * (also an item's mesh, texture or light destroyed since begin; the update stays),
  * LC_ERROR_INVALID_ARGUMENT (NULL budget or complete, no update begun),
  * LC_ERROR_OUT_OF_MEMORY (GL's, for the second texture), LC_ERROR_SHADER,
  * LC_ERROR_CONTEXT_LOST (the update is dropped with the context). GL state

@@ -173,6 +173,13 @@ lc_result validate_bake_item(const lc_context* ctx, const lc_bake_item& item, ui
     if (m.base_texture.id && !lookup(ctx, ctx->textures, m.base_texture.id,
                                      Reason::format("%s's material.base_texture", what.c_str()).c_str(), "texture"))
         return LC_ERROR_INVALID_HANDLE;
+    if (!item.light.id) return LC_OK;  // unlit: ambient and shadows are not read
+    if (!lookup(ctx, ctx->lights, item.light.id, Reason::format("%s's light", what.c_str()).c_str(), "light"))
+        return LC_ERROR_INVALID_HANDLE;
+    for (float a : item.ambient)
+        if (!(a >= 0.0f) || !std::isfinite(a)) return fail("ambient is negative, NaN or inf");
+    if (item.shadows & ~uint32_t(LC_SHADOWS_NO_CUBEMAP | LC_SHADOWS_NO_SHADOW_MAP))
+        return fail("shadows has unknown flags");
     return LC_OK;
 }
 

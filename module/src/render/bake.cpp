@@ -111,12 +111,15 @@ lc_result draw_face(lc_context* ctx, const lc_bake_desc& d, const char* label, i
         const lc_bake_item& item = d.items[i];
         lc_draw_desc draw{};
         draw.mesh = item.mesh;
-        // Unlit, and only what a bake uses (and the API checked): nothing else can fail the draw.
+        // Only what a bake uses (and the API checked): no environment term.
         std::memcpy(draw.material.base_color, item.material.base_color, sizeof draw.material.base_color);
         draw.material.base_texture = item.material.base_texture;
         draw.material.transparency = item.material.transparency;
         draw.material.double_sided = item.material.double_sided;
         std::memcpy(draw.model, item.model, sizeof draw.model);
+        draw.light = item.light;  // {0}: unlit
+        std::memcpy(draw.ambient, item.ambient, sizeof draw.ambient);
+        draw.shadows = item.shadows;
         const glm::mat4 view_projection = projection * view;
         std::memcpy(draw.view_projection, glm::value_ptr(view_projection), sizeof draw.view_projection);
         std::memcpy(draw.camera_position, d.position, sizeof draw.camera_position);
