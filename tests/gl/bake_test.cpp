@@ -476,6 +476,84 @@ TEST_P(Bake, AnUpdateSpreadOverStepsIsNeverSeenHalfDone) {
     EXPECT_EQ(contents(probe), after);
 }
 
+// Refuses the next `refusals` framebuffer completeness checks made through
+// a module context's GL table, as a core ES 3.0 driver without
+// EXT_color_buffer_half_float refuses a half-float colour attachment.
+class FramebufferRefuser {
+public:
+    FramebufferRefuser(lc_context* ctx, int refusals) : ctx_(ctx) {
+        real() = ctx->gl.CheckFramebufferStatus;
+        left() = refusals;
+        ctx->gl.CheckFramebufferStatus = refusing;
+    }
+    ~FramebufferRefuser() { ctx_->gl.CheckFramebufferStatus = real(); }
+    FramebufferRefuser(const FramebufferRefuser&) = delete;
+    FramebufferRefuser& operator=(const FramebufferRefuser&) = delete;
+
+private:
+    static int& left() {
+        static int refusals = 0;
+        return refusals;
+    }
+    static PFNGLCHECKFRAMEBUFFERSTATUSPROC& real() {
+        static PFNGLCHECKFRAMEBUFFERSTATUSPROC entry = nullptr;
+        return entry;
+    }
+    static GLenum GL_APIENTRY refusing(GLenum target) {
+        const GLenum status = real()(target);
+        if (left() <= 0) return status;
+        --left();
+        return GL_FRAMEBUFFER_UNSUPPORTED;
+    }
+
+    lc_context* ctx_;
+};
+
+// Where the driver cannot render RGBA16F, a GPU bake asked for it is RGBA8,
+// said in one warning, and texel for texel the RGBA8 bake; the control, the
+// same bake where it can, stays RGBA16F. Where even RGBA8 is refused, the
+// bake fails with one line and registers nothing.
+TEST_P(Bake, OnTheGpuHalfFloatFallsBackToRgba8WhereItCannotBeRendered) {
+    ModuleRoom room;
+    register_room(ctx_, room_, &room);
+    constexpr uint32_t kSize = 32;
+    lc_bake_desc d = room_bake(room, room_.capture, kSize);
+    d.mips = LC_MIPS_GENERATE;
+    d.flags = LC_BAKE_ON_GPU;
+    lc_cubemap rgba8, half, fallen_back;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &rgba8), LC_OK) << log_.errors();
+    d.format = LC_FORMAT_RGBA16F;
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &half), LC_OK) << log_.errors();
+    EXPECT_EQ(ctx_->cubemaps.get(half.id)->format, LC_FORMAT_RGBA16F) << "the control: renderable here";
+    EXPECT_EQ(log_.count(LC_LOG_WARNING), 0);
+    {
+        const FramebufferRefuser no_half_float(ctx_, 1);
+        ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &fallen_back), LC_OK) << log_.errors();
+    }
+    ASSERT_EQ(log_.count(LC_LOG_WARNING), 1);
+    EXPECT_NE(log_.lines.back().second.find("baked as RGBA8"), std::string::npos) << log_.lines.back().second;
+    const lc::detail::Cubemap& c = *ctx_->cubemaps.get(fallen_back.id);
+    EXPECT_EQ(c.format, LC_FORMAT_RGBA8);
+    const uint32_t levels = c.mip_levels;
+    EXPECT_EQ(read_texture(ctx_->gl, c.texture, kSize, levels),
+              read_texture(ctx_->gl, ctx_->cubemaps.get(rgba8.id)->texture, kSize, levels));
+    // An update of it gives the format it has.
+    EXPECT_EQ(lc_cubemap_update_begin(ctx_, fallen_back, &d), LC_ERROR_INVALID_ARGUMENT);
+    d.format = LC_FORMAT_RGBA8;
+    EXPECT_EQ(lc_cubemap_update_begin(ctx_, fallen_back, &d), LC_OK) << log_.errors();
+    log_.clear();
+
+    d.format = LC_FORMAT_RGBA16F;
+    lc_cubemap none{9};
+    {
+        const FramebufferRefuser nothing_renders(ctx_, 2);
+        const lc_result r = lc_cubemap_bake(ctx_, &d, &none);
+        EXPECT_EQ(log_.count(LC_LOG_WARNING), 1) << "the fallback said, then its failure";
+        expect_rejected(r, LC_ERROR_UNSUPPORTED, "cannot render to an RGBA8");
+    }
+    EXPECT_EQ(none.id, 0u);
+}
+
 // Misuse: its error and one line each; the cubemap draws as before.
 TEST_P(Bake, UpdateMisuseIsRefusedWithOneLineEach) {
     ModuleRoom room;
