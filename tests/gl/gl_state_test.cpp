@@ -21,6 +21,7 @@
 #include "support/gl_fixture.h"
 #include "support/images.h"
 #include "support/mirror_sphere.h"
+#include "support/room_scene.h"
 
 namespace lc_test {
 namespace {
@@ -1061,6 +1062,52 @@ TEST_P(HostGlState, EveryStateIsKeptByEveryCall) {
     EXPECT_GT(calls_, 60);
     EXPECT_TRUE(changes_.empty()) << changes_.size() << " changes:\n" << joined(changes_);
     EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << "GL errors under the host's odd state: " << log_.errors();
+}
+
+// The module's own passes draw into its own targets: what the host left in
+// its state (rasterizer discard, blending, stencil, scissor, masks, ...)
+// must not reach them. Bakes on both paths, their mips on the CPU and on the
+// GPU, are texel for texel the same under the sentinel state as under GL's
+// defaults.
+TEST_P(HostGlState, BakesDrawTheSameUnderTheHostsState) {
+    ASSERT_TRUE(make_context());
+    const Room room;
+    std::vector<lc_bake_item> items;
+    int wall = 0;
+    for (const lc_ref::Mesh& m : room_walls(room)) {
+        lc_bake_item item{};
+        ASSERT_EQ(create_module_mesh(ctx_, m, &item.mesh), LC_OK) << log_.errors();
+        const glm::vec3 colour = direction_color(glm::vec3(float(wall % 3), float(wall / 3), 0.5f));
+        std::copy_n(&colour.x, 3, item.material.base_color);
+        items.push_back(item);
+        ++wall;
+    }
+    lc_bake_desc bake{};
+    std::copy_n(&room.capture.x, 3, bake.position);
+    bake.size = 16;
+    bake.mips = LC_MIPS_FILTERED;
+    bake.items = items.data();
+    bake.item_count = uint32_t(items.size());
+    auto baked = [&](uint32_t flags) {
+        bake.flags = flags;
+        lc_cubemap cubemap{0};
+        EXPECT_EQ(lc_cubemap_bake(ctx_, &bake, &cubemap), LC_OK) << log_.errors();
+        std::vector<uint8_t> texels;
+        const lc::detail::Cubemap* c = ctx_->cubemaps.get(cubemap.id);
+        for (int face = 0; c && face < 6; ++face)
+            for (uint32_t level = 0; level < c->mip_levels; ++level)
+                texels.insert(texels.end(), c->faces[face][level].begin(), c->faces[face][level].end());
+        return texels;
+    };
+    const uint32_t kPaths[] = {0, LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY};
+    std::vector<std::vector<uint8_t>> by_default;
+    for (uint32_t flags : kPaths) by_default.push_back(baked(flags));
+    make_host_objects();
+    set_sentinel_state();
+    for (size_t path = 0; path < std::size(kPaths); ++path) {
+        ASSERT_EQ(by_default[path].size(), 6u * 4 * (16 * 16 + 8 * 8 + 4 * 4 + 2 * 2 + 1));
+        EXPECT_TRUE(baked(kPaths[path]) == by_default[path]) << "flags 0x" << std::hex << kPaths[path];
+    }
 }
 
 // Control: with the opt-out flag the same calls do change the state, so the

@@ -63,8 +63,10 @@
  *   - viewport
  *   - raster: GL_DEPTH_TEST enable, depth func, depth write mask; GL_BLEND
  *     enable; GL_CULL_FACE enable, cull face mode, front face;
- *     GL_POLYGON_OFFSET_FILL enable, factor and units; GL_STENCIL_TEST and
- *     GL_SCISSOR_TEST enables; colour write mask;
+ *     GL_POLYGON_OFFSET_FILL enable, factor and units; GL_STENCIL_TEST,
+ *     GL_SCISSOR_TEST and GL_RASTERIZER_DISCARD enables (the last only in
+ *     the module's own passes: bakes, their mips, shadow maps, which must
+ *     draw whatever the host left on); colour write mask;
  *     GL_TEXTURE_CUBE_MAP_SEAMLESS enable (desktop GL only; always on in ES)
  *   - pixel store: GL_PACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS,
  *     GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS,
@@ -76,8 +78,8 @@
  *     bindings (buffer, offset, size) of binding points 0..7, where the
  *     module's uniform blocks go; points 8 and up are never touched
  * Blend function, equation and colour, stencil functions, operations and
- * masks, depth range, scissor box, dither, sample coverage, rasterizer
- * discard, primitive restart, line width, hints, generic vertex attribute
+ * masks, depth range, scissor box, dither, sample coverage, primitive
+ * restart, line width, hints, generic vertex attribute
  * values and the copy, transform feedback and other buffer bindings are
  * never changed (tests/gl/gl_state_test.cpp checks all of these, and the
  * list above, around every call).

@@ -80,6 +80,7 @@ GlStateGuard::GlStateGuard(const GlApi& gl, uint32_t groups, int texture_units, 
         gl.GetFloatv(GL_POLYGON_OFFSET_UNITS, &polygon_offset_units_);
         stencil_test_ = gl.IsEnabled(GL_STENCIL_TEST);
         scissor_test_ = gl.IsEnabled(GL_SCISSOR_TEST);
+        rasterizer_discard_ = gl.IsEnabled(GL_RASTERIZER_DISCARD);
         gl.GetBooleanv(GL_COLOR_WRITEMASK, color_mask_);
         if (!gl.is_gles) seamless_ = gl.IsEnabled(kGlTextureCubeMapSeamless);
     }
@@ -152,6 +153,7 @@ GlStateGuard::~GlStateGuard() {
         gl.PolygonOffset(polygon_offset_factor_, polygon_offset_units_);
         set_enabled(gl, GL_STENCIL_TEST, stencil_test_);
         set_enabled(gl, GL_SCISSOR_TEST, scissor_test_);
+        set_enabled(gl, GL_RASTERIZER_DISCARD, rasterizer_discard_);
         gl.ColorMask(color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]);
         if (!gl.is_gles) set_enabled(gl, kGlTextureCubeMapSeamless, seamless_);
     }

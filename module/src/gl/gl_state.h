@@ -15,8 +15,8 @@ enum GlStateGroup : uint32_t {
     kStateTextures = 1u << 2,     // active unit; 2D, cube and sampler bindings of units 0..N-1
     kStateFramebuffer = 1u << 3,  // draw and read framebuffer bindings
     kStateViewport = 1u << 4,
-    kStateRaster = 1u << 5,          // depth, blend, cull, front face, polygon offset, stencil/scissor enables,
-                                     // colour mask, seamless
+    kStateRaster = 1u << 5,          // depth, blend, cull, front face, polygon offset, stencil/scissor/
+                                     // rasterizer-discard enables, colour mask, seamless
     kStatePixelStore = 1u << 6,      // pack/unpack parameters and the pixel pack/unpack buffer bindings
     kStateClear = 1u << 7,           // clear colour, depth and stencil values
     kStateRenderbuffer = 1u << 8,    // GL_RENDERBUFFER_BINDING
@@ -66,7 +66,7 @@ private:
     GLint draw_framebuffer_ = 0, read_framebuffer_ = 0;
     GLint viewport_[4] = {};
     GLboolean depth_test_ = 0, depth_mask_ = 0, blend_ = 0, cull_face_ = 0, stencil_test_ = 0, scissor_test_ = 0,
-              seamless_ = 0, polygon_offset_fill_ = 0;
+              seamless_ = 0, polygon_offset_fill_ = 0, rasterizer_discard_ = 0;
     GLfloat polygon_offset_factor_ = 0.0f, polygon_offset_units_ = 0.0f;
     GLint depth_func_ = 0, cull_mode_ = 0, front_face_ = 0;
     GLboolean color_mask_[4] = {};

@@ -102,6 +102,7 @@ lc_result draw_face(lc_context* ctx, const lc_bake_desc& d, const char* label, i
     gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
     gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
     gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_RASTERIZER_DISCARD);  // the host's, left on, would bake nothing
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.DepthMask(GL_TRUE);
     gl.ClearColor(d.background[0], d.background[1], d.background[2], 0.0f);  // nothing there: alpha 0

@@ -74,6 +74,7 @@ lc_result build_filtered_mip_levels_on_gpu(lc_context* ctx, GLuint texture, uint
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_STENCIL_TEST);
     gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_RASTERIZER_DISCARD);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.UseProgram(program->program);
     gl.Uniform1i(program->source, 0);

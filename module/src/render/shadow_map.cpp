@@ -78,7 +78,8 @@ lc_result render_shadow_map(lc_context* ctx, Light* l, const lc_shadow_caster* c
     gl.Disable(GL_BLEND);
     gl.Disable(GL_STENCIL_TEST);
     gl.Disable(GL_SCISSOR_TEST);
-    gl.Disable(GL_CULL_FACE);  // both faces cast: open meshes too
+    gl.Disable(GL_RASTERIZER_DISCARD);  // the host's, left on, would render no caster
+    gl.Disable(GL_CULL_FACE);           // both faces cast: open meshes too
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     // Slope-scaled bias: a receiver's depth must clear its own caster's surface.
     gl.Enable(GL_POLYGON_OFFSET_FILL);
