@@ -6,7 +6,7 @@ find_program(LC_GLSLANG_VALIDATOR glslangValidator)
 
 # Two libraries from tests/support: lc_test_kit, the scenes, images,
 # comparisons and the Embree glue, with no GoogleTest (the bench links it);
-# lc_test_support, the gtest fixtures (gl_fixture, room_test) on top of it.
+# lc_test_support, the gtest fixtures (gl_fixture, room_test, module_room) on top of it.
 # Without Embree (LC_TEST_WITH_EMBREE=OFF) they keep only what needs no
 # ground truth: images, the mirror sphere, the GL fixture.
 add_library(lc_test_kit STATIC support/images.cpp support/mirror_sphere.cpp)
@@ -24,7 +24,7 @@ if(LC_TEST_WITH_EMBREE)
   add_subdirectory(reference)
   target_sources(lc_test_kit PRIVATE support/room_scene.cpp support/mirror_check.cpp support/shadow_room.cpp)
   target_link_libraries(lc_test_kit PUBLIC lc_reference)
-  target_sources(lc_test_support PRIVATE support/room_test.cpp support/host_program.cpp)
+  target_sources(lc_test_support PRIVATE support/room_test.cpp support/host_program.cpp support/module_room.cpp)
 endif()
 
 # lc_add_test_suite(NAME LABEL sources...): one executable, its tests labelled LABEL.

@@ -9,41 +9,12 @@
 
 #include "core/context.h"
 #include "math/half.h"
+#include "support/module_room.h"
 #include "support/read_pixels_counter.h"
 #include "support/room_test.h"
 
 namespace lc_test {
 namespace {
-
-// The room registered with the module as static scene geometry: six walls,
-// each its own mesh and texture, drawn unlit.
-struct ModuleRoom {
-    std::vector<lc_mesh> meshes;
-    std::vector<lc_texture> textures;
-    std::vector<lc_bake_item> items;
-};
-
-void register_room(lc_context* ctx, const Room& room, ModuleRoom* out, int skip_wall = -1) {
-    const std::vector<lc_ref::Mesh> walls = room_walls(room);
-    for (int w = 0; w < 6; ++w) {
-        if (w == skip_wall) continue;  // an opening
-        lc_mesh mesh;
-        ASSERT_EQ(create_module_mesh(ctx, walls[size_t(w)], &mesh), LC_OK);
-        const lc_ref::Texture t = wall_texture(w);
-        lc_texture_desc texture_desc{};
-        texture_desc.image = lc_image{t.width, t.height, t.rgba8.data()};
-        texture_desc.clamp = 1;  // as the reference samples the walls
-        lc_texture texture;
-        ASSERT_EQ(lc_texture_create(ctx, &texture_desc, &texture), LC_OK);
-        lc_bake_item item{};
-        item.mesh = mesh;
-        item.material.base_color[0] = item.material.base_color[1] = item.material.base_color[2] = 1.0f;
-        item.material.base_texture = texture;
-        out->meshes.push_back(mesh);
-        out->textures.push_back(texture);
-        out->items.push_back(item);
-    }
-}
 
 // Level 0 of a cubemap's faces, from the module's CPU copy (white-box: the
 // public API has no readback, and the copy is what gets uploaded).
@@ -378,27 +349,6 @@ TEST_P(Bake, OnTheGpuNothingIsReadBackUnlessTheHostAsks) {
     EXPECT_NE(texture, 0u) << "re-uploaded from the copy it was asked to keep";
     ASSERT_EQ(lc_cubemap_gl_texture(ctx_, gpu, &texture), LC_OK);
     EXPECT_EQ(texture, 0u) << "nothing to re-upload: baked again, or re-supplied";
-}
-
-// Every face and level of a cube texture, read back by the test (RGBA8).
-std::vector<uint8_t> read_texture(const lc::detail::GlApi& gl, GLuint texture, uint32_t size, uint32_t levels) {
-    std::vector<uint8_t> bytes;
-    GLuint framebuffer = 0;
-    gl.GenFramebuffers(1, &framebuffer);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    for (uint32_t level = 0; level < levels; ++level) {
-        const uint32_t s = std::max(1u, size >> level);
-        for (int face = 0; face < 6; ++face) {
-            gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
-                                    texture, GLint(level));
-            std::vector<uint8_t> texels(size_t(s) * s * 4);
-            gl.ReadPixels(0, 0, GLsizei(s), GLsizei(s), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-            bytes.insert(bytes.end(), texels.begin(), texels.end());
-        }
-    }
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl.DeleteFramebuffers(1, &framebuffer);
-    return bytes;
 }
 
 // A re-bake a face a step: until its last step every draw reads the old
