@@ -54,7 +54,7 @@ std::vector<lc_ref::Mesh> room_walls(const Room& room) {
     };
 }
 
-void add_room_walls(const Room& room, lc_ref::Scene* environment) {
+void add_room_walls(const Room& room, lc_ref::Scene* environment, const std::vector<lc_ref::Mesh>& contents) {
     const std::vector<lc_ref::Mesh> walls = room_walls(room);
     for (int w = 0; w < 6; ++w) {
         lc_ref::Mesh wall = walls[size_t(w)];
@@ -62,6 +62,7 @@ void add_room_walls(const Room& room, lc_ref::Scene* environment) {
         wall.wrap = lc_ref::Wrap::kClampToEdge;
         environment->add_mesh(wall);
     }
+    for (const lc_ref::Mesh& mesh : contents) environment->add_mesh(mesh);
     environment->commit();
 }
 

@@ -45,8 +45,9 @@ std::vector<lc_ref::Mesh> room_walls(const Room& room);
 // The texture of wall w: its own hue, a checker, a gradient and grid lines.
 lc_ref::Texture wall_texture(int wall);
 
-// Fills `environment` with the room's six inward-facing textured walls, and commits it.
-void add_room_walls(const Room& room, lc_ref::Scene* environment);
+// Fills `environment` with the room's six inward-facing textured walls and
+// the meshes of `contents` (things in the room, in their own colours), and commits it.
+void add_room_walls(const Room& room, lc_ref::Scene* environment, const std::vector<lc_ref::Mesh>& contents = {});
 
 // A quad with corners origin, origin + u, origin + u + v, origin + v, front
 // face toward cross(u, v), texcoords over [0, 1]^2.

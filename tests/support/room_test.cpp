@@ -90,10 +90,15 @@ void RoomTest::make_blend_partner(glm::vec3 centre) {
 }
 
 RoomTest::Expected RoomTest::trace(const lc_ref::Mesh& surface, const lc_ref::SecondaryRay& ray, const Camera& camera) {
+    return trace(environment(), surface, ray, camera);
+}
+
+RoomTest::Expected RoomTest::trace(const lc_ref::Scene& environment, const lc_ref::Mesh& surface,
+                                   const lc_ref::SecondaryRay& ray, const Camera& camera) {
     lc_ref::Scene surfaces;
     surfaces.add_mesh(surface);
     surfaces.commit();
-    const lc_ref::Image image = lc_ref::trace(surfaces, environment(), reference_view(camera, size_), ray);
+    const lc_ref::Image image = lc_ref::trace(surfaces, environment, reference_view(camera, size_), ray);
     return Expected{RgbaImage{size_, size_, image.rgba8()}, erode(image.mask, size_, size_)};
 }
 
@@ -124,13 +129,10 @@ void RoomTest::expect_local_beats_infinite(const std::string& view, const lc_ref
 void RoomTest::expect_candidate_beats_controls(const std::string& view, const lc_ref::Scene& environment,
                                                const lc_ref::Mesh& surface, const Camera& camera,
                                                const std::vector<NamedProbe>& probes, lc_correction correction) {
-    lc_ref::Scene surfaces;
-    surfaces.add_mesh(surface);
-    surfaces.commit();
-    const lc_ref::Image truth = lc_ref::trace(surfaces, environment, reference_view(camera, size_),
-                                              lc_ref::SecondaryRay{lc_ref::SecondaryRay::Kind::kReflection});
-    const RgbaImage expected{size_, size_, truth.rgba8()};
-    const std::vector<uint8_t> mask = erode(truth.mask, size_, size_);
+    const Expected truth =
+        trace(environment, surface, lc_ref::SecondaryRay{lc_ref::SecondaryRay::Kind::kReflection}, camera);
+    const RgbaImage& expected = truth.image;
+    const std::vector<uint8_t>& mask = truth.mask;
     std::vector<ImageError> error;
     std::vector<RgbaImage> image;
     for (const NamedProbe& p : probes) {

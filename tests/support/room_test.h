@@ -52,6 +52,9 @@ protected:
         std::vector<uint8_t> mask;  // primary ray hit the surface, eroded by a pixel
     };
     Expected trace(const lc_ref::Mesh& surface, const lc_ref::SecondaryRay& ray, const Camera& camera);
+    // The same in another environment (e.g. the room with something in it).
+    Expected trace(const lc_ref::Scene& environment, const lc_ref::Mesh& surface, const lc_ref::SecondaryRay& ray,
+                   const Camera& camera);
 
     // Compares local and infinite drawings of one view with the reference,
     // prints the figures, and asserts: local mean <= kMaxMean and p99 <=
