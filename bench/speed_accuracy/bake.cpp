@@ -121,6 +121,31 @@ void bake(Bench& bench) {
         d.item_count = uint32_t(items.size());
         return d;
     };
+    // A lit bake's items: the same walls lit by a light inside the room with
+    // cubemap shadows from an unlit 128^2 bake of it (what a lit bake of a
+    // room with its own shadow probe costs over the unlit one).
+    lc_cubemap shadow_cubemap{0};
+    const lc_bake_desc shadow_bake = bake_desc(128, LC_MIPS_NONE, LC_FORMAT_RGBA8);
+    check(lc_cubemap_bake(ctx, &shadow_bake, &shadow_cubemap), "shadow probe bake");
+    lc_probe_desc pd{};
+    pd.cubemap = shadow_cubemap;
+    pd.proxy = LC_PROXY_BOX;
+    std::copy_n(glm::value_ptr(room.capture), 3, pd.position);
+    std::copy_n(glm::value_ptr(room.box_min), 3, pd.box_min);
+    std::copy_n(glm::value_ptr(room.box_max), 3, pd.box_max);
+    lc_probe shadow_probe{0};
+    check(lc_probe_create(ctx, &pd, &shadow_probe), "shadow probe");
+    lc_light_desc ld{};
+    const glm::vec3 light_at = room.capture + glm::vec3(0.5f, 0.8f, 0.3f);
+    std::copy_n(glm::value_ptr(light_at), 3, ld.position);
+    ld.shadow_probe = shadow_probe;
+    lc_light light{0};
+    check(lc_light_create(ctx, &ld, &light), "light");
+    std::vector<lc_bake_item> lit_items = items;
+    for (lc_bake_item& item : lit_items) {
+        item.light = light;
+        item.ambient[0] = item.ambient[1] = item.ambient[2] = 0.2f;
+    }
     const int bake_reps = 5;  // a bake or an ASTC encode is seconds, not milliseconds
     for (uint32_t s : bench.opt.quick ? std::vector<uint32_t>{256} : std::vector<uint32_t>{128, 256, 512}) {
         const std::string at = "size=" + std::to_string(s);
@@ -130,13 +155,17 @@ void bake(Bench& bench) {
             const char* name;
             lc_mip_mode mips;
             uint32_t flags;
+            bool lit = false;
         };
-        const Stage stages[] = {{"faces LC_MIPS_NONE", LC_MIPS_NONE, 0},
-                                {"faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE, 0},
-                                {"faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED, 0},
-                                {"on the GPU: faces LC_MIPS_NONE", LC_MIPS_NONE, LC_BAKE_ON_GPU},
-                                {"on the GPU: faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE, LC_BAKE_ON_GPU},
-                                {"on the GPU: faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED, LC_BAKE_ON_GPU}};
+        const Stage stages[] = {
+            {"faces LC_MIPS_NONE", LC_MIPS_NONE, 0},
+            {"faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE, 0},
+            {"faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED, 0},
+            {"on the GPU: faces LC_MIPS_NONE", LC_MIPS_NONE, LC_BAKE_ON_GPU},
+            {"on the GPU: faces + LC_MIPS_GENERATE", LC_MIPS_GENERATE, LC_BAKE_ON_GPU},
+            {"on the GPU: faces + LC_MIPS_FILTERED", LC_MIPS_FILTERED, LC_BAKE_ON_GPU},
+            {"lit, cubemap shadows: faces LC_MIPS_NONE", LC_MIPS_NONE, 0, true},
+            {"lit, cubemap shadows, on the GPU: faces LC_MIPS_NONE", LC_MIPS_NONE, LC_BAKE_ON_GPU, true}};
         for (const Stage& stage : stages) {
             Config c;
             c.effect = "bake";
@@ -145,6 +174,7 @@ void bake(Bench& bench) {
             c.baseline = 0;
             lc_bake_desc d = bake_desc(s, stage.mips, LC_FORMAT_RGBA8);
             d.flags = stage.flags;
+            if (stage.lit) d.items = lit_items.data();
             c.frame = [ctx, d]() {
                 lc_cubemap cubemap{0};
                 check(lc_cubemap_bake(ctx, &d, &cubemap), "lc_cubemap_bake");
@@ -243,6 +273,9 @@ void bake(Bench& bench) {
     for (uint32_t s : bench.opt.quick ? std::vector<uint32_t>{256} : std::vector<uint32_t>{128, 256, 512})
         filtered_chain(bench, s, bake_reps);
     fs::remove_all(scratch);
+    check(lc_light_destroy(ctx, light), "light destroy");
+    check(lc_probe_destroy(ctx, shadow_probe), "probe destroy");
+    check(lc_cubemap_destroy(ctx, shadow_cubemap), "cubemap destroy");
     for (lc_mesh m : meshes) check(lc_mesh_destroy(ctx, m), "mesh destroy");
     for (lc_texture t : textures) check(lc_texture_destroy(ctx, t), "texture destroy");
 }

@@ -387,8 +387,11 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
          "before its timed span (after the previous frame's glFinish), so the clear, which costs every technique the "
          "same, does not pull their ratios toward 1."},
         {"bake",
-         "The textured room baked by lc_cubemap_bake (time per probe, including the read-back to the CPU copy), and "
-         "lc_cubemap_save_ktx of the filtered chain; bytes per probe in the setting."},
+         "The textured room baked by lc_cubemap_bake (time per probe: on the CPU path including the read-back to "
+         "the CPU copy; `on the GPU` rows LC_BAKE_ON_GPU, nothing read back; `lit` rows every wall lit by a light in "
+         "the room with cubemap shadows from a 128^2 bake of it), lc_cubemap_save_ktx of the filtered chain (bytes "
+         "per probe in the setting), lc_cubemap_update_step at each budget, and the filtered chain alone on the CPU "
+         "and on the GPU."},
         {"scaling_resolution", "Mirror floor + sphere at growing output resolution."},
         {"scaling_draws",
          "N lit passes over the room, each with its own light and cubemap shadows (draws = passes x room meshes)."},
