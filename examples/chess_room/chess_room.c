@@ -4,14 +4,17 @@
  * Bakes the room's and the alcove's probes once, then renders an animation
  * in which the light moves outside the windows (no re-bake: the cubemap
  * shadows follow it) and the pawn crosses the floor casting a shadow-map
- * shadow. Writes every frame, a contact sheet of some of them, and three
- * side-by-side comparisons (infinite cubemap vs local correction; no shadows
- * vs cubemap shadows vs both; the room's probe alone vs the room's and the
- * alcove's blended) as PNG files, and prints what it ran on and how long
- * things took.
+ * shadow, reflected in the floor through the realtime probe (re-baked a few
+ * faces a frame). Writes every frame, a contact sheet of some of them, and
+ * four side-by-side comparisons (infinite cubemap vs local correction; no
+ * shadows vs cubemap shadows vs both; the room's probe alone vs the room's
+ * and the alcove's blended; the static probe vs the realtime one) as PNG
+ * files, and prints what it ran on and how long things took, the frame with
+ * and without the realtime probe.
  *
  *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
  *              [--cubemap N] [--quality low|medium|high] [--effects LIST]
+ *              [--probe-budget FACES] [--no-realtime-probe]
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, also under a strict -std=c99 */
 
@@ -49,9 +52,32 @@ static int compare_doubles(const void* a, const void* b) {
 /* The label scale that reads well on a frame of this height. */
 static uint32_t label_scale(uint32_t height) { return height >= 360 ? 2 : 1; }
 
+/* The median of n values (sorted in place). */
+static double median(double* values, uint32_t n) {
+    qsort(values, n, sizeof(double), compare_doubles);
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/* Renders frame i of the animation with `effects`; *ms: its time to
+ * glFinish (the realtime probe's step included). */
+static int render_timed(cr_renderer* renderer, const cr_options* o, uint32_t i, uint32_t effects, double* ms) {
+    cr_state state;
+    state.effects = effects;
+    cr_state_animate(&state, (float)i / (float)o->frames);
+    const double t0 = now_seconds();
+    const int ok = cr_render_frame(renderer, &state, o->width, o->height) == LC_OK;
+    cr_render_finish(renderer);
+    *ms = 1e3 * (now_seconds() - t0);
+    return ok;
+}
+
 /* Renders the animation: every frame to DIR/frame_NNN.png, some into the
- * contact sheet. Fills frame_ms with each frame's time to glFinish. */
-static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image* frame, double* frame_ms) {
+ * contact sheet. Fills frame_ms with each frame's time to glFinish and, if
+ * static_ms is not NULL, static_ms with the same frame's drawn once more
+ * without the realtime probe (not written): the frames in turn, so that the
+ * load of a shared machine weighs on both alike. */
+static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image* frame, double* frame_ms,
+                            double* static_ms) {
     /* A grid of up to 3x3 frames spread evenly over the animation, at half size. */
     const uint32_t cells = o->frames < 9 ? o->frames : 9, columns = cells < 3 ? cells : 3;
     const uint32_t rows = (cells + columns - 1) / columns, gap = 4, factor = 2;
@@ -61,16 +87,15 @@ static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image
         return 0;
     uint32_t next_cell = 0;
     int ok = 1;
-    cr_state state;
-    state.effects = o->effects;
     for (uint32_t i = 0; i < o->frames && ok; ++i) {
-        cr_state_animate(&state, (float)i / (float)o->frames);
-        const double t0 = now_seconds();
-        ok = cr_render_frame(renderer, &state, o->width, o->height) == LC_OK;
-        cr_render_finish(renderer);
-        frame_ms[i] = 1e3 * (now_seconds() - t0);
+        ok = render_timed(renderer, o, i, o->effects, &frame_ms[i]);
         if (!ok) break;
         cr_render_read(renderer, o->width, o->height, frame->pixels);
+        /* A frame without the probe's step leaves its re-bake where it was. */
+        if (static_ms && !render_timed(renderer, o, i, o->effects & ~(uint32_t)CR_REALTIME_PROBE, &static_ms[i])) {
+            ok = 0;
+            break;
+        }
         char path[1100];
         snprintf(path, sizeof path, "%s/frame_%03u.png", o->out_dir, i);
         ok = cr_image_write(frame, path);
@@ -95,19 +120,29 @@ static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image
     return ok;
 }
 
-/* Each comparison: the same moment, once per panel's effects, side by side. */
+/* Each comparison: the same moment, once per panel's effects, side by side.
+ * The realtime probe is re-baked whole for that moment first, so that its
+ * pawn stands where the pawn does; the realtime probe's own comparison is
+ * left out where there is no realtime probe. */
 static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_image* frame) {
     const uint32_t gap = 4;
+    cr_scene* scene = renderer->scene;
+    cr_state moment;
+    cr_state_animate(&moment, comparison_time);
+    if (cr_scene_refresh_realtime(scene, &moment) != LC_OK) return 0;
     for (uint32_t c = 0; c < cr_comparison_count; ++c) {
         const cr_comparison* cmp = &cr_comparisons[c];
+        if ((cmp->panels[cmp->panel_count - 1].on & CR_REALTIME_PROBE) && !scene->probe_realtime.id) {
+            printf("  (no %s: --probe-budget 0, no realtime probe)\n", cmp->file);
+            continue;
+        }
         cr_image image;
         if (!cr_image_create(&image, cmp->panel_count * o->width + (cmp->panel_count - 1) * gap, o->height, 255, 255,
                              255))
             return 0;
         int ok = 1;
         for (uint32_t p = 0; p < cmp->panel_count && ok; ++p) {
-            cr_state state;
-            cr_state_animate(&state, comparison_time);
+            cr_state state = moment;
             state.effects = (o->effects | cmp->panels[p].on) & ~cmp->panels[p].off;
             ok = cr_render_frame(renderer, &state, o->width, o->height) == LC_OK;
             if (!ok) break;
@@ -170,7 +205,10 @@ int main(int argc, char** argv) {
     cr_scene scene;
     cr_renderer renderer;
     cr_image frame = {0};
-    double* frame_ms = malloc(o.frames * sizeof(double));
+    /* Each frame's time, then (comparing) each frame's without the realtime probe. */
+    double* frame_ms = malloc(2 * (size_t)o.frames * sizeof(double));
+    double* static_ms = frame_ms ? frame_ms + o.frames : NULL;
+    const int compare = (o.effects & CR_REALTIME_PROBE) != 0;
     cr_scene_settings settings;
     cr_options_scene_settings(&o, &settings);
     printf("baking the probes: %u^2 faces (the alcove's half that), %s mips; shadow map %u^2, %u PCF taps\n",
@@ -186,20 +224,32 @@ int main(int argc, char** argv) {
         return 1;
     }
     printf("  baked in %.3f s (room) + %.3f s (alcove)\n", scene.bake_seconds, scene.alcove_bake_seconds);
+    if (scene.probe_realtime.id)
+        printf(
+            "  realtime probe: %u^2 faces on the GPU, box-filtered mips, baked in %.3f s; re-baked %u face%s a "
+            "frame\n",
+            settings.cubemap_size, scene.realtime_bake_seconds, settings.realtime_faces,
+            settings.realtime_faces == 1 ? "" : "s");
+    else
+        printf("  no realtime probe (--probe-budget 0): the floors reflect the static probe\n");
     printf("rendering %u frames into %s/\n", o.frames, o.out_dir);
     fflush(stdout);
 
     if (cr_renderer_init(&renderer, &scene, lc_platform_get_proc_address, platform) && cr_make_directories(o.out_dir) &&
-        render_animation(&renderer, &o, &frame, frame_ms)) {
-        qsort(frame_ms, o.frames, sizeof(double), compare_doubles);
-        const double median =
-            o.frames % 2 ? frame_ms[o.frames / 2] : 0.5 * (frame_ms[o.frames / 2 - 1] + frame_ms[o.frames / 2]);
+        render_animation(&renderer, &o, &frame, frame_ms, compare ? static_ms : NULL)) {
+        const double median_ms = median(frame_ms, o.frames);
+        const double static_median_ms = compare ? median(static_ms, o.frames) : 0.0;
         printf("wrote:\n  %s/frame_000.png .. frame_%03u.png: the animation\n", o.out_dir, o.frames - 1);
         printf("  %s/contact_sheet.png: %u of its frames\n", o.out_dir, o.frames < 9 ? o.frames : 9);
         if (render_comparisons(&renderer, &o, &frame)) {
             printf("summary: backend %s, renderer %s\n", backend, lc_platform_renderer(platform));
             printf("  bake %.3f s + alcove %.3f s, median frame %.1f ms (to glFinish, %ux%u), total %.1f s\n",
-                   scene.bake_seconds, scene.alcove_bake_seconds, median, o.width, o.height, now_seconds() - start);
+                   scene.bake_seconds, scene.alcove_bake_seconds, median_ms, o.width, o.height, now_seconds() - start);
+            if (compare)
+                printf(
+                    "  median frame %.1f ms with the realtime probe (%u face%s a frame), %.1f ms without "
+                    "(the static probe, the same %u frames)\n",
+                    median_ms, o.probe_budget, o.probe_budget == 1 ? "" : "s", static_median_ms, o.frames);
             status = 0;
         }
     }

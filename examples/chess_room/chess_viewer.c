@@ -3,11 +3,12 @@
  *
  * The same scene and the same frame function as chess_room; only the
  * window, the input and the title bar are its own. Arrow keys or WASD move
- * the light, a mouse drag on the floor moves the pawn, 1-6 toggle the
+ * the light, a mouse drag on the floor moves the pawn, 1-7 toggle the
  * effects, space pauses the animation, Esc or Q quits.
  *
  *   chess_viewer [--size WxH] [--frames N] [--screenshot FILE] [--cubemap N]
  *                [--quality low|medium|high] [--effects LIST]
+ *                [--probe-budget FACES] [--no-realtime-probe]
  *
  * With --frames N it renders N frames of the animation and exits: with
  * --screenshot, a test's way to see that a real window drew the room.

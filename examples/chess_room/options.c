@@ -13,8 +13,17 @@
 
 #include "cli.h"
 
-static const char* const effect_names[CR_EFFECT_COUNT] = {"reflections", "refraction",       "cubemap-shadows",
-                                                          "shadow-map",  "local-correction", "blending"};
+static const char* const effect_names[CR_EFFECT_COUNT] = {
+    "reflections", "refraction", "cubemap-shadows", "shadow-map", "local-correction", "blending", "realtime-probe"};
+
+/* The realtime probe's faces a frame unless --probe-budget says otherwise.
+ * The offscreen animation's frames are a tenth of a second of the pawn's
+ * walk apart (36 a loop): a re-bake over three of them would leave its
+ * reflection behind it, so there the whole probe is re-baked every frame.
+ * The viewer runs at tens of frames a second: a re-bake every third frame
+ * keeps up at a third of the cost a frame. */
+#define OFFSCREEN_PROBE_BUDGET 6
+#define VIEWER_PROBE_BUDGET 2
 
 const char* cr_effect_name(uint32_t effect_index) {
     return effect_index < CR_EFFECT_COUNT ? effect_names[effect_index] : "?";
@@ -83,12 +92,13 @@ static int parse_effects(const char* const* values, const ex_option* option) {
 static const char about_offscreen[] =
     "Bakes the chess room's probes, renders an animation offscreen (the light moving\n"
     "outside the windows, the pawn crossing the floor) and writes the frames, a\n"
-    "contact sheet and three comparisons as PNG files.";
+    "contact sheet and four comparisons as PNG files.";
 static const char about_viewer[] =
     "Opens a window on the chess room. Arrow keys or WASD move the light (left/right\n"
     "around the room, up/down in height), a mouse drag on the floor moves the pawn,\n"
-    "1-6 toggle reflections, refraction, cubemap shadows, shadow map, local\n"
-    "correction and blending, space pauses or resumes the animation, Esc or Q quits.\n"
+    "1-7 toggle reflections, refraction, cubemap shadows, shadow map, local\n"
+    "correction, blending and the realtime probe, space pauses or resumes the\n"
+    "animation, Esc or Q quits.\n"
     "The window title shows the frame time and the effects that are on.";
 
 int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out) {
@@ -100,6 +110,7 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
     out->out_dir = "out/chess_room";
     out->quality = CR_QUALITY_MEDIUM;
     out->effects = CR_ALL_EFFECTS;
+    out->probe_budget = offscreen ? OFFSCREEN_PROBE_BUDGET : VIEWER_PROBE_BUDGET;
     const ex_option size = {.name = "size",
                             .value_name = "WxH",
                             .help = "frame size (default 640x480)",
@@ -127,13 +138,30 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
          .value_name = "LIST",
          .help = "comma-separated effects to draw: reflections, refraction,\n"
                  "cubemap-shadows, shadow-map, local-correction, blending\n"
-                 "(of the room's and the alcove's probes), or all, none;\n"
+                 "(of the room's and the alcove's probes), realtime-probe\n"
+                 "(the floors reflect it; off: the static probe), or all, none;\n"
                  "a name prefixed no- turns that one off (a list of only no-\n"
                  "names starts from all), e.g. --effects no-shadow-map",
          .parse = parse_effects,
          .target = &out->effects},
+        {.name = "probe-budget",
+         .value_name = "FACES",
+         .help = offscreen ? "faces of the realtime probe re-baked a frame, 0..6 (default 6:\n"
+                             "the whole probe every frame); 0: no realtime probe, the\n"
+                             "floors reflect the static probe as the pieces do"
+                           : "faces of the realtime probe re-baked a frame, 0..6 (default 2:\n"
+                             "the whole probe every 3 frames); 0: no realtime probe, the\n"
+                             "floors reflect the static probe as the pieces do",
+         .parse = ex_parse_uint,
+         .target = &out->probe_budget,
+         .min = 0,
+         .max = 6},
+        {.name = "no-realtime-probe",
+         .help = "as --probe-budget 0",
+         .parse = ex_parse_flag,
+         .target = &out->no_realtime_probe},
     };
-    ex_option options[8];
+    ex_option options[10];
     int n = 0;
     options[n++] = size;
     if (offscreen) {
@@ -165,17 +193,21 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
                                    .target = &out->screenshot};
     }
     for (int i = 0; i < EX_COUNT(common); ++i) options[n++] = common[i];
-    return ex_parse_options(argc, argv, offscreen ? about_offscreen : about_viewer, options, n);
+    const int parsed = ex_parse_options(argc, argv, offscreen ? about_offscreen : about_viewer, options, n);
+    if (out->no_realtime_probe) out->probe_budget = 0;
+    if (!out->probe_budget) out->effects &= ~(uint32_t)CR_REALTIME_PROBE; /* there is none to draw with */
+    return parsed;
 }
 
 void cr_options_scene_settings(const cr_options* options, cr_scene_settings* out) {
     static const cr_scene_settings by_quality[3] = {
-        {128, LC_MIPS_GENERATE, 512, 1, LC_CORRECTION_PER_VERTEX, 0, 0},
-        {256, LC_MIPS_FILTERED, 1024, 4, LC_CORRECTION_PER_FRAGMENT, 0, 0},
-        {512, LC_MIPS_FILTERED, 2048, 16, LC_CORRECTION_PER_FRAGMENT, 0, 0},
+        {128, LC_MIPS_GENERATE, 512, 1, LC_CORRECTION_PER_VERTEX, 0, 0, 0},
+        {256, LC_MIPS_FILTERED, 1024, 4, LC_CORRECTION_PER_FRAGMENT, 0, 0, 0},
+        {512, LC_MIPS_FILTERED, 2048, 16, LC_CORRECTION_PER_FRAGMENT, 0, 0, 0},
     };
     *out = by_quality[options->quality];
     if (options->cubemap_size) out->cubemap_size = options->cubemap_size;
+    out->realtime_faces = options->probe_budget;
     out->progress = cr_show_progress;
 }
 

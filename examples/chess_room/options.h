@@ -19,11 +19,13 @@ enum {
     CR_SHADOW_MAP = 1u << 3,       /* the moving piece's shadow-map shadow */
     CR_LOCAL_CORRECTION = 1u << 4, /* box probe; off: the same cubemap as if infinitely far */
     CR_BLENDING = 1u << 5,         /* the floors blend the room's and the alcove's probes; off: the room's alone */
-    CR_EFFECT_COUNT = 6,
+    CR_REALTIME_PROBE = 1u << 6,   /* the floors reflect the realtime probe (the pawn in it); off: the static one */
+    CR_EFFECT_COUNT = 7,
     CR_ALL_EFFECTS = (1u << CR_EFFECT_COUNT) - 1
 };
 
-/* "reflections", "refraction", "cubemap-shadows", "shadow-map", "local-correction", "blending". */
+/* "reflections", "refraction", "cubemap-shadows", "shadow-map", "local-correction", "blending",
+ * "realtime-probe". */
 const char* cr_effect_name(uint32_t effect_index);
 
 typedef enum cr_quality { CR_QUALITY_LOW, CR_QUALITY_MEDIUM, CR_QUALITY_HIGH } cr_quality;
@@ -38,7 +40,9 @@ typedef struct cr_options {
     lc_platform_backend backend; /* --backend, offscreen only: auto */
     uint32_t cubemap_size;       /* --cubemap; 0 = the quality's */
     cr_quality quality;          /* --quality, medium */
-    uint32_t effects;            /* --effects, all */
+    uint32_t effects;            /* --effects, all (less realtime-probe with no realtime probe) */
+    uint32_t probe_budget;       /* --probe-budget: the realtime probe's faces a frame, 2; 0 = none */
+    int no_realtime_probe;       /* --no-realtime-probe: as --probe-budget 0 */
     const char* screenshot;      /* --screenshot, viewer only: PNG of the last frame */
 } cr_options;
 

@@ -40,6 +40,12 @@ const cr_comparison cr_comparisons[] = {
      {{"ONE PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_BLENDING},
       {"BLENDED", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_BLENDING, 0}},
      {0.0f, 0.46f, 0.18f, 0.14f}}, /* the doorway's floor, the alcove's and the room's */
+    {"realtime_probe.png",
+     "the floor reflecting the static probe (left: no pawn in it) and the realtime probe (right: the pawn)",
+     2,
+     {{"STATIC PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_REALTIME_PROBE},
+      {"REALTIME PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, 0}},
+     {0}},
 };
 const uint32_t cr_comparison_count = sizeof cr_comparisons / sizeof cr_comparisons[0];
 
@@ -147,6 +153,13 @@ static void place(const float at[3], float scale, float out[16]) {
 /* One frame                                                                */
 /* ------------------------------------------------------------------------ */
 
+/* Whether the floors reflect the realtime probe: there is one, it is on,
+ * and so is local correction (it is a box probe; without correction the
+ * floors read the static cubemap as if infinitely far). */
+static int floors_read_realtime(const cr_scene* s, uint32_t effects) {
+    return (effects & CR_REALTIME_PROBE) && (effects & CR_LOCAL_CORRECTION) && s->probe_realtime.id;
+}
+
 uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width, uint32_t height,
                         lc_draw_desc out[CR_MAX_FRAME_DRAWS], const char* what[CR_MAX_FRAME_DRAWS]) {
     const uint32_t fx = state->effects;
@@ -162,10 +175,16 @@ uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width
     base.shadows =
         (fx & CR_CUBEMAP_SHADOWS ? 0u : LC_SHADOWS_NO_CUBEMAP) | (fx & CR_SHADOW_MAP ? 0u : LC_SHADOWS_NO_SHADOW_MAP);
     const lc_probe environment = fx & CR_LOCAL_CORRECTION ? s->probe_box : s->probe_infinite;
+    /* The floors reflect the realtime probe, the pawn in it, where it is on
+     * (see floors_read_realtime); the pieces keep the static one, in which
+     * the pawn is not there to reflect itself. */
+    const lc_probe floor_environment = floors_read_realtime(s, fx) ? s->probe_realtime : environment;
     /* The floors blend the room's and the alcove's probes by their
      * influences (found from each floor's bounds). No fallback: both probes
      * are interior and cover both floors, so no weight is left over, and a
-     * sky would be wrong indoors anyway. */
+     * sky would be wrong indoors anyway. The two are named: the room's
+     * static and realtime probes share one influence, and only one of them
+     * may take part. */
     const int blend = (fx & CR_LOCAL_CORRECTION) && (fx & CR_BLENDING);
 
     /* The room, lit; the floors are polished and reflect the room. The
@@ -177,8 +196,12 @@ uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width
         d.material.base_texture = s->room[i].texture;
         memcpy(d.material.base_color, s->room[i].tint, sizeof d.material.base_color);
         if ((i == CR_FLOOR || i == CR_ALCOVE_FLOOR) && (fx & CR_REFLECTIONS)) {
-            d.material.environment = blend ? (lc_probe){0} : environment;
+            d.material.environment = blend ? (lc_probe){0} : floor_environment;
             d.material.blending = blend ? LC_BLENDING_INFLUENCES : LC_BLENDING_NONE;
+            if (blend) {
+                d.blend_probes[0] = floor_environment;
+                d.blend_probes[1] = s->probe_alcove;
+            }
             d.material.reflectivity = 0.3f;
             d.material.roughness = 0.04f;
             d.material.correction = s->correction; /* a blending draw corrects per fragment whatever this says */
@@ -218,12 +241,9 @@ uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width
     {
         lc_draw_desc d = base;
         d.mesh = s->pawn;
-        const float pawn_at[3] = {state->pawn[0], 0.0f, state->pawn[1]};
-        place(pawn_at, 1.0f, d.model);
+        cr_state_pawn_model(state, d.model);
         d.shadows |= LC_SHADOWS_NO_SHADOW_MAP;
-        d.material.base_color[0] = 0.62f;
-        d.material.base_color[1] = 0.1f;
-        d.material.base_color[2] = 0.07f;
+        memcpy(d.material.base_color, cr_pawn_color, sizeof d.material.base_color);
         if (fx & CR_REFLECTIONS) {
             d.material.environment = environment;
             d.material.reflectivity = 0.18f;
@@ -264,16 +284,22 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
         fprintf(stderr, "chess_room: lc_light_set_position: %s\n", lc_result_string(r));
         return r;
     }
-    const float pawn_at[3] = {state->pawn[0], 0.0f, state->pawn[1]};
     lc_shadow_caster caster = {0};
     caster.mesh = s->pawn;
-    place(pawn_at, 1.0f, caster.model);
+    cr_state_pawn_model(state, caster.model);
     if (state->effects & CR_SHADOW_MAP) {
         r = lc_light_render_shadow_map(ctx, s->light, &caster, 1);
         if (r != LC_OK) {
             fprintf(stderr, "chess_room: lc_light_render_shadow_map: %s\n", lc_result_string(r));
             return r;
         }
+    }
+
+    /* The realtime probe's share of the frame, when the floors read it: a
+     * few faces of its re-bake (the draws read the last complete one). */
+    if (floors_read_realtime(s, state->effects)) {
+        r = cr_scene_update_realtime(s, state);
+        if (r != LC_OK) return r;
     }
 
     renderer->viewport(0, 0, (int32_t)width, (int32_t)height);

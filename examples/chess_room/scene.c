@@ -31,6 +31,7 @@ const float cr_camera_eye[3] = {-3.6f, 2.05f, 3.5f};
 const float cr_camera_target[3] = {0.85f, 0.55f, -0.95f};
 const float cr_camera_fov_y = 1.0f;
 const float cr_queen_position[3] = {-1.0f, 0.0f, -1.5f};
+const float cr_pawn_color[3] = {0.62f, 0.1f, 0.07f};
 
 /* The capture point: the room's middle, at eye height, where nothing of the
  * static scene stands (the technique's one requirement on it). */
@@ -502,14 +503,14 @@ static lc_result make_texture(lc_context* ctx, int size, void (*texel)(int, int,
  * it is baked at roughly the brightness the lit room shows on average. */
 static const float bake_exposure = 0.5f;
 
-/* Bakes the static scene, room and alcove both, from `at` (each probe sees
- * the other space through the doorway). */
-static lc_result bake_from(cr_scene* s, const cr_scene_settings* settings, const float at[3], uint32_t size,
-                           const char* label, lc_cubemap* out, double* seconds) {
-    lc_bake_item items[CR_ROOM_PARTS - 1 + CR_FLOOR_TILES];
-    memset(items, 0, sizeof items);
+/* The static scene, room and alcove both, as bake items; without the
+ * floors if `floors` is 0. */
+#define STATIC_ITEMS (CR_ROOM_PARTS - 1 + CR_FLOOR_TILES)
+static uint32_t static_items(const cr_scene* s, int floors, lc_bake_item items[STATIC_ITEMS]) {
+    memset(items, 0, STATIC_ITEMS * sizeof *items);
     uint32_t count = 0;
     for (int i = 0; i < CR_ROOM_PARTS; ++i) {
+        if (!floors && (i == CR_FLOOR || i == CR_ALCOVE_FLOOR)) continue;
         const float exposure = s->room[i].lit ? bake_exposure : 1.0f; /* unlit parts: as they are drawn */
         for (uint32_t m = 0; m < s->room[i].mesh_count; ++m, ++count) {
             items[count].mesh = s->room[i].mesh[m];
@@ -517,12 +518,16 @@ static lc_result bake_from(cr_scene* s, const cr_scene_settings* settings, const
             for (int c = 0; c < 3; ++c) items[count].material.base_color[c] = s->room[i].tint[c] * exposure;
         }
     }
+    return count;
+}
+
+/* What every bake of the scene shares (its items left to the caller):
+ * from `at`, the sky behind the windows, the planes. */
+static lc_bake_desc scene_bake(const cr_scene_settings* settings, const float at[3], uint32_t size, const char* label) {
     lc_bake_desc d = {0};
     memcpy(d.position, at, sizeof d.position);
     d.size = size;
     d.mips = settings->mips;
-    d.items = items;
-    d.item_count = count;
     /* The sky seen through the windows (alpha 0 there: the light gets in). */
     d.background[0] = 0.62f;
     d.background[1] = 0.76f;
@@ -532,10 +537,38 @@ static lc_result bake_from(cr_scene* s, const cr_scene_settings* settings, const
     d.progress = settings->progress;
     d.progress_user = settings->progress_user;
     d.label = label;
+    return d;
+}
+
+/* Bakes `d` into a new cubemap, timed. */
+static lc_result timed_bake(cr_scene* s, const lc_bake_desc* d, lc_cubemap* out, double* seconds) {
     const double t0 = now_seconds();
-    const lc_result r = check(lc_cubemap_bake(s->ctx, &d, out), "lc_cubemap_bake");
+    const lc_result r = check(lc_cubemap_bake(s->ctx, d, out), "lc_cubemap_bake");
     *seconds = now_seconds() - t0;
     return r;
+}
+
+/* Bakes the static scene from `at` (each probe sees the other space
+ * through the doorway). */
+static lc_result bake_from(cr_scene* s, const cr_scene_settings* settings, const float at[3], uint32_t size,
+                           const char* label, lc_cubemap* out, double* seconds) {
+    lc_bake_item items[STATIC_ITEMS];
+    lc_bake_desc d = scene_bake(settings, at, size, label);
+    d.items = items;
+    d.item_count = static_items(s, 1, items);
+    return timed_bake(s, &d, out, seconds);
+}
+
+/* The realtime probe's items: the static scene's but the floors (only the
+ * floors read it, and no floor reflects a floor), and the pawn where
+ * `state` puts it, baked at the lit parts' exposure. */
+static uint32_t realtime_items(const cr_scene* s, const cr_state* state, lc_bake_item items[STATIC_ITEMS + 1]) {
+    const uint32_t n = static_items(s, 0, items);
+    memset(&items[n], 0, sizeof items[n]);
+    items[n].mesh = s->pawn;
+    for (int c = 0; c < 3; ++c) items[n].material.base_color[c] = cr_pawn_color[c] * bake_exposure;
+    cr_state_pawn_model(state, items[n].model);
+    return n + 1;
 }
 
 /* A box probe of `cubemap` captured at `at`, its proxy [lo, hi]. */
@@ -551,6 +584,61 @@ static lc_probe_desc box_probe(lc_cubemap cubemap, const float at[3], const floa
     return p;
 }
 
+/* The room's probe of `cubemap`: its box, and its influence. The room's
+ * influence is its box reaching across the band, hard-edged, and out past
+ * its other walls (nothing is drawn there) far enough that the floor tiles
+ * away from the doorway lie wholly inside it and read the room's probe
+ * alone; the alcove's is its box reaching back across the band, its weight
+ * rising over it (the smaller volume takes its weight first). Both are
+ * interior: what the two leave goes back to them, never to a sky. */
+static lc_probe_desc room_probe(lc_cubemap cubemap, const float at[3], const float box_min[3], const char* label) {
+    lc_probe_desc room = box_probe(cubemap, at, box_min, cr_room_max, label);
+    room.influence.shape = LC_INFLUENCE_BOX;
+    for (int a = 0; a < 3; ++a) {
+        room.influence.box_min[a] = cr_room_min[a] - influence_margin;
+        room.influence.box_max[a] = cr_room_max[a] + influence_margin;
+    }
+    room.influence.box_min[2] = band_alcove_side;
+    room.influence.interior = 1;
+    return room;
+}
+
+/* The realtime probe: baked whole once here, with the pawn where the
+ * animation starts, then re-baked a step a frame, on the GPU (no read-back,
+ * no CPU copy), at the static probe's face size, with a box-filtered chain:
+ * the GPU's lobe filter costs a software rasteriser tens of milliseconds a
+ * level, and the floor, nearly a mirror, reads the sharp levels.
+ *
+ * Its capture point is the camera's mirror image under the floor, its box
+ * the room's reaching down to it. Every ray a floor reflects toward the
+ * camera comes from that point, so a corrected lookup from there is a
+ * mirror's: the pawn's image lands under the pawn (from the room's middle
+ * the box would paste it onto the wall behind). The rays the floor reflects
+ * rise, so they meet the deeper box where they meet the room's; with the
+ * floors left out of the bake, the capture point sees up into the room.
+ * The camera is fixed here; a moving one would move the capture point with
+ * each re-bake. */
+static lc_result bake_realtime(cr_scene* s, const cr_scene_settings* settings) {
+    if (!settings->realtime_faces) return LC_OK;
+    const float mirrored_eye[3] = {cr_camera_eye[0], -cr_camera_eye[1], cr_camera_eye[2]};
+    const float box_min[3] = {cr_room_min[0], mirrored_eye[1], cr_room_min[2]};
+    s->realtime_bake = scene_bake(settings, mirrored_eye, settings->cubemap_size, "chess room (realtime)");
+    s->realtime_bake.mips = LC_MIPS_GENERATE;
+    s->realtime_bake.flags = LC_BAKE_ON_GPU;
+    s->realtime_bake.progress = NULL; /* one pass, no filter stage to show */
+    s->realtime_budget.faces = settings->realtime_faces;
+    cr_state start;
+    cr_state_animate(&start, 0.0f);
+    lc_bake_item items[STATIC_ITEMS + 1];
+    lc_bake_desc d = s->realtime_bake;
+    d.items = items;
+    d.item_count = realtime_items(s, &start, items);
+    lc_result r = timed_bake(s, &d, &s->realtime_cubemap, &s->realtime_bake_seconds);
+    if (r != LC_OK) return r;
+    const lc_probe_desc p = room_probe(s->realtime_cubemap, mirrored_eye, box_min, "room (realtime)");
+    return check(lc_probe_create(s->ctx, &p, &s->probe_realtime), "lc_probe_create");
+}
+
 static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
     lc_result r = bake_from(s, settings, capture, settings->cubemap_size, "chess room", &s->cubemap, &s->bake_seconds);
     /* The alcove is small and seen from afar: half the room's face size. */
@@ -559,21 +647,7 @@ static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
         r = bake_from(s, settings, alcove_capture, alcove_size, "alcove", &s->alcove_cubemap, &s->alcove_bake_seconds);
     if (r != LC_OK) return r;
 
-    /* The room's influence is its box reaching across the band, hard-edged,
-     * and out past its other walls (nothing is drawn there) far enough that
-     * the floor tiles away from the doorway lie wholly inside it and read
-     * the room's probe alone; the alcove's is its box reaching back across
-     * the band, its weight rising over it (the smaller volume takes its
-     * weight first). Both are interior: what the two leave goes back to
-     * them, never to a sky. */
-    lc_probe_desc room = box_probe(s->cubemap, capture, cr_room_min, cr_room_max, "room (box)");
-    room.influence.shape = LC_INFLUENCE_BOX;
-    for (int a = 0; a < 3; ++a) {
-        room.influence.box_min[a] = cr_room_min[a] - influence_margin;
-        room.influence.box_max[a] = cr_room_max[a] + influence_margin;
-    }
-    room.influence.box_min[2] = band_alcove_side;
-    room.influence.interior = 1;
+    const lc_probe_desc room = room_probe(s->cubemap, capture, cr_room_min, "room (box)");
     r = check(lc_probe_create(s->ctx, &room, &s->probe_box), "lc_probe_create");
     if (r != LC_OK) return r;
 
@@ -590,7 +664,9 @@ static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
     /* The comparison's infinite probe: the room's cubemap, no box. */
     lc_probe_desc infinite = box_probe(s->cubemap, capture, cr_room_min, cr_room_max, "room (infinite)");
     infinite.proxy = LC_PROXY_INFINITE;
-    return check(lc_probe_create(s->ctx, &infinite, &s->probe_infinite), "lc_probe_create");
+    r = check(lc_probe_create(s->ctx, &infinite, &s->probe_infinite), "lc_probe_create");
+    if (r != LC_OK) return r;
+    return bake_realtime(s, settings);
 }
 
 static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
@@ -662,6 +738,8 @@ void cr_scene_destroy(cr_scene* s) {
     DESTROY(lc_probe_destroy, s->probe_box);
     DESTROY(lc_probe_destroy, s->probe_infinite);
     DESTROY(lc_probe_destroy, s->probe_alcove);
+    DESTROY(lc_probe_destroy, s->probe_realtime);
+    DESTROY(lc_cubemap_destroy, s->realtime_cubemap);
     DESTROY(lc_cubemap_destroy, s->cubemap);
     DESTROY(lc_cubemap_destroy, s->alcove_cubemap);
     DESTROY(lc_mesh_destroy, s->queen);
@@ -713,4 +791,47 @@ void cr_state_light_position(const cr_state* state, float out[3]) {
     out[0] = light_orbit * cosf(state->light_angle);
     out[1] = state->light_height;
     out[2] = light_orbit * sinf(state->light_angle);
+}
+
+void cr_state_pawn_model(const cr_state* state, float out[16]) {
+    memset(out, 0, 16 * sizeof(float));
+    out[0] = out[5] = out[10] = out[15] = 1.0f;
+    out[12] = state->pawn[0];
+    out[14] = state->pawn[1];
+}
+
+/* ------------------------------------------------------------------------ */
+/* The realtime probe, frame by frame                                       */
+/* ------------------------------------------------------------------------ */
+
+/* Steps the re-bake within `budget`, beginning one from `state` if none is
+ * under way; `whole`: step on until it completes. */
+static lc_result update_realtime(cr_scene* s, const cr_state* state, const lc_update_budget* budget, int whole) {
+    if (!s->realtime_cubemap.id) return LC_OK;
+    lc_result r = LC_OK;
+    do {
+        if (!s->realtime_updating) {
+            lc_bake_item items[STATIC_ITEMS + 1];
+            lc_bake_desc d = s->realtime_bake;
+            d.items = items; /* copied by the module: the array need not outlive the call */
+            d.item_count = realtime_items(s, state, items);
+            r = check(lc_cubemap_update_begin(s->ctx, s->realtime_cubemap, &d), "lc_cubemap_update_begin");
+            if (r != LC_OK) return r;
+            s->realtime_updating = 1;
+        }
+        int complete = 0;
+        r = check(lc_cubemap_update_step(s->ctx, s->realtime_cubemap, budget, &complete), "lc_cubemap_update_step");
+        if (complete) s->realtime_updating = 0;
+    } while (r == LC_OK && whole && s->realtime_updating);
+    return r;
+}
+
+lc_result cr_scene_update_realtime(cr_scene* s, const cr_state* state) {
+    return update_realtime(s, state, &s->realtime_budget, 0);
+}
+
+lc_result cr_scene_refresh_realtime(cr_scene* s, const cr_state* state) {
+    const lc_update_budget all = {6, 0};
+    s->realtime_updating = 0; /* the next begin drops the re-bake under way */
+    return update_realtime(s, state, &all, 1);
 }

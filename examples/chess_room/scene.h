@@ -9,7 +9,10 @@
  * and the pawn's reflections, the queen's refraction and, through the light,
  * the room's soft shadows. The alcove has a second, smaller probe of its own;
  * the floors blend the two across the doorway. The pawn is dynamic, so it is
- * not in the probes; it casts through the light's shadow map instead.
+ * not in those probes; it casts through the light's shadow map instead, and
+ * a third probe, the realtime one, re-baked on the GPU a few faces a frame
+ * with the pawn where it stands, is what the room's floor reflects (the
+ * static probe stays the light's shadow probe, and what the pieces read).
  *
  * World units are metres, y up, the floor at y = 0.
  */
@@ -38,6 +41,7 @@ typedef struct cr_scene_settings {
     lc_correction correction; /* per fragment, or per vertex (cheaper, needs fine meshes) */
     lc_progress_fn progress;  /* the bake's progress; 0 = none */
     void* progress_user;
+    uint32_t realtime_faces; /* faces of the realtime probe re-baked a frame, 1..6; 0 = no realtime probe */
 } cr_scene_settings;
 
 /* The room's floor is drawn as 4x4 meshes of 2 m, so that only those near
@@ -84,6 +88,17 @@ typedef struct cr_scene {
     lc_light light;             /* cubemap shadows from probe_box, a shadow map for the pawn */
     double bake_seconds;        /* the room's probe */
     double alcove_bake_seconds; /* the alcove's */
+    /* The realtime probe (all zero without one): the room and the pawn,
+     * baked on the GPU and re-baked in steps of `realtime_budget`; its probe
+     * has probe_box's box and influence, so it blends with the alcove's as
+     * probe_box does. realtime_bake holds what every re-bake shares (its
+     * items are filled in when one begins). */
+    lc_cubemap realtime_cubemap;
+    lc_probe probe_realtime;
+    lc_bake_desc realtime_bake;
+    lc_update_budget realtime_budget;
+    int realtime_updating;        /* a re-bake is begun and not yet complete */
+    double realtime_bake_seconds; /* its first, whole bake */
 } cr_scene;
 
 /* Builds the room, the pieces and their textures, bakes the probes and
@@ -112,10 +127,24 @@ void cr_state_clamp(cr_state* state);
 /* The light's world position for a state. */
 void cr_state_light_position(const cr_state* state, float out[3]);
 
+/* The pawn's model matrix (column-major) for a state. */
+void cr_state_pawn_model(const cr_state* state, float out[16]);
+
+/* One frame's share of the realtime probe's re-bake: a step within its
+ * budget, first beginning a new re-bake from `state` (the pawn where it is
+ * now) when the last one has completed. A no-op without a realtime probe.
+ * Returns the first failing call's result (printed with its name). */
+lc_result cr_scene_update_realtime(cr_scene* scene, const cr_state* state);
+
+/* Re-bakes the realtime probe from `state` at once, whole (dropping a
+ * re-bake in progress): for a picture that must show the pawn where it is. */
+lc_result cr_scene_refresh_realtime(cr_scene* scene, const cr_state* state);
+
 /* The fixed camera, and where the queen stands. */
 extern const float cr_camera_eye[3];
 extern const float cr_camera_target[3];
 extern const float cr_camera_fov_y; /* radians */
 extern const float cr_queen_position[3];
+extern const float cr_pawn_color[3]; /* the lacquer's base colour */
 
 #endif
