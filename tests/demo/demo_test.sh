@@ -34,6 +34,18 @@ offscreen)
   check "$out/local_vs_infinite.png" 500 324 120   # two panels, a 4-pixel gap
   check "$out/shadows.png" 500 488 120             # three panels
   check "$out/one_probe_vs_blended.png" 500 324 120  # two panels: the room's probe alone, then blended
+  check "$out/realtime_probe.png" 500 324 120        # two panels: the static probe, then the realtime one
+  # The realtime probe adds the pawn's reflection and leaves the rest of the
+  # floor as the static probe has it: a few hundredths of the picture differ.
+  "$png_check" --panels-differ "$out/realtime_probe.png" 4 0.3 3 || { echo "FAIL: realtime_probe.png"; exit 1; }
+  # Without it (the control): the same first frame, less that reflection,
+  # and no realtime comparison.
+  "$chess_room" --size 160x120 --frames 1 --no-realtime-probe --out "$out/static" |
+    grep -q "no realtime probe" || { echo "FAIL: chess_room --no-realtime-probe"; exit 1; }
+  check "$out/static/frame_000.png" 500 160 120
+  [[ ! -e $out/static/realtime_probe.png ]] || { echo "FAIL: realtime_probe.png written without a realtime probe"; exit 1; }
+  "$png_check" --differ "$out/frame_000.png" "$out/static/frame_000.png" 0.3 3 ||
+    { echo "FAIL: the realtime probe's frame against the static probe's"; exit 1; }
   ;;
 help)
   # Every example answers --help with its usage on stdout and exit status 0.
@@ -75,7 +87,8 @@ misuse)
   ;;
 bad-option)
   chess_room=$2
-  for args in "--no-such-option" "--size 12" "--frames zero" "--quality ultra" "--effects sparkles" "--size"; do
+  for args in "--no-such-option" "--size 12" "--frames zero" "--quality ultra" "--effects sparkles" "--size" \
+    "--probe-budget 7"; do
     # shellcheck disable=SC2086 # the words of $args are the arguments
     err=$("$chess_room" $args 2>&1 >/dev/null)
     rc=$?
