@@ -4,11 +4,12 @@
  * Bakes the room's and the alcove's probes once, then renders an animation
  * in which the light moves outside the windows (no re-bake: the cubemap
  * shadows follow it) and the pawn crosses the floor casting a shadow-map
- * shadow, reflected in the floor through the realtime probe (re-baked a few
- * faces a frame). Writes every frame, a contact sheet of some of them, and
- * four side-by-side comparisons (infinite cubemap vs local correction; no
+ * shadow, reflected in the floor through the realtime probe (a lit bake,
+ * re-baked a few faces a frame, so the walls' sun patches move in it too). Writes every frame, a contact sheet of some of them, and
+ * five side-by-side comparisons (infinite cubemap vs local correction; no
  * shadows vs cubemap shadows vs both; the room's probe alone vs the room's
- * and the alcove's blended; the static probe vs the realtime one) as PNG
+ * and the alcove's blended; the static probe vs the realtime one; the
+ * realtime probe baked unlit vs lit) as PNG
  * files, and prints what it ran on and how long things took, the frame with
  * and without the realtime probe.
  *
@@ -121,18 +122,16 @@ static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image
 }
 
 /* Each comparison: the same moment, once per panel's effects, side by side.
- * The realtime probe is re-baked whole for that moment first, so that its
- * pawn stands where the pawn does; the realtime probe's own comparison is
- * left out where there is no realtime probe. */
+ * Each panel re-bakes the realtime probe whole, so that its pawn stands
+ * where the pawn does and it is lit as the panel's effects say; the
+ * realtime probe's own comparisons are left out where there is none. */
 static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_image* frame) {
     const uint32_t gap = 4;
-    cr_scene* scene = renderer->scene;
-    cr_state moment;
-    cr_state_animate(&moment, comparison_time);
-    if (cr_scene_refresh_realtime(scene, &moment) != LC_OK) return 0;
     for (uint32_t c = 0; c < cr_comparison_count; ++c) {
         const cr_comparison* cmp = &cr_comparisons[c];
-        if ((cmp->panels[cmp->panel_count - 1].on & CR_REALTIME_PROBE) && !scene->probe_realtime.id) {
+        cr_state moment;
+        cr_state_animate(&moment, cmp->time > 0.0f ? cmp->time : comparison_time);
+        if ((cmp->panels[cmp->panel_count - 1].on & CR_REALTIME_PROBE) && !renderer->scene->probe_realtime.id) {
             printf("  (no %s: --probe-budget 0, no realtime probe)\n", cmp->file);
             continue;
         }
@@ -144,6 +143,7 @@ static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_ima
         for (uint32_t p = 0; p < cmp->panel_count && ok; ++p) {
             cr_state state = moment;
             state.effects = (o->effects | cmp->panels[p].on) & ~cmp->panels[p].off;
+            renderer->realtime_whole = 1;
             ok = cr_render_frame(renderer, &state, o->width, o->height) == LC_OK;
             if (!ok) break;
             cr_render_read(renderer, o->width, o->height, frame->pixels);

@@ -3,7 +3,7 @@
  *
  * The same scene and the same frame function as chess_room; only the
  * window, the input and the title bar are its own. Arrow keys or WASD move
- * the light, a mouse drag on the floor moves the pawn, 1-7 toggle the
+ * the light, a mouse drag on the floor moves the pawn, 1-8 toggle the
  * effects, space pauses the animation, Esc or Q quits.
  *
  *   chess_viewer [--size WxH] [--frames N] [--screenshot FILE] [--cubemap N]

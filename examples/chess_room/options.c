@@ -13,8 +13,9 @@
 
 #include "cli.h"
 
-static const char* const effect_names[CR_EFFECT_COUNT] = {
-    "reflections", "refraction", "cubemap-shadows", "shadow-map", "local-correction", "blending", "realtime-probe"};
+static const char* const effect_names[CR_EFFECT_COUNT] = {"reflections",    "refraction",       "cubemap-shadows",
+                                                          "shadow-map",     "local-correction", "blending",
+                                                          "realtime-probe", "lit-bake"};
 
 /* The realtime probe's faces a frame unless --probe-budget says otherwise.
  * The offscreen animation's frames are a tenth of a second of the pawn's
@@ -92,13 +93,13 @@ static int parse_effects(const char* const* values, const ex_option* option) {
 static const char about_offscreen[] =
     "Bakes the chess room's probes, renders an animation offscreen (the light moving\n"
     "outside the windows, the pawn crossing the floor) and writes the frames, a\n"
-    "contact sheet and four comparisons as PNG files.";
+    "contact sheet and five comparisons as PNG files.";
 static const char about_viewer[] =
     "Opens a window on the chess room. Arrow keys or WASD move the light (left/right\n"
     "around the room, up/down in height), a mouse drag on the floor moves the pawn,\n"
-    "1-7 toggle reflections, refraction, cubemap shadows, shadow map, local\n"
-    "correction, blending and the realtime probe, space pauses or resumes the\n"
-    "animation, Esc or Q quits.\n"
+    "1-8 toggle reflections, refraction, cubemap shadows, shadow map, local\n"
+    "correction, blending, the realtime probe and its lit bake, space pauses or\n"
+    "resumes the animation, Esc or Q quits.\n"
     "The window title shows the frame time and the effects that are on.";
 
 int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out) {
@@ -139,7 +140,9 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
          .help = "comma-separated effects to draw: reflections, refraction,\n"
                  "cubemap-shadows, shadow-map, local-correction, blending\n"
                  "(of the room's and the alcove's probes), realtime-probe\n"
-                 "(the floors reflect it; off: the static probe), or all, none;\n"
+                 "(the floors reflect it; off: the static probe), lit-bake\n"
+                 "(the realtime probe lit as the room is drawn; off: unlit,\n"
+                 "at a guessed exposure), or all, none;\n"
                  "a name prefixed no- turns that one off (a list of only no-\n"
                  "names starts from all), e.g. --effects no-shadow-map",
          .parse = parse_effects,

@@ -20,12 +20,13 @@ enum {
     CR_LOCAL_CORRECTION = 1u << 4, /* box probe; off: the same cubemap as if infinitely far */
     CR_BLENDING = 1u << 5,         /* the floors blend the room's and the alcove's probes; off: the room's alone */
     CR_REALTIME_PROBE = 1u << 6,   /* the floors reflect the realtime probe (the pawn in it); off: the static one */
-    CR_EFFECT_COUNT = 7,
+    CR_LIT_BAKE = 1u << 7,         /* the realtime probe is a lit bake; off: unlit, at the static one's exposure */
+    CR_EFFECT_COUNT = 8,
     CR_ALL_EFFECTS = (1u << CR_EFFECT_COUNT) - 1
 };
 
 /* "reflections", "refraction", "cubemap-shadows", "shadow-map", "local-correction", "blending",
- * "realtime-probe". */
+ * "realtime-probe", "lit-bake". */
 const char* cr_effect_name(uint32_t effect_index);
 
 typedef enum cr_quality { CR_QUALITY_LOW, CR_QUALITY_MEDIUM, CR_QUALITY_HIGH } cr_quality;

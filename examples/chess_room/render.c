@@ -17,8 +17,6 @@
 
 /* The sky behind the windows: the colour the bake stored there too. */
 static const float sky[3] = {0.62f, 0.76f, 0.95f};
-/* Skylight from the windows and bounce light: what shadowed places get. */
-static const float ambient[3] = {0.32f, 0.34f, 0.4f};
 static const float near_plane = 0.05f, far_plane = 60.0f;
 
 const cr_comparison cr_comparisons[] = {
@@ -26,26 +24,38 @@ const cr_comparison cr_comparisons[] = {
      "the same frame with an infinite cubemap (left) and local correction (right)",
      2,
      {{"INFINITE CUBEMAP", 0, CR_LOCAL_CORRECTION}, {"LOCAL CORRECTION", CR_LOCAL_CORRECTION, 0}},
-     {0}},
+     {0},
+     0},
     {"shadows.png",
      "no shadows, cubemap shadows only, cubemap + shadow-map shadows",
      3,
      {{"NO SHADOWS", 0, CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP},
       {"CUBEMAP SHADOWS", CR_CUBEMAP_SHADOWS, CR_SHADOW_MAP},
       {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0}},
-     {0}},
+     {0},
+     0},
     {"one_probe_vs_blended.png",
      "the room's probe alone on both floors (left) and the room's and the alcove's blended (right)",
      2,
      {{"ONE PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_BLENDING},
       {"BLENDED", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_BLENDING, 0}},
-     {0.0f, 0.46f, 0.18f, 0.14f}}, /* the doorway's floor, the alcove's and the room's */
+     {0.0f, 0.46f, 0.18f, 0.14f}, /* the doorway's floor, the alcove's and the room's */
+     0},
+    /* Both unlit bakes, so that only the pawn tells them apart. */
     {"realtime_probe.png",
      "the floor reflecting the static probe (left: no pawn in it) and the realtime probe (right: the pawn)",
      2,
-     {{"STATIC PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_REALTIME_PROBE},
-      {"REALTIME PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, 0}},
-     {0}},
+     {{"STATIC PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_REALTIME_PROBE | CR_LIT_BAKE},
+      {"REALTIME PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, CR_LIT_BAKE}},
+     {0},
+     0},
+    {"lit_bake.png",
+     "the realtime probe baked unlit at a guessed exposure (left) and lit (right: the sun patches on the walls)",
+     2,
+     {{"UNLIT BAKE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, CR_LIT_BAKE},
+      {"LIT BAKE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE | CR_LIT_BAKE, 0}},
+     {0.30f, 0.44f, 0.22f, 0.18f}, /* the floor under the -Z wall's window, reflecting its sun patch */
+     0.95f},                       /* late, the sun low beyond -Z: a patch on that wall */
 };
 const uint32_t cr_comparison_count = sizeof cr_comparisons / sizeof cr_comparisons[0];
 
@@ -153,6 +163,12 @@ static void place(const float at[3], float scale, float out[16]) {
 /* One frame                                                                */
 /* ------------------------------------------------------------------------ */
 
+/* The lc_shadow_flags of the frame's lit draws. */
+static uint32_t frame_shadows(uint32_t effects) {
+    return (effects & CR_CUBEMAP_SHADOWS ? 0u : LC_SHADOWS_NO_CUBEMAP) |
+           (effects & CR_SHADOW_MAP ? 0u : LC_SHADOWS_NO_SHADOW_MAP);
+}
+
 /* Whether the floors reflect the realtime probe: there is one, it is on,
  * and so is local correction (it is a box probe; without correction the
  * floors read the static cubemap as if infinitely far). */
@@ -171,9 +187,8 @@ uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width
     view_projection((float)width / (float)height, base.view_projection);
     memcpy(base.camera_position, cr_camera_eye, sizeof base.camera_position);
     base.light = s->light;
-    memcpy(base.ambient, ambient, sizeof base.ambient);
-    base.shadows =
-        (fx & CR_CUBEMAP_SHADOWS ? 0u : LC_SHADOWS_NO_CUBEMAP) | (fx & CR_SHADOW_MAP ? 0u : LC_SHADOWS_NO_SHADOW_MAP);
+    memcpy(base.ambient, cr_ambient, sizeof base.ambient);
+    base.shadows = frame_shadows(fx);
     const lc_probe environment = fx & CR_LOCAL_CORRECTION ? s->probe_box : s->probe_infinite;
     /* The floors reflect the realtime probe, the pawn in it, where it is on
      * (see floors_read_realtime); the pieces keep the static one, in which
@@ -296,9 +311,15 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
     }
 
     /* The realtime probe's share of the frame, when the floors read it: a
-     * few faces of its re-bake (the draws read the last complete one). */
+     * few faces of its re-bake (the draws read the last complete one), lit
+     * as the frame's draws are, by the light just moved and the shadow map
+     * just rendered. */
     if (floors_read_realtime(s, state->effects)) {
-        r = cr_scene_update_realtime(s, state);
+        const cr_bake_lighting lighting = {state->effects & CR_LIT_BAKE ? s->light : (lc_light){0},
+                                           frame_shadows(state->effects)};
+        r = renderer->realtime_whole ? cr_scene_refresh_realtime(s, state, &lighting)
+                                     : cr_scene_update_realtime(s, state, &lighting);
+        renderer->realtime_whole = 0;
         if (r != LC_OK) return r;
     }
 

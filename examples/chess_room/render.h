@@ -16,6 +16,10 @@
  * viewport, finish, read back) come through the host's loader too. */
 typedef struct cr_renderer {
     cr_scene* scene;
+    /* 1: the next frame re-bakes the realtime probe whole, for its own
+     * state and effects, rather than a budget's step (then back to 0): for
+     * a picture that must show the pawn where it stands. */
+    int realtime_whole;
     void (*clear_color)(float r, float g, float b, float a);
     void (*clear)(uint32_t mask);
     void (*viewport)(int32_t x, int32_t y, int32_t width, int32_t height);
@@ -66,6 +70,7 @@ typedef struct cr_comparison {
      * shown enlarged 2x in each panel's bottom left corner, where the
      * difference is small on screen; all zero = none. */
     float detail[4];
+    float time; /* the moment of the animation shown, in [0, 1); 0 = the pawn in the sun (0.72) */
 } cr_comparison;
 extern const cr_comparison cr_comparisons[];
 extern const uint32_t cr_comparison_count;

@@ -32,6 +32,7 @@ const float cr_camera_target[3] = {0.85f, 0.55f, -0.95f};
 const float cr_camera_fov_y = 1.0f;
 const float cr_queen_position[3] = {-1.0f, 0.0f, -1.5f};
 const float cr_pawn_color[3] = {0.62f, 0.1f, 0.07f};
+const float cr_ambient[3] = {0.32f, 0.34f, 0.4f};
 
 /* The capture point: the room's middle, at eye height, where nothing of the
  * static scene stands (the technique's one requirement on it). */
@@ -204,7 +205,7 @@ static const room_part room_parts[CR_ROOM_PARTS] = {
 
 /* A hue per part, so each wall's reflection can be told from the others.
  * The alcove has no window: it gets only the bounce light the room's shaded
- * places get (render.c's ambient), so it is drawn unlit with that light
+ * places get (cr_ambient), so it is drawn unlit with that light
  * folded into its tints, and baked as it is drawn. */
 #define ALCOVE_LIGHT 0.36f
 static const float room_tints[CR_ROOM_PARTS][3] = {
@@ -499,23 +500,38 @@ static lc_result make_texture(lc_context* ctx, int size, void (*texel)(int, int,
 /* The scene                                                                */
 /* ------------------------------------------------------------------------ */
 
-/* The bake stores the room's colours unlit; the probe is drawn as it is, so
- * it is baked at roughly the brightness the lit room shows on average. */
+/* The static probe is an unlit bake: its alpha is the room's transparency,
+ * which the light's cubemap shadows read, whatever the light. Drawn as it
+ * is, it is baked at roughly the brightness the lit room shows on average. */
 static const float bake_exposure = 0.5f;
 
-/* The static scene, room and alcove both, as bake items; without the
- * floors if `floors` is 0. */
+/* A lit surface's bake item colour and light: lit as it is drawn, or with
+ * no light unlit, at bake_exposure. */
+static void light_item(lc_bake_item* item, const float color[3], const cr_bake_lighting* lighting) {
+    const float exposure = lighting->light.id ? 1.0f : bake_exposure;
+    for (int c = 0; c < 3; ++c) item->material.base_color[c] = color[c] * exposure;
+    if (!lighting->light.id) return;
+    item->light = lighting->light;
+    memcpy(item->ambient, cr_ambient, sizeof item->ambient);
+    item->shadows = lighting->shadows;
+}
+
+/* The static scene, room and alcove both, as bake items, its lit parts
+ * lit by `lighting`; without the floors if `floors` is 0. */
 #define STATIC_ITEMS (CR_ROOM_PARTS - 1 + CR_FLOOR_TILES)
-static uint32_t static_items(const cr_scene* s, int floors, lc_bake_item items[STATIC_ITEMS]) {
+static uint32_t static_items(const cr_scene* s, int floors, const cr_bake_lighting* lighting,
+                             lc_bake_item items[STATIC_ITEMS]) {
     memset(items, 0, STATIC_ITEMS * sizeof *items);
     uint32_t count = 0;
     for (int i = 0; i < CR_ROOM_PARTS; ++i) {
         if (!floors && (i == CR_FLOOR || i == CR_ALCOVE_FLOOR)) continue;
-        const float exposure = s->room[i].lit ? bake_exposure : 1.0f; /* unlit parts: as they are drawn */
         for (uint32_t m = 0; m < s->room[i].mesh_count; ++m, ++count) {
             items[count].mesh = s->room[i].mesh[m];
             items[count].material.base_texture = s->room[i].texture;
-            for (int c = 0; c < 3; ++c) items[count].material.base_color[c] = s->room[i].tint[c] * exposure;
+            if (s->room[i].lit)
+                light_item(&items[count], s->room[i].tint, lighting);
+            else /* as it is drawn */
+                memcpy(items[count].material.base_color, s->room[i].tint, sizeof items[count].material.base_color);
         }
     }
     return count;
@@ -548,25 +564,29 @@ static lc_result timed_bake(cr_scene* s, const lc_bake_desc* d, lc_cubemap* out,
     return r;
 }
 
-/* Bakes the static scene from `at` (each probe sees the other space
- * through the doorway). */
+/* Bakes the static scene, unlit, from `at` (each probe sees the other
+ * space through the doorway). */
 static lc_result bake_from(cr_scene* s, const cr_scene_settings* settings, const float at[3], uint32_t size,
                            const char* label, lc_cubemap* out, double* seconds) {
+    static const cr_bake_lighting unlit = {{0}, 0};
     lc_bake_item items[STATIC_ITEMS];
     lc_bake_desc d = scene_bake(settings, at, size, label);
     d.items = items;
-    d.item_count = static_items(s, 1, items);
+    d.item_count = static_items(s, 1, &unlit, items);
     return timed_bake(s, &d, out, seconds);
 }
 
 /* The realtime probe's items: the static scene's but the floors (only the
  * floors read it, and no floor reflects a floor), and the pawn where
- * `state` puts it, baked at the lit parts' exposure. */
-static uint32_t realtime_items(const cr_scene* s, const cr_state* state, lc_bake_item items[STATIC_ITEMS + 1]) {
-    const uint32_t n = static_items(s, 0, items);
+ * `state` puts it, lit as it is drawn (out of the shadow map, as there). */
+static uint32_t realtime_items(const cr_scene* s, const cr_state* state, const cr_bake_lighting* lighting,
+                               lc_bake_item items[STATIC_ITEMS + 1]) {
+    const uint32_t n = static_items(s, 0, lighting, items);
     memset(&items[n], 0, sizeof items[n]);
     items[n].mesh = s->pawn;
-    for (int c = 0; c < 3; ++c) items[n].material.base_color[c] = cr_pawn_color[c] * bake_exposure;
+    cr_bake_lighting pawn = *lighting;
+    pawn.shadows |= LC_SHADOWS_NO_SHADOW_MAP;
+    light_item(&items[n], cr_pawn_color, &pawn);
     cr_state_pawn_model(state, items[n].model);
     return n + 1;
 }
@@ -603,8 +623,9 @@ static lc_probe_desc room_probe(lc_cubemap cubemap, const float at[3], const flo
     return room;
 }
 
-/* The realtime probe: baked whole once here, with the pawn where the
- * animation starts, then re-baked a step a frame, on the GPU (no read-back,
+/* The realtime probe: baked whole once here, lit, with the pawn and the
+ * light where the animation starts (no shadow map yet: none is rendered),
+ * then re-baked a step a frame, on the GPU (no read-back,
  * no CPU copy), at the static probe's face size, with a box-filtered chain:
  * the GPU's lobe filter costs a software rasteriser tens of milliseconds a
  * level, and the floor, nearly a mirror, reads the sharp levels.
@@ -632,7 +653,8 @@ static lc_result bake_realtime(cr_scene* s, const cr_scene_settings* settings) {
     lc_bake_item items[STATIC_ITEMS + 1];
     lc_bake_desc d = s->realtime_bake;
     d.items = items;
-    d.item_count = realtime_items(s, &start, items);
+    const cr_bake_lighting lit = {s->light, LC_SHADOWS_NO_SHADOW_MAP};
+    d.item_count = realtime_items(s, &start, &lit, items);
     lc_result r = timed_bake(s, &d, &s->realtime_cubemap, &s->realtime_bake_seconds);
     if (r != LC_OK) return r;
     const lc_probe_desc p = room_probe(s->realtime_cubemap, mirrored_eye, box_min, "room (realtime)");
@@ -664,9 +686,7 @@ static lc_result bake(cr_scene* s, const cr_scene_settings* settings) {
     /* The comparison's infinite probe: the room's cubemap, no box. */
     lc_probe_desc infinite = box_probe(s->cubemap, capture, cr_room_min, cr_room_max, "room (infinite)");
     infinite.proxy = LC_PROXY_INFINITE;
-    r = check(lc_probe_create(s->ctx, &infinite, &s->probe_infinite), "lc_probe_create");
-    if (r != LC_OK) return r;
-    return bake_realtime(s, settings);
+    return check(lc_probe_create(s->ctx, &infinite, &s->probe_infinite), "lc_probe_create");
 }
 
 static lc_result create_light(cr_scene* s, const cr_scene_settings* settings) {
@@ -724,6 +744,7 @@ lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr
     }
     if (r == LC_OK) r = bake(out, settings);
     if (r == LC_OK) r = create_light(out, settings);
+    if (r == LC_OK) r = bake_realtime(out, settings); /* a lit bake: after the light */
     if (r != LC_OK) cr_scene_destroy(out);
     return r;
 }
@@ -806,7 +827,8 @@ void cr_state_pawn_model(const cr_state* state, float out[16]) {
 
 /* Steps the re-bake within `budget`, beginning one from `state` if none is
  * under way; `whole`: step on until it completes. */
-static lc_result update_realtime(cr_scene* s, const cr_state* state, const lc_update_budget* budget, int whole) {
+static lc_result update_realtime(cr_scene* s, const cr_state* state, const cr_bake_lighting* lighting,
+                                 const lc_update_budget* budget, int whole) {
     if (!s->realtime_cubemap.id) return LC_OK;
     lc_result r = LC_OK;
     do {
@@ -814,7 +836,7 @@ static lc_result update_realtime(cr_scene* s, const cr_state* state, const lc_up
             lc_bake_item items[STATIC_ITEMS + 1];
             lc_bake_desc d = s->realtime_bake;
             d.items = items; /* copied by the module: the array need not outlive the call */
-            d.item_count = realtime_items(s, state, items);
+            d.item_count = realtime_items(s, state, lighting, items);
             r = check(lc_cubemap_update_begin(s->ctx, s->realtime_cubemap, &d), "lc_cubemap_update_begin");
             if (r != LC_OK) return r;
             s->realtime_updating = 1;
@@ -826,12 +848,12 @@ static lc_result update_realtime(cr_scene* s, const cr_state* state, const lc_up
     return r;
 }
 
-lc_result cr_scene_update_realtime(cr_scene* s, const cr_state* state) {
-    return update_realtime(s, state, &s->realtime_budget, 0);
+lc_result cr_scene_update_realtime(cr_scene* s, const cr_state* state, const cr_bake_lighting* lighting) {
+    return update_realtime(s, state, lighting, &s->realtime_budget, 0);
 }
 
-lc_result cr_scene_refresh_realtime(cr_scene* s, const cr_state* state) {
+lc_result cr_scene_refresh_realtime(cr_scene* s, const cr_state* state, const cr_bake_lighting* lighting) {
     const lc_update_budget all = {6, 0};
     s->realtime_updating = 0; /* the next begin drops the re-bake under way */
-    return update_realtime(s, state, &all, 1);
+    return update_realtime(s, state, lighting, &all, 1);
 }

@@ -88,8 +88,8 @@ typedef struct cr_scene {
     lc_light light;             /* cubemap shadows from probe_box, a shadow map for the pawn */
     double bake_seconds;        /* the room's probe */
     double alcove_bake_seconds; /* the alcove's */
-    /* The realtime probe (all zero without one): the room and the pawn,
-     * baked on the GPU and re-baked in steps of `realtime_budget`; its probe
+    /* The realtime probe (all zero without one): the room and the pawn, a
+     * lit bake, on the GPU, re-baked in steps of `realtime_budget`; its probe
      * has probe_box's box and influence, so it blends with the alcove's as
      * probe_box does. realtime_bake holds what every re-bake shares (its
      * items are filled in when one begins). */
@@ -130,15 +130,25 @@ void cr_state_light_position(const cr_state* state, float out[3]);
 /* The pawn's model matrix (column-major) for a state. */
 void cr_state_pawn_model(const cr_state* state, float out[16]);
 
+/* How a re-bake of the realtime probe shows the room's lit parts and the
+ * pawn: a lit bake, lit as they are drawn, by `light` (the scene's) with
+ * the frame's lc_shadow_flags; or, light {0}, unlit at the static probe's
+ * exposure guess. */
+typedef struct cr_bake_lighting {
+    lc_light light;
+    uint32_t shadows;
+} cr_bake_lighting;
+
 /* One frame's share of the realtime probe's re-bake: a step within its
  * budget, first beginning a new re-bake from `state` (the pawn where it is
- * now) when the last one has completed. A no-op without a realtime probe.
- * Returns the first failing call's result (printed with its name). */
-lc_result cr_scene_update_realtime(cr_scene* scene, const cr_state* state);
+ * now, the light as it is set) when the last one has completed. A no-op
+ * without a realtime probe. Returns the first failing call's result
+ * (printed with its name). */
+lc_result cr_scene_update_realtime(cr_scene* scene, const cr_state* state, const cr_bake_lighting* lighting);
 
 /* Re-bakes the realtime probe from `state` at once, whole (dropping a
  * re-bake in progress): for a picture that must show the pawn where it is. */
-lc_result cr_scene_refresh_realtime(cr_scene* scene, const cr_state* state);
+lc_result cr_scene_refresh_realtime(cr_scene* scene, const cr_state* state, const cr_bake_lighting* lighting);
 
 /* The fixed camera, and where the queen stands. */
 extern const float cr_camera_eye[3];
@@ -146,5 +156,7 @@ extern const float cr_camera_target[3];
 extern const float cr_camera_fov_y; /* radians */
 extern const float cr_queen_position[3];
 extern const float cr_pawn_color[3]; /* the lacquer's base colour */
+/* Skylight from the windows and bounce light: what shadowed places get. */
+extern const float cr_ambient[3];
 
 #endif

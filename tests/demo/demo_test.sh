@@ -35,13 +35,15 @@ offscreen)
   check "$out/shadows.png" 500 488 120             # three panels
   check "$out/one_probe_vs_blended.png" 500 324 120  # two panels: the room's probe alone, then blended
   check "$out/realtime_probe.png" 500 324 120        # two panels: the static probe, then the realtime one
+  check "$out/lit_bake.png" 500 324 120              # two panels: the realtime probe unlit, then lit
   # The realtime probe adds the pawn's reflection and leaves the rest of the
   # floor as the static probe has it: a few hundredths of the picture differ.
   "$png_check" --panels-differ "$out/realtime_probe.png" 4 0.3 3 || { echo "FAIL: realtime_probe.png"; exit 1; }
   # Without it (the control): the same first frame, less that reflection,
   # and no realtime comparison.
-  "$chess_room" --size 160x120 --frames 1 --no-realtime-probe --out "$out/static" |
-    grep -q "no realtime probe" || { echo "FAIL: chess_room --no-realtime-probe"; exit 1; }
+  said=$("$chess_room" --size 160x120 --frames 1 --no-realtime-probe --out "$out/static") ||
+    { echo "FAIL: chess_room --no-realtime-probe exited $?"; exit 1; }
+  grep -q "no realtime probe" <<<"$said" || { echo "FAIL: chess_room --no-realtime-probe did not say so"; exit 1; }
   check "$out/static/frame_000.png" 500 160 120
   [[ ! -e $out/static/realtime_probe.png ]] || { echo "FAIL: realtime_probe.png written without a realtime probe"; exit 1; }
   "$png_check" --differ "$out/frame_000.png" "$out/static/frame_000.png" 0.3 3 ||
