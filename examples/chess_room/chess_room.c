@@ -5,13 +5,14 @@
  * in which the light moves outside the windows (no re-bake: the cubemap
  * shadows follow it) and the pawn crosses the floor casting a shadow-map
  * shadow, reflected in the floor through the realtime probe (a lit bake,
- * re-baked a few faces a frame, so the walls' sun patches move in it too). Writes every frame, a contact sheet of some of them, and
- * five side-by-side comparisons (infinite cubemap vs local correction; no
+ * re-baked a few faces a frame, so the walls' sun patches move in it too).
+ * Writes every frame, a contact sheet of some of them, and five
+ * side-by-side comparisons (infinite cubemap vs local correction; no
  * shadows vs cubemap shadows vs both; the room's probe alone vs the room's
  * and the alcove's blended; the static probe vs the realtime one; the
- * realtime probe baked unlit vs lit) as PNG
- * files, and prints what it ran on and how long things took, the frame with
- * and without the realtime probe.
+ * realtime probe baked unlit vs lit) as PNG files, and prints what it ran
+ * on and how long things took, the frame with and without the realtime
+ * probe.
  *
  *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
  *              [--cubemap N] [--quality low|medium|high] [--effects LIST]

@@ -5,14 +5,13 @@
  * lacquered pawn that moves, and a light outside.
  *
  * The static room is baked into one probe (colour, and transparency in
- * alpha: 0 in the windows), which serves three things at once: the floor's
- * and the pawn's reflections, the queen's refraction and, through the light,
- * the room's soft shadows. The alcove has a second, smaller probe of its own;
- * the floors blend the two across the doorway. The pawn is dynamic, so it is
- * not in those probes; it casts through the light's shadow map instead, and
- * a third probe, the realtime one, re-baked on the GPU a few faces a frame
- * with the pawn where it stands, is what the room's floor reflects (the
- * static probe stays the light's shadow probe, and what the pieces read).
+ * alpha: 0 in the windows), which serves three things at once: the pieces'
+ * reflections, the queen's refraction and, through the light, the room's
+ * soft shadows. The alcove has a second, smaller probe of its own. The pawn
+ * is dynamic, so it is not in those probes; it casts through the light's
+ * shadow map instead, and a third probe, the realtime one, a lit bake
+ * re-baked on the GPU a few faces a frame with the pawn where it stands, is
+ * what the floors reflect, blended with the alcove's across the doorway.
  *
  * World units are metres, y up, the floor at y = 0.
  */
