@@ -166,6 +166,161 @@ TEST_P(RealtimeProbe, AfterAFullCycleTheMovedSphereReflectsAsInAStaticBake) {
     EXPECT_GE(e_stale.fraction_over, kStaleRatio * kMaxMovingFraction) << "stale probe " << describe(e_stale);
 }
 
+// LC_BAKE_DEFERRED: the bake draws nothing and the cubemap is pending until
+// its first update completes. Meanwhile what reads it leaves it out, never
+// black: the floor draws as with no environment at all, a light casts no
+// cubemap shadows from it (weight 0) and a host's blend leaves its probe
+// out; once complete, the floor is what a one-call bake gives.
+TEST_P(RealtimeProbe, ADeferredBakeIsLeftOutUntilItsFirstUpdateCompletes) {
+    lc_bake_desc d = bake_with_sphere_at(kAtB);
+    d.flags = LC_BAKE_ON_GPU | LC_BAKE_DEFERRED;
+    int faces_drawn = 0;
+    d.draw_user = &faces_drawn;
+    d.draw_face = [](lc_cube_face, const float*, const float*, void* user) { ++*static_cast<int*>(user); };
+    lc_cubemap pending{0};
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &pending), LC_OK) << log_.errors();
+    EXPECT_EQ(faces_drawn, 0) << "the bake itself draws nothing";
+    uint32_t texture = 1;
+    ASSERT_EQ(lc_cubemap_gl_texture(ctx_, pending, &texture), LC_OK);
+    EXPECT_EQ(texture, 0u);
+
+    // A coloured floor, half reflective: a black environment would darken it.
+    lc_material half{};
+    half.base_color[0] = 0.6f, half.base_color[1] = 0.5f, half.base_color[2] = 0.4f;
+    half.reflectivity = 0.5f;
+    const lc_ref::Mesh floor = floor_mirror(room_);
+    const RgbaImage no_environment = draw_with(floor, half, lc_probe{0}, kCamera);
+    use_cubemap(pending);
+    auto floor_now = [&] { return draw(floor, half, true, kCamera); };
+
+    // A light whose shadow probe reads it, and a host's blend of it.
+    lc_light_desc light_desc{};
+    light_desc.position[1] = 5.0f;
+    light_desc.shadow_probe = box_probe_;
+    lc_light light{0};
+    ASSERT_EQ(lc_light_create(ctx_, &light_desc, &light), LC_OK) << log_.errors();
+    lc_probe_desc with_influence{};
+    with_influence.cubemap = pending;
+    with_influence.proxy = LC_PROXY_BOX;
+    std::copy_n(glm::value_ptr(room_.capture), 3, with_influence.position);
+    std::copy_n(glm::value_ptr(room_.box_min), 3, with_influence.box_min);
+    std::copy_n(glm::value_ptr(room_.box_max), 3, with_influence.box_max);
+    with_influence.influence.shape = LC_INFLUENCE_BOX;
+    std::copy_n(glm::value_ptr(room_.box_min), 3, with_influence.influence.box_min);
+    std::copy_n(glm::value_ptr(room_.box_max), 3, with_influence.influence.box_max);
+    lc_probe blended{0};
+    ASSERT_EQ(lc_probe_create(ctx_, &with_influence, &blended), LC_OK) << log_.errors();
+    auto shadow_weight = [&] {
+        lc_light_shader_params params{};
+        EXPECT_EQ(lc_light_get_shader_params(ctx_, light, nullptr, &params), LC_OK) << log_.errors();
+        return params.weight;
+    };
+    auto blend_slot = [&] {
+        lc_blend_shader_params params{};
+        lc_probe slots[LC_MAX_BLENDED_PROBES] = {};
+        EXPECT_EQ(lc_blend_get_shader_params(ctx_, &blended, 1, nullptr, 0.0f, &params, slots), LC_OK) << log_.errors();
+        return slots[0].id;
+    };
+
+    // lc_draw's own blend and lit draws: the pending probe leaves its weight
+    // to the fallback (an infinite probe of the fixture's traced cubemap),
+    // and the light casts no cubemap shadows yet.
+    lc_probe fallback{0};
+    ASSERT_EQ(create_room_probe(ctx_, room_, cubemap_, false, &fallback), LC_OK) << log_.errors();
+    lc_mesh floor_mesh{0};
+    ASSERT_EQ(create_module_mesh(ctx_, floor, &floor_mesh), LC_OK) << log_.errors();
+    auto floor_drawn = [&](lc_material material, lc_light by, uint32_t shadows) {
+        lc_draw_desc draw{};
+        draw.mesh = floor_mesh;
+        draw.material = material;
+        if (material.blending == LC_BLENDING_INFLUENCES) draw.blend_probes[0] = blended;
+        draw.light = by;
+        draw.shadows = shadows;
+        aim(kCamera, &draw);
+        lc_platform_clear(platform_, 0, 0, 0, 1);
+        EXPECT_EQ(lc_draw(ctx_, &draw), LC_OK) << log_.errors();
+        return RgbaImage{size_, size_, read_rgba8()};
+    };
+    lc_material blending = half;
+    blending.blending = LC_BLENDING_INFLUENCES;
+    blending.environment = fallback;
+    lc_material fallback_alone = half;
+    fallback_alone.environment = fallback;
+    lc_material lit_floor{};
+    lit_floor.base_color[0] = lit_floor.base_color[1] = lit_floor.base_color[2] = 1.0f;
+    auto expect_pending_draws = [&](bool pending) {
+        const size_t blend_differs =
+            differing_pixels(floor_drawn(blending, lc_light{0}, 0), floor_drawn(fallback_alone, lc_light{0}, 0));
+        const size_t shadows_differ =
+            differing_pixels(floor_drawn(lit_floor, light, 0), floor_drawn(lit_floor, light, LC_SHADOWS_NO_CUBEMAP));
+        if (pending) {
+            EXPECT_EQ(blend_differs, 0u) << "a pending probe's weight goes to the fallback";
+            EXPECT_EQ(shadows_differ, 0u) << "no cubemap shadows from a pending probe";
+        } else {  // the controls: once baked, both show
+            EXPECT_GT(blend_differs, size_t(size_) * size_ / 2);
+            EXPECT_GT(shadows_differ, size_t(size_) * size_ / 2) << "the light above the ceiling is shut out";
+        }
+    };
+    expect_pending_draws(true);
+    // lc_prepare builds the variant the probe's draws will need once it is
+    // baked, not the one drawn while it is pending.
+    lc_draw_desc reflecting{};
+    reflecting.mesh = floor_mesh;
+    reflecting.material = half;
+    reflecting.material.environment = box_probe_;
+    aim(kCamera, &reflecting);
+    ASSERT_EQ(lc_prepare(ctx_, &reflecting, 1), LC_OK) << log_.errors();
+    auto programs_linked = [&] {
+        lc_context_stats stats{};
+        EXPECT_EQ(lc_context_get_stats(ctx_, &stats), LC_OK);
+        return stats.programs_linked;
+    };
+    const uint32_t prepared = programs_linked();
+
+    // Pending, through the steps: two faces a frame.
+    const lc_update_budget two_faces{2, 0};
+    int complete = 0, frames = 0;
+    for (; !complete && frames < 10; ++frames) {
+        EXPECT_EQ(differing_pixels(floor_now(), no_environment), 0u) << "frame " << frames;
+        EXPECT_EQ(shadow_weight(), 0.0f) << "frame " << frames;
+        EXPECT_EQ(blend_slot(), 0u) << "frame " << frames;
+        ASSERT_EQ(lc_cubemap_update_step(ctx_, pending, &two_faces, &complete), LC_OK) << log_.errors();
+    }
+    EXPECT_EQ(frames, 3);
+    EXPECT_EQ(faces_drawn, 6);
+
+    // Complete: the one-call bake's image, and the control: it is not the floor without its environment.
+    const uint32_t before_draw = programs_linked();
+    const RgbaImage done = floor_now();
+    EXPECT_EQ(programs_linked(), before_draw) << "lc_prepare built its variant while the probe was pending";
+    EXPECT_GT(prepared, 0u);
+    EXPECT_EQ(shadow_weight(), 1.0f);
+    EXPECT_EQ(blend_slot(), blended.id);
+    expect_pending_draws(false);
+    d.flags = LC_BAKE_ON_GPU;
+    lc_cubemap fresh{0};
+    ASSERT_EQ(lc_cubemap_bake(ctx_, &d, &fresh), LC_OK) << log_.errors();
+    use_cubemap(fresh);
+    EXPECT_EQ(differing_pixels(done, floor_now()), 0u);
+    const size_t changed = differing_pixels(done, no_environment);
+    std::printf("[ measured ] deferred bake: %zu of %u pixels change when it completes\n", changed, size_ * size_);
+    EXPECT_GT(changed, size_t(size_) * size_ / 2);
+    EXPECT_EQ(log_.count(LC_LOG_ERROR), 0) << log_.errors();
+}
+
+// LC_BAKE_DEFERRED is for a GPU bake that is updated: refused otherwise,
+// with one line each.
+TEST_P(RealtimeProbe, DeferredBakeMisuseIsRefused) {
+    lc_bake_desc d = bake_with_sphere_at(kAtA);
+    lc_cubemap out{3};
+    for (uint32_t flags :
+         {uint32_t(LC_BAKE_DEFERRED), uint32_t(LC_BAKE_ON_GPU | LC_BAKE_DEFERRED | LC_BAKE_KEEP_CPU_COPY)}) {
+        d.flags = flags;
+        expect_rejected(lc_cubemap_bake(ctx_, &d, &out), LC_ERROR_INVALID_ARGUMENT, "LC_BAKE_DEFERRED");
+        EXPECT_EQ(out.id, 0u);
+    }
+}
+
 LC_INSTANTIATE_GL_TEST(RealtimeProbe);
 
 }  // namespace

@@ -494,7 +494,8 @@ LC_API lc_result lc_cubemap_resupply(lc_context* ctx, lc_cubemap cubemap, const 
 /* Destroys a cubemap; its handle becomes stale. Errors: LC_ERROR_INVALID_HANDLE. */
 LC_API lc_result lc_cubemap_destroy(lc_context* ctx, lc_cubemap cubemap);
 
-/* The GL texture name of a cubemap (0 while the context is lost), for hosts
+/* The GL texture name of a cubemap (0 while the context is lost, and while
+ * a LC_BAKE_DEFERRED bake is pending), for hosts
  * that sample it in their own shaders. The module still owns it.
  * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (out NULL). */
 LC_API lc_result lc_cubemap_gl_texture(lc_context* ctx, lc_cubemap cubemap, uint32_t* out);
@@ -862,7 +863,9 @@ typedef struct lc_light_shader_params {
     float light_radius;              /* the light's radius in largest half-extents; > 0: the area-light rule */
     float lod_scale;                 /* cubemap size / (2 LC_FILTERED_LOD_ANGLE): blur angle to 2^LOD */
     float max_lod;                   /* the shadow cubemap's mip levels - 1 */
-    float weight;                    /* 1; 0 while the light is inside the box (visibility 1 then) */
+    float weight;                    /* 1; 0 while the light is inside the box, or the shadow
+                                        probe's cubemap awaits its LC_BAKE_DEFERRED bake
+                                        (visibility 1 then) */
     float nearest_level;             /* 1 with LC_SHADOW_LOD_NEAREST_LEVEL: whole levels only; else 0 */
     float pad[3];
 } lc_light_shader_params;
@@ -913,7 +916,8 @@ LC_API lc_result lc_probe_get_shader_params(lc_context* ctx, lc_probe probe, con
  * `roughness` (0..1; each slot's lod). The slots are in blend order (higher
  * influence.priority first, then the smaller volume), the order
  * lc_blend_take needs; slot_probes[k] is the probe of slot k, whose cubemap
- * the host binds for it (slots past probe_count get {0}). This is the blend
+ * the host binds for it (slots past the probes used get {0}; a probe whose
+ * cubemap awaits its LC_BAKE_DEFERRED bake is left out). This is the blend
  * of lc_draw's LC_BLENDING_INFLUENCES with these probes and no fallback.
  * Errors: LC_ERROR_INVALID_HANDLE, LC_ERROR_INVALID_ARGUMENT (NULL probes,
  * out or slot_probes, a count of 0 or over LC_MAX_BLENDED_PROBES, a probe
@@ -1525,6 +1529,18 @@ typedef enum lc_bake_flags {
      * built, into a CPU copy, so the cubemap can be saved and survives a
      * context loss like any other. */
     LC_BAKE_KEEP_CPU_COPY = 1u << 1,
+    /* With LC_BAKE_ON_GPU (and not LC_BAKE_KEEP_CPU_COPY): nothing is drawn
+     * now. The cubemap is registered with no texture yet and its first bake
+     * begun, as lc_cubemap_update_begin(desc) begins one, to be carried out
+     * by lc_cubemap_update_step within the host's budget: a probe baked
+     * without the frame that bakes it all at once. Until that update
+     * completes the cubemap is pending, and what reads it leaves it out,
+     * never black: a draw whose environment probe reads it draws without
+     * the environment term (or, blending, with the others and the
+     * fallback), a light whose shadow probe reads it casts no cubemap
+     * shadows (lc_light_get_shader_params gives weight 0), and
+     * lc_blend_get_shader_params leaves its probe out of the slots. */
+    LC_BAKE_DEFERRED = 1u << 2,
     LC_BAKE_FLAGS_FORCE_32BIT = 0x7FFFFFFF
 } lc_bake_flags;
 
@@ -1557,8 +1573,8 @@ typedef struct lc_bake_desc {
  * anything is drawn; a bad one fails the bake with one log line that names
  * it. Errors: LC_ERROR_INVALID_ARGUMENT (NaN position or background, size
  * over LC_MAX_IMAGE_SIZE, planes out of order, nothing to draw, a bad item
- * value, flags outside lc_bake_flags, LC_BAKE_KEEP_CPU_COPY without
- * LC_BAKE_ON_GPU), an item's LC_ERROR_INVALID_HANDLE (mesh, base
+ * value, flags outside lc_bake_flags, LC_BAKE_KEEP_CPU_COPY or
+ * LC_BAKE_DEFERRED without LC_BAKE_ON_GPU, both of them), an item's LC_ERROR_INVALID_HANDLE (mesh, base
  * texture or light), LC_ERROR_UNSUPPORTED (on the CPU path, RGBA16F without a
  * renderable half-float format), LC_ERROR_OUT_OF_MEMORY (the read-back
  * buffers or the CPU copy, allocated before any face is drawn, the mip

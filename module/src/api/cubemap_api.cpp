@@ -200,12 +200,32 @@ lc_result validate_bake(const lc_context* ctx, const lc_bake_desc& d, const char
     if (!finite(d.background, 3)) return fail("background holds NaN or inf");
     if (!(d.near_plane > 0.0f && d.far_plane > d.near_plane && std::isfinite(d.far_plane)))
         return fail("near_plane and far_plane must satisfy 0 < near < far (finite; 0 = their defaults)");
-    if (d.flags & ~uint32_t(LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY))
+    if (d.flags & ~uint32_t(LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY | LC_BAKE_DEFERRED))
         return fail("flags holds bits outside lc_bake_flags");
     if ((d.flags & LC_BAKE_KEEP_CPU_COPY) && !(d.flags & LC_BAKE_ON_GPU))
         return fail("flags: LC_BAKE_KEEP_CPU_COPY is for LC_BAKE_ON_GPU (a bake on the CPU keeps its copy anyway)");
+    if ((d.flags & LC_BAKE_DEFERRED) && (d.flags & (LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY)) != LC_BAKE_ON_GPU)
+        return fail("flags: LC_BAKE_DEFERRED is for LC_BAKE_ON_GPU without LC_BAKE_KEEP_CPU_COPY (it is updated)");
     for (uint32_t i = 0; i < d.item_count; ++i)
         if (lc_result r = validate_bake_item(ctx, d.items[i], i, call, label)) return r;
+    return LC_OK;
+}
+
+// Starts `cubemap`'s update from the checked desc `d`. The items are the
+// host's until the call returns: copied, so a step may come frames later.
+lc_result begin_update(lc_context* ctx, const lc_bake_desc& d, const char* call, const char* label, Cubemap* cubemap) {
+    HostVector<lc_bake_item> items(ctx->allocator);
+    if (!items.reserve(d.item_count)) return out_of_memory(ctx, call, label, "the copy of the items");
+    for (uint32_t i = 0; i < d.item_count; ++i) items.push_back(d.items[i]);
+    CubemapUpdate& u = cubemap->update;
+    u.items = std::move(items);
+    u.desc = d;
+    u.desc.items = u.items.data();
+    u.desc.progress = nullptr;  // a step is one frame's work; progress is the steps'
+    u.desc.flags = LC_BAKE_ON_GPU;
+    u.faces_done = 0;
+    u.levels_done = 1;
+    u.active = true;
     return LC_OK;
 }
 
@@ -435,9 +455,20 @@ extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc*
         if (lc_result r = bake_cubemap(ctx, d, d.label, cubemap.get())) return r;
         return register_cubemap(ctx, std::move(cubemap), "lc_cubemap_bake", out);
     }
-    // Its texture made and filled on the GPU: registered as it is.
+    // Its texture made and filled on the GPU (or, deferred, its first
+    // update begun): registered as it is.
     if (lc_result r = make_room(ctx, ctx->cubemaps, "lc_cubemap_bake", d.label, "cubemaps")) return r;
-    if (lc_result r = bake_cubemap_on_gpu(ctx, d, d.label, cubemap.get())) return r;
+    if (d.flags & LC_BAKE_DEFERRED) {
+        cubemap->size = d.size;
+        cubemap->format = d.format;
+        cubemap->mip_levels = d.mips == LC_MIPS_NONE ? 1 : full_mip_levels(d.size);
+        cubemap->keeps_cpu_copy = false;
+        cubemap->baked_on_gpu = true;
+        cubemap->first_bake_pending = true;
+        if (lc_result r = begin_update(ctx, d, "lc_cubemap_bake", d.label, cubemap.get())) return r;
+    } else if (lc_result r = bake_cubemap_on_gpu(ctx, d, d.label, cubemap.get())) {
+        return r;
+    }
     out->id = ctx->cubemaps.insert(std::move(cubemap));
     return LC_OK;
 }
@@ -463,20 +494,7 @@ extern "C" LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap 
             pixel_format(c->format)->name, int(c->mips));
         return LC_ERROR_INVALID_ARGUMENT;
     }
-    // The items are the host's until the call returns: copied, so a step
-    // may come frames later.
-    HostVector<lc_bake_item> items(ctx->allocator);
-    if (!items.reserve(d.item_count)) return out_of_memory(ctx, call, label, "the copy of the items");
-    for (uint32_t i = 0; i < d.item_count; ++i) items.push_back(d.items[i]);
-    CubemapUpdate& u = c->update;
-    u.items = std::move(items);
-    u.desc = d;
-    u.desc.items = u.items.data();
-    u.desc.progress = nullptr;  // a step is one frame's work; progress is the steps'
-    u.faces_done = 0;
-    u.levels_done = 1;
-    u.active = true;
-    return LC_OK;
+    return begin_update(ctx, d, call, label, c);
 }
 
 extern "C" LC_API lc_result lc_cubemap_update_step(lc_context* ctx, lc_cubemap cubemap, const lc_update_budget* budget,

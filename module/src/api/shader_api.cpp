@@ -87,6 +87,7 @@ extern "C" LC_API lc_result lc_light_get_shader_params(lc_context* ctx, lc_light
     const Cubemap* cubemap = lookup(ctx, ctx->cubemaps, probe->cubemap, call, "cubemap (the shadow probe's)");
     if (!cubemap) return LC_ERROR_INVALID_HANDLE;
     *out = cubemap_shadow_params(*l, *probe, *cubemap, model_or_identity(model));
+    if (cubemap->pending()) out->weight = 0.0f;  // LC_BAKE_DEFERRED, not baked yet: no cubemap shadows
     return LC_OK;
 }
 
@@ -121,7 +122,8 @@ extern "C" LC_API lc_result lc_blend_get_shader_params(lc_context* ctx, const lc
                            selection.holds(p) ? "is given twice" : "has no influence");
             return LC_ERROR_INVALID_ARGUMENT;
         }
-        offer_blend_probe(p, nullptr, &selection);
+        const Cubemap* cubemap = ctx->cubemaps.get(p->cubemap);
+        if (!(cubemap && cubemap->pending())) offer_blend_probe(p, nullptr, &selection);  // pending: left out
     }
     const Cubemap* cubemaps[LC_MAX_BLENDED_PROBES] = {};
     for (int k = 0; k < selection.count; ++k) {

@@ -360,6 +360,7 @@ lc_result update_step_on_gpu(lc_context* ctx, Cubemap* cubemap, const lc_update_
         lc_pixel_format format = cubemap->format;
         if (lc_result r = make_gpu_target(ctx, label, cubemap->size, cubemap->mip_levels, &format, &u.back, &target))
             return r;
+        cubemap->format = format;  // a deferred bake's first step may fall back to RGBA8
         u.framebuffer = target.framebuffer;
         u.depth = target.depth;
         label_gl_object(gl, GL_TEXTURE, u.back, "cubemap", label);  // the two swap roles
@@ -382,6 +383,7 @@ lc_result update_step_on_gpu(lc_context* ctx, Cubemap* cubemap, const lc_update_
         // Complete: draws read it from now on; the old one is the next update's.
         std::swap(cubemap->texture, u.back);
         u.active = false;
+        cubemap->first_bake_pending = false;
         *complete = 1;
     }
     if (!ctx->check_gl_errors("lc_cubemap_update_step")) return LC_ERROR_GL;

@@ -64,20 +64,40 @@ const T* find(const lc_context* ctx, const HandlePool<T>& pool, uint32_t id, boo
     return quiet ? pool.get(id) : lookup(ctx, pool, id, call, kind);
 }
 
-// The live cubemap of a probe, or nullptr after logging why not (unless `quiet`).
-const Cubemap* probe_cubemap(const lc_context* ctx, const Probe& probe, bool quiet, const char* what,
-                             lc_result* error) {
+// The live cubemap of a probe, or nullptr after logging why not (unless
+// `quiet`); nullptr with *error LC_OK for a pending one (LC_BAKE_DEFERRED),
+// which the draw leaves out.
+const Cubemap* probe_cubemap(const lc_context* ctx, const DrawOptions& options, const Probe& probe, bool quiet,
+                             const char* what, lc_result* error) {
     const Cubemap* cubemap = find(ctx, ctx->cubemaps, probe.cubemap, quiet, what, "cubemap");
-    *error = LC_ERROR_INVALID_HANDLE;
-    if (cubemap && !cubemap->texture) {
-        if (!quiet)
-            ctx->log.error("lc_draw: %s cubemap '%s' has no texture since the context loss; call %s",
-                           cubemap->imported ? "imported" : "LC_CUBEMAP_NO_CPU_COPY", cubemap->label.c_str(),
-                           cubemap->imported ? "lc_cubemap_set_import()" : "lc_cubemap_resupply() with its pixels");
+    if (!cubemap) {
+        *error = LC_ERROR_INVALID_HANDLE;
+        return nullptr;
+    }
+    *error = LC_OK;
+    if (cubemap->pending()) return options.pending_as_baked ? cubemap : nullptr;  // lc_prepare: the variant it needs
+    if (!cubemap->texture) {
+        if (!quiet) {
+            const char* what_it_is = cubemap->imported       ? "imported"
+                                     : cubemap->baked_on_gpu ? "GPU-baked (LC_BAKE_ON_GPU, no CPU copy)"
+                                                             : "LC_CUBEMAP_NO_CPU_COPY";
+            const char* remedy = cubemap->imported       ? "lc_cubemap_set_import()"
+                                 : cubemap->baked_on_gpu ? "lc_cubemap_update_begin() and _step() to bake it again"
+                                                         : "lc_cubemap_resupply() with its pixels";
+            ctx->log.error("lc_draw: %s cubemap '%s' has no texture since the context loss; call %s", what_it_is,
+                           cubemap->label.c_str(), remedy);
+        }
         *error = LC_ERROR_CONTEXT_LOST;
         return nullptr;
     }
     return cubemap;
+}
+
+// Whether a probe's cubemap awaits its first bake (LC_BAKE_DEFERRED); a
+// probe whose cubemap is gone is not pending (probe_cubemap reports it).
+bool probe_pending(const lc_context* ctx, const DrawOptions& options, const Probe& probe) {
+    const Cubemap* cubemap = ctx->cubemaps.get(probe.cubemap);
+    return cubemap && cubemap->pending() && !options.pending_as_baked;
 }
 
 // std140 wants vec3s and matrix columns as whole vec4s; these copy into them.
@@ -304,7 +324,9 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
     }
     const WorldSphere* bounds = r.mesh ? &sphere : nullptr;
     BlendSelection selection;
-    for_each_candidate([&](const Probe* p) { offer_blend_probe(p, bounds, &selection); });
+    for_each_candidate([&](const Probe* p) {
+        if (!probe_pending(ctx, r.options, *p)) offer_blend_probe(p, bounds, &selection);
+    });
     finish_blend_selection(bounds, r.mesh ? corners : nullptr, &selection);
     if (selection.dropped && !quiet && !ctx->warned_dropped_blend_probes) {
         ctx->warned_dropped_blend_probes = true;
@@ -323,7 +345,8 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
         // One probe with full weight wherever the draw is, or none: no blending.
         if (selection.single) {
             r.probe = selection.probes[0];
-            if (!(r.cubemap = probe_cubemap(ctx, *r.probe, quiet, "lc_draw (a blended probe's cubemap)", &error)))
+            if (!(r.cubemap =
+                      probe_cubemap(ctx, r.options, *r.probe, quiet, "lc_draw (a blended probe's cubemap)", &error)))
                 return error;
         }
         return LC_OK;
@@ -331,8 +354,8 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
     r.blend_count = selection.count;
     for (int k = 0; k < r.blend_count; ++k) {
         r.blend_probes[k] = selection.probes[k];
-        if (!(r.blend_cubemaps[k] =
-                  probe_cubemap(ctx, *r.blend_probes[k], quiet, "lc_draw (a blended probe's cubemap)", &error)))
+        if (!(r.blend_cubemaps[k] = probe_cubemap(ctx, r.options, *r.blend_probes[k], quiet,
+                                                  "lc_draw (a blended probe's cubemap)", &error)))
             return error;
     }
     return LC_OK;
@@ -356,11 +379,12 @@ lc_result resolve_objects(const lc_context* ctx, bool quiet, ResolvedDraw* out) 
     if (m.environment.id && m.reflectivity != 0.0f) {
         r.probe = find(ctx, ctx->probes, m.environment.id, quiet, "lc_draw (material.environment)", "probe");
         if (!r.probe) return LC_ERROR_INVALID_HANDLE;
-        if (!(r.cubemap = probe_cubemap(ctx, *r.probe, quiet, "lc_draw (the environment probe's cubemap)", &error)))
-            return error;
+        r.cubemap = probe_cubemap(ctx, r.options, *r.probe, quiet, "lc_draw (the environment probe's cubemap)", &error);
+        if (error) return error;
     }
     if (m.blending == LC_BLENDING_INFLUENCES && m.reflectivity != 0.0f)
         if (lc_result e = resolve_blending(ctx, quiet, &r)) return e;
+    if (r.probe && !r.cubemap) r.probe = nullptr;  // pending (LC_BAKE_DEFERRED): no environment term, or fallback
     const Light* light = r.light;
     if (light && light->shadow_probe && !(d.shadows & LC_SHADOWS_NO_CUBEMAP)) {
         r.shadow_probe =
@@ -372,9 +396,10 @@ lc_result resolve_objects(const lc_context* ctx, bool quiet, ResolvedDraw* out) 
                                light->label.c_str(), r.shadow_probe->label.c_str());
             return LC_ERROR_INVALID_ARGUMENT;
         }
-        if (!(r.shadow_cubemap =
-                  probe_cubemap(ctx, *r.shadow_probe, quiet, "lc_draw (the shadow probe's cubemap)", &error)))
-            return error;
+        r.shadow_cubemap =
+            probe_cubemap(ctx, r.options, *r.shadow_probe, quiet, "lc_draw (the shadow probe's cubemap)", &error);
+        if (error) return error;
+        if (!r.shadow_cubemap) r.shadow_probe = nullptr;  // pending: no cubemap shadows yet
     }
     r.shadow_map = light &&
                    (light->shadow_map_filled || (r.options.shadow_map_as_rendered && light->shadow_map_size)) &&

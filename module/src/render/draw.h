@@ -25,6 +25,9 @@ struct DrawOptions {
     // lc_prepare: a light's shadow map counts as rendered, as it will be by
     // the time the frame draws (the host renders it first).
     bool shadow_map_as_rendered = false;
+    // lc_prepare: a pending cubemap (LC_BAKE_DEFERRED) counts as baked, so
+    // the variant prepared is the one its probe's draws will need.
+    bool pending_as_baked = false;
 };
 
 // The values cubemap shadows read (the LcCubemapShadow block, the public

@@ -57,6 +57,7 @@ void warm_up(lc_context* ctx, const HostVector<ResolvedDraw>& draws, const HostV
 lc_result prepare_draws(lc_context* ctx, const lc_draw_desc* draws, uint32_t count) {
     DrawOptions options;
     options.shadow_map_as_rendered = true;
+    options.pending_as_baked = true;
     HostVector<VariantKey> keys(ctx->allocator);
     HostVector<ResolvedDraw> resolved(ctx->allocator);
     // Room for every desc first: past this point nothing allocates but the

@@ -32,6 +32,10 @@ struct Cubemap : CubemapImage {
     lc_mip_mode mips = LC_MIPS_NONE;  // how the chain was made (a re-supply must match)
 
     bool baked_on_gpu = false;  // LC_BAKE_ON_GPU: its texture was rendered, and may be updated
+    // LC_BAKE_DEFERRED: no texture until its first update completes; until
+    // then whatever reads it leaves it out (see pending()).
+    bool first_bake_pending = false;
+    bool pending() const { return first_bake_pending; }
 
     GLuint texture = 0;
     CubemapUpdate update;
