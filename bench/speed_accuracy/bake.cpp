@@ -127,14 +127,8 @@ void bake(Bench& bench) {
     lc_cubemap shadow_cubemap{0};
     const lc_bake_desc shadow_bake = bake_desc(128, LC_MIPS_NONE, LC_FORMAT_RGBA8);
     check(lc_cubemap_bake(ctx, &shadow_bake, &shadow_cubemap), "shadow probe bake");
-    lc_probe_desc pd{};
-    pd.cubemap = shadow_cubemap;
-    pd.proxy = LC_PROXY_BOX;
-    std::copy_n(glm::value_ptr(room.capture), 3, pd.position);
-    std::copy_n(glm::value_ptr(room.box_min), 3, pd.box_min);
-    std::copy_n(glm::value_ptr(room.box_max), 3, pd.box_max);
     lc_probe shadow_probe{0};
-    check(lc_probe_create(ctx, &pd, &shadow_probe), "shadow probe");
+    check(lc_test::create_room_probe(ctx, room, shadow_cubemap, true, &shadow_probe), "shadow probe");
     lc_light_desc ld{};
     const glm::vec3 light_at = room.capture + glm::vec3(0.5f, 0.8f, 0.3f);
     std::copy_n(glm::value_ptr(light_at), 3, ld.position);

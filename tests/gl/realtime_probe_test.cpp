@@ -199,12 +199,7 @@ TEST_P(RealtimeProbe, ADeferredBakeIsLeftOutUntilItsFirstUpdateCompletes) {
     light_desc.shadow_probe = box_probe_;
     lc_light light{0};
     ASSERT_EQ(lc_light_create(ctx_, &light_desc, &light), LC_OK) << log_.errors();
-    lc_probe_desc with_influence{};
-    with_influence.cubemap = pending;
-    with_influence.proxy = LC_PROXY_BOX;
-    std::copy_n(glm::value_ptr(room_.capture), 3, with_influence.position);
-    std::copy_n(glm::value_ptr(room_.box_min), 3, with_influence.box_min);
-    std::copy_n(glm::value_ptr(room_.box_max), 3, with_influence.box_max);
+    lc_probe_desc with_influence = room_probe_desc(room_, pending, true);
     with_influence.influence.shape = LC_INFLUENCE_BOX;
     std::copy_n(glm::value_ptr(room_.box_min), 3, with_influence.influence.box_min);
     std::copy_n(glm::value_ptr(room_.box_max), 3, with_influence.influence.box_max);

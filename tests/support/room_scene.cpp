@@ -184,7 +184,7 @@ lc_result create_module_cubemap(lc_context* ctx, const std::vector<std::vector<u
     return lc_cubemap_create(ctx, &d, out);
 }
 
-lc_result create_room_probe(lc_context* ctx, const Room& room, lc_cubemap cubemap, bool local, lc_probe* out) {
+lc_probe_desc room_probe_desc(const Room& room, lc_cubemap cubemap, bool local) {
     lc_probe_desc d{};
     d.cubemap = cubemap;
     d.proxy = local ? LC_PROXY_BOX : LC_PROXY_INFINITE;
@@ -194,6 +194,11 @@ lc_result create_room_probe(lc_context* ctx, const Room& room, lc_cubemap cubema
         d.box_max[i] = room.box_max[i];
     }
     d.label = local ? "room (box)" : "room (infinite)";
+    return d;
+}
+
+lc_result create_room_probe(lc_context* ctx, const Room& room, lc_cubemap cubemap, bool local, lc_probe* out) {
+    const lc_probe_desc d = room_probe_desc(room, cubemap, local);
     return lc_probe_create(ctx, &d, out);
 }
 

@@ -71,6 +71,7 @@ lc_result create_module_cubemap(lc_context* ctx, const std::vector<std::vector<u
                                 lc_cubemap* out);
 
 // A probe of `cubemap` captured at room.capture: boxed (local) or infinite.
+lc_probe_desc room_probe_desc(const Room& room, lc_cubemap cubemap, bool local);
 lc_result create_room_probe(lc_context* ctx, const Room& room, lc_cubemap cubemap, bool local, lc_probe* out);
 
 // A camera: world-to-clip for a square image, with its eye.
