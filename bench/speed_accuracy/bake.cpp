@@ -210,34 +210,35 @@ void bake(Bench& bench) {
             group.push_back(c);
         }
         // A GPU-baked probe updated within a budget: one step a frame, each
-        // frame's median; a full update takes ceil(6 / faces) frames for the
-        // faces, the last of them starting the mips, a filtered chain then
-        // mip_levels levels a frame (a box chain is built whole); the step
-        // that finishes swaps the textures in.
+        // frame's median (the step that finishes swaps the textures in), and
+        // the frames a full update takes, counted on one untimed update.
+        // A filtered chain's texel budget of one level-1 face, (s/2)^2, is
+        // the smallest useful one (a step filters at least a face).
         // Each budget its own probe: the group interleaves its rows' frames,
         // and a row must step only the update it began.
         struct Budget {
             lc_mip_mode mips;
             lc_update_budget budget;
         };
-        const uint32_t chain = lc::detail::full_mip_levels(s) - 1;  // levels after level 0
+        const uint32_t level1_face = (s / 2) * (s / 2);
         std::vector<lc_cubemap> probes;
         for (const Budget& b :
              {Budget{LC_MIPS_GENERATE, {1, 0}}, Budget{LC_MIPS_GENERATE, {2, 0}}, Budget{LC_MIPS_GENERATE, {6, 0}},
-              Budget{LC_MIPS_FILTERED, {1, 1}}, Budget{LC_MIPS_FILTERED, {6, 0}}}) {
+              Budget{LC_MIPS_FILTERED, {1, level1_face}}, Budget{LC_MIPS_FILTERED, {6, 0}}}) {
             lc_bake_desc on_gpu = bake_desc(s, b.mips, LC_FORMAT_RGBA8);
             on_gpu.flags = LC_BAKE_ON_GPU;
             lc_cubemap updated{0};
             check(lc_cubemap_bake(ctx, &on_gpu, &updated), "bake on the GPU");
             probes.push_back(updated);
-            const uint32_t faces = b.budget.faces, levels = b.budget.mip_levels ? b.budget.mip_levels : chain;
-            const uint32_t frames = b.mips == LC_MIPS_FILTERED
-                                        ? (6 + faces - 1) / faces + (chain + levels - 1) / levels - 1
-                                        : (6 + faces - 1) / faces;
+            check(lc_cubemap_update_begin(ctx, updated, &on_gpu), "lc_cubemap_update_begin");
+            int frames = 0;
+            for (int complete = 0; !complete; ++frames)
+                check(lc_cubemap_update_step(ctx, updated, &b.budget, &complete), "lc_cubemap_update_step");
+            const uint32_t faces = b.budget.faces;
             Config c;
             c.effect = "bake";
             c.technique = "lc_cubemap_update_step";
-            c.setting = "faces=" + std::to_string(faces) + " mip_levels=" + std::to_string(b.budget.mip_levels) +
+            c.setting = "faces=" + std::to_string(faces) + " mip_texels=" + std::to_string(b.budget.mip_texels) +
                         (b.mips == LC_MIPS_FILTERED ? " LC_MIPS_FILTERED" : " LC_MIPS_GENERATE") + " on the GPU " + at;
             c.note = "a full update in " + std::to_string(frames) + " frame(s)";
             c.baseline = 0;

@@ -542,8 +542,9 @@ TEST_P(Bake, UpdateMisuseIsRefusedWithOneLineEach) {
 // LC_MIPS_FILTERED on the GPU: the lobe's shader against the CPU filter,
 // level by level, within the GPU filter's own tolerances (gpu_mips_test.cpp:
 // the GPU rounds each level to 8 bits, the CPU once), and an update of a
-// filtered probe two levels a step, never seen half done.
-TEST_P(Bake, OnTheGpuTheFilteredChainIsTheCpuFiltersAndUpdatesALevelBudgetAtATime) {
+// filtered probe a budget of texels a step, a face of a level at a time,
+// never seen half done.
+TEST_P(Bake, OnTheGpuTheFilteredChainIsTheCpuFiltersAndUpdatesATexelBudgetAtATime) {
     ModuleRoom room;
     register_room(ctx_, room_, &room);
     constexpr uint32_t kSize = 32;
@@ -578,14 +579,17 @@ TEST_P(Bake, OnTheGpuTheFilteredChainIsTheCpuFiltersAndUpdatesALevelBudgetAtATim
     const std::vector<uint8_t> before = contents(probe), after = contents(fresh);
     ASSERT_NE(before, after);
     ASSERT_EQ(lc_cubemap_update_begin(ctx_, probe, &next), LC_OK) << log_.errors();
-    const lc_update_budget budget{6, 2};  // the faces and levels 1-2, then 3-4, then 5
+    // 16^2 texels a step, one face of level 1: the faces and level 1's
+    // first face, its five others a step each, four faces of level 2 (8^2
+    // each), then its last two and levels 3-5 (96 + 24 + 6 texels): 8 steps.
+    const lc_update_budget budget{6, 16 * 16};
     int complete = 0, steps = 0;
-    while (!complete && steps < 10) {
+    while (!complete && steps < 12) {
         ASSERT_EQ(lc_cubemap_update_step(ctx_, probe, &budget, &complete), LC_OK) << log_.errors();
         ++steps;
         if (!complete) EXPECT_EQ(contents(probe), before) << "step " << steps;
     }
-    EXPECT_EQ(steps, 3);
+    EXPECT_EQ(steps, 8);
     EXPECT_EQ(contents(probe), after) << "what a filtered bake from the new place makes";
 }
 

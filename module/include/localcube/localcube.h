@@ -1593,9 +1593,14 @@ LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc* desc, lc_c
 
 /* How much one lc_cubemap_update_step does. */
 typedef struct lc_update_budget {
-    uint32_t faces;      /* faces rendered per step; 0 = 1 (a full update takes 6 steps) */
-    uint32_t mip_levels; /* LC_MIPS_FILTERED: levels built per step once the faces are done;
-                            0 = all (a box chain is always built whole) */
+    uint32_t faces; /* faces rendered per step; 0 = 1 (a full update takes 6 steps) */
+    /* LC_MIPS_FILTERED: texels of the chain filtered per step once the
+     * faces are done, a face of a level at a time, level by level (at
+     * least one face a step, so a face of level 1, (size/2)^2 texels, is
+     * the smallest useful budget: the chain's costliest part); 0 = the
+     * whole chain in the step that renders the last face. A box chain
+     * (LC_MIPS_GENERATE) is always built whole. */
+    uint32_t mip_texels;
 } lc_update_budget;
 
 /* Starts (or restarts, dropping its progress) a re-bake of `cubemap` from
@@ -1613,7 +1618,7 @@ LC_API lc_result lc_cubemap_update_begin(lc_context* ctx, lc_cubemap cubemap, co
 
 /* One step of the update begun: the next budget->faces faces, then (in the
  * same step as the last face, and in the steps after it) the mips, as
- * budget->mip_levels says; the step that finishes the chain puts the new
+ * budget->mip_texels says; the step that finishes the chain puts the new
  * cubemap in place and sets *complete to 1 (else 0). The first step of a cubemap's
  * first update makes its second texture. Errors: LC_ERROR_INVALID_HANDLE
  * (also an item's mesh, texture or light destroyed since begin; the update stays),

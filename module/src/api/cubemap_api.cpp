@@ -225,6 +225,7 @@ lc_result begin_update(lc_context* ctx, const lc_bake_desc& d, const char* call,
     u.desc.flags = LC_BAKE_ON_GPU;
     u.faces_done = 0;
     u.levels_done = 1;
+    u.level_faces_done = 0;
     u.active = true;
     return LC_OK;
 }

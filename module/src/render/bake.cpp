@@ -158,6 +158,32 @@ GLuint make_render_texture(const GlApi& gl, lc_pixel_format format, uint32_t siz
     return texture;
 }
 
+// The next faces of the update's filtered chain, a face of a level at a
+// time, until `texels` texels are filtered (at least one face).
+lc_result filter_within_budget(lc_context* ctx, Cubemap* cubemap, uint32_t texels) {
+    CubemapUpdate& u = cubemap->update;
+    uint64_t spent = 0;
+    while (u.levels_done < cubemap->mip_levels) {
+        const uint64_t face_texels =
+            uint64_t(level_size(cubemap->size, u.levels_done)) * level_size(cubemap->size, u.levels_done);
+        const uint64_t fit = (texels - std::min<uint64_t>(spent, texels)) / face_texels;
+        const uint32_t faces =
+            uint32_t(std::min<uint64_t>(6 - u.level_faces_done, spent ? fit : std::max<uint64_t>(fit, 1)));
+        if (faces == 0) break;
+        if (lc_result r = build_filtered_mip_faces_on_gpu(ctx, u.back, cubemap->size, cubemap->format, u.levels_done,
+                                                          u.level_faces_done, u.level_faces_done + faces,
+                                                          "lc_cubemap_update_step", cubemap->label.c_str()))
+            return r;
+        spent += faces * face_texels;
+        u.level_faces_done += faces;
+        if (u.level_faces_done == 6) {
+            ++u.levels_done;
+            u.level_faces_done = 0;
+        }
+    }
+    return LC_OK;
+}
+
 }  // namespace
 
 lc_bake_desc bake_desc_defaults(const lc_bake_desc& d) {
@@ -371,13 +397,14 @@ lc_result update_step_on_gpu(lc_context* ctx, Cubemap* cubemap, const lc_update_
     *complete = 0;
     const uint32_t levels = cubemap->mip_levels;
     if (u.faces_done == 6 && u.levels_done < levels) {
-        // A box chain is built whole; a filtered one budget.mip_levels levels a step.
-        const uint32_t step = cubemap->mips == LC_MIPS_FILTERED && budget.mip_levels ? budget.mip_levels : levels;
-        const uint32_t end = std::min(levels, u.levels_done + step);
-        if (lc_result r = build_mips_on_gpu(ctx, u.desc, "lc_cubemap_update_step", label, u.back, cubemap->format,
-                                            u.levels_done, end))
-            return r;
-        u.levels_done = end;
+        if (cubemap->mips == LC_MIPS_FILTERED && budget.mip_texels) {
+            if (lc_result r = filter_within_budget(ctx, cubemap, budget.mip_texels)) return r;
+        } else {  // a box chain, or the whole filtered one
+            if (lc_result r = build_mips_on_gpu(ctx, u.desc, "lc_cubemap_update_step", label, u.back, cubemap->format,
+                                                u.levels_done, levels))
+                return r;
+            u.levels_done = levels;
+        }
     }
     if (u.faces_done == 6 && u.levels_done == levels) {
         // Complete: draws read it from now on; the old one is the next update's.

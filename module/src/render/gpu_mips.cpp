@@ -48,9 +48,18 @@ lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t s
 
 lc_result build_filtered_mip_levels_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
                                            uint32_t first, uint32_t end, const char* call, const char* label) {
+    for (uint32_t level = first ? first : 1; level < end; ++level)  // level 0 is the faces
+        if (lc_result r =
+                build_filtered_mip_faces_on_gpu(ctx, texture, size, format, level, 0, LC_FACE_COUNT, call, label))
+            return r;
+    return LC_OK;
+}
+
+lc_result build_filtered_mip_faces_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
+                                          uint32_t level, uint32_t first_face, uint32_t end_face, const char* call,
+                                          const char* label) {
     const GlApi& gl = ctx->gl;
-    first = first ? first : 1;  // level 0 is the faces
-    if (first >= end) return LC_OK;
+    if (level == 0 || first_face >= end_face) return LC_OK;
     const FilterLobeProgram* program = ctx->programs.filter_lobe(gl, ctx->log);
     if (!program) return LC_ERROR_SHADER;
 
@@ -62,6 +71,9 @@ lc_result build_filtered_mip_levels_on_gpu(lc_context* ctx, GLuint texture, uint
     // NEAREST: a tap at a source texel's centre reads that texel alone.
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    // Level L - 1 alone is sampled while L is drawn: no feedback loop.
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, GLint(level - 1));
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(level - 1));
 
     GLuint framebuffer = 0, vertex_array = 0;
     gl.GenFramebuffers(1, &framebuffer);
@@ -80,33 +92,28 @@ lc_result build_filtered_mip_levels_on_gpu(lc_context* ctx, GLuint texture, uint
     gl.Uniform1i(program->source, 0);
     static const FaceTable kFaceTable;
     gl.Uniform3fv(program->faces, 3 * LC_FACE_COUNT, kFaceTable.values);
+    const FilterStep step = filtered_mip_step(size, level);
+    const uint32_t target_size = level_size(size, level);
+    gl.Uniform1f(program->sigma, step.sigma);
+    gl.Uniform1f(program->radius, step.radius);
+    gl.Uniform1i(program->source_size, GLint(level_size(size, level - 1)));
+    gl.Uniform1f(program->target_size, float(target_size));
+    gl.Viewport(0, 0, GLsizei(target_size), GLsizei(target_size));
 
     lc_result result = LC_OK;
-    for (uint32_t level = first; level < end && result == LC_OK; ++level) {
-        // Level L - 1 alone is sampled while L is drawn: no feedback loop.
-        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, GLint(level - 1));
-        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(level - 1));
-        const FilterStep step = filtered_mip_step(size, level);
-        const uint32_t target_size = level_size(size, level);
-        gl.Uniform1f(program->sigma, step.sigma);
-        gl.Uniform1f(program->radius, step.radius);
-        gl.Uniform1i(program->source_size, GLint(level_size(size, level - 1)));
-        gl.Uniform1f(program->target_size, float(target_size));
-        gl.Viewport(0, 0, GLsizei(target_size), GLsizei(target_size));
-        for (int face = 0; face < LC_FACE_COUNT; ++face) {
-            gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
-                                    texture, GLint(level));
-            if (level == first && face == 0 && gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-                const bool half_float = format == LC_FORMAT_RGBA16F;
-                ctx->log.error("%s(%s): cannot render the mip chain to %s here%s", call, label,
-                               half_float ? "RGBA16F" : "RGBA8",
-                               half_float ? " (EXT_color_buffer_half_float or _float missing?)" : "");
-                result = LC_ERROR_UNSUPPORTED;
-                break;
-            }
-            gl.Uniform1i(program->target_face, face);
-            gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    for (uint32_t face = first_face; face < end_face; ++face) {
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
+                                texture, GLint(level));
+        if (face == first_face && gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            const bool half_float = format == LC_FORMAT_RGBA16F;
+            ctx->log.error("%s(%s): cannot render the mip chain to %s here%s", call, label,
+                           half_float ? "RGBA16F" : "RGBA8",
+                           half_float ? " (EXT_color_buffer_half_float or _float missing?)" : "");
+            result = LC_ERROR_UNSUPPORTED;
+            break;
         }
+        gl.Uniform1i(program->target_face, GLint(face));
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
     }
 
     found.restore(gl);

@@ -35,4 +35,12 @@ lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t s
 lc_result build_filtered_mip_levels_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
                                            uint32_t first, uint32_t end, const char* call, const char* label);
 
+// Faces [first_face, end_face) of level `level` (>= 1; every face of the
+// level below built) only: a level built a few faces a step. The faces of
+// a level may come in any number of calls, in order; each reads the whole
+// level below, since the lobe crosses the seams.
+lc_result build_filtered_mip_faces_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
+                                          uint32_t level, uint32_t first_face, uint32_t end_face, const char* call,
+                                          const char* label);
+
 }  // namespace lc::detail

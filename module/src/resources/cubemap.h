@@ -18,6 +18,7 @@ struct CubemapUpdate {
     HostVector<lc_bake_item> items;  // the host's array, copied at begin
     uint32_t faces_done = 0;         // 0..6; then the mips
     uint32_t levels_done = 1;        // levels built: 1 (level 0, once the faces are done) .. the chain's
+    uint32_t level_faces_done = 0;   // faces built of level levels_done (LC_MIPS_FILTERED, 0..5)
     // Kept from one update to the next: the texture being filled (the last
     // front texture, once swapped) and its face target.
     GLuint back = 0, framebuffer = 0, depth = 0;
