@@ -3,59 +3,69 @@
 // sphere times each source texel's solid angle. The same gather as the CPU
 // filter (image/filtered_mips.cpp): over each face the lobe reaches, the
 // texel rectangle that holds the lobe's cone, each texel's centre direction
-// and its exact solid angle, the weight exp(-angle^2 / (2 sigma^2)).
+// and solid angle, the weight exp(-angle^2 / (2 sigma^2)). What it saves
+// per texel: the lobe is a cubic of the squared chord (no asin, one exp2),
+// the solid angle the plane's density at the texel's centre (no atan), and
+// the texels are read four at a time, by LINEAR taps.
 //
 // Everything runs highp: chords between neighbouring unit directions
-// (|a - b|^2 ~ 1e-5 at 512^2) and differences of corner solid angles are
-// far below mediump's 1e-3 relative precision.
+// (|a - b|^2 ~ 1e-5 at 512^2) are far below mediump's 1e-3 relative precision.
 
-// Level L - 1 alone (its base and max level), NEAREST: a tap at a texel
-// centre reads that texel. highp, since a sampler defaults to lowp.
+// Level L - 1 alone (its base and max level), LINEAR: a tap between four
+// texel centres of one face blends those four. highp, since a sampler
+// defaults to lowp.
 uniform highp samplerCube u_source;
 uniform vec3 u_faces[18];   // each face's n, u, v (image/cube_faces.h)
 uniform int u_target_face;  // the face being rendered
 uniform float u_target_size;
 uniform int u_source_size;
-uniform float u_sigma;   // the step's lobe width, radians
-uniform float u_radius;  // where the lobe is cut: min(3 sigma, pi)
+uniform float u_radius;      // where the lobe is cut: min(3 sigma, pi)
+uniform float u_sin_radius;  // its sine,
+uniform float u_max_chord2;  // and its squared chord 2 - 2 cos(radius)
+uniform vec3 u_lobe;         // the lobe's exponent as a cubic of the squared chord (render/gpu_mips.cpp)
 
 out vec4 o_color;
 
 const float kPi = 3.14159265358979;
-const float kQuarter = 0.25 * kPi;       // x/z = +-1: a face's edges
-const float kFaceCornerAngle = 0.9553166;  // acos(1/sqrt(3)): a face corner from its normal
-
-// The solid angle of the part of a face plane z = 1 between (0, 0) and p.
-float corner_solid_angle(vec2 p) {
-    return atan(p.x * p.y, sqrt(dot(p, p) + 1.0));
-}
 
 // The range of x/z within [-1, 1] over the directions within the lobe's
 // radius (< pi/2) of a direction whose components along a face axis and
 // the face normal are `a_axis` and `a_normal`; false when it misses the face.
+// In the plane of the axis and the normal the cone spans the arc within
+// asin(sin_radius / rho) of (a_axis, a_normal) (rho its length), which the
+// face sees through the window within pi/4 of the normal; no trigonometry:
+// the arc's ends are that vector turned both ways, scaled by rho.
 bool cone_extent(float a_axis, float a_normal, float sin_radius, out vec2 range) {
     range = vec2(-1.0, 1.0);
-    float rho = sqrt(a_axis * a_axis + a_normal * a_normal);
-    if (sin_radius >= rho) return true;  // the cone holds the other axis: every x/z
-    float centre = atan(a_axis, a_normal), half_width = asin(sin_radius / rho);
-    float phi0 = centre - half_width, phi1 = centre + half_width;
-    if (phi1 < -kQuarter || phi0 > kQuarter) return false;  // wrapped parts lie beyond +-pi/2
-    if (phi0 > -kQuarter) range.x = tan(phi0);
-    if (phi1 < kQuarter) range.y = tan(phi1);
+    float rho2 = a_axis * a_axis + a_normal * a_normal;
+    if (sin_radius * sin_radius >= rho2) return true;  // the cone holds the other axis: every x/z
+    float k = sqrt(rho2 - sin_radius * sin_radius);        // rho cos(half the arc)
+    // The arc meets the window when the vector is within half the arc plus
+    // pi/4 of the normal: a_normal / rho >= cos(half arc + pi/4).
+    if (sqrt(2.0) * a_normal < k - sin_radius) return false;
+    vec2 lower = vec2(a_axis * k - a_normal * sin_radius, a_normal * k + a_axis * sin_radius);  // (axis, normal)
+    vec2 upper = vec2(a_axis * k + a_normal * sin_radius, a_normal * k - a_axis * sin_radius);
+    if (lower.x > -lower.y && lower.x <= lower.y) range.x = lower.x / lower.y;  // the end inside the window
+    if (upper.x >= -upper.y && upper.x < upper.y) range.y = upper.x / upper.y;
     return true;
 }
 
 // The source texels (x0, x1, y0, y1) of face f whose centres can lie within
 // the lobe around `dir`; false when the lobe misses the face.
-bool lobe_rect(vec3 dir, int f, float sin_radius, float face_reach_cos, out ivec4 rect) {
+bool lobe_rect(vec3 dir, int f, out ivec4 rect) {
     int n = u_source_size;
     rect = ivec4(0, n - 1, 0, n - 1);
     if (u_radius >= 0.5 * kPi) return true;  // cone_extent needs a cone within a hemisphere
+    // Face f holds the directions nearer its normal than any other; some
+    // direction of the cone is nearer it than the target face's normal only
+    // if the cone reaches across the plane between the two. A cheap test
+    // that leaves most targets one face to look at.
+    vec3 towards = u_faces[3 * f] - u_faces[3 * u_target_face];  // 0 for the target's own face
+    if (dot(dir, towards) < -length(towards) * u_sin_radius) return false;
     float a_normal = dot(dir, u_faces[3 * f]);
-    if (a_normal < face_reach_cos) return false;
     vec2 s, t;
-    if (!cone_extent(dot(dir, u_faces[3 * f + 1]), a_normal, sin_radius, s)) return false;
-    if (!cone_extent(dot(dir, u_faces[3 * f + 2]), a_normal, sin_radius, t)) return false;
+    if (!cone_extent(dot(dir, u_faces[3 * f + 1]), a_normal, u_sin_radius, s)) return false;
+    if (!cone_extent(dot(dir, u_faces[3 * f + 2]), a_normal, u_sin_radius, t)) return false;
     // Texel i's centre is at 2 (i + 0.5) / n - 1; the slack keeps centres on
     // the boundary, which the weight then judges exactly.
     const float kSlack = 1e-4;
@@ -66,15 +76,25 @@ bool lobe_rect(vec3 dir, int f, float sin_radius, float face_reach_cos, out ivec
     return first.x <= last.x && first.y <= last.y;
 }
 
+// The lobe's weight of the source texel centred at (s, t) on a face, `d`
+// the target direction in that face's frame (along n, u, v):
+// exp(-angle^2 / (2 sigma^2)) times the texel's solid angle, 0 beyond the
+// cut. The solid angle is the plane's density at the centre,
+// (1 + s^2 + t^2)^(-3/2), in units of the texel's area.
+float texel_weight(vec3 d, float s, float t, float max_chord2, vec3 lobe) {
+    float inverse_length = inversesqrt(1.0 + s * s + t * t);
+    vec3 chord = d - vec3(1.0, s, t) * inverse_length;
+    float chord2 = dot(chord, chord);
+    float w = exp2(chord2 * (lobe.x + chord2 * (lobe.y + chord2 * lobe.z))) * inverse_length * inverse_length *
+              inverse_length;
+    return chord2 <= max_chord2 ? w : 0.0;
+}
+
 void main() {
     int target = 3 * u_target_face;
     vec2 st = gl_FragCoord.xy * (2.0 / u_target_size) - 1.0;
     vec3 dir = normalize(u_faces[target] + st.x * u_faces[target + 1] + st.y * u_faces[target + 2]);
 
-    float sin_radius = sin(u_radius);
-    float face_reach_cos = cos(min(u_radius + kFaceCornerAngle, kPi));
-    float max_chord2 = 2.0 - 2.0 * cos(u_radius);
-    float inverse_two_sigma2 = 1.0 / (2.0 * u_sigma * u_sigma);
     float texel = 2.0 / float(u_source_size);
 
     vec4 sum = vec4(0.0);
@@ -82,28 +102,27 @@ void main() {
     // Bounded: at most six faces, each rectangle within its face's texels.
     for (int f = 0; f < 6; ++f) {
         ivec4 r;
-        if (!lobe_rect(dir, f, sin_radius, face_reach_cos, r)) continue;
+        if (!lobe_rect(dir, f, r)) continue;
         vec3 n = u_faces[3 * f], u = u_faces[3 * f + 1], v = u_faces[3 * f + 2];
-        for (int y = r.z; y <= r.w; ++y) {
-            float t0 = float(y) * texel - 1.0, t1 = float(y + 1) * texel - 1.0;
-            // A texel's solid angle from its four corners; each column of
-            // corners is shared with the next texel of the row.
-            float left0 = corner_solid_angle(vec2(float(r.x) * texel - 1.0, t0));
-            float left1 = corner_solid_angle(vec2(float(r.x) * texel - 1.0, t1));
-            for (int x = r.x; x <= r.y; ++x) {
-                float s0 = float(x) * texel - 1.0, s1 = float(x + 1) * texel - 1.0;
-                float right0 = corner_solid_angle(vec2(s1, t0)), right1 = corner_solid_angle(vec2(s1, t1));
-                float solid_angle = right1 - left1 - right0 + left0;
-                left0 = right0;
-                left1 = right1;
-                vec3 centre = normalize(n + 0.5 * (s0 + s1) * u + 0.5 * (t0 + t1) * v);
-                vec3 chord = dir - centre;
-                float chord2 = dot(chord, chord);
-                if (chord2 > max_chord2) continue;
-                // The angle from the chord: acos(dot) loses its precision near 1.
-                float angle = 2.0 * asin(min(0.5 * sqrt(chord2), 1.0));
-                float w = exp(-angle * angle * inverse_two_sigma2) * solid_angle;
-                sum += w * textureLod(u_source, centre, 0.0);
+        vec3 d = vec3(dot(dir, n), dot(dir, u), dot(dir, v));
+        // The rectangle in blocks of 2 x 2 texels (the source size is even),
+        // each read by one LINEAR tap: placed between the block's centres at
+        // the fractions its weights give, the tap weighs each texel by a
+        // product of those fractions, which for a lobe that is separable
+        // across the block is each texel's own weight. Four texels a fetch.
+        for (int y = r.z - (r.z & 1); y <= r.w; y += 2) {
+            float t0 = (float(y) + 0.5) * texel - 1.0, t1 = t0 + texel;
+            for (int x = r.x - (r.x & 1); x <= r.y; x += 2) {
+                float s0 = (float(x) + 0.5) * texel - 1.0, s1 = s0 + texel;
+                float w00 = texel_weight(d, s0, t0, u_max_chord2, u_lobe);
+                float w10 = texel_weight(d, s1, t0, u_max_chord2, u_lobe);
+                float w01 = texel_weight(d, s0, t1, u_max_chord2, u_lobe);
+                float w11 = texel_weight(d, s1, t1, u_max_chord2, u_lobe);
+                float w = w00 + w10 + w01 + w11;
+                // A block wholly beyond the cut adds nothing, wherever it reads.
+                vec2 fraction = vec2(w10 + w11, w01 + w11) / max(w, 1e-30);
+                vec2 tap = vec2(s0, t0) + fraction * texel;
+                sum += w * textureLod(u_source, n + tap.x * u + tap.y * v, 0.0);
                 weight_sum += w;
             }
         }

@@ -257,17 +257,21 @@ protected:
 // The tolerances every level of the GPU chain meets. RGBA8: the GPU filters
 // each level from the level before as stored, so it is rounded to 1/255 at
 // every level, where the CPU filters from its unrounded floats and rounds
-// once; RGBA16F likewise rounds to half at every level. Both also differ by
-// the CPU's tabulated lobe against the shader's exp, and fp32 against double
-// in the solid angles. Measured on llvmpipe (both backends), 64^2 and 128^2:
-// RGBA8 at most 1 step, mean at most 0.34 (the 1x1 level: 24 values);
-// RGBA16F at most 0.0020, mean at most 0.0013. The box chain misses by
-// 11 steps and 0.27 at least.
+// once; RGBA16F likewise rounds to half at every level. The shader also
+// reads its source texels four at a time by LINEAR taps, whose blend is each
+// texel's own weight only where the lobe is separable across the block (and
+// whose fractions the sampler rounds), and takes its lobe and solid angles
+// from cheaper forms than the CPU's. Measured on llvmpipe, 64^2 and 128^2,
+// level by level (1 to 7): RGBA8 at most 2 steps (1 before the LINEAR taps),
+// mean at most 0.07 (EGL) and 0.47 (OSMesa, whose LINEAR RGBA8 blend is
+// coarser) below the 2x2 level, 0.54 at the 1x1 level (24 values); RGBA16F
+// at most 0.0058 at level 1 (0.0010 before), 0.0031 above, mean at most
+// 0.0010. The box chain misses by 11 steps and 0.27 at least.
 struct Tolerance {
     double mean, max;
 };
-constexpr Tolerance kRgba8Tolerance{0.6, 2.0};         // steps of 1/255
-constexpr Tolerance kRgba16fTolerance{0.0025, 0.004};  // relative to max(1, |cpu|)
+constexpr Tolerance kRgba8Tolerance{0.6, 2.5};         // steps of 1/255
+constexpr Tolerance kRgba16fTolerance{0.0025, 0.008};  // relative to max(1, |cpu|)
 
 Tolerance tolerance(lc_pixel_format format) {
     return format == LC_FORMAT_RGBA16F ? kRgba16fTolerance : kRgba8Tolerance;

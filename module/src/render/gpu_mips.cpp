@@ -3,6 +3,9 @@
 // shader (shaders_gles/filter_lobe.frag) gathers the level before it.
 #include "render/gpu_mips.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "gl/gl_texture.h"
 #include "image/cube_faces.h"
 #include "image/mips.h"
@@ -39,6 +42,33 @@ struct FaceTable {
     }
 };
 
+// The squared chord |a - b|^2 = 2 - 2 cos(angle) between two unit
+// directions the lobe's cut apart.
+float lobe_max_chord2(const FilterStep& step) { return float(2.0 - 2.0 * std::cos(double(step.radius))); }
+
+// The lobe's exponent -angle^2 / (2 sigma^2), in powers of two, as
+// out[0] x + out[1] x^2 + out[2] x^3 of the squared chord x, equal to it at
+// a third, two thirds and all of the cut's: the shader's weight is one exp2
+// of it, no trigonometry per texel. Off by at most 1e-5 (in powers of two)
+// for cuts up to 0.65 rad, 1e-3 at 1.3 rad (the 2x2 level), 0.16 at 2.6 rad
+// (the 1x1 level, whose 24 source texels the test still finds within 1/255).
+void lobe_cubic(const FilterStep& step, float out[3]) {
+    const double max_chord2 = lobe_max_chord2(step);
+    const double scale = -1.0 / (2.0 * double(step.sigma) * step.sigma * std::log(2.0));
+    double x[3], y[3];
+    for (int i = 0; i < 3; ++i) {
+        x[i] = max_chord2 * (i + 1) / 3.0;
+        const double angle = 2.0 * std::asin(std::min(0.5 * std::sqrt(x[i]), 1.0));
+        y[i] = scale * angle * angle / x[i];  // a1 + a2 x + a3 x^2
+    }
+    // The quadratic through (x[i], y[i]), in Newton's form.
+    const double d01 = (y[1] - y[0]) / (x[1] - x[0]), d12 = (y[2] - y[1]) / (x[2] - x[1]);
+    const double d012 = (d12 - d01) / (x[2] - x[0]);
+    out[2] = float(d012);
+    out[1] = float(d01 - d012 * (x[0] + x[1]));
+    out[0] = float(y[0] - d01 * x[0] + d012 * x[0] * x[1]);
+}
+
 }  // namespace
 
 lc_result build_filtered_mips_on_gpu(lc_context* ctx, GLuint texture, uint32_t size, lc_pixel_format format,
@@ -68,9 +98,10 @@ lc_result build_filtered_mip_faces_on_gpu(lc_context* ctx, GLuint texture, uint3
     gl.BindSampler(0, 0);  // a sampler object would override the texture's filters
     TextureParameters found;
     found.save(gl);
-    // NEAREST: a tap at a source texel's centre reads that texel alone.
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    // LINEAR: one tap blends a 2 x 2 block of source texels by the weights
+    // the shader places it for.
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     // Level L - 1 alone is sampled while L is drawn: no feedback loop.
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, GLint(level - 1));
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, GLint(level - 1));
@@ -94,8 +125,12 @@ lc_result build_filtered_mip_faces_on_gpu(lc_context* ctx, GLuint texture, uint3
     gl.Uniform3fv(program->faces, 3 * LC_FACE_COUNT, kFaceTable.values);
     const FilterStep step = filtered_mip_step(size, level);
     const uint32_t target_size = level_size(size, level);
-    gl.Uniform1f(program->sigma, step.sigma);
     gl.Uniform1f(program->radius, step.radius);
+    gl.Uniform1f(program->sin_radius, std::sin(step.radius));
+    gl.Uniform1f(program->max_chord2, lobe_max_chord2(step));
+    float lobe[3];
+    lobe_cubic(step, lobe);
+    gl.Uniform3fv(program->lobe, 1, lobe);
     gl.Uniform1i(program->source_size, GLint(level_size(size, level - 1)));
     gl.Uniform1f(program->target_size, float(target_size));
     gl.Viewport(0, 0, GLsizei(target_size), GLsizei(target_size));

@@ -224,8 +224,10 @@ void ProgramCache::adopt_fixed(const GlApi& gl, FixedPass pass, GLuint program) 
                     location("u_target_face"),
                     location("u_target_size"),
                     location("u_source_size"),
-                    location("u_sigma"),
-                    location("u_radius")};
+                    location("u_radius"),
+                    location("u_sin_radius"),
+                    location("u_max_chord2"),
+                    location("u_lobe")};
 }
 
 const DepthProgram* ProgramCache::depth(const GlApi& gl, const Logger& log) {

@@ -35,7 +35,8 @@ struct DepthProgram {
 // locations; the sampler and the face table are set by the pass.
 struct FilterLobeProgram {
     GLuint program = 0;
-    GLint source = -1, faces = -1, target_face = -1, target_size = -1, source_size = -1, sigma = -1, radius = -1;
+    GLint source = -1, faces = -1, target_face = -1, target_size = -1, source_size = -1, radius = -1;
+    GLint sin_radius = -1, max_chord2 = -1, lobe = -1;
 };
 
 class ProgramCache {
