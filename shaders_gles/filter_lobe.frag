@@ -50,18 +50,23 @@ bool cone_extent(float a_axis, float a_normal, float sin_radius, out vec2 range)
     return true;
 }
 
+// False when the lobe around `dir` surely misses face f. Face f holds the
+// directions nearer its normal than any other; some direction of the cone
+// is nearer it than the target face's normal only if the cone reaches
+// across the plane between the two. Cheap, and most targets keep their own
+// face alone.
+bool lobe_may_reach(vec3 dir, int f) {
+    if (u_radius >= 0.5 * kPi) return true;
+    vec3 towards = u_faces[3 * f] - u_faces[3 * u_target_face];  // 0 for the target's own face
+    return dot(dir, towards) >= -length(towards) * u_sin_radius;
+}
+
 // The source texels (x0, x1, y0, y1) of face f whose centres can lie within
 // the lobe around `dir`; false when the lobe misses the face.
 bool lobe_rect(vec3 dir, int f, out ivec4 rect) {
     int n = u_source_size;
     rect = ivec4(0, n - 1, 0, n - 1);
     if (u_radius >= 0.5 * kPi) return true;  // cone_extent needs a cone within a hemisphere
-    // Face f holds the directions nearer its normal than any other; some
-    // direction of the cone is nearer it than the target face's normal only
-    // if the cone reaches across the plane between the two. A cheap test
-    // that leaves most targets one face to look at.
-    vec3 towards = u_faces[3 * f] - u_faces[3 * u_target_face];  // 0 for the target's own face
-    if (dot(dir, towards) < -length(towards) * u_sin_radius) return false;
     float a_normal = dot(dir, u_faces[3 * f]);
     vec2 s, t;
     if (!cone_extent(dot(dir, u_faces[3 * f + 1]), a_normal, u_sin_radius, s)) return false;
@@ -99,10 +104,21 @@ void main() {
 
     vec4 sum = vec4(0.0);
     float weight_sum = 0.0;
+    // Bit g: the lobe may reach face target + g (mod 6). The loop below
+    // stops after the last such face, so a target whose lobe stays on its
+    // own face visits that face alone: a loop whose body no fragment runs
+    // still costs a pass through it here.
+    int faces_left = 0;
+    for (int g = 0; g < 6; ++g) {
+        int f = u_target_face + g;
+        if (lobe_may_reach(dir, f < 6 ? f : f - 6)) faces_left |= 1 << g;
+    }
     // Bounded: at most six faces, each rectangle within its face's texels.
-    for (int f = 0; f < 6; ++f) {
+    for (int g = 0; faces_left != 0; ++g, faces_left >>= 1) {
+        int f = u_target_face + g;
+        f = f < 6 ? f : f - 6;
         ivec4 r;
-        if (!lobe_rect(dir, f, r)) continue;
+        if ((faces_left & 1) == 0 || !lobe_rect(dir, f, r)) continue;
         vec3 n = u_faces[3 * f], u = u_faces[3 * f + 1], v = u_faces[3 * f + 2];
         vec3 d = vec3(dot(dir, n), dot(dir, u), dot(dir, v));
         // The rectangle in blocks of 2 x 2 texels (the source size is even),
