@@ -85,7 +85,9 @@ bool lobe_rect(vec3 dir, int f, out ivec4 rect) {
 // the target direction in that face's frame (along n, u, v):
 // exp(-angle^2 / (2 sigma^2)) times the texel's solid angle, 0 beyond the
 // cut. The solid angle is the plane's density at the centre,
-// (1 + s^2 + t^2)^(-3/2), in units of the texel's area.
+// (1 + s^2 + t^2)^(-3/2), in units of the texel's area: against the exact
+// one its error varies over a face by 0.03% at 64^2, 0.5% at 16^2, 5% at
+// 4^2 (only the variation counts: the weights are normalised).
 float texel_weight(vec3 d, float s, float t, float max_chord2, vec3 lobe) {
     float inverse_length = inversesqrt(1.0 + s * s + t * t);
     vec3 chord = d - vec3(1.0, s, t) * inverse_length;
