@@ -21,7 +21,6 @@
 #include "support/gl_fixture.h"
 #include "support/images.h"
 #include "support/mirror_sphere.h"
-#include "support/room_scene.h"
 
 namespace lc_test {
 namespace {
@@ -1071,19 +1070,20 @@ TEST_P(HostGlState, EveryStateIsKeptByEveryCall) {
 // defaults.
 TEST_P(HostGlState, BakesDrawTheSameUnderTheHostsState) {
     ASSERT_TRUE(make_context());
-    const Room room;
-    std::vector<lc_bake_item> items;
-    int wall = 0;
-    for (const lc_ref::Mesh& m : room_walls(room)) {
-        lc_bake_item item{};
-        ASSERT_EQ(create_module_mesh(ctx_, m, &item.mesh), LC_OK) << log_.errors();
-        const glm::vec3 colour = direction_color(glm::vec3(float(wall % 3), float(wall / 3), 0.5f));
-        std::copy_n(&colour.x, 3, item.material.base_color);
-        items.push_back(item);
-        ++wall;
+    // Two squares in front of the capture point, the second behind and
+    // beside the first, each its own colour: faces with depth to test.
+    const lc_mesh square = make_square();
+    std::vector<lc_bake_item> items(2);
+    const float colours[2][3] = {{0.9f, 0.2f, 0.1f}, {0.1f, 0.7f, 0.3f}};
+    for (size_t i = 0; i < items.size(); ++i) {
+        items[i].mesh = square;
+        std::copy_n(colours[i], 3, items[i].material.base_color);
     }
+    items[1].model[0] = items[1].model[5] = items[1].model[10] = items[1].model[15] = 1.0f;
+    items[1].model[12] = 0.6f, items[1].model[13] = 0.5f, items[1].model[14] = -1.0f;
+    const float capture[3] = {0.3f, 0.2f, 2.0f};
     lc_bake_desc bake{};
-    std::copy_n(&room.capture.x, 3, bake.position);
+    std::copy_n(capture, 3, bake.position);
     bake.size = 16;
     bake.mips = LC_MIPS_FILTERED;
     bake.items = items.data();
@@ -1102,6 +1102,9 @@ TEST_P(HostGlState, BakesDrawTheSameUnderTheHostsState) {
     const uint32_t kPaths[] = {0, LC_BAKE_ON_GPU | LC_BAKE_KEEP_CPU_COPY};
     std::vector<std::vector<uint8_t>> by_default;
     for (uint32_t flags : kPaths) by_default.push_back(baked(flags));
+    size_t opaque = 0;  // the squares are in the faces: texels of alpha 1
+    for (size_t i = 3; i < by_default[0].size(); i += 4) opaque += by_default[0][i] == 255;
+    ASSERT_GT(opaque, 16u * 16 / 4) << "the squares should fill a good part of a face";
     make_host_objects();
     set_sentinel_state();
     for (size_t path = 0; path < std::size(kPaths); ++path) {
