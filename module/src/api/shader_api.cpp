@@ -122,8 +122,7 @@ extern "C" LC_API lc_result lc_blend_get_shader_params(lc_context* ctx, const lc
                            selection.holds(p) ? "is given twice" : "has no influence");
             return LC_ERROR_INVALID_ARGUMENT;
         }
-        const Cubemap* cubemap = ctx->cubemaps.get(p->cubemap);
-        if (!(cubemap && cubemap->pending())) offer_blend_probe(p, nullptr, &selection);  // pending: left out
+        if (!probe_pending(ctx, *p)) offer_blend_probe(p, nullptr, &selection);
     }
     const Cubemap* cubemaps[LC_MAX_BLENDED_PROBES] = {};
     for (int k = 0; k < selection.count; ++k) {

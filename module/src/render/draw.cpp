@@ -93,12 +93,14 @@ const Cubemap* probe_cubemap(const lc_context* ctx, const DrawOptions& options, 
     return cubemap;
 }
 
-// Whether a probe's cubemap awaits its first bake (LC_BAKE_DEFERRED); a
-// probe whose cubemap is gone is not pending (probe_cubemap reports it).
-bool probe_pending(const lc_context* ctx, const DrawOptions& options, const Probe& probe) {
+}  // namespace
+
+bool probe_pending(const lc_context* ctx, const Probe& probe) {
     const Cubemap* cubemap = ctx->cubemaps.get(probe.cubemap);
-    return cubemap && cubemap->pending() && !options.pending_as_baked;
+    return cubemap && cubemap->pending();
 }
+
+namespace {
 
 // std140 wants vec3s and matrix columns as whole vec4s; these copy into them.
 void copy3(float* out, glm::dvec3 v) {
@@ -325,7 +327,7 @@ lc_result resolve_blending(const lc_context* ctx, bool quiet, ResolvedDraw* out)
     const WorldSphere* bounds = r.mesh ? &sphere : nullptr;
     BlendSelection selection;
     for_each_candidate([&](const Probe* p) {
-        if (!probe_pending(ctx, r.options, *p)) offer_blend_probe(p, bounds, &selection);
+        if (r.options.pending_as_baked || !probe_pending(ctx, *p)) offer_blend_probe(p, bounds, &selection);
     });
     finish_blend_selection(bounds, r.mesh ? corners : nullptr, &selection);
     if (selection.dropped && !quiet && !ctx->warned_dropped_blend_probes) {

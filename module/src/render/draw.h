@@ -45,6 +45,11 @@ lc_light_shader_params cubemap_shadow_params(const Light& light, const Probe& sh
 lc_blend_shader_params blend_shader_params(const Probe* const* probes, const Cubemap* const* cubemaps, int count,
                                            float roughness, const glm::dmat4& model);
 
+// Whether a probe's cubemap awaits its first bake (LC_BAKE_DEFERRED), so
+// that lc_draw and the host's shader params leave the probe out. A probe
+// whose cubemap is gone is not pending (its lookup reports that).
+bool probe_pending(const lc_context* ctx, const Probe& probe);
+
 // `desc` with every zero that stands for a default replaced by it: the one
 // place the defaults of lc_draw_desc and its lc_material live. (A zero model
 // is the identity; every other zero of both structs means what it says.)
