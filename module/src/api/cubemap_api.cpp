@@ -460,11 +460,7 @@ extern "C" LC_API lc_result lc_cubemap_bake(lc_context* ctx, const lc_bake_desc*
     // update begun): registered as it is.
     if (lc_result r = make_room(ctx, ctx->cubemaps, "lc_cubemap_bake", d.label, "cubemaps")) return r;
     if (d.flags & LC_BAKE_DEFERRED) {
-        cubemap->size = d.size;
-        cubemap->format = d.format;
-        cubemap->mip_levels = d.mips == LC_MIPS_NONE ? 1 : full_mip_levels(d.size);
-        cubemap->keeps_cpu_copy = false;
-        cubemap->baked_on_gpu = true;
+        start_gpu_cubemap(d, cubemap.get());  // its texture comes with the first step
         cubemap->first_bake_pending = true;
         if (lc_result r = begin_update(ctx, d, "lc_cubemap_bake", d.label, cubemap.get())) return r;
     } else if (lc_result r = bake_cubemap_on_gpu(ctx, d, d.label, cubemap.get())) {

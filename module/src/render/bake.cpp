@@ -101,10 +101,12 @@ lc_result draw_face(lc_context* ctx, const lc_bake_desc& d, const char* label, i
     GLint framebuffer = 0;
     gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
     gl.Viewport(0, 0, GLsizei(size), GLsizei(size));
-    gl.Disable(GL_SCISSOR_TEST);
-    gl.Disable(GL_RASTERIZER_DISCARD);  // the host's, left on, would bake nothing
-    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl.DepthMask(GL_TRUE);
+    // Each item's draw sets its own depth test, blending and culling, the
+    // host's callback whatever it needs.
+    TargetRaster raster;
+    raster.depth = TargetRaster::kDepthWrites;
+    raster.plain_fragments = false;
+    set_target_raster(gl, raster);
     gl.ClearColor(d.background[0], d.background[1], d.background[2], 0.0f);  // nothing there: alpha 0
     gl.ClearDepthf(1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -312,11 +314,20 @@ lc_result build_mips_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* 
 
 }  // namespace
 
+void start_gpu_cubemap(const lc_bake_desc& d, Cubemap* cubemap) {
+    cubemap->size = d.size;
+    cubemap->format = d.format;
+    cubemap->mip_levels = d.mips == LC_MIPS_NONE ? 1 : full_mip_levels(d.size);
+    cubemap->keeps_cpu_copy = (d.flags & LC_BAKE_KEEP_CPU_COPY) != 0;
+    cubemap->baked_on_gpu = true;
+}
+
 lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char* label, Cubemap* cubemap) {
     const GlApi& gl = ctx->gl;
-    const uint32_t size = d.size;
-    const uint32_t levels = d.mips == LC_MIPS_NONE ? 1 : full_mip_levels(size);
-    const bool keep_cpu_copy = (d.flags & LC_BAKE_KEEP_CPU_COPY) != 0;
+    start_gpu_cubemap(d, cubemap);
+    const uint32_t size = cubemap->size;
+    const uint32_t levels = cubemap->mip_levels;
+    const bool keep_cpu_copy = cubemap->keeps_cpu_copy;
     auto saved = ctx->guard("lc_cubemap_bake", kStateAll, LC_MAX_TEXTURE_UNITS, lc_context::kGuardWatchesOutOfMemory);
     GLuint texture = 0;
     FaceTarget target;
@@ -367,11 +378,7 @@ lc_result bake_cubemap_on_gpu(lc_context* ctx, const lc_bake_desc& d, const char
     if (!ctx->check_gl_errors("lc_cubemap_bake")) return fail(LC_ERROR_GL);
     label_gl_object(gl, GL_TEXTURE, texture, "cubemap", label);
     cubemap->texture = texture;
-    cubemap->size = size;
-    cubemap->format = format;
-    cubemap->mip_levels = levels;
-    cubemap->keeps_cpu_copy = keep_cpu_copy;
-    cubemap->baked_on_gpu = true;
+    cubemap->format = format;  // RGBA8 where RGBA16F could not be rendered
     return LC_OK;
 }
 

@@ -18,6 +18,13 @@ lc_bake_desc bake_desc_defaults(const lc_bake_desc& d);
 // render the format or a GL error occurs.
 lc_result bake_cubemap(lc_context* ctx, const lc_bake_desc& d, const char* label, CubemapImage* out);
 
+// LC_BAKE_ON_GPU: what `cubemap` is before its texture exists: the bake's
+// size and format, its level count (the full chain, or level 0 alone with
+// LC_MIPS_NONE), whether it keeps a CPU copy, baked on the GPU. The one
+// place a GPU cubemap's levels are counted; its texture is made to match
+// (by bake_cubemap_on_gpu, or a deferred bake's first update_step_on_gpu).
+void start_gpu_cubemap(const lc_bake_desc& d, Cubemap* cubemap);
+
 // LC_BAKE_ON_GPU: the same faces rendered straight into level 0 of a new
 // texture for `cubemap` (RGBA16F is baked RGBA8, with a warning, where it
 // is not colour-renderable), the mips `d.mips` asks for built there, and
