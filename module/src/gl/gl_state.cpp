@@ -17,6 +17,27 @@ void set_module_pixel_store(const GlApi& gl) {
     gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
 }
 
+void set_target_raster(const GlApi& gl, const TargetRaster& raster) {
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_RASTERIZER_DISCARD);
+    const GLboolean color = raster.color_writes ? GL_TRUE : GL_FALSE;
+    gl.ColorMask(color, color, color, color);
+    if (raster.depth == TargetRaster::kDepthOff) {
+        gl.Disable(GL_DEPTH_TEST);
+    } else {
+        if (raster.depth == TargetRaster::kDepthTest) {
+            gl.Enable(GL_DEPTH_TEST);
+            gl.DepthFunc(GL_LESS);
+        }
+        gl.DepthMask(GL_TRUE);
+    }
+    if (raster.plain_fragments) {
+        gl.Disable(GL_BLEND);
+        gl.Disable(GL_STENCIL_TEST);
+        gl.Disable(GL_CULL_FACE);
+    }
+}
+
 namespace {
 
 void set_enabled(const GlApi& gl, GLenum cap, GLboolean on) {

@@ -91,4 +91,22 @@ extern const PixelStoreParameter kPixelStoreParameters[10];
 // pixel pack/unpack buffers, so client-memory transfers are tightly packed.
 void set_module_pixel_store(const GlApi& gl);
 
+// The raster state of a render into one of the module's own targets (a
+// bake face, a level of the GPU mip filter, a shadow map), set under a
+// guard saving kStateRaster. Every one turns off the host's scissor test
+// and rasterizer discard (either would leave the target partly or wholly
+// unwritten); the rest differs, so each caller names its own here.
+struct TargetRaster {
+    bool color_writes = true;  // every channel; false: none (a depth-only target)
+    enum Depth {
+        kDepthOff,     // no depth test
+        kDepthWrites,  // depth writes on (the target's clear needs them), the test left to the draws
+        kDepthTest,    // test (GL_LESS) and writes
+    } depth = kDepthOff;
+    // Blending, stencil and face culling off; false leaves them to the draws
+    // that follow, which set their own.
+    bool plain_fragments = true;
+};
+void set_target_raster(const GlApi& gl, const TargetRaster& raster);
+
 }  // namespace lc::detail

@@ -112,13 +112,7 @@ lc_result build_filtered_mip_faces_on_gpu(lc_context* ctx, GLuint texture, uint3
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.BindVertexArray(vertex_array);
     label_gl_object(gl, GL_FRAMEBUFFER, framebuffer, "GPU mip filter target", label);
-    gl.Disable(GL_DEPTH_TEST);
-    gl.Disable(GL_BLEND);
-    gl.Disable(GL_CULL_FACE);
-    gl.Disable(GL_STENCIL_TEST);
-    gl.Disable(GL_SCISSOR_TEST);
-    gl.Disable(GL_RASTERIZER_DISCARD);
-    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    set_target_raster(gl, TargetRaster{});  // colour alone: no depth, blending or culling
     gl.UseProgram(program->program);
     gl.Uniform1i(program->source, 0);
     static const FaceTable kFaceTable;

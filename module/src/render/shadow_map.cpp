@@ -72,15 +72,10 @@ lc_result render_shadow_map(lc_context* ctx, Light* l, const lc_shadow_caster* c
     if (!program) return LC_ERROR_SHADER;
     gl.BindFramebuffer(GL_FRAMEBUFFER, l->framebuffer);
     gl.Viewport(0, 0, GLsizei(l->shadow_map_size), GLsizei(l->shadow_map_size));
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.DepthMask(GL_TRUE);
-    gl.Disable(GL_BLEND);
-    gl.Disable(GL_STENCIL_TEST);
-    gl.Disable(GL_SCISSOR_TEST);
-    gl.Disable(GL_RASTERIZER_DISCARD);  // the host's, left on, would render no caster
-    gl.Disable(GL_CULL_FACE);           // both faces cast: open meshes too
-    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    TargetRaster raster;  // depth alone; culling off, as both faces cast: open meshes too
+    raster.depth = TargetRaster::kDepthTest;
+    raster.color_writes = false;
+    set_target_raster(gl, raster);
     // Slope-scaled bias: a receiver's depth must clear its own caster's surface.
     gl.Enable(GL_POLYGON_OFFSET_FILL);
     gl.PolygonOffset(l->shadow_map_slope_bias, l->shadow_map_bias);
