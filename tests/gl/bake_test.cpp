@@ -9,6 +9,7 @@
 
 #include "core/context.h"
 #include "math/half.h"
+#include "support/gl_entry_hook.h"
 #include "support/module_room.h"
 #include "support/read_pixels_counter.h"
 #include "support/room_test.h"
@@ -431,32 +432,18 @@ TEST_P(Bake, AnUpdateSpreadOverStepsIsNeverSeenHalfDone) {
 // EXT_color_buffer_half_float refuses a half-float colour attachment.
 class FramebufferRefuser {
 public:
-    FramebufferRefuser(lc_context* ctx, int refusals) : ctx_(ctx) {
-        real() = ctx->gl.CheckFramebufferStatus;
-        left() = refusals;
-        ctx->gl.CheckFramebufferStatus = refusing;
-    }
-    ~FramebufferRefuser() { ctx_->gl.CheckFramebufferStatus = real(); }
-    FramebufferRefuser(const FramebufferRefuser&) = delete;
-    FramebufferRefuser& operator=(const FramebufferRefuser&) = delete;
+    FramebufferRefuser(lc_context* ctx, int refusals) : hook_(ctx, refusing, refusals) {}
 
 private:
-    static int& left() {
-        static int refusals = 0;
-        return refusals;
-    }
-    static PFNGLCHECKFRAMEBUFFERSTATUSPROC& real() {
-        static PFNGLCHECKFRAMEBUFFERSTATUSPROC entry = nullptr;
-        return entry;
-    }
+    using Hook = GlEntryHook<&lc::detail::GlApi::CheckFramebufferStatus>;  // its counter: refusals left
     static GLenum GL_APIENTRY refusing(GLenum target) {
-        const GLenum status = real()(target);
-        if (left() <= 0) return status;
-        --left();
+        const GLenum status = Hook::real()(target);
+        if (Hook::counter() <= 0) return status;
+        --Hook::counter();
         return GL_FRAMEBUFFER_UNSUPPORTED;
     }
 
-    lc_context* ctx_;
+    Hook hook_;
 };
 
 // Where the driver cannot render RGBA16F, a GPU bake asked for it is RGBA8,

@@ -4,40 +4,25 @@
 // counter counts).
 #pragma once
 
-#include "core/context.h"
+#include "support/gl_entry_hook.h"
 
 namespace lc_test {
 
 class ReadPixelsCounter {
 public:
-    explicit ReadPixelsCounter(lc_context* ctx) : ctx_(ctx) {
-        real() = ctx->gl.ReadPixels;
-        count() = 0;
-        ctx->gl.ReadPixels = counting;
-    }
-    ~ReadPixelsCounter() { ctx_->gl.ReadPixels = real(); }
-    ReadPixelsCounter(const ReadPixelsCounter&) = delete;
-    ReadPixelsCounter& operator=(const ReadPixelsCounter&) = delete;
+    explicit ReadPixelsCounter(lc_context* ctx) : hook_(ctx, counting) {}
 
     // Calls since the counter was made.
-    int calls() const { return count(); }
+    int calls() const { return Hook::counter(); }
 
 private:
-    // One counter at a time: a GL entry point carries no user pointer.
-    static int& count() {
-        static int calls = 0;
-        return calls;
-    }
-    static PFNGLREADPIXELSPROC& real() {
-        static PFNGLREADPIXELSPROC entry = nullptr;
-        return entry;
-    }
+    using Hook = GlEntryHook<&lc::detail::GlApi::ReadPixels>;
     static void GL_APIENTRY counting(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* out) {
-        ++count();
-        real()(x, y, w, h, format, type, out);
+        ++Hook::counter();
+        Hook::real()(x, y, w, h, format, type, out);
     }
 
-    lc_context* ctx_;
+    Hook hook_;
 };
 
 }  // namespace lc_test
