@@ -673,6 +673,9 @@ protected:
     std::vector<GLuint> textures_, samplers_;
 };
 
+// A kept() step the control below names.
+constexpr const char* kDeferredFirstStep = "lc_cubemap_update_step (a deferred bake's first, one face)";
+
 void HostGlState::call_every_gl_entry_point() {
     const HostGl& gl = host_;
     MirrorSphere scene;
@@ -915,7 +918,7 @@ void HostGlState::call_every_gl_entry_point() {
     bake.item_count = 2;
     bake.mips = LC_MIPS_GENERATE;
     bake.background[0] = 0.75f;
-    lc_cubemap baked[5] = {};
+    lc_cubemap baked[6] = {};
     kept("lc_cubemap_bake (items, RGBA8)",
          [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[0]), LC_OK) << log_.errors(); });
     // The host's callback leaves odd state of its own behind, all of it
@@ -971,6 +974,17 @@ void HostGlState::call_every_gl_entry_point() {
         ASSERT_EQ(lc_cubemap_update_step(ctx_, baked[3], &budget, &complete), LC_OK) << log_.errors();
         ASSERT_EQ(lc_cubemap_update_step(ctx_, baked[3], &budget, &complete), LC_OK) << log_.errors();
         ASSERT_EQ(complete, 1);
+    });
+    // Deferred: nothing drawn at the bake; its first step makes the texture
+    // and its target, and draws a face (a lit item too).
+    bake.flags = LC_BAKE_ON_GPU | LC_BAKE_DEFERRED;
+    kept("lc_cubemap_bake (LC_BAKE_DEFERRED)",
+         [&] { ASSERT_EQ(lc_cubemap_bake(ctx_, &bake, &baked[5]), LC_OK) << log_.errors(); });
+    kept(kDeferredFirstStep, [&] {
+        const lc_update_budget one_face{1, 0};
+        int complete = 1;
+        ASSERT_EQ(lc_cubemap_update_step(ctx_, baked[5], &one_face, &complete), LC_OK) << log_.errors();
+        ASSERT_EQ(complete, 0);
     });
     items[0].light = lc_light{0};
     bake.flags = 0;
@@ -1123,6 +1137,7 @@ TEST_P(HostGlState, SkipRestoreFlagLeavesTheModulesState) {
     EXPECT_TRUE(changed("lc_draw (lit, both shadows, every unit)", "unit 3 GL_TEXTURE_BINDING_2D"));
     EXPECT_TRUE(changed("lc_light_render_shadow_map (two casters)", "GL_DRAW_FRAMEBUFFER_BINDING"));
     EXPECT_TRUE(changed("build_filtered_mips_on_gpu (under its caller's guard)", "GL_CURRENT_PROGRAM"));
+    EXPECT_TRUE(changed(kDeferredFirstStep, "GL_DRAW_FRAMEBUFFER_BINDING")) << "its face target stays bound";
 }
 
 // The three leaks a new user found (issue 12): each one on its own, with
@@ -1281,14 +1296,25 @@ TEST_P(HostGlLeaks, AHostErrorPendingBeforeACallIsNotTheModules) {
             d.light = light;
             return lc_draw(ctx, &d);
         });
-        check("lc_cubemap_bake", [&] {
-            lc_bake_item item{};
-            item.mesh = mesh;
+        lc_bake_item item{};
+        item.mesh = mesh;
+        auto bake = [&](uint32_t flags, lc_cubemap* out) {
             lc_bake_desc d{};
             d.size = 8;
             d.items = &item;
             d.item_count = 1;
-            return lc_cubemap_bake(ctx, &d, &baked);
+            d.flags = flags;
+            return lc_cubemap_bake(ctx, &d, out);
+        };
+        check("lc_cubemap_bake", [&] { return bake(0, &baked); });
+        // A deferred bake draws nothing itself; its first step makes the
+        // texture and draws a face, taking the host's errors first.
+        lc_cubemap deferred{0};
+        check("lc_cubemap_bake (LC_BAKE_DEFERRED)", [&] { return bake(LC_BAKE_ON_GPU | LC_BAKE_DEFERRED, &deferred); });
+        check("lc_cubemap_update_step (a deferred bake's first)", [&] {
+            const lc_update_budget one_face{1, 0};
+            int complete = 0;
+            return lc_cubemap_update_step(ctx, deferred, &one_face, &complete);
         });
         check("lc_context_restored", [&] {
             lc_context_lost(ctx);
