@@ -135,6 +135,15 @@ struct SecondaryRay {
     // camera is on: entering through a front face uses eta = 1 / ior, leaving
     // through a back face eta = ior. 1.33 water, 1.5 glass.
     float ior = 1.0f;
+    // Chromatic dispersion as glTF's KHR_materials_dispersion defines it:
+    // 20 / the Abbe number (0 = none; about 0.3 crown glass, 0.6 flint).
+    // With dispersion > 0 refraction traces red, green and blue each with its
+    // own index, (max(ior - s, 1), ior, ior + s) where the half spread
+    // s = (ior - 1) * 0.025 * dispersion, and each channel keeps its own
+    // colour channel of what its ray sees. 0 is one trace, as without it.
+    // Refraction and two interfaces only; reflection ignores it. trace()
+    // throws std::invalid_argument for a negative dispersion.
+    float dispersion = 0.0f;
     int max_bounces = 8;
     const Lighting* lighting = nullptr;  // null: the environment's colours as they are (unlit)
 };

@@ -596,6 +596,177 @@ Mesh half_plane(glm::vec3 edge_point, glm::vec3 along, glm::vec3 across, float s
 
 const glm::vec3 kUp(0, 1, 0);
 
+// A glass prism with its edges along y: three side planes dot(n, p) = inradius and two caps, and the
+// wall of narrow vertical stripes behind it where the light it bends lands.
+struct GlassPrism {
+    static constexpr float kInradius = 0.3f, kHalfHeight = 0.6f;
+    static constexpr float kWallZ = -3.0f, kWallX0 = -2.0f, kWallX1 = 6.0f, kStripe = 0.05f;
+    glm::vec3 normals[5];  // outward: the three sides, then the caps +y, -y
+    float offsets[5];      // dot(normals[i], p) = offsets[i] on face i
+    Scene glass, wall;
+
+    GlassPrism() {
+        // The face toward the camera turned 48.6° about y, near minimum deviation for ior 1.5 and a 60° apex;
+        // the other two sides 120° further round.
+        const float face = glm::radians(48.6f);
+        for (int i = 0; i < 3; ++i) {
+            const float a = face + glm::radians(120.0f) * float(i);
+            normals[i] = glm::vec3(-std::sin(a), 0.0f, std::cos(a));
+            offsets[i] = kInradius;
+        }
+        normals[3] = kUp, normals[4] = -kUp;
+        offsets[3] = offsets[4] = kHalfHeight;
+        glass.add_mesh(mesh());
+        glass.commit();
+        const int stripes = int(std::lround((kWallX1 - kWallX0) / kStripe));
+        for (int k = 0; k < stripes; ++k) {
+            const float x = kWallX0 + (float(k) + 0.5f) * kStripe;
+            wall.add_mesh(quad({x, 0, kWallZ}, {kStripe / 2, 0, 0}, {0, 3, 0}, stripe_color(k)));
+        }
+        wall.commit();
+    }
+
+    // Neighbouring stripes differ in every channel (3, 5 and 7 are odd, so k * m mod 8 steps every time).
+    static glm::vec3 stripe_color(int k) {
+        return glm::vec3(float(k * 3 % 8), float(k * 5 % 8), float(k * 7 % 8)) / 7.0f;
+    }
+
+    Mesh mesh() const {
+        // Corner k of the cross-section is where sides k and k + 1 meet.
+        glm::vec3 corners[3];
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 a = normals[k], b = normals[(k + 1) % 3];
+            const float det = a.x * b.z - a.z * b.x;
+            corners[k] = kInradius * glm::vec3((b.z - a.z) / det, 0.0f, (a.x - b.x) / det);
+        }
+        Mesh prism;
+        auto add_face = [&](std::vector<glm::vec3> polygon, glm::vec3 outward) {
+            if (glm::dot(glm::cross(polygon[1] - polygon[0], polygon[2] - polygon[0]), outward) < 0.0f)
+                std::reverse(polygon.begin(), polygon.end());
+            const uint32_t first = uint32_t(prism.positions.size());
+            prism.positions.insert(prism.positions.end(), polygon.begin(), polygon.end());
+            for (uint32_t i = 1; i + 1 < polygon.size(); ++i)
+                prism.indices.insert(prism.indices.end(), {first, first + i, first + i + 1});
+        };
+        const glm::vec3 up(0, kHalfHeight, 0);
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 from = corners[(k + 2) % 3], to = corners[k];
+            add_face({from - up, to - up, to + up, from + up}, normals[k]);
+        }
+        add_face({corners[0] + up, corners[1] + up, corners[2] + up}, kUp);
+        add_face({corners[0] - up, corners[1] - up, corners[2] - up}, -kUp);
+        return prism;
+    }
+
+    // Where a ray from `origin` along `direction` crosses the prism's boundary (entering from outside, or
+    // leaving from inside): its point and face. False when it misses, or crosses within `margin` of an edge.
+    bool crossing(glm::vec3 origin, glm::vec3 direction, bool leaving, glm::vec3* point, int* face,
+                  float margin = 1e-3f) const {
+        float t_in = 0.0f, t_out = INFINITY;
+        int face_in = -1, face_out = -1;
+        for (int i = 0; i < 5; ++i) {
+            const float along = glm::dot(normals[i], direction);
+            const float t = (offsets[i] - glm::dot(normals[i], origin)) / along;
+            if (along < 0.0f && t > t_in) t_in = t, face_in = i;
+            if (along > 0.0f && t < t_out) t_out = t, face_out = i;
+        }
+        *face = leaving ? face_out : face_in;
+        if (*face < 0 || (!leaving && t_in > t_out)) return false;
+        *point = origin + (leaving ? t_out : t_in) * direction;
+        for (int i = 0; i < 5; ++i) {
+            if (i != *face && offsets[i] - glm::dot(normals[i], *point) < margin) return false;
+        }
+        return true;
+    }
+
+    // The stripe a ray through the prism with index `ior` lands on, by Snell's law at its two planes; -1 when
+    // it cannot be called (misses, crosses near an edge, reflects totally, or lands near a seam or off the wall).
+    int stripe_seen(glm::vec3 eye, glm::vec3 d, float ior) const {
+        glm::vec3 entry, exit;
+        int in_face, out_face;
+        if (!crossing(eye, d, false, &entry, &in_face)) return -1;
+        const glm::vec3 inside = glm::refract(d, normals[in_face], 1.0f / ior);
+        if (!crossing(entry, inside, true, &exit, &out_face)) return -1;
+        const glm::vec3 out = glm::refract(inside, -normals[out_face], ior);
+        if (out == glm::vec3(0.0f) || out.z >= 0.0f) return -1;
+        const glm::vec3 p = exit + ((kWallZ - exit.z) / out.z) * out;
+        const float in_stripes = (p.x - kWallX0) / kStripe, from_seam = in_stripes - std::floor(in_stripes);
+        if (std::abs(p.y) > 2.9f || p.x < kWallX0 || p.x > kWallX1 || std::min(from_seam, 1.0f - from_seam) < 0.02f)
+            return -1;
+        return int(std::floor(in_stripes));
+    }
+};
+
+TEST(Trace, DispersionSplitsTheChannelsThroughAGlassPrism) {
+    const GlassPrism prism;
+    const View view = look_at({0, 0, 3}, {0, 0, 0}, 16.0f, 48);
+    const SecondaryRay::Kind two = SecondaryRay::Kind::kTwoInterfaces;
+    SecondaryRay dispersed = refraction(1.5f, two);
+    dispersed.dispersion = 1.0f;  // Abbe number 20: half spread (1.5 - 1) * 0.025 = 0.0125
+    const float channel_iors[3] = {1.4875f, 1.5f, 1.5125f};
+
+    const Image plain = lc_ref::trace(prism.glass, prism.wall, view, refraction(1.5f, two));
+    SecondaryRay zero = refraction(1.5f, two);
+    zero.dispersion = 0.0f;
+    EXPECT_EQ(lc_ref::trace(prism.glass, prism.wall, view, zero).rgb, plain.rgb) << "dispersion 0 is one trace";
+    const Image image = lc_ref::trace(prism.glass, prism.wall, view, dispersed);
+    ASSERT_EQ(image.mask, plain.mask);
+    ASSERT_GT(masked_count(image), 400u);
+
+    // Each channel is its own single-index trace's channel, one interface or two.
+    for (const SecondaryRay::Kind kind : {two, SecondaryRay::Kind::kRefraction}) {
+        SecondaryRay ray = dispersed;
+        ray.kind = kind;
+        const Image split = kind == two ? image : lc_ref::trace(prism.glass, prism.wall, view, ray);
+        const Image one_index = lc_ref::trace(prism.glass, prism.wall, view, refraction(1.5f, kind));
+        int differ_from_one_index = 0;
+        for (int c = 0; c < 3; ++c) {
+            const Image single = lc_ref::trace(prism.glass, prism.wall, view, refraction(channel_iors[c], kind));
+            for (size_t i = 0; i < split.rgb.size(); ++i) {
+                ASSERT_EQ(split.rgb[i][c], single.rgb[i][c])
+                    << "kind " << int(kind) << " channel " << c << " pixel " << i;
+                differ_from_one_index += split.rgb[i][c] != one_index.rgb[i][c];
+            }
+        }
+        std::printf("[ measured ] prism, dispersion 1, kind %d: %d channels of %zu pixels differ from ior 1.5 alone\n",
+                    int(kind), differ_from_one_index, masked_count(image));
+        EXPECT_GT(differ_from_one_index, int(masked_count(image)) / 2) << "the control: dispersion must show";
+    }
+
+    // Snell's law at the prism's planes, per channel, worked out on the test side.
+    int split_stripes = 0;
+    int callable = 0;
+    const double matching = fraction_matching(
+        image,
+        [&](uint32_t x, uint32_t y, glm::vec3* color) {
+        const glm::vec3 d = pixel_direction(view, x, y);
+        int stripes[3];
+        for (int c = 0; c < 3; ++c) {
+            stripes[c] = prism.stripe_seen(view.eye, d, channel_iors[c]);
+            if (stripes[c] < 0) return false;
+            (*color)[c] = GlassPrism::stripe_color(stripes[c])[c];
+        }
+        split_stripes += stripes[0] != stripes[2];
+        return true;
+        },
+        &callable);
+    std::printf(
+        "[ measured ] prism, dispersion 1: %d pixels callable by Snell's law, %.4f match, red and blue on "
+        "different stripes in %d\n",
+        callable, matching, split_stripes);
+    EXPECT_GT(callable, 200);
+    EXPECT_EQ(matching, 1.0);
+    EXPECT_GT(split_stripes, callable / 2) << "the channels see different stripes";
+
+    // Reflection ignores dispersion; a negative one is refused.
+    SecondaryRay mirror = dispersed;
+    mirror.kind = SecondaryRay::Kind::kReflection;
+    EXPECT_EQ(lc_ref::trace(prism.glass, prism.wall, view, mirror).rgb,
+              lc_ref::trace(prism.glass, prism.wall, view, refraction(1.5f, SecondaryRay::Kind::kReflection)).rgb);
+    dispersed.dispersion = -0.1f;
+    EXPECT_THROW(lc_ref::trace(prism.glass, prism.wall, view, dispersed), std::invalid_argument);
+}
+
 TEST(LightVisibility, PointLightBehindAnOpaqueQuadOrBesideIt) {
     // The quad at y = 1 (x, z in [-1, 1]) either way up: shadow rays must stop at back faces too.
     for (const glm::vec3 facing : {kUp, -kUp}) {

@@ -2,6 +2,7 @@
 // reflected or refracted ray GLSL would compute for the same hit.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "parallel_rows.h"
 #include "primary_rays.h"
@@ -63,9 +64,9 @@ glm::vec3 color_through_solid(const Scene& surfaces, const Scene& environment, R
     }
 }
 
-// The colour the secondary ray of `ray.kind` sees from the primary hit.
-glm::vec3 secondary_color(const Scene& surfaces, const Scene& environment, const Hit& hit, glm::vec3 direction,
-                          const SecondaryRay& ray) {
+// The colour the secondary ray of `ray.kind` sees from the primary hit, with the one index ray.ior.
+glm::vec3 single_index_color(const Scene& surfaces, const Scene& environment, const Hit& hit, glm::vec3 direction,
+                             const SecondaryRay& ray) {
     const glm::vec3 normal = hit.shading_normal;  // faces the eye, back faces already flipped
     const glm::vec3 reflected = reflect_glsl(direction, normal);
     if (ray.kind == SecondaryRay::Kind::kReflection)
@@ -82,6 +83,27 @@ glm::vec3 secondary_color(const Scene& surfaces, const Scene& environment, const
     const Ray next{hit.position, crossed ? refracted : reflected};
     if (!inside) return environment_color(environment, next.origin, next.direction, ray);
     return color_through_solid(surfaces, environment, next, ray);
+}
+
+// The index that channel c (0 red, 1 green, 2 blue) refracts with, as KHR_materials_dispersion spreads ray.ior.
+float channel_ior(const SecondaryRay& ray, int c) {
+    const float half_spread = (ray.ior - 1.0f) * 0.025f * ray.dispersion;
+    const float iors[3] = {std::max(ray.ior - half_spread, 1.0f), ray.ior, ray.ior + half_spread};
+    return iors[c];
+}
+
+// What the secondary ray sees: one trace, or with dispersion one per colour channel, each keeping its own channel.
+glm::vec3 secondary_color(const Scene& surfaces, const Scene& environment, const Hit& hit, glm::vec3 direction,
+                          const SecondaryRay& ray) {
+    if (ray.dispersion == 0.0f || ray.kind == SecondaryRay::Kind::kReflection)
+        return single_index_color(surfaces, environment, hit, direction, ray);
+    glm::vec3 color;
+    for (int c = 0; c < 3; ++c) {
+        SecondaryRay channel = ray;
+        channel.ior = channel_ior(ray, c);
+        color[c] = single_index_color(surfaces, environment, hit, direction, channel)[c];
+    }
+    return color;
 }
 
 // An image of the view where shade(hit, ray) colours every pixel whose primary ray hits `surfaces`.
@@ -111,6 +133,7 @@ std::vector<uint8_t> Image::rgba8() const {
 }
 
 Image trace(const Scene& surfaces, const Scene& environment, const View& view, const SecondaryRay& ray) {
+    if (!(ray.dispersion >= 0.0f)) throw std::invalid_argument("lc_ref::trace: dispersion must be >= 0");
     return render(surfaces, view, [&](const Hit& hit, const Ray& primary) {
         return secondary_color(surfaces, environment, hit, primary.direction, ray);
     });
