@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, also under a strict -std=c99 */
 
 #include "scene.h"
+#include "queen_profile.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -301,35 +302,11 @@ static void make_room_part(int part, int tile, int tiles, geometry* g) {
 /* Chess pieces: surfaces of revolution                                     */
 /* ------------------------------------------------------------------------ */
 
-/* A lathe profile: (radius, height) points from the bottom centre up to the
- * top centre, made of straight runs and circular arcs. */
-#define PROFILE_MAX 128
-typedef struct profile {
-    float r[PROFILE_MAX], y[PROFILE_MAX];
-    int count;
-} profile;
-
-static void point(profile* p, float r, float y) {
-    if (p->count < PROFILE_MAX) {
-        p->r[p->count] = r;
-        p->y[p->count] = y;
-        ++p->count;
-    }
-}
-
-/* An arc around (cr, cy) from angle a0 to a1 in degrees (0 = outward). */
-static void arc(profile* p, float cr, float cy, float radius, float a0, float a1, int steps) {
-    for (int i = 0; i <= steps; ++i) {
-        const float a = (a0 + (a1 - a0) * (float)i / (float)steps) * PI / 180.0f;
-        point(p, fmaxf(cr + radius * cosf(a), 0.0f), cy + radius * sinf(a));
-    }
-}
-
 /* Revolves a profile around y. Normals are smooth along the profile except
  * where it turns by more than 40 degrees (a crease: the ring is emitted
  * twice, once for each side), so flat tops stay flat. */
-static void make_lathe(const profile* p, int segments, geometry* g) {
-    float seg_n[PROFILE_MAX][2]; /* outward normal of segment i -> i+1, in (r, y) */
+static void make_lathe(const cr_profile* p, int segments, geometry* g) {
+    float seg_n[CR_PROFILE_MAX][2]; /* outward normal of segment i -> i+1, in (r, y) */
     for (int i = 0; i + 1 < p->count; ++i) {
         const float dr = p->r[i + 1] - p->r[i], dy = p->y[i + 1] - p->y[i];
         const float len = sqrtf(dr * dr + dy * dy);
@@ -377,45 +354,21 @@ static void make_lathe(const profile* p, int segments, geometry* g) {
     }
 }
 
-/* A base common to both pieces: a foot with two rounded mouldings. */
-static void piece_base(profile* p, float radius) {
-    point(p, 0.0f, 0.0f);
-    point(p, radius, 0.0f);
-    arc(p, radius, 0.08f, 0.05f, -90, 90, 8);
-    point(p, radius * 0.82f, 0.15f);
-    arc(p, radius * 0.78f, 0.19f, 0.04f, -90, 90, 6);
-}
-
-static void pawn_profile(profile* p) {
-    piece_base(p, 0.38f);
-    point(p, 0.22f, 0.30f);
-    point(p, 0.15f, 0.46f);
-    point(p, 0.13f, 0.56f);
-    point(p, 0.23f, 0.58f);
-    arc(p, 0.22f, 0.61f, 0.03f, -90, 90, 4);
-    point(p, 0.12f, 0.65f);
-    arc(p, 0.0f, 0.80f, 0.17f, -62, 90, 14);
-}
-
-static void queen_profile(profile* p) {
-    piece_base(p, 0.46f);
-    point(p, 0.27f, 0.32f);
-    point(p, 0.18f, 0.60f);
-    point(p, 0.14f, 0.88f);
-    point(p, 0.26f, 0.91f);
-    arc(p, 0.25f, 0.94f, 0.03f, -90, 90, 4);
-    point(p, 0.14f, 1.00f);
-    point(p, 0.16f, 1.12f);
-    point(p, 0.25f, 1.28f);
-    arc(p, 0.29f, 1.35f, 0.03f, -120, 90, 6);
-    point(p, 0.10f, 1.36f);
-    arc(p, 0.0f, 1.45f, 0.10f, -65, 90, 10);
+static void pawn_profile(cr_profile* p) {
+    cr_piece_base(p, 0.38f);
+    cr_profile_point(p, 0.22f, 0.30f);
+    cr_profile_point(p, 0.15f, 0.46f);
+    cr_profile_point(p, 0.13f, 0.56f);
+    cr_profile_point(p, 0.23f, 0.58f);
+    cr_profile_arc(p, 0.22f, 0.61f, 0.03f, -90, 90, 4);
+    cr_profile_point(p, 0.12f, 0.65f);
+    cr_profile_arc(p, 0.0f, 0.80f, 0.17f, -62, 90, 14);
 }
 
 /* The light's marker is the light: a ball of the radius its soft shadows
  * are computed for. */
 #define SUN_RADIUS 0.4f
-static void sun_profile(profile* p) { arc(p, 0.0f, 0.0f, SUN_RADIUS, -90, 90, 12); }
+static void sun_profile(cr_profile* p) { cr_profile_arc(p, 0.0f, 0.0f, SUN_RADIUS, -90, 90, 12); }
 
 /* ------------------------------------------------------------------------ */
 /* Textures, generated                                                      */
@@ -732,14 +685,14 @@ lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr
             r = upload(ctx, &g, room_parts[i].label, &out->room[i].mesh[m]);
         }
     }
-    static void (*const profiles[3])(profile*) = {queen_profile, pawn_profile, sun_profile};
+    static void (*const profiles[3])(cr_profile*) = {cr_queen_profile, pawn_profile, sun_profile};
     lc_mesh* const meshes[3] = {&out->queen, &out->pawn, &out->sun};
     static const char* const labels[3] = {"queen", "pawn", "sun"};
     for (int i = 0; i < 3 && r == LC_OK; ++i) {
-        profile p = {0};
+        cr_profile p = {0};
         profiles[i](&p);
         geometry g = {0};
-        make_lathe(&p, 64, &g);
+        make_lathe(&p, CR_LATHE_SEGMENTS, &g);
         r = upload(ctx, &g, labels[i], meshes[i]);
     }
     if (r == LC_OK) r = bake(out, settings);

@@ -1,0 +1,66 @@
+/*
+ * queen_profile.h — the queen's lathe profile and the pieces it is built
+ * from, in one place for the chess room (scene.c) and the tests' glass queen.
+ * Static inline functions only, so it is C99 and C++ alike and every file
+ * that includes it makes the same points.
+ */
+#ifndef CR_QUEEN_PROFILE_H
+#define CR_QUEEN_PROFILE_H
+
+#include <math.h>
+
+#define CR_PROFILE_PI 3.14159265358979f
+
+/* A lathe profile: (radius, height) points from the bottom centre up to the
+ * top centre, made of straight runs and circular arcs. */
+#define CR_PROFILE_MAX 128
+typedef struct cr_profile {
+    float r[CR_PROFILE_MAX], y[CR_PROFILE_MAX];
+    int count;
+} cr_profile;
+
+static inline void cr_profile_point(cr_profile* p, float r, float y) {
+    if (p->count < CR_PROFILE_MAX) {
+        p->r[p->count] = r;
+        p->y[p->count] = y;
+        ++p->count;
+    }
+}
+
+/* An arc around (cr, cy) from angle a0 to a1 in degrees (0 = outward). */
+static inline void cr_profile_arc(cr_profile* p, float cr, float cy, float radius, float a0, float a1, int steps) {
+    for (int i = 0; i <= steps; ++i) {
+        const float a = (a0 + (a1 - a0) * (float)i / (float)steps) * CR_PROFILE_PI / 180.0f;
+        cr_profile_point(p, fmaxf(cr + radius * cosf(a), 0.0f), cy + radius * sinf(a));
+    }
+}
+
+/* A base common to the pieces: a foot with two rounded mouldings. */
+static inline void cr_piece_base(cr_profile* p, float radius) {
+    cr_profile_point(p, 0.0f, 0.0f);
+    cr_profile_point(p, radius, 0.0f);
+    cr_profile_arc(p, radius, 0.08f, 0.05f, -90, 90, 8);
+    cr_profile_point(p, radius * 0.82f, 0.15f);
+    cr_profile_arc(p, radius * 0.78f, 0.19f, 0.04f, -90, 90, 6);
+}
+
+/* The queen, 1.45 m tall on a base of radius 0.46 m, standing at the origin. */
+static inline void cr_queen_profile(cr_profile* p) {
+    cr_piece_base(p, 0.46f);
+    cr_profile_point(p, 0.27f, 0.32f);
+    cr_profile_point(p, 0.18f, 0.60f);
+    cr_profile_point(p, 0.14f, 0.88f);
+    cr_profile_point(p, 0.26f, 0.91f);
+    cr_profile_arc(p, 0.25f, 0.94f, 0.03f, -90, 90, 4);
+    cr_profile_point(p, 0.14f, 1.00f);
+    cr_profile_point(p, 0.16f, 1.12f);
+    cr_profile_point(p, 0.25f, 1.28f);
+    cr_profile_arc(p, 0.29f, 1.35f, 0.03f, -120, 90, 6);
+    cr_profile_point(p, 0.10f, 1.36f);
+    cr_profile_arc(p, 0.0f, 1.45f, 0.10f, -65, 90, 10);
+}
+
+/* The segments the chess room revolves every piece's profile into. */
+#define CR_LATHE_SEGMENTS 64
+
+#endif
