@@ -22,7 +22,10 @@ target_link_libraries(lc_test_support PUBLIC lc_test_kit GTest::gtest)
 
 if(LC_TEST_WITH_EMBREE)
   add_subdirectory(reference)
-  target_sources(lc_test_kit PRIVATE support/room_scene.cpp support/mirror_check.cpp support/shadow_room.cpp)
+  target_sources(lc_test_kit PRIVATE support/room_scene.cpp support/mirror_check.cpp support/shadow_room.cpp
+                 support/glass_solids.cpp)
+  # The glass queen revolves the chess room's own profile (chess_room/queen_profile.h).
+  target_include_directories(lc_test_kit PUBLIC ${PROJECT_SOURCE_DIR}/examples)
   target_link_libraries(lc_test_kit PUBLIC lc_reference)
   target_sources(lc_test_support PRIVATE support/room_test.cpp support/host_program.cpp support/module_room.cpp)
 endif()
@@ -63,6 +66,7 @@ if(LC_TEST_WITH_EMBREE)
                     gl/sphere_reflection_test.cpp gl/glossy_test.cpp gl/host_shader_test.cpp
                     unit/local_correction_test.cpp gl/cubemap_sources_test.cpp gl/material_test.cpp)
   lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
+  lc_add_test_suite(glass_solids_tests refraction unit/glass_solids_test.cpp)
   # The host example's renderer (examples/host_shader), made here too when the
   # examples are not built.
   if(NOT TARGET host_renderer)
