@@ -138,3 +138,72 @@ TEST(GlassSolids, QueenIsClosedOutwardAndOfItsProfilesVolume) {
 }
 
 }  // namespace
+
+namespace {
+
+// Whether two colours differ by more than an 8-bit step in some channel: rays that start on the glass
+// instead of at the eye sample the walls' textures a float's rounding apart.
+bool apart(glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 d = glm::abs(a - b);
+    return std::max({d.x, d.y, d.z}) > 1.0f / 255.0f;
+}
+
+// Through each solid in the box room, the two-interface truth: at ior 1 the view past it (the control),
+// at ior 1.5 bent on most pixels and rarely trapped (black: internal reflections ran out; the queen's
+// narrow crown traps the most, 26 of 1426 pixels), and split further by dispersion.
+TEST(GlassSolids, TwoInterfaceTruthThroughEach) {
+    const lc_test::Room room;
+    lc_ref::Scene walls;
+    lc_test::add_room_walls(room, &walls);
+    const glm::vec3 centre(0.5f, 1.0f, -0.5f);
+    const struct {
+        const char* name;
+        lc_ref::Mesh mesh;
+    } solids[] = {{"cube", lc_test::glass_cube(centre, 0.4f, lc_test::rotation_y_then_x(30.0f, 20.0f))},
+                  {"queen", lc_test::queen(centre - glm::vec3(0, 0.7f, 0), 1.0f)},
+                  {"sphere", lc_test::sphere(centre, 0.45f)}};
+    const lc_test::Camera camera{{0.5f, 1.3f, 1.6f}, centre, 40.0f};
+    const lc_ref::View view = lc_test::reference_view(camera, 64);
+    for (const auto& solid : solids) {
+        lc_ref::Scene glass;
+        glass.add_mesh(solid.mesh);
+        glass.commit();
+        lc_ref::SecondaryRay ray;
+        ray.kind = lc_ref::SecondaryRay::Kind::kTwoInterfaces;
+        ray.ior = 1.0f;
+        const lc_ref::Image straight = lc_ref::trace(glass, walls, view, ray);
+        ray.ior = 1.5f;
+        const lc_ref::Image bent = lc_ref::trace(glass, walls, view, ray);
+        ray.dispersion = 0.6f;  // a flint glass, Abbe number about 33
+        const lc_ref::Image dispersed = lc_ref::trace(glass, walls, view, ray);
+        int masked = 0, past = 0, differ = 0, black = 0, split = 0;
+        for (uint32_t y = 0; y < view.height; ++y) {
+            for (uint32_t x = 0; x < view.width; ++x) {
+                const size_t i = size_t(y) * view.width + x;
+                if (!straight.mask[i]) continue;
+                ++masked;
+                // The same pixel's primary ray, continued past the solid's surface as if it were not there.
+                const glm::vec4 far = glm::inverse(view.view_projection) *
+                                      glm::vec4(2.0f * (float(x) + 0.5f) / float(view.width) - 1.0f,
+                                                1.0f - 2.0f * (float(y) + 0.5f) / float(view.height), 1.0f, 1.0f);
+                past += !apart(straight.rgb[i], walls.color_along(view.eye, glm::vec3(far) / far.w - view.eye));
+                differ += apart(bent.rgb[i], straight.rgb[i]);
+                black += bent.rgb[i] == glm::vec3(0.0f);
+                split += apart(dispersed.rgb[i], bent.rgb[i]);
+            }
+        }
+        std::printf(
+            "[ measured ] %s, ior 1.5: %d pixels, %d bent, %d trapped (black); dispersion 0.6 changes %d; "
+            "ior 1 shows the wall past it in %d\n",
+            solid.name, masked, differ, black, split, past);
+        EXPECT_GT(masked, 300) << solid.name;
+        // Invisible but at a few grazing pixels, where an interpolated normal tilts past the ray and GLSL's
+        // refract(I, N, 1) then mirrors it (the queen: 2 of 1426).
+        EXPECT_GE(past, masked - masked / 200) << solid.name << ": at ior 1 the solid must be invisible";
+        EXPECT_GT(differ, masked * 3 / 4) << solid.name;
+        EXPECT_LT(black, masked / 20) << solid.name;
+        EXPECT_GT(split, masked / 10) << solid.name;
+    }
+}
+
+}  // namespace
