@@ -37,6 +37,8 @@ layout(std140) uniform LcEnvironment {
     int debug_output;            // tests only, under LC_DEBUG_OUTPUT (see surface.frag)
     float base_lod;              // the same level unclamped: LC_DISTANCE_ROUGHNESS adds to it
     float max_lod;               // levels - 1
+    float thickness;             // the solid's, in probe units (LC_SOLID_SPHERE, LC_SOLID_SLAB)
+    float dispersion_spread;     // the blue index less the green (LC_DISPERSION)
 } lc_environment;
 #endif
 

@@ -157,6 +157,40 @@ bool lc_transmitted_ray(vec3 d, vec3 n, vec3 reflected, float ior, bool front, o
     return refracts;
 }
 
+// Solid glass: where a ray that refracted into the object at probe-space
+// point p along unit t leaves it again (in `exit_point`), and the ray that
+// leaves (returned); n is the unit outward normal at p. The C++ twins are
+// sphere_solid_exit and slab_solid_exit in module/src/math/local_correction.h.
+//
+// A sphere of diameter `thickness` touching the surface at p: the chord is
+// thickness * cos(t, -n), and a sphere refracts out at the angle it took in,
+// so only rounding (grazing) can find total internal reflection; the ray
+// then goes on as it was.
+vec3 lc_sphere_solid_exit(vec3 p, vec3 t, vec3 n, float thickness, float ior, out vec3 exit_point) {
+    float chord = thickness * max(-dot(t, n), 0.0);
+    exit_point = p + chord * t;
+    vec3 outward = (chord * t) * (2.0 / thickness) + n;  // (exit - centre) / radius
+    vec3 leaving;
+    return lc_refract(t, -outward, ior, leaving) ? leaving : t;
+}
+
+// A slab of `thickness` whose far side is parallel to the surface at p: the
+// ray leaves along the view ray d it came in by, displaced. The cosine is
+// kept from 0, so an index below 1 that bends t to graze stays finite.
+vec3 lc_slab_solid_exit(vec3 p, vec3 t, vec3 n, vec3 d, float thickness, out vec3 exit_point) {
+    exit_point = p + (thickness / max(-dot(t, n), 1e-3)) * t;
+    return d;
+}
+
+// Dispersion (glTF's KHR_materials_dispersion): the red, green and blue
+// indices around `ior` for a half spread h = (ior - 1) * 0.025 * dispersion,
+// the red kept at least 1 where ior is.
+vec3 lc_dispersion_iors(float ior, float half_spread) {
+    float red = ior - half_spread;
+    if (ior >= 1.0) red = max(red, 1.0);
+    return vec3(red, ior, ior + half_spread);
+}
+
 // Schlick's Fresnel reflectance.
 float lc_schlick_fresnel(float cos_theta, float ior) {
     float r = (ior - 1.0) / (ior + 1.0);

@@ -3,7 +3,9 @@
 //   colour = mix(lit, environment_term, reflectivity)
 // where the environment term is the reflection, or with LC_REFRACTION the
 // refraction (mixed with the reflection by Fresnel under LC_FRESNEL; the
-// reflection alone on total internal reflection). Under a local proxy
+// reflection alone on total internal reflection; through a solid, two
+// interfaces, under LC_SOLID_SPHERE or LC_SOLID_SLAB; one index a channel
+// under LC_DISPERSION). Under a local proxy
 // (LC_LOCAL_PROXY, lc_proxy.glsl) every environment lookup is corrected
 // against the probe's proxy shape; under LC_BLEND several probes are, each
 // against its own box, and blended by their influences (lc_blend.glsl); the
@@ -81,14 +83,22 @@ in vec4 v_light_clip;
 out vec4 o_color;
 
 #ifdef LC_ENVIRONMENT
+// The probe-space point the fragment's lookups start from: the capture
+// point where nothing is corrected per fragment.
+vec3 lc_shaded_point() {
+#if defined(LC_LOCAL_PROXY) && !defined(LC_PER_VERTEX)
+    return v_shading_position;
+#else
+    return vec3(0.0);
+#endif
+}
+
 // The direction to look the cubemap up along for a ray leaving the shaded point.
 vec3 lc_lookup_direction(vec3 ray) {
 #if defined(LC_PER_VERTEX)
     return ray;  // unused: the lookups come corrected from the vertices
-#elif defined(LC_LOCAL_PROXY)
-    return lc_proxy_lookup_direction(v_shading_position, ray, lc_environment.proxy);
 #else
-    return lc_proxy_lookup_direction(vec3(0.0), ray, lc_environment.proxy);  // no shaded point to correct
+    return lc_proxy_lookup_direction(lc_shaded_point(), ray, lc_environment.proxy);
 #endif
 }
 
@@ -175,9 +185,9 @@ vec3 lc_blended_environment(vec3 ray) {
 // (capped at 1: the lobe only narrows) scales the draw's blur, one LOD per
 // fragment (mirrored, with why, by distance_lod in
 // module/src/math/local_correction.h). Only the shape's exact hit is read.
-vec3 lc_sample_environment_along(vec3 ray) {
+vec3 lc_sample_environment_along(vec3 p, vec3 ray) {
     float distance;
-    vec3 hit = lc_proxy_hit(v_shading_position, ray, lc_environment.proxy, distance);
+    vec3 hit = lc_proxy_hit(p, ray, lc_environment.proxy, distance);
     float ratio = distance / length(hit);  // |Q - C| > 0: C is strictly inside the proxy
     float lod = clamp(lc_environment.base_lod + log2(clamp(ratio, 1e-6, 1.0)), 0.0, lc_environment.max_lod);
     return textureLod(u_environment, hit, lod).rgb;
@@ -190,7 +200,7 @@ vec3 lc_reflection_color(vec3 reflected) {
 #ifdef LC_BLEND
     return lc_blended_environment(reflected);
 #elif defined(LC_DISTANCE_ROUGHNESS)
-    return lc_sample_environment_along(reflected);
+    return lc_sample_environment_along(v_shading_position, reflected);
 #else
     return lc_sample_environment(lc_reflection_lookup(reflected));
 #endif
@@ -200,10 +210,47 @@ vec3 lc_transmission_color(vec3 leaving, bool refracts) {
 #ifdef LC_BLEND
     return lc_blended_environment(leaving);
 #elif defined(LC_DISTANCE_ROUGHNESS)
-    return lc_sample_environment_along(leaving);
+    return lc_sample_environment_along(v_shading_position, leaving);
 #else
     return lc_sample_environment(lc_transmission_lookup(leaving, refracts));
 #endif
+}
+
+#if defined(LC_SOLID_SPHERE) || defined(LC_SOLID_SLAB)
+#define LC_SOLID 1
+// The environment along `ray` leaving probe-space point p, which is inside
+// the proxy (a solid's exit point, found per fragment: no blending).
+vec3 lc_environment_from(vec3 p, vec3 ray) {
+#ifdef LC_DISTANCE_ROUGHNESS
+    return lc_sample_environment_along(p, ray);
+#else
+    return lc_sample_environment(lc_proxy_lookup_direction(p, ray, lc_environment.proxy));
+#endif
+}
+#endif
+
+// What is seen through the surface for index `ior` (dispersion calls it
+// once a channel): the ray refracted in (`leaving`, or the reflected ray on
+// total internal reflection, `refracts` false) and, for a solid seen from
+// outside, carried through it by the material's model and out of its far
+// side, looked up from where it leaves. Back faces (the eye inside the
+// solid) refract once.
+vec3 lc_transmitted_color(vec3 d, vec3 n, vec3 reflected, float ior, bool front, out bool refracts,
+                          out vec3 leaving) {
+    refracts = lc_transmitted_ray(d, n, reflected, ior, front, leaving);
+#ifdef LC_SOLID
+    if (refracts && front) {
+        vec3 exit_point;
+#ifdef LC_SOLID_SPHERE
+        vec3 out_ray = lc_sphere_solid_exit(lc_shaded_point(), leaving, n, lc_environment.thickness, ior, exit_point);
+#else
+        vec3 out_ray = lc_slab_solid_exit(lc_shaded_point(), leaving, n, d, lc_environment.thickness, exit_point);
+#endif
+        // The exit may lie past the proxy (a solid near a wall): brought inside, as the shaded point is.
+        return lc_environment_from(lc_proxy_shaded_point(exit_point, lc_environment.proxy), out_ray);
+    }
+#endif
+    return lc_transmission_color(leaving, refracts);
 }
 #endif
 #endif
@@ -299,9 +346,20 @@ void main() {
     vec3 reflected = lc_reflect_unnormalized(d, n);
     vec3 first_ray = reflected;
 #ifdef LC_REFRACTION
-    // The refracted ray, or on total internal reflection the reflected one.
-    bool refracts = lc_transmitted_ray(d, n, reflected, lc_environment.ior, front, first_ray);
-    vec3 environment = lc_transmission_color(first_ray, refracts);
+    // The refracted ray (through the solid, under LC_SOLID_*), or on total
+    // internal reflection the reflected one; under LC_DISPERSION each channel
+    // at its own index, the green one deciding Fresnel.
+    bool refracts;
+#ifdef LC_DISPERSION
+    vec3 iors = lc_dispersion_iors(lc_environment.ior, lc_environment.dispersion_spread);
+    bool refracts_red, refracts_blue;
+    vec3 ray_red, ray_blue;
+    vec3 environment = vec3(lc_transmitted_color(d, n, reflected, iors.r, front, refracts_red, ray_red).r,
+                            lc_transmitted_color(d, n, reflected, iors.g, front, refracts, first_ray).g,
+                            lc_transmitted_color(d, n, reflected, iors.b, front, refracts_blue, ray_blue).b);
+#else
+    vec3 environment = lc_transmitted_color(d, n, reflected, lc_environment.ior, front, refracts, first_ray);
+#endif
 #ifdef LC_FRESNEL
     if (refracts) {
         float f = lc_schlick_fresnel(dot(-d, n), lc_environment.ior);

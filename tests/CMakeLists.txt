@@ -66,6 +66,7 @@ if(LC_TEST_WITH_EMBREE)
                     gl/sphere_reflection_test.cpp gl/glossy_test.cpp gl/host_shader_test.cpp
                     unit/local_correction_test.cpp gl/cubemap_sources_test.cpp gl/material_test.cpp)
   lc_add_test_suite(refraction_tests refraction gl/refraction_test.cpp)
+  lc_add_test_suite(solid_glass_tests refraction gl/solid_glass_test.cpp)
   lc_add_test_suite(glass_solids_tests refraction unit/glass_solids_test.cpp)
   # The host example's renderer (examples/host_shader), made here too when the
   # examples are not built.

@@ -498,6 +498,43 @@ TEST_P(ApiErrors, MaterialValuesOutOfRangeAreRejected) {
     expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, "material.glossy is unknown");
 }
 
+// Solid glass and dispersion: each misuse is one line, and the draw that
+// fixes it goes through.
+TEST_P(ApiErrors, SolidGlassMisuseIsRejected) {
+    lc_draw_desc glass = scene_.draw;
+    glass.material.ior = 1.5f;
+    glass.material.solid = LC_SOLID_SPHERE;
+    glass.material.thickness = 0.5f;
+    glass.material.dispersion = 0.4f;
+    glass.light.id = 0;
+    ASSERT_EQ(lc_draw(ctx_, &glass), LC_OK) << log_.errors();
+    const struct {
+        void (*spoil)(lc_draw_desc*);
+        const char* why;
+    } cases[] = {
+        {[](lc_draw_desc* d) { d->material.solid = lc_solid(9); }, "material.solid is unknown"},
+        {[](lc_draw_desc* d) { d->material.thickness = 0.0f; }, "material.thickness is not positive"},
+        {[](lc_draw_desc* d) { d->material.thickness = NAN; }, "material.thickness is not positive"},
+        {[](lc_draw_desc* d) { d->material.solid = LC_SOLID_NONE; }, "material.thickness is set"},
+        {[](lc_draw_desc* d) { d->material.dispersion = -1.0f; }, "material.dispersion is outside [0, 10]"},
+        {[](lc_draw_desc* d) { d->material.ior = 0.0f; }, "without an ior"},
+        {[](lc_draw_desc* d) { d->material.correction = LC_CORRECTION_PER_VERTEX; }, "LC_CORRECTION_PER_VERTEX"},
+        {[](lc_draw_desc* d) { d->material.blending = LC_BLENDING_INFLUENCES; }, "LC_BLENDING_INFLUENCES"},
+    };
+    for (const auto& c : cases) {
+        lc_draw_desc d = glass;
+        c.spoil(&d);
+        expect_rejected(lc_draw(ctx_, &d), LC_ERROR_INVALID_ARGUMENT, c.why);
+    }
+    lc_light_desc light_desc{};
+    light_desc.label = "lamp";
+    lc_draw_desc lit = glass;
+    ASSERT_EQ(lc_light_create(ctx_, &light_desc, &lit.light), LC_OK) << log_.errors();
+    expect_rejected(lc_draw(ctx_, &lit), LC_ERROR_INVALID_ARGUMENT, "no diffuse term: no light");
+    EXPECT_EQ(lc_light_destroy(ctx_, lit.light), LC_OK);
+    EXPECT_EQ(lc_draw(ctx_, &glass), LC_OK) << "nothing lost: " << log_.errors();
+}
+
 // Destroying the zero handle is a no-op, like free(NULL): OK, no log line.
 TEST_P(ApiErrors, DestroyingTheZeroHandleDoesNothing) {
     log_.clear();

@@ -138,9 +138,9 @@ struct SecondaryRay {
     // Chromatic dispersion as glTF's KHR_materials_dispersion defines it:
     // 20 / the Abbe number (0 = none; about 0.3 crown glass, 0.6 flint).
     // With dispersion > 0 refraction traces red, green and blue each with its
-    // own index, (max(ior - s, 1), ior, ior + s) where the half spread
-    // s = (ior - 1) * 0.025 * dispersion, and each channel keeps its own
-    // colour channel of what its ray sees. 0 is one trace, as without it.
+    // own index, (ior - s, ior, ior + s) with the half spread
+    // s = (ior - 1) * 0.025 * dispersion (the red kept at least 1 where ior
+    // is), and each channel keeps its own colour channel of what its ray sees. 0 is one trace, as without it.
     // Refraction and two interfaces only; reflection ignores it. trace()
     // throws std::invalid_argument for a negative dispersion.
     float dispersion = 0.0f;

@@ -88,7 +88,9 @@ glm::vec3 single_index_color(const Scene& surfaces, const Scene& environment, co
 // The index that channel c (0 red, 1 green, 2 blue) refracts with, as KHR_materials_dispersion spreads ray.ior.
 float channel_ior(const SecondaryRay& ray, int c) {
     const float half_spread = (ray.ior - 1.0f) * 0.025f * ray.dispersion;
-    const float iors[3] = {std::max(ray.ior - half_spread, 1.0f), ray.ior, ray.ior + half_spread};
+    // The red index is kept at least 1 where ior is (below 1 the spread is negative and red the larger).
+    const float red = ray.ior >= 1.0f ? std::max(ray.ior - half_spread, 1.0f) : ray.ior - half_spread;
+    const float iors[3] = {red, ray.ior, ray.ior + half_spread};
     return iors[c];
 }
 

@@ -74,7 +74,8 @@ TEST(Variants, ShaderMacrosAreTheVariantTableWithItsStageFlags) {
     // lc_proxy.glsl (some proxy shape corrects) and by lc_blend.glsl (how
     // many probes, from the count bits), not by variant bits.
     const std::set<std::string> not_variant_bits = {"LC_EMULATE_FP16",   "LC_MEDIUMP",     "LC_VERTEX_STAGE",
-                                                    "LC_FRAGMENT_STAGE", "LC_LOCAL_PROXY", "LC_BLEND_COUNT"};
+                                                    "LC_FRAGMENT_STAGE", "LC_LOCAL_PROXY", "LC_BLEND_COUNT",
+                                                    "LC_SOLID"};
     for (ShaderStage stage : {ShaderStage::kVertex, ShaderStage::kFragment}) {
         const char* stage_name = stage == ShaderStage::kVertex ? "vertex" : "fragment";
         const std::set<std::string> tested = macros_tested(stage);

@@ -1220,6 +1220,30 @@ typedef enum lc_glossy {
     LC_GLOSSY_FORCE_32BIT = 0x7FFFFFFF
 } lc_glossy;
 
+/* How far a refracted ray travels inside the object before it leaves
+ * (lc_material.solid): the speed/accuracy knob of solid glass. */
+typedef enum lc_solid {
+    /* Zero: one interface. The surface is a thin boundary: the ray refracts
+     * once and looks the probe up from the shaded point (water, a window, or
+     * a hollow object drawn as two passes). */
+    LC_SOLID_NONE = 0,
+    /* Two interfaces, the object taken to be, at each shaded point, a sphere
+     * of diameter lc_material.thickness touching the surface there: the
+     * refracted ray crosses it in a chord of thickness * cos(refracted angle),
+     * refracts out where it meets the sphere's far side, and the probe is
+     * looked up from that exit point. Exact for a sphere of that diameter
+     * (a sphere refracts a ray out at the angle it took in: no total internal
+     * reflection); no extra pass. */
+    LC_SOLID_SPHERE,
+    /* Two interfaces through a slab of lc_material.thickness whose far side
+     * is parallel to the surface at the shaded point: the ray leaves
+     * parallel to the view ray, displaced (a pane of glass, an ice sheet);
+     * no extra pass. */
+    LC_SOLID_SLAB,
+    LC_SOLID_COUNT,
+    LC_SOLID_FORCE_32BIT = 0x7FFFFFFF
+} lc_solid;
+
 /* What a surface looks like. The features used choose the shader variant:
  * a material with no environment compiles no cubemap code, one without ior
  * no refraction code, a probe without a box no correction code.
@@ -1258,8 +1282,24 @@ typedef struct lc_material {
     lc_correction correction; /* with a box, oriented-box or sphere probe: 0 = per fragment */
     lc_blending blending;     /* 0 = environment alone; LC_BLENDING_INFLUENCES: blended probes,
                                 environment the fallback */
-    lc_glossy glossy;         /* (0.4.0, last in the struct) with roughness > 0:
-                                0 = LC_GLOSSY_FILTERED_LEVEL, one LOD per draw */
+    lc_glossy glossy;         /* (0.4.0) with roughness > 0: 0 = LC_GLOSSY_FILTERED_LEVEL, one LOD
+                                per draw */
+    /* (0.4.0) Solid glass, with ior: zero = one interface. A solid refracts
+     * twice where its front faces are seen (back faces, the eye inside it,
+     * refract once). Solid and dispersive glass is drawn unlit (glass has no
+     * diffuse term) from one probe corrected per fragment: with a light,
+     * LC_CORRECTION_PER_VERTEX or LC_BLENDING_INFLUENCES it is an error. */
+    lc_solid solid;
+    float thickness;  /* (0.4.0) with LC_SOLID_SPHERE or _SLAB: world units, > 0 (the sphere's
+                        diameter, the slab's thickness); otherwise 0 */
+    float dispersion; /* (0.4.0) with ior: glTF's KHR_materials_dispersion, 20 / Abbe number, in
+                        [0, 10] (0.33 crown glass, 0.36 water and diamond, 0.63 polycarbonate).
+                        The red, green and blue channels refract each with its own index:
+                        ior - h, ior, ior + h with h = (ior - 1) * 0.025 * dispersion, the red
+                        one kept at least 1 (and for ior < 1, the inside the less dense side,
+                        h is negative, as the formula gives). Three lookups instead of one; the
+                        Fresnel term and total internal reflection are the green channel's.
+                        Zero = none: one lookup, no dispersion code */
 } lc_material;
 
 /* Vertex attribute locations of a host's own vertex array (see lc_draw_desc). */

@@ -229,4 +229,49 @@ T schlick_fresnel(T cos_theta, T ior) {
     return f0 + (T(1) - f0) * m * m * m * m * m;
 }
 
+// KHR_materials_dispersion's spread: the blue channel's index less the
+// green's, (ior - 1) * 0.025 * dispersion (dispersion = 20 / Abbe number).
+inline float dispersion_half_spread(float ior, float dispersion) { return (ior - 1.0f) * 0.025f * dispersion; }
+
+// The red, green and blue channels' indices around `ior` for a half spread
+// h: ior - h, ior, ior + h, the red one kept at least 1 where ior is (as
+// the extension clamps it). lc_dispersion_iors in lc_local_correction.glsl.
+template <typename T>
+Vec3<T> dispersion_iors(T ior, T half_spread) {
+    T red = ior - half_spread;
+    if (ior >= T(1) && red < T(1)) red = T(1);
+    return Vec3<T>(red, ior, ior + half_spread);
+}
+
+// Two interfaces through the solid LC_SOLID_SPHERE takes the object to be
+// at a shaded point p: a sphere of diameter `thickness` touching the
+// surface there, its centre p - n thickness / 2 (n the unit outward normal,
+// toward the viewer). `t` is the unit ray refracted in. The ray crosses the
+// sphere in a chord of thickness * cos(angle between t and -n) and leaves
+// at *exit, refracting out with eta = ior. A sphere gives back at its exit
+// the angle it took at its entry, so that refraction never reflects
+// totally in exact arithmetic; where rounding says it would (grazing), the
+// ray goes on as it was. Returns the ray that leaves (unit up to rounding).
+// lc_sphere_solid_exit in lc_local_correction.glsl.
+template <typename T>
+Vec3<T> sphere_solid_exit(Vec3<T> p, Vec3<T> t, Vec3<T> n, T thickness, T ior, Vec3<T>* exit) {
+    const T chord = thickness * glm::max(-glm::dot(t, n), T(0));
+    *exit = p + chord * t;
+    // (exit - centre) / radius, with the centre's p cancelled first.
+    const Vec3<T> outward = (chord * t) * (T(2) / thickness) + n;
+    Vec3<T> leaving;
+    return refract_direction(t, -outward, ior, &leaving) ? leaving : t;
+}
+
+// LC_SOLID_SLAB: the far side parallel to the surface, `thickness` behind
+// it: the ray reaches it after thickness / cos(angle between t and -n) and
+// leaves along the view ray d it entered by. The cosine is kept from 0
+// (1e-3: an index below 1, the inside the less dense side, can bend t to
+// graze the surface), so the exit stays finite. lc_slab_solid_exit in GLSL.
+template <typename T>
+Vec3<T> slab_solid_exit(Vec3<T> p, Vec3<T> t, Vec3<T> n, Vec3<T> d, T thickness, Vec3<T>* exit) {
+    *exit = p + (thickness / glm::max(-glm::dot(t, n), T(1e-3))) * t;
+    return d;
+}
+
 }  // namespace lc::detail

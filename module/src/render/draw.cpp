@@ -22,6 +22,25 @@
 namespace lc::detail {
 namespace {
 
+// Solid glass and dispersion (lc_material.solid, thickness, dispersion).
+template <typename Fail>
+lc_result validate_glass(const lc_material& m, lc_light light, const Fail& fail) {
+    if (unsigned(m.solid) >= LC_SOLID_COUNT) return fail("material.solid is unknown");
+    const bool thick = m.solid == LC_SOLID_SPHERE || m.solid == LC_SOLID_SLAB;
+    if (thick && !(m.thickness > 0.0f && std::isfinite(m.thickness)))
+        return fail("material.thickness is not positive and finite (LC_SOLID_SPHERE and _SLAB need it)");
+    if (!thick && m.thickness != 0.0f) return fail("material.thickness is set but material.solid takes none");
+    if (!(m.dispersion >= 0.0f && m.dispersion <= 10.0f)) return fail("material.dispersion is outside [0, 10]");
+    const bool glass = m.solid != LC_SOLID_NONE || m.dispersion > 0.0f;
+    if (glass && m.ior == 0.0f) return fail("material.solid or dispersion is set without an ior");
+    if (glass && m.correction == LC_CORRECTION_PER_VERTEX)
+        return fail("material.solid and dispersion are corrected per fragment: not with LC_CORRECTION_PER_VERTEX");
+    if (glass && m.blending != LC_BLENDING_NONE)
+        return fail("material.solid and dispersion read one probe: not with LC_BLENDING_INFLUENCES");
+    if (glass && light.id) return fail("material.solid and dispersion are glass, which has no diffuse term: no light");
+    return LC_OK;
+}
+
 lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     auto fail = [&](const char* why) {
         ctx->log.error("lc_draw: %s", why);
@@ -43,6 +62,7 @@ lc_result validate(const lc_context* ctx, const lc_draw_desc& d) {
     if (unsigned(m.correction) >= LC_CORRECTION_COUNT) return fail("material.correction is unknown");
     if (unsigned(m.blending) >= LC_BLENDING_COUNT) return fail("material.blending is unknown");
     if (unsigned(m.glossy) >= LC_GLOSSY_COUNT) return fail("material.glossy is unknown");
+    if (lc_result e = validate_glass(m, d.light, fail)) return e;
     const lc_host_geometry& g = d.host_geometry;
     if ((d.mesh.id != 0) == (g.vertex_array != 0)) return fail("give exactly one of mesh and host_geometry");
     if (g.vertex_array) {
@@ -173,6 +193,9 @@ LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s)
         b.max_lod = float(d.cubemap->mip_levels - 1);
     }
     b.ior = m.ior;
+    // In probe units, as the shaded point the solid's exit is found from.
+    b.thickness = float(double(m.thickness) / s.environment.largest_half_extent);
+    b.dispersion_spread = dispersion_half_spread(m.ior, m.dispersion);
     b.debug_output = d.options.debug_output;
     return b;
 }
@@ -441,6 +464,9 @@ VariantKey variant_key(const ResolvedDraw& d) {
     key |= kVariantEnvironment;
     if (m.ior != 0.0f) key |= kVariantRefraction;
     if (m.ior != 0.0f && m.fresnel == LC_FRESNEL_SCHLICK) key |= kVariantFresnel;
+    if (m.solid == LC_SOLID_SPHERE) key |= kVariantSolidSphere;
+    if (m.solid == LC_SOLID_SLAB) key |= kVariantSolidSlab;
+    if (m.dispersion > 0.0f) key |= kVariantDispersion;
     if (m.roughness > 0.0f) key |= kVariantRoughness;
     if (d.blend_count) {
         constexpr VariantKey kCountBits[LC_MAX_BLENDED_PROBES] = {0, kVariantBlendTwo, kVariantBlendThree,

@@ -60,6 +60,18 @@ constexpr VariantFeature kVariantFeatures[] = {
     // Only where some blended probe is not an axis-aligned box or some
     // influence is turned: the turn per slot and the sphere lookup.
     {kVariantBlendShapes,   "LC_BLEND_SHAPES",   "shapes",     kVariantBlend,       0,             false, true,  0},
+    // Solid glass and dispersion refract per fragment (no per-vertex
+    // lookups), from one probe (no blending), and glass has no diffuse
+    // term (no light): the bits multiply every variant they may join.
+    {kVariantSolidSphere,   "LC_SOLID_SPHERE",   "solidsphere", kVariantRefraction,
+                            kVariantPerVertex | kVariantBlend | kVariantDebugOutput | kVariantLit | (kVariantSolids & ~kVariantSolidSphere),
+                                                                                                   false, true,  0},
+    {kVariantSolidSlab,     "LC_SOLID_SLAB",     "solidslab",  kVariantRefraction,
+                            kVariantPerVertex | kVariantBlend | kVariantDebugOutput | kVariantLit | (kVariantSolids & ~kVariantSolidSlab),
+                                                                                                   false, true,  0},
+    {kVariantDispersion,    "LC_DISPERSION",     "dispersion", kVariantRefraction,
+                            kVariantPerVertex | kVariantBlend | kVariantDebugOutput | kVariantLit,
+                                                                                                   false, true,  0},
 };
 // clang-format on
 const int kVariantFeatureCount = int(sizeof(kVariantFeatures) / sizeof(kVariantFeatures[0]));

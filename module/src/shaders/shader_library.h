@@ -48,7 +48,13 @@ enum VariantBit : VariantKey {
     kVariantBlendFour = 1u << 19,           // ... four
     kVariantDistanceRoughness = 1u << 20,   // the LOD per fragment from the proxy hit's distances
     kVariantBlendShapes = 1u << 21,         // blended probes of any shape: oriented boxes, spheres, turned influences
+    kVariantSolidSphere = 1u << 22,         // refract out of a sphere of the material's thickness too (two interfaces)
+    kVariantSolidSlab = 1u << 23,           // ... out of a slab of it
+    kVariantDispersion = 1u << 24,          // refract red, green and blue each at its own index: three lookups
 };
+
+// The solid-glass models' bits: a variant holds at most one.
+constexpr VariantKey kVariantSolids = kVariantSolidSphere | kVariantSolidSlab;
 
 // The proxy shapes' bits: a variant holds at most one, and "some local
 // proxy" is a requirement of any of them.

@@ -36,6 +36,8 @@ const BlockMember kEnvironmentMembers[] = {
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", debug_output),
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", base_lod),
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", max_lod),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", thickness),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", dispersion_spread),
 };
 const BlockMember kLightMembers[] = {
     LC_BLOCK_MEMBER(LcLightBlock, "LcLight", light_from_camera),

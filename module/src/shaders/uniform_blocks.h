@@ -95,14 +95,16 @@ struct LcEnvironmentBlock {
     float reflectivity;
     float lod;  // the roughness's LC_MIPS_FILTERED level, clamped to the chain (glossy_lobe.h)
     float ior;
-    int32_t debug_output;  // tests only, with kVariantDebugOutput (see surface.frag)
-    float base_lod;        // the same level unclamped (may be < 0): distance-based roughness adds to it
-    float max_lod;         // levels - 1
-    float pad[2];
+    int32_t debug_output;     // tests only, with kVariantDebugOutput (see surface.frag)
+    float base_lod;           // the same level unclamped (may be < 0): distance-based roughness adds to it
+    float max_lod;            // levels - 1
+    float thickness;          // lc_material.thickness in probe units (LC_SOLID_SPHERE, _SLAB)
+    float dispersion_spread;  // the blue index less the green (dispersion_half_spread)
 };
 static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 128 && offsetof(LcEnvironmentBlock, lod) == 132 &&
               offsetof(LcEnvironmentBlock, ior) == 136 && offsetof(LcEnvironmentBlock, debug_output) == 140 &&
-              offsetof(LcEnvironmentBlock, base_lod) == 144 && offsetof(LcEnvironmentBlock, max_lod) == 148);
+              offsetof(LcEnvironmentBlock, base_lod) == 144 && offsetof(LcEnvironmentBlock, max_lod) == 148 &&
+              offsetof(LcEnvironmentBlock, thickness) == 152 && offsetof(LcEnvironmentBlock, dispersion_spread) == 156);
 static_assert(sizeof(LcEnvironmentBlock) == 160);
 
 struct LcLightBlock {

@@ -1,0 +1,127 @@
+// Solid glass (issue 17): two interfaces through the sphere and slab
+// thickness models, and dispersion, against the Embree ground truth that
+// refracts in and out of the real solid (internal reflections followed)
+// and traces each colour channel at its own index.
+#include <cstdlib>
+#include <string>
+#include <tuple>
+
+#include "support/glass_solids.h"
+#include "support/room_test.h"
+
+namespace lc_test {
+namespace {
+
+// Glass seen from outside: the refracted ray alone (no Fresnel), as the
+// truth traces it, front faces only.
+lc_material solid_glass(lc_solid solid, float thickness, float dispersion = 0.0f) {
+    lc_material m{};
+    m.reflectivity = 1.0f;
+    m.ior = 1.5f;
+    m.fresnel = LC_FRESNEL_NONE;
+    m.solid = solid;
+    m.thickness = thickness;
+    m.dispersion = dispersion;
+    return m;
+}
+
+lc_ref::SecondaryRay two_interfaces(float dispersion = 0.0f) {
+    lc_ref::SecondaryRay ray{lc_ref::SecondaryRay::Kind::kTwoInterfaces, 1.5f};
+    ray.dispersion = dispersion;
+    return ray;
+}
+
+class SolidGlass : public RoomTest {
+protected:
+    // One method's image of `solid` against `truth`, printed as `name`.
+    ImageError measure(const char* name, const lc_ref::Mesh& solid, const lc_material& m, const Expected& truth,
+                       const Camera& camera) {
+        const RgbaImage image = draw(solid, m, true, camera);
+        const ImageError e = compare_rgb(image, truth.image, truth.mask, kPixelThreshold);
+        std::printf("[ measured ] %-44s %s\n", name, describe(e).c_str());
+        if (std::getenv("LC_TEST_WRITE_IMAGES"))
+            write_failure_images(current_test_file_name() + "." + name, image, truth.image);
+        size_t black = 0;  // what a NaN would have become
+        for (size_t i = 0; i < truth.mask.size(); ++i)
+            if (truth.mask[i]) black += image.pixels[i * 4] + image.pixels[i * 4 + 1] + image.pixels[i * 4 + 2] == 0;
+        EXPECT_EQ(black, 0u) << name;
+        return e;
+    }
+};
+
+const glm::vec3 kSphereCentre(0.9f, 1.0f, 0.6f);
+constexpr float kSphereRadius = 0.55f;
+const Camera kSphereCamera{{-1.5f, 1.5f, 1.6f}, kSphereCentre, 45.0f};
+
+// The sphere model is exact for a sphere of its diameter: only the mesh's
+// tessellation and the cubemap's resolution are left (the glass sphere
+// measured mean 0.58, p99 11, against one interface's 39, p99 200).
+TEST_P(SolidGlass, SphereModelMatchesTheTwoInterfaceTruthOfASphere) {
+    const lc_ref::Mesh ball = sphere(kSphereCentre, kSphereRadius);
+    const Expected truth = trace(ball, two_interfaces(), kSphereCamera);
+    const ImageError sphere_model =
+        measure("sphere/sphere model", ball, solid_glass(LC_SOLID_SPHERE, 2 * kSphereRadius), truth, kSphereCamera);
+    measure("sphere/slab model", ball, solid_glass(LC_SOLID_SLAB, 2 * kSphereRadius), truth, kSphereCamera);
+    const ImageError one = measure("sphere/one interface", ball, solid_glass(LC_SOLID_NONE, 0), truth, kSphereCamera);
+    EXPECT_GT(sphere_model.pixels, 1000u);
+    EXPECT_LE(sphere_model.mean, 1.5);
+    EXPECT_LE(sphere_model.p99, kMaxP99);
+    EXPECT_GE(one.mean, kControlRatio * sphere_model.mean) << "control: one interface";
+}
+
+// The thickness models on solids they do not fit: figures stated, held
+// only to finite and bounded.
+TEST_P(SolidGlass, ThicknessModelsOnATurnedCube) {
+    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
+    const lc_ref::Mesh cube = glass_cube(centre, 0.45f, rotation_y_then_x(30.0f, 20.0f));
+    const Expected truth = trace(cube, two_interfaces(), kSphereCamera);
+    for (const auto& [name, solid, thickness] :
+         {std::tuple{"cube/sphere model", LC_SOLID_SPHERE, 0.9f}, std::tuple{"cube/slab model", LC_SOLID_SLAB, 0.9f},
+          std::tuple{"cube/one interface", LC_SOLID_NONE, 0.0f}})
+        EXPECT_LE(measure(name, cube, solid_glass(solid, thickness), truth, kSphereCamera).mean, 100.0) << name;
+}
+
+TEST_P(SolidGlass, ThicknessModelsOnTheQueen) {
+    const lc_ref::Mesh piece = queen({0.9f, 0.0f, 0.6f}, 1.0f);
+    const Camera camera{{-1.2f, 1.4f, 2.2f}, {0.9f, 0.8f, 0.6f}, 50.0f};
+    const Expected truth = trace(piece, two_interfaces(), camera);
+    for (const auto& [name, solid, thickness] :
+         {std::tuple{"queen/sphere model", LC_SOLID_SPHERE, 0.3f}, std::tuple{"queen/slab model", LC_SOLID_SLAB, 0.3f},
+          std::tuple{"queen/one interface", LC_SOLID_NONE, 0.0f}})
+        EXPECT_LE(measure(name, piece, solid_glass(solid, thickness), truth, camera).mean, 100.0) << name;
+}
+
+// Against the truth traced at three indices, for one interface and for
+// two: the render with dispersion within the usual thresholds, the same
+// render without it (the control) clearly worse. Dispersion 1 is an Abbe
+// number of 20 (dense flint); 3 is exaggerated, as artists may.
+TEST_P(SolidGlass, DispersionMatchesTheThreeIndexTruth) {
+    const lc_ref::Mesh ball = sphere(kSphereCentre, kSphereRadius);
+    for (float dispersion : {1.0f, 3.0f}) {
+        lc_ref::SecondaryRay one_interface{lc_ref::SecondaryRay::Kind::kRefraction, 1.5f};
+        one_interface.dispersion = dispersion;
+        const struct {
+            const char* name;
+            lc_solid solid;
+            float thickness;
+            lc_ref::SecondaryRay ray;
+        } cases[] = {{"one interface", LC_SOLID_NONE, 0.0f, one_interface},
+                     {"sphere model", LC_SOLID_SPHERE, 2 * kSphereRadius, two_interfaces(dispersion)}};
+        for (const auto& c : cases) {
+            const Expected truth = trace(ball, c.ray, kSphereCamera);
+            const std::string name = std::string(c.name) + " dispersion " + std::to_string(int(dispersion));
+            const ImageError with = measure((name + ": with").c_str(), ball,
+                                            solid_glass(c.solid, c.thickness, dispersion), truth, kSphereCamera);
+            const ImageError without =
+                measure((name + ": without").c_str(), ball, solid_glass(c.solid, c.thickness), truth, kSphereCamera);
+            EXPECT_LE(with.mean, 1.5) << name;
+            EXPECT_LE(with.p99, kMaxP99) << name;
+            EXPECT_GE(without.mean, kControlRatio * with.mean) << "control: " << name << " without dispersion";
+        }
+    }
+}
+
+LC_INSTANTIATE_GL_TEST(SolidGlass);
+
+}  // namespace
+}  // namespace lc_test
