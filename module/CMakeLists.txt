@@ -57,7 +57,7 @@ add_library(localcube_objects OBJECT
   src/shaders/shader_library.cpp src/shaders/program_cache.cpp src/shaders/program_blob.cpp src/shaders/uniform_blocks.cpp
   src/io/stb_allocator.cpp src/io/image_files.cpp src/io/png_faces.cpp src/io/ktx_files.cpp
   src/render/draw.cpp src/render/probe_blending.cpp src/render/proxy_shapes.cpp src/render/shadow_map.cpp src/render/bake.cpp
-  src/render/prepare.cpp src/render/gpu_mips.cpp
+  src/render/prepare.cpp src/render/gpu_mips.cpp src/render/back_faces.cpp
   src/api/context_api.cpp src/api/mesh_api.cpp src/api/texture_api.cpp src/api/cubemap_api.cpp
   src/api/probe_api.cpp src/api/light_api.cpp src/api/draw_api.cpp src/api/prepare_api.cpp src/api/shader_api.cpp
   ${LC_EMBEDDED_SHADERS})

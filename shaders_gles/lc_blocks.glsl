@@ -39,6 +39,9 @@ layout(std140) uniform LcEnvironment {
     float max_lod;               // levels - 1
     float thickness;             // the solid's, in probe units (LC_SOLID_SPHERE, LC_SOLID_SLAB)
     float dispersion_spread;     // the blue index less the green (LC_DISPERSION)
+    mat4 camera_to_clip;         // LC_SOLID_BACK_FACES: camera-relative point (probe axes) to the draw's clip space
+    float probe_units_per_world;
+    float march_length;          // how far (world units) a ray looks for the back face it leaves by
 } lc_environment;
 #endif
 

@@ -216,7 +216,7 @@ vec3 lc_transmission_color(vec3 leaving, bool refracts) {
 #endif
 }
 
-#if defined(LC_SOLID_SPHERE) || defined(LC_SOLID_SLAB)
+#if defined(LC_SOLID_SPHERE) || defined(LC_SOLID_SLAB) || defined(LC_SOLID_BACK_FACES)
 #define LC_SOLID 1
 // The environment along `ray` leaving probe-space point p, which is inside
 // the proxy (a solid's exit point, found per fragment: no blending).
@@ -226,6 +226,115 @@ vec3 lc_environment_from(vec3 p, vec3 ray) {
 #else
     return lc_sample_environment(lc_proxy_lookup_direction(p, ray, lc_environment.proxy));
 #endif
+}
+#endif
+
+#ifdef LC_SOLID_BACK_FACES
+// The back-face pass's target (render/back_faces.h): per pixel of the
+// viewport the object's nearest back face, its outward unit normal (probe
+// axes) and NDC depth as float bits; a zero normal where there is none.
+uniform highp usampler2D u_back_faces;
+
+const int kMarchSteps = 16;
+const int kRefineSteps = 6;
+
+// Whether camera-relative point x (probe axes) has passed the nearest back
+// face: it lies beyond that face's depth at its pixel, or off the object's
+// pixels, off the screen or behind the eye (it has left somewhere before).
+// In `normal` that pixel's back-face normal (zero where there is none).
+bool lc_past_back_face(vec3 x, out vec3 normal) {
+    normal = vec3(0.0);
+    vec4 clip = lc_environment.camera_to_clip * vec4(x, 1.0);
+    if (clip.w <= 0.0) return true;
+    vec3 ndc = clip.xyz / clip.w;
+    vec2 uv = ndc.xy * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return true;
+    uvec4 bits = texelFetch(u_back_faces, ivec2(uv * vec2(textureSize(u_back_faces, 0))), 0);
+    normal = uintBitsToFloat(bits.xyz);
+    return dot(normal, normal) < 0.5 || ndc.z >= uintBitsToFloat(bits.w);
+}
+
+// The back faces' outward unit normal under camera-relative point x,
+// blended between the four texels around it: the nearest texel's alone
+// turns a curved object's exit normal in steps of a pixel, which the
+// refraction out magnifies. Only texels within about 18 degrees of the
+// nearest one's normal join in, so a crease (a cube's edge) stays sharp.
+// Zero where the nearest texel holds no face.
+vec3 lc_back_face_normal_at(vec3 x) {
+    vec4 clip = lc_environment.camera_to_clip * vec4(x, 1.0);
+    ivec2 size = textureSize(u_back_faces, 0);
+    vec2 texel = (clip.xy / clip.w * 0.5 + 0.5) * vec2(size) - 0.5;
+    ivec2 corner = ivec2(floor(texel));
+    vec2 f = texel - floor(texel);
+    ivec2 nearest = clamp(corner + ivec2(step(0.5, f)), ivec2(0), size - 1);
+    vec3 own = uintBitsToFloat(texelFetch(u_back_faces, nearest, 0).xyz);
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < 4; ++k) {
+        ivec2 offset = ivec2(k & 1, k >> 1);
+        vec3 n = uintBitsToFloat(texelFetch(u_back_faces, clamp(corner + offset, ivec2(0), size - 1), 0).xyz);
+        vec2 w = mix(1.0 - f, f, vec2(offset));
+        if (dot(n, own) > 0.95) sum += (w.x * w.y) * n;
+    }
+    return dot(sum, sum) > 1e-12 ? normalize(sum) : vec3(0.0);
+}
+
+// Marches from x along unit t, at most lc_environment.march_length, to where
+// it passes the nearest back face: that distance in `past` (refined to
+// 1/1024 of the march) and the last distance still inside in `inside`;
+// returns that face's outward normal, or zero where the march ended inside
+// or left off the object's pixels (no face known there).
+vec3 lc_march_to_back_face(vec3 x, vec3 t, out float inside, out float past) {
+    float step = lc_environment.march_length / float(kMarchSteps);
+    vec3 normal;
+    inside = 0.0;
+    past = -1.0;
+    for (int i = 1; i <= kMarchSteps; ++i) {
+        if (lc_past_back_face(x + step * float(i) * t, normal)) {
+            past = step * float(i);
+            break;
+        }
+        inside = step * float(i);
+    }
+    if (past < 0.0) {
+        past = inside;
+        return vec3(0.0);
+    }
+    for (int i = 0; i < kRefineSteps; ++i) {
+        float middle = 0.5 * (inside + past);
+        if (lc_past_back_face(x + middle * t, normal))
+            past = middle;
+        else
+            inside = middle;
+    }
+    return lc_back_face_normal_at(x + past * t);
+}
+
+// The ray refracted in at the fragment (unit t), carried through the object
+// to the back face it leaves by and refracted out by that face's normal:
+// the ray that leaves, and in `exit_point` where (probe space). At most one
+// total internal reflection is followed; then, or where no face is found,
+// the ray leaves from where its march ended as it is (the header's rule).
+vec3 lc_back_face_solid_exit(vec3 t, float ior, out vec3 exit_point) {
+    vec3 x = v_view_direction;  // the fragment, camera-relative
+    vec3 travelled = vec3(0.0);
+    vec3 ray = t;
+    for (int bounce = 0; bounce < 2; ++bounce) {
+        float inside, past;
+        vec3 normal = lc_march_to_back_face(x, ray, inside, past);
+        travelled += past * ray;
+        if (dot(normal, normal) < 0.5) break;
+        vec3 leaving;
+        if (lc_refract(ray, -normal, ior, leaving)) {
+            ray = leaving;
+            break;
+        }
+        if (bounce == 1) break;
+        x += inside * ray;  // from just inside the face, reflected
+        travelled -= (past - inside) * ray;
+        ray = reflect(ray, normal);
+    }
+    exit_point = lc_shaded_point() + travelled * lc_environment.probe_units_per_world;
+    return ray;
 }
 #endif
 
@@ -241,8 +350,10 @@ vec3 lc_transmitted_color(vec3 d, vec3 n, vec3 reflected, float ior, bool front,
 #ifdef LC_SOLID
     if (refracts && front) {
         vec3 exit_point;
-#ifdef LC_SOLID_SPHERE
+#if defined(LC_SOLID_SPHERE)
         vec3 out_ray = lc_sphere_solid_exit(lc_shaded_point(), leaving, n, lc_environment.thickness, ior, exit_point);
+#elif defined(LC_SOLID_BACK_FACES)
+        vec3 out_ray = lc_back_face_solid_exit(leaving, ior, exit_point);
 #else
         vec3 out_ray = lc_slab_solid_exit(lc_shaded_point(), leaving, n, d, lc_environment.thickness, exit_point);
 #endif

@@ -844,6 +844,14 @@ void HostGlState::call_every_gl_entry_point() {
     draw("refraction, Schlick", refraction);
     refraction.material.fresnel = LC_FRESNEL_NONE;
     draw("refraction, no Fresnel", refraction);
+    lc_draw_desc solid = refraction;
+    solid.material.roughness = 0.0f;
+    solid.material.solid = LC_SOLID_BACK_FACES;  // a pre-pass into the module's own target
+    solid.material.thickness = 2.0f;
+    solid.material.dispersion = 0.5f;
+    draw("solid glass, back faces, dispersion", solid);
+    solid.material.solid = LC_SOLID_SPHERE;
+    draw("solid glass, sphere model", solid);
     lc_draw_desc see_through = textured;
     see_through.material.transparency = 0.5f;
     see_through.material.double_sided = 1;

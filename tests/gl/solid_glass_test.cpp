@@ -1,7 +1,8 @@
-// Solid glass (issue 17): two interfaces through the sphere and slab
-// thickness models, and dispersion, against the Embree ground truth that
+// Solid glass (issue 17): two interfaces through the object's own back
+// faces and through the sphere and slab thickness models, and dispersion, against the Embree ground truth that
 // refracts in and out of the real solid (internal reflections followed)
 // and traces each colour channel at its own index.
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <tuple>
@@ -69,11 +70,42 @@ TEST_P(SolidGlass, SphereModelMatchesTheTwoInterfaceTruthOfASphere) {
     EXPECT_GE(one.mean, kControlRatio * sphere_model.mean) << "control: one interface";
 }
 
-// The thickness models on solids they do not fit: figures stated, held
+const glm::vec3 kCubeCentre = kSphereCentre;
+constexpr float kCubeHalf = 0.45f;
+
+// The back-face method (LC_SOLID_BACK_FACES) on the sphere and on a cube
+// turned 30 degrees about y and 20 about x (whose refracted rays often
+// reflect totally at the first face they meet): the issue's target, mean
+// <= 6, and one interface at least 5x worse. Measured: the sphere mean
+// 1.15 (p99 22), the cube 4.66 (p99 89: the cube's edges and the rays the
+// march loses after a total internal reflection); one interface 39 and 40.
+TEST_P(SolidGlass, BackFacesMatchTheTwoInterfaceTruth) {
+    const struct {
+        const char* name;
+        lc_ref::Mesh solid;
+        float chord;  // the march's length: the solid's longest chord
+    } solids[] = {
+        {"sphere", sphere(kSphereCentre, kSphereRadius), 2 * kSphereRadius},
+        {"cube", glass_cube(kCubeCentre, kCubeHalf, rotation_y_then_x(30.0f, 20.0f)), 2 * std::sqrt(3.0f) * kCubeHalf}};
+    for (const auto& s : solids) {
+        const Expected truth = trace(s.solid, two_interfaces(), kSphereCamera);
+        const std::string name(s.name);
+        const ImageError back = measure((name + "/back faces").c_str(), s.solid,
+                                        solid_glass(LC_SOLID_BACK_FACES, s.chord), truth, kSphereCamera);
+        const ImageError one =
+            measure((name + "/one interface").c_str(), s.solid, solid_glass(LC_SOLID_NONE, 0), truth, kSphereCamera);
+        EXPECT_GT(back.pixels, 1000u) << name;
+        EXPECT_LE(back.mean, 6.0) << name;
+        EXPECT_GE(one.mean, kControlRatio * back.mean) << "control: " << name << " through one interface";
+    }
+}
+
+// The thickness models on solids they do not fit, and every method on the
+// queen (concave, so rays leave and enter again, which the back-face layer
+// does not see): figures stated, held
 // only to finite and bounded.
 TEST_P(SolidGlass, ThicknessModelsOnATurnedCube) {
-    const glm::vec3 centre(0.9f, 1.0f, 0.6f);
-    const lc_ref::Mesh cube = glass_cube(centre, 0.45f, rotation_y_then_x(30.0f, 20.0f));
+    const lc_ref::Mesh cube = glass_cube(kCubeCentre, kCubeHalf, rotation_y_then_x(30.0f, 20.0f));
     const Expected truth = trace(cube, two_interfaces(), kSphereCamera);
     for (const auto& [name, solid, thickness] :
          {std::tuple{"cube/sphere model", LC_SOLID_SPHERE, 0.9f}, std::tuple{"cube/slab model", LC_SOLID_SLAB, 0.9f},
@@ -81,12 +113,13 @@ TEST_P(SolidGlass, ThicknessModelsOnATurnedCube) {
         EXPECT_LE(measure(name, cube, solid_glass(solid, thickness), truth, kSphereCamera).mean, 100.0) << name;
 }
 
-TEST_P(SolidGlass, ThicknessModelsOnTheQueen) {
+TEST_P(SolidGlass, EveryMethodOnTheQueen) {
     const lc_ref::Mesh piece = queen({0.9f, 0.0f, 0.6f}, 1.0f);
     const Camera camera{{-1.2f, 1.4f, 2.2f}, {0.9f, 0.8f, 0.6f}, 50.0f};
     const Expected truth = trace(piece, two_interfaces(), camera);
     for (const auto& [name, solid, thickness] :
-         {std::tuple{"queen/sphere model", LC_SOLID_SPHERE, 0.3f}, std::tuple{"queen/slab model", LC_SOLID_SLAB, 0.3f},
+         {std::tuple{"queen/back faces", LC_SOLID_BACK_FACES, 1.5f},
+          std::tuple{"queen/sphere model", LC_SOLID_SPHERE, 0.3f}, std::tuple{"queen/slab model", LC_SOLID_SLAB, 0.3f},
           std::tuple{"queen/one interface", LC_SOLID_NONE, 0.0f}})
         EXPECT_LE(measure(name, piece, solid_glass(solid, thickness), truth, camera).mean, 100.0) << name;
 }

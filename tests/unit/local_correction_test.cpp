@@ -147,6 +147,52 @@ TEST(LocalCorrection, RefractionFallsBackOnTotalInternalReflection) {
     EXPECT_TRUE(refract_direction(dvec3(0.3, -0.8, 0.1), n, 1.0, &t));
 }
 
+// The sphere model is a sphere: its exit is the ray's second hit on the
+// sphere of that diameter touching the surface, and it leaves at the angle
+// it entered by (so the leaving ray, met from outside, refracts back into t).
+TEST(LocalCorrection, TheSphereModelLeavesWhereTheSphereDoesAtTheAngleItEntered) {
+    const dvec3 n = glm::normalize(dvec3(0.2, 1.0, -0.3)), p(0.1, 0.4, -0.2);
+    const double thickness = 0.7, ior = 1.5;
+    for (double tilt : {0.0, 0.3, 0.9, 1.4}) {
+        const dvec3 d = glm::normalize(-n + tilt * glm::normalize(glm::cross(n, dvec3(1, 0, 0))));
+        dvec3 t, exit;
+        ASSERT_TRUE(refract_direction(d, n, 1.0 / ior, &t));
+        const dvec3 leaving = sphere_solid_exit(p, t, n, thickness, ior, &exit);
+        const dvec3 centre = p - 0.5 * thickness * n;
+        EXPECT_NEAR(glm::length(exit - centre), 0.5 * thickness, 1e-12) << tilt;
+        EXPECT_NEAR(glm::length(leaving), 1.0, 1e-12) << tilt;
+        const dvec3 outward = (exit - centre) / (0.5 * thickness);
+        EXPECT_NEAR(glm::dot(leaving, outward), -glm::dot(d, n), 1e-12) << "the exit angle is the entry angle";
+    }
+    // Tangent in (grazing, rounding past total reflection) and a vanishing thickness: finite, no NaN.
+    dvec3 exit;
+    const dvec3 grazing = glm::normalize(dvec3(1, -1e-9, 0));
+    const dvec3 out = sphere_solid_exit(p, grazing, dvec3(0, 1, 0), 1e-30, ior, &exit);
+    EXPECT_TRUE(std::isfinite(out.x + out.y + out.z + exit.x + exit.y + exit.z));
+}
+
+// The slab hands back the view ray, displaced; an index that bends the ray
+// to graze keeps the exit finite.
+TEST(LocalCorrection, TheSlabModelLeavesParallelAndFinite) {
+    const dvec3 n(0, 1, 0), d = glm::normalize(dvec3(0.5, -1, 0));
+    dvec3 t, exit;
+    ASSERT_TRUE(refract_direction(d, n, 1.0 / 1.5, &t));
+    EXPECT_EQ(slab_solid_exit(dvec3(0), t, n, d, 0.2, &exit), d);
+    EXPECT_NEAR(exit.y, -0.2, 1e-12);
+    slab_solid_exit(dvec3(0), dvec3(1, 0, 0), n, d, 0.2, &exit);  // t along the surface
+    EXPECT_TRUE(std::isfinite(exit.x)) << "the cosine is kept from 0";
+}
+
+TEST(LocalCorrection, DispersionSpreadsTheIndicesAsKhrMaterialsDispersion) {
+    EXPECT_FLOAT_EQ(dispersion_half_spread(1.5f, 1.0f), 0.0125f);  // (ior - 1) * 0.025 * dispersion
+    const glm::vec3 iors = dispersion_iors(1.5f, 0.0125f);
+    EXPECT_FLOAT_EQ(iors.x, 1.4875f);
+    EXPECT_FLOAT_EQ(iors.z, 1.5125f);
+    EXPECT_FLOAT_EQ(dispersion_iors(1.01f, dispersion_half_spread(1.01f, 10.0f) * 10.0f).x, 1.0f) << "red kept >= 1";
+    const glm::vec3 below = dispersion_iors(0.75f, dispersion_half_spread(0.75f, 1.0f));
+    EXPECT_GT(below.x, 0.75f) << "below 1 the spread turns round, unclamped";
+}
+
 TEST(LocalCorrection, SchlickAtNormalAndGrazingIncidence) {
     EXPECT_NEAR(schlick_fresnel(1.0, 1.5), 0.04, 1e-12);
     EXPECT_NEAR(schlick_fresnel(0.0, 1.5), 1.0, 1e-12);

@@ -1240,6 +1240,24 @@ typedef enum lc_solid {
      * parallel to the view ray, displaced (a pane of glass, an ice sheet);
      * no extra pass. */
     LC_SOLID_SLAB,
+    /* Two interfaces through the object's own shape: before the draw,
+     * lc_draw renders the object's back faces (their normals and depths)
+     * into a target the size of the host's viewport (16 bytes a pixel, kept
+     * by the context for the next such draw), and each front fragment
+     * marches its refracted ray through that depth layer (16 steps, then 6
+     * of bisection, over lc_material.thickness, world units: make it the
+     * object's longest chord) to where it passes the nearest back face, and
+     * refracts out there by that face's normal (after Wyman 2005, "An
+     * approximate image-space approach for interactive refraction").
+     * Where the exit reflects totally, the ray reflects once and marches
+     * again; where it would reflect a second time, or leaves through a
+     * front face (which the layer does not hold: past the object's pixels,
+     * or beyond the march), it leaves from where the march ends along the
+     * ray it has then. Only the nearest back face is seen: a ray that
+     * would leave and re-enter a concave object leaves at its first exit.
+     * The draw must cover the viewport it renders into (the pass reads
+     * GL_VIEWPORT). */
+    LC_SOLID_BACK_FACES,
     LC_SOLID_COUNT,
     LC_SOLID_FORCE_32BIT = 0x7FFFFFFF
 } lc_solid;
@@ -1290,8 +1308,8 @@ typedef struct lc_material {
      * diffuse term) from one probe corrected per fragment: with a light,
      * LC_CORRECTION_PER_VERTEX or LC_BLENDING_INFLUENCES it is an error. */
     lc_solid solid;
-    float thickness;  /* (0.4.0) with LC_SOLID_SPHERE or _SLAB: world units, > 0 (the sphere's
-                        diameter, the slab's thickness); otherwise 0 */
+    float thickness;  /* (0.4.0) with a solid: world units, > 0 (the sphere's diameter, the slab's
+                        thickness, how far LC_SOLID_BACK_FACES marches); otherwise 0 */
     float dispersion; /* (0.4.0) with ior: glTF's KHR_materials_dispersion, 20 / Abbe number, in
                         [0, 10] (0.33 crown glass, 0.36 water and diamond, 0.63 polycarbonate).
                         The red, green and blue channels refract each with its own index:

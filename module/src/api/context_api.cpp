@@ -109,6 +109,7 @@ LC_API void lc_context_destroy(lc_context* ctx) {
         ctx->cubemaps.for_each([&](Cubemap& c) { c.destroy_gl(ctx->gl); });
         ctx->textures.for_each([&](Texture& t) { t.destroy_gl(ctx->gl); });
         ctx->lights.for_each([&](Light& l) { l.destroy_gl(ctx->gl); });
+        ctx->back_faces.destroy_gl(ctx->gl);
         ctx->programs.destroy(ctx->gl);
     }
     free_context(ctx);
@@ -120,6 +121,7 @@ LC_API lc_result lc_context_lost(lc_context* ctx) {
     ctx->cubemaps.for_each([](Cubemap& c) { c.forget_gl(); });
     ctx->textures.for_each([](Texture& t) { t.forget_gl(); });
     ctx->lights.for_each([](Light& l) { l.forget_gl(); });
+    ctx->back_faces.forget_gl();
     ctx->programs.forget();
     forget_pass_on_loss(ctx);
     ctx->lost = true;

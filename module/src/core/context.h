@@ -9,6 +9,7 @@
 #include "core/log.h"
 #include "gl/gl_api.h"
 #include "gl/gl_state.h"
+#include "resources/back_face_target.h"
 #include "resources/cubemap.h"
 #include "resources/light.h"
 #include "resources/mesh.h"
@@ -30,6 +31,7 @@ struct lc_context {
     lc::detail::HandlePool<lc::detail::Texture> textures;
     lc::detail::HandlePool<lc::detail::Probe> probes;
     lc::detail::HandlePool<lc::detail::Light> lights;
+    lc::detail::BackFaceTarget back_faces;         // solid glass's pre-pass (render/back_faces.h)
     lc::detail::ProgramCache programs{allocator};  // its tables in the host's memory too
     // A blending draw that had to leave probes out warns once per context.
     mutable bool warned_dropped_blend_probes = false;

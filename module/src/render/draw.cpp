@@ -15,6 +15,7 @@
 #include "math/finite.h"
 #include "math/glossy_lobe.h"
 #include "math/probe_space.h"
+#include "render/back_faces.h"
 #include "render/probe_blending.h"
 #include "render/proxy_shapes.h"
 #include "shaders/uniform_blocks.h"
@@ -26,9 +27,9 @@ namespace {
 template <typename Fail>
 lc_result validate_glass(const lc_material& m, lc_light light, const Fail& fail) {
     if (unsigned(m.solid) >= LC_SOLID_COUNT) return fail("material.solid is unknown");
-    const bool thick = m.solid == LC_SOLID_SPHERE || m.solid == LC_SOLID_SLAB;
+    const bool thick = m.solid != LC_SOLID_NONE;  // every solid model needs one
     if (thick && !(m.thickness > 0.0f && std::isfinite(m.thickness)))
-        return fail("material.thickness is not positive and finite (LC_SOLID_SPHERE and _SLAB need it)");
+        return fail("material.thickness is not positive and finite (a material.solid needs it)");
     if (!thick && m.thickness != 0.0f) return fail("material.thickness is set but material.solid takes none");
     if (!(m.dispersion >= 0.0f && m.dispersion <= 10.0f)) return fail("material.dispersion is outside [0, 10]");
     const bool glass = m.solid != LC_SOLID_NONE || m.dispersion > 0.0f;
@@ -156,6 +157,11 @@ struct DrawSpaces {
     glm::dmat3 world_to_probe_orientation() const { return glm::transpose(environment.probe_to_world); }
 };
 
+// Object normals to the environment probe's orientation.
+glm::mat3 normal_matrix(const DrawSpaces& s) {
+    return glm::mat3(s.world_to_probe_orientation() * glm::transpose(glm::inverse(glm::dmat3(s.model))));
+}
+
 // One function per uniform block: the block's values for a draw.
 LcObjectBlock object_block(const ResolvedDraw& d, const DrawSpaces& s) {
     LcObjectBlock b{};
@@ -164,8 +170,8 @@ LcObjectBlock object_block(const ResolvedDraw& d, const DrawSpaces& s) {
     const glm::dmat3 orient = s.world_to_probe_orientation();
     copy_mat4(b.model_to_camera, glm::dmat4(orient) * glm::translate(glm::dmat4(1.0), -s.camera) * s.model);
     copy_mat4(b.model_to_probe, s.environment.world_to_probe * s.model);
-    const glm::mat3 normal_matrix(orient * glm::transpose(glm::inverse(glm::dmat3(s.model))));
-    for (int column = 0; column < 3; ++column) copy3(b.normal_matrix[column], normal_matrix[column]);
+    const glm::mat3 normals = normal_matrix(s);
+    for (int column = 0; column < 3; ++column) copy3(b.normal_matrix[column], normals[column]);
     return b;
 }
 
@@ -196,6 +202,14 @@ LcEnvironmentBlock environment_block(const ResolvedDraw& d, const DrawSpaces& s)
     // In probe units, as the shaded point the solid's exit is found from.
     b.thickness = float(double(m.thickness) / s.environment.largest_half_extent);
     b.dispersion_spread = dispersion_half_spread(m.ior, m.dispersion);
+    if (m.solid == LC_SOLID_BACK_FACES) {
+        // Camera-relative points in the probe's axes (as v_view_direction) to clip space, in double.
+        copy_mat4(b.camera_to_clip, glm::dmat4(glm::make_mat4(d.desc.view_projection)) *
+                                        glm::translate(glm::dmat4(1.0), s.camera) *
+                                        glm::dmat4(s.environment.probe_to_world));
+        b.probe_units_per_world = float(1.0 / s.environment.largest_half_extent);
+        b.march_length = m.thickness;
+    }
     b.debug_output = d.options.debug_output;
     return b;
 }
@@ -466,6 +480,7 @@ VariantKey variant_key(const ResolvedDraw& d) {
     if (m.ior != 0.0f && m.fresnel == LC_FRESNEL_SCHLICK) key |= kVariantFresnel;
     if (m.solid == LC_SOLID_SPHERE) key |= kVariantSolidSphere;
     if (m.solid == LC_SOLID_SLAB) key |= kVariantSolidSlab;
+    if (m.solid == LC_SOLID_BACK_FACES) key |= kVariantSolidBackFaces;
     if (m.dispersion > 0.0f) key |= kVariantDispersion;
     if (m.roughness > 0.0f) key |= kVariantRoughness;
     if (d.blend_count) {
@@ -487,12 +502,27 @@ VariantKey variant_key(const ResolvedDraw& d) {
     return key;
 }
 
+// What solid glass's back-face pass draws: the draw's own object, in its clip space.
+BackFaceObject back_face_object(const ResolvedDraw& d, const DrawSpaces& s) {
+    BackFaceObject o{};
+    o.model_to_clip = glm::mat4(glm::dmat4(glm::make_mat4(d.desc.view_projection)) * s.model);
+    o.normal_matrix = normal_matrix(s);
+    o.mirrored = glm::determinant(glm::dmat3(s.model)) < 0.0;
+    o.mesh = d.mesh;
+    const lc_host_geometry& g = d.desc.host_geometry;
+    o.host_vertex_array = g.vertex_array;
+    o.host_count = GLsizei(g.count);
+    o.host_index_type = g.index_type == LC_INDEX_NONE ? 0 : gl_index_type(g.index_type).type;
+    return o;
+}
+
 lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     const GlApi& gl = ctx->gl;
-    const int units = d.blend_count                   ? kBlendUnit0 + d.blend_count
-                      : (key & kVariantShadowMap)     ? kShadowMapUnit + 1
-                      : (key & kVariantCubemapShadow) ? kShadowCubemapUnit + 1
-                                                      : kBaseTextureUnit + 1;
+    const int units = d.blend_count                    ? kBlendUnit0 + d.blend_count
+                      : (key & kVariantSolidBackFaces) ? kBackFaceUnit + 1
+                      : (key & kVariantShadowMap)      ? kShadowMapUnit + 1
+                      : (key & kVariantCubemapShadow)  ? kShadowCubemapUnit + 1
+                                                       : kBaseTextureUnit + 1;
     auto saved = ctx->guard("lc_draw", kPassStateGroups, units, lc_context::kGuardSkippedInPass);
     const SurfaceProgram* program = nullptr;
     if (lc_result r = ctx->programs.get(gl, ctx->log, key, &program)) return r;
@@ -502,6 +532,8 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     spaces.camera = glm::dvec3(d.desc.camera_position[0], d.desc.camera_position[1], d.desc.camera_position[2]);
     if (d.probe) spaces.environment = proxy_shape(d.probe->proxy).space(*d.probe);
     if (d.blend_count) spaces.blend = blend_space(d.blend_probes, d.blend_count);
+    if (key & kVariantSolidBackFaces)
+        if (lc_result r = render_back_faces(ctx, back_face_object(d, spaces), kBackFaceUnit)) return r;
 
     gl.UseProgram(program->program);
     UniformBuffers& blocks = ctx->programs.uniform_buffers;

@@ -218,6 +218,10 @@ void ProgramCache::adopt_fixed(const GlApi& gl, FixedPass pass, GLuint program) 
         depth_ = {program, location("u_model_to_light_clip")};
         return;
     }
+    if (pass == FixedPass::kBackFaces) {
+        back_faces_ = {program, location("u_model_to_clip"), location("u_normal_matrix")};
+        return;
+    }
     filter_lobe_ = {program,
                     location("u_source"),
                     location("u_faces"),
@@ -238,6 +242,11 @@ const DepthProgram* ProgramCache::depth(const GlApi& gl, const Logger& log) {
 const FilterLobeProgram* ProgramCache::filter_lobe(const GlApi& gl, const Logger& log) {
     build_fixed(gl, log, FixedPass::kFilterLobe);
     return filter_lobe_.program ? &filter_lobe_ : nullptr;
+}
+
+const BackFaceProgram* ProgramCache::back_faces(const GlApi& gl, const Logger& log) {
+    build_fixed(gl, log, FixedPass::kBackFaces);
+    return back_faces_.program ? &back_faces_ : nullptr;
 }
 
 uint32_t ProgramCache::program_count() const {

@@ -31,6 +31,12 @@ struct DepthProgram {
     GLint model_to_light_clip = -1;
 };
 
+// Solid glass's back-face pass (back_faces.vert/.frag).
+struct BackFaceProgram {
+    GLuint program = 0;
+    GLint model_to_clip = -1, normal_matrix = -1;
+};
+
 // The GPU mip filter's lobe (filter_lobe.vert/.frag): its uniforms'
 // locations; the sampler and the face table are set by the pass.
 struct FilterLobeProgram {
@@ -56,6 +62,8 @@ public:
     // The GPU mip filter's program, built on first use; nullptr if it fails
     // (its one error line logged the first time).
     const FilterLobeProgram* filter_lobe(const GlApi& gl, const Logger& log);
+    // Solid glass's back-face pass program, built on first use; nullptr if it fails.
+    const BackFaceProgram* back_faces(const GlApi& gl, const Logger& log);
 
     // Deletes every program and uniform buffer (the context must be current).
     void destroy(const GlApi& gl);
@@ -81,6 +89,7 @@ public:
         stages_.clear();
         depth_ = {};
         filter_lobe_ = {};
+        back_faces_ = {};
         for (bool& tried : fixed_tried_) tried = false;
         uniform_buffers.forget();
     }
@@ -138,7 +147,12 @@ private:
 
     // A fixed pass's program (0 until built or loaded, or if it failed).
     GLuint fixed_program(FixedPass pass) const {
-        return pass == FixedPass::kShadowDepth ? depth_.program : filter_lobe_.program;
+        switch (pass) {
+            case FixedPass::kShadowDepth: return depth_.program;
+            case FixedPass::kFilterLobe: return filter_lobe_.program;
+            case FixedPass::kBackFaces: return back_faces_.program;
+        }
+        return 0;
     }
     // Builds a fixed pass's program the first time it is asked for.
     void build_fixed(const GlApi& gl, const Logger& log, FixedPass pass);
@@ -150,6 +164,7 @@ private:
     HostVector<StageSlot> stages_;
     DepthProgram depth_;
     FilterLobeProgram filter_lobe_;
+    BackFaceProgram back_faces_;
     bool fixed_tried_[kFixedPassCount] = {};  // built (or failed) or loaded, by FixedPass
 };
 

@@ -69,6 +69,9 @@ constexpr VariantFeature kVariantFeatures[] = {
     {kVariantSolidSlab,     "LC_SOLID_SLAB",     "solidslab",  kVariantRefraction,
                             kVariantPerVertex | kVariantBlend | kVariantDebugOutput | kVariantLit | (kVariantSolids & ~kVariantSolidSlab),
                                                                                                    false, true,  0},
+    {kVariantSolidBackFaces, "LC_SOLID_BACK_FACES", "solidback", kVariantRefraction,
+                            kVariantPerVertex | kVariantBlend | kVariantDebugOutput | kVariantLit | (kVariantSolids & ~kVariantSolidBackFaces),
+                                                                                                   false, true,  0},
     {kVariantDispersion,    "LC_DISPERSION",     "dispersion", kVariantRefraction,
                             kVariantPerVertex | kVariantBlend | kVariantDebugOutput | kVariantLit,
                                                                                                    false, true,  0},
@@ -233,6 +236,7 @@ StageSource::StageSource(VariantKey key, ShaderStage stage) {
 const FixedPassInfo kFixedPasses[kFixedPassCount] = {
     {"shadow depth", "shadow_depth.vert", "shadow_depth.frag"},
     {"filter lobe", "filter_lobe.vert", "filter_lobe.frag"},
+    {"back faces", "back_faces.vert", "back_faces.frag"},
 };
 
 StageSource::StageSource(FixedPass pass, ShaderStage stage) {

@@ -51,10 +51,11 @@ enum VariantBit : VariantKey {
     kVariantSolidSphere = 1u << 22,         // refract out of a sphere of the material's thickness too (two interfaces)
     kVariantSolidSlab = 1u << 23,           // ... out of a slab of it
     kVariantDispersion = 1u << 24,          // refract red, green and blue each at its own index: three lookups
+    kVariantSolidBackFaces = 1u << 25,      // ... out of the object's own back faces (a pre-pass), found by a march
 };
 
 // The solid-glass models' bits: a variant holds at most one.
-constexpr VariantKey kVariantSolids = kVariantSolidSphere | kVariantSolidSlab;
+constexpr VariantKey kVariantSolids = kVariantSolidSphere | kVariantSolidSlab | kVariantSolidBackFaces;
 
 // The proxy shapes' bits: a variant holds at most one, and "some local
 // proxy" is a requirement of any of them.
@@ -113,9 +114,10 @@ struct FileList {
 FileList stage_files(ShaderStage stage);
 
 // The module's passes that are one program each, outside the variant table:
-// the shadow map's depth pass and the GPU mip filter's lobe.
-enum class FixedPass : uint32_t { kShadowDepth, kFilterLobe };
-constexpr int kFixedPassCount = 2;
+// the shadow map's depth pass, the GPU mip filter's lobe and solid glass's
+// back faces.
+enum class FixedPass : uint32_t { kShadowDepth, kFilterLobe, kBackFaces };
+constexpr int kFixedPassCount = 3;
 struct FixedPassInfo {
     const char* name;  // what log lines and debug labels call it
     const char* vertex_file;

@@ -38,6 +38,9 @@ const BlockMember kEnvironmentMembers[] = {
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", max_lod),
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", thickness),
     LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", dispersion_spread),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", camera_to_clip),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", probe_units_per_world),
+    LC_BLOCK_MEMBER(LcEnvironmentBlock, "LcEnvironment", march_length),
 };
 const BlockMember kLightMembers[] = {
     LC_BLOCK_MEMBER(LcLightBlock, "LcLight", light_from_camera),

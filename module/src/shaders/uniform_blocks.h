@@ -44,6 +44,8 @@ enum TextureUnit : int {
     kShadowCubemapUnit = 2,
     kShadowMapUnit = 3,
     kBlendUnit0 = 4,  // the blended probes' cubemaps, slot k on unit kBlendUnit0 + k
+    // Solid glass reads one probe, never blended: its back faces take the first blend unit.
+    kBackFaceUnit = kBlendUnit0,
 };
 static_assert(kBlendUnit0 + LC_MAX_BLENDED_PROBES <= LC_MAX_TEXTURE_UNITS);
 struct SamplerUniform {
@@ -59,6 +61,7 @@ inline constexpr SamplerUniform kSamplerUniforms[] = {
     {"u_blend_probe_1", TextureUnit(kBlendUnit0 + 1)},
     {"u_blend_probe_2", TextureUnit(kBlendUnit0 + 2)},
     {"u_blend_probe_3", TextureUnit(kBlendUnit0 + 3)},
+    {"u_back_faces", kBackFaceUnit},
 };
 
 // A proxy volume in its probe's space (GLSL struct lc_proxy): the public
@@ -100,12 +103,22 @@ struct LcEnvironmentBlock {
     float max_lod;            // levels - 1
     float thickness;          // lc_material.thickness in probe units (LC_SOLID_SPHERE, _SLAB)
     float dispersion_spread;  // the blue index less the green (dispersion_half_spread)
+    // LC_SOLID_BACK_FACES: the camera-relative point (probe orientation) to
+    // the draw's clip space, and probe units per world unit.
+    float camera_to_clip[16];
+    float probe_units_per_world;
+    float march_length;  // lc_material.thickness, world units: how far the march looks
+    float pad[2];
 };
 static_assert(offsetof(LcEnvironmentBlock, reflectivity) == 128 && offsetof(LcEnvironmentBlock, lod) == 132 &&
               offsetof(LcEnvironmentBlock, ior) == 136 && offsetof(LcEnvironmentBlock, debug_output) == 140 &&
               offsetof(LcEnvironmentBlock, base_lod) == 144 && offsetof(LcEnvironmentBlock, max_lod) == 148 &&
-              offsetof(LcEnvironmentBlock, thickness) == 152 && offsetof(LcEnvironmentBlock, dispersion_spread) == 156);
-static_assert(sizeof(LcEnvironmentBlock) == 160);
+              offsetof(LcEnvironmentBlock, thickness) == 152 &&
+              offsetof(LcEnvironmentBlock, dispersion_spread) == 156 &&
+              offsetof(LcEnvironmentBlock, camera_to_clip) == 160 &&
+              offsetof(LcEnvironmentBlock, probe_units_per_world) == 224 &&
+              offsetof(LcEnvironmentBlock, march_length) == 228);
+static_assert(sizeof(LcEnvironmentBlock) == 240);
 
 struct LcLightBlock {
     float light_from_camera[3], pad0;  // light - camera, the environment probe's axes (as model_to_camera)
