@@ -8,7 +8,8 @@ Writes into OUT_DIR:
       mean error against the Embree truth (0-255) over frame time (ms), one
       colour per technique, each point named by the row's label, the Pareto
       front as a grey line (rows whose plot column is "point" are drawn
-      hollow and left out of the front: their ms is of another view);
+      hollow and left out of the front: their ms is of another view, or
+      their error of another truth);
   scaling_resolution.png
       ms against output side (log-log) per technique, with the clear the
       frames leave out, and each technique's ratio to the infinite cubemap
@@ -92,7 +93,7 @@ def pareto_plot(plt, rows, effect, out_dir, caption):
         if other:
             ax.scatter([r["ms_median"] for r in other], [r["mean_err"] for r in other], facecolors="none",
                        edgecolors=colour, s=28, zorder=3,
-                       label=technique + " (own view, off the front)")
+                       label=technique + " (own view or truth, off the front)")
     front = pareto_front([(r["ms_median"], r["mean_err"]) for r in rows if r["plot"] == "front"])
     ax.plot([x for x, _ in front], [y for _, y in front], color="0.45", lw=1.2, zorder=2,
             label="Pareto front (lower left is better)")

@@ -21,6 +21,7 @@ struct TexturedRoom {
     lc_test::Room room;
     lc_ref::Scene environment;           // the room's walls, for the truths
     glm::vec3 centre{0.9f, 1.0f, 0.6f};  // the mirror (and glass) sphere's
+    float ball_radius = 0.55f;
     lc_ref::Mesh floor, ball;
     lc_test::Camera reflection_camera{{-1.4f, 1.9f, 1.8f}, {0.6f, 0.4f, -0.6f}, 60.0f};
     lc_mesh floor_mesh{0}, ball_mesh{0};
@@ -101,7 +102,11 @@ void correction_rows(Bench& bench, const std::string& effect, const std::string&
                      const lc_ref::Mesh& mesh, const lc_material& material, const lc_test::Camera& camera,
                      const Truth& truth, lc_probe infinite, lc_probe box, const Target* target);
 
-// refraction.cpp: the glass sphere (Fresnel, one interface, per vertex) and the water plane.
+// The main probes alone (set by reflection() in a full run), for --only refraction.
+void main_probes(Bench& bench, TexturedRoom& scene);
+
+// refraction.cpp: the glass sphere (Fresnel, one interface, per vertex, the
+// solid models, dispersion), the glass cube and the water plane.
 void refraction(Bench& bench, TexturedRoom& scene);
 
 // shadows.cpp: cubemap soft shadows against runtime shadow maps, and combined;

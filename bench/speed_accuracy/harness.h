@@ -42,9 +42,11 @@ struct Options {
     bool quick = false;  // fewer configurations, rounds and repeats; the same output sizes
     std::string out = "bench/results";
     lc_platform_backend backend = LC_PLATFORM_EGL_SURFACELESS;
-    uint32_t size = 512;     // output resolution of the error rows
-    int repeat = 0;          // repeats of each group's rounds; 0 = 5, quick 2
-    bool bake_only = false;  // --only bake: the bake rows alone, no plots (a change to bakes, measured on its own)
+    uint32_t size = 512;  // output resolution of the error rows
+    int repeat = 0;       // repeats of each group's rounds; 0 = 5, quick 2
+    // --only bake or refraction: that group's rows alone (a change to it, measured on its own);
+    // bake draws no plots, refraction its own Pareto plot. Empty: every group.
+    std::string only;
     int rounds() const { return quick ? 5 : 9; }
     int repeats() const { return repeat > 0 ? repeat : (quick ? 2 : 5); }
 };

@@ -6,7 +6,7 @@
 //
 //   build/bench/speed_accuracy --out bench/results [--quick] [--repeat N]
 //                              [--backend egl-surfaceless|egl-device|osmesa] [--size N]
-//                              [--only bake]
+//                              [--only bake|refraction]
 //
 // The program by role: harness.* (offscreen target, round-robin timing,
 // rows), one file per measurement group (reflection, refraction, shadows,
@@ -74,11 +74,11 @@ int main(int argc, char** argv) {
         if (a == "--quick") {
             opt.quick = true;
         } else if (a == "--only") {
-            if (value() != "bake") {
-                std::fprintf(stderr, "speed_accuracy: --only takes bake (the one group measured alone)\n");
+            opt.only = value();
+            if (opt.only != "bake" && opt.only != "refraction") {
+                std::fprintf(stderr, "speed_accuracy: --only takes bake or refraction (the groups measured alone)\n");
                 return 2;
             }
-            opt.bake_only = true;
         } else if (a == "--print-renderer") {
             print_renderer = true;
         } else if (a == "--out") {
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
         } else {
             std::fprintf(stderr,
                          "usage: speed_accuracy [--quick] [--repeat N] [--out DIR] "
-                         "[--backend egl-surfaceless|egl-device|osmesa] [--size N] [--only bake] "
+                         "[--backend egl-surfaceless|egl-device|osmesa] [--size N] [--only bake|refraction] "
                          "[--print-renderer]\n");
             return a == "--help" ? 0 : 2;
         }
@@ -143,15 +143,19 @@ int main(int argc, char** argv) {
              opt.rounds());
 
     // The groups in the order of the results' rows.
-    if (!opt.bake_only) {
+    const bool all = opt.only.empty();
+    if (all || opt.only == "refraction") {
         TexturedRoom room;
         room.create(bench);
-        reflection(bench, room);  // sets the main probes the next two use
+        if (all)
+            reflection(bench, room);  // sets the main probes the next two use
+        else
+            main_probes(bench, room);
         refraction(bench, room);
-        scaling_resolution(bench, room);
+        if (all) scaling_resolution(bench, room);
         room.destroy(bench);
     }
-    if (!opt.bake_only) {
+    if (all) {
         ShadowScene scene;
         scene.create(bench);
         shadows(bench, scene);
@@ -161,8 +165,8 @@ int main(int argc, char** argv) {
         scene.destroy(bench);
     }
     clear_rows(bench);
-    bake(bench);
-    if (!opt.bake_only) precision(bench);
+    if (all || opt.only == "bake") bake(bench);
+    if (all) precision(bench);
 
     const std::map<lc::detail::VariantKey, StaticCost> costs = static_costs(bench.rows);
 
@@ -175,7 +179,7 @@ int main(int argc, char** argv) {
     std::string safe_caption;
     for (char ch : caption)
         if (unsafe.find(ch) == std::string::npos) safe_caption += ch;  // it goes into a shell command
-    const std::string plots = opt.bake_only ? "--only bake" : draw_plots(out, safe_caption);
+    const std::string plots = opt.only == "bake" ? "--only bake" : draw_plots(out, safe_caption);
     if (!plots.empty()) std::fprintf(stderr, "speed_accuracy: plots skipped: %s\n", plots.c_str());
     write_markdown(bench, costs, out, seconds, plots);
     progress("wrote %s/summary.csv, summary.md%s in %.0f s", out.string().c_str(), plots.empty() ? " and plots" : "",

@@ -12,7 +12,7 @@ namespace lc_bench {
 void TexturedRoom::create(Bench& bench) {
     lc_test::add_room_walls(room, &environment);
     floor = lc_test::floor_mirror(room);
-    ball = lc_test::sphere(centre, 0.55f);
+    ball = lc_test::sphere(centre, ball_radius);
     check(lc_test::create_module_mesh(bench.ctx, floor, &floor_mesh), "floor mesh");
     check(lc_test::create_module_mesh(bench.ctx, ball, &ball_mesh), "sphere mesh");
     target = std::make_unique<Target>(bench.size);
@@ -22,6 +22,14 @@ void TexturedRoom::destroy(Bench& bench) {
     check(lc_mesh_destroy(bench.ctx, floor_mesh), "mesh destroy");
     check(lc_mesh_destroy(bench.ctx, ball_mesh), "mesh destroy");
     target.reset();
+}
+
+void main_probes(Bench& bench, TexturedRoom& scene) {
+    progress("tracing the room into a %d^2 cubemap", kMainCubemap);
+    const auto faces = lc_ref::render_cubemap(scene.environment, scene.room.capture, kMainCubemap, 2);
+    const lc_cubemap sharp = cubemap_from_faces(bench.ctx, faces, kMainCubemap, LC_MIPS_NONE);
+    check(lc_test::create_room_probe(bench.ctx, scene.room, sharp, false, &scene.main_infinite), "probe");
+    check(lc_test::create_room_probe(bench.ctx, scene.room, sharp, true, &scene.main_box), "probe");
 }
 
 namespace {

@@ -1,8 +1,11 @@
-// Refraction rows (the textured room): the glass sphere and the water plane.
+// Refraction rows (the textured room): the glass sphere (one interface, the
+// solid models, dispersion), the glass cube and the water plane.
 #include <algorithm>
+#include <cstdio>
 
 #include "groups.h"
 #include "math/local_correction.h"
+#include "support/glass_solids.h"
 
 namespace lc_bench {
 
@@ -34,26 +37,89 @@ void water_refraction(Bench& bench, const TexturedRoom& scene) {
                     scene.target.get());
 }
 
+// Glass of ior 1.5 through the main probe, corrected per fragment; no
+// Fresnel (the refracted ray alone, as the two-interface and three-index
+// truths trace it) unless the caller sets it.
+lc_material glass(lc_probe environment, lc_solid solid = LC_SOLID_NONE, float thickness = 0.0f,
+                  float dispersion = 0.0f) {
+    lc_material m{};
+    m.reflectivity = 1.0f;
+    m.ior = 1.5f;
+    m.fresnel = LC_FRESNEL_NONE;
+    m.environment = environment;
+    m.solid = solid;
+    m.thickness = thickness;
+    m.dispersion = dispersion;
+    return m;
+}
+
+// A truth of `solid` from `camera`: the refracted ray at ior 1.5 through one
+// interface or two, each colour at its own index when `dispersion` > 0.
+Truth glass_truth(const lc_ref::Scene& solid, const TexturedRoom& scene, const lc_test::Camera& camera,
+                  lc_ref::SecondaryRay::Kind kind, float dispersion, uint32_t size) {
+    lc_ref::SecondaryRay ray{kind, 1.5f};
+    ray.dispersion = dispersion;
+    return make_truth(lc_ref::trace(solid, scene.environment, lc_test::reference_view(camera, size), ray), size);
+}
+
+// A solid's name in a row's technique and label.
+const char* solid_name(lc_solid solid) {
+    return solid == LC_SOLID_SPHERE ? "solid_sphere" : solid == LC_SOLID_SLAB ? "solid_slab" : "single_interface";
+}
+
+// The glass cube (the solid-glass test's: half size 0.45, turned 30 degrees
+// about y then 20 about x) at the ball's centre, in the ball's view: one
+// interface and the two thickness models (thickness = its edge), against
+// its two-interface truth. A view of its own (12 triangles): hollow points.
+void glass_cube_rows(Bench& bench, const TexturedRoom& scene, const lc_test::Camera& camera) {
+    constexpr float kHalfSize = 0.45f;
+    const lc_ref::Mesh cube = lc_test::glass_cube(scene.centre, kHalfSize, lc_test::rotation_y_then_x(30.0f, 20.0f));
+    lc_ref::Scene solid;
+    solid.add_mesh(cube);
+    solid.commit();
+    progress("tracing the glass cube's two-interface truth at %u^2", bench.size);
+    const Truth truth = glass_truth(solid, scene, camera, lc_ref::SecondaryRay::Kind::kTwoInterfaces, 0.0f, bench.size);
+    lc_mesh cube_mesh{0};
+    check(lc_test::create_module_mesh(bench.ctx, cube, &cube_mesh), "cube mesh");
+    std::vector<Config> group;
+    for (lc_solid model : {LC_SOLID_NONE, LC_SOLID_SPHERE, LC_SOLID_SLAB}) {
+        lc_draw_desc d = camera_draw(camera);
+        d.mesh = cube_mesh;
+        d.material = glass(scene.main_box, model, model == LC_SOLID_NONE ? 0.0f : 2 * kHalfSize);
+        Config c = bench.draw_config("refraction", d, scene.target.get(), &truth);
+        c.technique = std::string("local_box ") + solid_name(model);
+        c.setting = "cube=" + std::to_string(kMainCubemap) + " glass cube 12 tri turned 30y 20x ior=1.5" +
+                    (model == LC_SOLID_NONE ? "" : " thickness=0.9");
+        c.label = model == LC_SOLID_NONE ? "cube 1 if" : model == LC_SOLID_SPHERE ? "cube sph" : "cube slab";
+        c.note = "vs the cube's two-interface truth";
+        c.plot = OnPlot::kPoint;
+        c.baseline = 0;  // one interface on the same cube
+        group.push_back(c);
+    }
+    bench.measure("refraction glass cube", group);
+    check(lc_mesh_destroy(bench.ctx, cube_mesh), "mesh destroy");
+}
+
 }  // namespace
 
 // A glass sphere, ior 1.5 with Schlick Fresnel; the truth is the
 // single-interface refraction and the reflection mixed per pixel by the same
-// F of the hit's shading normal; and the single interface against the
-// solid's two-interface truth.
+// F of the hit's shading normal. Without Fresnel: one interface and the two
+// thickness models against the solid's two-interface truth, and dispersion
+// against the truths traced at three indices (with the same draws without
+// dispersion as controls). Then the glass cube.
 void refraction(Bench& bench, TexturedRoom& scene) {
     const uint32_t size = bench.size;
     const lc_test::Camera glass_camera{{-1.5f, 1.5f, 1.6f}, scene.centre, 45.0f};
-    lc_ref::Scene glass;
-    glass.add_mesh(scene.ball);
-    glass.commit();
+    lc_ref::Scene glass_ball;
+    glass_ball.add_mesh(scene.ball);
+    glass_ball.commit();
     const lc_ref::View view = lc_test::reference_view(glass_camera, size);
     progress("tracing the refraction truths at %u^2", size);
     const lc_ref::Image refracted =
-        lc_ref::trace(glass, scene.environment, view, {lc_ref::SecondaryRay::Kind::kRefraction, 1.5f});
+        lc_ref::trace(glass_ball, scene.environment, view, {lc_ref::SecondaryRay::Kind::kRefraction, 1.5f});
     const lc_ref::Image reflected =
-        lc_ref::trace(glass, scene.environment, view, {lc_ref::SecondaryRay::Kind::kReflection});
-    const lc_ref::Image solid =
-        lc_ref::trace(glass, scene.environment, view, {lc_ref::SecondaryRay::Kind::kTwoInterfaces, 1.5f});
+        lc_ref::trace(glass_ball, scene.environment, view, {lc_ref::SecondaryRay::Kind::kReflection});
     lc_ref::Image mixed = refracted;
     const glm::mat4 inverse = glm::inverse(view.view_projection);
     for (uint32_t y = 0; y < size; ++y)
@@ -64,42 +130,78 @@ void refraction(Bench& bench, TexturedRoom& scene) {
                                 1.0f - 2.0f * (float(y) + 0.5f) / float(size));
             const glm::vec4 far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
             const glm::vec3 dir = glm::normalize(glm::vec3(far) / far.w - glass_camera.eye);
-            const lc_ref::Hit hit = glass.intersect(glass_camera.eye, dir);
+            const lc_ref::Hit hit = glass_ball.intersect(glass_camera.eye, dir);
             if (!hit.hit) continue;
             const float f = lc::detail::schlick_fresnel(std::max(0.0f, -glm::dot(dir, hit.shading_normal)), 1.5f);
             mixed.rgb[i] = glm::mix(refracted.rgb[i], reflected.rgb[i], f);
         }
-    const Truth fresnel_truth = make_truth(mixed, size), solid_truth = make_truth(solid, size);
+    using Kind = lc_ref::SecondaryRay::Kind;
+    constexpr float kDispersion = 1.0f;  // an Abbe number of 20 (dense flint)
+    const Truth fresnel_truth = make_truth(mixed, size);
+    const Truth solid_truth = glass_truth(glass_ball, scene, glass_camera, Kind::kTwoInterfaces, 0.0f, size);
+    const Truth dispersed_truth = glass_truth(glass_ball, scene, glass_camera, Kind::kRefraction, kDispersion, size);
+    const Truth dispersed_solid_truth =
+        glass_truth(glass_ball, scene, glass_camera, Kind::kTwoInterfaces, kDispersion, size);
+    const float diameter = 2.0f * scene.ball_radius;
     std::vector<Config> group;
-    auto glass_config = [&](bool local, lc_correction correction, lc_fresnel fresnel, const Truth* truth,
-                            const std::string& technique, const std::string& label, const std::string& note) {
+    auto glass_config = [&](const lc_material& material, lc_correction correction, const Truth* truth,
+                            const std::string& technique, const std::string& setting, const std::string& label,
+                            const std::string& note) {
         lc_draw_desc d = camera_draw(glass_camera);
         d.mesh = scene.ball_mesh;
-        d.material.reflectivity = 1.0f;
-        d.material.ior = 1.5f;
-        d.material.fresnel = fresnel;
-        d.material.environment = local ? scene.main_box : scene.main_infinite;
+        d.material = material;
         d.material.correction = correction;
         Config c = bench.draw_config("refraction", d, scene.target.get(), truth);
         c.technique = technique;
-        c.setting = "cube=" + std::to_string(kMainCubemap) + " glass sphere 48x96 ior=1.5" +
-                    (fresnel == LC_FRESNEL_SCHLICK ? " fresnel" : "");
+        c.setting = "cube=" + std::to_string(kMainCubemap) + " glass sphere 48x96 ior=1.5" + setting;
         c.label = label;
         c.note = note;
         c.baseline = 0;
         group.push_back(c);
     };
-    glass_config(false, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_SCHLICK, &fresnel_truth, "infinite", "inf",
+    lc_material with_fresnel = glass(scene.main_box);
+    with_fresnel.fresnel = LC_FRESNEL_SCHLICK;
+    lc_material infinite = with_fresnel;
+    infinite.environment = scene.main_infinite;
+    glass_config(infinite, LC_CORRECTION_PER_FRAGMENT, &fresnel_truth, "infinite", " fresnel", "inf",
                  "vs single-interface truth");
-    glass_config(true, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box", "box",
+    glass_config(with_fresnel, LC_CORRECTION_PER_FRAGMENT, &fresnel_truth, "local_box", " fresnel", "box",
                  "vs single-interface truth");
-    glass_config(true, LC_CORRECTION_PER_FRAGMENT, LC_FRESNEL_NONE, &solid_truth, "local_box single_interface",
+    glass_config(glass(scene.main_box), LC_CORRECTION_PER_FRAGMENT, &solid_truth, "local_box single_interface", "",
                  "box 1 interface", "vs the solid's two-interface truth: the cost of one interface");
-    glass_config(true, LC_CORRECTION_PER_VERTEX, LC_FRESNEL_SCHLICK, &fresnel_truth, "local_box per_vertex", "pv glass",
+    glass_config(with_fresnel, LC_CORRECTION_PER_VERTEX, &fresnel_truth, "local_box per_vertex", " fresnel", "pv glass",
                  "vs single-interface truth");
     group.back().baseline = 1;  // per fragment on the same mesh
     group.back().also_vs = 0;
+    // Against one interface without Fresnel (row 2), the same draw but for the knob.
+    constexpr int kOneInterface = 2;
+    const size_t first_knob = group.size();
+    char thickness[32];
+    std::snprintf(thickness, sizeof thickness, " thickness=%.1f", double(diameter));
+    glass_config(glass(scene.main_box, LC_SOLID_SPHERE, diameter), LC_CORRECTION_PER_FRAGMENT, &solid_truth,
+                 "local_box solid_sphere", thickness, "solid sph", "vs the two-interface truth");
+    glass_config(glass(scene.main_box, LC_SOLID_SLAB, diameter), LC_CORRECTION_PER_FRAGMENT, &solid_truth,
+                 "local_box solid_slab", thickness, "solid slab", "vs the two-interface truth");
+    // Dispersion and its controls, each against the truth of its own interface
+    // count traced at three indices: another truth, so off the front.
+    const std::string three_index = " vs three-index truth";
+    const size_t first_dispersion = group.size();
+    glass_config(glass(scene.main_box, LC_SOLID_NONE, 0.0f, kDispersion), LC_CORRECTION_PER_FRAGMENT, &dispersed_truth,
+                 "local_box dispersion", " dispersion=1", "disp 1 if", "vs the one-interface three-index truth");
+    glass_config(glass(scene.main_box), LC_CORRECTION_PER_FRAGMENT, &dispersed_truth, "local_box single_interface",
+                 three_index, "no disp 1 if", "control: no dispersion, vs the one-interface three-index truth");
+    glass_config(glass(scene.main_box, LC_SOLID_SPHERE, diameter, kDispersion), LC_CORRECTION_PER_FRAGMENT,
+                 &dispersed_solid_truth, "local_box solid_sphere dispersion", std::string(thickness) + " dispersion=1",
+                 "disp sph", "vs the two-interface three-index truth");
+    glass_config(glass(scene.main_box, LC_SOLID_SPHERE, diameter), LC_CORRECTION_PER_FRAGMENT, &dispersed_solid_truth,
+                 "local_box solid_sphere", thickness + three_index, "no disp sph",
+                 "control: no dispersion, vs the two-interface three-index truth");
+    for (size_t i = first_knob; i < group.size(); ++i) {
+        group[i].baseline = kOneInterface;
+        if (i >= first_dispersion) group[i].plot = OnPlot::kPoint;
+    }
     bench.measure("refraction", group);
+    glass_cube_rows(bench, scene, glass_camera);
     water_refraction(bench, scene);
 }
 
