@@ -6,17 +6,20 @@
  * shadows follow it) and the pawn crosses the floor casting a shadow-map
  * shadow, reflected in the floor through the realtime probe (a lit bake,
  * re-baked a few faces a frame, so the walls' sun patches move in it too).
- * Writes every frame, a contact sheet of some of them, and five
+ * Writes every frame, a contact sheet of some of them, and six
  * side-by-side comparisons (infinite cubemap vs local correction; no
  * shadows vs cubemap shadows vs both; the room's probe alone vs the room's
  * and the alcove's blended; the static probe vs the realtime one; the
- * realtime probe baked unlit vs lit) as PNG files, and prints what it ran
+ * realtime probe baked unlit vs lit; the glass queen close up, one
+ * refracting interface vs two vs two with dispersion) as PNG files, and
+ * prints what it ran
  * on and how long things took, the frame with and without the realtime
  * probe.
  *
  *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
  *              [--cubemap N] [--quality low|medium|high] [--effects LIST]
  *              [--probe-budget FACES] [--no-realtime-probe]
+ *              [--glass one|sphere|slab] [--dispersion X]
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, also under a strict -std=c99 */
 
@@ -122,17 +125,19 @@ static int render_animation(cr_renderer* renderer, const cr_options* o, cr_image
     return ok;
 }
 
-/* Each comparison: the same moment, once per panel's effects, side by side.
- * Each panel re-bakes the realtime probe whole, so that its pawn stands
- * where the pawn does and it is lit as the panel's effects say; the
- * realtime probe's own comparisons are left out where there is none. */
+/* Each comparison: the same moment, once per panel's effects (and glass),
+ * side by side, close up where it says. Each panel re-bakes the realtime
+ * probe whole, so that its pawn stands where the pawn does and it is lit
+ * as the panel's effects say; the realtime probe's own comparisons are
+ * left out where there is none. */
 static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_image* frame) {
     const uint32_t gap = 4;
+    cr_scene* scene = renderer->scene;
     for (uint32_t c = 0; c < cr_comparison_count; ++c) {
         const cr_comparison* cmp = &cr_comparisons[c];
         cr_state moment;
         cr_state_animate(&moment, cmp->time > 0.0f ? cmp->time : comparison_time);
-        if ((cmp->panels[cmp->panel_count - 1].on & CR_REALTIME_PROBE) && !renderer->scene->probe_realtime.id) {
+        if ((cmp->panels[cmp->panel_count - 1].on & CR_REALTIME_PROBE) && !scene->probe_realtime.id) {
             printf("  (no %s: --probe-budget 0, no realtime probe)\n", cmp->file);
             continue;
         }
@@ -145,7 +150,12 @@ static int render_comparisons(cr_renderer* renderer, const cr_options* o, cr_ima
             cr_state state = moment;
             state.effects = (o->effects | cmp->panels[p].on) & ~cmp->panels[p].off;
             renderer->realtime_whole = 1;
+            /* The panel's glass and view for this frame only. */
+            scene->glass = cmp->panels[p].glass ? *cmp->panels[p].glass : o->glass;
+            memcpy(renderer->close_up, cmp->close_up, sizeof renderer->close_up);
             ok = cr_render_frame(renderer, &state, o->width, o->height) == LC_OK;
+            scene->glass = o->glass;
+            memset(renderer->close_up, 0, sizeof renderer->close_up);
             if (!ok) break;
             cr_render_read(renderer, o->width, o->height, frame->pixels);
             const uint32_t x = p * (o->width + gap), scale = label_scale(o->height);

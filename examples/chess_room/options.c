@@ -90,10 +90,30 @@ static int parse_effects(const char* const* values, const ex_option* option) {
     return 1;
 }
 
+/* "one", "sphere" or "slab": the queen's lc_solid. */
+static int parse_glass(const char* const* values, const ex_option* option) {
+    static const char* const names[LC_SOLID_COUNT] = {"one", "sphere", "slab"};
+    for (int i = 0; i < LC_SOLID_COUNT; ++i)
+        if (!strcmp(values[0], names[i])) {
+            *(lc_solid*)option->target = (lc_solid)i;
+            return 1;
+        }
+    return 0;
+}
+
+/* A number in lc_material.dispersion's range, [0, 10]. */
+static int parse_dispersion(const char* const* values, const ex_option* option) {
+    char* end;
+    const float x = strtof(values[0], &end);
+    if (end == values[0] || *end || !(x >= 0.0f && x <= 10.0f)) return 0;
+    *(float*)option->target = x;
+    return 1;
+}
+
 static const char about_offscreen[] =
     "Bakes the chess room's probes, renders an animation offscreen (the light moving\n"
     "outside the windows, the pawn crossing the floor) and writes the frames, a\n"
-    "contact sheet and five comparisons as PNG files.";
+    "contact sheet and six comparisons as PNG files.";
 static const char about_viewer[] =
     "Opens a window on the chess room. Arrow keys or WASD move the light (left/right\n"
     "around the room, up/down in height), a mouse drag on the floor moves the pawn,\n"
@@ -112,6 +132,8 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
     out->quality = CR_QUALITY_MEDIUM;
     out->effects = CR_ALL_EFFECTS;
     out->probe_budget = offscreen ? OFFSCREEN_PROBE_BUDGET : VIEWER_PROBE_BUDGET;
+    out->glass.solid = LC_SOLID_SPHERE;
+    out->glass.dispersion = CR_CROWN_GLASS_DISPERSION;
     const ex_option size = {.name = "size",
                             .value_name = "WxH",
                             .help = "frame size (default 640x480)",
@@ -163,8 +185,24 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
          .help = "as --probe-budget 0",
          .parse = ex_parse_flag,
          .target = &out->no_realtime_probe},
+        {.name = "glass",
+         .value_name = "MODEL",
+         .help = "how the glass queen refracts: one, sphere or slab (default sphere):\n"
+                 "  one:    one interface, the front face\n"
+                 "  sphere: two, through a sphere of her body's diameter (0.41 m)\n"
+                 "  slab:   two, through a pane that thick\n"
+                 "solid or dispersive glass is corrected per fragment at every\n"
+                 "quality (the module takes no other)",
+         .parse = parse_glass,
+         .target = &out->glass.solid},
+        {.name = "dispersion",
+         .value_name = "X",
+         .help = "the queen's dispersion, 20 / Abbe number, 0..10 (default 0.33,\n"
+                 "crown glass; 0: none, one lookup)",
+         .parse = parse_dispersion,
+         .target = &out->glass.dispersion},
     };
-    ex_option options[10];
+    ex_option options[12];
     int n = 0;
     options[n++] = size;
     if (offscreen) {
@@ -203,14 +241,16 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
 }
 
 void cr_options_scene_settings(const cr_options* options, cr_scene_settings* out) {
+    /* The glass is the options', below. */
     static const cr_scene_settings by_quality[3] = {
-        {128, LC_MIPS_GENERATE, 512, 1, LC_CORRECTION_PER_VERTEX, 0, 0, 0},
-        {256, LC_MIPS_FILTERED, 1024, 4, LC_CORRECTION_PER_FRAGMENT, 0, 0, 0},
-        {512, LC_MIPS_FILTERED, 2048, 16, LC_CORRECTION_PER_FRAGMENT, 0, 0, 0},
+        {128, LC_MIPS_GENERATE, 512, 1, LC_CORRECTION_PER_VERTEX, 0, 0, 0, {LC_SOLID_NONE, 0.0f}},
+        {256, LC_MIPS_FILTERED, 1024, 4, LC_CORRECTION_PER_FRAGMENT, 0, 0, 0, {LC_SOLID_NONE, 0.0f}},
+        {512, LC_MIPS_FILTERED, 2048, 16, LC_CORRECTION_PER_FRAGMENT, 0, 0, 0, {LC_SOLID_NONE, 0.0f}},
     };
     *out = by_quality[options->quality];
     if (options->cubemap_size) out->cubemap_size = options->cubemap_size;
     out->realtime_faces = options->probe_budget;
+    out->glass = options->glass;
     out->progress = cr_show_progress;
 }
 

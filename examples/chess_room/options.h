@@ -45,6 +45,7 @@ typedef struct cr_options {
     uint32_t probe_budget;       /* --probe-budget: the realtime probe's faces a frame, 2; 0 = none */
     int no_realtime_probe;       /* --no-realtime-probe: as --probe-budget 0 */
     const char* screenshot;      /* --screenshot, viewer only: PNG of the last frame */
+    cr_glass glass;              /* --glass and --dispersion: sphere, crown glass's dispersion */
 } cr_options;
 
 /* Parses argv into `out`. Returns 0 to run, 1 when --help was printed (exit

@@ -60,6 +60,34 @@ static inline void cr_queen_profile(cr_profile* p) {
     cr_profile_arc(p, 0.0f, 1.45f, 0.10f, -65, 90, 10);
 }
 
+/* The mean of a profile's diameter over the heights y0..y1, each height
+ * weighted alike (the runs there taken as straight, arcs by their points). */
+static inline float cr_profile_mean_diameter(const cr_profile* p, float y0, float y1) {
+    float area = 0.0f; /* of the half-silhouette between y0 and y1 */
+    for (int i = 0; i + 1 < p->count; ++i) {
+        const float a = p->y[i], b = p->y[i + 1];
+        const float lo = fmaxf(fminf(a, b), y0), hi = fminf(fmaxf(a, b), y1);
+        if (hi <= lo) continue;
+        const float t0 = (lo - a) / (b - a), t1 = (hi - a) / (b - a);
+        const float r0 = p->r[i] + (p->r[i + 1] - p->r[i]) * t0, r1 = p->r[i] + (p->r[i + 1] - p->r[i]) * t1;
+        area += 0.5f * (r0 + r1) * (hi - lo);
+    }
+    return 2.0f * area / (y1 - y0);
+}
+
+/* The queen's body, from the top of the base's upper moulding (0.23 m) to
+ * where her crown flares (1.28 m): what most rays through her cross. */
+#define CR_QUEEN_BODY_BOTTOM 0.23f
+#define CR_QUEEN_BODY_TOP 1.28f
+
+/* Her body's typical diameter (0.41 m): the thickness of solid glass
+ * modelled as a sphere touching her surface (LC_SOLID_SPHERE). */
+static inline float cr_queen_body_diameter(void) {
+    cr_profile p = {{0}, {0}, 0};
+    cr_queen_profile(&p);
+    return cr_profile_mean_diameter(&p, CR_QUEEN_BODY_BOTTOM, CR_QUEEN_BODY_TOP);
+}
+
 /* The segments the chess room revolves every piece's profile into. */
 #define CR_LATHE_SEGMENTS 64
 

@@ -19,43 +19,65 @@
 static const float sky[3] = {0.62f, 0.76f, 0.95f};
 static const float near_plane = 0.05f, far_plane = 60.0f;
 
+/* The glass comparison's three queens. The third's dispersion is an
+ * artist's exaggeration: crown glass's (the queen's default) changes a
+ * hundredth of a percent of this picture, too little to see. */
+#define SHOWN_DISPERSION 3.0f
+static const cr_glass one_interface = {LC_SOLID_NONE, 0.0f}, sphere_model = {LC_SOLID_SPHERE, 0.0f},
+                      sphere_dispersion = {LC_SOLID_SPHERE, SHOWN_DISPERSION};
+
 const cr_comparison cr_comparisons[] = {
     {"local_vs_infinite.png",
      "the same frame with an infinite cubemap (left) and local correction (right)",
      2,
-     {{"INFINITE CUBEMAP", 0, CR_LOCAL_CORRECTION}, {"LOCAL CORRECTION", CR_LOCAL_CORRECTION, 0}},
+     {{"INFINITE CUBEMAP", 0, CR_LOCAL_CORRECTION, NULL}, {"LOCAL CORRECTION", CR_LOCAL_CORRECTION, 0, NULL}},
      {0},
-     0},
+     0,
+     {0}},
     {"shadows.png",
      "no shadows, cubemap shadows only, cubemap + shadow-map shadows",
      3,
-     {{"NO SHADOWS", 0, CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP},
-      {"CUBEMAP SHADOWS", CR_CUBEMAP_SHADOWS, CR_SHADOW_MAP},
-      {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0}},
+     {{"NO SHADOWS", 0, CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, NULL},
+      {"CUBEMAP SHADOWS", CR_CUBEMAP_SHADOWS, CR_SHADOW_MAP, NULL},
+      {"CUBEMAP + SHADOW MAP", CR_CUBEMAP_SHADOWS | CR_SHADOW_MAP, 0, NULL}},
      {0},
-     0},
+     0,
+     {0}},
     {"one_probe_vs_blended.png",
      "the room's probe alone on both floors (left) and the room's and the alcove's blended (right)",
      2,
-     {{"ONE PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_BLENDING},
-      {"BLENDED", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_BLENDING, 0}},
+     {{"ONE PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_BLENDING, NULL},
+      {"BLENDED", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_BLENDING, 0, NULL}},
      {0.0f, 0.46f, 0.18f, 0.14f}, /* the doorway's floor, the alcove's and the room's */
-     0},
+     0,
+     {0}},
     /* Both unlit bakes, so that only the pawn tells them apart. */
     {"realtime_probe.png",
      "the floor reflecting the static probe (left: no pawn in it) and the realtime probe (right: the pawn)",
      2,
-     {{"STATIC PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_REALTIME_PROBE | CR_LIT_BAKE},
-      {"REALTIME PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, CR_LIT_BAKE}},
+     {{"STATIC PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION, CR_REALTIME_PROBE | CR_LIT_BAKE, NULL},
+      {"REALTIME PROBE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, CR_LIT_BAKE, NULL}},
      {0},
-     0},
+     0,
+     {0}},
     {"lit_bake.png",
      "the realtime probe baked unlit at a guessed exposure (left) and lit (right: the sun patches on the walls)",
      2,
-     {{"UNLIT BAKE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, CR_LIT_BAKE},
-      {"LIT BAKE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE | CR_LIT_BAKE, 0}},
+     {{"UNLIT BAKE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE, CR_LIT_BAKE, NULL},
+      {"LIT BAKE", CR_REFLECTIONS | CR_LOCAL_CORRECTION | CR_REALTIME_PROBE | CR_LIT_BAKE, 0, NULL}},
      {0.30f, 0.44f, 0.22f, 0.18f}, /* the floor under the -Z wall's window, reflecting its sun patch */
-     0.95f},                       /* late, the sun low beyond -Z: a patch on that wall */
+     0.95f,                        /* late, the sun low beyond -Z: a patch on that wall */
+     {0}},
+    /* The queen close up, her glass alone changed. */
+    {"glass.png",
+     "the queen close up: one refracting interface, two (the sphere model), two with dispersion 3 (exaggerated)",
+     3,
+     {{"ONE INTERFACE", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &one_interface},
+      {"TWO - SPHERE MODEL", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &sphere_model},
+      {"SPHERE + DISPERSION 3", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &sphere_dispersion}},
+     {0},
+     0,
+     {0.285f, 0.5f, 0.32f}}, /* her middle; she stands 0.28 of the frame high */
 };
 const uint32_t cr_comparison_count = sizeof cr_comparisons / sizeof cr_comparisons[0];
 
@@ -227,19 +249,27 @@ uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width
         }
     }
 
-    /* The glass queen: refraction through the front face (one interface),
-     * mixed with the reflection by Fresnel; glass has no diffuse term, so
-     * it is drawn unlit. Without refraction: frosted, lit. */
+    /* The glass queen: refraction, mixed with the reflection by Fresnel;
+     * glass has no diffuse term, so it is drawn unlit. Solid (two
+     * interfaces, her body's diameter apart) or through the front face
+     * alone, as s->glass says. Without refraction: frosted, lit. */
     {
         lc_draw_desc d = base;
         d.mesh = s->queen;
         place(cr_queen_position, 1.0f, d.model);
         if (fx & CR_REFRACTION) {
+            const int solid = s->glass.solid != LC_SOLID_NONE;
             d.light.id = 0;
             d.material.environment = environment;
             d.material.reflectivity = 0.95f;
             d.material.ior = 1.5f;
-            d.material.correction = s->correction;
+            d.material.solid = s->glass.solid;
+            d.material.thickness = solid ? s->queen_thickness : 0.0f;
+            d.material.dispersion = s->glass.dispersion;
+            /* The module corrects solid and dispersive glass per fragment
+             * only (its exit point, its three lookups): so does the queen
+             * then, at every quality; one interface follows the quality. */
+            d.material.correction = solid || s->glass.dispersion > 0.0f ? LC_CORRECTION_PER_FRAGMENT : s->correction;
             d.material.base_color[0] = 0.85f;
             d.material.base_color[1] = 0.92f;
             d.material.base_color[2] = 1.0f;
@@ -286,6 +316,19 @@ uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width
     return n;
 }
 
+/* Narrows every draw's view to renderer->close_up: the window's centre
+ * moved to the middle of clip space and scaled up to fill it. */
+static void apply_close_up(const float close_up[3], lc_draw_desc* draws, uint32_t count) {
+    if (close_up[2] <= 0.0f) return;
+    const float cx = 2.0f * close_up[0] - 1.0f, cy = 1.0f - 2.0f * close_up[1], scale = 1.0f / close_up[2];
+    for (uint32_t i = 0; i < count; ++i)
+        for (int c = 0; c < 4; ++c) {
+            float* column = &draws[i].view_projection[c * 4];
+            column[0] = (column[0] - cx * column[3]) * scale;
+            column[1] = (column[1] - cy * column[3]) * scale;
+        }
+}
+
 lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t width, uint32_t height) {
     cr_scene* s = renderer->scene;
     lc_context* ctx = s->ctx;
@@ -330,6 +373,7 @@ lc_result cr_render_frame(cr_renderer* renderer, const cr_state* state, uint32_t
     lc_draw_desc draws[CR_MAX_FRAME_DRAWS];
     const char* what[CR_MAX_FRAME_DRAWS];
     const uint32_t count = cr_frame_draws(s, state, width, height, draws, what);
+    apply_close_up(renderer->close_up, draws, count);
     for (uint32_t i = 0; i < count && r == LC_OK; ++i) {
         r = lc_draw(ctx, &draws[i]);
         if (r != LC_OK) fprintf(stderr, "chess_room: lc_draw(%s): %s\n", what[i], lc_result_string(r));

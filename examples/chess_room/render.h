@@ -20,6 +20,11 @@ typedef struct cr_renderer {
      * state and effects, rather than a budget's step (then back to 0): for
      * a picture that must show the pawn where it stands. */
     int realtime_whole;
+    /* A close-up: the part of the frame centred on (x, y) (fractions of its
+     * width and height from the top left) a fraction `size` of the frame
+     * wide and high, shown filling the frame (the same camera, a narrower
+     * view); all zero = the whole frame. */
+    float close_up[3];
     void (*clear_color)(float r, float g, float b, float a);
     void (*clear)(uint32_t mask);
     void (*viewport)(int32_t x, int32_t y, int32_t width, int32_t height);
@@ -63,14 +68,16 @@ typedef struct cr_comparison {
     const char* what; /* a line for the summary */
     uint32_t panel_count;
     struct {
-        const char* label; /* drawn on the panel (capitals, digits, + - /) */
-        uint32_t on, off;  /* CR_* effects forced on and off */
+        const char* label;     /* drawn on the panel (capitals, digits, + - /) */
+        uint32_t on, off;      /* CR_* effects forced on and off */
+        const cr_glass* glass; /* the queen's glass; NULL = the options' */
     } panels[CR_MAX_PANELS];
     /* A region of the frame (x, y, width, height, as fractions of its size)
      * shown enlarged 2x in each panel's bottom left corner, where the
      * difference is small on screen; all zero = none. */
     float detail[4];
-    float time; /* the moment of the animation shown, in [0, 1); 0 = the pawn in the sun (0.72) */
+    float time;        /* the moment of the animation shown, in [0, 1); 0 = the pawn in the sun (0.72) */
+    float close_up[3]; /* what each panel shows (see cr_renderer.close_up); all zero = the whole frame */
 } cr_comparison;
 extern const cr_comparison cr_comparisons[];
 extern const uint32_t cr_comparison_count;

@@ -31,6 +31,13 @@ extern const float cr_room_max[3];
 extern const float cr_alcove_min[3];
 extern const float cr_alcove_max[3];
 
+/* What the glass queen is made of (--glass, --dispersion). */
+typedef struct cr_glass {
+    lc_solid solid;   /* LC_SOLID_NONE: one interface; _SPHERE or _SLAB: two, her body's diameter apart */
+    float dispersion; /* lc_material.dispersion: 20 / Abbe number; 0 = none */
+} cr_glass;
+#define CR_CROWN_GLASS_DISPERSION 0.33f /* an Abbe number of 60 */
+
 /* Speed/accuracy knobs (see cr_options_scene_settings). */
 typedef struct cr_scene_settings {
     uint32_t cubemap_size;    /* probe face size */
@@ -41,6 +48,7 @@ typedef struct cr_scene_settings {
     lc_progress_fn progress;  /* the bake's progress; 0 = none */
     void* progress_user;
     uint32_t realtime_faces; /* faces of the realtime probe re-baked a frame, 1..6; 0 = no realtime probe */
+    cr_glass glass;          /* the queen's */
 } cr_scene_settings;
 
 /* The room's floor is drawn as 4x4 meshes of 2 m, so that only those near
@@ -81,6 +89,8 @@ typedef struct cr_scene {
     lc_cubemap cubemap;         /* baked from the room */
     lc_probe probe_box;         /* the cubemap corrected against the room's box; its influence: the room */
     lc_correction correction;   /* how the reflective and refractive draws correct */
+    cr_glass glass;             /* the queen's, as the settings say (a comparison's panel sets its own) */
+    float queen_thickness;      /* her body's typical diameter: the solid glass's thickness */
     lc_probe probe_infinite;    /* the same cubemap, uncorrected (for comparison) */
     lc_cubemap alcove_cubemap;  /* baked from inside the alcove, at half the room's face size */
     lc_probe probe_alcove;      /* corrected against the alcove's box; its influence rises across the doorway */

@@ -36,6 +36,7 @@ offscreen)
   check "$out/one_probe_vs_blended.png" 500 324 120  # two panels: the room's probe alone, then blended
   check "$out/realtime_probe.png" 500 324 120        # two panels: the static probe, then the realtime one
   check "$out/lit_bake.png" 500 324 120              # two panels: the realtime probe unlit, then lit
+  check "$out/glass.png" 500 488 120                 # three: one interface, two, two with dispersion
   # The realtime probe adds the pawn's reflection and leaves the rest of the
   # floor as the static probe has it: a few hundredths of the picture differ.
   "$png_check" --panels-differ "$out/realtime_probe.png" 4 0.3 3 || { echo "FAIL: realtime_probe.png"; exit 1; }
@@ -48,6 +49,17 @@ offscreen)
   [[ ! -e $out/static/realtime_probe.png ]] || { echo "FAIL: realtime_probe.png written without a realtime probe"; exit 1; }
   "$png_check" --differ "$out/frame_000.png" "$out/static/frame_000.png" 0.3 3 ||
     { echo "FAIL: the realtime probe's frame against the static probe's"; exit 1; }
+  # The queen close up: two interfaces bend what she shows (4% of the panel
+  # here); dispersion, exaggerated, fringes her edges (0.14%; crown glass's
+  # changes none of these pixels), and nothing else differs.
+  "$png_check" --panels-differ "$out/glass.png" 4 1 15 3 0 1 || { echo "FAIL: glass.png, one against two"; exit 1; }
+  "$png_check" --panels-differ "$out/glass.png" 4 0.05 1 3 1 2 || { echo "FAIL: glass.png, dispersion"; exit 1; }
+  # --glass picks the model: the slab's queen against the sphere's (the
+  # first frame otherwise the same: 0.00% between two runs alike).
+  "$chess_room" --size 160x120 --frames 1 --glass slab --dispersion 0 --out "$out/slab" >/dev/null ||
+    { echo "FAIL: chess_room --glass slab exited $?"; exit 1; }
+  "$png_check" --differ "$out/frame_000.png" "$out/slab/frame_000.png" 0.1 3 ||
+    { echo "FAIL: the slab model's frame against the sphere model's"; exit 1; }
   ;;
 help)
   # Every example answers --help with its usage on stdout and exit status 0.
@@ -90,7 +102,7 @@ misuse)
 bad-option)
   chess_room=$2
   for args in "--no-such-option" "--size 12" "--frames zero" "--quality ultra" "--effects sparkles" "--size" \
-    "--probe-budget 7"; do
+    "--probe-budget 7" "--glass prism" "--dispersion 11"; do
     # shellcheck disable=SC2086 # the words of $args are the arguments
     err=$("$chess_room" $args 2>&1 >/dev/null)
     rc=$?

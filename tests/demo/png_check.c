@@ -3,12 +3,13 @@
  * with at least MIN_COLOURS distinct RGB colours, i.e. a rendered picture
  * rather than a blank or cleared frame? Exit 0 if so, 1 (saying why) if not.
  *
- * png_check --panels-differ FILE GAP MIN_PERCENT MAX_PERCENT — FILE is two
- * panels side by side, GAP pixels apart: do between MIN_PERCENT and
- * MAX_PERCENT of a panel's pixels differ from the other's (by more than
- * 24/255 in a channel)? For a comparison that must show something added
- * in one place, and the rest the same. The top eighth, where the panels'
- * labels are, is left out.
+ * png_check --panels-differ FILE GAP MIN_PERCENT MAX_PERCENT [PANELS A B] —
+ * FILE is two panels (or PANELS) side by side, GAP pixels apart: do between
+ * MIN_PERCENT and MAX_PERCENT of a panel's pixels differ from the other's
+ * (panel A's from panel B's, counted from 0; by more than 24/255 in a
+ * channel)? For a comparison that must show something added in one place,
+ * and the rest the same. The top eighth, where the panels' labels are, is
+ * left out.
  *
  * png_check --differ A B MIN_PERCENT MAX_PERCENT — the same for two
  * pictures of one size, whole.
@@ -52,16 +53,23 @@ static unsigned char* load(const char* file, int* w, int* h) {
     return pixels;
 }
 
-/* --panels-differ FILE GAP MIN MAX */
-static int panels_differ(char** argv) {
+/* --panels-differ FILE GAP MIN MAX [PANELS A B] */
+static int panels_differ(int argc, char** argv) {
+    const int gap = atoi(argv[3]), panels = argc == 9 ? atoi(argv[6]) : 2;
+    const int a = argc == 9 ? atoi(argv[7]) : 0, b = argc == 9 ? atoi(argv[8]) : 1;
+    if (panels < 2 || a < 0 || b < 0 || a >= panels || b >= panels || a == b) {
+        printf("--panels-differ: panels %d and %d of %d?\n", a, b, panels);
+        return 2;
+    }
     int w, h;
     unsigned char* pixels = load(argv[2], &w, &h);
     if (!pixels) return 1;
-    const int panel = (w - atoi(argv[3])) / 2;
-    const double percent = percent_differing(pixels, pixels + 3 * (size_t)(w - panel), w, panel, h / 8, h);
+    const int panel = (w - (panels - 1) * gap) / panels;
+    const double percent = percent_differing(pixels + 3 * (size_t)(a * (panel + gap)),
+                                             pixels + 3 * (size_t)(b * (panel + gap)), w, panel, h / 8, h);
     stbi_image_free(pixels);
     char what[1100];
-    snprintf(what, sizeof what, "%s, its panels below their top eighth", argv[2]);
+    snprintf(what, sizeof what, "%s, its panels %d and %d below their top eighth", argv[2], a, b);
     return within(what, percent, argv[4], argv[5]);
 }
 
@@ -84,12 +92,12 @@ static int files_differ(char** argv) {
 }
 
 int main(int argc, char** argv) {
-    if (argc == 6 && !strcmp(argv[1], "--panels-differ")) return panels_differ(argv);
+    if ((argc == 6 || argc == 9) && !strcmp(argv[1], "--panels-differ")) return panels_differ(argc, argv);
     if (argc == 6 && !strcmp(argv[1], "--differ")) return files_differ(argv);
     if (argc != 3 && argc != 5) {
         fprintf(stderr,
                 "usage: %s FILE MIN_COLOURS [WIDTH HEIGHT]\n"
-                "       %s --panels-differ FILE GAP MIN_PERCENT MAX_PERCENT\n"
+                "       %s --panels-differ FILE GAP MIN_PERCENT MAX_PERCENT [PANELS A B]\n"
                 "       %s --differ A B MIN_PERCENT MAX_PERCENT\n",
                 argv[0], argv[0], argv[0]);
         return 2;
