@@ -2,6 +2,8 @@
 // faces and through the sphere and slab thickness models, and dispersion, against the Embree ground truth that
 // refracts in and out of the real solid (internal reflections followed)
 // and traces each colour channel at its own index.
+#include <GLES3/gl3.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -98,6 +100,29 @@ TEST_P(SolidGlass, BackFacesMatchTheTwoInterfaceTruth) {
         EXPECT_LE(back.mean, 6.0) << name;
         EXPECT_GE(one.mean, kControlRatio * back.mean) << "control: " << name << " through one interface";
     }
+}
+
+// The back-face pass inside an lc_begin/lc_end pass (which saved the host's
+// state once, and no framebuffer), and after a draw at another viewport size
+// (the target made anew twice), draws exactly what a lone draw does: the
+// draw itself always goes to the host's framebuffer and viewport.
+TEST_P(SolidGlass, BackFacesDrawTheSameInAPassAndAfterAResize) {
+    const lc_ref::Mesh cube = glass_cube(kCubeCentre, kCubeHalf, rotation_y_then_x(30.0f, 20.0f));
+    const lc_material m = solid_glass(LC_SOLID_BACK_FACES, 2 * std::sqrt(3.0f) * kCubeHalf);
+    const RgbaImage alone = draw(cube, m, true, kSphereCamera);
+    ASSERT_EQ(lc_begin(ctx_), LC_OK);
+    const RgbaImage in_pass = draw(cube, m, true, kSphereCamera);
+    ASSERT_EQ(lc_end(ctx_), LC_OK);
+    EXPECT_EQ(in_pass.pixels, alone.pixels) << "in a pass";
+    const auto viewport = reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei)>(
+        lc_platform_get_proc_address(platform_, "glViewport"));
+    ASSERT_NE(viewport, nullptr);
+    viewport(0, 0, GLsizei(size_ / 2), GLsizei(size_ / 2));
+    const RgbaImage shrunk = draw(cube, m, true, kSphereCamera);
+    viewport(0, 0, GLsizei(size_), GLsizei(size_));
+    const RgbaImage again = draw(cube, m, true, kSphereCamera);
+    EXPECT_EQ(again.pixels, alone.pixels) << "after a draw at half the viewport";
+    EXPECT_NE(shrunk.pixels, alone.pixels) << "control: the half-viewport draw is another picture";
 }
 
 // The thickness models on solids they do not fit, and every method on the

@@ -1404,10 +1404,16 @@ typedef struct lc_draw_desc {
  * the draw's new variant: nothing is built, a later draw tries again),
  * LC_ERROR_CONTEXT_LOST (also for an imported cubemap not yet set again after
  * a loss).
+ * LC_ERROR_UNSUPPORTED (LC_SOLID_BACK_FACES where its RGBA32UI target
+ * cannot be rendered).
  * GL state touched: program, vertex array, textures (units 0 environment or
  * fallback, 1 base texture, 2 shadow probe's cubemap, 3 shadow map, 4-7 the
- * blended probes), raster, uniform buffers; none of it restored between
- * lc_begin() and lc_end(). */
+ * blended probes, 4 solid glass's back faces), raster, uniform buffers; none
+ * of it restored between lc_begin() and lc_end(). With LC_SOLID_BACK_FACES
+ * also the draw framebuffer binding, the viewport and the clear depth
+ * (and, when the viewport's size changes, the renderbuffer binding and the
+ * pixel store), restored by the draw itself, in a pass too (the draw itself
+ * goes to the host's framebuffer and viewport, whatever the restore mode). */
 LC_API lc_result lc_draw(lc_context* ctx, const lc_draw_desc* desc);
 
 /* One save and restore of the host's state for many draws. lc_begin() saves

@@ -30,9 +30,9 @@ lc_result resize(lc_context* ctx, int width, int height) {
     gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
     gl.GenFramebuffers(1, &t.framebuffer);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.texture, 0);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t.framebuffer);
+    gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.texture, 0);
+    gl.FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
     label_gl_object(gl, GL_TEXTURE, t.texture, "solid glass back faces");
     label_gl_object(gl, GL_FRAMEBUFFER, t.framebuffer, "solid glass back faces");
     t.width = width;
@@ -43,7 +43,7 @@ lc_result resize(lc_context* ctx, int width, int height) {
                        height);
         return LC_ERROR_OUT_OF_MEMORY;
     }
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    if (gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         t.destroy_gl(gl);
         ctx->log.error("lc_draw: cannot render solid glass's RGBA32UI back-face target here");
         return LC_ERROR_UNSUPPORTED;
@@ -57,14 +57,23 @@ lc_result render_back_faces(lc_context* ctx, const BackFaceObject& object, int u
     const GlApi& gl = ctx->gl;
     const BackFaceProgram* program = ctx->programs.back_faces(gl, ctx->log);
     if (!program) return LC_ERROR_SHADER;
-    // The host's target and viewport come back when this returns, for the draw itself.
-    auto saved = ctx->guard("lc_draw", kStateFramebuffer | kStateViewport | kStateClear);
-    GLint viewport[4];
+    auto saved = ctx->guard("lc_draw", kStateClear);
+    // The draw that follows goes to the host's target and viewport: put back
+    // here whatever the restore mode (LC_CONTEXT_SKIP_STATE_RESTORE too).
+    GLint viewport[4], host_framebuffer = 0;
     gl.GetIntegerv(GL_VIEWPORT, viewport);
+    gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &host_framebuffer);
+    const auto back_to_the_host = [&] {
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(host_framebuffer));
+        gl.Viewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    };
     gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
-    if (lc_result r = resize(ctx, viewport[2] > 0 ? viewport[2] : 1, viewport[3] > 0 ? viewport[3] : 1)) return r;
+    if (lc_result r = resize(ctx, viewport[2] > 0 ? viewport[2] : 1, viewport[3] > 0 ? viewport[3] : 1)) {
+        back_to_the_host();
+        return r;
+    }
     const BackFaceTarget& t = ctx->back_faces;
-    gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t.framebuffer);
     gl.Viewport(0, 0, t.width, t.height);
     TargetRaster raster;
     raster.depth = TargetRaster::kDepthTest;
@@ -90,6 +99,7 @@ lc_result render_back_faces(lc_context* ctx, const BackFaceObject& object, int u
             gl.DrawElements(GL_TRIANGLES, object.host_count, object.host_index_type, nullptr);
     }
     gl.BindTexture(GL_TEXTURE_2D, t.texture);
+    back_to_the_host();
     return LC_OK;
 }
 

@@ -24,9 +24,10 @@ struct BackFaceObject {
 };
 
 // Renders `object`'s back faces into ctx->back_faces (made or resized to the
-// host's viewport first) and leaves its texture bound on `unit`. Saves and
-// restores the framebuffer bindings, the viewport and the clear values; the
-// caller's guard holds the program, vertex array, raster state and textures.
+// host's viewport first) and leaves its texture bound on `unit`. Puts the
+// host's draw framebuffer and viewport back itself (the draw needs them,
+// whatever the restore mode) and saves the clear values; the caller's guard
+// holds the program, vertex array, raster state and textures.
 // LC_ERROR_SHADER, LC_ERROR_OUT_OF_MEMORY or LC_ERROR_UNSUPPORTED (one line each).
 lc_result render_back_faces(lc_context* ctx, const BackFaceObject& object, int unit);
 
