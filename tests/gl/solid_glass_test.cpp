@@ -163,8 +163,14 @@ TEST_P(SolidGlass, DispersionMatchesTheThreeIndexTruth) {
             lc_solid solid;
             float thickness;
             lc_ref::SecondaryRay ray;
-        } cases[] = {{"one interface", LC_SOLID_NONE, 0.0f, one_interface},
-                     {"sphere model", LC_SOLID_SPHERE, 2 * kSphereRadius, two_interfaces(dispersion)}};
+            double max_mean, max_p99, control_ratio;  // the method's own error, without dispersion, sets them
+        } cases[] = {
+            {"one interface", LC_SOLID_NONE, 0.0f, one_interface, 1.5, kMaxP99, kControlRatio},
+            {"sphere model", LC_SOLID_SPHERE, 2 * kSphereRadius, two_interfaces(dispersion), 1.5, kMaxP99,
+             kControlRatio},
+            // Its own error is mean 1.15, p99 22 (BackFacesMatchTheTwoInterfaceTruth); measured 1.16-1.19, p99
+            // 23-24 with dispersion, 4.7 and 11.7 without.
+            {"back faces", LC_SOLID_BACK_FACES, 2 * kSphereRadius, two_interfaces(dispersion), 2.0, 32.0, 3.0}};
         for (const auto& c : cases) {
             const Expected truth = trace(ball, c.ray, kSphereCamera);
             const std::string name = std::string(c.name) + " dispersion " + std::to_string(int(dispersion));
@@ -172,9 +178,9 @@ TEST_P(SolidGlass, DispersionMatchesTheThreeIndexTruth) {
                                             solid_glass(c.solid, c.thickness, dispersion), truth, kSphereCamera);
             const ImageError without =
                 measure((name + ": without").c_str(), ball, solid_glass(c.solid, c.thickness), truth, kSphereCamera);
-            EXPECT_LE(with.mean, 1.5) << name;
-            EXPECT_LE(with.p99, kMaxP99) << name;
-            EXPECT_GE(without.mean, kControlRatio * with.mean) << "control: " << name << " without dispersion";
+            EXPECT_LE(with.mean, c.max_mean) << name;
+            EXPECT_LE(with.p99, c.max_p99) << name;
+            EXPECT_GE(without.mean, c.control_ratio * with.mean) << "control: " << name << " without dispersion";
         }
     }
 }
