@@ -106,7 +106,7 @@ void correction_rows(Bench& bench, const std::string& effect, const std::string&
 void main_probes(Bench& bench, TexturedRoom& scene);
 
 // refraction.cpp: the glass sphere (Fresnel, one interface, per vertex, the
-// solid models, dispersion), the glass cube and the water plane.
+// solid models, dispersion), the glass cube, the glass queen and the water plane.
 void refraction(Bench& bench, TexturedRoom& scene);
 
 // shadows.cpp: cubemap soft shadows against runtime shadow maps, and combined;

@@ -1,8 +1,12 @@
 // Refraction rows (the textured room): the glass sphere (one interface, the
-// solid models, dispersion), the glass cube and the water plane.
+// solid models, dispersion), the glass cube, the glass queen and the water plane.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
+#include "chess_room/queen_profile.h"
 #include "groups.h"
 #include "math/local_correction.h"
 #include "support/glass_solids.h"
@@ -62,52 +66,103 @@ Truth glass_truth(const lc_ref::Scene& solid, const TexturedRoom& scene, const l
     return make_truth(lc_ref::trace(solid, scene.environment, lc_test::reference_view(camera, size), ray), size);
 }
 
-// A solid's name in a row's technique and label.
+// A solid's name in a row's technique.
 const char* solid_name(lc_solid solid) {
-    return solid == LC_SOLID_SPHERE ? "solid_sphere" : solid == LC_SOLID_SLAB ? "solid_slab" : "single_interface";
+    switch (solid) {
+        case LC_SOLID_SPHERE: return "solid_sphere";
+        case LC_SOLID_SLAB: return "solid_slab";
+        case LC_SOLID_BACK_FACES: return "solid_back_faces";
+        default: return "single_interface";
+    }
+}
+
+// The same, short, for a row's label.
+const char* solid_label(lc_solid solid) {
+    switch (solid) {
+        case LC_SOLID_SPHERE: return "sph";
+        case LC_SOLID_SLAB: return "slab";
+        case LC_SOLID_BACK_FACES: return "back";
+        default: return "1 if";
+    }
+}
+
+// " thickness=T" for a row's setting.
+std::string thickness_setting(float thickness) {
+    char text[32];
+    std::snprintf(text, sizeof text, " thickness=%.3g", double(thickness));
+    return text;
+}
+
+struct SolidModel {
+    lc_solid solid;
+    float thickness;  // 0 for one interface
+};
+
+// A solid glass object seen in a view of its own: each model against its
+// two-interface truth, timed together, the ratios to the first model (one
+// interface). Another view than the sphere's: hollow points.
+void solid_rows(Bench& bench, const TexturedRoom& scene, const lc_ref::Mesh& mesh, const std::string& group_name,
+                const std::string& object, const std::string& label, const lc_test::Camera& camera,
+                const std::vector<SolidModel>& models) {
+    lc_ref::Scene solid;
+    solid.add_mesh(mesh);
+    solid.commit();
+    progress("tracing the %s's two-interface truth at %u^2", label.c_str(), bench.size);
+    const Truth truth = glass_truth(solid, scene, camera, lc_ref::SecondaryRay::Kind::kTwoInterfaces, 0.0f, bench.size);
+    lc_mesh module_mesh{0};
+    check(lc_test::create_module_mesh(bench.ctx, mesh, &module_mesh), "solid mesh");
+    std::vector<Config> group;
+    for (const SolidModel& model : models) {
+        lc_draw_desc d = camera_draw(camera);
+        d.mesh = module_mesh;
+        d.material = glass(scene.main_box, model.solid, model.thickness);
+        Config c = bench.draw_config("refraction", d, scene.target.get(), &truth);
+        c.technique = std::string("local_box ") + solid_name(model.solid);
+        c.setting = "cube=" + std::to_string(kMainCubemap) + " " + object + " ior=1.5" +
+                    (model.solid == LC_SOLID_NONE ? "" : thickness_setting(model.thickness));
+        c.label = label + " " + solid_label(model.solid);
+        c.note = "vs the " + label + "'s two-interface truth";
+        c.plot = OnPlot::kPoint;
+        c.baseline = 0;  // one interface on the same object
+        group.push_back(c);
+    }
+    bench.measure(group_name, group);
+    check(lc_mesh_destroy(bench.ctx, module_mesh), "mesh destroy");
 }
 
 // The glass cube (the solid-glass test's: half size 0.45, turned 30 degrees
 // about y then 20 about x) at the ball's centre, in the ball's view: one
-// interface and the two thickness models (thickness = its edge), against
-// its two-interface truth. A view of its own (12 triangles): hollow points.
+// interface, the two thickness models (thickness = its edge) and its back
+// faces (thickness = its longest chord, the diagonal).
 void glass_cube_rows(Bench& bench, const TexturedRoom& scene, const lc_test::Camera& camera) {
     constexpr float kHalfSize = 0.45f;
-    const lc_ref::Mesh cube = lc_test::glass_cube(scene.centre, kHalfSize, lc_test::rotation_y_then_x(30.0f, 20.0f));
-    lc_ref::Scene solid;
-    solid.add_mesh(cube);
-    solid.commit();
-    progress("tracing the glass cube's two-interface truth at %u^2", bench.size);
-    const Truth truth = glass_truth(solid, scene, camera, lc_ref::SecondaryRay::Kind::kTwoInterfaces, 0.0f, bench.size);
-    lc_mesh cube_mesh{0};
-    check(lc_test::create_module_mesh(bench.ctx, cube, &cube_mesh), "cube mesh");
-    std::vector<Config> group;
-    for (lc_solid model : {LC_SOLID_NONE, LC_SOLID_SPHERE, LC_SOLID_SLAB}) {
-        lc_draw_desc d = camera_draw(camera);
-        d.mesh = cube_mesh;
-        d.material = glass(scene.main_box, model, model == LC_SOLID_NONE ? 0.0f : 2 * kHalfSize);
-        Config c = bench.draw_config("refraction", d, scene.target.get(), &truth);
-        c.technique = std::string("local_box ") + solid_name(model);
-        c.setting = "cube=" + std::to_string(kMainCubemap) + " glass cube 12 tri turned 30y 20x ior=1.5" +
-                    (model == LC_SOLID_NONE ? "" : " thickness=0.9");
-        c.label = model == LC_SOLID_NONE ? "cube 1 if" : model == LC_SOLID_SPHERE ? "cube sph" : "cube slab";
-        c.note = "vs the cube's two-interface truth";
-        c.plot = OnPlot::kPoint;
-        c.baseline = 0;  // one interface on the same cube
-        group.push_back(c);
-    }
-    bench.measure("refraction glass cube", group);
-    check(lc_mesh_destroy(bench.ctx, cube_mesh), "mesh destroy");
+    const float edge = 2 * kHalfSize, diagonal = std::sqrt(3.0f) * edge;
+    solid_rows(
+        bench, scene, lc_test::glass_cube(scene.centre, kHalfSize, lc_test::rotation_y_then_x(30.0f, 20.0f)),
+        "refraction glass cube", "glass cube 12 tri turned 30y 20x", "cube", camera,
+        {{LC_SOLID_NONE, 0.0f}, {LC_SOLID_SPHERE, edge}, {LC_SOLID_SLAB, edge}, {LC_SOLID_BACK_FACES, diagonal}});
+}
+
+// The chess room's glass queen (scale 1, 1.45 m) standing at the ball's
+// place, framed as the solid-glass test frames her: one interface, the
+// sphere model at her body's mean diameter (as the demo draws her) and her
+// back faces over her height (about her longest chord).
+void queen_rows(Bench& bench, const TexturedRoom& scene) {
+    constexpr float kHeight = 1.45f;
+    const lc_test::Camera camera{{-1.2f, 1.4f, 2.2f}, {scene.centre.x, 0.8f, scene.centre.z}, 50.0f};
+    solid_rows(bench, scene, lc_test::queen({scene.centre.x, 0.0f, scene.centre.z}, 1.0f), "refraction queen",
+               "glass queen lathe 64 segments", "queen", camera,
+               {{LC_SOLID_NONE, 0.0f}, {LC_SOLID_SPHERE, cr_queen_body_diameter()}, {LC_SOLID_BACK_FACES, kHeight}});
 }
 
 }  // namespace
 
 // A glass sphere, ior 1.5 with Schlick Fresnel; the truth is the
 // single-interface refraction and the reflection mixed per pixel by the same
-// F of the hit's shading normal. Without Fresnel: one interface and the two
-// thickness models against the solid's two-interface truth, and dispersion
-// against the truths traced at three indices (with the same draws without
-// dispersion as controls). Then the glass cube.
+// F of the hit's shading normal. Without Fresnel: one interface, the two
+// thickness models and the back faces against the solid's two-interface
+// truth, and dispersion against the truths traced at three indices (with the
+// same draws without dispersion as controls). Then the glass cube and queen.
 void refraction(Bench& bench, TexturedRoom& scene) {
     const uint32_t size = bench.size;
     const lc_test::Camera glass_camera{{-1.5f, 1.5f, 1.6f}, scene.centre, 45.0f};
@@ -176,12 +231,14 @@ void refraction(Bench& bench, TexturedRoom& scene) {
     // Against one interface without Fresnel (row 2), the same draw but for the knob.
     constexpr int kOneInterface = 2;
     const size_t first_knob = group.size();
-    char thickness[32];
-    std::snprintf(thickness, sizeof thickness, " thickness=%.1f", double(diameter));
+    const std::string thickness = thickness_setting(diameter);
     glass_config(glass(scene.main_box, LC_SOLID_SPHERE, diameter), LC_CORRECTION_PER_FRAGMENT, &solid_truth,
                  "local_box solid_sphere", thickness, "solid sph", "vs the two-interface truth");
     glass_config(glass(scene.main_box, LC_SOLID_SLAB, diameter), LC_CORRECTION_PER_FRAGMENT, &solid_truth,
                  "local_box solid_slab", thickness, "solid slab", "vs the two-interface truth");
+    // The back-face pass is inside lc_draw: its time is in the row's.
+    glass_config(glass(scene.main_box, LC_SOLID_BACK_FACES, diameter), LC_CORRECTION_PER_FRAGMENT, &solid_truth,
+                 "local_box solid_back_faces", thickness, "solid back", "vs the two-interface truth");
     // Dispersion and its controls, each against the truth of its own interface
     // count traced at three indices: another truth, so off the front.
     const std::string three_index = " vs three-index truth";
@@ -191,10 +248,16 @@ void refraction(Bench& bench, TexturedRoom& scene) {
     glass_config(glass(scene.main_box), LC_CORRECTION_PER_FRAGMENT, &dispersed_truth, "local_box single_interface",
                  three_index, "no disp 1 if", "control: no dispersion, vs the one-interface three-index truth");
     glass_config(glass(scene.main_box, LC_SOLID_SPHERE, diameter, kDispersion), LC_CORRECTION_PER_FRAGMENT,
-                 &dispersed_solid_truth, "local_box solid_sphere dispersion", std::string(thickness) + " dispersion=1",
-                 "disp sph", "vs the two-interface three-index truth");
+                 &dispersed_solid_truth, "local_box solid_sphere dispersion", thickness + " dispersion=1", "disp sph",
+                 "vs the two-interface three-index truth");
     glass_config(glass(scene.main_box, LC_SOLID_SPHERE, diameter), LC_CORRECTION_PER_FRAGMENT, &dispersed_solid_truth,
                  "local_box solid_sphere", thickness + three_index, "no disp sph",
+                 "control: no dispersion, vs the two-interface three-index truth");
+    glass_config(glass(scene.main_box, LC_SOLID_BACK_FACES, diameter, kDispersion), LC_CORRECTION_PER_FRAGMENT,
+                 &dispersed_solid_truth, "local_box solid_back_faces dispersion", thickness + " dispersion=1",
+                 "disp back", "vs the two-interface three-index truth");
+    glass_config(glass(scene.main_box, LC_SOLID_BACK_FACES, diameter), LC_CORRECTION_PER_FRAGMENT,
+                 &dispersed_solid_truth, "local_box solid_back_faces", thickness + three_index, "no disp back",
                  "control: no dispersion, vs the two-interface three-index truth");
     for (size_t i = first_knob; i < group.size(); ++i) {
         group[i].baseline = kOneInterface;
@@ -202,6 +265,7 @@ void refraction(Bench& bench, TexturedRoom& scene) {
     }
     bench.measure("refraction", group);
     glass_cube_rows(bench, scene, glass_camera);
+    queen_rows(bench, scene);
     water_refraction(bench, scene);
 }
 

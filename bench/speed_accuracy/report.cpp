@@ -54,7 +54,8 @@ std::string plot_legend(const std::vector<Row>& rows, const std::string& effect,
     if (off_front)
         legend +=
             " (points drawn in their own mesh's view, the per-vertex rows \"pv ...\" of the per-mesh groups and the "
-            "glass cube's rows, are hollow and left out of the front: their ms is of another view; so are the "
+            "glass cube's and the glass queen's rows, are hollow and left out of the front: their ms is of another "
+            "view; so are the "
             "dispersion rows and their controls, whose error is against another truth, the three-index one; the "
             "per-mesh infinite and per-fragment rows are in the table only)";
     return legend;
@@ -378,13 +379,17 @@ void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, S
         {"refraction",
          "Glass sphere, ior 1.5. With Fresnel the truth mixes the single-interface refraction and the reflection by "
          "Schlick's F of the hit's normal. The `single_interface` row compares the module's one interface with the "
-         "solid's two-interface truth (kTwoInterfaces): the error of the approximation itself; the `solid_sphere` and "
-         "`solid_slab` rows (lc_material.solid, thickness = the ball's diameter) are held to the same truth, their "
-         "ratio to that one-interface row. `dispersion` rows (lc_material.dispersion 1, Abbe number 20) are compared "
-         "with the truth traced at three indices through as many interfaces, and the same draws without dispersion "
-         "with those truths (`vs three-index truth`, the controls). The glass cube (half size 0.45 at the ball's "
-         "centre, turned 30 degrees about y then 20 about x, thickness 0.9) is measured against its own "
-         "two-interface truth, its ratios to its one-interface row."},
+         "solid's two-interface truth (kTwoInterfaces): the error of the approximation itself; the `solid_sphere`, "
+         "`solid_slab` and `solid_back_faces` rows (lc_material.solid, thickness = the ball's diameter) are held to "
+         "the same truth, their ratio to that one-interface row (`solid_back_faces` includes its back-face pass, "
+         "which lc_draw renders before the draw). `dispersion` rows (lc_material.dispersion 1, Abbe number 20) are "
+         "compared with the truth traced at three indices through as many interfaces, and the same draws without "
+         "dispersion with those truths (`vs three-index truth`, the controls). The glass cube (half size 0.45 at the "
+         "ball's centre, turned 30 degrees about y then 20 about x; thickness 0.9, its edge, for the sphere and slab "
+         "models, 1.56, its diagonal, for the back faces) and the chess room's glass queen (scale 1, 1.45 m, standing "
+         "at the ball's place, in a view of her own; thickness 0.41, her body's mean diameter, for the sphere model, "
+         "1.45, her height, for the back faces) are each measured against their own two-interface truth, their "
+         "ratios to their one-interface row."},
         {"shadows",
          "The room with two windows, light outside, white surfaces (lit = N.L * visibility). Truth: a spherical area "
          "light of radius 0.25 m (trace_light, as shadow_test's soft test). Shadow-map rows render the room's own "
