@@ -238,13 +238,13 @@ uniform highp usampler2D u_back_faces;
 const int kMarchSteps = 16;
 const int kRefineSteps = 6;
 
-// Whether camera-relative point x (probe axes) has passed the nearest back
-// face: it lies beyond that face's depth at its pixel, or off the object's
-// pixels, off the screen or behind the eye (it has left somewhere before).
-// In `normal` that pixel's back-face normal (zero where there is none).
-bool lc_past_back_face(vec3 x, out vec3 normal) {
+// Whether the point whose clip coordinates are `clip` has passed the
+// nearest back face: it lies beyond that face's depth at its pixel, or off
+// the object's pixels, off the screen or behind the eye (it has left
+// somewhere before). In `normal` that pixel's back-face normal (zero where
+// there is none).
+bool lc_past_back_face(vec4 clip, out vec3 normal) {
     normal = vec3(0.0);
-    vec4 clip = lc_environment.camera_to_clip * vec4(x, 1.0);
     if (clip.w <= 0.0) return true;
     vec3 ndc = clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
@@ -254,14 +254,13 @@ bool lc_past_back_face(vec3 x, out vec3 normal) {
     return dot(normal, normal) < 0.5 || ndc.z >= uintBitsToFloat(bits.w);
 }
 
-// The back faces' outward unit normal under camera-relative point x,
+// The back faces' outward unit normal under the point at `clip`,
 // blended between the four texels around it: the nearest texel's alone
 // turns a curved object's exit normal in steps of a pixel, which the
 // refraction out magnifies. Only texels within about 18 degrees of the
 // nearest one's normal join in, so a crease (a cube's edge) stays sharp.
 // Zero where the nearest texel holds no face.
-vec3 lc_back_face_normal_at(vec3 x) {
-    vec4 clip = lc_environment.camera_to_clip * vec4(x, 1.0);
+vec3 lc_back_face_normal_at(vec4 clip) {
     ivec2 size = textureSize(u_back_faces, 0);
     vec2 texel = (clip.xy / clip.w * 0.5 + 0.5) * vec2(size) - 0.5;
     ivec2 corner = ivec2(floor(texel));
@@ -285,11 +284,15 @@ vec3 lc_back_face_normal_at(vec3 x) {
 // or left off the object's pixels (no face known there).
 vec3 lc_march_to_back_face(vec3 x, vec3 t, out float inside, out float past) {
     float step = lc_environment.march_length / float(kMarchSteps);
+    // Clip coordinates are linear along the ray: one matrix for its start
+    // and one for its direction, then each step is a multiply-add.
+    vec4 start = lc_environment.camera_to_clip * vec4(x, 1.0);
+    vec4 along = lc_environment.camera_to_clip * vec4(t, 0.0);
     vec3 normal;
     inside = 0.0;
     past = -1.0;
     for (int i = 1; i <= kMarchSteps; ++i) {
-        if (lc_past_back_face(x + step * float(i) * t, normal)) {
+        if (lc_past_back_face(start + step * float(i) * along, normal)) {
             past = step * float(i);
             break;
         }
@@ -301,12 +304,12 @@ vec3 lc_march_to_back_face(vec3 x, vec3 t, out float inside, out float past) {
     }
     for (int i = 0; i < kRefineSteps; ++i) {
         float middle = 0.5 * (inside + past);
-        if (lc_past_back_face(x + middle * t, normal))
+        if (lc_past_back_face(start + middle * along, normal))
             past = middle;
         else
             inside = middle;
     }
-    return lc_back_face_normal_at(x + past * t);
+    return lc_back_face_normal_at(start + past * along);
 }
 
 // The ray refracted in at the fragment (unit t), carried through the object
