@@ -46,14 +46,8 @@ void water_refraction(Bench& bench, const TexturedRoom& scene) {
 // truths trace it) unless the caller sets it.
 lc_material glass(lc_probe environment, lc_solid solid = LC_SOLID_NONE, float thickness = 0.0f,
                   float dispersion = 0.0f) {
-    lc_material m{};
-    m.reflectivity = 1.0f;
-    m.ior = 1.5f;
-    m.fresnel = LC_FRESNEL_NONE;
+    lc_material m = lc_test::solid_glass(solid, thickness, dispersion);
     m.environment = environment;
-    m.solid = solid;
-    m.thickness = thickness;
-    m.dispersion = dispersion;
     return m;
 }
 

@@ -15,19 +15,6 @@
 namespace lc_test {
 namespace {
 
-// Glass seen from outside: the refracted ray alone (no Fresnel), as the
-// truth traces it, front faces only.
-lc_material solid_glass(lc_solid solid, float thickness, float dispersion = 0.0f) {
-    lc_material m{};
-    m.reflectivity = 1.0f;
-    m.ior = 1.5f;
-    m.fresnel = LC_FRESNEL_NONE;
-    m.solid = solid;
-    m.thickness = thickness;
-    m.dispersion = dispersion;
-    return m;
-}
-
 lc_ref::SecondaryRay two_interfaces(float dispersion = 0.0f) {
     lc_ref::SecondaryRay ray{lc_ref::SecondaryRay::Kind::kTwoInterfaces, 1.5f};
     ray.dispersion = dispersion;

@@ -88,4 +88,15 @@ lc_ref::Mesh queen(glm::vec3 base_centre, float scale) {
     return mesh;
 }
 
+lc_material solid_glass(lc_solid solid, float thickness, float dispersion) {
+    lc_material m{};
+    m.reflectivity = 1.0f;
+    m.ior = 1.5f;
+    m.fresnel = LC_FRESNEL_NONE;
+    m.solid = solid;
+    m.thickness = thickness;
+    m.dispersion = dispersion;
+    return m;
+}
+
 }  // namespace lc_test

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "localcube/localcube.h"
 #include "reference/reference.h"
 
 namespace lc_test {
@@ -25,5 +26,10 @@ lc_ref::Mesh glass_cube(glm::vec3 centre, float half_size, const glm::mat3& rota
 // triangles that would collapse onto the axis are left out, so the surface
 // is watertight; no texcoords.
 lc_ref::Mesh queen(glm::vec3 base_centre, float scale);
+
+// Glass of ior 1.5 seen from outside, as the two-interface and three-index
+// truths trace it: the refracted ray alone (no Fresnel), reflectivity 1,
+// front faces only; no environment set.
+lc_material solid_glass(lc_solid solid = LC_SOLID_NONE, float thickness = 0.0f, float dispersion = 0.0f);
 
 }  // namespace lc_test
