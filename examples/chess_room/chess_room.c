@@ -11,7 +11,8 @@
  * shadows vs cubemap shadows vs both; the room's probe alone vs the room's
  * and the alcove's blended; the static probe vs the realtime one; the
  * realtime probe baked unlit vs lit; the glass queen close up, one
- * refracting interface vs two vs two with dispersion) as PNG files, and
+ * refracting interface vs two (the sphere model) vs two (out through her
+ * back faces) vs those with dispersion) as PNG files, and
  * prints what it ran
  * on and how long things took, the frame with and without the realtime
  * probe.
@@ -19,7 +20,7 @@
  *   chess_room [--size WxH] [--frames N] [--out DIR] [--backend NAME]
  *              [--cubemap N] [--quality low|medium|high] [--effects LIST]
  *              [--probe-budget FACES] [--no-realtime-probe]
- *              [--glass one|sphere|slab] [--dispersion X]
+ *              [--glass one|sphere|slab|back] [--dispersion X]
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, also under a strict -std=c99 */
 

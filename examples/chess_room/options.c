@@ -90,11 +90,14 @@ static int parse_effects(const char* const* values, const ex_option* option) {
     return 1;
 }
 
-/* "one", "sphere" or "slab": the queen's lc_solid. */
+/* --glass's names of the queen's lc_solid, in its order. A new lc_solid
+ * without a name here fails to compile (C99 has no static_assert). */
+static const char* const glass_names[] = {"one", "sphere", "slab", "back"};
+typedef char every_solid_named[EX_COUNT(glass_names) == LC_SOLID_COUNT ? 1 : -1];
+
 static int parse_glass(const char* const* values, const ex_option* option) {
-    static const char* const names[LC_SOLID_COUNT] = {"one", "sphere", "slab"};
-    for (int i = 0; i < LC_SOLID_COUNT; ++i)
-        if (!strcmp(values[0], names[i])) {
+    for (int i = 0; i < EX_COUNT(glass_names); ++i)
+        if (!strcmp(values[0], glass_names[i])) {
             *(lc_solid*)option->target = (lc_solid)i;
             return 1;
         }
@@ -187,10 +190,15 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
          .target = &out->no_realtime_probe},
         {.name = "glass",
          .value_name = "MODEL",
-         .help = "how the glass queen refracts: one, sphere or slab (default sphere):\n"
+         .help = "how the glass queen refracts: one, sphere, slab or back\n"
+                 "(default sphere):\n"
                  "  one:    one interface, the front face\n"
                  "  sphere: two, through a sphere of her body's diameter (0.41 m)\n"
                  "  slab:   two, through a pane that thick\n"
+                 "  back:   two, out through her own back faces (marched over\n"
+                 "          her longest chord, 1.62 m): the closest to a traced\n"
+                 "          queen, but its extra pass made a frame 5 to 44 ms\n"
+                 "          slower than the sphere's on llvmpipe: not the default\n"
                  "solid or dispersive glass is corrected per fragment at every\n"
                  "quality (the module takes no other)",
          .parse = parse_glass,

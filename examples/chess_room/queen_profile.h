@@ -44,7 +44,8 @@ static inline void cr_piece_base(cr_profile* p, float radius) {
     cr_profile_arc(p, radius * 0.78f, 0.19f, 0.04f, -90, 90, 6);
 }
 
-/* The queen, 1.45 m tall on a base of radius 0.46 m, standing at the origin. */
+/* The queen, 1.55 m tall (her crown's ball, centred at 1.45 m) on a base of
+ * radius 0.46 m, standing at the origin. */
 static inline void cr_queen_profile(cr_profile* p) {
     cr_piece_base(p, 0.46f);
     cr_profile_point(p, 0.27f, 0.32f);
@@ -86,6 +87,24 @@ static inline float cr_queen_body_diameter(void) {
     cr_profile p = {{0}, {0}, 0};
     cr_queen_profile(&p);
     return cr_profile_mean_diameter(&p, CR_QUEEN_BODY_BOTTOM, CR_QUEEN_BODY_TOP);
+}
+
+/* A profile's longest chord: the farthest apart two of its points are once
+ * revolved, which is on opposite sides of the axis in one plane. */
+static inline float cr_profile_longest_chord(const cr_profile* p) {
+    float longest = 0.0f;
+    for (int i = 0; i < p->count; ++i)
+        for (int j = i; j < p->count; ++j) longest = fmaxf(longest, hypotf(p->r[i] + p->r[j], p->y[i] - p->y[j]));
+    return longest;
+}
+
+/* Her longest chord (1.62 m, from her base's rim to her crown's top): how
+ * far a refracted ray may travel inside her, so how far
+ * LC_SOLID_BACK_FACES marches. */
+static inline float cr_queen_longest_chord(void) {
+    cr_profile p = {{0}, {0}, 0};
+    cr_queen_profile(&p);
+    return cr_profile_longest_chord(&p);
 }
 
 /* The segments the chess room revolves every piece's profile into. */

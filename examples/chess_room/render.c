@@ -19,12 +19,13 @@
 static const float sky[3] = {0.62f, 0.76f, 0.95f};
 static const float near_plane = 0.05f, far_plane = 60.0f;
 
-/* The glass comparison's three queens. The third's dispersion is an
+/* The glass comparison's four queens. The fourth's dispersion is an
  * artist's exaggeration: crown glass's (the queen's default) changes a
  * hundredth of a percent of this picture, too little to see. */
 #define SHOWN_DISPERSION 3.0f
 static const cr_glass one_interface = {LC_SOLID_NONE, 0.0f}, sphere_model = {LC_SOLID_SPHERE, 0.0f},
-                      sphere_dispersion = {LC_SOLID_SPHERE, SHOWN_DISPERSION};
+                      back_faces = {LC_SOLID_BACK_FACES, 0.0f},
+                      back_faces_dispersion = {LC_SOLID_BACK_FACES, SHOWN_DISPERSION};
 
 const cr_comparison cr_comparisons[] = {
     {"local_vs_infinite.png",
@@ -70,11 +71,13 @@ const cr_comparison cr_comparisons[] = {
      {0}},
     /* The queen close up, her glass alone changed. */
     {"glass.png",
-     "the queen close up: one refracting interface, two (the sphere model), two with dispersion 3 (exaggerated)",
-     3,
+     "the queen close up: one refracting interface, two through the sphere model, two out through her own back "
+     "faces, those with dispersion 3 (exaggerated)",
+     4,
      {{"ONE INTERFACE", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &one_interface},
       {"TWO - SPHERE MODEL", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &sphere_model},
-      {"SPHERE + DISPERSION 3", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &sphere_dispersion}},
+      {"TWO - BACK FACES", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &back_faces},
+      {"BACK FACES + DISPERSION 3", CR_REFRACTION | CR_LOCAL_CORRECTION, 0, &back_faces_dispersion}},
      {0},
      0,
      {0.285f, 0.5f, 0.32f}}, /* her middle; she stands 0.28 of the frame high */
@@ -251,25 +254,29 @@ uint32_t cr_frame_draws(const cr_scene* s, const cr_state* state, uint32_t width
 
     /* The glass queen: refraction, mixed with the reflection by Fresnel;
      * glass has no diffuse term, so it is drawn unlit. Solid (two
-     * interfaces, her body's diameter apart) or through the front face
-     * alone, as s->glass says. Without refraction: frosted, lit. */
+     * interfaces: out through her own back faces, or her body's diameter
+     * apart) or through the front face alone, as s->glass says. Without
+     * refraction: frosted, lit. */
     {
         lc_draw_desc d = base;
         d.mesh = s->queen;
         place(cr_queen_position, 1.0f, d.model);
         if (fx & CR_REFRACTION) {
-            const int solid = s->glass.solid != LC_SOLID_NONE;
+            const lc_solid solid = s->glass.solid;
             d.light.id = 0;
             d.material.environment = environment;
             d.material.reflectivity = 0.95f;
             d.material.ior = 1.5f;
-            d.material.solid = s->glass.solid;
-            d.material.thickness = solid ? s->queen_thickness : 0.0f;
+            d.material.solid = solid;
+            d.material.thickness = solid == LC_SOLID_BACK_FACES ? s->queen_chord
+                                   : solid != LC_SOLID_NONE     ? s->queen_diameter
+                                                                : 0.0f;
             d.material.dispersion = s->glass.dispersion;
             /* The module corrects solid and dispersive glass per fragment
              * only (its exit point, its three lookups): so does the queen
              * then, at every quality; one interface follows the quality. */
-            d.material.correction = solid || s->glass.dispersion > 0.0f ? LC_CORRECTION_PER_FRAGMENT : s->correction;
+            d.material.correction =
+                solid != LC_SOLID_NONE || s->glass.dispersion > 0.0f ? LC_CORRECTION_PER_FRAGMENT : s->correction;
             d.material.base_color[0] = 0.85f;
             d.material.base_color[1] = 0.92f;
             d.material.base_color[2] = 1.0f;

@@ -62,7 +62,7 @@ int cr_render_floor_point(uint32_t width, uint32_t height, float x, float y, flo
 
 /* The side-by-side comparisons: each panel is the frame with some effects
  * forced on and some off. */
-#define CR_MAX_PANELS 3
+#define CR_MAX_PANELS 4
 typedef struct cr_comparison {
     const char* file; /* e.g. "local_vs_infinite.png" */
     const char* what; /* a line for the summary */

@@ -667,7 +667,8 @@ lc_result cr_scene_create(lc_context* ctx, const cr_scene_settings* settings, cr
     out->ctx = ctx;
     out->correction = settings->correction;
     out->glass = settings->glass;
-    out->queen_thickness = cr_queen_body_diameter();
+    out->queen_diameter = cr_queen_body_diameter();
+    out->queen_chord = cr_queen_longest_chord();
     lc_texture floor_texture = {0}, wall_texture = {0}, ceiling_texture = {0};
     lc_result r = make_texture(ctx, FLOOR_TEXTURE, floor_texel, "chessboard", &floor_texture);
     if (r == LC_OK) r = make_texture(ctx, WALL_TEXTURE, wall_texel, "wallpaper", &wall_texture);

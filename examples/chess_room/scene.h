@@ -33,7 +33,8 @@ extern const float cr_alcove_max[3];
 
 /* What the glass queen is made of (--glass, --dispersion). */
 typedef struct cr_glass {
-    lc_solid solid;   /* LC_SOLID_NONE: one interface; _SPHERE or _SLAB: two, her body's diameter apart */
+    lc_solid solid;   /* LC_SOLID_NONE: one interface; _SPHERE or _SLAB: two, her body's diameter apart;
+                         _BACK_FACES: two, the second her own back faces */
     float dispersion; /* lc_material.dispersion: 20 / Abbe number; 0 = none */
 } cr_glass;
 #define CR_CROWN_GLASS_DISPERSION 0.33f /* an Abbe number of 60 */
@@ -90,7 +91,8 @@ typedef struct cr_scene {
     lc_probe probe_box;         /* the cubemap corrected against the room's box; its influence: the room */
     lc_correction correction;   /* how the reflective and refractive draws correct */
     cr_glass glass;             /* the queen's, as the settings say (a comparison's panel sets its own) */
-    float queen_thickness;      /* her body's typical diameter: the solid glass's thickness */
+    float queen_diameter;       /* her body's typical diameter: the sphere's and the slab's thickness */
+    float queen_chord;          /* her longest chord: how far LC_SOLID_BACK_FACES marches */
     lc_probe probe_infinite;    /* the same cubemap, uncorrected (for comparison) */
     lc_cubemap alcove_cubemap;  /* baked from inside the alcove, at half the room's face size */
     lc_probe probe_alcove;      /* corrected against the alcove's box; its influence rises across the doorway */

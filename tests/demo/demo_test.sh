@@ -36,7 +36,7 @@ offscreen)
   check "$out/one_probe_vs_blended.png" 500 324 120  # two panels: the room's probe alone, then blended
   check "$out/realtime_probe.png" 500 324 120        # two panels: the static probe, then the realtime one
   check "$out/lit_bake.png" 500 324 120              # two panels: the realtime probe unlit, then lit
-  check "$out/glass.png" 500 488 120                 # three: one interface, two, two with dispersion
+  check "$out/glass.png" 500 652 120                 # four: one interface, the sphere model, back faces, + dispersion
   # The realtime probe adds the pawn's reflection and leaves the rest of the
   # floor as the static probe has it: a few hundredths of the picture differ.
   "$png_check" --panels-differ "$out/realtime_probe.png" 4 0.3 3 || { echo "FAIL: realtime_probe.png"; exit 1; }
@@ -49,17 +49,25 @@ offscreen)
   [[ ! -e $out/static/realtime_probe.png ]] || { echo "FAIL: realtime_probe.png written without a realtime probe"; exit 1; }
   "$png_check" --differ "$out/frame_000.png" "$out/static/frame_000.png" 0.3 3 ||
     { echo "FAIL: the realtime probe's frame against the static probe's"; exit 1; }
-  # The queen close up: two interfaces bend what she shows (4% of the panel
-  # here); dispersion, exaggerated, fringes her edges (0.14%; crown glass's
-  # changes none of these pixels), and nothing else differs.
-  "$png_check" --panels-differ "$out/glass.png" 4 1 15 3 0 1 || { echo "FAIL: glass.png, one against two"; exit 1; }
-  "$png_check" --panels-differ "$out/glass.png" 4 0.05 1 3 1 2 || { echo "FAIL: glass.png, dispersion"; exit 1; }
+  # The queen close up: two interfaces, out through her back faces, bend
+  # what she shows (9.5% of the panel here), and differently from the
+  # sphere model (9.0%); dispersion, exaggerated, fringes her edges and the
+  # floor she shows (1.0%), and nothing else differs. Identical panels (0%)
+  # fail every range.
+  "$png_check" --panels-differ "$out/glass.png" 4 3 20 4 0 2 || { echo "FAIL: glass.png, one against two"; exit 1; }
+  "$png_check" --panels-differ "$out/glass.png" 4 3 20 4 1 2 || { echo "FAIL: glass.png, sphere against back faces"; exit 1; }
+  "$png_check" --panels-differ "$out/glass.png" 4 0.3 3 4 2 3 || { echo "FAIL: glass.png, dispersion"; exit 1; }
   # --glass picks the model: the slab's queen against the sphere's (the
   # first frame otherwise the same: 0.00% between two runs alike).
   "$chess_room" --size 160x120 --frames 1 --glass slab --dispersion 0 --out "$out/slab" >/dev/null ||
     { echo "FAIL: chess_room --glass slab exited $?"; exit 1; }
   "$png_check" --differ "$out/frame_000.png" "$out/slab/frame_000.png" 0.1 3 ||
     { echo "FAIL: the slab model's frame against the sphere model's"; exit 1; }
+  # And --glass back her own back faces (0.67%).
+  "$chess_room" --size 160x120 --frames 1 --glass back --out "$out/back" >/dev/null ||
+    { echo "FAIL: chess_room --glass back exited $?"; exit 1; }
+  "$png_check" --differ "$out/frame_000.png" "$out/back/frame_000.png" 0.2 3 ||
+    { echo "FAIL: the back faces' frame against the sphere model's"; exit 1; }
   ;;
 help)
   # Every example answers --help with its usage on stdout and exit status 0.
