@@ -135,8 +135,8 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
     out->quality = CR_QUALITY_MEDIUM;
     out->effects = CR_ALL_EFFECTS;
     out->probe_budget = offscreen ? OFFSCREEN_PROBE_BUDGET : VIEWER_PROBE_BUDGET;
-    out->glass.solid = LC_SOLID_SPHERE;
-    out->glass.dispersion = CR_CROWN_GLASS_DISPERSION;
+    out->glass.solid = LC_SOLID_BACK_FACES;
+    out->glass.dispersion = 0.0f;
     const ex_option size = {.name = "size",
                             .value_name = "WxH",
                             .help = "frame size (default 640x480)",
@@ -191,22 +191,22 @@ int cr_options_parse(cr_program program, int argc, char** argv, cr_options* out)
         {.name = "glass",
          .value_name = "MODEL",
          .help = "how the glass queen refracts: one, sphere, slab or back\n"
-                 "(default sphere):\n"
+                 "(default back):\n"
                  "  one:    one interface, the front face\n"
                  "  sphere: two, through a sphere of her body's diameter (0.41 m)\n"
                  "  slab:   two, through a pane that thick\n"
                  "  back:   two, out through her own back faces (marched over\n"
                  "          her longest chord, 1.62 m): the closest to a traced\n"
-                 "          queen, but its extra pass made a frame 5 to 44 ms\n"
-                 "          slower than the sphere's on llvmpipe: not the default\n"
+                 "          queen, 2 to 4 ms a frame more than the sphere here\n"
                  "solid or dispersive glass is corrected per fragment at every\n"
                  "quality (the module takes no other)",
          .parse = parse_glass,
          .target = &out->glass.solid},
         {.name = "dispersion",
          .value_name = "X",
-         .help = "the queen's dispersion, 20 / Abbe number, 0..10 (default 0.33,\n"
-                 "crown glass; 0: none, one lookup)",
+         .help = "the queen's dispersion, 20 / Abbe number, 0..10 (default 0:\n"
+                 "none, one lookup; crown glass's 0.33 spreads her colours by\n"
+                 "less than a pixel at 640x480 and triples her lookups)",
          .parse = parse_dispersion,
          .target = &out->glass.dispersion},
     };

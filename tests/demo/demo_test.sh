@@ -57,17 +57,17 @@ offscreen)
   "$png_check" --panels-differ "$out/glass.png" 4 3 20 4 0 2 || { echo "FAIL: glass.png, one against two"; exit 1; }
   "$png_check" --panels-differ "$out/glass.png" 4 3 20 4 1 2 || { echo "FAIL: glass.png, sphere against back faces"; exit 1; }
   "$png_check" --panels-differ "$out/glass.png" 4 0.3 3 4 2 3 || { echo "FAIL: glass.png, dispersion"; exit 1; }
-  # --glass picks the model: the slab's queen against the sphere's (the
+  # --glass picks the model: the slab's queen against the default's back faces (the
   # first frame otherwise the same: 0.00% between two runs alike).
   "$chess_room" --size 160x120 --frames 1 --glass slab --dispersion 0 --out "$out/slab" >/dev/null ||
     { echo "FAIL: chess_room --glass slab exited $?"; exit 1; }
   "$png_check" --differ "$out/frame_000.png" "$out/slab/frame_000.png" 0.1 3 ||
-    { echo "FAIL: the slab model's frame against the sphere model's"; exit 1; }
-  # And --glass back her own back faces (0.67%).
-  "$chess_room" --size 160x120 --frames 1 --glass back --out "$out/back" >/dev/null ||
-    { echo "FAIL: chess_room --glass back exited $?"; exit 1; }
-  "$png_check" --differ "$out/frame_000.png" "$out/back/frame_000.png" 0.2 3 ||
-    { echo "FAIL: the back faces' frame against the sphere model's"; exit 1; }
+    { echo "FAIL: the slab model's frame against the back faces'"; exit 1; }
+  # And --glass sphere the sphere model, against the default's back faces.
+  "$chess_room" --size 160x120 --frames 1 --glass sphere --out "$out/sphere" >/dev/null ||
+    { echo "FAIL: chess_room --glass sphere exited $?"; exit 1; }
+  "$png_check" --differ "$out/frame_000.png" "$out/sphere/frame_000.png" 0.2 3 ||
+    { echo "FAIL: the sphere model's frame against the back faces'"; exit 1; }
   ;;
 help)
   # Every example answers --help with its usage on stdout and exit status 0.
