@@ -137,16 +137,17 @@ void glass_cube_rows(Bench& bench, const TexturedRoom& scene, const lc_test::Cam
         {{LC_SOLID_NONE, 0.0f}, {LC_SOLID_SPHERE, edge}, {LC_SOLID_SLAB, edge}, {LC_SOLID_BACK_FACES, diagonal}});
 }
 
-// The chess room's glass queen (scale 1, 1.45 m) standing at the ball's
+// The chess room's glass queen (scale 1, 1.55 m) standing at the ball's
 // place, framed as the solid-glass test frames her: one interface, the
-// sphere model at her body's mean diameter (as the demo draws her) and her
-// back faces over her height (about her longest chord).
+// sphere model at her body's mean diameter and her back faces over her
+// longest chord, as the demo draws them.
 void queen_rows(Bench& bench, const TexturedRoom& scene) {
-    constexpr float kHeight = 1.45f;
     const lc_test::Camera camera{{-1.2f, 1.4f, 2.2f}, {scene.centre.x, 0.8f, scene.centre.z}, 50.0f};
     solid_rows(bench, scene, lc_test::queen({scene.centre.x, 0.0f, scene.centre.z}, 1.0f), "refraction queen",
                "glass queen lathe 64 segments", "queen", camera,
-               {{LC_SOLID_NONE, 0.0f}, {LC_SOLID_SPHERE, cr_queen_body_diameter()}, {LC_SOLID_BACK_FACES, kHeight}});
+               {{LC_SOLID_NONE, 0.0f},
+                {LC_SOLID_SPHERE, cr_queen_body_diameter()},
+                {LC_SOLID_BACK_FACES, cr_queen_longest_chord()}});
 }
 
 }  // namespace

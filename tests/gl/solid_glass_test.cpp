@@ -9,6 +9,7 @@
 #include <string>
 #include <tuple>
 
+#include "chess_room/queen_profile.h"
 #include "support/glass_solids.h"
 #include "support/room_test.h"
 
@@ -130,8 +131,9 @@ TEST_P(SolidGlass, EveryMethodOnTheQueen) {
     const Camera camera{{-1.2f, 1.4f, 2.2f}, {0.9f, 0.8f, 0.6f}, 50.0f};
     const Expected truth = trace(piece, two_interfaces(), camera);
     for (const auto& [name, solid, thickness] :
-         {std::tuple{"queen/back faces", LC_SOLID_BACK_FACES, 1.5f},
-          std::tuple{"queen/sphere model", LC_SOLID_SPHERE, 0.3f}, std::tuple{"queen/slab model", LC_SOLID_SLAB, 0.3f},
+         {std::tuple{"queen/back faces", LC_SOLID_BACK_FACES, cr_queen_longest_chord()},
+          std::tuple{"queen/sphere model", LC_SOLID_SPHERE, cr_queen_body_diameter()},
+          std::tuple{"queen/slab model", LC_SOLID_SLAB, cr_queen_body_diameter()},
           std::tuple{"queen/one interface", LC_SOLID_NONE, 0.0f}})
         EXPECT_LE(measure(name, piece, solid_glass(solid, thickness), truth, camera).mean, 100.0) << name;
 }

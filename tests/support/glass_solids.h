@@ -21,7 +21,7 @@ lc_ref::Mesh glass_cube(glm::vec3 centre, float half_size, const glm::mat3& rota
 
 // The chess room's queen (examples/chess_room/queen_profile.h) revolved about
 // y into the same CR_LATHE_SEGMENTS segments, with the same smooth normals and
-// creases, standing on `base_centre` and `scale` times its 1.45 m height.
+// creases, standing on `base_centre` and `scale` times its 1.55 m height.
 // Unlike the demo's mesh, each ring closes on its first vertex and the
 // triangles that would collapse onto the axis are left out, so the surface
 // is watertight; no texcoords.
