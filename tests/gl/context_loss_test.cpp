@@ -36,6 +36,33 @@ TEST_P(ContextLoss, HandlesSurviveAndDrawTheSameAfterRestore) {
     EXPECT_EQ(read_rgba8(), before);
 }
 
+// Solid glass's back-face target is the context's own GL object: forgotten
+// with the context, made anew on the new one by the first draw that needs
+// it, which draws the same picture. The mirror sphere drawn as solid glass
+// through its own back faces.
+TEST_P(ContextLoss, TheBackFaceTargetIsMadeAnewAfterRestore) {
+    ASSERT_TRUE(make_context());
+    MirrorSphere scene;
+    ASSERT_EQ(create_mirror_sphere(ctx_, &scene, 32), LC_OK) << log_.errors();
+    lc_draw_desc glass = scene.draw;
+    glass.material.ior = 1.5f;
+    glass.material.solid = LC_SOLID_BACK_FACES;
+    glass.material.thickness = 2.0f;
+    lc_platform_clear(platform_, 0, 0, 0, 1);
+    ASSERT_EQ(lc_draw(ctx_, &glass), LC_OK) << log_.errors();
+    const std::vector<uint8_t> before = read_rgba8();
+    lc_platform_clear(platform_, 0, 0, 0, 1);
+    ASSERT_EQ(lc_draw(ctx_, &scene.draw), LC_OK) << log_.errors();
+    EXPECT_NE(read_rgba8(), before) << "control: the mirror is another picture";
+
+    ASSERT_EQ(lc_context_lost(ctx_), LC_OK);
+    ASSERT_TRUE(replace_platform());
+    ASSERT_EQ(lc_context_restored(ctx_), LC_OK) << log_.errors();
+    lc_platform_clear(platform_, 0, 0, 0, 1);
+    ASSERT_EQ(lc_draw(ctx_, &glass), LC_OK) << log_.errors();
+    EXPECT_EQ(read_rgba8(), before);
+}
+
 LC_INSTANTIATE_GL_TEST(ContextLoss);
 
 }  // namespace
