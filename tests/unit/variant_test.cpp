@@ -5,6 +5,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "shaders/shader_library.h"
 
@@ -19,6 +20,32 @@ TEST(Variants, EnumerationHoldsEveryValidKeyOnce) {
     EXPECT_TRUE(unique.count(0)) << "the plain base-colour variant";
     EXPECT_TRUE(unique.count(kVariantEnvironment));
     for (VariantKey key : keys) EXPECT_TRUE(is_valid_variant(key)) << key;
+}
+
+// all_variants() walks the table's rows in order, which finds every valid
+// key only if each row's requirements are rows before it.
+TEST(Variants, RequirementsComeFirst) {
+    VariantKey earlier = 0;
+    for (int i = 0; i < kVariantFeatureCount; ++i) {
+        const VariantFeature& f = kVariantFeatures[i];
+        EXPECT_EQ(f.requires & ~earlier, 0u) << f.define << " requires a later row";
+        EXPECT_EQ(f.requires_any & ~earlier, 0u) << f.define << " requires any of a later row";
+        earlier |= f.bit;
+    }
+}
+
+// The walk against its definition: every subset of the known bits that
+// is_valid_variant accepts, once each.
+TEST(Variants, EnumerationIsEverySubsetThatIsValid) {
+    VariantKey bits = 0;
+    for (int i = 0; i < kVariantFeatureCount; ++i) bits |= kVariantFeatures[i].bit;
+    std::vector<VariantKey> expected;
+    for (VariantKey key = bits;; key = (key - 1) & bits) {
+        if (is_valid_variant(key)) expected.push_back(key);
+        if (key == 0) break;
+    }
+    const HostVector<VariantKey> keys = all_variants();
+    EXPECT_EQ(std::vector<VariantKey>(keys.begin(), keys.end()), expected);
 }
 
 TEST(Variants, UnknownBitsAreInvalid) {

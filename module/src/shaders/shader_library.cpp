@@ -4,6 +4,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <iterator>
 
 namespace lc::detail {
@@ -186,14 +187,28 @@ VariantName variant_name(VariantKey key) {
     return name;
 }
 
+namespace {
+
+// Depth first over the table's rows, in order: a row's bit joins only when
+// what it requires is in already and nothing in excludes it. Every row's
+// requirements come earlier in the table (Variants.RequirementsComeFirst), so
+// this walks valid keys only, not all 2^N subsets (2^26 cost every test
+// process most of a second). False when `keys` cannot grow.
+bool add_variants(int row, VariantKey key, VariantKey excluded, HostVector<VariantKey>* keys) {
+    if (row == kVariantFeatureCount) return !is_valid_variant(key) || keys->push_back(key);
+    if (!add_variants(row + 1, key, excluded, keys)) return false;
+    const VariantFeature& f = kVariantFeatures[row];
+    const bool joins = !(excluded & f.bit) && !(key & f.excludes) && (key & f.requires) == f.requires &&
+                       (!f.requires_any || (key & f.requires_any));
+    return !joins || add_variants(row + 1, key | f.bit, excluded | f.excludes, keys);
+}
+
+}  // namespace
+
 HostVector<VariantKey> all_variants(const HostAllocator& allocator) {
     HostVector<VariantKey> keys(allocator);
-    const VariantKey bits = known_bits();
-    // Every subset of the known bits, walked as submasks from all bits down to none.
-    for (VariantKey key = bits;; key = (key - 1) & bits) {
-        if (is_valid_variant(key) && !keys.push_back(key)) return HostVector<VariantKey>(allocator);
-        if (key == 0) break;
-    }
+    if (!add_variants(0, 0, 0, &keys)) return HostVector<VariantKey>(allocator);
+    std::sort(keys.begin(), keys.end(), std::greater<VariantKey>());  // the largest first, as ever
     return keys;
 }
 
