@@ -4,7 +4,7 @@
 // where the environment term is the reflection, or with LC_REFRACTION the
 // refraction (mixed with the reflection by Fresnel under LC_FRESNEL; the
 // reflection alone on total internal reflection; through a solid, two
-// interfaces, under LC_SOLID_SPHERE or LC_SOLID_SLAB; one index a channel
+// interfaces, under LC_SOLID_SPHERE, LC_SOLID_SLAB or LC_SOLID_BACK_FACES; one index a channel
 // under LC_DISPERSION). Under a local proxy
 // (LC_LOCAL_PROXY, lc_proxy.glsl) every environment lookup is corrected
 // against the probe's proxy shape; under LC_BLEND several probes are, each

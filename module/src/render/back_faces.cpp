@@ -89,15 +89,7 @@ lc_result render_back_faces(lc_context* ctx, const BackFaceObject& object, int u
     gl.UseProgram(program->program);
     gl.UniformMatrix4fv(program->model_to_clip, 1, GL_FALSE, glm::value_ptr(object.model_to_clip));
     gl.UniformMatrix3fv(program->normal_matrix, 1, GL_FALSE, glm::value_ptr(object.normal_matrix));
-    if (object.mesh) {
-        object.mesh->draw(gl);
-    } else {
-        gl.BindVertexArray(object.host_vertex_array);
-        if (!object.host_index_type)
-            gl.DrawArrays(GL_TRIANGLES, 0, object.host_count);
-        else
-            gl.DrawElements(GL_TRIANGLES, object.host_count, object.host_index_type, nullptr);
-    }
+    draw_geometry(gl, object.mesh, *object.host_geometry);
     gl.BindTexture(GL_TEXTURE_2D, t.texture);
     back_to_the_host();
     return LC_OK;

@@ -15,12 +15,10 @@ namespace lc::detail {
 // array and its draw, or the host's), in the draw's clip space.
 struct BackFaceObject {
     glm::mat4 model_to_clip;
-    glm::mat3 normal_matrix;  // object normals to the draw's probe orientation
-    bool mirrored;            // a model matrix of negative determinant: clockwise is front
-    const Mesh* mesh;         // or nullptr for the host's geometry
-    GLuint host_vertex_array;
-    GLsizei host_count;
-    GLenum host_index_type;  // 0: not indexed
+    glm::mat3 normal_matrix;                // object normals to the draw's probe orientation
+    bool mirrored;                          // a model matrix of negative determinant: clockwise is front
+    const Mesh* mesh;                       // or nullptr for the host's geometry
+    const lc_host_geometry* host_geometry;  // the draw's (used without a mesh)
 };
 
 // Renders `object`'s back faces into ctx->back_faces (made or resized to the

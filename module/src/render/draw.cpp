@@ -509,10 +509,7 @@ BackFaceObject back_face_object(const ResolvedDraw& d, const DrawSpaces& s) {
     o.normal_matrix = normal_matrix(s);
     o.mirrored = glm::determinant(glm::dmat3(s.model)) < 0.0;
     o.mesh = d.mesh;
-    const lc_host_geometry& g = d.desc.host_geometry;
-    o.host_vertex_array = g.vertex_array;
-    o.host_count = GLsizei(g.count);
-    o.host_index_type = g.index_type == LC_INDEX_NONE ? 0 : gl_index_type(g.index_type).type;
+    o.host_geometry = &d.desc.host_geometry;
     return o;
 }
 
@@ -578,16 +575,7 @@ lc_result apply(lc_context* ctx, const ResolvedDraw& d, VariantKey key) {
     // ES filters across cube faces always; desktop GL only when asked.
     if (!gl.is_gles) gl.Enable(kGlTextureCubeMapSeamless);
 
-    if (d.mesh) {
-        d.mesh->draw(gl);
-    } else {
-        const lc_host_geometry& g = d.desc.host_geometry;
-        gl.BindVertexArray(g.vertex_array);
-        if (g.index_type == LC_INDEX_NONE)
-            gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(g.count));
-        else
-            gl.DrawElements(GL_TRIANGLES, GLsizei(g.count), gl_index_type(g.index_type).type, nullptr);
-    }
+    draw_geometry(gl, d.mesh, d.desc.host_geometry);
     return ctx->check_gl_errors("lc_draw") ? LC_OK : LC_ERROR_GL;
 }
 

@@ -168,6 +168,18 @@ void Mesh::draw(const GlApi& gl) const {
         gl.DrawElements(GL_TRIANGLES, GLsizei(index_count), gl_index_type(index_type).type, nullptr);
 }
 
+void draw_geometry(const GlApi& gl, const Mesh* mesh, const lc_host_geometry& host) {
+    if (mesh) {
+        mesh->draw(gl);
+        return;
+    }
+    gl.BindVertexArray(host.vertex_array);
+    if (host.index_type == LC_INDEX_NONE)
+        gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(host.count));
+    else
+        gl.DrawElements(GL_TRIANGLES, GLsizei(host.count), gl_index_type(host.index_type).type, nullptr);
+}
+
 void Mesh::compute_bounds() {
     glm::vec3 lo(positions[0], positions[1], positions[2]), hi = lo;
     for (size_t i = 0; i < vertex_count; ++i) {

@@ -115,4 +115,8 @@ private:
     bool repair_normals(const HostAllocator& allocator, NormalRepair* out);  // from positions and indices
 };
 
+// Draws `mesh`, or without one the host's geometry, as lc_draw_desc names
+// it (binding its vertex array: the caller saves the binding).
+void draw_geometry(const GlApi& gl, const Mesh* mesh, const lc_host_geometry& host);
+
 }  // namespace lc::detail
