@@ -1314,8 +1314,8 @@ typedef struct lc_material {
                         [0, 10] (0.33 crown glass, 0.36 water and diamond, 0.63 polycarbonate).
                         The red, green and blue channels refract each with its own index:
                         ior - h, ior, ior + h with h = (ior - 1) * 0.025 * dispersion, the red
-                        one kept at least 1 (and for ior < 1, the inside the less dense side,
-                        h is negative, as the formula gives). Three lookups instead of one; the
+                        one kept at least 1 where ior is (for ior < 1, the inside the less dense
+                        side, h is negative, as the formula gives). Three lookups instead of one; the
                         Fresnel term and total internal reflection are the green channel's.
                         Zero = none: one lookup, no dispersion code */
 } lc_material;
