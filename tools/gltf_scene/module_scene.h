@@ -1,0 +1,113 @@
+// A loaded glTF scene in the module: its meshes, textures and a probe baked
+// by the module's generation stage (lc_cubemap_bake), drawn with the knobs a
+// user chooses between. The scene tool's frames and its --measure mode both
+// draw through this one class, so what is measured is what is shown.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "localcube/localcube.h"
+#include "scene.h"
+
+namespace lc_gltf {
+
+// Where the probe is and what its proxy is.
+struct ProbePlacement {
+    glm::vec3 capture{0.0f};
+    glm::vec3 box_min{0.0f}, box_max{0.0f};  // the proxy box (world space)
+};
+
+// The probe fitted to the scene: the box of the static geometry's bounds
+// (grown by a hair so every surface lies inside), captured at its centre.
+ProbePlacement fit_probe(const Scene& scene);
+
+// A point or sphere light (--light), outside the probe's box for cubemap
+// shadows to apply (sunlight through a scene's openings).
+struct Light {
+    glm::vec3 position{0.0f};
+    float radius = 0.0f;  // 0 = a point light
+};
+
+// How the light's shadows are drawn.
+enum class Shadows {
+    kCubemapSoftness,   // the probe's alpha, LOD by lc_light_desc.softness
+    kCubemapAreaLight,  // the probe's alpha, LOD by the light's radius (needs a radius)
+    kShadowMap,         // every instance a shadow-map caster
+    kBoth               // cubemap shadows (softness) and the shadow map, the darker
+};
+
+// The knobs of one way of drawing the scene: one row of --measure.
+struct Settings {
+    uint32_t cube_size = 256;             // the probe's face size
+    lc_mip_mode mips = LC_MIPS_FILTERED;  // the probe's chain
+    lc_proxy proxy = LC_PROXY_BOX;        // INFINITE, BOX or SPHERE (the box's circumsphere)
+    lc_correction correction = LC_CORRECTION_PER_FRAGMENT;
+    lc_glossy glossy = LC_GLOSSY_FILTERED_LEVEL;  // for rough materials
+    bool roughness = true;                        // false: every material a mirror (roughness 0)
+    Shadows shadows = Shadows::kCubemapSoftness;  // with a light
+    float softness = LC_DEFAULT_SOFTNESS;
+    uint32_t shadow_map_size = 1024;
+};
+
+// What draw() shows.
+enum class View {
+    kFrame,    // every instance with its material (lit, with shadows, if there is a light)
+    kMirrors,  // the environment term alone (reflectivity 1) on every instance whose material
+               // reflects (reflectivity > 0), nothing else: what --measure compares with the
+               // traced reflection
+    kDiffuse   // every instance white and lit, no environment: the shadowed diffuse term
+               // --measure compares with the traced light's visibility times N.L
+};
+
+struct Camera {
+    glm::vec3 eye{0.0f}, target{0.0f, 0.0f, -1.0f};
+    float fov_degrees = 60.0f;
+    // World to clip for a square image, near and far planes fitted to `scene`.
+    glm::mat4 view_projection(const Scene& scene) const;
+};
+
+// A camera looking at the scene's centre from outside its bounds... or, for
+// an enclosed scene, from inside the probe's box (the tool's default view).
+Camera default_camera(const Scene& scene, const ProbePlacement& probe);
+
+class ModuleScene {
+public:
+    // Uploads every mesh and texture; logs through ctx's log. Returns false
+    // with one line in *error on the module's first failing call.
+    // `light` may be null (no light: the frames are unlit).
+    bool create(lc_context* ctx, const Scene& scene, const ProbePlacement& probe, const Light* light,
+                std::string* error);
+    ~ModuleScene();
+
+    // (Re)bakes the probe for `settings` if its size or mips differ from the
+    // last bake, points the probe at its proxy, sets the light's shadows
+    // and renders its shadow map where they use one. Returns false with *error.
+    bool prepare(const Settings& settings, std::string* error);
+
+    // Draws `view` of every instance into the bound framebuffer with the
+    // host's viewport (the caller clears it), as prepare() last set it up.
+    bool draw(const Camera& camera, const Settings& settings, View view, std::string* error);
+
+    // The draws draw() makes, for lc_prepare (and timing).
+    std::vector<lc_draw_desc> draws(const Camera& camera, const Settings& settings, View view) const;
+
+private:
+    lc_context* ctx_ = nullptr;
+    const Scene* scene_ = nullptr;
+    ProbePlacement placement_;
+    std::vector<lc_mesh> meshes_;
+    std::vector<lc_texture> textures_;
+    lc_cubemap cubemap_{0};
+    lc_probe probe_{0};
+    lc_light light_{0};
+    bool has_light_ = false;
+    Light light_desc_;
+    Settings baked_;
+    bool has_bake_ = false;
+};
+
+}  // namespace lc_gltf
