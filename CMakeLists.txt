@@ -61,6 +61,9 @@ endif()
 add_subdirectory(module)
 if(LC_BUILD_PLATFORM)
   add_subdirectory(platform)
+  # The ground truth and the measurement core, libraries of their own so a
+  # program links them without the tests (tools/CMakeLists.txt).
+  add_subdirectory(tools)
 endif()
 if(LC_BUILD_EXAMPLES AND LC_BUILD_PLATFORM)
   add_subdirectory(examples)

@@ -21,7 +21,7 @@ add_library(lc_test_support STATIC support/gl_fixture.cpp)
 target_link_libraries(lc_test_support PUBLIC lc_test_kit GTest::gtest)
 
 if(LC_TEST_WITH_EMBREE)
-  add_subdirectory(reference)
+  add_subdirectory(reference)  # the ground truth's own tests (lc_reference is tools/reference/)
   target_sources(lc_test_kit PRIVATE support/room_scene.cpp support/mirror_check.cpp support/shadow_room.cpp
                  support/glass_solids.cpp)
   # The glass queen revolves the chess room's own profile (chess_room/queen_profile.h).

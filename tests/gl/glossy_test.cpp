@@ -1,4 +1,4 @@
-// Glossy reflections against the GGX truth (tests/reference, trace_glossy):
+// Glossy reflections against the GGX truth (tools/reference, trace_glossy):
 // a rough floor in the textured room at roughness 0.05 to 0.5, read from a
 // 256^2 LC_MIPS_FILTERED box probe at one LOD per draw (the plain level) and
 // per fragment (distance-based roughness), with the old mapping

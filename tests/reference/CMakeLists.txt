@@ -1,17 +1,8 @@
-# The Embree ground-truth renderer (lc_reference) and its own tests.
-# Users include it as "reference/reference.h".
-find_package(embree 3 REQUIRED)
-find_package(Threads REQUIRED)
-find_path(LC_REF_GLM glm/glm.hpp REQUIRED)
+# The tests of the Embree ground truth (lc_reference, tools/reference/):
+# its conventions against hand-computed answers.
 # The parent normally provides these; repeating them is harmless.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-
-add_library(lc_reference STATIC texture_sampling.cpp scene.cpp tracing.cpp glossy_tracing.cpp cubemap_render.cpp
-            light_visibility.cpp)
-target_include_directories(lc_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${LC_REF_GLM})
-target_compile_options(lc_reference PRIVATE -Wall -Wextra)
-target_link_libraries(lc_reference PUBLIC embree Threads::Threads)
 
 add_executable(reference_tests reference_test.cpp)
 target_compile_options(reference_tests PRIVATE -Wall -Wextra)

@@ -18,7 +18,7 @@ namespace {
 // Angles (radians) between the mirror direction and `count` reflected
 // directions of GGX half vectors (alpha) sampled from D(h) (h.n), for a view
 // ray making `incidence` radians with the normal; those reflected below the
-// surface are left out, as the glossy truth (tests/reference) leaves them.
+// surface are left out, as the glossy truth (tools/reference) leaves them.
 std::vector<double> ggx_reflected_angles(double alpha, double incidence, int count) {
     std::mt19937_64 random(7);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);

@@ -15,7 +15,7 @@ namespace lc::detail {
 // the normal. GGX's half vectors (sampled from D(h) (h.n)) have
 // P(tan theta_h < t) = t^2 / (alpha^2 + t^2); the reflected direction turns
 // by twice theta_h and goes below the surface past theta_h = 45 degrees
-// (t = 1), where it is left out (as the glossy truth in tests/reference
+// (t = 1), where it is left out (as the glossy truth in tools/reference
 // leaves it). The median of what is left is t = alpha / sqrt(1 + 2 alpha^2),
 // so the reflected lobe's median angle is 2 atan(that). A 2D Gaussian's
 // median angle is sigma sqrt(2 ln 2), and matching the medians gives the
