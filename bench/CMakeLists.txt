@@ -16,34 +16,28 @@ target_compile_definitions(lc_spirv_cost PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLA
                            LC_SPIRV_AS="${LC_SPIRV_AS}" LC_SPIRV_OPT="${LC_SPIRV_OPT}" LC_SPIRV_DIS="${LC_SPIRV_DIS}"
                            LC_SPIRV_VAL="${LC_SPIRV_VAL}")
 
-# The plots are drawn from summary.csv by plot_results.py with matplotlib;
-# Debian's python3-matplotlib serves the system interpreter, which a python3
-# earlier in PATH (a virtual environment, pyenv) may not be, so the bench
-# tries the system one first, then python3 from PATH.
-find_program(LC_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-
 # Speed against accuracy of every technique and knob, against the Embree
 # ground truth; shares the tests' scenes through lc_test_kit (no GoogleTest:
-# it is a program, not a test) and the extreme matrix (precision rows)
-# through lc_stability. One file per role, see speed_accuracy/main.cpp.
+# it is a program, not a test), the extreme matrix (precision rows) through
+# lc_stability, and times and writes its rows with lc_measure (tools/measure/). One file per role, see speed_accuracy/main.cpp.
 add_executable(speed_accuracy speed_accuracy/main.cpp speed_accuracy/harness.cpp speed_accuracy/reflection.cpp
                speed_accuracy/refraction.cpp speed_accuracy/shadows.cpp speed_accuracy/scaling.cpp
                speed_accuracy/bake.cpp speed_accuracy/precision.cpp speed_accuracy/static_costs.cpp
                speed_accuracy/targets.cpp speed_accuracy/report.cpp)
 target_include_directories(speed_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(speed_accuracy PRIVATE -Wall -Wextra)
-target_link_libraries(speed_accuracy PRIVATE lc_test_kit lc_stability lc_spirv_cost)
-target_compile_definitions(speed_accuracy PRIVATE LC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_results.py"
-                           LC_SYSTEM_PYTHON3="${LC_SYSTEM_PYTHON3}")
+target_link_libraries(speed_accuracy PRIVATE lc_test_kit lc_measure lc_stability lc_spirv_cost)
 
 # The host-state guard's cost per draw (restore, skip, one lc_begin/lc_end
 # pass); self-contained: the module and the offscreen platform only.
 add_executable(guard_cost guard_cost.cpp)
 target_link_libraries(guard_cost PRIVATE localcube_internal localcube_platform)
 
-# The bench and the kit it shares with the tests hold no GoogleTest.
+# The bench, the kit it shares with the tests, and the libraries programs
+# link (the measurement core, the ground truth) hold no GoogleTest.
 add_test(NAME bench_links_no_gtest
-         COMMAND ${CMAKE_COMMAND} "-DFILES=$<TARGET_FILE:speed_accuracy>;$<TARGET_FILE:lc_test_kit>"
+         COMMAND ${CMAKE_COMMAND}
+                 "-DFILES=$<TARGET_FILE:speed_accuracy>;$<TARGET_FILE:lc_test_kit>;$<TARGET_FILE:lc_measure>;$<TARGET_FILE:lc_reference>"
                  -P ${PROJECT_SOURCE_DIR}/tests/check_no_gtest.cmake)
 set_tests_properties(bench_links_no_gtest PROPERTIES LABELS core)
 

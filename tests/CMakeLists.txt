@@ -15,7 +15,7 @@ target_include_directories(lc_test_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lc_test_kit PUBLIC LC_GLSLANG_VALIDATOR="${LC_GLSLANG_VALIDATOR}"
                            LC_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
                            LC_TEST_WITH_ASTCENC=$<BOOL:${LC_WITH_ASTCENC}>)
-target_link_libraries(lc_test_kit PUBLIC localcube_internal localcube_platform PkgConfig::STB)
+target_link_libraries(lc_test_kit PUBLIC localcube_internal localcube_platform lc_measure PkgConfig::STB)
 
 add_library(lc_test_support STATIC support/gl_fixture.cpp)
 target_link_libraries(lc_test_support PUBLIC lc_test_kit GTest::gtest)

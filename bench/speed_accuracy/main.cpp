@@ -8,12 +8,12 @@
 //                              [--backend egl-surfaceless|egl-device|osmesa] [--size N]
 //                              [--only bake|refraction]
 //
-// The program by role: harness.* (offscreen target, round-robin timing,
-// rows), one file per measurement group (reflection, refraction, shadows,
-// scaling, bake, precision), static_costs.* (SPIR-V op counts), targets.*
-// (the targets as data) and report.* (CSV, markdown, plots).
-#include <sys/wait.h>
-
+// The program by role: harness.* (options, the run, scene helpers), one
+// file per measurement group (reflection, refraction, shadows, scaling,
+// bake, precision), static_costs.* (SPIR-V op counts), targets.* (the
+// targets as data) and report.* (markdown). The offscreen target, the
+// round-robin timing, the rows, summary.csv and the plots are the
+// measurement core's (tools/measure/), which the glTF scene tool shares.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +23,7 @@
 #include <string>
 
 #include "groups.h"
+#include "measure/results.h"
 #include "report.h"
 #include "static_costs.h"
 
@@ -39,27 +40,10 @@ std::string load_average() {
     return one.empty() ? "unknown" : one + ", " + five + ", " + fifteen;
 }
 
-// Draws the plots from summary.csv with bench/plot_results.py: the system
-// python3 first (Debian's python3-matplotlib is for it), then python3 from
-// PATH. Returns "" when drawn, else why not.
-std::string draw_plots(const fs::path& out, const std::string& caption) {
-    std::string why = "no python3";
-    for (const char* python : {LC_SYSTEM_PYTHON3, "python3"}) {
-        if (!*python || std::strstr(python, "NOTFOUND")) continue;
-        const std::string cmd = "'" + std::string(python) + "' '" + LC_PLOT_SCRIPT + "' '" +
-                                (out / "summary.csv").string() + "' '" + out.string() + "' --caption '" + caption + "'";
-        const int status = std::system(cmd.c_str());
-        if (status == 0) return "";
-        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        why = std::string(python) + (code == 3 ? ": no matplotlib (Debian: python3-matplotlib)"
-                                               : ": plot_results.py failed (exit status " + std::to_string(code) + ")");
-    }
-    return why;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+    lc_measure::set_program_name("speed_accuracy");
     Options opt;
     bool print_renderer = false;
     for (int i = 1; i < argc; ++i) {
@@ -172,14 +156,10 @@ int main(int argc, char** argv) {
 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bench.load_at_end = load_average();
-    write_csv(bench.rows, out / "summary.csv");
+    lc_measure::write_csv(bench.rows, out / "summary.csv");
     const std::string caption = std::string(lc_platform_backend_name(lc_platform_get_backend(bench.platform))) + ", " +
                                 lc_platform_renderer(bench.platform) + (opt.quick ? ", --quick" : "");
-    std::string unsafe = "'\\";
-    std::string safe_caption;
-    for (char ch : caption)
-        if (unsafe.find(ch) == std::string::npos) safe_caption += ch;  // it goes into a shell command
-    const std::string plots = opt.only == "bake" ? "--only bake" : draw_plots(out, safe_caption);
+    const std::string plots = opt.only == "bake" ? "--only bake" : lc_measure::draw_plots(out, caption);
     if (!plots.empty()) std::fprintf(stderr, "speed_accuracy: plots skipped: %s\n", plots.c_str());
     write_markdown(bench, costs, out, seconds, plots);
     progress("wrote %s/summary.csv, summary.md%s in %.0f s", out.string().c_str(), plots.empty() ? " and plots" : "",

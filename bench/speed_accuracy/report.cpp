@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "measure/results.h"
 #include "shaders/shader_library.h"
 #include "targets.h"
 
@@ -17,29 +18,10 @@ namespace fs = std::filesystem;
 
 namespace lc_bench {
 
+using lc_measure::error_cell;
+using lc_measure::fmt;
+
 namespace {
-
-std::string fmt(double v, int decimals = 3) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
-
-// An error figure: fixed decimals, or 2 significant digits under 1, where
-// fixed decimals lose it (the precision rows' fp32 errors are ~1e-4 texels).
-std::string error_cell(double v, int decimals) {
-    if (v == 0 || std::abs(v) >= 1) return fmt(v, decimals);
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2g", v);
-    return buf;
-}
-
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
 
 // What the plot of an effect shows (bench/plot_results.py draws it from summary.csv).
 std::string plot_legend(const std::vector<Row>& rows, const std::string& effect, const std::string& plots) {
@@ -310,31 +292,6 @@ void targets(const std::vector<Row>& rows, int repeats, std::ostream& md) {
 }
 
 }  // namespace
-
-void write_csv(const std::vector<Row>& rows, const fs::path& path) {
-    std::ofstream out(path);
-    out << "effect,technique,setting,ms_median,ms_min,ms_max,ratio,baseline,mean_err,p99_err,ratio_min,ratio_max,"
-           "repeats,label,plot\n";
-    for (const Row& r : rows) {
-        out << csv_field(r.effect) << ',' << csv_field(r.technique) << ',' << csv_field(r.setting) << ',';
-        if (r.timed)
-            out << fmt(r.ms_median) << ',' << fmt(r.ms_min) << ',' << fmt(r.ms_max) << ',' << fmt(r.ratio) << ','
-                << csv_field(r.baseline) << ',';
-        else
-            out << ",,,,,";
-        if (r.has_error)
-            out << error_cell(r.mean_err, 3) << ',' << error_cell(r.p99_err, 3);
-        else
-            out << ',';
-        out << ',';
-        if (r.timed)
-            out << fmt(r.ratio_min) << ',' << fmt(r.ratio_max) << ',' << r.ms.size();
-        else
-            out << ",,";
-        const char* plot = r.plot == OnPlot::kFront ? "front" : r.plot == OnPlot::kPoint ? "point" : "";
-        out << ',' << csv_field(r.label) << ',' << (r.has_error ? plot : "") << '\n';
-    }
-}
 
 void write_markdown(const Bench& bench, const std::map<lc::detail::VariantKey, StaticCost>& costs, const fs::path& out,
                     double seconds, const std::string& plots) {

@@ -1,7 +1,7 @@
-// The report of speed_accuracy: summary.csv (one line per row) and summary.md
-// (a table per effect, the targets of targets.h checked, scaling verdicts,
-// static costs). The PNG plots are drawn from summary.csv by
-// bench/plot_results.py (main.cpp runs it).
+// The report of speed_accuracy: summary.md (a table per effect, the targets
+// of targets.h checked, scaling verdicts, static costs). summary.csv (one
+// line per row) and the PNG plots drawn from it by bench/plot_results.py
+// are the measurement core's (tools/measure/results.h; main.cpp calls them).
 #pragma once
 
 #include <filesystem>
@@ -13,8 +13,6 @@
 #include "static_costs.h"
 
 namespace lc_bench {
-
-void write_csv(const std::vector<Row>& rows, const std::filesystem::path& path);
 
 // summary.md into `out`; `seconds` is the run's duration, `plots` why the
 // plots were not drawn ("" = drawn).

@@ -8,22 +8,15 @@
 
 #include <glm/glm.hpp>
 
+#include "measure/image_error.h"
+
 namespace lc_test {
 
-struct RgbaImage {
-    uint32_t width = 0, height = 0;
-    std::vector<uint8_t> pixels;  // RGBA8, top row first
-};
-
-// Error statistics over the pixels where mask != 0, per channel (RGB) in
-// 0-255 units: mean, 99th percentile, and the fraction of pixels whose
-// largest channel error is over `threshold`.
-struct ImageError {
-    double mean = 0, p99 = 0, max = 0, fraction_over = 0;
-    size_t pixels = 0;
-};
-ImageError compare_rgb(const RgbaImage& actual, const RgbaImage& expected, const std::vector<uint8_t>& mask,
-                       double threshold);
+// The image and its error against a truth: one implementation, shared with
+// the bench and the scene tool (tools/measure/image_error.h).
+using lc_measure::compare_rgb;
+using lc_measure::ImageError;
+using lc_measure::RgbaImage;
 
 std::string describe(const ImageError& e);
 
