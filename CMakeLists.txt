@@ -18,9 +18,11 @@ endif()
 option(LC_BUILD_PLATFORM "Build the offscreen platform library (EGL/OSMesa)" ${PROJECT_IS_TOP_LEVEL})
 option(LC_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(LC_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
-# Off: only the test suites that need no Embree ground truth, and no bench
-# (the aarch64 cross build: Embree is amd64-only in practice).
-option(LC_TEST_WITH_EMBREE "Build the tests and bench that compare against the Embree ground truth" ON)
+# Off: only the test suites that need no Embree ground truth, no bench and
+# no ground-truth library (the aarch64 cross build: Embree is amd64-only in
+# practice). On, the library (tools/reference/) is built with the platform
+# even without the tests, for the programs that link it.
+option(LC_TEST_WITH_EMBREE "Build the Embree ground truth and the tests and bench that compare against it" ON)
 option(LC_INSTALL "Install the libraries, headers, CMake package and pkg-config files" ${PROJECT_IS_TOP_LEVEL})
 option(LC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Off by default so a newer compiler's new warnings do not break a user's
