@@ -383,6 +383,33 @@ TEST(Trace, ReflectionOffAMirrorFloor) {
     }
 }
 
+// primary_meshes names the nearest mesh a pixel's ray hits: a small square
+// in front of a larger one hides it where they overlap, and both match the
+// mask trace_primary gives.
+TEST(Trace, PrimaryMeshesNameTheNearestHit) {
+    Scene scene;
+    scene.add_mesh(square_facing({0, -1, 0}, {0, 1, 0}, 1.0f, glm::vec3(0.5f)));
+    scene.add_mesh(square_facing({0, -0.5f, 0}, {0, 1, 0}, 0.25f, glm::vec3(0.25f)));
+    scene.commit();
+    const View view = MirrorFloor::view(64);
+    const std::vector<int> meshes = lc_ref::primary_meshes(scene, view);
+    const Image primary = lc_ref::trace_primary(scene, view);
+    ASSERT_EQ(meshes.size(), primary.mask.size());
+    int counts[3] = {0, 0, 0};
+    for (size_t i = 0; i < meshes.size(); ++i) {
+        ASSERT_GE(meshes[i], -1);
+        ASSERT_LE(meshes[i], 1);
+        EXPECT_EQ(meshes[i] >= 0, primary.mask[i] != 0) << "pixel " << i;
+        if (meshes[i] >= 0) {
+            EXPECT_EQ(primary.rgb[i], glm::vec3(meshes[i] == 0 ? 0.5f : 0.25f)) << "pixel " << i;
+        }
+        ++counts[meshes[i] + 1];
+    }
+    EXPECT_GT(counts[0], 100) << "misses";
+    EXPECT_GT(counts[1], 500) << "the large square around the small one";
+    EXPECT_GT(counts[2], 50) << "the small square, nearer, in front of the large one";
+}
+
 // With lighting, the reflected wall is lit: inside the closed room a point
 // light lights each wall by its cosine, worked out here from the wall's
 // plane; outside it, the walls shut it out and only the ambient is left.

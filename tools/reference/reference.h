@@ -157,6 +157,11 @@ Image trace(const Scene& surfaces, const Scene& environment, const View& view, c
 // The colour the primary rays see directly (no secondary ray); for checks.
 Image trace_primary(const Scene& scene, const View& view);
 
+// Which mesh of `scene` (Scene::add_mesh's index) each pixel's primary ray
+// hits first, -1 where it hits none; top row first, like Image. With it a
+// truth traced once per material can be put together pixel by pixel.
+std::vector<int> primary_meshes(const Scene& scene, const View& view);
+
 // The truth of a glossy reflection. A glossy pixel here is the mean colour
 // seen along the reflected directions of GGX microfacet normals with
 // alpha = roughness^2: half vectors h importance-sampled from D(h) (h.n),

@@ -145,4 +145,11 @@ Image trace_primary(const Scene& scene, const View& view) {
     return render(scene, view, [&](const Hit& hit, const Ray& /*primary*/) { return scene.color_at(hit); });
 }
 
+std::vector<int> primary_meshes(const Scene& scene, const View& view) {
+    std::vector<int> meshes(size_t(view.width) * view.height, -1);
+    detail::for_each_primary_hit(scene, view,
+                                 [&](size_t pixel, const Hit& hit, const Ray&) { meshes[pixel] = hit.mesh; });
+    return meshes;
+}
+
 }  // namespace lc_ref
