@@ -70,8 +70,8 @@ struct Camera {
     glm::mat4 view_projection(const Scene& scene) const;
 };
 
-// A camera looking at the scene's centre from outside its bounds... or, for
-// an enclosed scene, from inside the probe's box (the tool's default view).
+// The tool's default view: the probe's capture point seen from outside the
+// scene's bounds, above and to one side (--camera puts it inside a room).
 Camera default_camera(const Scene& scene, const ProbePlacement& probe);
 
 class ModuleScene {
@@ -96,13 +96,19 @@ public:
     std::vector<lc_draw_desc> draws(const Camera& camera, const Settings& settings, View view) const;
 
 private:
+    lc_material base_material(const Instance& instance) const;  // colour, texture, sidedness
+    bool bake(const Settings& settings, std::string* error);
+    bool place_probes(const Settings& settings, std::string* error);
+    bool set_light(const Settings& settings, std::string* error);
+
     lc_context* ctx_ = nullptr;
     const Scene* scene_ = nullptr;
     ProbePlacement placement_;
     std::vector<lc_mesh> meshes_;
     std::vector<lc_texture> textures_;
     lc_cubemap cubemap_{0};
-    lc_probe probe_{0};
+    lc_probe probe_{0};         // the reflections' probe, with Settings::proxy
+    lc_probe shadow_probe_{0};  // the same cubemap as a box probe: cubemap shadows need a box
     lc_light light_{0};
     bool has_light_ = false;
     Light light_desc_;

@@ -55,6 +55,7 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<Instance> instances;
     glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};  // world space, of every instance
+    std::vector<std::string> warnings;             // one line each (e.g. points or lines skipped)
 
     // The material an instance is drawn with (glTF's default for -1).
     const Material& material_of(const Instance& instance) const;
@@ -63,8 +64,8 @@ struct Scene {
 // Reads a .gltf (with its buffers and images, external or embedded) or a
 // .glb. Returns false with one line in *error (which names the file and what
 // is wrong: not glTF, truncated, an index out of range, a NaN or infinite
-// value, no triangles) and leaves *out empty. `progress`, if set, is called
-// with a short stage name as loading goes.
+// value, no triangles) and leaves *out empty. What it skips (primitives of
+// points or lines) it names in Scene::warnings.
 bool load_gltf(const std::string& path, Scene* out, std::string* error);
 
 }  // namespace lc_gltf

@@ -1,0 +1,21 @@
+# The glTF 2.0 scene tool. tinygltf is Debian's libtinygltf-dev, linked as
+# its shared library (the package builds the implementation, with its JSON
+# parser and stb_image, so none of it is compiled here or clashes with the
+# platform library's stb).
+find_package(TinyGLTF REQUIRED)
+# Its header as a system header: its warnings are not ours under LC_WERROR.
+get_target_property(LC_TINYGLTF_INCLUDES TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+
+# lc_gltf: the loader, the module's draw of a scene and its ground-truth twin
+# (the tool and its tests link it).
+add_library(lc_gltf STATIC scene.cpp module_scene.cpp reference_scene.cpp)
+target_include_directories(lc_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(LC_TINYGLTF_INCLUDES)
+  target_include_directories(lc_gltf SYSTEM PRIVATE ${LC_TINYGLTF_INCLUDES})
+endif()
+target_compile_options(lc_gltf PRIVATE -Wall -Wextra)
+target_link_libraries(lc_gltf PUBLIC localcube lc_reference PRIVATE TinyGLTF::TinyGLTF)
+
+add_executable(gltf_scene main.cpp)
+target_compile_options(gltf_scene PRIVATE -Wall -Wextra)
+target_link_libraries(gltf_scene PRIVATE lc_gltf localcube_platform)
