@@ -38,12 +38,15 @@ lc_ref::Mesh world_mesh(const Mesh& mesh, const glm::mat4& model) {
     return out;
 }
 
-std::unique_ptr<lc_ref::Scene> build(const Scene& scene, bool mirrors_only) {
+enum class Which { kAll, kMirrors, kSurroundings };
+
+std::unique_ptr<lc_ref::Scene> build(const Scene& scene, Which which) {
     auto out = std::make_unique<lc_ref::Scene>();
     std::map<std::pair<int, const Material*>, int> textures;  // (texture, material) -> truth's texture
     for (const Instance& instance : scene.instances) {
         const Material& material = scene.material_of(instance);
-        if (mirrors_only && material.reflectivity() <= 0.0f) continue;
+        const bool reflects = material.reflectivity() > 0.0f;
+        if ((which == Which::kMirrors && !reflects) || (which == Which::kSurroundings && reflects)) continue;
         const Mesh& mesh = scene.meshes[size_t(instance.mesh)];
         lc_ref::Mesh world = world_mesh(mesh, instance.model);
         world.color = glm::vec3(material.base_color);
@@ -64,8 +67,10 @@ std::unique_ptr<lc_ref::Scene> build(const Scene& scene, bool mirrors_only) {
 
 }  // namespace
 
-std::unique_ptr<lc_ref::Scene> reference_environment(const Scene& scene) { return build(scene, false); }
+std::unique_ptr<lc_ref::Scene> reference_environment(const Scene& scene) { return build(scene, Which::kAll); }
 
-std::unique_ptr<lc_ref::Scene> reference_mirrors(const Scene& scene) { return build(scene, true); }
+std::unique_ptr<lc_ref::Scene> reference_mirrors(const Scene& scene) { return build(scene, Which::kMirrors); }
+
+std::unique_ptr<lc_ref::Scene> reference_surroundings(const Scene& scene) { return build(scene, Which::kSurroundings); }
 
 }  // namespace lc_gltf

@@ -366,9 +366,10 @@ private:
 
     glm::mat4 local_matrix(const tinygltf::Node& node, const std::string& name) const {
         glm::mat4 m(1.0f);
+        // Finite as floats, which is what is drawn: 1e300 is a finite double but not a float.
         auto all_finite = [](const std::vector<double>& values) {
             for (double v : values) {
-                if (!std::isfinite(v)) return false;
+                if (!std::isfinite(float(v))) return false;
             }
             return true;
         };
@@ -457,13 +458,17 @@ bool load_gltf(const std::string& path, Scene* out, std::string* error) {
                                               unsigned(bytes.size()), base_dir)
                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base_dir);
         if (!ok) {
-            const std::string reason = first_line(err.empty() ? warn : err);
+            // tinygltf may quote a whole data URI: one line of readable length.
+            std::string reason = first_line(err.empty() ? warn : err);
+            if (reason.size() > 160) reason = reason.substr(0, 157) + "...";
             // tinygltf's words for JSON that stops early, and for a buffer shorter than it says.
             if (reason.find("JSON") != std::string::npos || reason.find("parse") != std::string::npos) {
                 return reject("truncated or malformed JSON: " + reason);
             }
-            if (reason.find("size mismatch") != std::string::npos || reason.find("byteLength") != std::string::npos) {
-                return reject("truncated: a buffer is shorter than its byteLength (" + reason + ")");
+            if (reason.find("overflow") != std::string::npos) return reject("a number is NaN or infinite: " + reason);
+            if (reason.find("size mismatch") != std::string::npos || reason.find("decode 'uri'") != std::string::npos ||
+                reason.find("byteLength") != std::string::npos) {
+                return reject("truncated: a buffer's data is shorter than its byteLength");
             }
             return reject("not valid glTF: " + reason);
         }
