@@ -24,9 +24,12 @@ fi
 packages=(cmake g++ make pkg-config binutils
           libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
           libglm-dev libstb-dev libgtest-dev libembree-dev glslang-tools spirv-tools libastcenc-dev clang libclang-rt-14-dev
+          libtinygltf-dev  # tools/gltf_scene (configured with the examples, so the demo's build needs it too)
           clang-format  # scripts/check_format.sh
           python3-matplotlib  # bench/plot_results.py draws the bench plots
           libsdl2-dev xvfb xauth)  # the chess room's viewer, and a display for its test (xvfb-run)
+# The glTF scene tool's tests load its glTF 2.0 samples (skipped without them).
+if [[ $mode == test ]]; then packages+=(assimp-testmodels); fi
 scripts/install_packages.sh "${packages[@]}"
 
 jobs=$(nproc)

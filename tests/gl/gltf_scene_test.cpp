@@ -111,7 +111,8 @@ TEST(GltfLoader, GeneratedSceneLoadsAsGltfAndGlb) {
         EXPECT_EQ(panel->texcoords.size(), 24u);
         ASSERT_EQ(scene.textures.size(), 1u);
         EXPECT_EQ(scene.textures[0].width, 8u);
-        EXPECT_EQ(scene.textures[0].rgba8[0], 40);  // top-left texel's red: row 0 first
+        // The top-left texel's red (row 0 first), 40 in the file, decoded from sRGB.
+        EXPECT_EQ(scene.textures[0].rgba8[0], std::lround(255.0 * std::pow((40.0 / 255.0 + 0.055) / 1.055, 2.4)));
         // The points primitive is skipped, with one warning.
         ASSERT_EQ(scene.warnings.size(), 1u);
         EXPECT_NE(scene.warnings[0].find("points or lines"), std::string::npos) << scene.warnings[0];

@@ -129,6 +129,19 @@ void log_line(lc_log_level level, const char* message, void*) {
     if (level == LC_LOG_ERROR || level == LC_LOG_WARNING) std::fprintf(stderr, "gltf_scene: localcube: %s\n", message);
 }
 
+// The module writes linear RGB; a PNG holds sRGB (what viewers show).
+void encode_srgb(std::vector<uint8_t>* rgba8) {
+    uint8_t table[256];
+    for (int i = 0; i < 256; ++i) {
+        const double c = i / 255.0;
+        const double encoded = c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+        table[i] = uint8_t(std::lround(encoded * 255.0));
+    }
+    for (size_t i = 0; i < rgba8->size(); ++i) {
+        if (i % 4 != 3) (*rgba8)[i] = table[(*rgba8)[i]];
+    }
+}
+
 // The frame's camera: frame k of n turns the eye about the target's vertical axis.
 lc_gltf::Camera frame_camera(const lc_gltf::Camera& start, uint32_t k, uint32_t n) {
     lc_gltf::Camera c = start;
@@ -206,10 +219,13 @@ int run(const Options& o) {
             char name[32];
             std::snprintf(name, sizeof name, "frame_%03u.png", k);
             const std::string path = o.out_dir + "/" + name;
-            if (!lc_platform_read_rgba8(platform, pixels.data()) ||
-                !lc_platform_write_png(path.c_str(), o.size, o.size, pixels.data())) {
-                status = fail("cannot write " + path);
+            if (!lc_platform_read_rgba8(platform, pixels.data())) {
+                status = fail("cannot read the frame back");
+                break;
             }
+            encode_srgb(&pixels);
+            if (!lc_platform_write_png(path.c_str(), o.size, o.size, pixels.data()))
+                status = fail("cannot write " + path);
         }
     }
     lc_context_destroy(ctx);

@@ -4,6 +4,7 @@
 // is here, so each defect is reported as one line naming the file.
 #include "scene.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -37,6 +38,21 @@ std::string first_line(const std::string& text) {
     std::string line = text.substr(0, text.find('\n'));
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
     return line;
+}
+
+// glTF's base colour textures hold sRGB-encoded colour; the module shades in
+// linear RGB: each 8-bit value decoded (rounded back to 8 bits).
+uint8_t srgb_to_linear(uint8_t v) {
+    static const std::array<uint8_t, 256> table = [] {
+        std::array<uint8_t, 256> t{};
+        for (int i = 0; i < 256; ++i) {
+            const double c = i / 255.0;
+            const double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+            t[size_t(i)] = uint8_t(std::lround(linear * 255.0));
+        }
+        return t;
+    }();
+    return table[v];
 }
 
 const Material& default_material() {
@@ -255,6 +271,7 @@ private:
                 c[3] = image.component == 2 ? c[1] : 255;
                 c[1] = c[2] = c[0];
             }
+            for (int k = 0; k < 3; ++k) c[k] = srgb_to_linear(c[k]);
             std::memcpy(&out.rgba8[i * 4], c, 4);
         }
         return out;

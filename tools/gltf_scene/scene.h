@@ -17,7 +17,9 @@ namespace lc_gltf {
 
 struct Texture {
     uint32_t width = 0, height = 0;
-    std::vector<uint8_t> rgba8;  // width * height * 4, row 0 first (glTF's top row, at t = 0)
+    // width * height * 4, row 0 first (glTF's top row, at t = 0); RGB linear
+    // (the file's sRGB texels decoded), alpha as stored
+    std::vector<uint8_t> rgba8;
 };
 
 // glTF's metallic-roughness material, and how the module reads it (the
