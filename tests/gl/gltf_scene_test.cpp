@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -153,6 +154,56 @@ TEST(GltfLoader, StripsAndFansGiveTheTrianglesOfTheirLists) {
         // Every triangle keeps the front the room sees: the normals point into the room.
         for (const glm::vec3& n : a->normals) EXPECT_LT(glm::dot(n, a->positions[0]), 0.0f) << name;
     }
+}
+
+// Texcoords as normalized 8 and 16-bit integers in strided views (a
+// vertex's value every 4 and 8 bytes), read as glTF defines them.
+TEST(GltfLoader, NormalizedTexcoordsWithStrideAreRead) {
+    for (const int component : {int(kGltfU8), int(kGltfU16)}) {
+        GltfWriter w = make_triangle_file();
+        const double max = component == kGltfU8 ? 255.0 : 65535.0;
+        const uint32_t size = component == kGltfU8 ? 1 : 2, stride = 4 * size;
+        const uint32_t values[3][2] = {{0, 0}, {uint32_t(max), 0}, {uint32_t(max) / 3, uint32_t(max)}};
+        std::vector<uint8_t> bytes(3 * stride, 0xEE);  // the padding between values is never read
+        for (int v = 0; v < 3; ++v) {
+            for (int c = 0; c < 2; ++c) std::memcpy(&bytes[size_t(v) * stride + size_t(c) * size], &values[v][c], size);
+        }
+        const int texcoord =
+            w.add_accessor(w.add_view(bytes.data(), bytes.size(), stride), 0, component, 3, "VEC2", true);
+        std::string json = w.json(true);
+        const std::string attributes = "\"attributes\":{";
+        json.replace(json.find(attributes), attributes.size(),
+                     attributes + "\"TEXCOORD_0\":" + std::to_string(texcoord) + ",");
+        const lc_gltf::Scene scene = load_or_fail(write_bytes("texcoords" + std::to_string(component) + ".gltf", json));
+        ASSERT_EQ(scene.meshes.size(), 1u);
+        // Without normals the triangle is flat-shaded: its three corners in order.
+        const lc_gltf::Mesh& mesh = scene.meshes[0];
+        ASSERT_EQ(mesh.texcoords.size(), 3u);
+        for (int v = 0; v < 3; ++v) {
+            EXPECT_FLOAT_EQ(mesh.texcoords[size_t(v)].x, float(values[v][0] / max)) << component;
+            EXPECT_FLOAT_EQ(mesh.texcoords[size_t(v)].y, float(values[v][1] / max)) << component;
+        }
+    }
+}
+
+// A .gltf with its buffer in a .bin beside it; the same .bin cut short is truncated.
+TEST(GltfLoader, ExternalBufferLoadsAndAShortOneIsTruncated) {
+    const GltfWriter w = make_test_scene();
+    std::string json = w.json(false);
+    const std::string buffer = "\"buffers\":[{\"byteLength\":" + std::to_string(w.buffer().size());
+    const std::string bin_name = current_test_file_name() + ".scene.bin";
+    json.replace(json.rfind(buffer), buffer.size(), buffer + ",\"uri\":\"" + bin_name + "\"");
+    const std::string path = write_bytes("external.gltf", json);
+    write_file(output_dir() + "/" + bin_name, std::string(w.buffer().begin(), w.buffer().end()));
+    EXPECT_EQ(load_or_fail(path).instances.size(), size_t(kTestSceneInstances));
+
+    write_file(output_dir() + "/" + bin_name, std::string(w.buffer().begin(), w.buffer().end() - 100));
+    lc_gltf::Scene scene;
+    std::string error;
+    EXPECT_FALSE(lc_gltf::load_gltf(path, &scene, &error));
+    std::printf("[ measured ] short .bin -> %s\n", error.c_str());
+    EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
 }
 
 struct Malformed {
