@@ -508,8 +508,9 @@ TEST(GltfProgram, HelpExitsZero) {
 TEST(GltfProgram, BadFilesAndOptionsExitOneWithOneLine) {
     const std::string bad = write_bytes("program_bad.gltf", "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[");
     const std::string good = scene_gltf();
-    for (const std::string& arguments : {"'" + bad + "'", "'" + good + "' --size 0", "'" + good + "' --bogus 1",
-                                         std::string("--size 64"), "'" + good + "' --light 1,2"}) {
+    for (const std::string& arguments :
+         {"'" + bad + "'", "'" + good + "' --size 0", "'" + good + "' --bogus 1", std::string("--size 64"),
+          "'" + good + "' --light 1,2", "'" + good + "' --probe 3,1,0,-2,0,-2,2,3,2"}) {
         const ToolRun run = run_tool(arguments);
         EXPECT_EQ(run.status, 1) << arguments;
         // The progress line "loading" comes first for a file; then exactly one error line.

@@ -104,6 +104,12 @@ int parse(int argc, char** argv, Options* o) {
         } else if (arg == "--probe") {
             if (!parse_floats(value, o->probe, 9, 9, &n))
                 return bad("--probe wants 9 numbers cx,cy,cz,minx,miny,minz,maxx,maxy,maxz");
+            // What lc_probe_create would refuse, said here as the option's error.
+            for (int axis = 0; axis < 3; ++axis) {
+                const float c = o->probe[axis], lo = o->probe[3 + axis], hi = o->probe[6 + axis];
+                if (!(lo < hi)) return bad("--probe: the box's min must be below its max on every axis");
+                if (c < lo || c > hi) return bad("--probe: the capture point must lie inside the box");
+            }
             o->has_probe = true;
         } else if (arg == "--light") {
             if (!parse_floats(value, o->light, 3, 4, &n) || o->light[3] < 0.0f) {
