@@ -23,6 +23,7 @@
 #include "support/gltf_writer.h"
 #include "support/images.h"
 #include "support/room_scene.h"
+#include "support/shadow_room.h"
 
 namespace lc_test {
 namespace {
@@ -393,6 +394,55 @@ TEST_P(GltfDraw, MirroredNodeMatchesTheTruth) {
     EXPECT_TRUE(e.mean <= kPrimaryMaxMean && e.p99 <= kPrimaryMaxP99)
         << describe(e) << "; images in " << write_failure_images(current_test_file_name(), image, truth);
     EXPECT_GE(control.mean, kControlRatio * std::max(e.mean, 0.1)) << "control: " << describe(control);
+}
+
+// The shadowed diffuse term (View::kDiffuse) of a light outside the room,
+// shining through its window onto the -x wall and the floor: lit and
+// shadowed pixels as the traced visibility says, with hard cubemap shadows
+// and with the shadow map. Control: the same pixels all lit (no shadows)
+// agree far less, so the view holds enough of both to tell.
+TEST_P(GltfDraw, SunThroughTheWindowMatchesTheTracedVisibility) {
+    ASSERT_NE(make_context(), nullptr);
+    const lc_gltf::Scene scene = load_or_fail(scene_glb());
+    lc_gltf::ModuleScene module;
+    std::string error;
+    lc_gltf::Light light;
+    light.position = glm::vec3(6.0f, 2.5f, 0.3f);
+    ASSERT_TRUE(module.create(ctx_, scene, lc_gltf::fit_probe(scene), &light, &error)) << error;
+    lc_gltf::Camera camera;
+    camera.eye = glm::vec3(1.5f, 1.8f, 0.0f);
+    camera.target = glm::vec3(-2.0f, 0.8f, 0.3f);
+
+    const auto environment = lc_gltf::reference_environment(scene);
+    const lc_ref::LightImage truth =
+        lc_ref::trace_light(*environment, *environment, reference_view(scene, camera), lc_ref::Light{light.position});
+    // The control: every pixel lit, N.L alone.
+    RgbaImage all_lit{size_, size_, std::vector<uint8_t>(size_t(size_) * size_ * 4, 255)};
+    for (size_t i = 0; i < truth.n_dot_l.size(); ++i) {
+        for (int c = 0; c < 3; ++c) all_lit.pixels[i * 4 + size_t(c)] = uint8_t(std::lround(truth.n_dot_l[i] * 255.0f));
+    }
+    const Agreement control = classify(all_lit, truth);
+
+    lc_gltf::Settings settings;
+    settings.cube_size = kCubeSize;
+    settings.mips = LC_MIPS_NONE;
+    settings.softness = 0.0f;  // hard: the truth's point light
+    for (const lc_gltf::Shadows shadows : {lc_gltf::Shadows::kCubemapSoftness, lc_gltf::Shadows::kShadowMap}) {
+        settings.shadows = shadows;
+        const char* name = shadows == lc_gltf::Shadows::kShadowMap ? "shadow map" : "cubemap";
+        size_t nans = 0;
+        const RgbaImage image = draw(&module, camera, settings, lc_gltf::View::kDiffuse, &nans);
+        EXPECT_EQ(nans, 0u) << name;
+        const Agreement a = classify(image, truth);
+        std::printf(
+            "[ measured ] glTF sun patch, %-10s %.1f%% of %zu pixels classified as the truth (%.0f%% lit); "
+            "all lit: %.1f%%\n",
+            name, 100.0 * a.fraction, a.judged, 100.0 * a.truth_lit, 100.0 * control.fraction);
+        EXPECT_GT(a.judged, size_t(size_) * size_ / 4) << name;
+        EXPECT_GE(a.fraction, 0.97) << name << "; images in "
+                                    << write_failure_images(current_test_file_name() + "." + name, image, all_lit);
+    }
+    EXPECT_LE(control.fraction, 0.75) << "the control must be far worse";
 }
 
 // Debian's assimp-testmodels: its glTF 2.0 samples.
