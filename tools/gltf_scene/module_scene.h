@@ -76,6 +76,9 @@ Camera default_camera(const Scene& scene, const ProbePlacement& probe);
 
 class ModuleScene {
 public:
+    ModuleScene() = default;
+    ModuleScene(const ModuleScene&) = delete;  // it owns the module's handles
+    ModuleScene& operator=(const ModuleScene&) = delete;
     // Uploads every mesh and texture; logs through ctx's log. Returns false
     // with one line in *error on the module's first failing call.
     // `light` may be null (no light: the frames are unlit).
