@@ -8,11 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <functional>
 #include <iterator>
-#include <map>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include <tiny_gltf.h>
