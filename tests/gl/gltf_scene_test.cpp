@@ -16,17 +16,19 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gltf_writer.h"
 #include "module_scene.h"
 #include "reference_scene.h"
 #include "scene.h"
 #include "support/gl_fixture.h"
-#include "support/gltf_writer.h"
 #include "support/images.h"
 #include "support/room_scene.h"
 #include "support/shadow_room.h"
 
 namespace lc_test {
 namespace {
+
+using namespace lc_gltf;  // the writer of the files the tests load (tools/gltf_scene/gltf_writer.h)
 
 // The reflection tests' thresholds (room_test.h), in 0-255 units.
 constexpr double kMaxMean = 1.0, kMaxP99 = 16.0, kPixelThreshold = 24.0, kControlRatio = 5.0;
@@ -54,8 +56,8 @@ std::string glb_bytes(const GltfWriter& w) {
 }
 
 // The generated scene as .gltf (embedded buffer) and .glb.
-std::string scene_gltf() { return write_bytes("scene.gltf", make_test_scene().json(true)); }
-std::string scene_glb() { return write_bytes("scene.glb", glb_bytes(make_test_scene())); }
+std::string scene_gltf() { return write_bytes("scene.gltf", make_example_scene().json(true)); }
+std::string scene_glb() { return write_bytes("scene.glb", glb_bytes(make_example_scene())); }
 
 lc_gltf::Scene load_or_fail(const std::string& path) {
     lc_gltf::Scene scene;
@@ -82,7 +84,7 @@ TEST(GltfLoader, GeneratedSceneLoadsAsGltfAndGlb) {
     for (const std::string& path : {scene_gltf(), scene_glb()}) {
         SCOPED_TRACE(path);
         const lc_gltf::Scene scene = load_or_fail(path);
-        ASSERT_EQ(scene.instances.size(), size_t(kTestSceneInstances));
+        ASSERT_EQ(scene.instances.size(), size_t(kExampleSceneInstances));
         for (int axis = 0; axis < 3; ++axis) {
             EXPECT_NEAR(scene.bounds_min[axis], axis == 1 ? 0.0f : -2.0f, 1e-5f);
             EXPECT_NEAR(scene.bounds_max[axis], axis == 1 ? 3.0f : 2.0f, 1e-5f);
@@ -144,8 +146,8 @@ std::multiset<Triangle> triangles_of(const lc_gltf::Mesh& mesh) {
 }
 
 TEST(GltfLoader, StripsAndFansGiveTheTrianglesOfTheirLists) {
-    const lc_gltf::Scene unrolled = load_or_fail(write_bytes("strips.gltf", make_test_scene(false).json(true)));
-    const lc_gltf::Scene lists = load_or_fail(write_bytes("lists.gltf", make_test_scene(true).json(true)));
+    const lc_gltf::Scene unrolled = load_or_fail(write_bytes("strips.gltf", make_example_scene(false).json(true)));
+    const lc_gltf::Scene lists = load_or_fail(write_bytes("lists.gltf", make_example_scene(true).json(true)));
     for (const char* name : {kStripMesh, kFanMesh}) {
         const lc_gltf::Mesh* a = find_mesh(unrolled, name);
         const lc_gltf::Mesh* b = find_mesh(lists, name);
@@ -189,14 +191,14 @@ TEST(GltfLoader, NormalizedTexcoordsWithStrideAreRead) {
 
 // A .gltf with its buffer in a .bin beside it; the same .bin cut short is truncated.
 TEST(GltfLoader, ExternalBufferLoadsAndAShortOneIsTruncated) {
-    const GltfWriter w = make_test_scene();
+    const GltfWriter w = make_example_scene();
     std::string json = w.json(false);
     const std::string buffer = "\"buffers\":[{\"byteLength\":" + std::to_string(w.buffer().size());
     const std::string bin_name = current_test_file_name() + ".scene.bin";
     json.replace(json.rfind(buffer), buffer.size(), buffer + ",\"uri\":\"" + bin_name + "\"");
     const std::string path = write_bytes("external.gltf", json);
     write_file(output_dir() + "/" + bin_name, std::string(w.buffer().begin(), w.buffer().end()));
-    EXPECT_EQ(load_or_fail(path).instances.size(), size_t(kTestSceneInstances));
+    EXPECT_EQ(load_or_fail(path).instances.size(), size_t(kExampleSceneInstances));
 
     write_file(output_dir() + "/" + bin_name, std::string(w.buffer().begin(), w.buffer().end() - 100));
     lc_gltf::Scene scene;
@@ -214,7 +216,7 @@ struct Malformed {
 };
 
 std::vector<Malformed> malformed_files() {
-    const GltfWriter scene = make_test_scene();
+    const GltfWriter scene = make_example_scene();
     const std::string json = scene.json(true);
     const std::string glb = glb_bytes(scene);
     std::string short_buffer = json;

@@ -101,12 +101,18 @@ bool ModuleScene::create(lc_context* ctx, const Scene& scene, const ProbePlaceme
 
 ModuleScene::~ModuleScene() {
     if (!ctx_) return;
-    if (light_.id) lc_light_destroy(ctx_, light_);
-    if (probe_.id) lc_probe_destroy(ctx_, probe_);
-    if (shadow_probe_.id) lc_probe_destroy(ctx_, shadow_probe_);
-    if (cubemap_.id) lc_cubemap_destroy(ctx_, cubemap_);
+    for (const LightSetup& l : lights_) lc_light_destroy(ctx_, l.light);
+    for (const Bake& b : bakes_) {
+        for (lc_probe p : {b.box, b.infinite, b.sphere})
+            if (p.id) lc_probe_destroy(ctx_, p);
+        lc_cubemap_destroy(ctx_, b.cubemap);
+    }
     for (lc_texture t : textures_) lc_texture_destroy(ctx_, t);
     for (lc_mesh m : meshes_) lc_mesh_destroy(ctx_, m);
+}
+
+lc_probe ModuleScene::Bake::probe(lc_proxy proxy) const {
+    return proxy == LC_PROXY_INFINITE ? infinite : proxy == LC_PROXY_SPHERE ? sphere : box;
 }
 
 lc_material ModuleScene::base_material(const Instance& instance) const {
@@ -118,10 +124,27 @@ lc_material ModuleScene::base_material(const Instance& instance) const {
     return out;
 }
 
+const ModuleScene::Bake* ModuleScene::find_bake(const Settings& settings) const {
+    for (const Bake& b : bakes_)
+        if (b.size == settings.cube_size && b.mips == settings.mips) return &b;
+    return nullptr;
+}
+
+const ModuleScene::LightSetup* ModuleScene::find_light(const Settings& settings) const {
+    const Bake* bake = find_bake(settings);
+    for (const LightSetup& l : lights_) {
+        if (l.shadows != settings.shadows || (bake && l.bake != size_t(bake - bakes_.data()))) continue;
+        const bool soft = settings.shadows == Shadows::kCubemapSoftness || settings.shadows == Shadows::kBoth;
+        const bool mapped = settings.shadows == Shadows::kShadowMap || settings.shadows == Shadows::kBoth;
+        if ((!soft || l.softness == settings.softness) && (!mapped || l.map_size == settings.shadow_map_size))
+            return &l;
+    }
+    return nullptr;
+}
+
 bool ModuleScene::bake(const Settings& settings, std::string* error) {
     std::vector<lc_bake_item> items;
-    for (size_t i = 0; i < scene_->instances.size(); ++i) {
-        const Instance& instance = scene_->instances[i];
+    for (const Instance& instance : scene_->instances) {
         lc_bake_item item{};
         item.mesh = meshes_[size_t(instance.mesh)];
         item.material = base_material(instance);
@@ -138,44 +161,46 @@ bool ModuleScene::bake(const Settings& settings, std::string* error) {
     desc.near_plane = scale * 1e-4f;
     desc.far_plane = scale * 2.0f;
     desc.label = "glTF scene probe";
-    lc_cubemap baked{};
-    if (!check(lc_cubemap_bake(ctx_, &desc, &baked), "lc_cubemap_bake", error)) return false;
-    if (cubemap_.id) lc_cubemap_destroy(ctx_, cubemap_);
-    cubemap_ = baked;
-    baked_ = settings;
-    has_bake_ = true;
-    return true;
-}
+    Bake b;
+    b.size = settings.cube_size;
+    b.mips = settings.mips;
+    if (!check(lc_cubemap_bake(ctx_, &desc, &b.cubemap), "lc_cubemap_bake", error)) return false;
+    bakes_.push_back(b);  // destroyed with the scene from here on, probes included
+    Bake& kept = bakes_.back();
 
-bool ModuleScene::place_probes(const Settings& settings, std::string* error) {
     lc_probe_desc box{};
-    box.cubemap = cubemap_;
+    box.cubemap = kept.cubemap;
     box.proxy = LC_PROXY_BOX;
     copy_vec3(placement_.capture, box.position);
     copy_vec3(placement_.box_min, box.box_min);
     copy_vec3(placement_.box_max, box.box_max);
     box.label = "glTF scene probe (box)";
-    lc_probe_desc environment = box;
-    environment.proxy = settings.proxy;
-    environment.label = "glTF scene probe";
-    if (settings.proxy == LC_PROXY_SPHERE) {  // the box's circumsphere
-        copy_vec3(0.5f * (placement_.box_min + placement_.box_max), environment.sphere_center);
-        environment.sphere_radius = 0.5f * glm::length(placement_.box_max - placement_.box_min);
-    }
-    // The light's cubemap shadows need a box probe whatever the reflections' proxy.
-    auto set = [&](lc_probe* probe, const lc_probe_desc& desc) {
-        return probe->id ? check(lc_probe_update(ctx_, *probe, &desc), "lc_probe_update", error)
-                         : check(lc_probe_create(ctx_, &desc, probe), "lc_probe_create", error);
-    };
-    return set(&shadow_probe_, box) && set(&probe_, environment);
+    lc_probe_desc infinite = box;
+    infinite.proxy = LC_PROXY_INFINITE;
+    infinite.label = "glTF scene probe (infinite)";
+    lc_probe_desc sphere = box;  // the box's circumsphere
+    sphere.proxy = LC_PROXY_SPHERE;
+    copy_vec3(0.5f * (placement_.box_min + placement_.box_max), sphere.sphere_center);
+    sphere.sphere_radius = 0.5f * glm::length(placement_.box_max - placement_.box_min);
+    sphere.label = "glTF scene probe (sphere)";
+    return check(lc_probe_create(ctx_, &box, &kept.box), "lc_probe_create", error) &&
+           check(lc_probe_create(ctx_, &infinite, &kept.infinite), "lc_probe_create", error) &&
+           check(lc_probe_create(ctx_, &sphere, &kept.sphere), "lc_probe_create", error);
 }
 
-bool ModuleScene::set_light(const Settings& settings, std::string* error) {
-    const bool cubemap_shadows = settings.shadows != Shadows::kShadowMap;
+bool ModuleScene::make_light(const Settings& settings, std::string* error) {
+    const Bake* bake = find_bake(settings);
+    const bool cubemap_shadows = settings.shadows == Shadows::kCubemapSoftness ||
+                                 settings.shadows == Shadows::kCubemapAreaLight || settings.shadows == Shadows::kBoth;
     const bool shadow_map = settings.shadows == Shadows::kShadowMap || settings.shadows == Shadows::kBoth;
+    LightSetup setup;
+    setup.shadows = settings.shadows;
+    setup.softness = settings.softness;
+    setup.map_size = shadow_map ? settings.shadow_map_size : 0;
+    setup.bake = size_t(bake - bakes_.data());
     lc_light_desc desc{};
     copy_vec3(light_desc_.position, desc.position);
-    if (cubemap_shadows) desc.shadow_probe = shadow_probe_;
+    if (cubemap_shadows) desc.shadow_probe = bake->box;
     desc.softness = settings.softness;
     if (settings.shadows == Shadows::kCubemapAreaLight) {
         if (light_desc_.radius <= 0.0f) {
@@ -184,13 +209,10 @@ bool ModuleScene::set_light(const Settings& settings, std::string* error) {
         }
         desc.radius = light_desc_.radius;
     }
-    if (shadow_map) desc.shadow_map_size = settings.shadow_map_size;
+    desc.shadow_map_size = setup.map_size;
     desc.label = "glTF scene light";
-    if (light_.id) {
-        if (!check(lc_light_update(ctx_, light_, &desc), "lc_light_update", error)) return false;
-    } else if (!check(lc_light_create(ctx_, &desc, &light_), "lc_light_create", error)) {
-        return false;
-    }
+    if (!check(lc_light_create(ctx_, &desc, &setup.light), "lc_light_create", error)) return false;
+    lights_.push_back(setup);
     if (!shadow_map) return true;
     std::vector<lc_shadow_caster> casters;
     for (const Instance& instance : scene_->instances) {
@@ -199,7 +221,7 @@ bool ModuleScene::set_light(const Settings& settings, std::string* error) {
         copy_matrix(instance.model, caster.model);
         casters.push_back(caster);
     }
-    return check(lc_light_render_shadow_map(ctx_, light_, casters.data(), uint32_t(casters.size())),
+    return check(lc_light_render_shadow_map(ctx_, setup.light, casters.data(), uint32_t(casters.size())),
                  "lc_light_render_shadow_map", error);
 }
 
@@ -208,15 +230,15 @@ bool ModuleScene::prepare(const Settings& settings, std::string* error) {
         *error = "ModuleScene::prepare before create";
         return false;
     }
-    const bool rebake = !has_bake_ || baked_.cube_size != settings.cube_size || baked_.mips != settings.mips;
-    if (rebake && !bake(settings, error)) return false;
-    if (!place_probes(settings, error)) return false;
-    return !has_light_ || set_light(settings, error);
+    if (!find_bake(settings) && !bake(settings, error)) return false;
+    return !has_light_ || find_light(settings) || make_light(settings, error);
 }
 
 std::vector<lc_draw_desc> ModuleScene::draws(const Camera& camera, const Settings& settings, View view) const {
     std::vector<lc_draw_desc> out;
-    if (!scene_) return out;
+    const Bake* bake = scene_ ? find_bake(settings) : nullptr;
+    const LightSetup* light = has_light_ ? find_light(settings) : nullptr;
+    if (!bake || (has_light_ && !light)) return out;
     const glm::mat4 view_projection = camera.view_projection(*scene_);
     for (const Instance& instance : scene_->instances) {
         const Material& m = scene_->material_of(instance);
@@ -227,7 +249,7 @@ std::vector<lc_draw_desc> ModuleScene::draws(const Camera& camera, const Setting
         const bool reflects = m.reflectivity() > 0.0f;
         if (view == View::kMirrors && !reflects) continue;
         if (reflects && view != View::kDiffuse) {
-            material.environment = probe_;
+            material.environment = bake->probe(settings.proxy);
             material.reflectivity = view == View::kMirrors ? 1.0f : m.reflectivity();
             material.roughness = settings.roughness ? m.module_roughness() : 0.0f;
             material.correction = settings.correction;
@@ -238,7 +260,7 @@ std::vector<lc_draw_desc> ModuleScene::draws(const Camera& camera, const Setting
             material.base_texture = lc_texture{0};
         }
         if (has_light_ && view != View::kMirrors) {
-            d.light = light_;
+            d.light = light->light;
             if (view == View::kFrame) d.ambient[0] = d.ambient[1] = d.ambient[2] = kAmbient;
         }
         copy_matrix(instance.model, d.model);
@@ -250,6 +272,10 @@ std::vector<lc_draw_desc> ModuleScene::draws(const Camera& camera, const Setting
 }
 
 bool ModuleScene::draw(const Camera& camera, const Settings& settings, View view, std::string* error) {
+    if (!find_bake(settings) || (has_light_ && !find_light(settings))) {
+        *error = "ModuleScene::draw of settings not prepared";
+        return false;
+    }
     if (!check(lc_begin(ctx_), "lc_begin", error)) return false;
     bool ok = true;
     for (const lc_draw_desc& d : draws(camera, settings, view)) {

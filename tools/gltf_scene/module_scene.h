@@ -34,6 +34,7 @@ struct Light {
 
 // How the light's shadows are drawn.
 enum class Shadows {
+    kNone,              // lit, no shadow (--measure's control)
     kCubemapSoftness,   // the probe's alpha, LOD by lc_light_desc.softness
     kCubemapAreaLight,  // the probe's alpha, LOD by the light's radius (needs a radius)
     kShadowMap,         // every instance a shadow-map caster
@@ -86,37 +87,58 @@ public:
                 std::string* error);
     ~ModuleScene();
 
-    // (Re)bakes the probe for `settings` if its size or mips differ from the
-    // last bake, points the probe at its proxy, sets the light's shadows
-    // and renders its shadow map where they use one. Returns false with *error.
+    // Makes what `settings` draw with, unless an earlier call made it: the
+    // probe's cubemap baked at its size and mip mode, its probes (box,
+    // infinite, sphere), and with a light, a light of its shadows (its shadow
+    // map rendered once, every instance a caster: the scene is static).
+    // Everything prepared is kept until the scene is destroyed, so draws of
+    // several settings can follow each other without a re-bake (what
+    // --measure's round-robin timing needs). Returns false with *error.
     bool prepare(const Settings& settings, std::string* error);
 
     // Draws `view` of every instance into the bound framebuffer with the
-    // host's viewport (the caller clears it), as prepare() last set it up.
+    // host's viewport (the caller clears it), with what prepare(settings)
+    // made; false with *error if it was not prepared, or a draw fails.
     bool draw(const Camera& camera, const Settings& settings, View view, std::string* error);
 
-    // The draws draw() makes, for lc_prepare (and timing).
+    // The draws draw() makes, for lc_prepare (and timing); empty where
+    // prepare(settings) was not called.
     std::vector<lc_draw_desc> draws(const Camera& camera, const Settings& settings, View view) const;
 
 private:
+    // A cubemap baked at one size and mip mode, and its probes.
+    struct Bake {
+        uint32_t size = 0;
+        lc_mip_mode mips = LC_MIPS_NONE;
+        lc_cubemap cubemap{0};
+        lc_probe box{0};  // also the lights' shadow probe: cubemap shadows need a box
+        lc_probe infinite{0}, sphere{0};
+        lc_probe probe(lc_proxy proxy) const;
+    };
+    // A light with one way of casting shadows, over one bake's box probe.
+    struct LightSetup {
+        Shadows shadows = Shadows::kNone;
+        float softness = 0.0f;
+        uint32_t map_size = 0;
+        size_t bake = 0;
+        lc_light light{0};
+    };
+
     lc_material base_material(const Instance& instance) const;  // colour, texture, sidedness
+    const Bake* find_bake(const Settings& settings) const;
+    const LightSetup* find_light(const Settings& settings) const;
     bool bake(const Settings& settings, std::string* error);
-    bool place_probes(const Settings& settings, std::string* error);
-    bool set_light(const Settings& settings, std::string* error);
+    bool make_light(const Settings& settings, std::string* error);
 
     lc_context* ctx_ = nullptr;
     const Scene* scene_ = nullptr;
     ProbePlacement placement_;
     std::vector<lc_mesh> meshes_;
     std::vector<lc_texture> textures_;
-    lc_cubemap cubemap_{0};
-    lc_probe probe_{0};         // the reflections' probe, with Settings::proxy
-    lc_probe shadow_probe_{0};  // the same cubemap as a box probe: cubemap shadows need a box
-    lc_light light_{0};
+    std::vector<Bake> bakes_;
+    std::vector<LightSetup> lights_;
     bool has_light_ = false;
     Light light_desc_;
-    Settings baked_;
-    bool has_bake_ = false;
 };
 
 }  // namespace lc_gltf

@@ -1,7 +1,8 @@
-// A small glTF 2.0 writer for the scene tool's tests: the tests generate
-// their files at test time (valid scenes and each kind of malformed one)
-// instead of checking binaries in. It writes JSON by hand: only what the
-// tests need, with one binary buffer (base64 in a .gltf, the BIN chunk of a .glb).
+// A small glTF 2.0 writer: the example scene `gltf_scene --write-example`
+// writes, and the files the tool's tests generate at test time (valid scenes
+// and each kind of malformed one) instead of checking binaries in. It writes
+// JSON by hand, only what those need, with one binary buffer (base64 in a
+// .gltf, the BIN chunk of a .glb).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-namespace lc_test {
+namespace lc_gltf {
 
 // glTF's numbers for what the tests use.
 enum GltfComponent : int { kGltfByte = 5120, kGltfU8 = 5121, kGltfU16 = 5123, kGltfU32 = 5125, kGltfFloat = 5126 };
@@ -74,8 +75,8 @@ bool write_file(const std::string& path, const std::string& bytes);
 // vertices interleaved (byteStride 32) with 8-bit indices; the same panel
 // mirrored (scale -1 on x) on the -x wall; and a node of points, which the
 // loader skips with a warning.
-GltfWriter make_test_scene(bool triangle_lists = false);
-constexpr int kTestSceneInstances = 8;  // 6 walls and 2 panels
+GltfWriter make_example_scene(bool triangle_lists = false);
+constexpr int kExampleSceneInstances = 8;  // 6 walls and 2 panels
 constexpr const char* kMirroredNode = "mirrored panel";
 constexpr const char* kStripMesh = "back wall/0";
 constexpr const char* kFanMesh = "ceiling/0";
@@ -87,4 +88,4 @@ constexpr const char* kFanMesh = "ceiling/0";
 GltfWriter make_triangle_file(int mode = kGltfTriangles, const std::string& node = "", uint32_t bad_index = 0,
                               float bad_position = 0.0f);
 
-}  // namespace lc_test
+}  // namespace lc_gltf

@@ -1,4 +1,4 @@
-#include "support/gltf_writer.h"
+#include "gltf_writer.h"
 
 #include <cmath>
 #include <cstring>
@@ -7,7 +7,7 @@
 
 #include <stb/stb_image_write.h>
 
-namespace lc_test {
+namespace lc_gltf {
 
 namespace {
 
@@ -279,7 +279,7 @@ std::vector<uint8_t> quadrant_texture() {
 
 }  // namespace
 
-GltfWriter make_test_scene(bool triangle_lists) {
+GltfWriter make_example_scene(bool triangle_lists) {
     GltfWriter w;
     const float s = 2.0f, top = 3.0f;
     const int mirror = w.add_material(colour_material("mirror floor", glm::vec3(0.2f), 1.0f, 0.0f));
@@ -349,4 +349,4 @@ GltfWriter make_triangle_file(int mode, const std::string& node, uint32_t bad_in
     return w;
 }
 
-}  // namespace lc_test
+}  // namespace lc_gltf
