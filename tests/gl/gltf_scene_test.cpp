@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -548,6 +549,91 @@ TEST(GltfProgram, RendersAGeneratedSceneIntoPngs) {
         EXPECT_TRUE(file_exists(out + "/frame_000.png") && file_exists(out + "/frame_001.png")) << all;
         EXPECT_NE(all.find("baking"), std::string::npos) << all;
         EXPECT_NE(all.find("frame 2/2"), std::string::npos) << all;
+    }
+}
+
+// summary.csv's rows as maps of column to field (no quoted commas in what is read here).
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::map<std::string, std::string>> rows;
+    auto split = [](const std::string& line) {
+        std::vector<std::string> fields;
+        std::stringstream ss(line);
+        for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+        return fields;
+    };
+    std::string line;
+    if (!std::getline(in, line)) return rows;
+    const std::vector<std::string> header = split(line);
+    while (std::getline(in, line)) {
+        const std::vector<std::string> fields = split(line);
+        std::map<std::string, std::string> row;
+        for (size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+// --measure on the example scene (written by --write-example): every
+// setting timed against the infinite cubemap, its error against the truth,
+// the CSV, the plots and a recommendation. The figures must say what the
+// techniques are for: local correction far better than the infinite
+// cubemap, and shadows far better than none.
+TEST(GltfProgram, MeasureWritesTheTradeAndARecommendation) {
+    const std::string file = output_dir() + "/" + current_test_file_name() + ".example.glb";
+    ASSERT_EQ(run_tool("--write-example '" + file + "'").status, 0);
+    for (const char* backend : {"egl", "osmesa"}) {
+        const std::string out = output_dir() + "/" + current_test_file_name() + ".measure_" + backend;
+        const ToolRun run = run_tool("'" + file + "' --measure --quick --size 64 --budget 8/255 --light 5,2.2,0.3,0.2" +
+                                     " --camera 1.6,2.2,1.6,-0.5,0.3,-0.8 --out '" + out + "' --backend " + backend);
+        std::string all;
+        for (const std::string& line : run.lines) all += line + "\n";
+        if (run.status != 0 && all.find("no offscreen GL") != std::string::npos && !running_in_ci()) {
+            std::printf("[ skipped  ] %s: %s", backend, all.c_str());
+            continue;
+        }
+        ASSERT_EQ(run.status, 0) << all;
+        std::map<std::string, double> error;  // by technique + setting
+        std::map<std::string, double> ratio;
+        for (const auto& row : read_csv(out + "/summary.csv")) {
+            const std::string id = row.at("technique") + " " + row.at("setting");
+            if (!row.at("mean_err").empty()) error[id] = std::stod(row.at("mean_err"));
+            if (!row.at("ratio").empty()) ratio[id] = std::stod(row.at("ratio"));
+        }
+        for (const char* id : {"infinite cube=256", "local_box cube=64", "local_box cube=256", "local_sphere cube=256",
+                               "local_box per_vertex cube=256", "local_box glossy_distance cube=256",
+                               "unshadowed lit without shadows", "cubemap_soft cube=256 softness=1.5",
+                               "cubemap_area_light cube=256 radius rule", "shadow_map map=1024 pcf=4 cached"}) {
+            EXPECT_TRUE(error.count(id) && ratio.count(id)) << id << " missing from summary.csv";
+            EXPECT_GT(ratio[id], 0.0) << id;
+        }
+        EXPECT_EQ(ratio["infinite cube=256"], 1.0) << "the baseline of every ratio";
+        const double box = error["local_box cube=256"], infinite = error["infinite cube=256"];
+        const double area = error["cubemap_area_light cube=256 radius rule"],
+                     none = error["unshadowed lit without shadows"];
+        std::printf("[ measured ] %s: box %.2f, infinite %.2f; area-light shadows %.2f, none %.2f\n", backend, box,
+                    infinite, area, none);
+        EXPECT_LT(box, 10.0);
+        EXPECT_GT(infinite, 4.0 * box) << "the control: the infinite cubemap, no local correction";
+        EXPECT_LT(area, 4.0);
+        EXPECT_GT(none, 10.0 * area) << "the control: no shadows";
+        std::ifstream md(out + "/summary.md");
+        const std::string report((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+        EXPECT_NE(report.find("the cheapest setting within the budget of 8/255"), std::string::npos) << report;
+        if (all.find("plots skipped") == std::string::npos) {
+            EXPECT_TRUE(file_exists(out + "/pareto_reflection.png") && file_exists(out + "/pareto_shadows.png")) << all;
+        }
+    }
+}
+
+TEST(GltfProgram, MeasureOptionsAreChecked) {
+    const std::string good = scene_gltf();
+    for (const std::string& arguments :
+         {"'" + good + "' --measure --budget -1", "'" + good + "' --measure --budget x/255", "'" + good + "' --quick",
+          std::string("--write-example")}) {
+        const ToolRun run = run_tool(arguments);
+        EXPECT_EQ(run.status, 1) << arguments;
+        EXPECT_EQ(run.lines.size(), 1u) << arguments;
     }
 }
 

@@ -15,6 +15,7 @@ namespace lc_test {
 // The image and its error against a truth: one implementation, shared with
 // the bench and the scene tool (tools/measure/image_error.h).
 using lc_measure::compare_rgb;
+using lc_measure::erode;
 using lc_measure::ImageError;
 using lc_measure::RgbaImage;
 

@@ -10,6 +10,7 @@
 
 #include "localcube/localcube.h"
 #include "reference/reference.h"
+#include "support/images.h"  // erode, with the comparisons
 
 namespace lc_test {
 
@@ -85,10 +86,5 @@ lc_ref::View reference_view(const Camera& camera, uint32_t size);
 
 // Points a draw at `camera`: its view_projection and camera_position.
 void aim(const Camera& camera, lc_draw_desc* draw);
-
-// Shrinks a mask by one pixel (a pixel stays only if its 4 neighbours are
-// set), so silhouette pixels, where rasterization and ray casting may
-// disagree about coverage, are not compared.
-std::vector<uint8_t> erode(const std::vector<uint8_t>& mask, uint32_t width, uint32_t height);
 
 }  // namespace lc_test

@@ -118,12 +118,7 @@ Agreement classify(const RgbaImage& drawn, const lc_ref::LightImage& truth) {
 }
 
 RgbaImage diffuse_image(const lc_ref::LightImage& truth) {
-    RgbaImage image{truth.width, truth.height, std::vector<uint8_t>(size_t(truth.width) * truth.height * 4, 255)};
-    const std::vector<float> diffuse = truth.diffuse();
-    for (size_t i = 0; i < diffuse.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            image.pixels[i * 4 + c] = uint8_t(std::clamp(diffuse[i], 0.0f, 1.0f) * 255.0f + 0.5f);
-    return image;
+    return RgbaImage{truth.width, truth.height, truth.diffuse_rgba8()};
 }
 
 }  // namespace lc_test

@@ -279,10 +279,10 @@ std::vector<uint8_t> quadrant_texture() {
 
 }  // namespace
 
-GltfWriter make_example_scene(bool triangle_lists) {
+GltfWriter make_example_scene(bool triangle_lists, float floor_roughness) {
     GltfWriter w;
     const float s = 2.0f, top = 3.0f;
-    const int mirror = w.add_material(colour_material("mirror floor", glm::vec3(0.2f), 1.0f, 0.0f));
+    const int mirror = w.add_material(colour_material("mirror floor", glm::vec3(0.2f), 1.0f, floor_roughness));
     const int red = w.add_material(colour_material("red", {0.8f, 0.25f, 0.2f}));
     const int green = w.add_material(colour_material("green", {0.3f, 0.75f, 0.3f}));
     const int blue = w.add_material(colour_material("blue", {0.25f, 0.35f, 0.85f}));

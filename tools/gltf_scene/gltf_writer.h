@@ -66,16 +66,16 @@ private:
 
 bool write_file(const std::string& path, const std::string& bytes);
 
-// The tests' generated scene, a 4 x 3 x 4 m room (-2..2, 0..3, -2..2) of
+// The example scene (the tests' too), a 4 x 3 x 4 m room (-2..2, 0..3, -2..2) of
 // single-sided walls facing in: a window in the +x wall, a mirror floor
-// (metallic 1, roughness 0), the ceiling written as a TRIANGLE_FAN and the
+// (metallic 1, roughness `floor_roughness`), the ceiling written as a TRIANGLE_FAN and the
 // -z wall as a TRIANGLE_STRIP (or, with `triangle_lists`, both as plain lists
 // of the same triangles), walls with 16-bit indices; a textured panel (a thin
 // box) on the -z wall under a TRS parent node with a matrix child, its
 // vertices interleaved (byteStride 32) with 8-bit indices; the same panel
 // mirrored (scale -1 on x) on the -x wall; and a node of points, which the
 // loader skips with a warning.
-GltfWriter make_example_scene(bool triangle_lists = false);
+GltfWriter make_example_scene(bool triangle_lists = false, float floor_roughness = 0.0f);
 constexpr int kExampleSceneInstances = 8;  // 6 walls and 2 panels
 constexpr const char* kMirroredNode = "mirrored panel";
 constexpr const char* kStripMesh = "back wall/0";

@@ -9,7 +9,9 @@
 
 #include <sys/stat.h>
 
+#include "gltf_writer.h"
 #include "localcube/platform.h"
+#include "measure.h"
 #include "module_scene.h"
 #include "scene.h"
 
@@ -17,7 +19,10 @@ namespace {
 
 const char* const kUsage =
     "usage: gltf_scene FILE.gltf|FILE.glb [options]\n"
-    "Loads a glTF 2.0 scene, bakes a local cubemap probe of it and writes frames as PNGs.\n"
+    "       gltf_scene --write-example FILE.gltf|FILE.glb\n"
+    "Loads a glTF 2.0 scene, bakes a local cubemap probe of it and writes frames as PNGs;\n"
+    "or, with --measure, measures what each of the module's settings costs and how far it is\n"
+    "from the Embree ground truth on that scene.\n"
     "  --out DIR        where frame_000.png ... go (default: .)\n"
     "  --size N         image size in pixels, square (default 512)\n"
     "  --frames N       frames, the camera circling the target (default 1)\n"
@@ -27,12 +32,26 @@ const char* const kUsage =
     "  --light x,y,z[,radius]   a point or sphere light (default: none, frames unlit)\n"
     "  --cube N         the probe's face size (default 256)\n"
     "  --backend egl|osmesa     the offscreen GL backend (default: the first that starts)\n"
+    "  --measure        instead of frames: time every setting (cubemap size, box, sphere or\n"
+    "                   infinite, per-vertex correction, mips and roughness, and with --light\n"
+    "                   shadow softness, the radius rule and shadow maps) against the infinite\n"
+    "                   cubemap and measure its error against the Embree truth of the same view\n"
+    "                   (--size, default here 256); writes summary.csv, summary.md and Pareto\n"
+    "                   plots into --out and prints the table and a recommendation\n"
+    "  --budget E       with --measure: the error budget, mean error in 0-255 units, as E or\n"
+    "                   E/255 (default 2/255): the cheapest setting within it is named\n"
+    "  --quick          with --measure: fewer settings, rounds and repeats\n"
+    "  --write-example FILE   writes the example scene (the tests' room, its mirror floor of\n"
+    "                   roughness 0.2) as .gltf or .glb, and exits\n"
     "  --help           this text\n";
 
 struct Options {
-    std::string file, out_dir = ".";
+    std::string file, out_dir = ".", example;
     uint32_t size = 512, frames = 1, cube = 256;
-    bool has_camera = false, has_probe = false, has_light = false;
+    bool has_size = false, has_camera = false, has_probe = false, has_light = false;
+    bool measure = false, quick = false;
+    double budget = 2.0;
+    std::string command;  // as given, for --measure's report
     float camera[6] = {}, probe[9] = {}, light[4] = {};
     lc_platform_backend backend = LC_PLATFORM_AUTO;
 };
@@ -78,6 +97,10 @@ int parse(int argc, char** argv, Options* o) {
             std::fputs(kUsage, stdout);
             return 2;
         }
+        if (arg == "--measure" || arg == "--quick") {
+            (arg == "--measure" ? o->measure : o->quick) = true;
+            continue;
+        }
         if (arg.rfind("--", 0) != 0) {
             if (!o->file.empty()) return bad("more than one file: '" + o->file + "' and '" + arg + "'");
             o->file = arg;
@@ -91,6 +114,17 @@ int parse(int argc, char** argv, Options* o) {
         } else if (arg == "--size") {
             if (!parse_count(value, 16, 4096, &o->size))
                 return bad("--size wants 16..4096, not '" + std::string(value) + "'");
+            o->has_size = true;
+        } else if (arg == "--budget") {
+            std::string text = value;
+            const size_t slash = text.find("/255");
+            if (slash != std::string::npos && slash + 4 == text.size()) text.resize(slash);
+            char* end = nullptr;
+            o->budget = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end || !std::isfinite(o->budget) || o->budget < 0.0 || o->budget > 255.0)
+                return bad("--budget wants a mean error in 0..255, as E or E/255, not '" + std::string(value) + "'");
+        } else if (arg == "--write-example") {
+            o->example = value;
         } else if (arg == "--frames") {
             if (!parse_count(value, 1, 10000, &o->frames))
                 return bad("--frames wants 1..10000, not '" + std::string(value) + "'");
@@ -126,7 +160,11 @@ int parse(int argc, char** argv, Options* o) {
             return bad("unknown option " + arg);
         }
     }
+    for (int i = 0; i < argc; ++i) o->command += std::string(i ? " " : "") + argv[i];
+    if (!o->example.empty()) return 0;
     if (o->file.empty()) return bad("no glTF file given");
+    if (o->quick && !o->measure) return bad("--quick is for --measure");
+    if (o->measure && !o->has_size) o->size = 256;
     return 0;
 }
 
@@ -157,11 +195,24 @@ lc_gltf::Camera frame_camera(const lc_gltf::Camera& start, uint32_t k, uint32_t 
     return c;
 }
 
+// --write-example: the example scene, as .glb or (any other name) .gltf.
+int write_example(const std::string& path) {
+    const lc_gltf::GltfWriter scene = lc_gltf::make_example_scene(false, 0.2f);
+    const bool glb = path.size() > 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+    if (!(glb ? scene.write_glb(path) : scene.write_gltf(path))) {
+        std::fprintf(stderr, "gltf_scene: cannot write %s\n", path.c_str());
+        return 1;
+    }
+    std::fprintf(stderr, "gltf_scene: wrote the example scene to %s\n", path.c_str());
+    return 0;
+}
+
 int run(const Options& o) {
     auto fail = [](const std::string& what) {
         std::fprintf(stderr, "gltf_scene: %s\n", what.c_str());
         return 1;
     };
+    if (!o.example.empty()) return write_example(o.example);
     std::fprintf(stderr, "gltf_scene: loading %s\n", o.file.c_str());
     lc_gltf::Scene scene;
     std::string error;
@@ -208,13 +259,22 @@ int run(const Options& o) {
         lc_gltf::Settings settings;
         settings.cube_size = o.cube;
         if (o.has_light && light.radius > 0.0f) settings.shadows = lc_gltf::Shadows::kCubemapAreaLight;
-        std::fprintf(stderr, "gltf_scene: baking the probe (%u^2 faces)\n", o.cube);
-        if (!module.create(ctx, scene, probe, o.has_light ? &light : nullptr, &error) ||
-            !module.prepare(settings, &error)) {
+        if (!module.create(ctx, scene, probe, o.has_light ? &light : nullptr, &error)) {
             status = fail(o.file + ": " + error);
+        } else if (o.measure) {
+            lc_gltf::MeasureOptions mo;
+            mo.out = o.out_dir;
+            mo.size = o.size;
+            mo.budget = o.budget;
+            mo.quick = o.quick;
+            mo.command = o.command;
+            status = lc_gltf::measure(platform, module, scene, camera, o.has_light ? &light : nullptr, mo);
+        } else {
+            std::fprintf(stderr, "gltf_scene: baking the probe (%u^2 faces)\n", o.cube);
+            if (!module.prepare(settings, &error)) status = fail(o.file + ": " + error);
         }
         std::vector<uint8_t> pixels(size_t(o.size) * o.size * 4);
-        for (uint32_t k = 0; k < o.frames && status == 0; ++k) {
+        for (uint32_t k = 0; k < o.frames && status == 0 && !o.measure; ++k) {
             std::fprintf(stderr, "gltf_scene: frame %u/%u\n", k + 1, o.frames);
             lc_platform_clear(platform, 0.0f, 0.0f, 0.0f, 1.0f);
             if (!module.draw(frame_camera(camera, k, o.frames), settings, lc_gltf::View::kFrame, &error)) {

@@ -40,13 +40,17 @@ lc_ref::Mesh world_mesh(const Mesh& mesh, const glm::mat4& model) {
 
 enum class Which { kAll, kMirrors, kSurroundings };
 
+bool reflects(const Scene& scene, const Instance& instance) {
+    return scene.material_of(instance).reflectivity() > 0.0f;
+}
+
 std::unique_ptr<lc_ref::Scene> build(const Scene& scene, Which which) {
     auto out = std::make_unique<lc_ref::Scene>();
     std::map<std::pair<int, const Material*>, int> textures;  // (texture, material) -> truth's texture
     for (const Instance& instance : scene.instances) {
         const Material& material = scene.material_of(instance);
-        const bool reflects = material.reflectivity() > 0.0f;
-        if ((which == Which::kMirrors && !reflects) || (which == Which::kSurroundings && reflects)) continue;
+        const bool mirror = reflects(scene, instance);
+        if ((which == Which::kMirrors && !mirror) || (which == Which::kSurroundings && mirror)) continue;
         const Mesh& mesh = scene.meshes[size_t(instance.mesh)];
         lc_ref::Mesh world = world_mesh(mesh, instance.model);
         world.color = glm::vec3(material.base_color);
@@ -66,6 +70,13 @@ std::unique_ptr<lc_ref::Scene> build(const Scene& scene, Which which) {
 }
 
 }  // namespace
+
+std::vector<size_t> mirror_instances(const Scene& scene) {
+    std::vector<size_t> out;
+    for (size_t i = 0; i < scene.instances.size(); ++i)
+        if (reflects(scene, scene.instances[i])) out.push_back(i);
+    return out;
+}
 
 std::unique_ptr<lc_ref::Scene> reference_environment(const Scene& scene) { return build(scene, Which::kAll); }
 

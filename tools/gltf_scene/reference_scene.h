@@ -28,4 +28,8 @@ std::unique_ptr<lc_ref::Scene> reference_surroundings(const Scene& scene);
 // whose reflection is compared.
 std::unique_ptr<lc_ref::Scene> reference_mirrors(const Scene& scene);
 
+// The instances reference_mirrors() holds, in the order of its meshes: mesh k
+// of that scene is instance mirror_instances(scene)[k].
+std::vector<size_t> mirror_instances(const Scene& scene);
+
 }  // namespace lc_gltf

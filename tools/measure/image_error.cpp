@@ -32,4 +32,14 @@ ImageError compare_rgb(const RgbaImage& actual, const RgbaImage& expected, const
     return e;
 }
 
+std::vector<uint8_t> erode(const std::vector<uint8_t>& mask, uint32_t width, uint32_t height) {
+    std::vector<uint8_t> out(mask.size(), 0);
+    for (uint32_t y = 1; y + 1 < height; ++y)
+        for (uint32_t x = 1; x + 1 < width; ++x) {
+            const size_t i = size_t(y) * width + x;
+            out[i] = mask[i] && mask[i - 1] && mask[i + 1] && mask[i - width] && mask[i + width];
+        }
+    return out;
+}
+
 }  // namespace lc_measure

@@ -25,4 +25,9 @@ struct ImageError {
 ImageError compare_rgb(const RgbaImage& actual, const RgbaImage& expected, const std::vector<uint8_t>& mask,
                        double threshold);
 
+// Shrinks a mask by one pixel (a pixel stays only if its 4 neighbours are
+// set), so silhouette pixels, where rasterization and ray casting may
+// disagree about coverage, are not compared.
+std::vector<uint8_t> erode(const std::vector<uint8_t>& mask, uint32_t width, uint32_t height);
+
 }  // namespace lc_measure

@@ -76,6 +76,14 @@ std::vector<float> LightImage::diffuse() const {
     return term;
 }
 
+std::vector<uint8_t> LightImage::diffuse_rgba8() const {
+    const std::vector<float> term = diffuse();
+    std::vector<uint8_t> bytes(term.size() * 4, 255);
+    for (size_t i = 0; i < term.size(); ++i)
+        for (int c = 0; c < 3; ++c) bytes[i * 4 + size_t(c)] = detail::to_unorm8(term[i]);
+    return bytes;
+}
+
 LightImage trace_light(const Scene& receivers, const Scene& occluders, const View& view, const Light& light) {
     check_light(light);  // also when no pixel hits, so a bad light never passes silently
     LightImage image;

@@ -226,6 +226,9 @@ struct LightImage {
     // The diffuse term a white surface, white light of intensity 1 and no ambient give:
     // n_dot_l * visibility, per pixel.
     std::vector<float> diffuse() const;
+    // That term as grey RGBA8 (rounded, alpha 255), top row first: what a
+    // white lit draw writes, to compare with it.
+    std::vector<uint8_t> diffuse_rgba8() const;
 };
 LightImage trace_light(const Scene& receivers, const Scene& occluders, const View& view, const Light& light);
 
