@@ -30,18 +30,6 @@
 namespace fs = std::filesystem;
 using namespace lc_bench;
 
-namespace {
-
-// /proc/loadavg's 1, 5 and 15 minute load averages, "a, b, c".
-std::string load_average() {
-    std::ifstream load("/proc/loadavg");
-    std::string one, five, fifteen;
-    load >> one >> five >> fifteen;
-    return one.empty() ? "unknown" : one + ", " + five + ", " + fifteen;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     lc_measure::set_program_name("speed_accuracy");
     Options opt;
@@ -96,7 +84,7 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     Bench bench;
     bench.opt = opt;
-    bench.load_at_start = load_average();
+    bench.load_at_start = lc_measure::load_average();
     bench.size = opt.size;
 
     lc_platform_desc pd{};
@@ -155,7 +143,7 @@ int main(int argc, char** argv) {
     const std::map<lc::detail::VariantKey, StaticCost> costs = static_costs(bench.rows);
 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    bench.load_at_end = load_average();
+    bench.load_at_end = lc_measure::load_average();
     lc_measure::write_csv(bench.rows, out / "summary.csv");
     const std::string caption = std::string(lc_platform_backend_name(lc_platform_get_backend(bench.platform))) + ", " +
                                 lc_platform_renderer(bench.platform) + (opt.quick ? ", --quick" : "");

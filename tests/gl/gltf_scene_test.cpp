@@ -620,6 +620,9 @@ TEST(GltfProgram, MeasureWritesTheTradeAndARecommendation) {
         std::ifstream md(out + "/summary.md");
         const std::string report((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
         EXPECT_NE(report.find("the cheapest setting within the budget of 8/255"), std::string::npos) << report;
+        EXPECT_TRUE(file_exists(out + "/images/truth_reflection.png") &&
+                    file_exists(out + "/images/00_reflection_inf.png"))
+            << "the pictures behind the figures";
         if (all.find("plots skipped") == std::string::npos) {
             EXPECT_TRUE(file_exists(out + "/pareto_reflection.png") && file_exists(out + "/pareto_shadows.png")) << all;
         }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <type_traits>
 
 namespace lc_measure {
@@ -37,6 +38,13 @@ void check(lc_result r, const char* what) {
     if (r == LC_OK) return;
     std::fprintf(stderr, "%s: %s failed: %s\n", program_name().c_str(), what, lc_result_string(r));
     std::exit(1);
+}
+
+std::string load_average() {
+    std::ifstream load("/proc/loadavg");
+    std::string one, five, fifteen;
+    load >> one >> five >> fifteen;
+    return one.empty() ? "unknown" : one + ", " + five + ", " + fifteen;
 }
 
 void log_to_stderr(lc_log_level level, const char* message, void*) {

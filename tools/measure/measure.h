@@ -39,6 +39,10 @@ void progress(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 // Exits with a message unless r is LC_OK: a program that cannot draw has nothing to report.
 void check(lc_result r, const char* what);
 
+// /proc/loadavg's 1, 5 and 15 minute load averages, "a, b, c" ("unknown"
+// where there is none): a run's figures say whether the machine was quiet.
+std::string load_average();
+
 // An lc_context_desc::log that prints warnings and errors on stderr.
 void log_to_stderr(lc_log_level level, const char* message, void* user);
 
