@@ -20,8 +20,8 @@ option(LC_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(LC_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 # Off: only the test suites that need no Embree ground truth, no bench and
 # no ground-truth library (the aarch64 cross build: Embree is amd64-only in
-# practice). On, the library (tools/reference/) is built with the platform
-# even without the tests, for the programs that link it.
+# practice). On, the library (tools/reference/) is built with the tests or
+# the examples (the glTF scene tool links it), either without the other.
 option(LC_TEST_WITH_EMBREE "Build the Embree ground truth and the tests and bench that compare against it" ON)
 option(LC_INSTALL "Install the libraries, headers, CMake package and pkg-config files" ${PROJECT_IS_TOP_LEVEL})
 option(LC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -63,8 +63,12 @@ endif()
 add_subdirectory(module)
 if(LC_BUILD_PLATFORM)
   add_subdirectory(platform)
-  # The ground truth and the measurement core, libraries of their own so a
-  # program links them without the tests (tools/CMakeLists.txt).
+endif()
+# The ground truth, the measurement core and the glTF scene tool: libraries
+# of their own so a program links them without the tests
+# (tools/CMakeLists.txt); a host's add_subdirectory, which builds neither
+# tests nor examples, configures none of it (nor looks for Embree).
+if(LC_BUILD_PLATFORM AND (LC_BUILD_TESTS OR LC_BUILD_EXAMPLES))
   add_subdirectory(tools)
 endif()
 if(LC_BUILD_EXAMPLES AND LC_BUILD_PLATFORM)

@@ -80,10 +80,11 @@ if(LC_TEST_WITH_EMBREE)
   lc_add_test_suite(bake_io_tests bake gl/ktx_test.cpp gl/memory_load_test.cpp)
   lc_add_test_suite(shadow_tests shadow gl/shadow_test.cpp)
   target_link_libraries(shadow_tests PRIVATE host_renderer)
-  # The glTF scene tool (tools/gltf_scene, built with the examples). Its tests write their glTF files at
-  # test time and run the program; Debian's assimp-testmodels, where installed,
-  # adds its glTF samples.
-  if(LC_BUILD_EXAMPLES)
+  # The glTF scene tool (tools/gltf_scene, built with the examples where
+  # tinygltf is found). Its tests write their glTF files at test time and
+  # run the program; Debian's assimp-testmodels, where installed, adds its
+  # glTF samples.
+  if(TARGET lc_gltf)
     set(LC_ASSIMP_MODELS_DIR /usr/share/assimp/models CACHE PATH "assimp-testmodels' models (glTF2 samples)")
     lc_add_test_suite(gltf_scene_tests gltf gl/gltf_scene_test.cpp)
     target_link_libraries(gltf_scene_tests PRIVATE lc_gltf)

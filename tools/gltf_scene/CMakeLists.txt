@@ -2,7 +2,11 @@
 # its shared library (the package builds the implementation, with its JSON
 # parser and stb_image, so none of it is compiled here or clashes with the
 # platform library's stb).
-find_package(TinyGLTF REQUIRED)
+find_package(TinyGLTF QUIET)
+if(NOT TinyGLTF_FOUND)
+  message(STATUS "gltf_scene not built: tinygltf not found (Debian: libtinygltf-dev)")
+  return()
+endif()
 # Its header as a system header: its warnings are not ours under LC_WERROR.
 get_target_property(LC_TINYGLTF_INCLUDES TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 
