@@ -307,10 +307,11 @@ TEST_P(GltfDraw, MirrorFloorMatchesTheTracedReflection) {
     camera.eye = glm::vec3(0.4f, 2.2f, 1.7f);
     camera.target = glm::vec3(-0.2f, 0.0f, -0.6f);
 
-    const auto environment = lc_gltf::reference_surroundings(scene);
+    const auto environment = lc_gltf::reference_environment(scene);
     const auto mirrors = lc_gltf::reference_mirrors(scene);
-    const lc_ref::Image traced = lc_ref::trace(*mirrors, *environment, reference_view(scene, camera),
-                                               lc_ref::SecondaryRay{lc_ref::SecondaryRay::Kind::kReflection});
+    lc_ref::SecondaryRay reflection{lc_ref::SecondaryRay::Kind::kReflection};
+    reflection.start_offset = lc_gltf::reflection_start_offset(*environment);
+    const lc_ref::Image traced = lc_ref::trace(*mirrors, *environment, reference_view(scene, camera), reflection);
     const RgbaImage truth{size_, size_, traced.rgba8()};
     const std::vector<uint8_t> floor = erode(traced.mask, size_, size_);
     // The box proxy stands for the room's walls: what the floor reflects of

@@ -383,6 +383,41 @@ TEST(Trace, ReflectionOffAMirrorFloor) {
     }
 }
 
+// A mirror traced in a scene that holds the mirror itself: from the point
+// itself (start_offset 0) the reflected ray meets its own floor at t = 0 and
+// sees the floor's colour; started a hair along it, it sees what it sees in
+// the room without the mirror, so surfaces that reflect each other can share
+// one scene.
+TEST(Trace, StartOffsetLetsTheEnvironmentHoldTheMirror) {
+    const MirrorFloor scene;
+    Scene room_and_mirror;
+    add_room(room_and_mirror);
+    room_and_mirror.add_mesh(square_facing({0, -1, 0}, {0, 1, 0}, 1.0f, glm::vec3(0.5f)));
+    room_and_mirror.commit();
+    const View view = MirrorFloor::view(64);
+    const Image alone = lc_ref::trace(scene.mirror, scene.room, view, SecondaryRay{});
+    const Image from_point = lc_ref::trace(scene.mirror, room_and_mirror, view, SecondaryRay{});
+    SecondaryRay offset;
+    offset.start_offset = 1e-4f * room_and_mirror.extent();
+    const Image started_past = lc_ref::trace(scene.mirror, room_and_mirror, view, offset);
+    lc_ref::GlossyRay glossy;
+    glossy.roughness = 0.3f;
+    glossy.samples = 16;
+    const Image glossy_alone = lc_ref::trace_glossy(scene.mirror, scene.room, view, glossy);
+    glossy.start_offset = offset.start_offset;
+    const Image glossy_past = lc_ref::trace_glossy(scene.mirror, room_and_mirror, view, glossy);
+    int pixels = 0, self_hits = 0;
+    for (size_t i = 0; i < alone.rgb.size(); ++i) {
+        if (!alone.mask[i]) continue;
+        ++pixels;
+        self_hits += from_point.rgb[i] == glm::vec3(0.5f);
+        expect_vec3_near(started_past.rgb[i], alone.rgb[i], 1e-6f, "started past the mirror");
+        expect_vec3_near(glossy_past.rgb[i], glossy_alone.rgb[i], 1e-6f, "glossy, started past the mirror");
+    }
+    EXPECT_GT(pixels, 500);
+    EXPECT_GT(self_hits, pixels / 2) << "the control: from the point itself the ray meets its own mirror";
+}
+
 // primary_meshes names the nearest mesh a pixel's ray hits: a small square
 // in front of a larger one hides it where they overlap, and both match the
 // mask trace_primary gives.

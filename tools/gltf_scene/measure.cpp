@@ -122,13 +122,15 @@ lc_ref::View reference_view(const Scene& scene, const Camera& camera, uint32_t s
     return v;
 }
 
-// The reflection's truth: each mirror's reflection traced in its
-// surroundings with its own material's roughness (the GGX lobe sampled;
+// The reflection's truth: each mirror's reflection traced in the whole
+// scene (the other mirrors in it as their base colour, as the probe shows
+// them) with its own material's roughness (the GGX lobe sampled;
 // the mirror direction alone at roughness 0), pixel by pixel from the
 // mirror each pixel sees.
 Truth reflection_truth(const Scene& scene, const lc_ref::View& view, const MeasureOptions& o) {
     const auto mirrors = reference_mirrors(scene);
-    const auto surroundings = reference_surroundings(scene);
+    const auto environment = reference_environment(scene);
+    const float start_offset = reflection_start_offset(*environment);
     std::vector<float> roughness;  // per mesh of `mirrors`
     for (size_t i : mirror_instances(scene))
         roughness.push_back(scene.material_of(scene.instances[i]).module_roughness());
@@ -139,8 +141,11 @@ Truth reflection_truth(const Scene& scene, const lc_ref::View& view, const Measu
         lc_ref::GlossyRay ray;
         ray.roughness = r;
         ray.samples = r > 0.0f ? o.glossy_samples : 1;
-        traced.emplace(r, r > 0.0f ? lc_ref::trace_glossy(*mirrors, *surroundings, view, ray)
-                                   : lc_ref::trace(*mirrors, *surroundings, view, lc_ref::SecondaryRay{}));
+        ray.start_offset = start_offset;
+        lc_ref::SecondaryRay mirror;
+        mirror.start_offset = start_offset;
+        traced.emplace(r, r > 0.0f ? lc_ref::trace_glossy(*mirrors, *environment, view, ray)
+                                   : lc_ref::trace(*mirrors, *environment, view, mirror));
     }
     const std::vector<int> seen = lc_ref::primary_meshes(*mirrors, view);
     lc_ref::Image image;

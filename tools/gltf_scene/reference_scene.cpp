@@ -38,7 +38,7 @@ lc_ref::Mesh world_mesh(const Mesh& mesh, const glm::mat4& model) {
     return out;
 }
 
-enum class Which { kAll, kMirrors, kSurroundings };
+enum class Which { kAll, kMirrors };
 
 bool reflects(const Scene& scene, const Instance& instance) {
     return scene.material_of(instance).reflectivity() > 0.0f;
@@ -50,7 +50,7 @@ std::unique_ptr<lc_ref::Scene> build(const Scene& scene, Which which) {
     for (const Instance& instance : scene.instances) {
         const Material& material = scene.material_of(instance);
         const bool mirror = reflects(scene, instance);
-        if ((which == Which::kMirrors && !mirror) || (which == Which::kSurroundings && mirror)) continue;
+        if (which == Which::kMirrors && !mirror) continue;
         const Mesh& mesh = scene.meshes[size_t(instance.mesh)];
         lc_ref::Mesh world = world_mesh(mesh, instance.model);
         world.color = glm::vec3(material.base_color);
@@ -82,6 +82,6 @@ std::unique_ptr<lc_ref::Scene> reference_environment(const Scene& scene) { retur
 
 std::unique_ptr<lc_ref::Scene> reference_mirrors(const Scene& scene) { return build(scene, Which::kMirrors); }
 
-std::unique_ptr<lc_ref::Scene> reference_surroundings(const Scene& scene) { return build(scene, Which::kSurroundings); }
+float reflection_start_offset(const lc_ref::Scene& environment) { return 1e-4f * environment.extent(); }
 
 }  // namespace lc_gltf

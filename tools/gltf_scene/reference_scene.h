@@ -12,17 +12,17 @@
 
 namespace lc_gltf {
 
-// The whole scene: what the probe captures and primary rays see
-// (lc_ref::trace_primary, trace_light).
+// The whole scene: what the probe captures, primary rays see
+// (lc_ref::trace_primary, trace_light) and reflections are traced in
+// (lc_ref::trace's `environment`, with reflection_start_offset()). The
+// mirrors are in it too, as their base colour, as the probe's unlit bake
+// shows them to each other.
 std::unique_ptr<lc_ref::Scene> reference_environment(const Scene& scene);
 
-// The instances whose material does not reflect: the environment to trace
-// the mirrors' reflections in (lc_ref::trace's `environment`). The truth
-// starts a reflected ray on the mirror itself with no offset, so a mirror in
-// that scene would meet itself at t = 0; a planar mirror never sees itself
-// anyway, and what a curved one would is left out (mirrors seeing each other
-// too: the probe's single bounce shows them unlit, as their base colour).
-std::unique_ptr<lc_ref::Scene> reference_surroundings(const Scene& scene);
+// The start_offset of a ray reflected in reference_environment(): 1e-4 of
+// its extent, so a mirror, which that scene holds too, does not meet itself
+// at t = 0.
+float reflection_start_offset(const lc_ref::Scene& environment);
 
 // The instances whose material reflects (reflectivity > 0): the surfaces
 // whose reflection is compared.

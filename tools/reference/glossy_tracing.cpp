@@ -53,7 +53,7 @@ Image trace_glossy(const Scene& surfaces, const Scene& environment, const View& 
     const float golden = 0.6180339887f;  // the Fibonacci lattice's second coordinate steps by 1/phi
     // The colour along one reflected direction from the hit.
     auto color_along = [&](glm::vec3 origin, glm::vec3 direction) {
-        if (!proxy) return environment.color_along(origin, direction);
+        if (!proxy) return environment.color_along(origin, direction, ray.start_offset);
         return environment.color_along(proxy->capture, box_exit(*proxy, origin, direction) - proxy->capture);
     };
     Image image;

@@ -146,6 +146,12 @@ struct SecondaryRay {
     float dispersion = 0.0f;
     int max_bounces = 8;
     const Lighting* lighting = nullptr;  // null: the environment's colours as they are (unlit)
+    // Where a reflected or (one-interface) refracted ray starts, in world
+    // units along it from the shaded point: 0 = at the point, right when
+    // `environment` does not hold the surface; a hair (1e-4 of the scene's
+    // extent, say) when it does, so the ray does not meet its own surface at
+    // t = 0 and surfaces that reflect each other can share one scene.
+    float start_offset = 0.0f;
 };
 
 // For every pixel centre: the primary ray from `view.eye` through it (the
@@ -177,6 +183,7 @@ struct GlossyRay {
     float roughness = 0.0f;  // GGX alpha = roughness^2; 0 = the mirror direction only
     int samples = 256;       // reflected directions per pixel, >= 1
     uint32_t seed = 1;
+    float start_offset = 0.0f;  // as SecondaryRay::start_offset (without a proxy)
 };
 
 // An axis-aligned box proxy and the capture point inside it.

@@ -29,9 +29,11 @@ bool refract_glsl(glm::vec3 incident, glm::vec3 normal, float eta, glm::vec3* re
 }
 
 // What the ray sees of the environment: its colour, lit as ray.lighting says if it says.
-glm::vec3 environment_color(const Scene& environment, glm::vec3 origin, glm::vec3 direction, const SecondaryRay& ray) {
-    if (!ray.lighting) return environment.color_along(origin, direction);
-    const Hit hit = environment.intersect(origin, direction);
+// `t_near` is how far along the unit direction the ray starts.
+glm::vec3 environment_color(const Scene& environment, glm::vec3 origin, glm::vec3 direction, const SecondaryRay& ray,
+                            float t_near = 0.0f) {
+    if (!ray.lighting) return environment.color_along(origin, direction, t_near);
+    const Hit hit = environment.intersect(origin, direction, t_near);
     if (!hit.hit) return glm::vec3(0.0f);
     const Lighting& lit = *ray.lighting;
     const glm::vec3 to_light = lit.light->position - hit.position;
@@ -70,12 +72,12 @@ glm::vec3 single_index_color(const Scene& surfaces, const Scene& environment, co
     const glm::vec3 normal = hit.shading_normal;  // faces the eye, back faces already flipped
     const glm::vec3 reflected = reflect_glsl(direction, normal);
     if (ray.kind == SecondaryRay::Kind::kReflection)
-        return environment_color(environment, hit.position, reflected, ray);
+        return environment_color(environment, hit.position, reflected, ray, ray.start_offset);
 
     glm::vec3 refracted;
     const bool crossed = refract_glsl(direction, normal, crossing_eta(hit, ray.ior), &refracted);
     if (ray.kind == SecondaryRay::Kind::kRefraction) {
-        return environment_color(environment, hit.position, crossed ? refracted : reflected, ray);
+        return environment_color(environment, hit.position, crossed ? refracted : reflected, ray, ray.start_offset);
     }
     // Two interfaces: the ray is inside the solid if it crossed in through a front face, or if it met a back
     // face (the eye inside) and reflected totally; otherwise it is outside and goes straight to the environment.
