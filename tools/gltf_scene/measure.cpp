@@ -35,7 +35,7 @@ std::string cube(uint32_t size) { return "cube=" + std::to_string(size); }
 bool any_mirror(const Scene& scene, bool rough) {
     for (const Instance& i : scene.instances) {
         const Material& m = scene.material_of(i);
-        if (m.reflectivity() > 0.0f && (!rough || m.module_roughness() > 0.0f)) return true;
+        if (m.reflects() && (!rough || m.module_roughness() > 0.0f)) return true;
     }
     return false;
 }
@@ -127,10 +127,10 @@ lc_ref::View reference_view(const Scene& scene, const Camera& camera, uint32_t s
 // them) with its own material's roughness (the GGX lobe sampled;
 // the mirror direction alone at roughness 0), pixel by pixel from the
 // mirror each pixel sees.
-Truth reflection_truth(const Scene& scene, const lc_ref::View& view, const MeasureOptions& o) {
+Truth reflection_truth(const Scene& scene, const lc_ref::Scene& environment, const lc_ref::View& view,
+                       const MeasureOptions& o) {
     const auto mirrors = reference_mirrors(scene);
-    const auto environment = reference_environment(scene);
-    const float start_offset = reflection_start_offset(*environment);
+    const float start_offset = reflection_start_offset(environment);
     std::vector<float> roughness;  // per mesh of `mirrors`
     for (size_t i : mirror_instances(scene))
         roughness.push_back(scene.material_of(scene.instances[i]).module_roughness());
@@ -144,8 +144,8 @@ Truth reflection_truth(const Scene& scene, const lc_ref::View& view, const Measu
         ray.start_offset = start_offset;
         lc_ref::SecondaryRay mirror;
         mirror.start_offset = start_offset;
-        traced.emplace(r, r > 0.0f ? lc_ref::trace_glossy(*mirrors, *environment, view, ray)
-                                   : lc_ref::trace(*mirrors, *environment, view, mirror));
+        traced.emplace(r, r > 0.0f ? lc_ref::trace_glossy(*mirrors, environment, view, ray)
+                                   : lc_ref::trace(*mirrors, environment, view, mirror));
     }
     const std::vector<int> seen = lc_ref::primary_meshes(*mirrors, view);
     lc_ref::Image image;
@@ -165,11 +165,11 @@ Truth reflection_truth(const Scene& scene, const lc_ref::View& view, const Measu
 // The shadows' truth: the light's visibility (its disc sampled, for a
 // sphere light) times N.L on the scene made white, as a white lit draw
 // with no ambient writes it.
-Truth shadow_truth(const Scene& scene, const lc_ref::View& view, const Light& light, const MeasureOptions& o) {
-    const auto all = reference_environment(scene);
+Truth shadow_truth(const lc_ref::Scene& environment, const lc_ref::View& view, const Light& light,
+                   const MeasureOptions& o) {
     lc_measure::progress("tracing the shadow truth at %u^2 (light radius %g)", view.width, double(light.radius));
-    const lc_ref::LightImage t =
-        lc_ref::trace_light(*all, *all, view, lc_ref::Light{light.position, light.radius, o.light_samples});
+    const lc_ref::LightImage t = lc_ref::trace_light(environment, environment, view,
+                                                     lc_ref::Light{light.position, light.radius, o.light_samples});
     return Truth{{t.width, t.height, t.diffuse_rgba8()}, lc_measure::erode(t.mask, t.width, t.height)};
 }
 
@@ -252,8 +252,19 @@ int measure(lc_platform* platform, ModuleScene& module, const Scene& scene, cons
         for (const Knob& k : shadow_knobs(*light, o)) knobs.push_back(k);
 
     const lc_ref::View view = reference_view(scene, camera, o.size);
-    const Truth reflection = mirrors ? reflection_truth(scene, view, o) : Truth{};
-    const Truth shadows = light ? shadow_truth(scene, view, *light, o) : Truth{};
+    const auto environment = reference_environment(scene);  // both truths trace the whole scene
+    const Truth reflection = mirrors ? reflection_truth(scene, *environment, view, o) : Truth{};
+    const Truth shadows = light ? shadow_truth(*environment, view, *light, o) : Truth{};
+    // What each row drew, and the truths: pictures, where a figure alone does not say what is wrong.
+    const fs::path out(o.out);
+    fs::create_directories(out / "images");
+    auto write_png = [out](const std::string& name, const lc_measure::RgbaImage& image) {
+        const std::string path = (out / "images" / (name + ".png")).string();
+        if (!lc_platform_write_png(path.c_str(), image.width, image.height, image.pixels.data()))
+            std::fprintf(stderr, "gltf_scene: cannot write %s\n", path.c_str());
+    };
+    if (mirrors) write_png("truth_reflection", reflection.image);
+    if (light) write_png("truth_shadows", shadows.image);
     lc_measure::Target target(o.size);
     std::string error;
     std::vector<Config> group;
@@ -273,6 +284,11 @@ int measure(lc_platform* platform, ModuleScene& module, const Scene& scene, cons
         c.baseline = 0;
         c.truth = k.view == View::kDiffuse ? &shadows : mirrors ? &reflection : nullptr;
         c.target = c.truth ? &target : nullptr;
+        char prefix[24];
+        std::snprintf(prefix, sizeof prefix, "%02zu_", i);
+        std::string picture = prefix + k.effect + "_" + k.label;
+        std::replace(picture.begin(), picture.end(), ' ', '_');
+        c.measured = [write_png, picture](const lc_measure::RgbaImage& image) { write_png(picture, image); };
         if (k.view == View::kDiffuse) {
             if (unshadowed < 0)
                 unshadowed = int(i);
@@ -295,26 +311,7 @@ int measure(lc_platform* platform, ModuleScene& module, const Scene& scene, cons
     const std::vector<Row> rows =
         lc_measure::measure_group("the scene's settings", group, o.quick ? 3 : 9, 2, o.quick ? 2 : 5);
 
-    const fs::path out(o.out);
-    fs::create_directories(out / "images");
     lc_measure::write_csv(rows, out / "summary.csv");
-    // What each row drew, and the truths: pictures, where a figure alone does not say what is wrong.
-    auto write_png = [&](const std::string& name, const lc_measure::RgbaImage& image) {
-        const std::string path = (out / "images" / (name + ".png")).string();
-        if (!lc_platform_write_png(path.c_str(), image.width, image.height, image.pixels.data()))
-            std::fprintf(stderr, "gltf_scene: cannot write %s\n", path.c_str());
-    };
-    if (mirrors) write_png("truth_reflection", reflection.image);
-    if (light) write_png("truth_shadows", shadows.image);
-    for (size_t i = 0; i < group.size(); ++i) {
-        if (!group[i].truth) continue;
-        group[i].frame();
-        std::string name = group[i].effect + "_" + group[i].label;
-        std::replace(name.begin(), name.end(), ' ', '_');
-        char prefix[24];
-        std::snprintf(prefix, sizeof prefix, "%02zu_", i);
-        write_png(prefix + name, target.read());
-    }
     const std::string renderer = lc_platform_renderer(platform);
     const std::string plots = lc_measure::draw_plots(out, "gltf_scene --measure, " + renderer);
     if (!plots.empty()) std::fprintf(stderr, "gltf_scene: plots skipped: %s\n", plots.c_str());

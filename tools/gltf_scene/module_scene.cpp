@@ -246,7 +246,7 @@ std::vector<lc_draw_desc> ModuleScene::draws(const Camera& camera, const Setting
         d.mesh = meshes_[size_t(instance.mesh)];
         d.material = base_material(instance);
         lc_material& material = d.material;
-        const bool reflects = m.reflectivity() > 0.0f;
+        const bool reflects = m.reflects();
         if (view == View::kMirrors && !reflects) continue;
         if (reflects && view != View::kDiffuse) {
             material.environment = bake->probe(settings.proxy);

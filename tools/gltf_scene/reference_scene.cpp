@@ -40,17 +40,12 @@ lc_ref::Mesh world_mesh(const Mesh& mesh, const glm::mat4& model) {
 
 enum class Which { kAll, kMirrors };
 
-bool reflects(const Scene& scene, const Instance& instance) {
-    return scene.material_of(instance).reflectivity() > 0.0f;
-}
-
 std::unique_ptr<lc_ref::Scene> build(const Scene& scene, Which which) {
     auto out = std::make_unique<lc_ref::Scene>();
     std::map<std::pair<int, const Material*>, int> textures;  // (texture, material) -> truth's texture
     for (const Instance& instance : scene.instances) {
         const Material& material = scene.material_of(instance);
-        const bool mirror = reflects(scene, instance);
-        if (which == Which::kMirrors && !mirror) continue;
+        if (which == Which::kMirrors && !material.reflects()) continue;
         const Mesh& mesh = scene.meshes[size_t(instance.mesh)];
         lc_ref::Mesh world = world_mesh(mesh, instance.model);
         world.color = glm::vec3(material.base_color);
@@ -74,7 +69,7 @@ std::unique_ptr<lc_ref::Scene> build(const Scene& scene, Which which) {
 std::vector<size_t> mirror_instances(const Scene& scene) {
     std::vector<size_t> out;
     for (size_t i = 0; i < scene.instances.size(); ++i)
-        if (reflects(scene, scene.instances[i])) out.push_back(i);
+        if (scene.material_of(scene.instances[i]).reflects()) out.push_back(i);
     return out;
 }
 

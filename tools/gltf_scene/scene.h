@@ -32,6 +32,9 @@ struct Material {
     bool double_sided = false;
     // The module's reflectivity (the environment's weight over the base colour).
     float reflectivity() const;
+    // Whether it reflects at all: what the tool draws with an environment,
+    // and --measure compares with the traced reflection.
+    bool reflects() const { return reflectivity() > 0.0f; }
     // The module's GGX roughness: glTF's, which is the same parameter.
     float module_roughness() const { return roughness; }
 };

@@ -244,7 +244,9 @@ std::vector<Row> measure_group(const std::string& name, std::vector<Config>& gro
         row.variants = c.variants;
         if (c.truth) {
             c.frame();
-            const ImageError e = compare_rgb(c.target->read(), c.truth->image, c.truth->mask, 24.0);
+            const RgbaImage image = c.target->read();
+            const ImageError e = compare_rgb(image, c.truth->image, c.truth->mask, 24.0);
+            if (c.measured) c.measured(image);
             row.has_error = true;
             row.mean_err = e.mean;
             row.p99_err = e.p99;

@@ -112,6 +112,9 @@ struct Config {
     std::function<void()> frame;     // one frame (or one bake stage), not including glFinish
     const Target* target = nullptr;  // where frame() draws, for the error; null = no error
     const Truth* truth = nullptr;
+    // With a truth: called with the picture its error was measured on (the
+    // scene tool keeps it as a PNG); empty = none.
+    std::function<void(const RgbaImage&)> measured;
     int baseline = -1;                             // index in the group; -1 = itself
     int also_vs = -1;                              // a second baseline, its ratio put in the note; -1 = none
     std::vector<lc::detail::VariantKey> variants;  // the shader variants its draws use
